@@ -1,0 +1,114 @@
+#include "brain/config_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace brain {
+
+ConfigNode ConfigNode::parse(std::string_view text, const std::string& source) {
+  try {
+    YAML::Node root = YAML::Load(std::string(text));
+    if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping at the top level");
+    return ConfigNode(root, source, "");
+  } catch (const YAML::Exception& e) {
+    std::ostringstream out;
+    out << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": " << e.msg;
+    throw ConfigError(out.str());
+  }
+}
+
+std::string ConfigNode::where() const {
+  std::ostringstream out;
+  out << source_;
+  const YAML::Mark mark = node_.Mark();
+  if (!mark.is_null()) out << ':' << mark.line + 1 << ':' << mark.column + 1;
+  if (!path_.empty()) out << ": key '" << path_ << "'";
+  return out.str();
+}
+
+void ConfigNode::fail(const std::string& message) const {
+  throw ConfigError(where() + ": " + message);
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+ConfigNode ConfigNode::operator[](const std::string& key) const {
+  if (!node_.IsMap()) fail("expected a mapping");
+  const std::string child = path_.empty() ? key : path_ + "." + key;
+  YAML::Node value = node_[key];
+  if (!value.IsDefined()) fail("missing key '" + child + "'");
+  return ConfigNode(value, source_, child);
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  if (!node_.IsMap()) fail("expected a mapping");
+  std::vector<std::string> out;
+  for (const auto& item : node_) out.push_back(item.first.as<std::string>());
+  return out;
+}
+
+void ConfigNode::only_keys(const std::vector<std::string>& allowed) const {
+  for (const std::string& key : keys()) {
+    bool known = false;
+    for (const std::string& a : allowed) known = known || a == key;
+    if (!known) (*this)[key].fail("unknown key");
+  }
+}
+
+std::size_t ConfigNode::size() const {
+  if (!node_.IsSequence()) fail("expected a list");
+  return node_.size();
+}
+
+ConfigNode ConfigNode::at(std::size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) fail("expected a list with an element " +
+                                                          std::to_string(index));
+  return ConfigNode(node_[index], source_, path_ + "[" + std::to_string(index) + "]");
+}
+
+double ConfigNode::number() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  std::string s = node_.Scalar();
+  std::istringstream in(s);
+  double v = 0;
+  in >> v;
+  if (in.fail() || !in.eof() || !std::isfinite(v)) fail("expected a number, got '" + s + "'");
+  return v;
+}
+
+double ConfigNode::number_in(double lo, double hi) const {
+  const double v = number();
+  if (v < lo || v > hi) {
+    std::ostringstream out;
+    out << "value " << v << " is outside [" << lo << ", " << hi << "]";
+    fail(out.str());
+  }
+  return v;
+}
+
+long long ConfigNode::integer_in(long long lo, long long hi) const {
+  const double v = number();
+  if (v != std::floor(v)) fail("expected a whole number, got '" + node_.Scalar() + "'");
+  if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    fail("value " + node_.Scalar() + " is outside [" + std::to_string(lo) + ", " +
+         std::to_string(hi) + "]");
+  return static_cast<long long>(v);
+}
+
+bool ConfigNode::boolean() const {
+  if (node_.IsScalar()) {
+    const std::string s = node_.Scalar();
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+  }
+  fail("expected true or false");
+}
+
+std::string ConfigNode::text() const {
+  if (!node_.IsScalar()) fail("expected a word or text");
+  return node_.Scalar();
+}
+
+}  // namespace brain

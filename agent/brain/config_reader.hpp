@@ -1,0 +1,53 @@
+// Reading validated YAML: every error names the source, the key path and its line and column.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace brain {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A YAML node with the way it was reached, so that errors can say where.
+class ConfigNode {
+ public:
+  // Parses `text`; a syntax error becomes a ConfigError naming `source`.
+  static ConfigNode parse(std::string_view text, const std::string& source);
+
+  [[noreturn]] void fail(const std::string& message) const;
+
+  bool has(const std::string& key) const;
+  ConfigNode operator[](const std::string& key) const;  // the key must exist
+  std::vector<std::string> keys() const;                // of a map, in file order
+  // Rejects keys not in `allowed`, so that typos do not pass silently.
+  void only_keys(const std::vector<std::string>& allowed) const;
+
+  std::size_t size() const;                 // of a sequence
+  ConfigNode at(std::size_t index) const;   // of a sequence
+  bool is_sequence() const { return node_.IsSequence(); }
+
+  double number() const;
+  double number_in(double lo, double hi) const;
+  long long integer_in(long long lo, long long hi) const;
+  bool boolean() const;
+  std::string text() const;
+  const std::string& path() const { return path_; }
+
+ private:
+  ConfigNode(YAML::Node node, std::string source, std::string path)
+      : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {}
+  std::string where() const;
+
+  YAML::Node node_;
+  std::string source_;
+  std::string path_;
+};
+
+}  // namespace brain

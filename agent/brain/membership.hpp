@@ -1,0 +1,62 @@
+// Membership functions of the linguistic sets (thesis 4.3.2): the "database" of the fuzzy
+// inference system. Every set is a trapezoid; a triangle has b == c, a shoulder a == b or c == d.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "brain/vocabulary.hpp"
+
+namespace brain {
+
+struct Interval {
+  double lo = 0;
+  double hi = 0;
+};
+
+struct Trapezoid {
+  double a = 0, b = 0, c = 0, d = 0;
+
+  double operator()(double x) const {
+    if (x < a || x > d) return 0.0;
+    if (x < b) return (x - a) / (b - a);
+    if (x <= c) return 1.0;
+    if (x < d) return (d - x) / (d - c);
+    return 0.0;  // x == d < c is impossible; x == d > c: the foot
+  }
+  // The points where the set reaches at least h, 0 < h <= 1.
+  Interval cut(double h) const { return {a + h * (b - a), d - h * (d - c)}; }
+};
+
+struct Universe {
+  double min = 0;
+  double max = 0;
+  double clamp(double x) const { return x < min ? min : (x > max ? max : x); }
+};
+
+struct Membership {
+  Universe distance;
+  std::array<Trapezoid, kDistanceCount> distance_sets{};  // indexed by Term (At..VeryFar)
+  Universe direction;
+  std::array<Trapezoid, kDirectionCount> direction_sets{};  // Left180..Right180
+  Universe power;
+  std::array<Trapezoid, kPowerCount> power_sets{};
+  // TowardBall / TowardGoal: a triangle of this half-width centred on the target's direction.
+  double toward_half_width = 20;
+
+  const Trapezoid& set(Term t) const {
+    const auto i = static_cast<std::size_t>(t);
+    return is_distance(t) ? distance_sets[i] : direction_sets[i - kDistanceCount];
+  }
+};
+
+// Reads membership functions from YAML; errors name `source`, the key and its line.
+Membership parse_membership(std::string_view yaml, const std::string& source);
+Membership load_membership(const std::string& path);
+
+// The shipped defaults (rulesets/membership/*.yaml, compiled in).
+enum class Environment { SimpleSoccer, RoboCup };
+const Membership& default_membership(Environment env);
+
+}  // namespace brain

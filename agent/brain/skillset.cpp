@@ -1,0 +1,68 @@
+#include "brain/skillset.hpp"
+
+#include "brain/config_reader.hpp"
+
+namespace brain {
+
+SkillSet SkillSet::full(Mode mode) {
+  SkillSet s;
+  s.mode = mode;
+  s.actions.fill(true);
+  s.visible_premise = true;
+  s.toward_directions = true;
+  return s;
+}
+
+SkillSet SkillSet::chapter4() {
+  SkillSet s;
+  s.actions.fill(true);
+  s.actions[static_cast<std::size_t>(Action::Hunt)] = false;
+  return s;
+}
+
+std::string violation(const Consequent& c, const SkillSet& skills) {
+  const std::string action(word(c.action));
+  if (!skills.allows(c.action)) return "the action " + action + " is not in this skill set";
+  if (c.direction && !skills.allows(*c.direction))
+    return "the direction " + std::string(word(*c.direction)) + " is not in this skill set";
+  const Signature sig = signature(c.action, skills.mode);
+  const char* mode = skills.mode == Mode::Native ? "native" : "RoboCup-emulation";
+  if (sig.direction != c.direction.has_value())
+    return action + (sig.direction ? " needs a direction" : " takes no direction") + " in " +
+           mode + " mode";
+  if (sig.power != c.power.has_value())
+    return action + (sig.power ? " needs a power" : " takes no power") + " in " + mode + " mode";
+  return {};
+}
+
+std::string violation(const Rule& rule, const SkillSet& skills) {
+  if (rule.premises.empty()) return "a rule needs at least one premise";
+  for (const Premise& p : rule.premises) {
+    if (p.term == Term::Visible && p.object != Object::Ball) return "only the Ball can be Visible";
+    if (!skills.allows(p.term)) return "the Visible premise is not in this skill set";
+  }
+  return violation(rule.consequent, skills);
+}
+
+SkillSet parse_skillset(std::string_view yaml, const std::string& source) {
+  const ConfigNode root = ConfigNode::parse(yaml, source);
+  root.only_keys({"mode", "actions", "visible_premise", "toward_directions"});
+  SkillSet s;
+  const ConfigNode mode = root["mode"];
+  const std::string m = mode.text();
+  if (m == "emulation") s.mode = Mode::Emulation;
+  else if (m == "native") s.mode = Mode::Native;
+  else mode.fail("expected 'emulation' or 'native', got '" + m + "'");
+  const ConfigNode actions = root["actions"];
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    const ConfigNode a = actions.at(i);
+    auto action = parse_action(a.text());
+    if (!action) a.fail("unknown action '" + a.text() + "'");
+    s.actions[static_cast<std::size_t>(*action)] = true;
+  }
+  if (root.has("visible_premise")) s.visible_premise = root["visible_premise"].boolean();
+  if (root.has("toward_directions")) s.toward_directions = root["toward_directions"].boolean();
+  return s;
+}
+
+}  // namespace brain

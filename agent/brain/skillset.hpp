@@ -1,0 +1,36 @@
+// A skill set: which words a player's rules may use (thesis 6.3, 6.5.4, Table 13).
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "brain/rule.hpp"
+#include "brain/vocabulary.hpp"
+
+namespace brain {
+
+struct SkillSet {
+  Mode mode = Mode::Emulation;
+  std::array<bool, kActionCount> actions{};  // indexed by Action
+  bool visible_premise = false;              // "Ball is [not] Visible" (thesis 6.5.4)
+  bool toward_directions = false;            // TowardBall / TowardGoal consequents (thesis 6.3)
+
+  bool allows(Action a) const { return actions[static_cast<std::size_t>(a)]; }
+  bool allows(Term t) const { return t != Term::Visible || visible_premise; }
+  bool allows(Direction d) const { return direction_set(d).has_value() || toward_directions; }
+
+  // Every word of the language in the given mode; what rule files are read with by default.
+  static SkillSet full(Mode mode = Mode::Emulation);
+  // The skill set of thesis chapter 4: the ten actions of Table 2, emulation mode.
+  static SkillSet chapter4();
+};
+
+// Why `rule` cannot be played with `skills`, or empty when it can.
+std::string violation(const Rule& rule, const SkillSet& skills);
+std::string violation(const Consequent& consequent, const SkillSet& skills);
+
+// Reads a skill set from YAML text; errors name `source`, the key and its line.
+SkillSet parse_skillset(std::string_view yaml, const std::string& source);
+
+}  // namespace brain

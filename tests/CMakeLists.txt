@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test data (rule sets, configs) is read from the source tree.
+add_compile_definitions(FS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_subdirectory(brain)
+add_subdirectory(simplesoccer)
+
+if(FS_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# Benchmarks: built with the project, never run by ctest (speed is measured, not asserted).
+find_package(benchmark REQUIRED)
+
+add_executable(bench_brain bench_brain.cpp)
+target_link_libraries(bench_brain PRIVATE brain ga benchmark::benchmark)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_simplesoccer.cpp)
+  add_executable(bench_simplesoccer bench_simplesoccer.cpp)
+  target_link_libraries(bench_simplesoccer PRIVATE simplesoccer benchmark::benchmark)
+endif()

@@ -1,0 +1,13 @@
+add_executable(test_brain
+  test_rule_text.cpp
+  test_membership.cpp
+  test_skillset.cpp
+  test_engine.cpp
+  test_fuzzylite.cpp)
+target_link_libraries(test_brain PRIVATE brain ga GTest::gtest_main)
+gtest_discover_tests(test_brain)
+
+# Replaces the global operator new to count allocations, so it is a binary of its own.
+add_executable(test_brain_allocation test_allocation.cpp)
+target_link_libraries(test_brain_allocation PRIVATE brain ga GTest::gtest_main)
+gtest_discover_tests(test_brain_allocation)

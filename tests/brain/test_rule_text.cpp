@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include "brain/rule_text.hpp"
+#include "ga/chromosome.hpp"
+
+namespace {
+
+using namespace brain;
+
+const std::string kRulesets = std::string(FS_SOURCE_DIR) + "/rulesets/";
+
+TEST(RuleText, ParsesTheThesisExample) {
+  const RuleSet rs = parse_rules("if Ball is Near and Goal is not Far then KickTowardGoal Low", "x");
+  ASSERT_EQ(rs.rules.size(), 1u);
+  const Rule& r = rs.rules[0];
+  ASSERT_EQ(r.premises.size(), 2u);
+  EXPECT_EQ(r.premises[0], (Premise{Object::Ball, false, Term::Near, Connector::And}));
+  EXPECT_EQ(r.premises[1], (Premise{Object::Goal, true, Term::Far, Connector::And}));
+  EXPECT_EQ(r.consequent, (Consequent{Action::KickTowardGoal, std::nullopt, Power::Low}));
+}
+
+TEST(RuleText, AndBindsTighterThanOrAndParenthesesOnlyGroup) {
+  const RuleSet a = parse_rules("if Ball is At and Goal is Near or Ball is Far then Dash Low", "a");
+  const RuleSet b = parse_rules("if (Ball is At and Goal is Near) or Ball is Far then Dash Low", "b");
+  EXPECT_EQ(a, b);
+  const auto& p = a.rules[0].premises;
+  EXPECT_EQ(p[0].next, Connector::And);
+  EXPECT_EQ(p[1].next, Connector::Or);
+  EXPECT_EQ(p[2].next, Connector::And);  // the last connector is unused and kept as And
+}
+
+TEST(RuleText, WordsAreCaseInsensitiveAndCommentsIgnored) {
+  const RuleSet a = parse_rules("# comment\nIF BALL IS NOT VERYNEAR # here too\nTHEN DRIBBLE LOW\n", "a");
+  const RuleSet b = parse_rules("if Ball is not VeryNear then Dribble Low", "b");
+  EXPECT_EQ(a, b);
+}
+
+TEST(RuleText, PowerAliasesOfTheRoboCupRuleSetPrintCanonically) {
+  const RuleSet rs = parse_rules(
+      "if Ball is At then Kick VerySoft if Ball is At then Dash Soft "
+      "if Ball is At then Dribble SlightlyHard if Ball is At then Dribble Hard",
+      "aliases");
+  EXPECT_EQ(rs.rules[0].consequent.power, Power::VeryLow);
+  EXPECT_EQ(rs.rules[1].consequent.power, Power::Low);
+  EXPECT_EQ(rs.rules[2].consequent.power, Power::SlightlyHigh);
+  EXPECT_EQ(rs.rules[3].consequent.power, Power::High);
+  EXPECT_EQ(to_text(rs.rules[0]), "if Ball is At then Kick VeryLow\n");
+}
+
+TEST(RuleText, LoadsTheThesisRoboCupRuleSet) {
+  const RuleSet rs = load_rules(kRulesets + "thesis-robocup.rules");
+  ASSERT_EQ(rs.rules.size(), 5u);
+  EXPECT_EQ(rs.rules[0].premises.size(), 10u);
+  EXPECT_EQ(rs.rules[0].consequent, (Consequent{Action::Kick, std::nullopt, Power::VeryLow}));
+  EXPECT_EQ(rs.rules[1].consequent, (Consequent{Action::GoToBall, std::nullopt, Power::SlightlyHigh}));
+  EXPECT_EQ(rs.rules[3].premises.size(), 9u);
+  EXPECT_EQ(rs.rules[4].consequent, (Consequent{Action::Dribble, std::nullopt, Power::High}));
+}
+
+TEST(RuleText, LoadsTheThesisSimpleSoccerRuleSet) {
+  const RuleSet rs = load_rules(kRulesets + "thesis-simplesoccer.rules");
+  ASSERT_EQ(rs.rules.size(), 10u);
+  EXPECT_EQ(rs.rules[0].premises, (std::vector<Premise>{{Object::Ball, true, Term::Near}}));
+  EXPECT_EQ(rs.rules[1].premises.size(), 12u);
+  EXPECT_EQ(rs.rules[5].consequent, (Consequent{Action::Turn, Direction::SlightlyLeft, std::nullopt}));
+  EXPECT_EQ(rs.rules[9].consequent, (Consequent{Action::RunTowardBall, std::nullopt, Power::VeryHigh}));
+}
+
+TEST(RuleText, ThesisRuleSetsRoundTrip) {
+  for (const char* name : {"thesis-robocup.rules", "thesis-simplesoccer.rules"}) {
+    const RuleSet rs = load_rules(kRulesets + name);
+    EXPECT_EQ(parse_rules(to_text(rs), "printed"), rs) << name;
+  }
+}
+
+TEST(RuleText, PrintsInTheThesisLayout) {
+  const RuleSet rs = parse_rules(
+      "if Goal is VeryNear or Goal is At and Goal is VeryRight then Kick Low", "x");
+  EXPECT_EQ(to_text(rs), "if Goal is VeryNear or\n   (Goal is At and Goal is VeryRight)\nthen Kick Low\n");
+}
+
+TEST(RuleText, RandomChromosomesRoundTripInBothModes) {
+  for (Mode mode : {Mode::Emulation, Mode::Native}) {
+    const SkillSet skills = SkillSet::full(mode);
+    const ga::Alphabet alphabet(skills);
+    ga::Rng rng(7);
+    for (int i = 0; i < 300; ++i) {
+      const RuleSet rs = ga::decode(ga::random_chromosome(rng, alphabet, 64));
+      const std::string text = to_text(rs);
+      EXPECT_EQ(parse_rules(text, "printed", skills), rs) << text;
+    }
+  }
+}
+
+void expect_error(const std::string& text, int line, int column, const std::string& fragment,
+                  const SkillSet& skills = SkillSet::full()) {
+  try {
+    parse_rules(text, "my.rules", skills);
+    FAIL() << "no error for: " << text;
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.column(), column) << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("my.rules:" + std::to_string(line) + ":" + std::to_string(column) + ": "),
+              std::string::npos) << what;
+    EXPECT_NE(what.find(fragment), std::string::npos) << what;
+  }
+}
+
+TEST(RuleText, ErrorsNameFileLineColumnAndWhatWasExpected) {
+  expect_error("if Ball is Nier then Dash Low", 1, 12, "expected a distance set");
+  expect_error("if Ball is Near\n  then\n", 3, 1, "expected an action");
+  expect_error("if Ball is Near Dash Low", 1, 17, "expected 'and', 'or' or 'then'");
+  expect_error("if Ball Near then Dash Low", 1, 9, "expected 'is'");
+  expect_error("Ball is Near then Dash Low", 1, 1, "expected 'if'");
+  expect_error("if Ballz is Near then Dash Low", 1, 4, "expected a premise object");
+  expect_error("if (Ball is Near or Ball is Far) then Dash Low", 1, 18, "'or' inside parentheses");
+  expect_error("if (Ball is Near then Dash Low", 1, 18, "expected 'and' or ')'");
+  expect_error("if Goal is Visible then Dash Low", 1, 12, "only the Ball");
+  expect_error("if Ball is Near then Turn Low", 1, 22, "Turn needs a direction");
+  expect_error("if Ball is Near then DoNothing Low", 1, 22, "DoNothing takes no power");
+}
+
+TEST(RuleText, SkillSetDecidesWhichWordsAreAllowed) {
+  const SkillSet ch4 = SkillSet::chapter4();
+  expect_error("if Ball is Near then Hunt", 1, 22, "Hunt is not in this skill set", ch4);
+  expect_error("if Ball is Visible then Dash Low", 1, 12, "Visible premise is not in", ch4);
+  expect_error("if Ball is Near then Turn TowardBall", 1, 27, "TowardBall", ch4);
+  expect_error("if Ball is Near then Dash Low", 1, 22, "Dash needs a direction in native",
+               SkillSet::full(Mode::Native));
+  expect_error("if Ball is Near then Dash Left Low", 1, 22, "Dash takes no direction", ch4);
+  EXPECT_NO_THROW(parse_rules("if Ball is Near then Dash Left Low", "x", SkillSet::full(Mode::Native)));
+}
+
+TEST(RuleText, MissingFileIsAClearError) {
+  try {
+    load_rules("no-such-dir/none.rules");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-dir/none.rules: cannot open"), std::string::npos);
+  }
+}
+
+}  // namespace

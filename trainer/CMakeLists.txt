@@ -1,0 +1,4 @@
+# ga: the messy-coded genetic algorithm's representation and operators (thesis 2.2.5, 4.5, 7.3).
+add_library(ga ga/chromosome.cpp)
+target_include_directories(ga PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
+target_link_libraries(ga PUBLIC brain)

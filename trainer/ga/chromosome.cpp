@@ -1,0 +1,75 @@
+#include "ga/chromosome.hpp"
+
+namespace ga {
+
+Alphabet::Alphabet(const brain::SkillSet& skills) {
+  using namespace brain;
+  for (Object o : {Object::Ball, Object::Goal})
+    for (bool negated : {false, true})
+      for (int t = 0; t < kTermCount; ++t) {
+        const auto term = static_cast<Term>(t);
+        if (term == Term::Visible && (o != Object::Ball || !skills.allows(term))) continue;
+        premises.push_back({o, negated, term, Connector::And});
+      }
+  for (int a = 0; a < kActionCount; ++a) {
+    const auto action = static_cast<Action>(a);
+    if (!skills.allows(action)) continue;
+    const Signature sig = signature(action, skills.mode);
+    std::vector<std::optional<Direction>> directions{std::nullopt};
+    if (sig.direction) {
+      directions.clear();
+      for (int d = 0; d < kConsequentDirectionCount; ++d)
+        if (skills.allows(static_cast<Direction>(d))) directions.push_back(static_cast<Direction>(d));
+    }
+    std::vector<std::optional<Power>> powers{std::nullopt};
+    if (sig.power) {
+      powers.clear();
+      for (int p = 0; p < kPowerCount; ++p) powers.push_back(static_cast<Power>(p));
+    }
+    for (const auto& d : directions)
+      for (const auto& p : powers) consequents.push_back({action, d, p});
+  }
+}
+
+brain::Premise random_premise(Rng& rng, const Alphabet& alphabet) {
+  brain::Premise p = alphabet.premises[uniform_below(rng, alphabet.premises.size())];
+  p.next = chance(rng, 0.5) ? brain::Connector::And : brain::Connector::Or;
+  return p;
+}
+
+brain::Consequent random_consequent(Rng& rng, const Alphabet& alphabet) {
+  return alphabet.consequents[uniform_below(rng, alphabet.consequents.size())];
+}
+
+Chromosome random_chromosome(Rng& rng, const Alphabet& alphabet, int max_length,
+                             double premise_probability) {
+  const int length = uniform_int(rng, 2, max_length);
+  Chromosome c;
+  c.reserve(static_cast<std::size_t>(length));
+  for (int i = 0; i + 1 < length; ++i) {
+    if (chance(rng, premise_probability)) c.emplace_back(random_premise(rng, alphabet));
+    else c.emplace_back(random_consequent(rng, alphabet));
+  }
+  c.emplace_back(random_consequent(rng, alphabet));
+  return c;
+}
+
+brain::RuleSet decode(const Chromosome& chromosome) {
+  brain::RuleSet out;
+  brain::Rule rule;
+  for (const Gene& g : chromosome) {
+    if (const auto* p = std::get_if<brain::Premise>(&g)) {
+      rule.premises.push_back(*p);
+      continue;
+    }
+    if (!rule.premises.empty()) {
+      rule.premises.back().next = brain::Connector::And;  // the connector before THEN is unused
+      rule.consequent = std::get<brain::Consequent>(g);
+      out.rules.push_back(std::move(rule));
+    }
+    rule = {};
+  }
+  return out;
+}
+
+}  // namespace ga
