@@ -2,3 +2,6 @@
 add_library(ga ga/chromosome.cpp)
 target_include_directories(ga PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(ga PUBLIC brain)
+
+add_executable(trainer main.cpp rules_command.cpp)
+target_link_libraries(trainer PRIVATE brain ga CLI11::CLI11)

@@ -1,0 +1,75 @@
+#include "rules_command.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "brain/engine.hpp"
+#include "brain/fll.hpp"
+#include "brain/rule_text.hpp"
+
+namespace trainer {
+namespace {
+
+brain::SkillSet skills_of(const RulesOptions& o) {
+  if (o.skillset.empty()) return brain::SkillSet::full(o.native ? brain::Mode::Native : brain::Mode::Emulation);
+  std::ifstream in(o.skillset, std::ios::binary);
+  if (!in) throw std::runtime_error(o.skillset + ": cannot open skill set file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return brain::parse_skillset(text.str(), o.skillset);
+}
+
+brain::Membership membership_of(const RulesOptions& o) {
+  if (!o.membership.empty()) return brain::load_membership(o.membership);
+  return brain::default_membership(o.robocup ? brain::Environment::RoboCup
+                                             : brain::Environment::SimpleSoccer);
+}
+
+// "distance,direction" or "none".
+void read_object(const std::string& text, const char* what, bool& visible, double& distance,
+                 double& direction) {
+  visible = false;
+  if (text.empty() || text == "none") return;
+  std::istringstream in(text);
+  char comma = 0;
+  if (!(in >> distance >> comma >> direction) || comma != ',' || !(in >> std::ws).eof())
+    throw std::runtime_error(std::string("--") + what + ": expected DISTANCE,DIRECTION or none, got '" +
+                             text + "'");
+  visible = true;
+}
+
+}  // namespace
+
+int run_rules(const RulesOptions& o) {
+  const brain::SkillSet skills = skills_of(o);
+  const brain::RuleSet rules = brain::load_rules(o.file, skills);
+  if (o.action == "print") {
+    std::cout << brain::to_text(rules);
+    return 0;
+  }
+  brain::EngineOptions options;
+  options.mode = skills.mode;
+  if (o.action == "fll") {
+    std::cout << brain::to_fll(rules, membership_of(o), options);
+    return 0;
+  }
+  // decide
+  brain::Percept p;
+  read_object(o.ball, "ball", p.ball_visible, p.ball_distance, p.ball_direction);
+  read_object(o.goal, "goal", p.goal_visible, p.goal_distance, p.goal_direction);
+  const brain::Engine engine(rules, membership_of(o), options);
+  for (const brain::ActionOutput& a : engine.evaluate(p)) {
+    std::cout << brain::word(a.action) << " support " << a.support;
+    if (a.support > 0 && a.has_direction) std::cout << " direction " << a.direction;
+    if (a.support > 0 && a.has_power) std::cout << " power " << a.power;
+    std::cout << "\n";
+  }
+  const brain::Decision d = engine.decide(p);
+  if (!d.fired) std::cout << "chosen: none (no rule fired; the default action applies)\n";
+  else std::cout << "chosen: " << brain::word(d.output.action) << " (rule " << d.output.rule + 1 << ")\n";
+  return 0;
+}
+
+}  // namespace trainer
