@@ -1,0 +1,14 @@
+# simplesoccer: the embedded grid simulator (thesis chapter 3). Depends on nothing of ours.
+add_library(simplesoccer
+  config.cpp
+  game.cpp
+  scripted.cpp
+  replay.cpp
+  render.cpp)
+target_include_directories(simplesoccer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simplesoccer PUBLIC yaml-cpp)
+fs_embed_text(simplesoccer simplesoccer_default_config ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
+
+add_executable(simplesoccer_cli main.cpp)
+set_target_properties(simplesoccer_cli PROPERTIES OUTPUT_NAME simplesoccer)
+target_link_libraries(simplesoccer_cli PRIVATE simplesoccer CLI11::CLI11)

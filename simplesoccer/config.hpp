@@ -1,0 +1,62 @@
+#pragma once
+// Every SimpleSoccer parameter, loaded from YAML with each key validated.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "simplesoccer/geometry.hpp"
+
+namespace simplesoccer {
+
+// Where the ball is placed at kick-off (game start and after every goal).
+enum class BallStart : std::uint8_t { RandomCentreLine, CentreSpot };
+
+struct Config {
+  // Field: the playing area is length x width cells; goals lie just outside each end.
+  int length = 61;
+  int width = 31;
+  int goal_width = 7;
+  double centre_circle_radius = 5.0;
+  // Vision diamond.
+  double view_angle = 135.0;
+  double view_length = 15.0;
+  // Actions.
+  double kickable_distance = 1.5;
+  int dash_cells_at_full_power = 5;
+  int kick_cells_at_full_power = 25;
+  bool robocup_emulation = true;
+  // Game.
+  int tick_limit = 1000;
+  int inactivity_ticks = 100;  // 0 = never end for inactivity
+  int goal_target = 10;        // 0 = no target
+  Side kick_off = Side::West;
+  BallStart ball_start = BallStart::RandomCentreLine;
+  bool reset_players_after_goal = false;
+
+  int centre_x() const { return (length - 1) / 2; }
+  int centre_y() const { return (width - 1) / 2; }
+  // Rows of the goal mouth, inclusive.
+  int goal_top() const { return centre_y() - goal_width / 2; }
+  int goal_bottom() const { return centre_y() + goal_width / 2; }
+  // The cell a goal is "at" for vision and ball-to-goal distances: the mouth centre, one cell
+  // outside the playing area.
+  Cell goal_cell(Side end) const { return {end == Side::West ? -1 : length, centre_y()}; }
+  // Normaliser of thesis Eq 7: sqrt(16^2 + 62^2) for 31 x 61 (THESIS-RESULTS A1).
+  double distance_normaliser() const;
+};
+
+// A bad configuration value; what() names the source, the dotted key and, if known, the line.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses YAML text; `source` names it in errors. Missing keys keep their defaults.
+Config parse_config(std::string_view yaml_text, const std::string& source);
+Config load_config(const std::string& path);
+// The shipped simplesoccer/config/default.yaml (compiled in).
+Config default_config();
+// Throws ConfigError if fields are inconsistent (used by parse_config and Game).
+void validate(const Config& c, const std::string& source);
+
+}  // namespace simplesoccer

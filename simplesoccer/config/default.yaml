@@ -1,0 +1,22 @@
+# SimpleSoccer defaults: thesis chapters 4-5 (Table 4/5 setting), RoboCupSoccer emulation mode.
+# Every key is optional; a missing key keeps the value shown here. Unknown keys are errors.
+field:
+  length: 61                  # playing-area columns, West to East (odd; thesis 31 x 61)
+  width: 31                   # playing-area rows, North to South (odd)
+  goal_width: 7               # goal-mouth rows (odd): rcssserver's 14.02 m of 68 m, scaled to 31 rows
+  centre_circle_radius: 5.0   # cells (Euclidean from the centre spot): rcssserver's 9.15 m of 105 m
+vision:
+  angle: 135.0                # degrees at the player's vertex of the view diamond, in (0, 180)
+  length: 15.0                # cells from the player to the far vertex of the diamond
+actions:
+  kickable_distance: 1.5      # the ball is kickable within this Euclidean cell distance (1.5 = 3x3 block)
+  dash_cells_at_full_power: 5 # cells a 100% dash travels (one per tick); cells = ceil(power% * this)
+  kick_cells_at_full_power: 25 # cells a 100% kick sends the ball (one per tick); about rcssserver's 45 m
+  robocup_emulation: true     # true: dash and kick always go straight ahead (thesis Table 2, chapter 4)
+game:
+  tick_limit: 1000            # the game ends after this many ticks
+  inactivity_ticks: 100       # ... or after this many ticks with no player movement, turn or kick (0 = off)
+  goal_target: 10             # ... or when a team has scored this many goals (0 = no target)
+  kick_off: west              # team that kicks off first: west or east (after a goal: the team conceding)
+  ball_start: random_centre_line  # random_centre_line (thesis 4.6.1 trials) or centre_spot
+  reset_players_after_goal: false # true: players are re-placed as at the start after each goal

@@ -1,0 +1,109 @@
+// Loading and validating the YAML configuration.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support.hpp"
+
+namespace ss = simplesoccer;
+
+namespace {
+
+// The ConfigError message for `yaml`, or "" when it loads.
+std::string error_of(const std::string& yaml) {
+  try {
+    ss::parse_config(yaml, "test.yaml");
+  } catch (const ss::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, ShippedDefaultsAreTheThesisChapter4Setting) {
+  const ss::Config c = ss::load_config(sstest::source_path("simplesoccer/config/default.yaml"));
+  EXPECT_EQ(c.length, 61);
+  EXPECT_EQ(c.width, 31);
+  EXPECT_EQ(c.goal_width, 7);
+  EXPECT_DOUBLE_EQ(c.view_angle, 135.0);
+  EXPECT_DOUBLE_EQ(c.view_length, 15.0);
+  EXPECT_EQ(c.tick_limit, 1000);
+  EXPECT_EQ(c.inactivity_ticks, 100);
+  EXPECT_EQ(c.goal_target, 10);
+  EXPECT_TRUE(c.robocup_emulation);
+  EXPECT_EQ(c.ball_start, ss::BallStart::RandomCentreLine);
+  EXPECT_EQ(c.kick_off, ss::Side::West);
+  const ss::Config embedded = ss::default_config();
+  EXPECT_EQ(embedded.kick_cells_at_full_power, c.kick_cells_at_full_power);
+  EXPECT_DOUBLE_EQ(embedded.kickable_distance, c.kickable_distance);
+}
+
+TEST(Config, Chapter6IsNativeWithNarrowVision) {
+  const ss::Config c = ss::load_config(sstest::source_path("simplesoccer/config/chapter6.yaml"));
+  EXPECT_FALSE(c.robocup_emulation);
+  EXPECT_DOUBLE_EQ(c.view_angle, 90.0);
+  EXPECT_DOUBLE_EQ(c.view_length, 5.0);
+  EXPECT_EQ(c.goal_target, 0);
+}
+
+TEST(Config, MissingKeysKeepDefaultsAndEmptyTextIsAllDefaults) {
+  EXPECT_EQ(ss::parse_config("", "empty.yaml").length, 61);
+  const ss::Config c = ss::parse_config("game:\n  tick_limit: 20\n  kick_off: east\n", "t.yaml");
+  EXPECT_EQ(c.tick_limit, 20);
+  EXPECT_EQ(c.kick_off, ss::Side::East);
+  EXPECT_EQ(c.inactivity_ticks, 100);
+}
+
+TEST(Config, UnknownKeysAreNamedWithTheirLine) {
+  const std::string e = error_of("game:\n  tick_limit: 20\n  tick_limt: 30\n");
+  EXPECT_NE(e.find("test.yaml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("game.tick_limt"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(error_of("physics:\n  g: 9.8\n").find("physics: unknown key"), std::string::npos);
+}
+
+TEST(Config, WrongTypesAreNamed) {
+  std::string e = error_of("vision:\n  angle: wide\n");
+  EXPECT_NE(e.find("test.yaml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("vision.angle: expected a number"), std::string::npos) << e;
+  e = error_of("field:\n  length: 61.5\n");
+  EXPECT_NE(e.find("field.length: expected an integer"), std::string::npos) << e;
+  e = error_of("actions:\n  robocup_emulation: maybe\n");
+  EXPECT_NE(e.find("actions.robocup_emulation: expected true or false"), std::string::npos) << e;
+  e = error_of("vision: 3\n");
+  EXPECT_NE(e.find("vision: expected a mapping"), std::string::npos) << e;
+  e = error_of("game:\n  tick_limit: [1, 2]\n");
+  EXPECT_NE(e.find("game.tick_limit: expected an integer"), std::string::npos) << e;
+}
+
+TEST(Config, OutOfRangeValuesAreNamed) {
+  EXPECT_NE(error_of("vision:\n  angle: 180\n").find("vision.angle: must be in (0, 180)"), std::string::npos);
+  EXPECT_NE(error_of("vision:\n  length: 0\n").find("vision.length"), std::string::npos);
+  EXPECT_NE(error_of("game:\n  tick_limit: 0\n").find("game.tick_limit: must be an integer in [1,"),
+            std::string::npos);
+  EXPECT_NE(error_of("actions:\n  kickable_distance: -1\n").find("actions.kickable_distance"), std::string::npos);
+  EXPECT_NE(error_of("field:\n  length: 60\n").find("field.length: must be odd"), std::string::npos);
+  EXPECT_NE(error_of("field:\n  goal_width: 33\n").find("field.goal_width"), std::string::npos);
+  EXPECT_NE(error_of("field:\n  centre_circle_radius: 40\n").find("field.centre_circle_radius"), std::string::npos);
+  const std::string e = error_of("game:\n  kick_off: north\n");
+  EXPECT_NE(e.find("game.kick_off: must be one of west, east, got 'north'"), std::string::npos) << e;
+}
+
+TEST(Config, FileAndSyntaxErrorsNameTheFile) {
+  try {
+    ss::load_config("/nonexistent/sim.yaml");
+    FAIL();
+  } catch (const ss::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/sim.yaml"), std::string::npos);
+  }
+  const std::string e = error_of("game:\n  tick_limit: [1\n");
+  EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("syntax"), std::string::npos) << e;
+}
+
+TEST(Config, GameRejectsAnInvalidConfigBuiltInCode) {
+  ss::Config c = ss::default_config();
+  c.width = 30;
+  EXPECT_THROW(ss::Game(c, 1, 0, 1), ss::ConfigError);
+}
+
+}  // namespace
