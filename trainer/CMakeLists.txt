@@ -1,7 +1,12 @@
 # ga: the messy-coded genetic algorithm's representation and operators (thesis 2.2.5, 4.5, 7.3).
-add_library(ga ga/chromosome.cpp)
+add_library(ga ga/chromosome.cpp ga/operators.cpp ga/selection.cpp ga/evolution.cpp)
 target_include_directories(ga PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(ga PUBLIC brain)
+
+# evaluation: fitness functions and the evaluators the GA calls (SimpleSoccer on every core).
+add_library(evaluation evaluation/fitness.cpp evaluation/simplesoccer_evaluator.cpp)
+target_include_directories(evaluation PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
+target_link_libraries(evaluation PUBLIC ga skills simplesoccer Threads::Threads)
 
 add_executable(trainer main.cpp rules_command.cpp)
 target_link_libraries(trainer PRIVATE brain ga CLI11::CLI11)

@@ -138,6 +138,7 @@ void Engine::fire(const Percept& p, Scratch& s) const {
   std::fill_n(s.alpha.begin(), contributions_.size(), 0.0);
   std::fill_n(s.support.begin(), slots_.size(), 0.0);
   std::fill_n(s.first_rule.begin(), slots_.size(), -1);
+  const bool last_wins = options_.ties == TieBreak::LastRule;
   const std::uint8_t seen = static_cast<std::uint8_t>((p.ball_visible ? 1 : 0) | (p.goal_visible ? 2 : 0));
   for (std::size_t r = 0; r < rules_.size(); ++r) {
     const CompiledRule& rule = rules_[r];
@@ -160,7 +161,7 @@ void Engine::fire(const Percept& p, Scratch& s) const {
       s.support[rule.slot] = truth;
       s.first_rule[rule.slot] = static_cast<int>(r);
     }
-    if (truth > s.best) {
+    if (truth > s.best || (last_wins && truth == s.best)) {
       s.best = truth;
       s.best_rule = static_cast<int>(r);
     }

@@ -46,12 +46,14 @@ struct Percept {
 
 enum class Defuzzifier : std::uint8_t { MeanOfMaximum, FuzzyliteMeanOfMaximum };
 enum class Unseen : std::uint8_t { Zero, Complement };
+enum class TieBreak : std::uint8_t { FirstRule, LastRule };
 
 struct EngineOptions {
   Mode mode = Mode::Emulation;
   Defuzzifier defuzzifier = Defuzzifier::MeanOfMaximum;
   int resolution = 100;  // samples, for FuzzyliteMeanOfMaximum only
   Unseen unseen = Unseen::Zero;
+  TieBreak ties = TieBreak::FirstRule;
 };
 
 // One (action, direction, power) output. In emulation mode an action carries one value

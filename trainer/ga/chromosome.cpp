@@ -1,5 +1,8 @@
 #include "ga/chromosome.hpp"
 
+#include <sstream>
+#include <stdexcept>
+
 namespace ga {
 
 Alphabet::Alphabet(const brain::SkillSet& skills) {
@@ -70,6 +73,56 @@ brain::RuleSet decode(const Chromosome& chromosome) {
     rule = {};
   }
   return out;
+}
+
+Shape shape(const Chromosome& chromosome) {
+  Shape s;
+  bool premises = false;
+  for (const Gene& g : chromosome) {
+    if (!is_consequent(g)) {
+      premises = true;
+      continue;
+    }
+    ++s.rules;
+    if (premises) ++s.valid_rules;
+    premises = false;
+  }
+  return s;
+}
+
+std::string gene_text(const Gene& gene) {
+  using namespace brain;
+  std::string s;
+  if (const auto* p = std::get_if<Premise>(&gene)) {
+    s = "P " + std::string(word(p->object)) + (p->negated ? " not " : " is ") + std::string(word(p->term)) + " " +
+        std::string(word(p->next));
+    return s;
+  }
+  const auto& c = std::get<Consequent>(gene);
+  s = "C " + std::string(word(c.action));
+  s += " " + (c.direction ? std::string(word(*c.direction)) : std::string("-"));
+  s += " " + (c.power ? std::string(word(*c.power)) : std::string("-"));
+  return s;
+}
+
+Gene parse_gene(const std::string& line, const std::string& where) {
+  using namespace brain;
+  std::istringstream in(line);
+  std::vector<std::string> t;
+  for (std::string word; in >> word;) t.push_back(word);
+  const auto bad = [&] { return std::runtime_error(where + ": malformed gene '" + line + "'"); };
+  if (t.size() == 5 && t[0] == "P") {
+    const auto object = parse_object(t[1]);
+    const auto term = parse_term(t[3]);
+    if (!object || !term || (t[2] != "is" && t[2] != "not") || (t[4] != "and" && t[4] != "or")) throw bad();
+    return Premise{*object, t[2] == "not", *term, t[4] == "and" ? Connector::And : Connector::Or};
+  }
+  if (t.size() != 4 || t[0] != "C") throw bad();
+  const auto action = parse_action(t[1]);
+  const auto direction = t[2] == "-" ? std::optional<Direction>() : parse_direction(t[2]);
+  const auto power = t[3] == "-" ? std::optional<Power>() : parse_power(t[3]);
+  if (!action || (t[2] != "-" && !direction) || (t[3] != "-" && !power)) throw bad();
+  return Consequent{*action, direction, power};
 }
 
 }  // namespace ga

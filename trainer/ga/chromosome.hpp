@@ -3,6 +3,7 @@
 // belong to no rule; a rule without premises is invalid and dropped.
 #pragma once
 
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -33,5 +34,17 @@ Chromosome random_chromosome(Rng& rng, const Alphabet& alphabet, int max_length,
                              double premise_probability = 0.95);
 
 brain::RuleSet decode(const Chromosome& chromosome);
+
+// Rule-set facts of a chromosome: rules (consequent genes) and valid rules (with premises).
+struct Shape {
+  int rules = 0;
+  int valid_rules = 0;
+};
+Shape shape(const Chromosome& chromosome);
+
+// One gene as a line of text, for checkpoints: "P Ball not Near or" or "C Dash - Low".
+std::string gene_text(const Gene& gene);
+// Throws std::runtime_error naming `where` on a malformed line.
+Gene parse_gene(const std::string& line, const std::string& where);
 
 }  // namespace ga

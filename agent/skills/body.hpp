@@ -1,0 +1,26 @@
+// The small body interface the skills are written against (DESIGN: brain <- skills <-
+// {SimpleSoccer adapter, rcssserver player}): what a player perceives each cycle and the
+// primitive commands it can issue, one per cycle.
+#pragma once
+
+#include "brain/engine.hpp"
+
+namespace skills {
+
+struct Senses {
+  brain::Percept percept;      // the ball and the goal the player attacks, relative to its facing
+  bool ball_kickable = false;  // the ball is within kickable distance (seen or not)
+};
+
+class Body {
+ public:
+  virtual ~Body() = default;
+  // Whether dash and kick go in the direction given. When not (rcssserver's old dash, or
+  // SimpleSoccer's RoboCup-emulation mode), a skill that must go some way turns first.
+  virtual bool directional() const = 0;
+  virtual void turn(double direction) = 0;               // degrees, + = right
+  virtual void dash(double direction, double power) = 0; // power in percent
+  virtual void kick(double direction, double power) = 0;
+};
+
+}  // namespace skills

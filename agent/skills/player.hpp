@@ -1,0 +1,63 @@
+// A fuzzy rule-based player: each cycle it decides with its rule set and carries the chosen
+// action out with the hand-coded mid-level skills of thesis Table 2, or, when no rule fires,
+// with its default hunt action (Table 3).
+//
+// One primitive command per cycle. A skill of several commands (Dribble: kick, then dash)
+// queues the rest, which run on the next cycles before the player decides again. GoToBall
+// keeps dashing at the ball, re-aimed every cycle, until it is kickable or lost from view
+// ("continues to dash ... until the ball is within the kickable distance"). A skill whose
+// condition fails (KickTowardGoal with the goal unseen) does nothing that cycle. Hunt actions
+// dash at full power; a "random direction" is uniform over the full circle.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "brain/engine.hpp"
+#include "skills/body.hpp"
+
+namespace skills {
+
+enum class DefaultAction : std::uint8_t { None, Hunt1, Hunt2, Hunt3 };  // Table 3, or nothing
+
+// What the player did in its last cycle, for traces.
+struct Act {
+  enum class Source : std::uint8_t { Rule, Queued, GoToBall, Default, Idle } source = Source::Idle;
+  brain::Decision decision;  // meaningful when source == Rule
+};
+
+class Player {
+ public:
+  // `engine` must outlive the player.
+  Player(const brain::Engine& engine, DefaultAction default_action, std::uint64_t seed);
+
+  void reset(std::uint64_t seed);  // a new game: forget queued commands, reseed hunts
+  void act(const Senses& senses, Body& body);
+  const Act& last() const { return last_; }
+
+ private:
+  struct Primitive {
+    enum class Kind : std::uint8_t { Turn, Dash, Kick } kind;
+    double direction;
+    double power;
+  };
+  void perform(const brain::ActionOutput& out, const Senses& s, Body& body);
+  void hunt(DefaultAction which, const Senses& s, Body& body);
+  // Queue "go/kick toward direction d": directly, or turn first when the body cannot aim.
+  void aim(Primitive::Kind kind, double direction, double power, const Body& body);
+  void push(Primitive p) { queue_[size_++] = p; }
+  void issue(const Primitive& p, Body& body) const;
+  double random_direction();
+
+  const brain::Engine* engine_;
+  DefaultAction default_;
+  std::mt19937_64 rng_;
+  std::array<Primitive, 4> queue_{};
+  int size_ = 0, next_ = 0;
+  bool going_to_ball_ = false;
+  double go_power_ = 0;
+  Act last_;
+};
+
+}  // namespace skills

@@ -1,0 +1,36 @@
+// The one interface through which the GA sees evaluation: a batch of (chromosome, seed) in,
+// one record per candidate out. Implementations (threads over SimpleSoccer, a pool of
+// rcssserver processes) must make each record depend on its candidate and seed only.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "ga/chromosome.hpp"
+
+namespace ga {
+
+struct Candidate {
+  const Chromosome* chromosome = nullptr;
+  std::uint64_t seed = 0;
+};
+
+struct Evaluation {
+  double fitness = 1.0;      // minimised, in (0, 1]
+  bool valid = false;        // the rule set has at least one valid rule
+  double goals = 0;          // means over the games played (one game by default)
+  double kicks = 0;
+  double ticks = 0;
+  double min_ball_goal_distance = 0;
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  virtual void evaluate(std::span<const Candidate> batch, std::span<Evaluation> out) = 0;
+};
+
+// Mixes several numbers into one well-spread 64-bit seed (splitmix64 steps).
+std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0, std::uint64_t d = 0);
+
+}  // namespace ga

@@ -1,0 +1,288 @@
+#include "ga/evolution.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <istream>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace ga {
+
+std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (std::uint64_t v : {a, b, c, d}) {
+    h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h ^= h >> 30;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 27;
+    h *= 0x94D049BB133111EBull;
+    h ^= h >> 31;
+  }
+  return h;
+}
+
+Evolution::Evolution(const GaConfig& config, const brain::SkillSet& skills, std::uint64_t seed,
+                     const std::vector<Chromosome>& seeds)
+    : config_(config), alphabet_(skills), seed_(seed), rng_(mix_seed(seed, 0x6761)) {
+  if (config_.population < 2) throw std::invalid_argument("ga: the population needs at least 2 individuals");
+  if (config_.max_length < 2) throw std::invalid_argument("ga: the maximum length must be at least 2");
+  for (const Chromosome& c : seeds) {
+    if (population_.size() == static_cast<std::size_t>(config_.population)) break;
+    Chromosome copy = c;
+    if (copy.size() > static_cast<std::size_t>(config_.max_length)) copy.resize(static_cast<std::size_t>(config_.max_length));
+    population_.push_back({std::move(copy), {}});
+  }
+  while (population_.size() < static_cast<std::size_t>(config_.population))
+    population_.push_back({fresh(rng_), {}});
+}
+
+void Evolution::evaluate(Evaluator& evaluator) {
+  std::vector<Candidate> batch;
+  batch.reserve(population_.size());
+  for (std::size_t i = 0; i < population_.size(); ++i)
+    batch.push_back({&population_[i].chromosome, mix_seed(seed_, static_cast<std::uint64_t>(generation_) + 1, i)});
+  std::vector<Evaluation> out(population_.size());
+  evaluator.evaluate(batch, out);
+  for (std::size_t i = 0; i < population_.size(); ++i) {
+    population_[i].evaluation = out[i];
+    if (!has_best_ || out[i].fitness < best_.evaluation.fitness) {
+      best_ = population_[i];
+      has_best_ = true;
+    }
+  }
+  evaluated_ = true;
+  history_.push_back(measure());
+}
+
+bool Evolution::finished() const {
+  if (!evaluated_) return false;
+  if (generation_ + 1 >= config_.generations) return true;
+  return config_.target_fitness > 0 && history_.back().best_fitness <= config_.target_fitness;
+}
+
+void Evolution::breed() {
+  if (!evaluated_) throw std::logic_error("ga: breed() before evaluate()");
+  std::vector<Individual> next;
+  next.reserve(population_.size());
+  if (config_.random_search) {
+    while (next.size() < population_.size()) next.push_back({fresh(rng_), {}});
+  } else {
+    std::vector<double> fitness;
+    for (const Individual& i : population_) fitness.push_back(i.evaluation.fitness);
+    for (std::size_t e : elites(fitness, config_.selection)) next.push_back({population_[e].chromosome, {}});
+    const Selector selector(fitness, config_.selection);
+    while (next.size() < population_.size()) {
+      const Chromosome& a = population_[selector.pick(rng_)].chromosome;
+      const Chromosome& b = population_[selector.pick(rng_)].chromosome;
+      std::pair<Chromosome, Chromosome> children{a, b};
+      if (chance(rng_, config_.crossover_probability))
+        children = crossover(rng_, a, b, config_.crossover, config_.max_length);
+      for (Chromosome* child : {&children.first, &children.second}) {
+        if (next.size() == population_.size()) break;
+        maybe_mutate(rng_, *child, alphabet_, config_.mutation);
+        next.push_back({std::move(*child), {}});
+      }
+    }
+  }
+  population_ = std::move(next);
+  ++generation_;
+  evaluated_ = false;
+}
+
+GenerationStats Evolution::measure() const {
+  GenerationStats s;
+  s.generation = generation_;
+  std::set<std::string> premises, consequents;
+  double fitness = 0, length = 0, rules = 0, valid = 0;
+  s.best_fitness = 1.0;
+  for (const Individual& i : population_) {
+    fitness += i.evaluation.fitness;
+    s.best_fitness = std::min(s.best_fitness, i.evaluation.fitness);
+    const int goals = static_cast<int>(i.evaluation.goals + 0.5);
+    ++s.goal_histogram[static_cast<std::size_t>(std::clamp(goals, 0, 5))];
+    length += static_cast<double>(i.chromosome.size());
+    const Shape sh = shape(i.chromosome);
+    rules += sh.rules;
+    valid += sh.valid_rules;
+    if (sh.valid_rules == 0) ++s.invalid;
+    for (const Gene& g : i.chromosome) (is_consequent(g) ? consequents : premises).insert(gene_text(g));
+  }
+  const double n = static_cast<double>(population_.size());
+  s.average_fitness = fitness / n;
+  s.average_length = length / n;
+  s.average_rules = rules / n;
+  s.average_valid_rules = valid / n;
+  s.premise_pool = static_cast<int>(premises.size());
+  s.consequent_pool = static_cast<int>(consequents.size());
+  return s;
+}
+
+// ---- checkpoints --------------------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kMagic = "fuzzy-soccer-checkpoint 1";
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+void write_evaluation(std::ostream& out, const Evaluation& e) {
+  out << num(e.fitness) << ' ' << e.valid << ' ' << num(e.goals) << ' ' << num(e.kicks) << ' '
+      << num(e.ticks) << ' ' << num(e.min_ball_goal_distance);
+}
+
+void write_individual(std::ostream& out, const Individual& i) {
+  out << "individual " << i.chromosome.size() << ' ';
+  write_evaluation(out, i.evaluation);
+  out << '\n';
+  for (const Gene& g : i.chromosome) out << gene_text(g) << '\n';
+}
+
+class Reader {
+ public:
+  Reader(std::istream& in, std::string source) : source_(std::move(source)) {
+    std::ostringstream all;
+    all << in.rdbuf();
+    const std::string text = all.str();
+    const auto tail = text.rfind("checksum ");
+    if (tail == std::string::npos) fail("truncated: no checksum line");
+    const std::string body = text.substr(0, tail);
+    if (std::to_string(fnv1a(body)) + "\n" != text.substr(tail + 9))
+      fail("checksum mismatch: the file is corrupt or was edited");
+    lines_.str(body);
+  }
+  std::istringstream line(const std::string& keyword) {
+    std::string l;
+    ++number_;
+    if (!std::getline(lines_, l)) fail("ends early, expected '" + keyword + "'");
+    std::istringstream s(l);
+    std::string k;
+    if (!(s >> k) || k != keyword) fail("line " + std::to_string(number_) + ": expected '" + keyword + "'");
+    return s;
+  }
+  std::string raw() {
+    std::string l;
+    ++number_;
+    if (!std::getline(lines_, l)) fail("ends early");
+    return l;
+  }
+  std::string where() const { return source_ + ":" + std::to_string(number_); }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw std::runtime_error(source_ + ": bad checkpoint: " + why);
+  }
+  template <typename T>
+  T get(std::istringstream& s, const char* what) {
+    T v{};
+    if (!(s >> v)) fail("line " + std::to_string(number_) + ": expected " + what);
+    return v;
+  }
+
+ private:
+  std::string source_;
+  std::istringstream lines_;
+  int number_ = 0;
+};
+
+Evaluation read_evaluation(Reader& r, std::istringstream& s) {
+  Evaluation e;
+  e.fitness = r.get<double>(s, "fitness");
+  e.valid = r.get<int>(s, "valid flag") != 0;
+  e.goals = r.get<double>(s, "goals");
+  e.kicks = r.get<double>(s, "kicks");
+  e.ticks = r.get<double>(s, "ticks");
+  e.min_ball_goal_distance = r.get<double>(s, "distance");
+  return e;
+}
+
+Individual read_individual(Reader& r) {
+  std::istringstream s = r.line("individual");
+  const auto n = r.get<std::size_t>(s, "gene count");
+  Individual i;
+  i.evaluation = read_evaluation(r, s);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string l = r.raw();
+    i.chromosome.push_back(parse_gene(l, r.where()));
+  }
+  return i;
+}
+
+}  // namespace
+
+void Evolution::save(std::ostream& out) const {
+  std::ostringstream body;
+  body << kMagic << '\n';
+  body << "seed " << seed_ << '\n';
+  body << "generation " << generation_ << ' ' << evaluated_ << '\n';
+  body << "rng " << rng_ << '\n';
+  body << "best " << has_best_ << '\n';
+  if (has_best_) write_individual(body, best_);
+  body << "population " << population_.size() << '\n';
+  for (const Individual& i : population_) write_individual(body, i);
+  body << "history " << history_.size() << '\n';
+  for (const GenerationStats& h : history_) {
+    body << "stats " << h.generation << ' ' << num(h.average_fitness) << ' ' << num(h.best_fitness);
+    for (int g : h.goal_histogram) body << ' ' << g;
+    body << ' ' << num(h.average_length) << ' ' << num(h.average_rules) << ' ' << num(h.average_valid_rules)
+         << ' ' << h.premise_pool << ' ' << h.consequent_pool << ' ' << h.invalid << '\n';
+  }
+  const std::string text = body.str();
+  out << text << "checksum " << fnv1a(text) << '\n';
+}
+
+Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain::SkillSet& skills,
+                          const std::string& source) {
+  Reader r(in, source);
+  if (r.raw() != kMagic) r.fail("not a checkpoint (bad first line)");
+  std::istringstream seed_line = r.line("seed");
+  const auto seed = r.get<std::uint64_t>(seed_line, "seed");
+  Evolution e(config, skills, seed);
+  e.population_.clear();
+  std::istringstream gen = r.line("generation");
+  e.generation_ = r.get<int>(gen, "generation");
+  e.evaluated_ = r.get<int>(gen, "evaluated flag") != 0;
+  std::istringstream rng = r.line("rng");
+  if (!(rng >> e.rng_)) r.fail("bad random engine state");
+  std::istringstream best = r.line("best");
+  e.has_best_ = r.get<int>(best, "best flag") != 0;
+  if (e.has_best_) e.best_ = read_individual(r);
+  std::istringstream pop = r.line("population");
+  const auto n = r.get<std::size_t>(pop, "population size");
+  if (n != static_cast<std::size_t>(config.population))
+    r.fail("population of " + std::to_string(n) + " does not match the configuration's " +
+           std::to_string(config.population));
+  for (std::size_t i = 0; i < n; ++i) e.population_.push_back(read_individual(r));
+  std::istringstream hist = r.line("history");
+  const auto h = r.get<std::size_t>(hist, "history size");
+  for (std::size_t i = 0; i < h; ++i) {
+    std::istringstream s = r.line("stats");
+    GenerationStats g;
+    g.generation = r.get<int>(s, "generation");
+    g.average_fitness = r.get<double>(s, "average");
+    g.best_fitness = r.get<double>(s, "best");
+    for (int& k : g.goal_histogram) k = r.get<int>(s, "histogram");
+    g.average_length = r.get<double>(s, "length");
+    g.average_rules = r.get<double>(s, "rules");
+    g.average_valid_rules = r.get<double>(s, "valid rules");
+    g.premise_pool = r.get<int>(s, "premise pool");
+    g.consequent_pool = r.get<int>(s, "consequent pool");
+    g.invalid = r.get<int>(s, "invalid");
+    e.history_.push_back(g);
+  }
+  return e;
+}
+
+}  // namespace ga

@@ -1,0 +1,86 @@
+// The generational messy GA of thesis 4.4-4.6: evaluate, record, stop at the generation limit
+// or when the best fitness reaches the target, else breed the next population.
+#pragma once
+
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "ga/evaluation.hpp"
+#include "ga/operators.hpp"
+#include "ga/selection.hpp"
+
+namespace ga {
+
+struct GaConfig {
+  int population = 200;
+  int generations = 25;
+  int max_length = 64;
+  double premise_probability = 0.95;
+  SelectionPolicy selection;
+  CrossoverMethod crossover = CrossoverMethod::OnePoint;
+  double crossover_probability = 0.8;
+  MutationPolicy mutation;
+  double target_fitness = 0.05;  // stop when the best is at or below this; 0 disables
+  bool random_search = false;    // thesis 4.7.5: each generation a fresh random population
+};
+
+struct GenerationStats {
+  int generation = 0;
+  double average_fitness = 0;
+  double best_fitness = 1;
+  std::array<int, 6> goal_histogram{};  // players scoring 0, 1, 2, 3, 4, >4 goals
+  double average_length = 0;
+  double average_rules = 0;
+  double average_valid_rules = 0;
+  int premise_pool = 0;     // distinct premise genes in the population
+  int consequent_pool = 0;  // distinct consequent genes
+  int invalid = 0;          // rule sets with no valid rule
+};
+
+struct Individual {
+  Chromosome chromosome;
+  Evaluation evaluation;
+};
+
+class Evolution {
+ public:
+  // The first population holds `seeds` (truncated to the maximum length), then random
+  // chromosomes (thesis 7.3) up to the population size.
+  Evolution(const GaConfig& config, const brain::SkillSet& skills, std::uint64_t seed,
+            const std::vector<Chromosome>& seeds = {});
+
+  // Evaluates the current generation; candidate seeds derive from (run seed, generation, index).
+  void evaluate(Evaluator& evaluator);
+  bool finished() const;  // after evaluate()
+  void breed();           // replaces the population by the next generation
+
+  int generation() const { return generation_; }
+  const std::vector<Individual>& population() const { return population_; }
+  const std::vector<GenerationStats>& history() const { return history_; }
+  const Individual& best() const { return best_; }  // best evaluated so far (first found wins ties)
+  const GaConfig& config() const { return config_; }
+
+  // Checkpoints hold everything the run depends on, so a resumed run continues bit for bit.
+  void save(std::ostream& out) const;
+  static Evolution load(std::istream& in, const GaConfig& config, const brain::SkillSet& skills,
+                        const std::string& source);
+
+ private:
+  Chromosome fresh(Rng& rng) const { return random_chromosome(rng, alphabet_, config_.max_length, config_.premise_probability); }
+  GenerationStats measure() const;
+
+  GaConfig config_;
+  Alphabet alphabet_;
+  std::uint64_t seed_;
+  Rng rng_;
+  int generation_ = 0;
+  bool evaluated_ = false;
+  std::vector<Individual> population_;
+  std::vector<GenerationStats> history_;
+  Individual best_;
+  bool has_best_ = false;
+};
+
+}  // namespace ga
