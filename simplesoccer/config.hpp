@@ -24,7 +24,7 @@ struct Config {
   double kickable_distance = 1.5;
   int dash_cells_at_full_power = 5;
   int kick_cells_at_full_power = 25;
-  bool robocup_emulation = true;
+  bool robocup_emulation = false;
   // Game.
   int tick_limit = 1000;
   int inactivity_ticks = 100;  // 0 = never end for inactivity

@@ -8,5 +8,10 @@ add_library(evaluation evaluation/fitness.cpp evaluation/simplesoccer_evaluator.
 target_include_directories(evaluation PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(evaluation PUBLIC ga skills simplesoccer Threads::Threads)
 
+# run: experiments, run folders (checkpoints, CSV, plots) and the play command.
+add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp)
+target_include_directories(run PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
+target_link_libraries(run PUBLIC evaluation)
+
 add_executable(trainer main.cpp rules_command.cpp)
-target_link_libraries(trainer PRIVATE brain ga CLI11::CLI11)
+target_link_libraries(trainer PRIVATE run CLI11::CLI11)

@@ -4,10 +4,47 @@
 #include <iostream>
 
 #include "rules_command.hpp"
+#include "run/evolve.hpp"
+#include "run/play.hpp"
+
+namespace {
+
+void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed) {
+  CLI::App* cmd = app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer (thesis chapter 4)");
+  auto* config = cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter4/table5.yaml")
+                     ->check(CLI::ExistingFile);
+  auto* resume = cmd->add_option("--resume", o.resume, "continue the run in this folder from its last checkpoint")
+                     ->check(CLI::ExistingDirectory);
+  config->excludes(resume);
+  cmd->add_option("--trials", trials, "number of independent runs (overrides the config)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", seed, "seed of the whole run (overrides the config)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o.out, "run folder (default runs/<experiment>-<date>-<time>)");
+  cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--stop-after", o.stop_after, "stop after this many generations, as if killed (for tests)")
+      ->group("");
+}
+
+void add_play(CLI::App& app, run::PlayOptions& o) {
+  CLI::App* cmd = app.add_subcommand("play", "Play SimpleSoccer games with a rule set and count goals");
+  cmd->add_option("--ruleset", o.ruleset, "rule set file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--config", o.config, "experiment YAML whose player and simulator settings to use")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--games", o.games, "games to play, each from a random start")->check(CLI::Range(1, 100000000));
+  cmd->add_option("--seed", o.seed, "seed of the random starts");
+  cmd->add_option("--replay", o.replay, "write the first game's replay here (watch it with simplesoccer watch|html)");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Evolve, play and study fuzzy rule-based soccer players"};
   app.require_subcommand(1);
+
+  run::EvolveOptions evolve;
+  std::int64_t trials = 0, seed = -1;
+  add_evolve(app, evolve, trials, seed);
+  run::PlayOptions play;
+  add_play(app, play);
 
   trainer::RulesOptions rules;
   CLI::App* rules_cmd = app.add_subcommand("rules", "Read a rule set: print it, export it, or try it");
@@ -24,6 +61,19 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
+    if (app.got_subcommand("evolve")) {
+      if (evolve.config.empty() && evolve.resume.empty()) {
+        std::cerr << "trainer evolve: give --config FILE or --resume DIR\n";
+        return 2;
+      }
+      if (trials > 0) evolve.trials = static_cast<int>(trials);
+      if (seed >= 0) evolve.seed = static_cast<std::uint64_t>(seed);
+      return run::evolve(evolve);
+    }
+    if (app.got_subcommand("play")) {
+      run::play(play, true);
+      return 0;
+    }
     if (rules_cmd->parsed()) return trainer::run_rules(rules);
   } catch (const std::exception& e) {
     std::cerr << "trainer: error: " << e.what() << "\n";

@@ -46,7 +46,26 @@ std::string violation(const Rule& rule, const SkillSet& skills) {
 
 SkillSet parse_skillset(std::string_view yaml, const std::string& source) {
   const ConfigNode root = ConfigNode::parse(yaml, source);
-  root.only_keys({"mode", "actions", "visible_premise", "toward_directions"});
+  root.only_keys(kSkillSetKeys);
+  return read_skillset(root);
+}
+
+std::string skillset_yaml(const SkillSet& s, const std::string& indent) {
+  std::string out = indent + "mode: " + (s.mode == Mode::Native ? "native" : "emulation") + "\n";
+  out += indent + "actions: [";
+  bool first = true;
+  for (int a = 0; a < kActionCount; ++a) {
+    if (!s.allows(static_cast<Action>(a))) continue;
+    out += (first ? "" : ", ") + std::string(word(static_cast<Action>(a)));
+    first = false;
+  }
+  out += "]\n";
+  out += indent + "visible_premise: " + (s.visible_premise ? "true" : "false") + "\n";
+  out += indent + "toward_directions: " + (s.toward_directions ? "true" : "false") + "\n";
+  return out;
+}
+
+SkillSet read_skillset(const ConfigNode& root) {
   SkillSet s;
   const ConfigNode mode = root["mode"];
   const std::string m = mode.text();
@@ -60,6 +79,7 @@ SkillSet parse_skillset(std::string_view yaml, const std::string& source) {
     if (!action) a.fail("unknown action '" + a.text() + "'");
     s.actions[static_cast<std::size_t>(*action)] = true;
   }
+  if (actions.size() == 0) actions.fail("a skill set needs at least one action");
   if (root.has("visible_premise")) s.visible_premise = root["visible_premise"].boolean();
   if (root.has("toward_directions")) s.toward_directions = root["toward_directions"].boolean();
   return s;

@@ -4,6 +4,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "brain/rule.hpp"
 #include "brain/vocabulary.hpp"
@@ -30,7 +31,14 @@ struct SkillSet {
 std::string violation(const Rule& rule, const SkillSet& skills);
 std::string violation(const Consequent& consequent, const SkillSet& skills);
 
+class ConfigNode;
+
 // Reads a skill set from YAML text; errors name `source`, the key and its line.
 SkillSet parse_skillset(std::string_view yaml, const std::string& source);
+// Reads the skill-set keys (mode, actions, visible_premise, toward_directions) of a mapping
+// that may hold other keys too.
+SkillSet read_skillset(const ConfigNode& node);
+inline const std::vector<std::string> kSkillSetKeys{"mode", "actions", "visible_premise", "toward_directions"};
+std::string skillset_yaml(const SkillSet& skills, const std::string& indent);
 
 }  // namespace brain

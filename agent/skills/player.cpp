@@ -18,6 +18,7 @@ void Player::reset(std::uint64_t seed) {
   rng_.seed(seed);
   size_ = next_ = 0;
   going_to_ball_ = false;
+  hunting_ = 0;
   last_ = {};
 }
 
@@ -60,11 +61,23 @@ void Player::act(const Senses& s, Body& body) {
     last_.source = Act::Source::Queued;
     return;
   }
+  if (hunting_ > 0 && !p.ball_visible) {
+    --hunting_;
+    issue(hunt_run_, body);
+    last_.source = Act::Source::Default;
+    return;
+  }
+  hunting_ = 0;
   size_ = next_ = 0;
   last_.decision = engine_->decide(p);
   if (last_.decision.fired) {
     last_.source = Act::Source::Rule;
     perform(last_.decision.output, s, body);
+    // A chosen skill that cannot act leaves the player as undecided as no rule at all.
+    if (size_ == 0 && !going_to_ball_ && last_.decision.output.action != brain::Action::DoNothing) {
+      last_.source = Act::Source::Default;
+      hunt(default_, s, body);
+    }
   } else {
     last_.source = default_ == DefaultAction::None ? Act::Source::Idle : Act::Source::Default;
     hunt(default_, s, body);
@@ -121,16 +134,22 @@ void Player::perform(const brain::ActionOutput& out, const Senses& s, Body& body
   }
 }
 
+void Player::run_random(const Body& body) {
+  aim(Primitive::Kind::Dash, random_direction(), kHuntPower, body);
+  hunt_run_ = queue_[static_cast<std::size_t>(size_ - 1)];  // after any turn: straight on
+  hunting_ = kHuntTicks - 1;
+}
+
 void Player::hunt(DefaultAction which, const Senses& s, Body& body) {
   const brain::Percept& p = s.percept;
   switch (which) {
     case DefaultAction::None: break;
     case DefaultAction::Hunt1:  // Goto Ball
-      if (!p.ball_visible) aim(Primitive::Kind::Dash, random_direction(), kHuntPower, body);
+      if (!p.ball_visible) run_random(body);
       else if (!s.ball_kickable) aim(Primitive::Kind::Dash, p.ball_direction, kHuntPower, body);
       break;
     case DefaultAction::Hunt2:  // Locate Ball
-      if (!p.ball_visible) aim(Primitive::Kind::Dash, random_direction(), kHuntPower, body);
+      if (!p.ball_visible) run_random(body);
       break;
     case DefaultAction::Hunt3:  // Random Turn
       push({Primitive::Kind::Turn, (rng_() >> 63) ? 90.0 : -90.0, 0});

@@ -1,13 +1,18 @@
 // A fuzzy rule-based player: each cycle it decides with its rule set and carries the chosen
-// action out with the hand-coded mid-level skills of thesis Table 2, or, when no rule fires,
-// with its default hunt action (Table 3).
+// action out with the hand-coded mid-level skills of thesis Table 2. When it "is unable to
+// determine an action" (thesis 3.4.1) it performs its default hunt action (Table 3): when no
+// rule fires, and also when the chosen skill cannot act now (KickTowardGoal with the goal
+// unseen, Dribble with the ball out of reach). An explicit DoNothing is an action.
 //
 // One primitive command per cycle. A skill of several commands (Dribble: kick, then dash)
 // queues the rest, which run on the next cycles before the player decides again. GoToBall
 // keeps dashing at the ball, re-aimed every cycle, until it is kickable or lost from view
-// ("continues to dash ... until the ball is within the kickable distance"). A skill whose
-// condition fails (KickTowardGoal with the goal unseen) does nothing that cycle. Hunt actions
-// dash at full power; a "random direction" is uniform over the full circle.
+// ("continues to dash ... until the ball is within the kickable distance"). When neither the
+// skill nor the default action acts, no command is sent, so an action still in progress goes
+// on ("otherwise no action is taken"). Hunt actions dash at full
+// power; a "random direction" is uniform over the full circle, and the player keeps running
+// that way for up to kHuntTicks cycles while the ball stays unseen: a fresh direction every
+// cycle would only jitter it on the spot.
 #pragma once
 
 #include <array>
@@ -20,6 +25,7 @@
 namespace skills {
 
 enum class DefaultAction : std::uint8_t { None, Hunt1, Hunt2, Hunt3 };  // Table 3, or nothing
+inline constexpr int kHuntTicks = 10;
 
 // What the player did in its last cycle, for traces.
 struct Act {
@@ -44,6 +50,7 @@ class Player {
   };
   void perform(const brain::ActionOutput& out, const Senses& s, Body& body);
   void hunt(DefaultAction which, const Senses& s, Body& body);
+  void run_random(const Body& body);
   // Queue "go/kick toward direction d": directly, or turn first when the body cannot aim.
   void aim(Primitive::Kind kind, double direction, double power, const Body& body);
   void push(Primitive p) { queue_[size_++] = p; }
@@ -56,6 +63,8 @@ class Player {
   std::array<Primitive, 4> queue_{};
   int size_ = 0, next_ = 0;
   bool going_to_ball_ = false;
+  int hunting_ = 0;             // cycles left of a random hunt run
+  Primitive hunt_run_{};
   double go_power_ = 0;
   Act last_;
 };

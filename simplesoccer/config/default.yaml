@@ -1,4 +1,4 @@
-# SimpleSoccer defaults: thesis chapters 4-5 (Table 4/5 setting), RoboCupSoccer emulation mode.
+# SimpleSoccer defaults: thesis chapters 4-5 (Tables 4 and 5), 135 degree / 15 cell vision.
 # Every key is optional; a missing key keeps the value shown here. Unknown keys are errors.
 field:
   length: 61                  # playing-area columns, West to East (odd; thesis 31 x 61)
@@ -12,7 +12,10 @@ actions:
   kickable_distance: 1.5      # the ball is kickable within this Euclidean cell distance (1.5 = 3x3 block)
   dash_cells_at_full_power: 5 # cells a 100% dash travels (one per tick); cells = ceil(power% * this)
   kick_cells_at_full_power: 25 # cells a 100% kick sends the ball (one per tick); about rcssserver's 45 m
-  robocup_emulation: true     # true: dash and kick always go straight ahead (thesis Table 2, chapter 4)
+  robocup_emulation: false    # true: the simulator's dash and kick ignore their direction and go
+                              # straight ahead, like rcssserver 7's. The fuzzy player's RoboCup
+                              # emulation (thesis Table 2: the Dash and Kick actions go straight)
+                              # is its skill set's mode, so its hand-coded skills can still aim.
 game:
   tick_limit: 1000            # the game ends after this many ticks
   inactivity_ticks: 100       # ... or after this many ticks with no player movement, turn or kick (0 = off)

@@ -29,7 +29,7 @@ TEST(Config, ShippedDefaultsAreTheThesisChapter4Setting) {
   EXPECT_EQ(c.tick_limit, 1000);
   EXPECT_EQ(c.inactivity_ticks, 100);
   EXPECT_EQ(c.goal_target, 10);
-  EXPECT_TRUE(c.robocup_emulation);
+  EXPECT_FALSE(c.robocup_emulation);
   EXPECT_EQ(c.ball_start, ss::BallStart::RandomCentreLine);
   EXPECT_EQ(c.kick_off, ss::Side::West);
   const ss::Config embedded = ss::default_config();

@@ -139,7 +139,9 @@ TEST(Kick, ActsOnlyWithinKickableDistance) {
 }
 
 TEST(Modes, EmulationDashesAndKicksStraightAhead) {
-  ss::Game g = sstest::one_player(sstest::quiet_config(), {10, 10}, 0.0, {10, 10});
+  ss::Config cfg = sstest::quiet_config();
+  cfg.robocup_emulation = true;
+  ss::Game g = sstest::one_player(cfg, {10, 10}, 0.0, {10, 10});
   g.command(0, Command::kick(90.0, 20.0, true));  // direction ignored: 5 cells east
   sstest::run(g, 10);
   EXPECT_EQ(g.ball(), (Cell{15, 10}));

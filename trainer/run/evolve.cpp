@@ -1,0 +1,253 @@
+#include "run/evolve.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "brain/rule_text.hpp"
+#include "run/experiment.hpp"
+#include "run/files.hpp"
+#include "run/plot.hpp"
+
+namespace run {
+namespace {
+
+namespace fsys = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string trial_dir(int t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "trial-%02d", t);
+  return buf;
+}
+
+std::string num(double v, int digits = 6) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string csv_header() {
+  return "generation,average_fitness,best_fitness,goals_0,goals_1,goals_2,goals_3,goals_4,goals_more,"
+         "average_length,average_rules,average_valid_rules,premise_pool,consequent_pool,invalid\n";
+}
+
+std::string csv_row(const ga::GenerationStats& s) {
+  std::string r = std::to_string(s.generation) + "," + num(s.average_fitness, 10) + "," + num(s.best_fitness, 10);
+  for (int g : s.goal_histogram) r += "," + std::to_string(g);
+  r += "," + num(s.average_length) + "," + num(s.average_rules) + "," + num(s.average_valid_rules) + "," +
+       std::to_string(s.premise_pool) + "," + std::to_string(s.consequent_pool) + "," + std::to_string(s.invalid) + "\n";
+  return r;
+}
+
+std::string generations_csv(const std::vector<ga::GenerationStats>& history) {
+  std::string s = csv_header();
+  for (const auto& h : history) s += csv_row(h);
+  return s;
+}
+
+std::string rules_file(const ga::Individual& best, const std::string& provenance) {
+  const brain::RuleSet rules = ga::decode(best.chromosome);
+  std::ostringstream s;
+  s << "# " << provenance << "\n# fitness " << num(best.evaluation.fitness, 10) << ", goals "
+    << num(best.evaluation.goals) << ", kicks " << num(best.evaluation.kicks) << "\n\n"
+    << brain::to_text(rules);
+  return s.str();
+}
+
+// Progress: a line rewritten in place on a terminal, plain log lines otherwise.
+class Progress {
+ public:
+  Progress(int trials, int generations) : trials_(trials), generations_(generations), tty_(::isatty(2)) {}
+  void generation(int trial, const ga::GenerationStats& s, int evaluations, double seconds, int done_generations) {
+    total_evaluations_ += evaluations;
+    total_seconds_ += seconds;
+    const double rate = total_seconds_ > 0 ? total_evaluations_ / total_seconds_ : 0;
+    const double per_generation = done_generations > 0 ? total_seconds_ / done_generations : 0;
+    const int left = trials_ * generations_ - (((trial - 1) * generations_) + s.generation + 1);
+    char line[200];
+    std::snprintf(line, sizeof line, "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s",
+                  trial, trials_, s.generation + 1, generations_, s.best_fitness, s.average_fitness, rate,
+                  eta(per_generation * left).c_str());
+    if (tty_) std::fprintf(stderr, "\r%-110s", line);
+    else std::fprintf(stderr, "%s\n", line);
+  }
+  void message(const std::string& m) {
+    if (tty_) std::fprintf(stderr, "\r%-110s\r", "");
+    std::fprintf(stderr, "%s\n", m.c_str());
+  }
+
+ private:
+  static std::string eta(double seconds) {
+    const long s = static_cast<long>(seconds + 0.5);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+    return buf;
+  }
+  int trials_, generations_;
+  bool tty_;
+  double total_evaluations_ = 0, total_seconds_ = 0;
+};
+
+struct TrialResult {
+  ga::Individual best;
+  std::vector<ga::GenerationStats> history;
+  int generations = 0;
+};
+
+fsys::path default_out(const std::string& name) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return fsys::path("runs") / (name + "-" + stamp);
+}
+
+class Run {
+ public:
+  Run(const Experiment& e, fsys::path dir, int threads, int stop_after)
+      : e_(e), dir_(std::move(dir)), evaluator_(e.setup, threads), stop_after_(stop_after),
+        progress_(e.trials, e.ga.generations) {}
+
+  // False when stopped early by stop_after.
+  bool run_trial(int t, TrialResult& result) {
+    const fsys::path tdir = dir_ / trial_dir(t);
+    fsys::create_directories(tdir);
+    const fsys::path checkpoint = tdir / "checkpoint.txt";
+    ga::Evolution evo = fsys::exists(checkpoint) ? load(checkpoint)
+                                                 : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)));
+    if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
+    while (!evo.finished()) {
+      const auto start = Clock::now();
+      evo.evaluate(evaluator_);
+      const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      std::ostringstream cp;
+      evo.save(cp);
+      write_atomically(checkpoint, cp.str());
+      write_atomically(tdir / "generations.csv", generations_csv(evo.history()));
+      progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_);
+      if (stop_after_ > 0 && generations_run_ >= stop_after_ && !evo.finished()) return false;
+      if (!evo.finished()) evo.breed();
+    }
+    result.best = evo.best();
+    result.history = evo.history();
+    result.generations = evo.generation() + 1;
+    write_atomically(tdir / "best.rules",
+                     rules_file(result.best, "best of " + trial_dir(t) + " of experiment " + e_.name + ", seed " +
+                                                 std::to_string(e_.seed)));
+    return true;
+  }
+
+  const Experiment& experiment() const { return e_; }
+  Progress& progress() { return progress_; }
+
+ private:
+  ga::Evolution load(const fsys::path& checkpoint) {
+    std::ifstream in(checkpoint, std::ios::binary);
+    if (!in) throw std::runtime_error(checkpoint.string() + ": cannot open checkpoint");
+    return ga::Evolution::load(in, e_.ga, e_.skills, checkpoint.string());
+  }
+
+  const Experiment& e_;
+  fsys::path dir_;
+  evaluation::SimpleSoccerEvaluator evaluator_;
+  int stop_after_;
+  int generations_run_ = 0;
+  Progress progress_;
+};
+
+void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<TrialResult>& trials) {
+  Chart average{"Average fitness per generation (" + e.name + ")", "generation", "population average fitness", 0, 1, {}};
+  Chart best{"Best fitness per generation (" + e.name + ")", "generation", "best fitness", 0, 1, {}};
+  Chart goals{"Players scoring goals, all trials (" + e.name + ")", "generation", "players", 0, 1, {}};
+  std::array<std::vector<std::pair<double, double>>, 5> bins;
+  for (std::size_t t = 0; t < trials.size(); ++t) {
+    Series a{trials.size() <= 10 ? trial_dir(static_cast<int>(t + 1)) : "", {}, colour(t), 1.0};
+    Series b = a;
+    for (const auto& h : trials[t].history) {
+      a.points.emplace_back(h.generation, h.average_fitness);
+      b.points.emplace_back(h.generation, h.best_fitness);
+      for (std::size_t k = 0; k < 5; ++k) {
+        if (bins[k].size() <= static_cast<std::size_t>(h.generation)) bins[k].resize(static_cast<std::size_t>(h.generation) + 1, {h.generation, 0});
+        bins[k][static_cast<std::size_t>(h.generation)].second += h.goal_histogram[k + 1];
+      }
+    }
+    average.series.push_back(std::move(a));
+    best.series.push_back(std::move(b));
+  }
+  static const char* names[] = {"1 goal", "2 goals", "3 goals", "4 goals", "more than 4"};
+  double top = 1;
+  for (std::size_t k = 0; k < 5; ++k) {
+    for (const auto& [x, y] : bins[k]) top = std::max(top, y);
+    goals.series.push_back({names[k], bins[k], colour(k), 2.0});
+  }
+  goals.y_max = top * 1.05;
+  write_atomically(dir / "average.svg", to_svg(average));
+  write_atomically(dir / "best.svg", to_svg(best));
+  write_atomically(dir / "goals.svg", to_svg(goals));
+}
+
+void write_summary(const fsys::path& dir, const Experiment& e, const std::vector<TrialResult>& trials) {
+  std::string csv = "trial,generations,best_fitness,best_goals,final_average_fitness\n";
+  std::size_t overall = 0;
+  for (std::size_t t = 0; t < trials.size(); ++t) {
+    const TrialResult& r = trials[t];
+    csv += std::to_string(t + 1) + "," + std::to_string(r.generations) + "," + num(r.best.evaluation.fitness, 10) + "," +
+           num(r.best.evaluation.goals) + "," + num(r.history.back().average_fitness, 10) + "\n";
+    if (r.best.evaluation.fitness < trials[overall].best.evaluation.fitness) overall = t;
+  }
+  write_atomically(dir / "trials.csv", csv);
+  write_atomically(dir / "best.rules", rules_file(trials[overall].best, "best of all trials of experiment " + e.name +
+                                                                            " (" + trial_dir(static_cast<int>(overall + 1)) +
+                                                                            "), seed " + std::to_string(e.seed)));
+}
+
+}  // namespace
+
+int evolve(const EvolveOptions& o) {
+  fsys::path dir;
+  Experiment e;
+  if (!o.resume.empty()) {
+    dir = o.resume;
+    if (!fsys::exists(dir / "config.yaml"))
+      throw std::runtime_error(dir.string() + ": not a run folder (no config.yaml)");
+    e = load_experiment((dir / "config.yaml").string());
+  } else {
+    e = load_experiment(o.config);
+    if (o.trials) e.trials = *o.trials;
+    if (o.seed) e.seed = *o.seed;
+    dir = o.out.empty() ? default_out(e.name) : fsys::path(o.out);
+    if (fsys::exists(dir / "config.yaml"))
+      throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
+    fsys::create_directories(dir);
+    write_atomically(dir / "membership.yaml", e.membership_text);
+    write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
+    write_atomically(dir / "config.yaml", to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
+  }
+  Run run(e, dir, o.threads, o.stop_after);
+  run.progress().message("run folder: " + dir.string());
+  std::vector<TrialResult> results;
+  for (int t = 1; t <= e.trials; ++t) {
+    TrialResult r;
+    if (!run.run_trial(t, r)) {
+      run.progress().message("stopped after " + std::to_string(o.stop_after) + " generations; resume with --resume " +
+                             dir.string());
+      return 0;
+    }
+    results.push_back(std::move(r));
+  }
+  write_summary(dir, e, results);
+  write_plots(dir, e, results);
+  double best = 1;
+  for (const auto& r : results) best = std::min(best, r.best.evaluation.fitness);
+  run.progress().message("done: best fitness " + num(best) + "; best rule set in " + (dir / "best.rules").string());
+  return 0;
+}
+
+}  // namespace run

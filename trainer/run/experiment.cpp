@@ -1,0 +1,169 @@
+#include "run/experiment.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "brain/config_reader.hpp"
+
+namespace embedded {
+extern const std::string_view membership_simplesoccer;
+extern const std::string_view simplesoccer_default_config;
+}  // namespace embedded
+
+namespace run {
+namespace {
+
+using brain::ConfigNode;
+namespace fsys = std::filesystem;
+
+std::string read_file(const fsys::path& path, const ConfigNode& where) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) where.fail("cannot open '" + path.string() + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+template <typename E>
+E choice(const ConfigNode& node, std::initializer_list<std::pair<const char*, E>> options) {
+  const std::string w = node.text();
+  std::string all;
+  for (const auto& [name, value] : options) {
+    if (w == name) return value;
+    all += (all.empty() ? "" : ", ") + std::string(name);
+  }
+  node.fail("expected one of " + all + ", got '" + w + "'");
+}
+
+void read_ga(const ConfigNode& n, ga::GaConfig& g) {
+  n.only_keys({"population", "generations", "max_length", "premise_probability", "selection",
+               "tournament_size", "tournament_selector", "elite_retention", "crossover",
+               "crossover_probability", "mutation_rate", "mutation_probability", "target_fitness",
+               "random_search"});
+  if (n.has("population")) g.population = static_cast<int>(n["population"].integer_in(2, 1000000));
+  if (n.has("generations")) g.generations = static_cast<int>(n["generations"].integer_in(1, 1000000));
+  if (n.has("max_length")) g.max_length = static_cast<int>(n["max_length"].integer_in(2, 10000));
+  if (n.has("premise_probability")) g.premise_probability = n["premise_probability"].number_in(0, 1);
+  if (n.has("selection"))
+    g.selection.method = choice<ga::SelectionMethod>(n["selection"], {{"roulette", ga::SelectionMethod::Roulette},
+                                                                     {"tournament", ga::SelectionMethod::Tournament},
+                                                                     {"elitist", ga::SelectionMethod::Elitist}});
+  if (n.has("tournament_size")) g.selection.tournament_size = static_cast<int>(n["tournament_size"].integer_in(1, 1000));
+  if (n.has("tournament_selector")) g.selection.tournament_selector = n["tournament_selector"].number_in(0, 1);
+  if (n.has("elite_retention")) g.selection.elite_retention = n["elite_retention"].number_in(0, 1);
+  if (n.has("crossover"))
+    g.crossover = choice<ga::CrossoverMethod>(n["crossover"], {{"one_point", ga::CrossoverMethod::OnePoint},
+                                                              {"two_point", ga::CrossoverMethod::TwoPoint}});
+  if (n.has("crossover_probability")) g.crossover_probability = n["crossover_probability"].number_in(0, 1);
+  if (n.has("mutation_rate")) g.mutation.rate = n["mutation_rate"].number_in(0, 1);
+  if (n.has("mutation_probability")) g.mutation.probability = n["mutation_probability"].number_in(0, 1);
+  if (n.has("target_fitness")) g.target_fitness = n["target_fitness"].number_in(0, 1);
+  if (n.has("random_search")) g.random_search = n["random_search"].boolean();
+}
+
+void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
+  std::vector<std::string> keys = brain::kSkillSetKeys;
+  keys.insert(keys.end(), {"default_action", "membership", "unseen", "ties"});
+  n.only_keys(keys);
+  e.skills = brain::read_skillset(n);
+  evaluation::PlayerSetup& p = e.setup.player;
+  p.engine.mode = e.skills.mode;
+  if (n.has("default_action"))
+    p.default_action = choice<skills::DefaultAction>(n["default_action"], {{"none", skills::DefaultAction::None},
+                                                                           {"hunt1", skills::DefaultAction::Hunt1},
+                                                                           {"hunt2", skills::DefaultAction::Hunt2},
+                                                                           {"hunt3", skills::DefaultAction::Hunt3}});
+  if (n.has("unseen"))
+    p.engine.unseen = choice<brain::Unseen>(n["unseen"], {{"zero", brain::Unseen::Zero}, {"complement", brain::Unseen::Complement}});
+  if (n.has("ties"))
+    p.engine.ties = choice<brain::TieBreak>(n["ties"], {{"first_rule", brain::TieBreak::FirstRule},
+                                                         {"last_rule", brain::TieBreak::LastRule}});
+  e.membership_text = std::string(embedded::membership_simplesoccer);
+  std::string source = "rulesets/membership/simplesoccer.yaml";
+  if (n.has("membership") && n["membership"].text() != "default") {
+    const fsys::path path = dir / n["membership"].text();
+    e.membership_text = read_file(path, n["membership"]);
+    source = path.string();
+  }
+  p.membership = brain::parse_membership(e.membership_text, source);
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+Experiment load_experiment(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw brain::ConfigError(path + ": cannot open experiment file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const ConfigNode root = ConfigNode::parse(text.str(), path);
+  root.only_keys({"name", "trials", "seed", "ga", "fitness", "player", "simulator"});
+  const fsys::path dir = fsys::path(path).parent_path();
+  Experiment e;
+  e.name = root.has("name") ? root["name"].text() : fsys::path(path).stem().string();
+  if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
+  if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));
+  if (root.has("ga")) read_ga(root["ga"], e.ga);
+  if (root.has("fitness")) {
+    const ConfigNode f = root["fitness"];
+    f.only_keys({"function", "games"});
+    if (f.has("function"))
+      e.setup.fitness = choice<evaluation::FitnessFunction>(f["function"], {{"goals", evaluation::FitnessFunction::Goals},
+                                                                           {"robocup", evaluation::FitnessFunction::RoboCup},
+                                                                           {"simplesoccer", evaluation::FitnessFunction::SimpleSoccer}});
+    if (f.has("games")) e.setup.games = static_cast<int>(f["games"].integer_in(1, 100000));
+  }
+  e.setup.player.membership = brain::default_membership(brain::Environment::SimpleSoccer);
+  e.membership_text = std::string(embedded::membership_simplesoccer);
+  e.setup.player.engine.mode = e.skills.mode;
+  if (root.has("player")) read_player(root["player"], dir, e);
+  e.simulator_text = std::string(embedded::simplesoccer_default_config);
+  std::string source = "simplesoccer/config/default.yaml";
+  if (root.has("simulator") && root["simulator"].text() != "default") {
+    const fsys::path sim = dir / root["simulator"].text();
+    e.simulator_text = read_file(sim, root["simulator"]);
+    source = sim.string();
+  }
+  e.setup.simulator = simplesoccer::parse_config(e.simulator_text, source);
+  return e;
+}
+
+std::string to_yaml(const Experiment& e, const std::string& membership_file,
+                    const std::string& simulator_file) {
+  const ga::GaConfig& g = e.ga;
+  const auto& p = e.setup.player;
+  static const char* selection[] = {"roulette", "tournament", "elitist"};
+  static const char* defaults[] = {"none", "hunt1", "hunt2", "hunt3"};
+  std::ostringstream y;
+  y << "# Resolved experiment '" << e.name << "': every setting of this run.\n";
+  y << "name: " << e.name << "\n";
+  y << "trials: " << e.trials << "\nseed: " << e.seed << "\n";
+  y << "ga:\n  population: " << g.population << "\n  generations: " << g.generations
+    << "\n  max_length: " << g.max_length << "\n  premise_probability: " << num(g.premise_probability)
+    << "\n  selection: " << selection[static_cast<int>(g.selection.method)]
+    << "\n  tournament_size: " << g.selection.tournament_size
+    << "\n  tournament_selector: " << num(g.selection.tournament_selector)
+    << "\n  elite_retention: " << num(g.selection.elite_retention)
+    << "\n  crossover: " << (g.crossover == ga::CrossoverMethod::OnePoint ? "one_point" : "two_point")
+    << "\n  crossover_probability: " << num(g.crossover_probability)
+    << "\n  mutation_rate: " << num(g.mutation.rate) << "\n  mutation_probability: " << num(g.mutation.probability)
+    << "\n  target_fitness: " << num(g.target_fitness) << "\n  random_search: " << (g.random_search ? "true" : "false")
+    << "\n";
+  y << "fitness:\n  function: " << evaluation::word(e.setup.fitness) << "\n  games: " << e.setup.games << "\n";
+  y << "player:\n" << brain::skillset_yaml(e.skills, "  ");
+  y << "  default_action: " << defaults[static_cast<int>(p.default_action)] << "\n";
+  y << "  membership: " << membership_file << "\n";
+  y << "  unseen: " << (p.engine.unseen == brain::Unseen::Zero ? "zero" : "complement") << "\n";
+  y << "  ties: " << (p.engine.ties == brain::TieBreak::FirstRule ? "first_rule" : "last_rule") << "\n";
+  y << "simulator: " << simulator_file << "\n";
+  return y.str();
+}
+
+}  // namespace run

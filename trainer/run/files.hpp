@@ -1,0 +1,13 @@
+// Output files that are never seen half-written: a kill leaves the old version or the new one.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace run {
+
+// Writes `text` to a temporary file beside `path`, flushes it to disk and renames it over
+// `path`. Throws std::runtime_error naming the path on failure.
+void write_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace run
