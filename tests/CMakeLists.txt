@@ -6,6 +6,8 @@ add_compile_definitions(FS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(brain)
 add_subdirectory(simplesoccer)
+add_subdirectory(skills)
+add_subdirectory(trainer)
 
 if(FS_BENCHMARKS)
   add_subdirectory(bench)

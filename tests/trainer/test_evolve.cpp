@@ -1,0 +1,143 @@
+// End to end: `trainer evolve` run folders, resume, thread-count independence, bad input.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "brain/config_reader.hpp"
+#include "brain/rule_text.hpp"
+#include "run/evolve.hpp"
+#include "run/experiment.hpp"
+
+namespace {
+
+namespace fsys = std::filesystem;
+
+std::string read(const fsys::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Evolve : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fsys::temp_directory_path() / ("trainer-test-" + std::to_string(::getpid()) + "-" +
+                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fsys::remove_all(dir_);
+    fsys::create_directories(dir_);
+    config_ = (dir_ / "small.yaml").string();
+    std::ofstream(config_) << "name: small\ntrials: 2\nseed: 5\n"
+                              "ga:\n  population: 30\n  generations: 4\n  target_fitness: 0\n"
+                              "player:\n  mode: emulation\n  actions: [Turn, Dash, Kick, GoToBall, DribbleTowardGoal, Dribble]\n";
+  }
+  void TearDown() override { fsys::remove_all(dir_); }
+
+  fsys::path evolve(const std::string& name, int threads, int stop_after = 0) {
+    run::EvolveOptions o;
+    o.config = config_;
+    o.out = (dir_ / name).string();
+    o.threads = threads;
+    o.stop_after = stop_after;
+    EXPECT_EQ(run::evolve(o), 0);
+    return dir_ / name;
+  }
+
+  fsys::path dir_;
+  std::string config_;
+};
+
+TEST_F(Evolve, WritesARunFolder) {
+  const fsys::path run = evolve("a", 2);
+  for (const char* f : {"config.yaml", "membership.yaml", "simplesoccer.yaml", "best.rules", "trials.csv",
+                        "average.svg", "best.svg", "goals.svg", "trial-01/generations.csv",
+                        "trial-01/checkpoint.txt", "trial-01/best.rules", "trial-02/best.rules"})
+    EXPECT_TRUE(fsys::exists(run / f)) << f;
+  const std::string csv = read(run / "trial-02/generations.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header and four generations
+  EXPECT_NO_THROW(brain::load_rules((run / "best.rules").string()));
+  // The resolved configuration reproduces the experiment.
+  const run::Experiment e = run::load_experiment((run / "config.yaml").string());
+  EXPECT_EQ(e.ga.population, 30);
+  EXPECT_EQ(e.trials, 2);
+  EXPECT_FALSE(e.skills.allows(brain::Action::RunTowardGoal));
+  EXPECT_NE(read(run / "average.svg").find("<polyline"), std::string::npos);
+}
+
+TEST_F(Evolve, ResultsDoNotDependOnTheThreadCount) {
+  const fsys::path one = evolve("one", 1), two = evolve("two", 2);
+  for (const char* f : {"trial-01/generations.csv", "trial-02/generations.csv", "best.rules", "trials.csv"})
+    EXPECT_EQ(read(one / f), read(two / f)) << f;
+}
+
+TEST_F(Evolve, AResumedRunEqualsAnUninterruptedOne) {
+  const fsys::path whole = evolve("whole", 2);
+  const fsys::path cut = evolve("cut", 2, 6);  // killed in the second trial
+  EXPECT_FALSE(fsys::exists(cut / "best.rules"));
+  run::EvolveOptions o;
+  o.resume = cut.string();
+  o.threads = 1;
+  EXPECT_EQ(run::evolve(o), 0);
+  for (const char* f : {"trial-01/generations.csv", "trial-02/generations.csv", "trial-02/checkpoint.txt",
+                        "best.rules", "trials.csv"})
+    EXPECT_EQ(read(whole / f), read(cut / f)) << f;
+}
+
+TEST_F(Evolve, ACorruptCheckpointIsAClearError) {
+  const fsys::path cut = evolve("cut", 2, 2);
+  const fsys::path cp = cut / "trial-01/checkpoint.txt";
+  std::string text = read(cp);
+  text[text.size() / 2] = text[text.size() / 2] == 'a' ? 'b' : 'a';
+  std::ofstream(cp, std::ios::binary) << text;
+  run::EvolveOptions o;
+  o.resume = cut.string();
+  try {
+    run::evolve(o);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint.txt: bad checkpoint: checksum mismatch"), std::string::npos) << e.what();
+  }
+  std::ofstream(cp, std::ios::binary) << text.substr(0, text.size() / 3);
+  try {
+    run::evolve(o);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad checkpoint"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Evolve, RefusesToOverwriteARun) {
+  evolve("a", 2);
+  run::EvolveOptions o;
+  o.config = config_;
+  o.out = (dir_ / "a").string();
+  EXPECT_THROW(run::evolve(o), std::runtime_error);
+}
+
+void expect_config_error(const fsys::path& dir, const std::string& yaml, const std::string& fragment) {
+  const fsys::path p = dir / "bad.yaml";
+  std::ofstream(p) << yaml;
+  try {
+    run::load_experiment(p.string());
+    FAIL() << yaml;
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Evolve, BadConfigurationsNameTheKey) {
+  expect_config_error(dir_, "ga:\n  populaton: 3\n", "bad.yaml:2:14: key 'ga.populaton': unknown key");
+  expect_config_error(dir_, "ga:\n  population: 1\n", "key 'ga.population': value 1 is outside [2,");
+  expect_config_error(dir_, "ga:\n  selection: best\n", "expected one of roulette, tournament, elitist");
+  expect_config_error(dir_, "ga:\n  mutation_rate: 1.5\n", "key 'ga.mutation_rate'");
+  expect_config_error(dir_, "fitness:\n  function: speed\n", "key 'fitness.function'");
+  expect_config_error(dir_, "player:\n  mode: emulation\n  actions: [Fly]\n", "unknown action 'Fly'");
+  expect_config_error(dir_, "simulator: nowhere.yaml\n", "cannot open");
+  expect_config_error(dir_, "trials: [1\n", "bad.yaml:");
+}
+
+}  // namespace
