@@ -28,7 +28,10 @@ if(FS_WERROR)
   add_compile_options(-Werror)
 endif()
 if(FS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # Sanitizer instrumentation makes GCC's flow analysis report false -Wmaybe-uninitialized
+  # errors inside the standard library (std::function in std::regex); the plain build keeps it.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,24 +1,9 @@
 // decide() runs every tick of every evaluation: it must not touch the heap.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "brain/engine.hpp"
 #include "ga/chromosome.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace {
 
@@ -42,9 +27,9 @@ TEST(Allocation, DecideDoesNotAllocate) {
         p.goal_visible = i % 2 == 0;
         p.goal_distance = 3.0 * i;
         p.goal_direction = 170 - 5.0 * i;
-        const long before = g_allocations.load();
+        const long before = test_support::allocations();
         const Decision d = engine.decide(p);
-        EXPECT_EQ(g_allocations.load(), before);
+        EXPECT_EQ(test_support::allocations(), before);
         volatile double sink = d.output.power;
         (void)sink;
       }

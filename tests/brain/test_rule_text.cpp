@@ -142,3 +142,28 @@ TEST(RuleText, MissingFileIsAClearError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RuleText, GarbageNeverCrashesTheReader) {
+  // Random bytes and random soups of the language's own words: either a rule set or a
+  // ParseError, never anything else.
+  const std::vector<std::string> words{"if", "then", "and", "or", "not", "is", "(", ")", "Ball", "Goal",
+                                       "Near", "Far", "Left", "Turn", "Kick", "Low", "Hunt", "#", "\n", "Visible"};
+  ga::Rng rng(17);
+  for (int i = 0; i < 3000; ++i) {
+    std::string text;
+    const int n = ga::uniform_int(rng, 0, 30);
+    for (int k = 0; k < n; ++k) {
+      if (i % 2) text += static_cast<char>(ga::uniform_int(rng, 0, 255));
+      else text += words[ga::uniform_below(rng, words.size())] + " ";
+    }
+    try {
+      const brain::RuleSet rs = brain::parse_rules(text, "fuzz");
+      EXPECT_EQ(brain::parse_rules(brain::to_text(rs), "again"), rs);
+    } catch (const brain::ParseError&) {
+    }
+  }
+}
+
+}  // namespace

@@ -141,3 +141,29 @@ TEST_F(Evolve, BadConfigurationsNameTheKey) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Experiments, EveryShippedConfigurationLoads) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(FS_SOURCE_DIR) + "/trainer/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(run::load_experiment(entry.path().string())) << entry.path();
+    ++n;
+  }
+  EXPECT_GE(n, 20);
+}
+
+TEST(Experiments, BaseExperimentsAreOverridden) {
+  const run::Experiment e = run::load_experiment(std::string(FS_SOURCE_DIR) + "/trainer/configs/chapter4/population-50.yaml");
+  EXPECT_EQ(e.name, "population-50");
+  EXPECT_EQ(e.ga.population, 50);
+  EXPECT_EQ(e.ga.generations, 200);
+  EXPECT_EQ(e.trials, 10);
+  EXPECT_DOUBLE_EQ(e.ga.crossover_probability, 0.8);  // from table5.yaml
+  EXPECT_TRUE(e.skills.allows(brain::Action::DribbleTowardGoal));
+  const run::Experiment lv = run::load_experiment(std::string(FS_SOURCE_DIR) + "/trainer/configs/chapter4/long-view.yaml");
+  EXPECT_DOUBLE_EQ(lv.setup.simulator.view_length, 40.0);
+}
+
+}  // namespace

@@ -162,6 +162,20 @@ class Run {
   Progress progress_;
 };
 
+// The mean over trials, generation by generation (trials that stopped early drop out).
+Series mean_of(const std::vector<Series>& trials) {
+  std::vector<std::pair<double, int>> sums;
+  for (const Series& s : trials)
+    for (std::size_t g = 0; g < s.points.size(); ++g) {
+      if (sums.size() <= g) sums.resize(g + 1);
+      sums[g].first += s.points[g].second;
+      ++sums[g].second;
+    }
+  Series mean{"mean of trials", {}, "#000000", 2.5};
+  for (std::size_t g = 0; g < sums.size(); ++g) mean.points.emplace_back(static_cast<double>(g), sums[g].first / sums[g].second);
+  return mean;
+}
+
 void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<TrialResult>& trials) {
   Chart average{"Average fitness per generation (" + e.name + ")", "generation", "population average fitness", 0, 1, {}};
   Chart best{"Best fitness per generation (" + e.name + ")", "generation", "best fitness", 0, 1, {}};
@@ -181,6 +195,7 @@ void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<T
     average.series.push_back(std::move(a));
     best.series.push_back(std::move(b));
   }
+  for (Chart* chart : {&average, &best}) chart->series.push_back(mean_of(chart->series));
   static const char* names[] = {"1 goal", "2 goals", "3 goals", "4 goals", "more than 4"};
   double top = 1;
   for (std::size_t k = 0; k < 5; ++k) {

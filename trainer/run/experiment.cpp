@@ -67,9 +67,11 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
   std::vector<std::string> keys = brain::kSkillSetKeys;
   keys.insert(keys.end(), {"default_action", "membership", "unseen", "ties"});
   n.only_keys(keys);
-  e.skills = brain::read_skillset(n);
   evaluation::PlayerSetup& p = e.setup.player;
-  p.engine.mode = e.skills.mode;
+  if (n.has("mode") || n.has("actions")) {
+    e.skills = brain::read_skillset(n);
+    p.engine.mode = e.skills.mode;
+  }
   if (n.has("default_action"))
     p.default_action = choice<skills::DefaultAction>(n["default_action"], {{"none", skills::DefaultAction::None},
                                                                            {"hunt1", skills::DefaultAction::Hunt1},
@@ -80,15 +82,30 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
   if (n.has("ties"))
     p.engine.ties = choice<brain::TieBreak>(n["ties"], {{"first_rule", brain::TieBreak::FirstRule},
                                                          {"last_rule", brain::TieBreak::LastRule}});
+  if (!n.has("membership")) return;
   e.membership_text = std::string(embedded::membership_simplesoccer);
   std::string source = "rulesets/membership/simplesoccer.yaml";
-  if (n.has("membership") && n["membership"].text() != "default") {
+  if (n["membership"].text() != "default") {
     const fsys::path path = dir / n["membership"].text();
     e.membership_text = read_file(path, n["membership"]);
     source = path.string();
   }
   p.membership = brain::parse_membership(e.membership_text, source);
 }
+
+}  // namespace
+
+Experiment default_experiment() {
+  Experiment e;
+  e.setup.player.membership = brain::default_membership(brain::Environment::SimpleSoccer);
+  e.membership_text = std::string(embedded::membership_simplesoccer);
+  e.setup.player.engine.mode = e.skills.mode;
+  e.simulator_text = std::string(embedded::simplesoccer_default_config);
+  e.setup.simulator = simplesoccer::default_config();
+  return e;
+}
+
+namespace {
 
 std::string num(double v) {
   char buf[32];
@@ -104,9 +121,10 @@ Experiment load_experiment(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   const ConfigNode root = ConfigNode::parse(text.str(), path);
-  root.only_keys({"name", "trials", "seed", "ga", "fitness", "player", "simulator"});
+  root.only_keys({"base", "name", "trials", "seed", "ga", "fitness", "player", "simulator"});
   const fsys::path dir = fsys::path(path).parent_path();
-  Experiment e;
+  // An experiment may name a base experiment and change only some of its settings.
+  Experiment e = root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
   e.name = root.has("name") ? root["name"].text() : fsys::path(path).stem().string();
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
   if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));
@@ -120,18 +138,17 @@ Experiment load_experiment(const std::string& path) {
                                                                            {"simplesoccer", evaluation::FitnessFunction::SimpleSoccer}});
     if (f.has("games")) e.setup.games = static_cast<int>(f["games"].integer_in(1, 100000));
   }
-  e.setup.player.membership = brain::default_membership(brain::Environment::SimpleSoccer);
-  e.membership_text = std::string(embedded::membership_simplesoccer);
-  e.setup.player.engine.mode = e.skills.mode;
   if (root.has("player")) read_player(root["player"], dir, e);
-  e.simulator_text = std::string(embedded::simplesoccer_default_config);
-  std::string source = "simplesoccer/config/default.yaml";
-  if (root.has("simulator") && root["simulator"].text() != "default") {
-    const fsys::path sim = dir / root["simulator"].text();
-    e.simulator_text = read_file(sim, root["simulator"]);
-    source = sim.string();
+  if (root.has("simulator")) {
+    e.simulator_text = std::string(embedded::simplesoccer_default_config);
+    std::string source = "simplesoccer/config/default.yaml";
+    if (root["simulator"].text() != "default") {
+      const fsys::path sim = dir / root["simulator"].text();
+      e.simulator_text = read_file(sim, root["simulator"]);
+      source = sim.string();
+    }
+    e.setup.simulator = simplesoccer::parse_config(e.simulator_text, source);
   }
-  e.setup.simulator = simplesoccer::parse_config(e.simulator_text, source);
   return e;
 }
 

@@ -1,5 +1,6 @@
 // An experiment: everything a `trainer evolve` run depends on, read from one YAML file.
-// Paths in it (membership functions, simulator configuration) are relative to that file.
+// Paths in it (a base experiment, membership functions, simulator configuration) are relative
+// to that file. With `base: FILE` an experiment starts from another and changes some keys.
 #pragma once
 
 #include <string>
@@ -20,6 +21,10 @@ struct Experiment {
   std::string membership_text;          // the YAML the membership functions came from
   std::string simulator_text;           // the YAML the simulator configuration came from
 };
+
+// The chapter 4 defaults: Table 5 GA settings, the ten Table 2 skills in emulation mode,
+// shipped membership functions and simulator configuration.
+Experiment default_experiment();
 
 // Throws brain::ConfigError (or simplesoccer::ConfigError) naming the file, key and line.
 Experiment load_experiment(const std::string& path);

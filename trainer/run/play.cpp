@@ -8,12 +8,7 @@
 namespace run {
 
 PlaySummary play(const PlayOptions& o, bool print) {
-  Experiment e;
-  if (!o.config.empty()) e = load_experiment(o.config);
-  else {
-    e.setup.player.membership = brain::default_membership(brain::Environment::SimpleSoccer);
-    e.setup.simulator = simplesoccer::default_config();
-  }
+  const Experiment e = o.config.empty() ? default_experiment() : load_experiment(o.config);
   const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, o.seed);
