@@ -29,12 +29,17 @@ inline constexpr double kRadToDeg = 180.0 / kPi;
 // Maps any angle to (-180, 180]; non-finite input becomes 0 so bad commands cannot poison state.
 inline double normalize_degrees(double d) {
   if (!std::isfinite(d)) return 0.0;
-  d = std::remainder(d, 360.0);
-  return d <= -180.0 ? d + 360.0 : d;
+  if (d > 180.0 || d <= -180.0) {  // the common in-range case skips the division
+    d -= 360.0 * std::floor((d + 180.0) / 360.0);
+    if (d <= -180.0) d += 360.0;
+  }
+  return d;
 }
 
 inline double distance(Cell a, Cell b) {
-  return std::hypot(static_cast<double>(a.x - b.x), static_cast<double>(a.y - b.y));
+  // Cell offsets are small integers: sqrt of the exact sum of squares, without hypot's cost.
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
 }
 
 // Absolute direction from a to b (degrees, 0 = East, clockwise positive); 0 when a == b.
