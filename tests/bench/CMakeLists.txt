@@ -11,3 +11,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_simplesoccer.cpp)
   add_executable(bench_simplesoccer bench_simplesoccer.cpp)
   target_link_libraries(bench_simplesoccer PRIVATE simplesoccer benchmark::benchmark)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_rcss.cpp)
+  add_executable(bench_rcss bench_rcss.cpp)
+  target_link_libraries(bench_rcss PRIVATE rcss benchmark::benchmark)
+endif()
