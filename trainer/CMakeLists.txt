@@ -8,10 +8,15 @@ add_library(evaluation evaluation/fitness.cpp evaluation/simplesoccer_evaluator.
 target_include_directories(evaluation PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(evaluation PUBLIC ga skills simplesoccer Threads::Threads)
 
+# landscape: random walks over the fitness landscape and their measures (thesis 2.4, chapter 7).
+add_library(landscape landscape/measures.cpp landscape/walk.cpp)
+target_include_directories(landscape PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
+target_link_libraries(landscape PUBLIC evaluation)
+
 # run: experiments, run folders (checkpoints, CSV, plots) and the play command.
-add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp)
+add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp run/walk.cpp)
 target_include_directories(run PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
-target_link_libraries(run PUBLIC evaluation)
+target_link_libraries(run PUBLIC evaluation landscape)
 
 add_executable(trainer main.cpp rules_command.cpp)
 target_link_libraries(trainer PRIVATE run CLI11::CLI11)

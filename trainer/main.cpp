@@ -6,6 +6,7 @@
 #include "rules_command.hpp"
 #include "run/evolve.hpp"
 #include "run/play.hpp"
+#include "run/walk.hpp"
 
 namespace {
 
@@ -34,6 +35,19 @@ void add_play(CLI::App& app, run::PlayOptions& o) {
   cmd->add_option("--replay", o.replay, "write the first game's replay here (watch it with simplesoccer watch|html)");
 }
 
+void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int64_t& steps, std::int64_t& seed) {
+  CLI::App* cmd = app.add_subcommand("walk", "Random walks over the fitness landscape and their measures (thesis chapter 7)");
+  cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter7/exp01.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--walks", walks, "number of walks (overrides the config)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--steps", steps, "points per walk (overrides the config)")->check(CLI::Range(2, 100000000));
+  cmd->add_option("--seed", seed, "seed (overrides the config)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o.out, "walk folder (default runs/<experiment>-walk-<date>-<time>)");
+  cmd->add_option("--threads", o.threads, "walks run at once (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--isotropy", o.isotropy, "compare the walks and give an isotropy verdict (thesis 7.6.3)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +59,9 @@ int main(int argc, char** argv) {
   add_evolve(app, evolve, trials, seed);
   run::PlayOptions play;
   add_play(app, play);
+  run::WalkOptions walk;
+  std::int64_t walks = 0, steps = 0, walk_seed = -1;
+  add_walk(app, walk, walks, steps, walk_seed);
 
   trainer::RulesOptions rules;
   CLI::App* rules_cmd = app.add_subcommand("rules", "Read a rule set: print it, export it, or try it");
@@ -69,6 +86,12 @@ int main(int argc, char** argv) {
       if (trials > 0) evolve.trials = static_cast<int>(trials);
       if (seed >= 0) evolve.seed = static_cast<std::uint64_t>(seed);
       return run::evolve(evolve);
+    }
+    if (app.got_subcommand("walk")) {
+      if (walks > 0) walk.walks = static_cast<int>(walks);
+      if (steps > 0) walk.steps = static_cast<int>(steps);
+      if (walk_seed >= 0) walk.seed = static_cast<std::uint64_t>(walk_seed);
+      return run::walk(walk);
     }
     if (app.got_subcommand("play")) {
       run::play(play, true);

@@ -1,3 +1,3 @@
-add_executable(test_trainer test_chromosome.cpp test_fitness_selection.cpp test_evolve.cpp)
+add_executable(test_trainer test_chromosome.cpp test_fitness_selection.cpp test_evolve.cpp test_landscape.cpp)
 target_link_libraries(test_trainer PRIVATE run GTest::gtest_main)
 gtest_discover_tests(test_trainer TEST_PREFIX trainer.)

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -132,6 +133,7 @@ class Run {
       write_atomically(checkpoint, cp.str());
       write_atomically(tdir / "generations.csv", generations_csv(evo.history()));
       progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_);
+      snapshot(tdir, t, evo);
       if (stop_after_ > 0 && generations_run_ >= stop_after_ && !evo.finished()) return false;
       if (!evo.finished()) evo.breed();
     }
@@ -145,6 +147,18 @@ class Run {
   }
 
   const Experiment& experiment() const { return e_; }
+
+  // The population's fitness ring graph (thesis 7.6.1) at the generations asked for.
+  void snapshot(const fsys::path& tdir, int t, const ga::Evolution& evo) const {
+    const int g = evo.generation() + 1;
+    if (std::find(e_.snapshots.begin(), e_.snapshots.end(), g) == e_.snapshots.end()) return;
+    std::vector<double> fitness;
+    for (const auto& i : evo.population()) fitness.push_back(i.evaluation.fitness);
+    char name[40];
+    std::snprintf(name, sizeof name, "ring-%04d.svg", g);
+    write_atomically(tdir / name, to_svg(fitness_ring(e_.name + ", " + trial_dir(t) + ", generation " + std::to_string(g),
+                                                      fitness, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t), static_cast<std::uint64_t>(g)))));
+  }
   Progress& progress() { return progress_; }
 
  private:

@@ -121,7 +121,7 @@ Experiment load_experiment(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   const ConfigNode root = ConfigNode::parse(text.str(), path);
-  root.only_keys({"base", "name", "trials", "seed", "ga", "fitness", "player", "simulator"});
+  root.only_keys({"base", "name", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots", "walk"});
   const fsys::path dir = fsys::path(path).parent_path();
   // An experiment may name a base experiment and change only some of its settings.
   Experiment e = root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
@@ -129,6 +129,17 @@ Experiment load_experiment(const std::string& path) {
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
   if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));
   if (root.has("ga")) read_ga(root["ga"], e.ga);
+  if (root.has("snapshots")) {
+    const ConfigNode s = root["snapshots"];
+    e.snapshots.clear();
+    for (std::size_t i = 0; i < s.size(); ++i) e.snapshots.push_back(static_cast<int>(s.at(i).integer_in(1, 1000000)));
+  }
+  if (root.has("walk")) {
+    const ConfigNode w = root["walk"];
+    w.only_keys({"walks", "steps"});
+    if (w.has("walks")) e.walk.walks = static_cast<int>(w["walks"].integer_in(1, 100000));
+    if (w.has("steps")) e.walk.steps = static_cast<int>(w["steps"].integer_in(2, 100000000));
+  }
   if (root.has("fitness")) {
     const ConfigNode f = root["fitness"];
     f.only_keys({"function", "games"});
@@ -180,6 +191,9 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   y << "  unseen: " << (p.engine.unseen == brain::Unseen::Zero ? "zero" : "complement") << "\n";
   y << "  ties: " << (p.engine.ties == brain::TieBreak::FirstRule ? "first_rule" : "last_rule") << "\n";
   y << "simulator: " << simulator_file << "\n";
+  y << "snapshots: [";
+  for (std::size_t i = 0; i < e.snapshots.size(); ++i) y << (i ? ", " : "") << e.snapshots[i];
+  y << "]\nwalk:\n  walks: " << e.walk.walks << "\n  steps: " << e.walk.steps << "\n";
   return y.str();
 }
 

@@ -8,6 +8,7 @@
 #include "brain/skillset.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "ga/evolution.hpp"
+#include "landscape/walk.hpp"
 
 namespace run {
 
@@ -18,6 +19,8 @@ struct Experiment {
   ga::GaConfig ga;
   brain::SkillSet skills = brain::SkillSet::chapter4();
   evaluation::SimpleSoccerSetup setup;  // simulator, player, fitness function, games
+  std::vector<int> snapshots;           // generations whose population fitness ring is drawn
+  landscape::WalkSettings walk;         // trainer walk: walks, steps (the seed is `seed`)
   std::string membership_text;          // the YAML the membership functions came from
   std::string simulator_text;           // the YAML the simulator configuration came from
 };

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <sstream>
 
 namespace run {
@@ -62,8 +63,13 @@ std::string to_svg(const Chart& c) {
       x_max = any ? std::max(x_max, x) : x;
       any = true;
     }
+  if (c.fixed_x) {
+    x_min = c.x_min;
+    x_max = c.x_max;
+  }
   if (x_max <= x_min) x_max = x_min + 1;
-  const double pw = kWidth - kLeft - kRight, ph = kHeight - kTop - kBottom;
+  const double ph = kHeight - kTop - kBottom;
+  const double pw = c.square ? ph : kWidth - kLeft - kRight;
   auto px = [&](double x) { return kLeft + (x - x_min) / (x_max - x_min) * pw; };
   auto py = [&](double y) { return kTop + (1 - (std::clamp(y, c.y_min, c.y_max) - c.y_min) / (c.y_max - c.y_min)) * ph; };
 
@@ -85,9 +91,16 @@ std::string to_svg(const Chart& c) {
   int legend = 0;
   for (const Series& s : c.series) {
     if (s.points.empty()) continue;
-    o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"" << s.width << "\" points=\"";
-    for (const auto& [x, y] : s.points) o << fmt(px(x)) << ',' << fmt(py(y)) << ' ';
-    o << "\"/>\n";
+    if (s.dots) {
+      o << "<g fill=\"" << s.colour << "\">";
+      for (const auto& [x, y] : s.points)
+        o << "<circle cx=\"" << fmt(px(x)) << "\" cy=\"" << fmt(py(y)) << "\" r=\"" << s.width << "\"/>";
+      o << "</g>\n";
+    } else {
+      o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"" << s.width << "\" points=\"";
+      for (const auto& [x, y] : s.points) o << fmt(px(x)) << ',' << fmt(py(y)) << ' ';
+      o << "\"/>\n";
+    }
     if (s.name.empty()) continue;
     const double ly = kTop + 10 + 18 * legend++;
     o << "<line x1=\"" << kLeft + pw + 12 << "\" x2=\"" << kLeft + pw + 32 << "\" y1=\"" << ly << "\" y2=\"" << ly
@@ -96,6 +109,21 @@ std::string to_svg(const Chart& c) {
   }
   o << "</svg>\n";
   return o.str();
+}
+
+Chart fitness_ring(const std::string& title, const std::vector<double>& fitness, unsigned long long seed) {
+  std::mt19937_64 rng(seed);
+  Series dots{"", {}, "#1f77b4", 1.2, true};
+  for (double f : fitness) {
+    const double t = 2 * 3.14159265358979323846 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    dots.points.emplace_back(f * std::sin(t), f * std::cos(t));
+  }
+  Chart c{title, "f sin(theta)", "f cos(theta)", -1, 1, {std::move(dots)}};
+  c.fixed_x = true;
+  c.x_min = -1;
+  c.x_max = 1;
+  c.square = true;
+  return c;
 }
 
 }  // namespace run

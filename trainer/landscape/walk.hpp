@@ -1,0 +1,39 @@
+// The random walk of thesis 7.5, driven by the GA's own operators and probabilities: from a
+// random rule set, each step mutates the current point with the mutation probability, draws
+// another random rule set, crosses the two over with the crossover probability and steps to
+// the first child (head of the current point, tail of the random one; without crossover, to
+// the mutated point itself). Every point visited is played once.
+//
+// Common random numbers: all points of one walk are played from the same start (one game
+// seed per walk), so a fitness difference between neighbours comes from the rule sets, not
+// from the noise of random starts, which would read as ruggedness.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "evaluation/simplesoccer_evaluator.hpp"
+#include "ga/evolution.hpp"
+
+namespace landscape {
+
+struct Step {
+  double fitness = 1;
+  int goals = 0;
+  int kicks = 0;
+};
+
+using WalkRecord = std::vector<Step>;
+
+struct WalkSettings {
+  int walks = 5;
+  int steps = 100000;  // points visited per walk, the random start included
+  std::uint64_t seed = 1;
+};
+
+// Runs the walks, `threads` at a time (0: every core); walk w depends on (seed, w) only.
+std::vector<WalkRecord> random_walks(const ga::GaConfig& ga, const brain::SkillSet& skills,
+                                     const evaluation::SimpleSoccerSetup& setup,
+                                     const WalkSettings& settings, int threads);
+
+}  // namespace landscape

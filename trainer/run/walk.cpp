@@ -1,0 +1,250 @@
+#include "run/walk.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "landscape/measures.hpp"
+#include "run/experiment.hpp"
+#include "run/files.hpp"
+#include "run/plot.hpp"
+
+namespace run {
+namespace {
+
+namespace fsys = std::filesystem;
+
+constexpr int kMaxLag = 100;
+
+std::string num(double v, int digits = 5) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+// What a walk's points did: no ball movement, ball movement without a goal, 1..5, >5 goals.
+std::array<double, 8> distribution(const landscape::WalkRecord& w) {
+  std::array<double, 8> d{};
+  for (const landscape::Step& s : w) {
+    if (s.goals > 0) ++d[static_cast<std::size_t>(std::min(s.goals, 6) + 1)];
+    else ++d[s.kicks > 0 ? 1 : 0];
+  }
+  return d;
+}
+
+// 0, 0.1, ... below eps*, then eps* itself (where the walk becomes flat).
+std::vector<double> epsilons(double eps_star) {
+  std::vector<double> e;
+  for (int i = 0; i * 0.1 < eps_star - 1e-12; ++i) e.push_back(i * 0.1);
+  e.push_back(eps_star);
+  return e;
+}
+
+struct WalkMeasures {
+  double mean = 0, variance = 0, r1 = 0, eps_star = 0, h0 = 0, m0 = 0, neutral = 0;
+  int cl = 0;
+};
+
+WalkMeasures measure(const landscape::Series& s) {
+  const std::vector<landscape::Series> one{s};
+  WalkMeasures m;
+  m.mean = landscape::mean(one);
+  m.variance = landscape::variance(one);
+  const auto r = landscape::autocorrelation(one, kMaxLag);
+  m.r1 = r.empty() ? 0 : r[0];
+  m.cl = landscape::correlation_length(r, s.size());
+  m.eps_star = landscape::information_stability(s);
+  m.h0 = landscape::information_content(s, 0);
+  m.m0 = landscape::partial_information_content(s, 0);
+  m.neutral = landscape::neutral_share(s);
+  return m;
+}
+
+// Each walk's r(1) is compared with the pooled r(1). Its standard error comes from the walk
+// itself, by batch means: the walk is cut into 10 blocks and the spread of their r(1) values
+// estimates it, which accounts for the correlation along the walk (1/sqrt(N) would not). A walk
+// more than 3 standard errors from the pooled value makes the landscape look anisotropic from
+// where that walk started.
+double batch_standard_error(const landscape::Series& walk) {
+  constexpr std::size_t kBlocks = 10;
+  const std::size_t len = walk.size() / kBlocks;
+  if (len < 3) return 0;
+  std::vector<double> r1;
+  for (std::size_t b = 0; b < kBlocks; ++b) {
+    const landscape::Series block(walk.begin() + static_cast<long>(b * len), walk.begin() + static_cast<long>((b + 1) * len));
+    r1.push_back(landscape::autocorrelation({block}, 1)[0]);
+  }
+  double m = 0, v = 0;
+  for (double x : r1) m += x / kBlocks;
+  for (double x : r1) v += (x - m) * (x - m) / (kBlocks - 1);
+  return std::sqrt(v / kBlocks);
+}
+
+std::string isotropy(const std::vector<landscape::Series>& series, const std::vector<WalkMeasures>& per_walk, double pooled_r1) {
+  std::ostringstream s;
+  s << "\n## Isotropy (thesis 7.6.3)\n\nThe walks start at different random points. Each walk's r(1) against the pooled r(1), "
+       "in standard errors estimated from 10 blocks of the walk:\n\n| walk | r(1) | standard error | difference |\n|---|---|---|---|\n";
+  double worst = 0;
+  for (std::size_t w = 0; w < series.size(); ++w) {
+    const double se = batch_standard_error(series[w]);
+    const double z = se > 0 ? std::abs(per_walk[w].r1 - pooled_r1) / se : 0;
+    worst = std::max(worst, z);
+    s << "| " << w + 1 << " | " << num(per_walk[w].r1) << " | " << num(se, 3) << " | " << num(z, 3) << " |\n";
+  }
+  s << "\n**Verdict:** "
+    << (worst < 3 ? "consistent with statistical isotropy: every walk is within 3 standard errors of the pooled r(1)."
+                  : "not consistent with statistical isotropy: a walk differs from the pooled r(1) by 3 standard errors or more.")
+    << "\n";
+  return s.str();
+}
+
+void write_plots(const fsys::path& dir, const std::string& name, const std::vector<double>& r, std::size_t n,
+                 const std::vector<landscape::Series>& series, double eps_star) {
+  Chart corr{"Autocorrelation (" + name + ")", "lag k", "r(k)", -0.1, 1, {}};
+  Series rk{"r(k)", {}, colour(0), 2};
+  for (std::size_t k = 0; k < r.size(); ++k) rk.points.emplace_back(static_cast<double>(k + 1), r[k]);
+  const double b = landscape::correlation_bound(n);
+  corr.series = {rk, {"+2/sqrt(N)", {{1, b}, {static_cast<double>(r.size()), b}}, "#d62728", 1},
+                 {"-2/sqrt(N)", {{1, -b}, {static_cast<double>(r.size()), -b}}, "#d62728", 1}};
+  write_atomically(dir / "correlogram.svg", to_svg(corr));
+
+  Chart info{"Information content (" + name + ")", "epsilon", "H, M", 0, 0.5, {}};
+  Series h{"H(eps)", {}, colour(0), 2}, m{"M(eps)", {}, colour(1), 2};
+  for (int i = 0; i <= 100; ++i) {
+    const double eps = eps_star * i / 100.0;
+    double sh = 0, sm = 0;
+    for (const auto& s : series) {
+      sh += landscape::information_content(s, eps);
+      sm += landscape::partial_information_content(s, eps);
+    }
+    h.points.emplace_back(eps, sh / static_cast<double>(series.size()));
+    m.points.emplace_back(eps, sm / static_cast<double>(series.size()));
+  }
+  double top = 0.01;
+  for (const auto& p : h.points) top = std::max(top, p.second);
+  info.y_max = top * 1.1;
+  info.series = {h, m};
+  write_atomically(dir / "information.svg", to_svg(info));
+
+  std::vector<double> all;
+  for (const auto& s : series) all.insert(all.end(), s.begin(), s.end());
+  std::sort(all.begin(), all.end());
+  Chart cum{"Cumulative fitness distribution (" + name + ")", "fitness", "share of points at or below", 0, 1, {}};
+  cum.fixed_x = true;
+  Series c{"", {}, colour(0), 2};
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (i + 1 == all.size() || all[i + 1] != all[i])
+      c.points.emplace_back(all[i], static_cast<double>(i + 1) / static_cast<double>(all.size()));
+  cum.series = {c};
+  write_atomically(dir / "cumulative.svg", to_svg(cum));
+
+  // A ring of at most 20,000 points, spread over the walks.
+  std::vector<double> sample;
+  const std::size_t stride = std::max<std::size_t>(1, all.size() / 20000);
+  for (const auto& s : series)
+    for (std::size_t i = 0; i < s.size(); i += stride) sample.push_back(s[i]);
+  write_atomically(dir / "ring.svg", to_svg(fitness_ring("Fitness of the points visited (" + name + ")", sample, 1)));
+}
+
+fsys::path default_out(const std::string& name) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return fsys::path("runs") / (name + "-walk-" + stamp);
+}
+
+}  // namespace
+
+int walk(const WalkOptions& o) {
+  Experiment e = load_experiment(o.config);
+  if (o.walks) e.walk.walks = *o.walks;
+  if (o.steps) e.walk.steps = *o.steps;
+  if (o.seed) e.seed = *o.seed;
+  e.walk.seed = e.seed;
+  const fsys::path dir = o.out.empty() ? default_out(e.name) : fsys::path(o.out);
+  if (fsys::exists(dir / "summary.md")) throw std::runtime_error(dir.string() + ": already holds a walk");
+  fsys::create_directories(dir);
+  write_atomically(dir / "membership.yaml", e.membership_text);
+  write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
+  write_atomically(dir / "config.yaml", to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
+
+  const auto start = std::chrono::steady_clock::now();
+  const auto records = landscape::random_walks(e.ga, e.skills, e.setup, e.walk, o.threads);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::vector<landscape::Series> series;
+  std::array<double, 8> dist{};
+  for (std::size_t w = 0; w < records.size(); ++w) {
+    landscape::Series s;
+    std::string csv = "step,fitness,goals,kicks\n";
+    for (std::size_t i = 0; i < records[w].size(); ++i) {
+      s.push_back(records[w][i].fitness);
+      csv += std::to_string(i) + "," + num(records[w][i].fitness, 10) + "," + std::to_string(records[w][i].goals) + "," +
+             std::to_string(records[w][i].kicks) + "\n";
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "walk-%02zu.csv", w + 1);
+    write_atomically(dir / name, csv);
+    const auto d = distribution(records[w]);
+    for (std::size_t k = 0; k < d.size(); ++k) dist[k] += d[k] / static_cast<double>(records.size());
+    series.push_back(std::move(s));
+  }
+  const std::size_t n = series.front().size();
+  const auto r = landscape::autocorrelation(series, kMaxLag);
+  std::vector<WalkMeasures> per_walk;
+  WalkMeasures avg;
+  for (const auto& s : series) {
+    per_walk.push_back(measure(s));
+    avg.eps_star += per_walk.back().eps_star / static_cast<double>(series.size());
+    avg.neutral += per_walk.back().neutral / static_cast<double>(series.size());
+  }
+
+  std::ostringstream md, csv;
+  md << "# Landscape walk: " << e.name << "\n\n" << records.size() << " walks of " << n << " points, seed " << e.seed
+     << ", " << num(seconds, 3) << " s.\nAutocorrelation is pooled over the walks around one grand mean; H, M and eps* are "
+     << "means over the walks; neutral means a fitness difference of at most eps.\n\n";
+  md << "| measure | value |\n|---|---|\n";
+  md << "| mean fitness | " << num(landscape::mean(series)) << " |\n| fitness variance | " << num(landscape::variance(series))
+     << " |\n| r(1) | " << num(r[0]) << " |\n| correlation length | " << landscape::correlation_length(r, n)
+     << " |\n| 2/sqrt(N) | " << num(landscape::correlation_bound(n)) << " |\n| eps* | " << num(avg.eps_star)
+     << " |\n| neutral steps (eps = 0) | " << num(100 * avg.neutral, 4) << "% |\n\n";
+  static const char* bins[] = {"no ball movement", "ball movement", "1 goal", "2 goals", "3 goals", "4 goals", "5 goals", "more than 5 goals"};
+  md << "Points per walk (mean over walks):\n\n| outcome | points |\n|---|---|\n";
+  for (std::size_t k = 0; k < dist.size(); ++k) md << "| " << bins[k] << " | " << num(dist[k], 7) << " |\n";
+  md << "\n| eps | H(eps) | M(eps) |\n|---|---|---|\n";
+  csv << "measure,eps,value\n";
+  for (double eps : epsilons(avg.eps_star)) {
+    double h = 0, m = 0;
+    for (const auto& s : series) {
+      h += landscape::information_content(s, eps) / static_cast<double>(series.size());
+      m += landscape::partial_information_content(s, eps) / static_cast<double>(series.size());
+    }
+    md << "| " << num(eps, 4) << " | " << num(h) << " | " << num(m) << " |\n";
+    csv << "H," << num(eps, 6) << "," << num(h, 8) << "\nM," << num(eps, 6) << "," << num(m, 8) << "\n";
+  }
+  md << "\nPer walk:\n\n| walk | mean | variance | r(1) | CL | eps* | H(0) | M(0) | neutral |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t w = 0; w < per_walk.size(); ++w) {
+    const WalkMeasures& m = per_walk[w];
+    md << "| " << w + 1 << " | " << num(m.mean) << " | " << num(m.variance) << " | " << num(m.r1) << " | " << m.cl << " | "
+       << num(m.eps_star) << " | " << num(m.h0) << " | " << num(m.m0) << " | " << num(100 * m.neutral, 4) << "% |\n";
+  }
+  if (o.isotropy) md << isotropy(series, per_walk, r[0]);
+  csv << "mean,," << num(landscape::mean(series), 10) << "\nvariance,," << num(landscape::variance(series), 10)
+      << "\nr1,," << num(r[0], 10) << "\ncorrelation_length,," << landscape::correlation_length(r, n) << "\neps_star,,"
+      << num(avg.eps_star, 10) << "\nneutral_share,," << num(avg.neutral, 10) << "\n";
+  for (std::size_t k = 0; k < r.size(); ++k) csv << "r," << k + 1 << "," << num(r[k], 10) << "\n";
+  for (std::size_t k = 0; k < dist.size(); ++k) csv << "points," << bins[k] << "," << num(dist[k], 10) << "\n";
+  write_atomically(dir / "summary.md", md.str());
+  write_atomically(dir / "measures.csv", csv.str());
+  write_plots(dir, e.name, r, n, series, avg.eps_star);
+  std::fprintf(stderr, "%s", md.str().c_str());
+  std::fprintf(stderr, "walk folder: %s\n", dir.string().c_str());
+  return 0;
+}
+
+}  // namespace run
