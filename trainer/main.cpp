@@ -6,11 +6,25 @@
 #include "rules_command.hpp"
 #include "run/evolve.hpp"
 #include "run/play.hpp"
+#include "run/series.hpp"
 #include "run/walk.hpp"
 
 namespace {
 
-void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed) {
+void add_series(CLI::App& app, run::SeriesOptions& o, std::int64_t& trials, std::int64_t& generations) {
+  CLI::App* cmd = app.add_subcommand("series", "Run a series of experiments and write the thesis's summary tables");
+  cmd->add_option("--config", o.config, "series YAML, e.g. trainer/configs/chapter6/table16.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--trials", trials, "trials per experiment (overrides the experiments)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--generations", generations, "generations per trial (overrides the experiments)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--out", o.out, "series folder (default runs/<series>); an existing one is resumed");
+  cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
+}
+
+void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed,
+                std::int64_t& generations) {
   CLI::App* cmd = app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer (thesis chapter 4)");
   auto* config = cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter4/table5.yaml")
                      ->check(CLI::ExistingFile);
@@ -19,6 +33,7 @@ void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std:
   config->excludes(resume);
   cmd->add_option("--trials", trials, "number of independent runs (overrides the config)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", seed, "seed of the whole run (overrides the config)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--generations", generations, "generations per trial (overrides the config)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--out", o.out, "run folder (default runs/<experiment>-<date>-<time>)");
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--stop-after", o.stop_after, "stop after this many generations, as if killed (for tests)")
@@ -55,8 +70,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   run::EvolveOptions evolve;
-  std::int64_t trials = 0, seed = -1;
-  add_evolve(app, evolve, trials, seed);
+  std::int64_t trials = 0, seed = -1, generations = 0;
+  add_evolve(app, evolve, trials, seed, generations);
+  run::SeriesOptions series;
+  std::int64_t series_trials = 0, series_generations = 0;
+  add_series(app, series, series_trials, series_generations);
   run::PlayOptions play;
   add_play(app, play);
   run::WalkOptions walk;
@@ -85,7 +103,13 @@ int main(int argc, char** argv) {
       }
       if (trials > 0) evolve.trials = static_cast<int>(trials);
       if (seed >= 0) evolve.seed = static_cast<std::uint64_t>(seed);
+      if (generations > 0) evolve.generations = static_cast<int>(generations);
       return run::evolve(evolve);
+    }
+    if (app.got_subcommand("series")) {
+      if (series_trials > 0) series.trials = static_cast<int>(series_trials);
+      if (series_generations > 0) series.generations = static_cast<int>(series_generations);
+      return run::series(series);
     }
     if (app.got_subcommand("walk")) {
       if (walks > 0) walk.walks = static_cast<int>(walks);

@@ -101,7 +101,7 @@ GenerationStats Evolution::measure() const {
     fitness += i.evaluation.fitness;
     s.best_fitness = std::min(s.best_fitness, i.evaluation.fitness);
     const int goals = static_cast<int>(i.evaluation.goals + 0.5);
-    ++s.goal_histogram[static_cast<std::size_t>(std::clamp(goals, 0, 5))];
+    if (i.evaluation.valid) ++s.goal_histogram[static_cast<std::size_t>(std::clamp(goals, 0, 9))];
     length += static_cast<double>(i.chromosome.size());
     const Shape sh = shape(i.chromosome);
     rules += sh.rules;
@@ -123,7 +123,7 @@ GenerationStats Evolution::measure() const {
 
 namespace {
 
-constexpr const char* kMagic = "fuzzy-soccer-checkpoint 1";
+constexpr const char* kMagic = "fuzzy-soccer-checkpoint 2";
 
 std::string num(double v) {
   char buf[32];

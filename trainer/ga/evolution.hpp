@@ -30,7 +30,7 @@ struct GenerationStats {
   int generation = 0;
   double average_fitness = 0;
   double best_fitness = 1;
-  std::array<int, 6> goal_histogram{};  // players scoring 0, 1, 2, 3, 4, >4 goals
+  std::array<int, 10> goal_histogram{};  // valid rule sets scoring 0, 1, ..., 8, >8 goals (Table 15)
   double average_length = 0;
   double average_rules = 0;
   double average_valid_rules = 0;

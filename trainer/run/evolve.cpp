@@ -36,8 +36,9 @@ std::string num(double v, int digits = 6) {
 }
 
 std::string csv_header() {
-  return "generation,average_fitness,best_fitness,goals_0,goals_1,goals_2,goals_3,goals_4,goals_more,"
-         "average_length,average_rules,average_valid_rules,premise_pool,consequent_pool,invalid\n";
+  return "generation,average_fitness,best_fitness,goals_0,goals_1,goals_2,goals_3,goals_4,goals_5,goals_6,"
+         "goals_7,goals_8,goals_more_than_8,average_length,average_rules,average_valid_rules,premise_pool,"
+         "consequent_pool,invalid\n";
 }
 
 std::string csv_row(const ga::GenerationStats& s) {
@@ -203,7 +204,10 @@ void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<T
       b.points.emplace_back(h.generation, h.best_fitness);
       for (std::size_t k = 0; k < 5; ++k) {
         if (bins[k].size() <= static_cast<std::size_t>(h.generation)) bins[k].resize(static_cast<std::size_t>(h.generation) + 1, {h.generation, 0});
-        bins[k][static_cast<std::size_t>(h.generation)].second += h.goal_histogram[k + 1];
+        int players = h.goal_histogram[k + 1];
+        if (k == 4)  // the last bin of the plot is "more than 4"
+          for (std::size_t more = 6; more < h.goal_histogram.size(); ++more) players += h.goal_histogram[more];
+        bins[k][static_cast<std::size_t>(h.generation)].second += players;
       }
     }
     average.series.push_back(std::move(a));
@@ -250,6 +254,7 @@ int evolve(const EvolveOptions& o) {
   } else {
     e = load_experiment(o.config);
     if (o.trials) e.trials = *o.trials;
+    if (o.generations) e.ga.generations = *o.generations;
     if (o.seed) e.seed = *o.seed;
     dir = o.out.empty() ? default_out(e.name) : fsys::path(o.out);
     if (fsys::exists(dir / "config.yaml"))

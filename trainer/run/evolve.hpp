@@ -22,6 +22,7 @@ struct EvolveOptions {
   std::string resume;            // run folder to continue
   std::string out;               // run folder; default runs/<experiment>-<time>
   std::optional<int> trials;
+  std::optional<int> generations;
   std::optional<std::uint64_t> seed;
   int threads = 0;               // 0: every core
   int stop_after = 0;            // testing aid: stop after this many generations (0: never)
