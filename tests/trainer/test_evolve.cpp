@@ -11,6 +11,7 @@
 #include "brain/rule_text.hpp"
 #include "run/evolve.hpp"
 #include "run/experiment.hpp"
+#include "run/series.hpp"
 
 namespace {
 
@@ -147,11 +148,44 @@ namespace {
 TEST(Experiments, EveryShippedConfigurationLoads) {
   int n = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(FS_SOURCE_DIR) + "/trainer/configs")) {
-    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "series") continue;
     EXPECT_NO_THROW(run::load_experiment(entry.path().string())) << entry.path();
     ++n;
   }
   EXPECT_GE(n, 20);
+}
+
+TEST_F(Evolve, ASeriesWritesTheThesisTables) {
+  std::ofstream(dir_ / "other.yaml") << "base: small.yaml\nname: other\nfitness:\n  function: goals\n";
+  std::ofstream(dir_ / "s.yaml") << "name: mine\nrows:\n  - label: Two, kinds\n    experiments: [small.yaml, other.yaml]\n";
+  run::SeriesOptions o;
+  o.config = (dir_ / "s.yaml").string();
+  o.out = (dir_ / "out").string();
+  o.trials = 1;
+  o.generations = 2;
+  EXPECT_EQ(run::series(o), 0);
+  const std::string table16 = read(dir_ / "out/mine.md");
+  EXPECT_NE(table16.find("| Two, kinds | Avg |"), std::string::npos) << table16;
+  const std::string scoring = read(dir_ / "out/mine-scoring.csv");
+  EXPECT_NE(scoring.find("\"Two, kinds\",other,"), std::string::npos) << scoring;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out/two-kinds/small/trials.csv"));
+  // The valid evaluations are the sum of the goal counts; 30 rule sets x 2 generations at most.
+  std::stringstream rows(scoring);
+  std::string line;
+  std::getline(rows, line);
+  while (std::getline(rows, line)) {
+    std::vector<long long> v;
+    std::stringstream cells(line.substr(line.rfind('"') + 2));
+    std::string cell;
+    std::getline(cells, cell, ',');  // experiment name
+    while (std::getline(cells, cell, ',')) v.push_back(std::stoll(cell));
+    long long sum = 0;
+    for (std::size_t k = 1; k < v.size(); ++k) sum += v[k];
+    EXPECT_EQ(v[0], sum);
+    EXPECT_LE(v[0], 60);
+  }
+  // A second call finds the finished runs and only rewrites the tables.
+  EXPECT_EQ(run::series(o), 0);
 }
 
 TEST(Experiments, BaseExperimentsAreOverridden) {

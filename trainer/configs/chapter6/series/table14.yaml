@@ -3,4 +3,4 @@
 name: table14
 rows:
   - label: goals-only
-    experiments: [goals/exp1.yaml, goals/exp2.yaml, goals/exp3.yaml, goals/exp4.yaml]
+    experiments: [../goals/exp1.yaml, ../goals/exp2.yaml, ../goals/exp3.yaml, ../goals/exp4.yaml]
