@@ -12,10 +12,11 @@
 // A fuzzylite-6-compatible mode instead samples the universe at `resolution` points and takes
 // the middle of the first maximal plateau, exactly as fuzzylite's MeanOfMaximum does.
 //
-// Unseen objects: a premise about an object the player cannot see is unknown, not false, and
-// evaluates to 0 whether it says IS or IS NOT (Unseen::Zero, the default), so a player that
-// sees nothing fires no rule and falls back on its default action (thesis 3.4.1). The
-// alternative reading, IS NOT of an unseen object being 1 (Unseen::Complement), is an option.
+// Unseen objects: an object the player cannot see belongs to no set, so IS gives 0 and IS NOT
+// gives 1 (Unseen::Complement, the default: the plain fuzzy reading, and the one under which
+// the thesis's chapter 6 players without a default action still moved the ball). The
+// alternative, Unseen::Zero, treats such a premise as unknown and gives 0 for IS NOT too, so a
+// player that sees nothing fires no rule and falls back on its default action.
 // "Ball is Visible" is 1 or 0 and its IS NOT the complement, always. A consequent that steers
 // TowardBall or TowardGoal cannot be carried out while that object is unseen, so its rule
 // has no support then.
@@ -52,7 +53,7 @@ struct EngineOptions {
   Mode mode = Mode::Emulation;
   Defuzzifier defuzzifier = Defuzzifier::MeanOfMaximum;
   int resolution = 100;  // samples, for FuzzyliteMeanOfMaximum only
-  Unseen unseen = Unseen::Zero;
+  Unseen unseen = Unseen::Complement;
   TieBreak ties = TieBreak::FirstRule;
 };
 

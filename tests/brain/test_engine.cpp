@@ -79,16 +79,22 @@ TEST(Engine, IsNotIsTheComplement) {
   EXPECT_DOUBLE_EQ(engine("if Ball is not Near then Dash Low").decide(ball_at(4.5)).output.support, 0.25);
 }
 
-TEST(Engine, PremisesAboutAnUnseenObjectAreZeroByDefault) {
+TEST(Engine, AnUnseenObjectBelongsToNoSet) {
   const Percept nothing;  // neither ball nor goal seen
-  EXPECT_FALSE(engine("if Ball is not Near then Dash Low").decide(nothing).fired);
-  EXPECT_FALSE(engine("if Goal is not Far or Ball is Near then Dash Low").decide(nothing).fired);
-  EngineOptions complement;
-  complement.unseen = Unseen::Complement;
-  const Decision d = engine("if Ball is not Near then Dash Low", complement).decide(nothing);
+  const Decision d = engine("if Ball is not Near then Dash Low").decide(nothing);
   ASSERT_TRUE(d.fired);
   EXPECT_DOUBLE_EQ(d.output.support, 1.0);
-  EXPECT_FALSE(engine("if Ball is Near then Dash Low", complement).decide(nothing).fired);
+  EXPECT_FALSE(engine("if Ball is Near then Dash Low").decide(nothing).fired);
+  EXPECT_DOUBLE_EQ(engine("if Goal is not Far and Ball is not At then Dash Low").decide(nothing).output.support, 1.0);
+}
+
+TEST(Engine, UnseenCanAlsoMeanUnknown) {
+  EngineOptions zero;
+  zero.unseen = Unseen::Zero;
+  const Percept nothing;
+  EXPECT_FALSE(engine("if Ball is not Near then Dash Low", zero).decide(nothing).fired);
+  EXPECT_FALSE(engine("if Goal is not Far or Ball is Near then Dash Low", zero).decide(nothing).fired);
+  EXPECT_DOUBLE_EQ(engine("if Ball is not Near then Dash Low", zero).decide(ball_at(4.5)).output.support, 0.25);
 }
 
 TEST(Engine, VisibleIsCrispAndItsNegationIsItsComplement) {

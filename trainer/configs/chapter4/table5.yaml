@@ -30,6 +30,6 @@ player:
   toward_directions: false
   default_action: hunt1        # none | hunt1 (Goto Ball) | hunt2 (Locate Ball) | hunt3 (Random Turn)
   membership: default          # default (rulesets/membership/simplesoccer.yaml) or a file
-  unseen: zero                 # a premise about an unseen object: zero, or complement (IS NOT = 1)
+  unseen: complement           # an unseen object is in no set: IS gives 0, IS NOT 1; zero: both 0
   ties: first_rule             # equal support: the earlier rule's action (first_rule) or the later
 simulator: default             # default (simplesoccer/config/default.yaml) or a file
