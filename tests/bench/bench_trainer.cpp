@@ -1,5 +1,6 @@
 // Speed of evaluation: full-length SimpleSoccer games with an evolved fuzzy player deciding
-// every tick, and the whole 20-trial Table 5 experiment (the default main job).
+// every tick, the whole 20-trial Table 5 experiment (the default main job), and one
+// 100,000-step landscape walk.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -9,6 +10,7 @@
 #include "brain/rule_text.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "run/evolve.hpp"
+#include "landscape/walk.hpp"
 #include "run/experiment.hpp"
 
 namespace {
@@ -49,6 +51,16 @@ void BM_Table5Experiment(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_Table5Experiment)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// One random walk of 100,000 points over the richest landscape of thesis Table 19 (experiment 1).
+void BM_Walk100000Steps(benchmark::State& state) {
+  const run::Experiment e = run::load_experiment(kRoot + "/trainer/configs/chapter7/exp01.yaml");
+  for (auto _ : state) {
+    const auto walks = landscape::random_walks(e.ga, e.skills, e.setup, {1, 100000, e.seed}, 1);
+    benchmark::DoNotOptimize(walks);
+  }
+}
+BENCHMARK(BM_Walk100000Steps)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 
