@@ -32,7 +32,7 @@ class Evolve : public ::testing::Test {
     fsys::remove_all(dir_);
     fsys::create_directories(dir_);
     config_ = (dir_ / "small.yaml").string();
-    std::ofstream(config_) << "name: small\ntrials: 2\nseed: 5\n"
+    std::ofstream(config_) << "name: small\ntrials: 2\nseed: 5\nsnapshots: [2]\n"
                               "ga:\n  population: 30\n  generations: 4\n  target_fitness: 0\n"
                               "player:\n  mode: emulation\n  actions: [Turn, Dash, Kick, GoToBall, DribbleTowardGoal, Dribble]\n";
   }
@@ -56,7 +56,8 @@ TEST_F(Evolve, WritesARunFolder) {
   const fsys::path run = evolve("a", 2);
   for (const char* f : {"config.yaml", "membership.yaml", "simplesoccer.yaml", "best.rules", "trials.csv",
                         "average.svg", "best.svg", "goals.svg", "trial-01/generations.csv",
-                        "trial-01/checkpoint.txt", "trial-01/best.rules", "trial-02/best.rules"})
+                        "trial-01/checkpoint.txt", "trial-01/best.rules", "trial-02/best.rules",
+                        "trial-01/ring-0002.svg"})
     EXPECT_TRUE(fsys::exists(run / f)) << f;
   const std::string csv = read(run / "trial-02/generations.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header and four generations
@@ -67,6 +68,11 @@ TEST_F(Evolve, WritesARunFolder) {
   EXPECT_EQ(e.trials, 2);
   EXPECT_FALSE(e.skills.allows(brain::Action::RunTowardGoal));
   EXPECT_NE(read(run / "average.svg").find("<polyline"), std::string::npos);
+  // The ring graph shows every rule set of the population (30) at generation 2.
+  const std::string ring = read(run / "trial-01/ring-0002.svg");
+  std::size_t dots = 0;
+  for (std::size_t at = ring.find("<circle"); at != std::string::npos; at = ring.find("<circle", at + 1)) ++dots;
+  EXPECT_EQ(dots, 30u);
 }
 
 TEST_F(Evolve, ResultsDoNotDependOnTheThreadCount) {
