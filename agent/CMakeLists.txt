@@ -16,3 +16,24 @@ fs_embed_text(brain membership_robocup ${PROJECT_SOURCE_DIR}/rulesets/membership
 add_library(skills skills/player.cpp)
 target_include_directories(skills PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(skills PUBLIC brain)
+
+# rcss: the rcssserver client: s-expression reader, message decoders, command encoders, world
+# model and localisation (Eigen), the player session and the UDP connection (Boost.Asio).
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(rcss_protocol rcss/sexp.cpp rcss/landmarks.cpp rcss/messages.cpp rcss/commands.cpp)
+target_include_directories(rcss_protocol PUBLIC ${PROJECT_SOURCE_DIR}/agent)
+add_library(rcss rcss/localise.cpp rcss/world.cpp rcss/session.cpp rcss/connection.cpp rcss/client.cpp)
+target_link_libraries(rcss PUBLIC rcss_protocol skills Boost::headers Eigen3::Eigen spdlog::spdlog Threads::Threads)
+
+add_executable(agent agent_main.cpp)
+target_link_libraries(agent PRIVATE rcss CLI11::CLI11)
+
+# The libFuzzer target for the reader and decoders: needs clang (CXX=clang++), never built by default.
+option(FS_FUZZ "Build the libFuzzer target fuzz_rcss (clang only)" OFF)
+if(FS_FUZZ)
+  add_executable(fuzz_rcss rcss/fuzz/fuzz_decode.cpp rcss/sexp.cpp rcss/landmarks.cpp rcss/messages.cpp)
+  target_include_directories(fuzz_rcss PRIVATE ${PROJECT_SOURCE_DIR}/agent)
+  target_compile_options(fuzz_rcss PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(fuzz_rcss PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()

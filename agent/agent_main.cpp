@@ -1,0 +1,65 @@
+// The `agent` command: one fuzzy rule-based player on an rcssserver.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "brain/engine.hpp"
+#include "brain/rule_text.hpp"
+#include "rcss/client.hpp"
+#include "rcss/commands.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Play a fuzzy rule set as one player on an rcssserver"};
+  rcss::ClientOptions client;
+  rcss::SessionConfig session;
+  std::string ruleset, level = "info";
+  double timeout = 3;
+  app.add_option("--host", client.host, "server host")->capture_default_str();
+  app.add_option("--port", client.port, "server player port")->capture_default_str();
+  app.add_option("--team", session.team, "team name (1-15 of + - . / 0-9 : A-Z _ a-z ...)")->required();
+  app.add_option("--ruleset", ruleset, "rule set file")->required()->check(CLI::ExistingFile);
+  app.add_option("--version", session.version, "protocol version")->check(CLI::Range(7, 19))->capture_default_str();
+  app.add_flag("--goalie", session.goalie, "join as the team's goalie");
+  app.add_option("--log-level", level, "trace | debug | info | warn | error | off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+  app.add_option("--seed", session.seed, "seed of the random hunt turns")->capture_default_str();
+  app.add_option("--reconnect", session.reconnect_unum, "rejoin as this uniform number")->check(CLI::Range(1, 11));
+  app.add_flag("--gaussian-see", session.gaussian_see, "ask a v19 server for gaussian see noise");
+  app.add_flag("--directional", session.directional, "dash and kick in the skill's direction (not thesis)");
+  app.add_option("--timeout", timeout, "seconds without an answer before giving up")->check(CLI::Range(0.1, 600.0))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_level(spdlog::level::from_str(level));
+  if (!rcss::valid_team_name(session.team)) {
+    std::cerr << "agent: error: team name '" << session.team << "' is not accepted by rcssserver\n";
+    return 2;
+  }
+  client.init_timeout = client.silence_timeout = std::chrono::milliseconds(static_cast<long>(timeout * 1000));
+  try {
+    const brain::RuleSet rules = brain::load_rules(ruleset);
+    const brain::Engine engine(rules, brain::default_membership(brain::Environment::RoboCup));
+    rcss::Session player(engine, session);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const rcss::ClientResult r = rcss::run_client(player, client, g_stop);
+    const int code = rcss::exit_code(r.outcome);
+    if (code == 0) spdlog::info("{} ({} cycles, {} commands)", r.message, player.stats().cycles, player.stats().body_commands);
+    else std::cerr << "agent: error: " << r.message << "\n";
+    return code;
+  } catch (const std::exception& e) {
+    std::cerr << "agent: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,48 @@
+// Encoders for the commands a player (and the offline trainer) sends to rcssserver. Numbers
+// are written with at most two decimals and no trailing zeros ("(dash 100)", "(turn 31.5)").
+// Every encoder returns the command text without the NUL that Connection adds on sending.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace rcss {
+
+// rcssserver 19 crashes on a datagram of 8192 bytes or more (fixtures README): with the NUL,
+// no command may be longer than this.
+inline constexpr std::size_t kMaxCommand = 8190;
+
+std::string format_number(double v);
+
+// Player commands.
+std::string init_command(std::string_view team, int version, bool goalie);
+std::string reconnect_command(std::string_view team, int unum);
+std::string bye_command();
+std::string turn_command(double moment);
+std::string dash_command(double power);
+std::string dash_command(double power, double direction);  // v13+ servers
+std::string kick_command(double power, double direction);
+std::string move_command(double x, double y);
+std::string turn_neck_command(double angle);
+std::string change_view_command(std::string_view width);  // narrow | normal | wide
+std::string catch_command(double direction);
+std::string say_command(std::string_view message);
+std::string done_command();
+std::string synch_see_command();
+std::string gaussian_see_command();
+
+// Offline trainer commands.
+std::string trainer_init_command(int version);
+std::string eye_command(bool on);
+std::string ear_command(bool on);
+std::string trainer_move_ball(double x, double y);
+std::string trainer_move_player(std::string_view team, int unum, double x, double y, double body);
+std::string change_mode_command(std::string_view mode);
+std::string start_command();
+std::string look_command();
+
+// Whether the server accepts a team name: 1..15 characters in '+'..'_' or 'a'..'z'.
+bool valid_team_name(std::string_view team);
+
+}  // namespace rcss

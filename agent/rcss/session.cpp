@@ -1,0 +1,162 @@
+#include "rcss/session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "rcss/commands.hpp"
+
+namespace rcss {
+
+// The skills' body on rcssserver: records the one primitive of this cycle as a command.
+class Session::Body : public skills::Body {
+ public:
+  Body(bool directional, double inertia, double speed)
+      : directional_(directional), inertia_(inertia), speed_(speed) {}
+  bool directional() const override { return directional_; }
+  void turn(double d) override {
+    // The server turns by moment / (1 + inertia * speed): ask for what makes `d` happen.
+    moment_ = std::clamp(d * (1 + inertia_ * speed_), -180.0, 180.0);
+    set(turn_command(moment_));
+  }
+  void dash(double d, double p) override {
+    p = std::clamp(p, -100.0, 100.0);
+    set(directional_ && d != 0 ? dash_command(p, d) : dash_command(p));
+  }
+  void kick(double d, double p) override { set(kick_command(std::clamp(p, 0.0, 100.0), directional_ ? d : 0.0)); }
+  const std::optional<std::string>& command() const { return command_; }
+  double moment() const { return moment_; }
+
+ private:
+  void set(std::string c) {
+    if (!command_) command_ = std::move(c);  // one body command per cycle
+  }
+  bool directional_;
+  double inertia_, speed_, moment_ = 0;
+  std::optional<std::string> command_;
+};
+
+Session::Session(const brain::Engine& engine, SessionConfig config)
+    : config_(std::move(config)), player_(engine, config_.default_action, config_.seed), world_(config_.world) {}
+
+std::string Session::hello() const {
+  if (config_.reconnect_unum > 0) return reconnect_command(config_.team, config_.reconnect_unum);
+  return init_command(config_.team, config_.version, config_.goalie);
+}
+
+void Session::note_once(std::string_view what, std::string_view detail) {
+  std::string key(what);
+  key += ':';
+  key += detail.substr(0, 40);
+  if (noted_.size() < 256 && noted_.insert(key).second) spdlog::warn("rcssserver {}: {}", what, detail);
+}
+
+void Session::handle(std::string_view datagram, std::vector<std::string>& out) {
+  out.clear();
+  const Message& m = decoder_.decode(datagram);
+  on_message(m, out);
+}
+
+void Session::on_message(const Message& m, std::vector<std::string>& out) {
+  using K = Message::Kind;
+  switch (m.kind) {
+    case K::Malformed:
+      ++stats_.ignored;
+      note_once("malformed message skipped", m.reason);
+      return;
+    case K::Unknown:
+      ++stats_.ignored;
+      note_once("unknown message skipped", m.head);
+      return;
+    case K::Error:
+      ++stats_.errors;
+      if (!connected_) refused_ = std::string(m.text);
+      note_once("error", m.text);
+      return;
+    case K::Warning: note_once("warning", m.text); return;
+    case K::Init:
+    case K::Reconnect:
+      if (m.side == Side::None) return;
+      connected_ = true;
+      world_.apply(m);
+      spdlog::info("joined as {} {} on side {} in {}", config_.team, m.unum, m.side == Side::Left ? 'l' : 'r',
+                   m.mode.text);
+      if (config_.gaussian_see && config_.version >= 19) out.push_back(gaussian_see_command());
+      return;
+    case K::ServerParam:
+      for (const Param& p : m.params)
+        if (p.name == "synch_mode" && p.numeric) synch_ = p.value != 0 ? 1 : 0;
+      break;
+    case K::Ok:
+      if (m.text == "gaussian_see") world_.set_noise(SeeNoise::Gaussian);
+      return;
+    case K::Think:
+      synch_ = 1;
+      think_since_body_ = true;
+      decide(out);
+      out.push_back(done_command());
+      return;
+    case K::Hear:
+      if (m.hear.sender == Hear::Sender::Referee) {
+        spdlog::info("cycle {}: referee {}", m.hear.time, m.hear.referee.text);
+        if (m.hear.referee.mode == PlayMode::TimeOver) {
+          finished_ = true;
+          out.push_back(goodbye());
+        }
+      }
+      break;
+    default: break;
+  }
+  world_.apply(m);
+  if (m.kind == K::SenseBody) on_sense_body(out);
+}
+
+void Session::on_sense_body(std::vector<std::string>& out) {
+  ++stats_.cycles;
+  decided_this_step_ = false;
+  // Without a named synch_mode (v7), a second sense_body with no think between means real time.
+  if (synch_ == -1 && stats_.cycles > 1 && !think_since_body_) synch_ = 0;
+  think_since_body_ = false;
+  if (synch_ == 0) decide(out);
+}
+
+void Session::decide(std::vector<std::string>& out) {
+  if (decided_this_step_ || !connected_ || finished_) return;
+  decided_this_step_ = true;
+  const RefereeCall mode = world_.play_mode();
+  if (mode.text != mode_text_) {
+    mode_text_ = std::string(mode.text);
+    moved_in_mode_ = false;
+  }
+  if (mode.mode == PlayMode::TimeOver) return;
+  if (mode.mode == PlayMode::BeforeKickOff || mode.mode == PlayMode::Goal) {
+    if (!moved_in_mode_) {  // the referee allows moves only now
+      out.push_back(move_command(config_.start_x, config_.start_y));
+      world_.sent_move(config_.start_x, config_.start_y);
+      moved_in_mode_ = true;
+      ++stats_.body_commands;
+    }
+    return;
+  }
+  const skills::Senses senses = world_.senses();
+  Body body(config_.directional, world_.physics().inertia_moment, world_.speed());
+  player_.act(senses, body);
+  ++stats_.decisions;
+  if (body.command()) {
+    out.push_back(*body.command());
+    if (body.command()->starts_with("(turn")) world_.sent_turn(body.moment());
+    ++stats_.body_commands;
+  }
+  if (spdlog::should_log(spdlog::level::debug)) {
+    const brain::Percept& p = senses.percept;
+    const Estimate& e = world_.pose();
+    spdlog::debug("cycle {}: pose ({:.2f},{:.2f},{:.1f}) ball {} {:.1f}/{:.0f} goal {} {:.1f}/{:.0f} {} -> {}",
+                  world_.time(), e.x, e.y, e.body, p.ball_visible ? "seen" : "unseen", p.ball_distance,
+                  p.ball_direction, p.goal_visible ? "known" : "unknown", p.goal_distance, p.goal_direction,
+                  player_.last().decision.fired ? brain::word(player_.last().decision.output.action) : "default",
+                  body.command().value_or("nothing"));
+  }
+}
+
+}  // namespace rcss

@@ -1,0 +1,78 @@
+// The player's protocol logic without the network: one server datagram in, the datagrams to
+// send back out. It keeps the world model, decides with the rule set through the Table 2
+// skills once per cycle (on (think) in synch mode, on sense_body otherwise), sends at most
+// one body command (turn, dash, kick, move) per cycle and ends each synch cycle with (done).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "rcss/messages.hpp"
+#include "rcss/world.hpp"
+#include "skills/player.hpp"
+
+namespace rcss {
+
+struct SessionConfig {
+  std::string team = "FuzzySoccer";
+  int version = 19;
+  bool goalie = false;
+  int reconnect_unum = 0;          // > 0: (reconnect TEAM UNUM) instead of init
+  double start_x = -10, start_y = 0;  // place before kick-off, own-half coordinates
+  // Dash and kick in the skill's direction. Off by default: as in the thesis the player turns
+  // and then dashes or kicks straight ahead.
+  bool directional = false;
+  bool gaussian_see = false;       // ask a v19 server for gaussian see noise
+  skills::DefaultAction default_action = skills::DefaultAction::Hunt3;  // thesis: Random Turn
+  std::uint64_t seed = 1;
+  WorldConfig world;
+};
+
+struct SessionStats {
+  int cycles = 0, decisions = 0, body_commands = 0, errors = 0, ignored = 0;
+};
+
+class Session {
+ public:
+  Session(const brain::Engine& engine, SessionConfig config);
+
+  std::string hello() const;  // init or reconnect
+  // Handles one datagram; `out` is cleared and receives the commands to send, in order.
+  void handle(std::string_view datagram, std::vector<std::string>& out);
+  std::string goodbye() const { return "(bye)"; }
+
+  bool connected() const { return connected_; }
+  bool finished() const { return finished_; }  // the referee called time_over
+  // An error the server answered the init with (the player is not in the game).
+  const std::optional<std::string>& refused() const { return refused_; }
+  const WorldModel& world() const { return world_; }
+  const SessionStats& stats() const { return stats_; }
+  const skills::Player& player() const { return player_; }
+  bool synch() const { return synch_ == 1; }
+
+ private:
+  class Body;
+  void on_message(const Message& m, std::vector<std::string>& out);
+  void on_sense_body(std::vector<std::string>& out);
+  void decide(std::vector<std::string>& out);
+  void note_once(std::string_view what, std::string_view detail);
+
+  SessionConfig config_;
+  skills::Player player_;
+  Decoder decoder_;
+  WorldModel world_;
+  bool connected_ = false, finished_ = false;
+  std::optional<std::string> refused_;
+  int synch_ = -1;              // -1 unknown, 0 no, 1 yes
+  bool think_since_body_ = false;
+  bool decided_this_step_ = false;
+  std::string mode_text_;
+  bool moved_in_mode_ = false;
+  SessionStats stats_;
+  std::set<std::string> noted_;
+};
+
+}  // namespace rcss

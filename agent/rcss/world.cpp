@@ -1,0 +1,179 @@
+#include "rcss/world.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace rcss {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+}  // namespace
+
+WorldModel::WorldModel(WorldConfig config) : config_(config) {}
+
+void WorldModel::apply(const Message& m) {
+  using K = Message::Kind;
+  switch (m.kind) {
+    case K::Init:
+    case K::Reconnect:
+      if (m.side == Side::None) break;  // trainer
+      side_ = m.side;
+      if (m.kind == K::Init) unum_ = m.unum;
+      set_mode(m.mode);
+      pose_.body = side_ == Side::Right ? 180 : 0;
+      break;
+    case K::ServerParam:
+    case K::PlayerType: on_params(m); break;
+    case K::ChangePlayerType:
+      break;  // heterogeneous types are the coach's business; the agent keeps type 0
+    case K::SenseBody: on_sense_body(m.body); break;
+    case K::See: on_see(m); break;
+    case K::Hear:
+      if (m.hear.sender == Hear::Sender::Referee && m.hear.referee.changes_mode) set_mode(m.hear.referee);
+      break;
+    default: break;
+  }
+}
+
+void WorldModel::set_mode(const RefereeCall& call) {
+  mode_ = call;
+  mode_text_.assign(call.text);
+}
+
+void WorldModel::on_params(const Message& m) {
+  if (m.kind == Message::Kind::ServerParam) {
+    ball_size_ = m.param("ball_size", ball_size_);
+    ball_decay_ = m.param("ball_decay", ball_decay_);
+    noise_.land_qstep = m.param("quantize_step_l", noise_.land_qstep);
+    PlayerPhysics& p = physics_;
+    p.decay = m.param("player_decay", p.decay);
+    p.inertia_moment = m.param("inertia_moment", p.inertia_moment);
+    p.size = m.param("player_size", p.size);
+    p.kickable_margin = m.param("kickable_margin", p.kickable_margin);
+    types_[0] = p;
+    return;
+  }
+  if (m.unum < 0 || m.unum >= static_cast<int>(types_.size())) return;
+  PlayerPhysics& t = types_[static_cast<std::size_t>(m.unum)];
+  t.decay = m.param("player_decay", t.decay);
+  t.inertia_moment = m.param("inertia_moment", t.inertia_moment);
+  t.size = m.param("player_size", t.size);
+  t.kickable_margin = m.param("kickable_margin", t.kickable_margin);
+  if (m.unum == type_) {
+    physics_ = t;
+    noise_.land_dist_rate = m.param("land_dist_noise_rate", noise_.land_dist_rate);
+    noise_.land_focus_rate = m.param("land_focus_dist_noise_rate", noise_.land_focus_rate);
+  }
+}
+
+void WorldModel::sent_move(double x, double y) {
+  pending_move_ = true;
+  const double s = side_ == Side::Right ? -1 : 1;  // the server mirrors a right player's move
+  move_x_ = s * x;
+  move_y_ = s * y;
+}
+
+void WorldModel::on_sense_body(const SenseBody& b) {
+  ++step_;
+  time_ = b.time;
+  pose_.neck = b.head_angle;
+  if (have_body_) {
+    if (b.turn > last_body_.turn && pending_turn_ != 0) {
+      const double turned = pending_turn_ / (1 + physics_.inertia_moment * last_body_.speed);
+      pose_.body = normalize_deg(pose_.body + turned);
+      pose_.sd_head += 0.1 * std::abs(turned);
+    }
+    if (b.move > last_body_.move && pending_move_) {
+      pose_.x = move_x_;
+      pose_.y = move_y_;
+      pose_.sd_position = 0.1;
+      pose_.valid = true;
+    }
+    // pos(t+1) = pos(t) + v, and the server reports v after this step's decay
+    const double dir = (b.has_speed_direction ? b.speed_direction : 0) + pose_.head();
+    const double v = b.speed / physics_.decay;
+    pose_.x += v * std::cos(dir * kDeg);
+    pose_.y += v * std::sin(dir * kDeg);
+    pose_.sd_position += 0.02 + 0.05 * v;
+    pose_.sd_head += 0.2;
+  }
+  pending_turn_ = 0;
+  pending_move_ = false;
+  last_body_ = b;
+  have_body_ = true;
+}
+
+void WorldModel::on_see(const Message& m) {
+  time_ = m.time;
+  const Prior prior{{pose_.x, pose_.y, pose_.head()}, pose_.sd_position, pose_.sd_head};
+  fix_ = localise(m.objects, noise_, pose_.valid ? &prior : nullptr);
+  if (fix_.ok) {
+    pose_.x = fix_.pose.x;
+    pose_.y = fix_.pose.y;
+    pose_.body = normalize_deg(fix_.pose.head - pose_.neck);
+    pose_.sd_position = fix_.sd_position;
+    pose_.sd_head = fix_.sd_head;
+    pose_.valid = true;
+    pose_.last_fix = step_;
+  }
+  for (const SeenObject& o : m.objects)
+    if ((o.type == SeenObject::Type::Ball || o.type == SeenObject::Type::CloseBall) && o.has_distance) {
+      see_ball(o);
+      break;
+    }
+}
+
+void WorldModel::see_ball(const SeenObject& o) {
+  BallMemory b;
+  b.known = true;
+  b.seen_step = step_;
+  b.distance = o.distance;
+  b.direction = o.direction;
+  if (pose_.valid) {
+    const double a = (pose_.head() + o.direction) * kDeg;
+    b.global = true;
+    b.x = pose_.x + o.distance * std::cos(a);
+    b.y = pose_.y + o.distance * std::sin(a);
+    const int dt = step_ - ball_.seen_step;
+    if (ball_.known && ball_.global && dt > 0 && dt <= 3) {
+      b.vx = (b.x - ball_.x) / dt;
+      b.vy = (b.y - ball_.y) / dt;
+    }
+  }
+  ball_ = b;
+}
+
+// Distance and body-relative direction of the ball now: as seen this step, else predicted
+// from its last global position (rolling with the server's decay) and the current pose.
+void WorldModel::ball_relative(double& distance, double& direction) const {
+  const int age = step_ - ball_.seen_step;
+  if (age == 0 || !ball_.global || !pose_.valid) {
+    distance = ball_.distance;
+    direction = normalize_deg(ball_.direction + pose_.neck);
+    return;
+  }
+  const double roll = (1 - std::pow(ball_decay_, age)) / (1 - ball_decay_);
+  const double bx = ball_.x + ball_.vx * roll, by = ball_.y + ball_.vy * roll;
+  distance = std::hypot(bx - pose_.x, by - pose_.y);
+  direction = normalize_deg(std::atan2(by - pose_.y, bx - pose_.x) / kDeg - pose_.body);
+}
+
+skills::Senses WorldModel::senses() const {
+  skills::Senses s;
+  brain::Percept& p = s.percept;
+  if (ball_.known && step_ - ball_.seen_step <= config_.ball_memory) {
+    p.ball_visible = true;
+    ball_relative(p.ball_distance, p.ball_direction);
+    s.ball_kickable = p.ball_distance <= kickable_area();
+  }
+  if (pose_.valid && pose_.sd_position <= config_.max_goal_sd) {
+    const double dx = goal_x() - pose_.x, dy = -pose_.y;
+    p.goal_visible = true;
+    p.goal_distance = std::hypot(dx, dy);
+    p.goal_direction = normalize_deg(std::atan2(dy, dx) / kDeg - pose_.body);
+  }
+  return s;
+}
+
+}  // namespace rcss

@@ -1,0 +1,102 @@
+// The player's world model: its pose (localised from each see, predicted between sees from
+// sense_body and the commands sent), the ball (seen, or remembered with its age), the play
+// mode, and the percept the fuzzy engine decides on (thesis 4.3.1).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "rcss/localise.hpp"
+#include "rcss/messages.hpp"
+#include "skills/body.hpp"
+
+namespace rcss {
+
+struct WorldConfig {
+  int ball_memory = 3;  // cycles a ball out of sight is still believed where predicted
+  double max_goal_sd = 10;  // metres: a vaguer position estimate makes the goal "unseen"
+};
+
+struct PlayerPhysics {
+  double decay = 0.4, inertia_moment = 5, size = 0.3, kickable_margin = 0.7;
+};
+
+struct Estimate {
+  bool valid = false;      // localised at least once since the last teleport
+  double x = 0, y = 0;
+  double body = 0;         // global body direction, degrees
+  double neck = 0;         // head relative to body (sense_body head_angle)
+  double sd_position = 1e3, sd_head = 180;
+  int last_fix = -1;       // step of the last see-based fix
+  double head() const { return normalize_deg(body + neck); }
+};
+
+struct BallMemory {
+  bool known = false;
+  int seen_step = -1;          // step of the last sighting
+  double distance = 0, direction = 0;  // as seen then, direction relative to the head
+  double x = 0, y = 0, vx = 0, vy = 0; // global, when the pose was known
+  bool global = false;
+};
+
+class WorldModel {
+ public:
+  explicit WorldModel(WorldConfig config = {});
+
+  void apply(const Message& m);  // any decoded server message
+  void set_noise(SeeNoise kind) { noise_.kind = kind; }
+  // Commands sent this cycle, for the prediction.
+  void sent_turn(double moment) { pending_turn_ = moment; }
+  void sent_move(double x, double y);
+
+  skills::Senses senses() const;
+
+  Side side() const { return side_; }
+  int unum() const { return unum_; }
+  RefereeCall play_mode() const {
+    RefereeCall c = mode_;
+    c.text = mode_text_;  // the decoder's text is gone by now
+    return c;
+  }
+  int time() const { return time_; }
+  int step() const { return step_; }
+  double speed() const { return last_body_.speed; }
+  const Estimate& pose() const { return pose_; }
+  const BallMemory& ball() const { return ball_; }
+  const Fix& last_fix() const { return fix_; }
+  const NoiseModel& noise() const { return noise_; }
+  const PlayerPhysics& physics() const { return physics_; }
+  double kickable_area() const { return physics_.size + physics_.kickable_margin + ball_size_; }
+  double goal_x() const { return side_ == Side::Right ? -kPitchHalfLength : kPitchHalfLength; }
+
+ private:
+  void on_params(const Message& m);
+  void on_sense_body(const SenseBody& b);
+  void on_see(const Message& m);
+  void see_ball(const SeenObject& o);
+  void ball_relative(double& distance, double& direction) const;
+
+  WorldConfig config_;
+  NoiseModel noise_;
+  PlayerPhysics physics_;
+  std::array<PlayerPhysics, 32> types_{};
+  int type_ = 0;
+  double ball_size_ = 0.085, ball_decay_ = 0.94;
+  Side side_ = Side::None;
+  int unum_ = 0;
+  void set_mode(const RefereeCall& call);
+
+  RefereeCall mode_;
+  std::string mode_text_;
+  int time_ = 0, step_ = -1;
+  Estimate pose_;
+  BallMemory ball_;
+  Fix fix_;
+  SenseBody last_body_;
+  bool have_body_ = false;
+  double pending_turn_ = 0;
+  bool pending_move_ = false;
+  double move_x_ = 0, move_y_ = 0;
+};
+
+}  // namespace rcss

@@ -1,0 +1,66 @@
+// One rcssserver cycle of the agent: decode a captured v19 sense_body and see, update the
+// world model (localisation included) and decide once on (think). Target: <= 10 us a cycle.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "brain/rule_text.hpp"
+#include "rcss/localise.hpp"
+#include "rcss/session.hpp"
+
+namespace {
+
+// sense_body, see and think of cycle 4 in the v19 capture (the see has 24 flags, ball, line).
+std::vector<std::string> cycle_messages() {
+  std::ifstream in(std::string(FS_SOURCE_DIR) + "/tests/rcss/fixtures/player_init_v19.txt");
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);)
+    for (const char* head : {"(sense_body 4 ", "(see 4 "})
+      if (line.find(head) != std::string::npos) out.push_back(line.substr(line.find('(')));
+  if (out.size() != 2) throw std::runtime_error("fixture player_init_v19.txt not found");
+  out.push_back("(think)");
+  return out;
+}
+
+const brain::Engine& engine() {
+  static const brain::RuleSet rules = brain::load_rules(std::string(FS_SOURCE_DIR) + "/rulesets/thesis-robocup.rules");
+  static const brain::Engine e(rules, brain::default_membership(brain::Environment::RoboCup));
+  return e;
+}
+
+void BM_Cycle(benchmark::State& state) {
+  const auto msgs = cycle_messages();
+  rcss::Session session(engine(), {});
+  std::vector<std::string> out;
+  session.handle("(init l 1 before_kick_off)", out);
+  session.handle("(hear 0 referee play_on)", out);
+  for (auto _ : state) {
+    for (const std::string& m : msgs) session.handle(m, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Cycle)->Unit(benchmark::kMicrosecond);
+
+void BM_DecodeSee(benchmark::State& state) {
+  const auto msgs = cycle_messages();
+  rcss::Decoder d;
+  for (auto _ : state) benchmark::DoNotOptimize(d.decode(msgs[1]).objects.size());
+}
+BENCHMARK(BM_DecodeSee)->Unit(benchmark::kMicrosecond);
+
+void BM_Localise(benchmark::State& state) {
+  const auto msgs = cycle_messages();
+  rcss::Decoder d;
+  const rcss::Message& m = d.decode(msgs[1]);
+  const rcss::NoiseModel noise;
+  for (auto _ : state) benchmark::DoNotOptimize(rcss::localise(m.objects, noise, nullptr).pose.x);
+}
+BENCHMARK(BM_Localise)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

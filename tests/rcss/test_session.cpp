@@ -1,0 +1,117 @@
+// The session's cycle discipline over real captures: each (think) gets at most one body
+// command and exactly one (done), which comes last.
+#include <gtest/gtest.h>
+
+#include "fixture.hpp"
+#include "rcss/session.hpp"
+#include "support.hpp"
+
+namespace {
+
+struct Replay {
+  int thinks = 0, moves = 0, actions = 0;
+  std::vector<std::string> sent;
+};
+
+Replay replay(const char* file, rcss::SessionConfig config = {}) {
+  rcss::Session s(rcss_test::thesis_engine(), config);
+  Replay r;
+  std::vector<std::string> out;
+  for (const auto& line : rcss_test::read_capture(file)) {
+    if (!line.from_server) continue;
+    s.handle(line.text, out);
+    const bool think = line.text == "(think)";
+    if (think) ++r.thinks;
+    int body = 0, done = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (rcss_test::is_body_command(out[i])) ++body;
+      if (out[i] == "(done)") {
+        ++done;
+        EXPECT_EQ(i + 1, out.size()) << "(done) must come last";
+      }
+      if (out[i].rfind("(move", 0) == 0) ++r.moves;
+      else if (rcss_test::is_body_command(out[i])) ++r.actions;
+      r.sent.push_back(out[i]);
+    }
+    EXPECT_LE(body, 1) << "cycle " << line.cycle;
+    EXPECT_EQ(done, think ? 1 : 0) << line.text.substr(0, 40);
+  }
+  EXPECT_TRUE(s.synch());
+  EXPECT_TRUE(s.connected());
+  return r;
+}
+
+TEST(Session, SynchCyclesV19) {
+  const Replay r = replay("player_init_v19.txt");
+  EXPECT_EQ(r.thinks, 38);  // 8 before kick-off, then cycles 1-30
+  EXPECT_EQ(r.moves, 1);  // once before kick-off
+  EXPECT_EQ(r.sent.front(), "(move -10 0)");
+  EXPECT_GT(r.actions, 20);  // plays after kick-off
+}
+
+TEST(Session, SynchCyclesV7) {
+  const Replay r = replay("player_init_v7.txt");
+  EXPECT_GT(r.thinks, 30);
+  EXPECT_EQ(r.moves, 1);
+  EXPECT_GT(r.actions, 20);
+}
+
+TEST(Session, GoalEpisodeMovesAgainAfterTheGoal) {
+  rcss::SessionConfig c;
+  c.start_x = -5;
+  const Replay r = replay("goal_episode.txt", c);
+  EXPECT_EQ(r.moves, 2);  // before kick-off, and in the goal_l pause
+  EXPECT_GT(r.actions, 5);
+}
+
+TEST(Session, RefusalAndTimeOver) {
+  rcss::Session s(rcss_test::thesis_engine(), {});
+  std::vector<std::string> out;
+  s.handle("(error no_more_team)", out);
+  ASSERT_TRUE(s.refused());
+  EXPECT_EQ(*s.refused(), "no_more_team");
+  rcss::Session t(rcss_test::thesis_engine(), {});
+  t.handle("(init r 2 before_kick_off)", out);
+  EXPECT_EQ(t.world().side(), rcss::Side::Right);
+  EXPECT_EQ(t.world().pose().body, 180);
+  t.handle("(hear 6000 referee time_over)", out);
+  EXPECT_TRUE(t.finished());
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0], "(bye)");
+  t.handle("garbage(", out);  // skipped, no crash
+  EXPECT_EQ(t.stats().ignored, 1);
+}
+
+TEST(Session, HelloAndGaussianSee) {
+  rcss::SessionConfig c;
+  c.team = "TeamA";
+  c.goalie = true;
+  c.gaussian_see = true;
+  rcss::Session s(rcss_test::thesis_engine(), c);
+  EXPECT_EQ(s.hello(), "(init TeamA (version 19) (goalie))");
+  std::vector<std::string> out;
+  s.handle("(init l 1 before_kick_off)", out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0], "(gaussian_see)");
+  s.handle("(ok gaussian_see)", out);
+  EXPECT_EQ(s.world().noise().kind, rcss::SeeNoise::Gaussian);
+  c.reconnect_unum = 3;
+  EXPECT_EQ(rcss::Session(rcss_test::thesis_engine(), c).hello(), "(reconnect TeamA 3)");
+}
+
+// Real-time servers send no (think): the player decides on each sense_body.
+TEST(Session, DecidesOnSenseBodyWithoutSynchMode) {
+  rcss::Session s(rcss_test::thesis_engine(), {});
+  std::vector<std::string> out;
+  s.handle("(init l 1 play_on)", out);
+  s.handle("(server_param (synch_mode 0))", out);
+  int body = 0;
+  for (int t = 1; t <= 5; ++t) {
+    s.handle("(sense_body " + std::to_string(t) + " (speed 0 0) (head_angle 0) (turn 0))", out);
+    for (const auto& c : out) body += rcss_test::is_body_command(c);
+    EXPECT_TRUE(std::none_of(out.begin(), out.end(), [](const std::string& c) { return c == "(done)"; }));
+  }
+  EXPECT_EQ(body, 5);  // ball unseen: a random hunt turn each cycle
+}
+
+}  // namespace
