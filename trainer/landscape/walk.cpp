@@ -10,9 +10,9 @@ namespace landscape {
 namespace {
 
 WalkRecord walk(const ga::GaConfig& config, const ga::Alphabet& alphabet,
-                const evaluation::SimpleSoccerEvaluator& evaluator, int steps, std::uint64_t seed) {
+                const evaluation::SimpleSoccerEvaluator& evaluator, int steps, std::uint64_t seed,
+                std::uint64_t game_seed) {
   ga::Rng rng(ga::mix_seed(seed, 0x77616c6b));
-  const std::uint64_t game_seed = ga::mix_seed(seed, 0x67616d65);
   simplesoccer::Game game(evaluator.setup().simulator, 1, 0, game_seed);
   WalkRecord record;
   record.reserve(static_cast<std::size_t>(steps));
@@ -39,6 +39,7 @@ std::vector<WalkRecord> random_walks(const ga::GaConfig& ga, const brain::SkillS
   const evaluation::SimpleSoccerEvaluator evaluator(setup, threads);
   const ga::Alphabet alphabet(skills);
   std::vector<WalkRecord> out(static_cast<std::size_t>(settings.walks));
+  const std::uint64_t game_seed = ga::mix_seed(settings.seed, 0x67616d65);
   std::atomic<int> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -46,7 +47,8 @@ std::vector<WalkRecord> random_walks(const ga::GaConfig& ga, const brain::SkillS
     try {
       for (int w; (w = next++) < settings.walks;)
         out[static_cast<std::size_t>(w)] =
-            walk(ga, alphabet, evaluator, settings.steps, ga::mix_seed(settings.seed, static_cast<std::uint64_t>(w)));
+            walk(ga, alphabet, evaluator, settings.steps, ga::mix_seed(settings.seed, static_cast<std::uint64_t>(w)),
+                 game_seed);
     } catch (...) {
       const std::lock_guard lock(error_mutex);
       if (!error) error = std::current_exception();

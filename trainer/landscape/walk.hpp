@@ -4,9 +4,12 @@
 // the first child (head of the current point, tail of the random one; without crossover, to
 // the mutated point itself). Every point visited is played once.
 //
-// Common random numbers: all points of one walk are played from the same start (one game
-// seed per walk), so a fitness difference between neighbours comes from the rule sets, not
-// from the noise of random starts, which would read as ruggedness.
+// Common random numbers: every point of every walk of an experiment is played from the same
+// random start(s) (one game seed per experiment; with `fitness.games: k`, the same k starts),
+// so the landscape is one fixed function of the rule set: a fitness difference between
+// neighbours comes from the rule sets, not from the noise of random starts (which would read
+// as ruggedness), and walks from different starting points explore the same landscape, so
+// pooling them and comparing them for isotropy is sound.
 #pragma once
 
 #include <cstdint>
