@@ -28,6 +28,7 @@ bool join(Connection& c, Session& s, const ClientOptions& o, const std::atomic<b
     const auto reply = c.receive(retry);
     if (!reply) continue;
     s.handle(*reply, out);
+    if (o.observer) o.observer(*reply, s);
     send_all(c, out);
     return true;
   }
@@ -65,6 +66,7 @@ ClientResult run_client(Session& session, const ClientOptions& o, const std::ato
     }
     last = Clock::now();
     session.handle(*msg, out);
+    if (o.observer) o.observer(*msg, session);
     send_all(c, out);
     if (session.refused()) return {Outcome::Refused, "rcssserver refused the player: " + *session.refused()};
   }

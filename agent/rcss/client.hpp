@@ -5,7 +5,9 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "rcss/session.hpp"
 
@@ -16,6 +18,8 @@ struct ClientOptions {
   std::uint16_t port = 6000;
   std::chrono::milliseconds init_timeout{3000};     // no answer to init within this: unreachable
   std::chrono::milliseconds silence_timeout{3000};  // no datagram within this: the server is gone
+  // Called after the session has handled each datagram (tests watch the world model with it).
+  std::function<void(std::string_view datagram, const Session& session)> observer;
 };
 
 enum class Outcome { GameOver, Interrupted, Unreachable, Refused, Silent };

@@ -1,8 +1,7 @@
 #include "rcss/landmarks.hpp"
 
-#include <algorithm>
 #include <array>
-#include <string>
+#include <cstdint>
 
 namespace rcss {
 namespace {
@@ -33,21 +32,21 @@ constexpr std::array<LineGeometry, 4> kLines{{
     {"l l", true, -52.5, 180}, {"l r", true, 52.5, 0}, {"l t", false, -34, -90}, {"l b", false, 34, 90},
 }};
 
-struct Key {
-  std::string_view name;
-  int index;
-};
+// Every short name has at most 8 characters ("f t r 50"), so a name packed into 64 bits is
+// its key; look-ups compare integers, not strings.
+constexpr std::size_t kMaxName = 8;
 
-// Sorted names for binary search, built once.
-const std::array<Key, 55>& sorted_keys() {
-  static const std::array<Key, 55> keys = [] {
-    std::array<Key, 55> k{};
-    for (std::size_t i = 0; i < kLandmarks.size(); ++i) k[i] = {kLandmarks[i].name, static_cast<int>(i)};
-    std::sort(k.begin(), k.end(), [](const Key& a, const Key& b) { return a.name < b.name; });
-    return k;
-  }();
-  return keys;
+constexpr std::uint64_t pack(std::string_view name) {
+  std::uint64_t k = 0;
+  for (const char c : name) k = (k << 8) | static_cast<unsigned char>(c);
+  return k;
 }
+
+constexpr std::array<std::uint64_t, 55> kKeys = [] {
+  std::array<std::uint64_t, 55> k{};
+  for (std::size_t i = 0; i < kLandmarks.size(); ++i) k[i] = pack(kLandmarks[i].name);
+  return k;
+}();
 
 std::string_view short_word(std::string_view w) {
   if (w == "flag") return "f";
@@ -61,21 +60,20 @@ std::span<const Landmark> landmarks() { return kLandmarks; }
 const LineGeometry& line_geometry(Line line) { return kLines[static_cast<std::size_t>(line)]; }
 
 std::optional<int> find_landmark(std::span<const std::string_view> words) {
-  std::array<char, 24> buf{};
+  std::uint64_t key = 0;  // the words joined by spaces, packed as pack() does
   std::size_t n = 0;
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string_view w = i == 0 ? short_word(words[i]) : words[i];
-    if (n + w.size() + 1 > buf.size()) return std::nullopt;
-    if (i > 0) buf[n++] = ' ';
-    std::copy(w.begin(), w.end(), buf.begin() + static_cast<std::ptrdiff_t>(n));
-    n += w.size();
+    if (n + w.size() + (i > 0 ? 1 : 0) > kMaxName) return std::nullopt;  // longer than any name
+    if (i > 0) key = (key << 8) | static_cast<unsigned char>(' ');
+    for (const char c : w) key = (key << 8) | static_cast<unsigned char>(c);
+    n += w.size() + (i > 0 ? 1 : 0);
   }
-  const std::string_view key(buf.data(), n);
-  const auto& keys = sorted_keys();
-  const auto it = std::lower_bound(keys.begin(), keys.end(), key,
-                                   [](const Key& k, std::string_view s) { return k.name < s; });
-  if (it == keys.end() || it->name != key) return std::nullopt;
-  return it->index;
+  // Names start with 'f' or 'g'; leading NULs would pack like nothing.
+  if (n == 0 || words[0].empty() || words[0][0] == '\0') return std::nullopt;
+  for (std::size_t i = 0; i < kKeys.size(); ++i)
+    if (kKeys[i] == key) return static_cast<int>(i);
+  return std::nullopt;
 }
 
 std::optional<Line> find_line(std::string_view side) {

@@ -34,6 +34,7 @@ struct Problem {
 };
 
 double wrap(double a) {  // radians to (-pi, pi]
+  if (a > -std::numbers::pi && a <= std::numbers::pi) return a;  // what remainder() returns
   a = std::remainder(a, 2 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
 }
@@ -141,8 +142,9 @@ Normal build(const Problem& p, const Eigen::Vector3d& s, bool use_prior) {
 }
 
 bool solve(const Problem& p, bool use_prior, Eigen::Vector3d& s, Eigen::Matrix3d& cov) {
+  Normal n;
   for (int it = 0; it < kIterations; ++it) {
-    const Normal n = build(p, s, use_prior);
+    n = build(p, s, use_prior);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
     eig.computeDirect(n.h);
     const auto ev = eig.eigenvalues();
@@ -151,9 +153,9 @@ bool solve(const Problem& p, bool use_prior, Eigen::Vector3d& s, Eigen::Matrix3d
     if (!step.allFinite()) return false;
     s += step;
     s.z() = wrap(s.z());
-    cov = n.h.inverse();
     if (step.head<2>().squaredNorm() < 1e-6 && std::abs(step.z()) < 1e-5) break;  // 1 mm, 0.0006 deg
   }
+  cov = n.h.inverse();  // of the last iteration's normal equations
   return s.allFinite();
 }
 

@@ -259,10 +259,17 @@ bool Decoder::decode_object(Node o, bool global, SeenObject& out) const {
   const Node name = o.first();
   if (!name.is_list() || !name.first().is_atom()) return false;
   const std::string_view w = name.first().text();
-  std::array<std::string_view, 6> words{};
-  std::size_t nw = 0;
-  for (Node n = name.first(); n.valid() && nw < words.size(); n = n.next()) words[nw++] = n.text();
-  if (w == "b" || w == "ball") out.type = T::Ball;
+  if (w == "f" || w == "g" || w == "flag" || w == "goal") {  // the only names of landmarks
+    std::array<std::string_view, 6> words{};
+    std::size_t nw = 0;
+    for (Node n = name.first(); n.valid() && nw < words.size(); n = n.next()) words[nw++] = n.text();
+    if (const auto lm = find_landmark(std::span(words.data(), nw))) {
+      out.landmark = *lm;
+      out.type = (w == "g" || w == "goal") ? T::Goal : T::Flag;
+    } else {
+      out.type = T::Other;
+    }
+  } else if (w == "b" || w == "ball") out.type = T::Ball;
   else if (w == "B" || w == "Ball") out.type = T::CloseBall;
   else if (w == "F" || w == "Flag") out.type = T::CloseFlag;
   else if (w == "G" || w == "Goal") out.type = T::CloseGoal;
@@ -279,9 +286,6 @@ bool Decoder::decode_object(Node o, bool global, SeenObject& out) const {
     if (!line) return false;
     out.type = T::Line;
     out.line = *line;
-  } else if (const auto lm = find_landmark(std::span(words.data(), nw))) {
-    out.landmark = *lm;
-    out.type = (w == "g" || w == "goal") ? T::Goal : T::Flag;
   } else {
     out.type = T::Other;
   }

@@ -7,8 +7,16 @@
 namespace rcss {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0'; }
-bool is_delimiter(char c) { return is_space(c) || c == '(' || c == ')' || c == '"'; }
+// Character classes by table: the reader looks at every byte of every message.
+constexpr std::uint8_t kSpace = 1, kDelimiter = 2;
+constexpr std::array<std::uint8_t, 256> kClass = [] {
+  std::array<std::uint8_t, 256> t{};
+  for (const unsigned char c : {' ', '\t', '\n', '\r', '\0'}) t[c] = kSpace | kDelimiter;
+  for (const unsigned char c : {'(', ')', '"'}) t[c] = kDelimiter;
+  return t;
+}();
+bool is_space(char c) { return kClass[static_cast<unsigned char>(c)] & kSpace; }
+bool is_delimiter(char c) { return kClass[static_cast<unsigned char>(c)] & kDelimiter; }
 
 // Plain decimals ("-0.352", "62.8") as integer / 10^k: both exact, so the quotient is the
 // correctly rounded value, as from_chars gives, at a fraction of its cost. Others: nullopt.
@@ -34,27 +42,6 @@ std::optional<double> plain_decimal(std::string_view t) {
 }
 
 }  // namespace
-
-Node::Kind Node::kind() const { return sexp_->nodes_[index_].kind; }
-std::string_view Node::text() const { return valid() ? sexp_->nodes_[index_].text : std::string_view{}; }
-
-Node Node::first() const {
-  if (!valid()) return {};
-  const std::uint32_t f = sexp_->nodes_[index_].first;
-  return f ? Node(sexp_, f) : Node{};
-}
-
-Node Node::next() const {
-  if (!valid()) return {};
-  const std::uint32_t n = sexp_->nodes_[index_].next;
-  return n ? Node(sexp_, n) : Node{};
-}
-
-Node Node::child(int i) const {
-  Node n = first();
-  for (; i > 0 && n.valid(); --i) n = n.next();
-  return n;
-}
 
 int Node::size() const {
   int k = 0;
@@ -83,7 +70,7 @@ std::optional<int> Node::integer() const {
   return v;
 }
 
-std::uint32_t Sexp::add(Node::Kind kind, std::string_view text, std::uint32_t parent) {
+inline std::uint32_t Sexp::add(Node::Kind kind, std::string_view text, std::uint32_t parent) {
   const auto i = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back({kind, 0, 0, 0, text});
   Entry& p = nodes_[parent];

@@ -22,7 +22,7 @@ class Node {
   Node(const Sexp* s, std::uint32_t index) : sexp_(s), index_(index) {}
 
   bool valid() const { return sexp_ != nullptr; }
-  Kind kind() const;
+  Kind kind() const;  // of a valid node
   bool is_list() const { return valid() && kind() == Kind::List; }
   bool is_atom() const { return valid() && kind() == Kind::Atom; }
   bool is_atom(std::string_view word) const { return is_atom() && text() == word; }
@@ -64,5 +64,27 @@ class Sexp {
   std::vector<Entry> nodes_;
   std::string_view error_;
 };
+
+// The node accessors are inline: decoders call them for every atom of every message.
+inline Node::Kind Node::kind() const { return sexp_->nodes_[index_].kind; }
+inline std::string_view Node::text() const { return valid() ? sexp_->nodes_[index_].text : std::string_view{}; }
+
+inline Node Node::first() const {
+  if (!valid()) return {};
+  const std::uint32_t f = sexp_->nodes_[index_].first;
+  return f ? Node(sexp_, f) : Node{};
+}
+
+inline Node Node::next() const {
+  if (!valid()) return {};
+  const std::uint32_t n = sexp_->nodes_[index_].next;
+  return n ? Node(sexp_, n) : Node{};
+}
+
+inline Node Node::child(int i) const {
+  Node n = first();
+  for (; i > 0 && n.valid(); --i) n = n.next();
+  return n;
+}
 
 }  // namespace rcss

@@ -1,7 +1,11 @@
 // The s-expression reader, the message decoders and the command encoders, against the captures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
 #include <random>
+#include <string_view>
+#include <vector>
 
 #include "fixture.hpp"
 #include "rcss/commands.hpp"
@@ -284,3 +288,27 @@ TEST(Commands, FormatAndLimits) {
 }
 
 }  // namespace
+
+// Landmark look-up by the words of a see name: every landmark by its own words and in long
+// form, and nothing for near misses.
+TEST(Landmarks, FoundByTheirWordsOnly) {
+  const auto find = [](std::vector<std::string_view> words) { return rcss::find_landmark(words); };
+  for (std::size_t i = 0; i < rcss::landmarks().size(); ++i) {
+    const std::string_view name = rcss::landmarks()[i].name;
+    std::vector<std::string_view> words;
+    for (std::size_t b = 0; b < name.size();) {
+      const std::size_t e = std::min(name.find(' ', b), name.size());
+      words.push_back(name.substr(b, e - b));
+      b = e + 1;
+    }
+    EXPECT_EQ(find(words), std::optional<int>(static_cast<int>(i))) << name;
+    words[0] = words[0] == "f" ? "flag" : "goal";
+    EXPECT_EQ(find(words), std::optional<int>(static_cast<int>(i))) << name;
+  }
+  using namespace std::string_view_literals;
+  for (const auto& miss : std::vector<std::vector<std::string_view>>{
+           {}, {""}, {"f"}, {"g"}, {"f", "t", "r", "5"}, {"f", "t", "r", "500"}, {"f", "t", "r", "10", "x"},
+           {"x", "c"}, {"F", "c"}, {"f", "c "}, {"fc"}, {"\0f"sv, "c"}, {"\0\0f c"sv}, {"l", "r"}}) {
+    EXPECT_FALSE(find(miss)) << miss.size();
+  }
+}

@@ -104,13 +104,6 @@ struct TrialResult {
   int generations = 0;
 };
 
-fsys::path default_out(const std::string& name) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return fsys::path("runs") / (name + "-" + stamp);
-}
-
 class Run {
  public:
   Run(const Experiment& e, fsys::path dir, int threads, int stop_after)
@@ -256,7 +249,7 @@ int evolve(const EvolveOptions& o) {
     if (o.trials) e.trials = *o.trials;
     if (o.generations) e.ga.generations = *o.generations;
     if (o.seed) e.seed = *o.seed;
-    dir = o.out.empty() ? default_out(e.name) : fsys::path(o.out);
+    dir = o.out.empty() ? timestamped_folder(e.name) : fsys::path(o.out);
     if (fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
     fsys::create_directories(dir);

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 namespace run {
@@ -27,6 +28,13 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) fail("flush");
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("replace");
+}
+
+std::filesystem::path timestamped_folder(const std::string& name) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return std::filesystem::path("runs") / (name + "-" + stamp);
 }
 
 }  // namespace run

@@ -10,4 +10,7 @@ namespace run {
 // `path`. Throws std::runtime_error naming the path on failure.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
+// runs/<name>-<YYYYmmdd>-<HHMMSS>, the default place of a run's output.
+std::filesystem::path timestamped_folder(const std::string& name);
+
 }  // namespace run

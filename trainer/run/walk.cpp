@@ -151,13 +151,6 @@ void write_plots(const fsys::path& dir, const std::string& name, const std::vect
   write_atomically(dir / "ring.svg", to_svg(fitness_ring("Fitness of the points visited (" + name + ")", sample, 1)));
 }
 
-fsys::path default_out(const std::string& name) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return fsys::path("runs") / (name + "-walk-" + stamp);
-}
-
 }  // namespace
 
 int walk(const WalkOptions& o) {
@@ -166,7 +159,7 @@ int walk(const WalkOptions& o) {
   if (o.steps) e.walk.steps = *o.steps;
   if (o.seed) e.seed = *o.seed;
   e.walk.seed = e.seed;
-  const fsys::path dir = o.out.empty() ? default_out(e.name) : fsys::path(o.out);
+  const fsys::path dir = o.out.empty() ? timestamped_folder(e.name + "-walk") : fsys::path(o.out);
   if (fsys::exists(dir / "summary.md")) throw std::runtime_error(dir.string() + ": already holds a walk");
   fsys::create_directories(dir);
   write_atomically(dir / "membership.yaml", e.membership_text);

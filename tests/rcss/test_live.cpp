@@ -1,0 +1,450 @@
+// Integration tests against a real rcssserver. They run only when RCSSSERVER names an
+// executable server binary (rcssserver 17 or newer) and skip otherwise.
+//
+// Each test starts its own server as a child process on free loopback ports (base P chosen by
+// binding port 0 on 127.0.0.1, then P, P+1, P+2 for player, trainer and online coach), with
+// the options of server-configs/training.options (synch mode, offline trainer with referee),
+// RCSS_CONF_DIR and the working directory in a fresh temporary directory. A guard kills the
+// server by its PID when the test ends, failed assertions included.
+//
+// The test itself is the offline trainer: (ear on) and (eye on), so it gets (see_global T ...)
+// and (think) every cycle and must answer (done) like the player, which keeps the synch-mode
+// server in lock step with both clients. The player is the agent's own client loop
+// (run_client with the thesis's RoboCup rule set) on a second thread, or the `agent` binary
+// as a second child process.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <boost/asio/ip/udp.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <spdlog/spdlog.h>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rcss/client.hpp"
+#include "rcss/commands.hpp"
+#include "rcss/connection.hpp"
+#include "support.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+std::optional<std::string> server_binary() {
+  const char* b = std::getenv("RCSSSERVER");
+  if (!b || !*b || ::access(b, X_OK) != 0 || fs::is_directory(b)) return std::nullopt;
+  return std::string(b);
+}
+
+std::vector<std::string> training_options() {
+  std::ifstream in(std::string(FS_SOURCE_DIR) + "/server-configs/training.options");
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) {
+    const auto b = line.find_first_not_of(" \t\r"), e = line.find_last_not_of(" \t\r");
+    if (b == std::string::npos || line[b] == '#') continue;
+    out.push_back(line.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+// A base port P with P, P+1 and P+2 free on 127.0.0.1.
+std::uint16_t free_base_port() {
+  namespace asio = boost::asio;
+  using asio::ip::udp;
+  asio::io_context io;
+  const auto loopback = asio::ip::make_address("127.0.0.1");
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    udp::socket first(io, udp::endpoint(loopback, 0));
+    const std::uint16_t p = first.local_endpoint().port();
+    if (p > 65533) continue;
+    boost::system::error_code e1, e2;
+    udp::socket second(io), third(io);
+    second.open(udp::v4());
+    third.open(udp::v4());
+    second.bind(udp::endpoint(loopback, static_cast<std::uint16_t>(p + 1)), e1);
+    third.bind(udp::endpoint(loopback, static_cast<std::uint16_t>(p + 2)), e2);
+    if (!e1 && !e2) return p;
+  }
+  throw std::runtime_error("no three consecutive free UDP ports on 127.0.0.1");
+}
+
+// The environment of this process with `name` set to `value`.
+std::vector<std::string> environment_with(std::string_view name, const std::string& value) {
+  std::vector<std::string> env;
+  const std::string prefix = std::string(name) + "=";
+  for (char** e = environ; *e; ++e)
+    if (std::string_view(*e).rfind(prefix, 0) != 0) env.emplace_back(*e);
+  env.push_back(prefix + value);
+  return env;
+}
+
+// A child process started in `dir` with stdout and stderr in `dir/log_name`; the destructor
+// stops it by its PID (SIGTERM, then SIGKILL after 0.3 s) if it still runs.
+class Child {
+ public:
+  Child(std::vector<std::string> args, std::vector<std::string> env, const fs::path& dir, const std::string& log_name)
+      : log_(dir / log_name) {
+    std::vector<char*> argv, envp;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    for (std::string& e : env) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    const std::string log = log_.string();
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+    const int rc = ::posix_spawn(&pid_, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
+      pid_ = -1;
+      throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() { stop(); }
+
+  bool running() {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      status_ = status;
+    }
+    return pid_ > 0;
+  }
+  // Waits up to `timeout` for the child to end; its exit code, or nullopt (still running or
+  // killed by a signal).
+  std::optional<int> wait(std::chrono::milliseconds timeout) {
+    const auto deadline = Clock::now() + timeout;
+    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
+    if (running() || !WIFEXITED(status_)) return std::nullopt;
+    return WEXITSTATUS(status_);
+  }
+  void stop() {
+    if (!running()) return;
+    ::kill(pid_, SIGTERM);
+    if (wait(300ms) || !running()) return;  // a synch-mode server may wait out a cycle first
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, &status_, 0);
+    pid_ = -1;
+  }
+  std::string log() const {
+    std::ifstream in(log_);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  int status_ = 0;
+};
+
+// One rcssserver on base port `port` with the training options, its configuration directory
+// (RCSS_CONF_DIR) and working directory a fresh scratch directory, removed at the end.
+class ServerProcess {
+ public:
+  ServerProcess(const std::string& binary, std::uint16_t port) : port_(port) {
+    char tmpl[] = "/tmp/fs-rcss-live-XXXXXX";
+    if (!::mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
+    dir_ = tmpl;
+    std::vector<std::string> args{binary};
+    for (const std::string& o : training_options()) args.push_back(o);
+    args.push_back("server::port=" + std::to_string(port));
+    args.push_back("server::coach_port=" + std::to_string(port + 1));
+    args.push_back("server::olcoach_port=" + std::to_string(port + 2));
+    try {
+      child_.emplace(std::move(args), environment_with("RCSS_CONF_DIR", dir_.string()), dir_, "server.log");
+    } catch (...) {
+      std::error_code ec;
+      fs::remove_all(dir_, ec);
+      throw;
+    }
+  }
+  ServerProcess(const ServerProcess&) = delete;
+  ServerProcess& operator=(const ServerProcess&) = delete;
+  ~ServerProcess() {
+    child_.reset();  // stops the server
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  bool running() { return child_->running(); }
+  std::uint16_t port() const { return port_; }
+  const fs::path& dir() const { return dir_; }
+  std::string log() const { return child_->log(); }
+
+ private:
+  std::uint16_t port_;
+  fs::path dir_;
+  std::optional<Child> child_;
+};
+
+// The offline trainer on the coach port.
+struct Trainer {
+  explicit Trainer(std::uint16_t coach_port) : link("127.0.0.1", coach_port) {}
+  // Sends (init (version 19)) until (init ok) comes back; false after `timeout`.
+  bool join(ServerProcess& server, std::chrono::milliseconds timeout) {
+    const auto deadline = Clock::now() + timeout;
+    while (Clock::now() < deadline && server.running()) {
+      link.send(rcss::trainer_init_command(19));
+      for (auto r = link.receive(300ms); r; r = link.receive(300ms))
+        if (decoder.decode(*r).kind == rcss::Message::Kind::Init) return true;
+    }
+    return false;
+  }
+  const rcss::Message* receive(std::chrono::milliseconds timeout) {
+    const auto r = link.receive(timeout);
+    return r ? &decoder.decode(*r) : nullptr;
+  }
+  rcss::Connection link;
+  rcss::Decoder decoder;
+};
+
+// A started server with the trainer joined; retries with new ports if the chosen ones were
+// taken before the server bound them.
+struct Live {
+  std::unique_ptr<ServerProcess> server;
+  std::unique_ptr<Trainer> trainer;
+
+  explicit Live(const std::string& binary) {
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      trainer.reset();
+      server = std::make_unique<ServerProcess>(binary, free_base_port());
+      trainer = std::make_unique<Trainer>(static_cast<std::uint16_t>(server->port() + 1));
+      if (trainer->join(*server, 5000ms)) return;
+      std::fprintf(stderr, "rcssserver did not answer the trainer on port %d; log:\n%s\n", server->port() + 1,
+                   server->log().c_str());
+    }
+    throw std::runtime_error("rcssserver did not start");
+  }
+  ~Live() {
+    trainer.reset();
+    server.reset();  // kills the server
+  }
+};
+
+// The agent's client loop on its own thread; stopped (bye) and joined on destruction.
+struct PlayerThread {
+  std::atomic<bool> stop{false};
+  rcss::ClientResult result;
+  std::thread thread;
+  void start(rcss::Session& session, rcss::ClientOptions options) {
+    thread = std::thread([this, &session, options] {
+      try {
+        result = rcss::run_client(session, options, stop);
+      } catch (const std::exception& e) {
+        result = {rcss::Outcome::Unreachable, e.what()};
+      }
+    });
+  }
+  void finish() {  // says bye and joins
+    stop = true;
+    if (thread.joinable()) thread.join();
+  }
+  ~PlayerThread() { finish(); }
+};
+
+struct Pose {
+  double x, y, body;
+};
+
+struct Errors {
+  int n = 0;
+  double sum = 0, worst = 0, heading_worst = 0;
+  void add(double e, double h) {
+    ++n;
+    sum += e;
+    worst = std::max(worst, e);
+    heading_worst = std::max(heading_worst, std::abs(h));
+  }
+  double mean() const { return n ? sum / n : 0; }
+};
+
+const char* kTeam = "FuzzyLive";
+
+// Where the trainer puts the player (body direction in degrees) and the still ball at kick-off.
+struct Placement {
+  double player_x, player_y, player_body, ball_x, ball_y;
+};
+
+// What the trainer saw: the player's global pose each cycle after kick-off and the first
+// cycle in which the placed ball had moved (kicked or run into).
+struct Watch {
+  int kick_off = -1, touched = -1, cycles = 0, now = 0;
+  double touch_distance = 0;  // ball to player then
+  std::map<int, std::vector<Pose>> truth;
+};
+
+// The trainer's side of a game: kicks off once the player is on the pitch, places player and
+// ball, then records see_global and answers every (think) with (done) until `enough` says so
+// (checked on each think; the last think stays unanswered). False when the server went silent.
+bool run_trainer(Trainer& trainer, const Placement& at, Watch& w, const std::function<bool(const Watch&)>& enough) {
+  const auto deadline = Clock::now() + 30s;
+  Pose player{};
+  bool player_seen = false;
+  while (Clock::now() < deadline) {
+    const rcss::Message* m = trainer.receive(3000ms);
+    if (!m) return false;
+    if (m->kind == rcss::Message::Kind::SeeGlobal) {
+      w.now = m->time;
+      player_seen = false;
+      const rcss::SeenObject* ball = nullptr;
+      for (const rcss::SeenObject& o : m->objects) {
+        if (o.type == rcss::SeenObject::Type::Ball) ball = &o;
+        if (o.type == rcss::SeenObject::Type::Player && o.team == kTeam && o.unum == 1) {
+          player_seen = true;
+          player = {o.x, o.y, o.body_direction};
+          if (w.kick_off >= 0 && m->time > w.kick_off) w.truth[m->time].push_back(player);
+        }
+      }
+      // The placed ball lies still until the player kicks it or runs into it.
+      if (ball && player_seen && w.kick_off >= 0 && m->time > w.kick_off && w.touched < 0 &&
+          (std::hypot(ball->x - at.ball_x, ball->y - at.ball_y) > 1e-3 || std::hypot(ball->vx, ball->vy) > 1e-3)) {
+        w.touched = m->time;
+        w.touch_distance = std::hypot(ball->x - player.x, ball->y - player.y);
+      }
+      continue;
+    }
+    if (m->kind != rcss::Message::Kind::Think) continue;
+    ++w.cycles;
+    if (w.kick_off < 0 && player_seen) {
+      w.kick_off = w.now;
+      trainer.link.send(rcss::change_mode_command("play_on"));
+      trainer.link.send(rcss::trainer_move_player(kTeam, 1, at.player_x, at.player_y, at.player_body));
+      trainer.link.send(rcss::trainer_move_ball(at.ball_x, at.ball_y));
+    }
+    if (w.kick_off >= 0 && enough(w)) return true;
+    trainer.link.send(rcss::done_command());
+  }
+  return true;
+}
+
+// The agent (the thesis's RoboCup rule set) plays from a place the trainer chose: its
+// estimate at every see matches the trainer's global view of the same cycle within the bound
+// of the captured-see test (test_localise.cpp: within 0.5 m, mean under 0.2 m, heading within
+// 2 degrees), and it reaches the still ball 15 m away and touches it within 200 cycles.
+TEST(Live, AgentLocalisesAndTouchesTheBall) {
+  const auto binary = server_binary();
+  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  const auto started = Clock::now();
+  spdlog::set_level(std::getenv("LIVE_DEBUG") ? spdlog::level::debug : spdlog::level::warn);
+  Live live(*binary);
+  Trainer& trainer = *live.trainer;
+  trainer.link.send(rcss::ear_command(true));
+  trainer.link.send(rcss::eye_command(true));
+
+  // The player's side: the world model's pose at every see with a fix, and its kick count.
+  std::map<int, std::vector<Pose>> estimates;  // written by the player thread until joined
+  std::map<int, int> kicks;
+  rcss::Decoder watch;
+  rcss::SessionConfig config;
+  config.team = kTeam;
+  // The thesis player's rules act only on a kickable ball or a near goal; with its Random Turn
+  // default it would never leave its place. Goto Ball (Hunt1) makes it fetch the ball.
+  config.default_action = skills::DefaultAction::Hunt1;
+  rcss::Session session(rcss_test::thesis_engine(), config);
+  rcss::ClientOptions options;
+  options.port = live.server->port();
+  options.observer = [&](std::string_view datagram, const rcss::Session& s) {
+    const rcss::Message& m = watch.decode(datagram);
+    if (m.kind == rcss::Message::Kind::SenseBody) kicks[m.time] = m.body.kick;
+    if (m.kind != rcss::Message::Kind::See || s.world().pose().last_fix != s.world().step()) return;
+    const rcss::Estimate& e = s.world().pose();
+    estimates[m.time].push_back({e.x, e.y, e.body});
+  };
+  auto player = std::make_unique<PlayerThread>();
+  player->start(session, options);
+
+  // Run 200 cycles past kick-off (on past that until the ball is touched, at most 600).
+  const Placement at{-20, 8, -30, -5, 0};
+  Watch w;
+  const bool answered = run_trainer(trainer, at, w, [](const Watch& x) {
+    return (x.now >= x.kick_off + 200 && x.touched >= 0) || x.now > x.kick_off + 600;
+  });
+  player->finish();
+  EXPECT_EQ(player->result.outcome, rcss::Outcome::Interrupted) << player->result.message;
+  ASSERT_TRUE(answered) << "rcssserver went silent; log:\n" << live.server->log();
+  ASSERT_GE(w.kick_off, 0) << "the player never appeared in see_global";
+
+  Errors err;
+  for (const auto& [time, poses] : estimates) {
+    const auto t = w.truth.find(time);
+    if (t == w.truth.end() || t->second.size() != 1 || poses.size() != 1) continue;  // stoppage time repeats
+    const Pose& a = poses.front();
+    const Pose& b = t->second.front();
+    err.add(std::hypot(a.x - b.x, a.y - b.y), rcss::normalize_deg(a.body - b.body));
+  }
+  int kicked = 0;
+  for (const auto& [time, k] : kicks)
+    if (w.touched >= 0 && time <= w.touched) kicked = k;
+  const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  std::printf("[   live   ] %d trainer cycles, %.2f s; %d sees compared: mean %.3f m worst %.3f m "
+              "(heading worst %.2f deg); ball first touched %d cycles after kick-off (%d kicks by then, "
+              "ball %.2f m from the player)\n",
+              w.cycles, seconds, err.n, err.mean(), err.worst, err.heading_worst,
+              w.touched >= 0 ? w.touched - w.kick_off : -1, kicked, w.touch_distance);
+  EXPECT_GT(err.n, 50);
+  EXPECT_LT(err.mean(), 0.2);
+  EXPECT_LT(err.worst, 0.5);
+  EXPECT_LT(err.heading_worst, 2.0);
+  ASSERT_GE(w.touched, 0) << "the player did not touch the ball within 600 cycles";
+  EXPECT_LE(w.touched - w.kick_off, 200);
+}
+
+// The `agent` command itself, with the thesis's defaults (Random Turn): given a kickable ball
+// it plays it at once, and when the trainer ends the game it says bye and exits 0.
+TEST(Live, AgentCommandPlaysAndExitsAtTimeOver) {
+  const auto binary = server_binary();
+  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  Live live(*binary);
+  Trainer& trainer = *live.trainer;
+  trainer.link.send(rcss::ear_command(true));
+  trainer.link.send(rcss::eye_command(true));
+  Child agent({FS_AGENT_BINARY, "--host", "127.0.0.1", "--port", std::to_string(live.server->port()), "--team", kTeam,
+               "--ruleset", std::string(FS_SOURCE_DIR) + "/rulesets/thesis-robocup.rules", "--log-level", "warn",
+               "--timeout", "5"},
+              environment_with("RCSS_CONF_DIR", live.server->dir().string()), live.server->dir(), "agent.log");
+
+  const Placement at{-10, 0, 0, -9.4, 0};  // 0.6 m ahead: kickable (1.085 m)
+  Watch w;
+  const bool answered = run_trainer(trainer, at, w, [](const Watch& x) {
+    return (x.touched >= 0 && x.now >= x.touched + 5) || x.now > x.kick_off + 50;
+  });
+  ASSERT_TRUE(answered) << "rcssserver went silent; log:\n" << live.server->log();
+  trainer.link.send(rcss::change_mode_command("time_over"));
+  trainer.link.send(rcss::done_command());
+  for (const auto until = Clock::now() + 5s; Clock::now() < until && agent.running();)
+    if (const rcss::Message* m = trainer.receive(50ms); m && m->kind == rcss::Message::Kind::Think)
+      trainer.link.send(rcss::done_command());
+  const std::optional<int> code = agent.wait(100ms);
+  std::printf("[   live   ] agent touched the ball %d cycles after kick-off, exit code %d\n",
+              w.touched >= 0 ? w.touched - w.kick_off : -1, code.value_or(-1));
+  EXPECT_GE(w.touched, 0) << "agent log:\n" << agent.log();
+  EXPECT_LE(w.touched - w.kick_off, 10);
+  EXPECT_EQ(code, std::optional<int>(0)) << "agent log:\n" << agent.log();
+}
+
+}  // namespace
