@@ -14,7 +14,7 @@ target_include_directories(landscape PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(landscape PUBLIC evaluation)
 
 # run: experiments, run folders (checkpoints, CSV, plots) and the play command.
-add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp run/walk.cpp run/series.cpp)
+add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp run/walk.cpp run/series.cpp run/seeding.cpp)
 target_include_directories(run PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(run PUBLIC evaluation landscape)
 

@@ -38,6 +38,9 @@ void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std:
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--stop-after", o.stop_after, "stop after this many generations, as if killed (for tests)")
       ->group("");
+  cmd->add_option("--seed-from", o.seed_from, "run folders or rule files whose best rule sets seed the first population");
+  cmd->add_option("--seed-count", o.seed_count, "distinct seeds to take (default 20)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--copies", o.copies, "copies of each seed in the first population (default 1)")->check(CLI::Range(1, 1000000));
 }
 
 void add_play(CLI::App& app, run::PlayOptions& o) {

@@ -31,6 +31,13 @@ TEST(Chromosome, DecodesThesisFigure28) {
   EXPECT_EQ(ga::decode(c), expected);
 }
 
+TEST(Chromosome, EncodingARuleSetDecodesToItAgain) {
+  for (const char* name : {"thesis-robocup.rules", "thesis-simplesoccer.rules"}) {
+    const RuleSet rs = load_rules(std::string(FS_SOURCE_DIR) + "/rulesets/" + name);
+    EXPECT_EQ(ga::decode(ga::encode(rs)), rs) << name;
+  }
+}
+
 TEST(Chromosome, RulesWithoutPremisesAndTrailingPremisesAreDropped) {
   // Thesis Figure 79: p p c p c c p p p c p p c gives 5 rules, 4 valid.
   const Premise p = P(Object::Ball, false, Term::Near, Connector::And);

@@ -11,6 +11,7 @@
 #include "brain/rule_text.hpp"
 #include "run/evolve.hpp"
 #include "run/experiment.hpp"
+#include "run/seeding.hpp"
 #include "run/series.hpp"
 
 namespace {
@@ -92,6 +93,39 @@ TEST_F(Evolve, AResumedRunEqualsAnUninterruptedOne) {
   for (const char* f : {"trial-01/generations.csv", "trial-02/generations.csv", "trial-02/checkpoint.txt",
                         "best.rules", "trials.csv"})
     EXPECT_EQ(read(whole / f), read(cut / f)) << f;
+}
+
+TEST_F(Evolve, SeedsFromAnEarlierRunStartThePopulation) {
+  const fsys::path source = evolve("source", 2);
+  run::EvolveOptions o;
+  o.config = config_;
+  o.seed_from = {source.string()};
+  o.copies = 3;
+  auto seeded = [&](const std::string& name, int stop_after) {
+    o.out = (dir_ / name).string();
+    o.stop_after = stop_after;
+    EXPECT_EQ(run::evolve(o), 0);
+    return dir_ / name;
+  };
+  const fsys::path whole = seeded("seeded", 0);
+  ASSERT_TRUE(fsys::exists(whole / "seeds/01.rules"));
+  EXPECT_NE(read(whole / "seeds.txt").find("trial-01/best.rules"), std::string::npos);
+  const run::Experiment e = run::load_experiment((whole / "config.yaml").string());
+  const auto seeds = run::recorded_seeds(whole, e.skills);
+  ASSERT_FALSE(seeds.empty());
+  EXPECT_EQ(seeds[0], brain::load_rules((source / "trial-01/best.rules").string()));
+  // The first population holds each seed three times, then random rule sets.
+  EXPECT_EQ(e.seed_copies, 3);
+  const ga::Evolution evo(e.ga, e.skills, 1, run::seed_population(seeds, e.seed_copies));
+  for (std::size_t i = 0; i < 3 * seeds.size(); ++i)
+    EXPECT_EQ(ga::decode(evo.population()[i].chromosome), seeds[i / 3]);
+  // A seeded run resumes like any other.
+  const fsys::path cut = seeded("cut", 5);
+  run::EvolveOptions r;
+  r.resume = cut.string();
+  EXPECT_EQ(run::evolve(r), 0);
+  EXPECT_EQ(read(whole / "trials.csv"), read(cut / "trials.csv"));
+  EXPECT_EQ(read(whole / "trial-02/generations.csv"), read(cut / "trial-02/generations.csv"));
 }
 
 TEST_F(Evolve, ACorruptCheckpointIsAClearError) {

@@ -75,6 +75,15 @@ brain::RuleSet decode(const Chromosome& chromosome) {
   return out;
 }
 
+Chromosome encode(const brain::RuleSet& rules) {
+  Chromosome c;
+  for (const brain::Rule& r : rules.rules) {
+    for (const brain::Premise& p : r.premises) c.emplace_back(p);
+    c.emplace_back(r.consequent);
+  }
+  return c;
+}
+
 Shape shape(const Chromosome& chromosome) {
   Shape s;
   bool premises = false;

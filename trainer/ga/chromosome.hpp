@@ -35,6 +35,9 @@ Chromosome random_chromosome(Rng& rng, const Alphabet& alphabet, int max_length,
 
 brain::RuleSet decode(const Chromosome& chromosome);
 
+// The chromosome of a rule set: each rule's premises, then its consequent (decode inverts it).
+Chromosome encode(const brain::RuleSet& rules);
+
 // Rule-set facts of a chromosome: rules (consequent genes) and valid rules (with premises).
 struct Shape {
   int rules = 0;

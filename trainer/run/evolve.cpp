@@ -16,6 +16,7 @@
 #include "run/experiment.hpp"
 #include "run/files.hpp"
 #include "run/plot.hpp"
+#include "run/seeding.hpp"
 
 namespace run {
 namespace {
@@ -106,9 +107,9 @@ struct TrialResult {
 
 class Run {
  public:
-  Run(const Experiment& e, fsys::path dir, int threads, int stop_after)
+  Run(const Experiment& e, fsys::path dir, int threads, int stop_after, std::vector<ga::Chromosome> seeds)
       : e_(e), dir_(std::move(dir)), evaluator_(e.setup, threads), stop_after_(stop_after),
-        progress_(e.trials, e.ga.generations) {}
+        seeds_(std::move(seeds)), progress_(e.trials, e.ga.generations) {}
 
   // False when stopped early by stop_after.
   bool run_trial(int t, TrialResult& result) {
@@ -116,7 +117,7 @@ class Run {
     fsys::create_directories(tdir);
     const fsys::path checkpoint = tdir / "checkpoint.txt";
     ga::Evolution evo = fsys::exists(checkpoint) ? load(checkpoint)
-                                                 : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)));
+                                                 : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)), seeds_);
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
     while (!evo.finished()) {
       const auto start = Clock::now();
@@ -166,6 +167,7 @@ class Run {
   fsys::path dir_;
   evaluation::SimpleSoccerEvaluator evaluator_;
   int stop_after_;
+  std::vector<ga::Chromosome> seeds_;
   int generations_run_ = 0;
   Progress progress_;
 };
@@ -255,9 +257,14 @@ int evolve(const EvolveOptions& o) {
     fsys::create_directories(dir);
     write_atomically(dir / "membership.yaml", e.membership_text);
     write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
+    if (!o.seed_from.empty()) {
+      const auto files = seed_files(o.seed_from);
+      record_seeds(dir, files, unique_seeds(files, e.skills, o.seed_count), e.skills);
+      e.seed_copies = o.copies;
+    }
     write_atomically(dir / "config.yaml", to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
-  Run run(e, dir, o.threads, o.stop_after);
+  Run run(e, dir, o.threads, o.stop_after, seed_population(recorded_seeds(dir, e.skills), e.seed_copies));
   run.progress().message("run folder: " + dir.string());
   std::vector<TrialResult> results;
   for (int t = 1; t <= e.trials; ++t) {

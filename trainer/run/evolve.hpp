@@ -7,6 +7,7 @@
 //   trial-NN/checkpoint.txt    written atomically after every generation
 //   trial-NN/best.rules        the trial's best rule set, when the trial is done
 //   best.rules          the best rule set of all trials
+//   seeds/NN.rules, seeds.txt   the seed rule sets of the first population and where they came from
 //   trials.csv          one row per finished trial
 //   average.svg, best.svg, goals.svg   plots in the style of thesis Figures 32-34
 #pragma once
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace run {
 
@@ -26,6 +28,9 @@ struct EvolveOptions {
   std::optional<std::uint64_t> seed;
   int threads = 0;               // 0: every core
   int stop_after = 0;            // testing aid: stop after this many generations (0: never)
+  std::vector<std::string> seed_from;  // run folders or rule files whose rule sets seed the population
+  int seed_count = 20;           // distinct seeds taken from them (thesis Table 9: 20)
+  int copies = 1;                // copies of each seed (thesis Table 9: 1, 3, 5 or 10)
 };
 
 // Returns the process exit status.

@@ -121,7 +121,7 @@ Experiment load_experiment(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   const ConfigNode root = ConfigNode::parse(text.str(), path);
-  root.only_keys({"base", "name", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots", "walk"});
+  root.only_keys({"base", "name", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots", "walk", "seeding"});
   const fsys::path dir = fsys::path(path).parent_path();
   // An experiment may name a base experiment and change only some of its settings.
   Experiment e = root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
@@ -133,6 +133,11 @@ Experiment load_experiment(const std::string& path) {
     const ConfigNode s = root["snapshots"];
     e.snapshots.clear();
     for (std::size_t i = 0; i < s.size(); ++i) e.snapshots.push_back(static_cast<int>(s.at(i).integer_in(1, 1000000)));
+  }
+  if (root.has("seeding")) {
+    const ConfigNode sd = root["seeding"];
+    sd.only_keys({"copies"});
+    if (sd.has("copies")) e.seed_copies = static_cast<int>(sd["copies"].integer_in(1, 1000000));
   }
   if (root.has("walk")) {
     const ConfigNode w = root["walk"];
@@ -193,7 +198,7 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   y << "simulator: " << simulator_file << "\n";
   y << "snapshots: [";
   for (std::size_t i = 0; i < e.snapshots.size(); ++i) y << (i ? ", " : "") << e.snapshots[i];
-  y << "]\nwalk:\n  walks: " << e.walk.walks << "\n  steps: " << e.walk.steps << "\n";
+  y << "]\nseeding:\n  copies: " << e.seed_copies << "\nwalk:\n  walks: " << e.walk.walks << "\n  steps: " << e.walk.steps << "\n";
   return y.str();
 }
 

@@ -20,6 +20,7 @@ struct Experiment {
   brain::SkillSet skills = brain::SkillSet::chapter4();
   evaluation::SimpleSoccerSetup setup;  // simulator, player, fitness function, games
   std::vector<int> snapshots;           // generations whose population fitness ring is drawn
+  int seed_copies = 1;                  // copies of each seed rule set in the first population
   landscape::WalkSettings walk;         // trainer walk: walks, steps (the seed is `seed`)
   std::string membership_text;          // the YAML the membership functions came from
   std::string simulator_text;           // the YAML the simulator configuration came from

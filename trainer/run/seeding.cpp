@@ -1,0 +1,88 @@
+#include "run/seeding.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "brain/rule_text.hpp"
+#include "run/files.hpp"
+
+namespace run {
+
+namespace fsys = std::filesystem;
+
+std::vector<fsys::path> seed_files(const std::vector<std::string>& paths) {
+  std::vector<fsys::path> out;
+  for (const std::string& p : paths) {
+    const fsys::path path(p);
+    if (!fsys::exists(path)) throw std::runtime_error(p + ": no such seed file or folder");
+    if (!fsys::is_directory(path)) {
+      out.push_back(path);
+      continue;
+    }
+    std::vector<fsys::path> found;
+    const bool run_folder = fsys::exists(path / "trials.csv");
+    for (const auto& entry : fsys::directory_iterator(path)) {
+      const fsys::path best = entry.path() / "best.rules";
+      if (run_folder && entry.is_directory() && entry.path().filename().string().rfind("trial-", 0) == 0 &&
+          fsys::exists(best))
+        found.push_back(best);
+      if (!run_folder && entry.path().extension() == ".rules") found.push_back(entry.path());
+    }
+    if (found.empty()) throw std::runtime_error(p + ": holds no rule sets to seed from");
+    std::sort(found.begin(), found.end());
+    out.insert(out.end(), found.begin(), found.end());
+  }
+  return out;
+}
+
+std::vector<brain::RuleSet> unique_seeds(const std::vector<fsys::path>& files, const brain::SkillSet& skills,
+                                         int count) {
+  std::vector<brain::RuleSet> out;
+  for (const fsys::path& f : files) {
+    if (static_cast<int>(out.size()) == count) break;
+    brain::RuleSet rs = brain::load_rules(f.string(), skills);
+    if (std::find(out.begin(), out.end(), rs) == out.end()) out.push_back(std::move(rs));
+  }
+  return out;
+}
+
+std::vector<ga::Chromosome> seed_population(const std::vector<brain::RuleSet>& seeds, int copies) {
+  std::vector<ga::Chromosome> out;
+  for (const brain::RuleSet& rs : seeds)
+    for (int k = 0; k < copies; ++k) out.push_back(ga::encode(rs));
+  return out;
+}
+
+// Writes the seeds into the run folder (seeds/NN.rules, and seeds.txt naming their sources).
+void record_seeds(const fsys::path& dir, const std::vector<fsys::path>& files, const std::vector<brain::RuleSet>& seeds,
+                  const brain::SkillSet& skills) {
+  if (seeds.empty()) return;
+  fsys::create_directories(dir / "seeds");
+  std::string list = "# seed, the rule file it was read from (the first file holding that rule set)\n";
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%02zu.rules", i + 1);
+    for (const fsys::path& f : files)
+      if (brain::load_rules(f.string(), skills) == seeds[i]) {
+        list += std::string(name) + " " + f.string() + "\n";
+        break;
+      }
+    write_atomically(dir / "seeds" / name, brain::to_text(seeds[i]));
+  }
+  write_atomically(dir / "seeds.txt", list);
+}
+
+// The seeds a run folder recorded, in order.
+std::vector<brain::RuleSet> recorded_seeds(const fsys::path& dir, const brain::SkillSet& skills) {
+  if (!fsys::exists(dir / "seeds")) return {};
+  std::vector<fsys::path> files;
+  for (const auto& entry : fsys::directory_iterator(dir / "seeds"))
+    if (entry.path().extension() == ".rules") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::vector<brain::RuleSet> out;
+  for (const fsys::path& f : files) out.push_back(brain::load_rules(f.string(), skills));
+  return out;
+}
+
+}  // namespace run
