@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Test data (rule sets, configs) is read from the source tree.
 add_compile_definitions(FS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include_directories(${PROJECT_SOURCE_DIR}/tests)  # support/: helpers shared by the suites
 
 add_subdirectory(brain)
 add_subdirectory(simplesoccer)

@@ -17,6 +17,7 @@
 #include "brain/fll.hpp"
 #include "brain/rule_text.hpp"
 #include "ga/chromosome.hpp"
+#include "support/source_path.hpp"
 
 namespace {
 
@@ -91,7 +92,7 @@ void BM_Decide64GeneFuzzyliteCompatible(benchmark::State& state) {
 }
 void BM_DecideThesisSimpleSoccerRuleSet(benchmark::State& state) {
   static const std::vector<Engine> es{Engine(
-      load_rules(std::string(FS_SOURCE_DIR) + "/rulesets/thesis-simplesoccer.rules"),
+      load_rules(test_support::source_path("rulesets/thesis-simplesoccer.rules")),
       default_membership(Environment::SimpleSoccer))};
   run(state, es);
 }
@@ -175,7 +176,7 @@ void compare_with_fuzzylite() {
   const std::vector<Percept> ps = percepts();
   std::vector<std::pair<std::string, RuleSet>> cases;
   for (const char* name : {"thesis-simplesoccer", "thesis-robocup"})
-    cases.emplace_back(name, load_rules(std::string(FS_SOURCE_DIR) + "/rulesets/" + name + ".rules"));
+    cases.emplace_back(name, load_rules(test_support::source_path("rulesets/") + name + ".rules"));
   const auto random = rule_sets(Mode::Emulation);
   for (int i = 0; i < 5; ++i) cases.emplace_back("random-64-gene-" + std::to_string(i), random[static_cast<std::size_t>(i)]);
 

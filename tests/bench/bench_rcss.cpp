@@ -10,12 +10,13 @@
 #include "brain/rule_text.hpp"
 #include "rcss/localise.hpp"
 #include "rcss/session.hpp"
+#include "support/source_path.hpp"
 
 namespace {
 
 // sense_body, see and think of cycle 4 in the v19 capture (the see has 24 flags, ball, line).
 std::vector<std::string> cycle_messages() {
-  std::ifstream in(std::string(FS_SOURCE_DIR) + "/tests/rcss/fixtures/player_init_v19.txt");
+  std::ifstream in(test_support::source_path("tests/rcss/fixtures/player_init_v19.txt"));
   std::vector<std::string> out;
   for (std::string line; std::getline(in, line);)
     for (const char* head : {"(sense_body 4 ", "(see 4 "})
@@ -26,7 +27,7 @@ std::vector<std::string> cycle_messages() {
 }
 
 const brain::Engine& engine() {
-  static const brain::RuleSet rules = brain::load_rules(std::string(FS_SOURCE_DIR) + "/rulesets/thesis-robocup.rules");
+  static const brain::RuleSet rules = brain::load_rules(test_support::source_path("rulesets/thesis-robocup.rules"));
   static const brain::Engine e(rules, brain::default_membership(brain::Environment::RoboCup));
   return e;
 }

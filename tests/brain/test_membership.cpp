@@ -6,6 +6,7 @@
 
 #include "brain/config_reader.hpp"
 #include "brain/membership.hpp"
+#include "support/source_path.hpp"
 
 namespace {
 
@@ -18,7 +19,7 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-const std::string kSimple = read(std::string(FS_SOURCE_DIR) + "/rulesets/membership/simplesoccer.yaml");
+const std::string kSimple = read(test_support::source_path("rulesets/membership/simplesoccer.yaml"));
 
 template <std::size_t N>
 void expect_partition_of_unity(const Universe& u, const std::array<Trapezoid, N>& sets) {

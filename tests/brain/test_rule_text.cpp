@@ -2,12 +2,13 @@
 
 #include "brain/rule_text.hpp"
 #include "ga/chromosome.hpp"
+#include "support/source_path.hpp"
 
 namespace {
 
 using namespace brain;
 
-const std::string kRulesets = std::string(FS_SOURCE_DIR) + "/rulesets/";
+const std::string kRulesets = test_support::source_path("rulesets/");
 
 TEST(RuleText, ParsesTheThesisExample) {
   const RuleSet rs = parse_rules("if Ball is Near and Goal is not Far then KickTowardGoal Low", "x");

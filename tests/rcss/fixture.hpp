@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "support/source_path.hpp"
+
 namespace rcss_test {
 
 struct Datagram {
@@ -16,7 +18,7 @@ struct Datagram {
 };
 
 inline std::string fixture_path(const std::string& name) {
-  return std::string(FS_SOURCE_DIR) + "/tests/rcss/fixtures/" + name;
+  return test_support::source_path("tests/rcss/fixtures/") + name;
 }
 
 inline std::vector<Datagram> read_capture(const std::string& name) {

@@ -5,11 +5,12 @@
 
 #include "brain/engine.hpp"
 #include "brain/rule_text.hpp"
+#include "support/source_path.hpp"
 
 namespace rcss_test {
 
 inline const brain::Engine& thesis_engine() {
-  static const brain::RuleSet rules = brain::load_rules(std::string(FS_SOURCE_DIR) + "/rulesets/thesis-robocup.rules");
+  static const brain::RuleSet rules = brain::load_rules(test_support::source_path("rulesets/thesis-robocup.rules"));
   static const brain::Engine engine(rules, brain::default_membership(brain::Environment::RoboCup));
   return engine;
 }

@@ -40,6 +40,7 @@
 #include "rcss/commands.hpp"
 #include "rcss/connection.hpp"
 #include "support.hpp"
+#include "support/source_path.hpp"
 
 extern char** environ;
 
@@ -56,7 +57,7 @@ std::optional<std::string> server_binary() {
 }
 
 std::vector<std::string> training_options() {
-  std::ifstream in(std::string(FS_SOURCE_DIR) + "/server-configs/training.options");
+  std::ifstream in(test_support::source_path("server-configs/training.options"));
   std::vector<std::string> out;
   for (std::string line; std::getline(in, line);) {
     const auto b = line.find_first_not_of(" \t\r"), e = line.find_last_not_of(" \t\r");
@@ -424,7 +425,7 @@ TEST(Live, AgentCommandPlaysAndExitsAtTimeOver) {
   trainer.link.send(rcss::ear_command(true));
   trainer.link.send(rcss::eye_command(true));
   Child agent({FS_AGENT_BINARY, "--host", "127.0.0.1", "--port", std::to_string(live.server->port()), "--team", kTeam,
-               "--ruleset", std::string(FS_SOURCE_DIR) + "/rulesets/thesis-robocup.rules", "--log-level", "warn",
+               "--ruleset", test_support::source_path("rulesets/thesis-robocup.rules"), "--log-level", "warn",
                "--timeout", "5"},
               environment_with("RCSS_CONF_DIR", live.server->dir().string()), live.server->dir(), "agent.log");
 

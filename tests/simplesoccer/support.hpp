@@ -17,6 +17,4 @@ simplesoccer::Game one_player(const simplesoccer::Config& cfg, simplesoccer::Cel
 // Ticks `n` times without new commands.
 void run(simplesoccer::Game& game, int n);
 
-std::string source_path(const std::string& relative);
-
 }  // namespace sstest

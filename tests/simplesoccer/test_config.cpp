@@ -4,6 +4,7 @@
 #include <string>
 
 #include "support.hpp"
+#include "support/source_path.hpp"
 
 namespace ss = simplesoccer;
 
@@ -20,7 +21,7 @@ std::string error_of(const std::string& yaml) {
 }
 
 TEST(Config, ShippedDefaultsAreTheThesisChapter4Setting) {
-  const ss::Config c = ss::load_config(sstest::source_path("simplesoccer/config/default.yaml"));
+  const ss::Config c = ss::load_config(test_support::source_path("simplesoccer/config/default.yaml"));
   EXPECT_EQ(c.length, 61);
   EXPECT_EQ(c.width, 31);
   EXPECT_EQ(c.goal_width, 7);
@@ -38,7 +39,7 @@ TEST(Config, ShippedDefaultsAreTheThesisChapter4Setting) {
 }
 
 TEST(Config, Chapter6IsNativeWithNarrowVision) {
-  const ss::Config c = ss::load_config(sstest::source_path("simplesoccer/config/chapter6.yaml"));
+  const ss::Config c = ss::load_config(test_support::source_path("simplesoccer/config/chapter6.yaml"));
   EXPECT_FALSE(c.robocup_emulation);
   EXPECT_DOUBLE_EQ(c.view_angle, 90.0);
   EXPECT_DOUBLE_EQ(c.view_length, 5.0);
@@ -90,10 +91,10 @@ TEST(Config, OutOfRangeValuesAreNamed) {
 
 TEST(Config, FileAndSyntaxErrorsNameTheFile) {
   try {
-    ss::load_config("/nonexistent/sim.yaml");
+    ss::load_config("no-such-folder/sim.yaml");
     FAIL();
   } catch (const ss::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/sim.yaml"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("no-such-folder/sim.yaml"), std::string::npos);
   }
   const std::string e = error_of("game:\n  tick_limit: [1\n");
   EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;

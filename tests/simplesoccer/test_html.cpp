@@ -23,7 +23,7 @@ namespace {
 std::string chromium_binary() {
   if (const char* env = std::getenv("CHROMIUM"); env != nullptr && *env != '\0') return env;
   for (const char* name : {"chromium", "chromium-browser", "google-chrome", "google-chrome-stable"})
-    for (const char* dir : {"/usr/bin", "/usr/local/bin", "/snap/bin"})
+    for (const char* dir : {"/usr/bin", "/usr/local/bin"})
       if (access((std::string(dir) + "/" + name).c_str(), X_OK) == 0) return std::string(dir) + "/" + name;
   return "";
 }

@@ -23,6 +23,4 @@ void run(ss::Game& game, int n) {
   for (int i = 0; i < n; ++i) game.tick();
 }
 
-std::string source_path(const std::string& relative) { return std::string(FS_SOURCE_DIR) + "/" + relative; }
-
 }  // namespace sstest

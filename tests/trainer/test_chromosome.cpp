@@ -3,6 +3,7 @@
 #include "brain/rule_text.hpp"
 #include "ga/chromosome.hpp"
 #include "ga/operators.hpp"
+#include "support/source_path.hpp"
 
 namespace {
 
@@ -33,7 +34,7 @@ TEST(Chromosome, DecodesThesisFigure28) {
 
 TEST(Chromosome, EncodingARuleSetDecodesToItAgain) {
   for (const char* name : {"thesis-robocup.rules", "thesis-simplesoccer.rules"}) {
-    const RuleSet rs = load_rules(std::string(FS_SOURCE_DIR) + "/rulesets/" + name);
+    const RuleSet rs = load_rules(test_support::source_path("rulesets/") + name);
     EXPECT_EQ(ga::decode(ga::encode(rs)), rs) << name;
   }
 }

@@ -13,6 +13,7 @@
 #include "run/experiment.hpp"
 #include "run/seeding.hpp"
 #include "run/series.hpp"
+#include "support/source_path.hpp"
 
 namespace {
 
@@ -187,7 +188,7 @@ namespace {
 
 TEST(Experiments, EveryShippedConfigurationLoads) {
   int n = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(FS_SOURCE_DIR) + "/trainer/configs")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test_support::source_path("trainer/configs"))) {
     if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "series") continue;
     EXPECT_NO_THROW(run::load_experiment(entry.path().string())) << entry.path();
     ++n;
@@ -229,14 +230,14 @@ TEST_F(Evolve, ASeriesWritesTheThesisTables) {
 }
 
 TEST(Experiments, BaseExperimentsAreOverridden) {
-  const run::Experiment e = run::load_experiment(std::string(FS_SOURCE_DIR) + "/trainer/configs/chapter4/population-50.yaml");
+  const run::Experiment e = run::load_experiment(test_support::source_path("trainer/configs/chapter4/population-50.yaml"));
   EXPECT_EQ(e.name, "population-50");
   EXPECT_EQ(e.ga.population, 50);
   EXPECT_EQ(e.ga.generations, 200);
   EXPECT_EQ(e.trials, 10);
   EXPECT_DOUBLE_EQ(e.ga.crossover_probability, 0.8);  // from table5.yaml
   EXPECT_TRUE(e.skills.allows(brain::Action::DribbleTowardGoal));
-  const run::Experiment lv = run::load_experiment(std::string(FS_SOURCE_DIR) + "/trainer/configs/chapter4/long-view.yaml");
+  const run::Experiment lv = run::load_experiment(test_support::source_path("trainer/configs/chapter4/long-view.yaml"));
   EXPECT_DOUBLE_EQ(lv.setup.simulator.view_length, 40.0);
 }
 

@@ -26,6 +26,19 @@ std::string read_file(const fsys::path& path, const ConfigNode& where) {
   return s.str();
 }
 
+// A key naming "default" (the shipped text) or a file relative to the experiment's folder:
+// puts the text into `text` and returns the name to quote in its errors.
+std::string default_or_file(const ConfigNode& node, const fsys::path& dir, std::string_view shipped,
+                            const std::string& shipped_name, std::string& text) {
+  if (node.text() == "default") {
+    text = std::string(shipped);
+    return shipped_name;
+  }
+  const fsys::path path = dir / node.text();
+  text = read_file(path, node);
+  return path.string();
+}
+
 template <typename E>
 E choice(const ConfigNode& node, std::initializer_list<std::pair<const char*, E>> options) {
   const std::string w = node.text();
@@ -83,13 +96,8 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     p.engine.ties = choice<brain::TieBreak>(n["ties"], {{"first_rule", brain::TieBreak::FirstRule},
                                                          {"last_rule", brain::TieBreak::LastRule}});
   if (!n.has("membership")) return;
-  e.membership_text = std::string(embedded::membership_simplesoccer);
-  std::string source = "rulesets/membership/simplesoccer.yaml";
-  if (n["membership"].text() != "default") {
-    const fsys::path path = dir / n["membership"].text();
-    e.membership_text = read_file(path, n["membership"]);
-    source = path.string();
-  }
+  const std::string source = default_or_file(n["membership"], dir, embedded::membership_simplesoccer,
+                                             "rulesets/membership/simplesoccer.yaml", e.membership_text);
   p.membership = brain::parse_membership(e.membership_text, source);
 }
 
@@ -156,13 +164,8 @@ Experiment load_experiment(const std::string& path) {
   }
   if (root.has("player")) read_player(root["player"], dir, e);
   if (root.has("simulator")) {
-    e.simulator_text = std::string(embedded::simplesoccer_default_config);
-    std::string source = "simplesoccer/config/default.yaml";
-    if (root["simulator"].text() != "default") {
-      const fsys::path sim = dir / root["simulator"].text();
-      e.simulator_text = read_file(sim, root["simulator"]);
-      source = sim.string();
-    }
+    const std::string source = default_or_file(root["simulator"], dir, embedded::simplesoccer_default_config,
+                                               "simplesoccer/config/default.yaml", e.simulator_text);
     e.setup.simulator = simplesoccer::parse_config(e.simulator_text, source);
   }
   return e;
