@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <map>
+#include <spdlog/spdlog.h>
 
 #include "rules_command.hpp"
 #include "run/evolve.hpp"
@@ -23,14 +25,20 @@ void add_series(CLI::App& app, run::SeriesOptions& o, std::int64_t& trials, std:
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
 }
 
+const std::map<std::string, brain::Environment> kEnvironments{{"simplesoccer", brain::Environment::SimpleSoccer},
+                                                               {"robocup", brain::Environment::RoboCup}};
+
 void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed,
                 std::int64_t& generations) {
-  CLI::App* cmd = app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer (thesis chapter 4)");
+  CLI::App* cmd = app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer or on rcssserver (thesis chapters 4-5)");
   auto* config = cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter4/table5.yaml")
                      ->check(CLI::ExistingFile);
   auto* resume = cmd->add_option("--resume", o.resume, "continue the run in this folder from its last checkpoint")
                      ->check(CLI::ExistingDirectory);
   config->excludes(resume);
+  cmd->add_option("--env", o.environment, "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
+      ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case))
+      ->excludes(resume);
   cmd->add_option("--trials", trials, "number of independent runs (overrides the config)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", seed, "seed of the whole run (overrides the config)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--generations", generations, "generations per trial (overrides the config)")->check(CLI::Range(1, 1000000));
@@ -44,13 +52,20 @@ void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std:
 }
 
 void add_play(CLI::App& app, run::PlayOptions& o) {
-  CLI::App* cmd = app.add_subcommand("play", "Play SimpleSoccer games with a rule set and count goals");
+  CLI::App* cmd = app.add_subcommand("play", "Play games with a rule set (SimpleSoccer or rcssserver) and count goals");
   cmd->add_option("--ruleset", o.ruleset, "rule set file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--config", o.config, "experiment YAML whose player and simulator settings to use")
       ->check(CLI::ExistingFile);
   cmd->add_option("--games", o.games, "games to play, each from a random start")->check(CLI::Range(1, 100000000));
   cmd->add_option("--seed", o.seed, "seed of the random starts");
   cmd->add_option("--replay", o.replay, "write the first game's replay here (watch it with simplesoccer watch|html)");
+  cmd->add_option("--env", o.environment, "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
+      ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case));
+  cmd->add_option("--threads", o.threads, "SimpleSoccer threads, or rcssserver processes (default: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--log-dir", o.log_dir, "robocup: one folder per game with the .rcg game log, cycles.csv, game.yaml");
+  cmd->add_option("--server-options", o.server_options, "robocup: server options file, e.g. server-configs/watch.options")
+      ->check(CLI::ExistingFile);
 }
 
 void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int64_t& steps, std::int64_t& seed) {
@@ -98,6 +113,7 @@ int main(int argc, char** argv) {
   rules_cmd->add_option("--goal", rules.goal, "decide: goal DISTANCE,DIRECTION or none")->default_str("none");
 
   CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::warn);  // the player session reports every referee call at info
   try {
     if (app.got_subcommand("evolve")) {
       if (evolve.config.empty() && evolve.resume.empty()) {

@@ -74,6 +74,7 @@ std::string trainer_move_player(std::string_view team, int unum, double x, doubl
 std::string change_mode_command(std::string_view mode) { return "(change_mode " + std::string(mode) + ")"; }
 std::string start_command() { return "(start)"; }
 std::string look_command() { return "(look)"; }
+std::string recover_command() { return "(recover)"; }
 
 bool valid_team_name(std::string_view team) {
   if (team.empty() || team.size() > 15) return false;

@@ -41,6 +41,7 @@ std::string trainer_move_player(std::string_view team, int unum, double x, doubl
 std::string change_mode_command(std::string_view mode);
 std::string start_command();
 std::string look_command();
+std::string recover_command();  // every player's stamina back to full
 
 // Whether the server accepts a team name: 1..15 characters in '+'..'_' or 'a'..'z'.
 bool valid_team_name(std::string_view team);

@@ -30,6 +30,7 @@ class Connection {
   std::uint16_t server_port() const { return server_.port(); }
   std::uint16_t peer_port() const { return peer_.port(); }
   std::uint16_t local_port() const { return socket_.local_endpoint().port(); }
+  int native_handle() { return socket_.native_handle(); }  // to poll several links at once
 
  private:
   boost::asio::io_context io_;

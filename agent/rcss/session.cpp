@@ -40,6 +40,10 @@ class Session::Body : public skills::Body {
 Session::Session(const brain::Engine& engine, SessionConfig config)
     : config_(std::move(config)), player_(engine, config_.default_action, config_.seed), world_(config_.world) {}
 
+void Session::play(const brain::Engine& engine, std::uint64_t seed) {
+  player_ = skills::Player(engine, config_.default_action, seed);
+}
+
 std::string Session::hello() const {
   if (config_.reconnect_unum > 0) return reconnect_command(config_.team, config_.reconnect_unum);
   return init_command(config_.team, config_.version, config_.goalie);

@@ -43,6 +43,9 @@ class Session {
   // Handles one datagram; `out` is cleared and receives the commands to send, in order.
   void handle(std::string_view datagram, std::vector<std::string>& out);
   std::string goodbye() const { return "(bye)"; }
+  // From now on the player decides with `engine` (which must outlive the session), its hunt
+  // actions seeded by `seed`: the trainer plays one evaluation after another this way.
+  void play(const brain::Engine& engine, std::uint64_t seed);
 
   bool connected() const { return connected_; }
   bool finished() const { return finished_; }  // the referee called time_over

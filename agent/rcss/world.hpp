@@ -61,6 +61,8 @@ class WorldModel {
   int time() const { return time_; }
   int step() const { return step_; }
   double speed() const { return last_body_.speed; }
+  // The last sense_body's command counters (its text views are not kept).
+  const SenseBody& body() const { return last_body_; }
   const Estimate& pose() const { return pose_; }
   const BallMemory& ball() const { return ball_; }
   const Fix& last_fix() const { return fix_; }

@@ -14,7 +14,9 @@
 
 #include "brain/rule_text.hpp"
 #include "run/experiment.hpp"
+#include "robocup/evaluator.hpp"
 #include "run/files.hpp"
+#include "run/interrupt.hpp"
 #include "run/plot.hpp"
 #include "run/seeding.hpp"
 
@@ -105,11 +107,31 @@ struct TrialResult {
   int generations = 0;
 };
 
+// One row per episode of a RoboCup generation: enough to play any of them again.
+std::string episode_rows(int generation, const std::vector<std::vector<robocup::EpisodeLog>>& batch) {
+  std::string rows;
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    for (const robocup::EpisodeLog& l : batch[i])
+      rows += std::to_string(generation) + "," + std::to_string(i) + "," + std::to_string(l.seed) + "," + num(l.fitness, 10) +
+              "," + std::to_string(l.result.goals) + "," + std::to_string(l.result.kicks) + "," +
+              std::to_string(l.result.cycles) + "," + std::string(robocup::word(l.result.end)) + "," +
+              num(l.result.start_x) + "," + num(l.result.start_y) + "\n";
+  return rows;
+}
+
 class Run {
  public:
   Run(const Experiment& e, fsys::path dir, int threads, int stop_after, std::vector<ga::Chromosome> seeds)
-      : e_(e), dir_(std::move(dir)), evaluator_(e.setup, threads), stop_after_(stop_after),
-        seeds_(std::move(seeds)), progress_(e.trials, e.ga.generations) {}
+      : e_(e), dir_(std::move(dir)), stop_after_(stop_after), seeds_(std::move(seeds)),
+        progress_(e.trials, e.ga.generations) {
+    if (e.environment == brain::Environment::RoboCup) {
+      auto r = std::make_unique<robocup::RoboCupEvaluator>(robocup_setup(e, threads), stop_requested());
+      robocup_ = r.get();
+      evaluator_ = std::move(r);
+    } else {
+      evaluator_ = std::make_unique<evaluation::SimpleSoccerEvaluator>(e.setup, threads);
+    }
+  }
 
   // False when stopped early by stop_after.
   bool run_trial(int t, TrialResult& result) {
@@ -121,8 +143,9 @@ class Run {
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
     while (!evo.finished()) {
       const auto start = Clock::now();
-      evo.evaluate(evaluator_);
+      evo.evaluate(*evaluator_);
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      if (robocup_) log_episodes(tdir, evo.generation());
       std::ostringstream cp;
       evo.save(cp);
       write_atomically(checkpoint, cp.str());
@@ -157,6 +180,20 @@ class Run {
   Progress& progress() { return progress_; }
 
  private:
+  // trial-NN/episodes.csv: rewritten without the rows of this generation and later ones, so a
+  // resumed run leaves no duplicates, then the new rows appended.
+  void log_episodes(const fsys::path& tdir, int generation) const {
+    const fsys::path file = tdir / "episodes.csv";
+    std::string kept = "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y\n";
+    if (std::ifstream in(file); in) {
+      std::string line;
+      std::getline(in, line);
+      while (std::getline(in, line))
+        if (!line.empty() && std::stoi(line) < generation) kept += line + "\n";
+    }
+    write_atomically(file, kept + episode_rows(generation, robocup_->last_batch()));
+  }
+
   ga::Evolution load(const fsys::path& checkpoint) {
     std::ifstream in(checkpoint, std::ios::binary);
     if (!in) throw std::runtime_error(checkpoint.string() + ": cannot open checkpoint");
@@ -165,7 +202,8 @@ class Run {
 
   const Experiment& e_;
   fsys::path dir_;
-  evaluation::SimpleSoccerEvaluator evaluator_;
+  std::unique_ptr<ga::Evaluator> evaluator_;
+  robocup::RoboCupEvaluator* robocup_ = nullptr;  // evaluator_, when it plays on rcssserver
   int stop_after_;
   std::vector<ga::Chromosome> seeds_;
   int generations_run_ = 0;
@@ -248,6 +286,7 @@ int evolve(const EvolveOptions& o) {
     e = load_experiment((dir / "config.yaml").string());
   } else {
     e = load_experiment(o.config);
+    if (o.environment) set_environment(e, *o.environment);
     if (o.trials) e.trials = *o.trials;
     if (o.generations) e.ga.generations = *o.generations;
     if (o.seed) e.seed = *o.seed;
@@ -257,6 +296,11 @@ int evolve(const EvolveOptions& o) {
     fsys::create_directories(dir);
     write_atomically(dir / "membership.yaml", e.membership_text);
     write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
+    if (e.environment == brain::Environment::RoboCup) {
+      const std::string binary = robocup::server_binary(e.robocup.server);
+      write_atomically(dir / "server.options", e.robocup.options_text);
+      write_atomically(dir / "rcssserver.txt", "binary: " + binary + "\nversion: " + robocup::server_version(binary) + "\n");
+    }
     if (!o.seed_from.empty()) {
       const auto files = seed_files(o.seed_from);
       record_seeds(dir, files, unique_seeds(files, e.skills, o.seed_count), e.skills);
@@ -264,15 +308,22 @@ int evolve(const EvolveOptions& o) {
     }
     write_atomically(dir / "config.yaml", to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
+  if (e.environment == brain::Environment::RoboCup) catch_interrupts();
   Run run(e, dir, o.threads, o.stop_after, seed_population(recorded_seeds(dir, e.skills), e.seed_copies));
   run.progress().message("run folder: " + dir.string());
   std::vector<TrialResult> results;
   for (int t = 1; t <= e.trials; ++t) {
     TrialResult r;
-    if (!run.run_trial(t, r)) {
-      run.progress().message("stopped after " + std::to_string(o.stop_after) + " generations; resume with --resume " +
+    try {
+      if (!run.run_trial(t, r)) {
+        run.progress().message("stopped after " + std::to_string(o.stop_after) + " generations; resume with --resume " +
+                               dir.string());
+        return 0;
+      }
+    } catch (const robocup::Interrupted&) {
+      run.progress().message("interrupted: servers stopped; the last finished generation is kept; resume with --resume " +
                              dir.string());
-      return 0;
+      return 130;
     }
     results.push_back(std::move(r));
   }

@@ -8,12 +8,16 @@
 //   trial-NN/best.rules        the trial's best rule set, when the trial is done
 //   best.rules          the best rule set of all trials
 //   seeds/NN.rules, seeds.txt   the seed rule sets of the first population and where they came from
+//   trial-NN/episodes.csv      RoboCup runs: every episode (seed, goals, kicks, cycles, end, start)
+//   server.options, rcssserver.txt   RoboCup runs: the server options and the server's version
 //   trials.csv          one row per finished trial
 //   average.svg, best.svg, goals.svg   plots in the style of thesis Figures 32-34
 #pragma once
 
 #include <cstdint>
 #include <optional>
+
+#include "brain/membership.hpp"
 #include <string>
 #include <vector>
 
@@ -23,6 +27,7 @@ struct EvolveOptions {
   std::string config;            // experiment YAML (not with resume)
   std::string resume;            // run folder to continue
   std::string out;               // run folder; default runs/<experiment>-<time>
+  std::optional<brain::Environment> environment;  // --env: overrides the experiment's
   std::optional<int> trials;
   std::optional<int> generations;
   std::optional<std::uint64_t> seed;

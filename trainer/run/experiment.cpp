@@ -9,6 +9,8 @@
 
 namespace embedded {
 extern const std::string_view membership_simplesoccer;
+extern const std::string_view membership_robocup;
+extern const std::string_view training_options;
 extern const std::string_view simplesoccer_default_config;
 }  // namespace embedded
 
@@ -96,15 +98,66 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     p.engine.ties = choice<brain::TieBreak>(n["ties"], {{"first_rule", brain::TieBreak::FirstRule},
                                                          {"last_rule", brain::TieBreak::LastRule}});
   if (!n.has("membership")) return;
-  const std::string source = default_or_file(n["membership"], dir, embedded::membership_simplesoccer,
-                                             "rulesets/membership/simplesoccer.yaml", e.membership_text);
+  e.default_membership = n["membership"].text() == "default";
+  if (e.default_membership) return set_environment(e, e.environment);
+  const std::string source = default_or_file(n["membership"], dir, {}, {}, e.membership_text);
   p.membership = brain::parse_membership(e.membership_text, source);
+}
+
+void read_robocup(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
+  n.only_keys({"server", "servers", "options", "target_goals", "max_cycles", "idle_cycles", "ball_out_ends", "watchdog_ms"});
+  RoboCupSettings& r = e.robocup;
+  if (n.has("server")) {
+    r.server = n["server"].text();
+    if (r.server == "env") r.server.clear();
+  }
+  if (n.has("servers")) r.servers = static_cast<int>(n["servers"].integer_in(0, 256));
+  if (n.has("options")) {
+    const std::string source = default_or_file(n["options"], dir, embedded::training_options,
+                                               "server-configs/training.options", r.options_text);
+    try {
+      robocup::parse_options(r.options_text, source);
+    } catch (const std::runtime_error& err) {
+      n["options"].fail(err.what());
+    }
+  }
+  if (n.has("target_goals")) r.rules.target_goals = static_cast<int>(n["target_goals"].integer_in(1, 1000000));
+  if (n.has("max_cycles")) r.rules.max_cycles = static_cast<int>(n["max_cycles"].integer_in(1, 100000000));
+  if (n.has("idle_cycles")) r.rules.idle_cycles = static_cast<int>(n["idle_cycles"].integer_in(1, 100000000));
+  if (n.has("ball_out_ends")) r.rules.ball_out_ends = n["ball_out_ends"].boolean();
+  if (n.has("watchdog_ms")) r.watchdog_ms = static_cast<int>(n["watchdog_ms"].integer_in(100, 600000));
 }
 
 }  // namespace
 
+void set_environment(Experiment& e, brain::Environment env) {
+  e.environment = env;
+  // Eq 7 measures SimpleSoccer cells; on rcssserver its counterpart is Eq 6.
+  if (env == brain::Environment::RoboCup && e.setup.fitness == evaluation::FitnessFunction::SimpleSoccer)
+    e.setup.fitness = evaluation::FitnessFunction::RoboCup;
+  if (!e.default_membership) return;
+  const bool robocup = env == brain::Environment::RoboCup;
+  e.membership_text = std::string(robocup ? embedded::membership_robocup : embedded::membership_simplesoccer);
+  e.setup.player.membership = brain::default_membership(env);
+}
+
+robocup::RoboCupSetup robocup_setup(const Experiment& e, int servers) {
+  robocup::RoboCupSetup s;
+  s.player = e.setup.player;
+  s.fitness = e.setup.fitness;
+  s.games = e.setup.games;
+  s.servers = servers > 0 ? servers : e.robocup.servers;
+  s.pitch.server.binary = robocup::server_binary(e.robocup.server);
+  s.pitch.server.options = robocup::parse_options(e.robocup.options_text, "server options");
+  s.pitch.rules = e.robocup.rules;
+  s.pitch.watchdog = std::chrono::milliseconds(e.robocup.watchdog_ms);
+  s.pitch.player.default_action = e.setup.player.default_action;
+  return s;
+}
+
 Experiment default_experiment() {
   Experiment e;
+  e.robocup.options_text = std::string(embedded::training_options);
   e.setup.player.membership = brain::default_membership(brain::Environment::SimpleSoccer);
   e.membership_text = std::string(embedded::membership_simplesoccer);
   e.setup.player.engine.mode = e.skills.mode;
@@ -129,11 +182,15 @@ Experiment load_experiment(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   const ConfigNode root = ConfigNode::parse(text.str(), path);
-  root.only_keys({"base", "name", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots", "walk", "seeding"});
+  root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots",
+                  "walk", "seeding", "robocup"});
   const fsys::path dir = fsys::path(path).parent_path();
   // An experiment may name a base experiment and change only some of its settings.
   Experiment e = root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
   e.name = root.has("name") ? root["name"].text() : fsys::path(path).stem().string();
+  if (root.has("environment"))
+    set_environment(e, choice<brain::Environment>(root["environment"], {{"simplesoccer", brain::Environment::SimpleSoccer},
+                                                                        {"robocup", brain::Environment::RoboCup}}));
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
   if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));
   if (root.has("ga")) read_ga(root["ga"], e.ga);
@@ -163,6 +220,11 @@ Experiment load_experiment(const std::string& path) {
     if (f.has("games")) e.setup.games = static_cast<int>(f["games"].integer_in(1, 100000));
   }
   if (root.has("player")) read_player(root["player"], dir, e);
+  if (root.has("robocup")) read_robocup(root["robocup"], dir, e);
+  if (e.environment == brain::Environment::RoboCup && e.setup.fitness == evaluation::FitnessFunction::SimpleSoccer) {
+    const ConfigNode where = root.has("fitness") ? root["fitness"] : root;
+    where.fail("the simplesoccer fitness function (Eq 7) needs SimpleSoccer; a robocup experiment takes robocup (Eq 6) or goals");
+  }
   if (root.has("simulator")) {
     const std::string source = default_or_file(root["simulator"], dir, embedded::simplesoccer_default_config,
                                                "simplesoccer/config/default.yaml", e.simulator_text);
@@ -172,7 +234,7 @@ Experiment load_experiment(const std::string& path) {
 }
 
 std::string to_yaml(const Experiment& e, const std::string& membership_file,
-                    const std::string& simulator_file) {
+                    const std::string& simulator_file, const std::string& options_file) {
   const ga::GaConfig& g = e.ga;
   const auto& p = e.setup.player;
   static const char* selection[] = {"roulette", "tournament", "elitist"};
@@ -180,6 +242,7 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   std::ostringstream y;
   y << "# Resolved experiment '" << e.name << "': every setting of this run.\n";
   y << "name: " << e.name << "\n";
+  y << "environment: " << (e.environment == brain::Environment::RoboCup ? "robocup" : "simplesoccer") << "\n";
   y << "trials: " << e.trials << "\nseed: " << e.seed << "\n";
   y << "ga:\n  population: " << g.population << "\n  generations: " << g.generations
     << "\n  max_length: " << g.max_length << "\n  premise_probability: " << num(g.premise_probability)
@@ -202,6 +265,12 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   y << "snapshots: [";
   for (std::size_t i = 0; i < e.snapshots.size(); ++i) y << (i ? ", " : "") << e.snapshots[i];
   y << "]\nseeding:\n  copies: " << e.seed_copies << "\nwalk:\n  walks: " << e.walk.walks << "\n  steps: " << e.walk.steps << "\n";
+  if (e.environment != brain::Environment::RoboCup) return y.str();
+  const RoboCupSettings& r = e.robocup;
+  y << "robocup:\n  server: " << (r.server.empty() ? "env" : r.server) << "\n  servers: " << r.servers
+    << "\n  options: " << options_file << "\n  target_goals: " << r.rules.target_goals
+    << "\n  max_cycles: " << r.rules.max_cycles << "\n  idle_cycles: " << r.rules.idle_cycles
+    << "\n  ball_out_ends: " << (r.rules.ball_out_ends ? "true" : "false") << "\n  watchdog_ms: " << r.watchdog_ms << "\n";
   return y.str();
 }
 

@@ -1,14 +1,184 @@
 #include "run/play.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
 
 #include "brain/rule_text.hpp"
+#include "robocup/evaluator.hpp"
 #include "run/experiment.hpp"
+#include "run/files.hpp"
+#include "run/interrupt.hpp"
 
 namespace run {
+namespace {
+
+namespace fsys = std::filesystem;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The comment lines a rule set file starts with: where an evolved rule set came from.
+std::vector<std::string> header_comments(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line) && (line.empty() || line[0] == '#');)
+    if (line.size() > 1) lines.push_back(line.substr(line.find_first_not_of("# ")));
+  return lines;
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  return q + "\"";
+}
+
+std::string_view source_word(skills::Act::Source s) {
+  switch (s) {
+    case skills::Act::Source::Rule: return "rule";
+    case skills::Act::Source::Queued: return "queued";
+    case skills::Act::Source::GoToBall: return "goto_ball";
+    case skills::Act::Source::Default: return "default";
+    default: return "idle";
+  }
+}
+
+// One row of cycles.csv.
+std::string cycle_row(const robocup::CycleRecord& r) {
+  const rcss::WorldModel& w = r.session->world();
+  const skills::Senses s = w.senses();
+  const skills::Act& act = r.session->player().last();
+  const bool rule = act.source == skills::Act::Source::Rule;
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%d,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.1f,%d,%.2f,%.1f,%.*s,%d,%s,%.3f,",
+                r.cycle, r.episode_cycle, r.goals, r.x, r.y, r.ball_x, r.ball_y, w.pose().x, w.pose().y,
+                s.percept.ball_visible, s.percept.ball_distance, s.percept.ball_direction, s.percept.goal_visible,
+                s.percept.goal_distance, s.percept.goal_direction, static_cast<int>(source_word(act.source).size()),
+                source_word(act.source).data(), rule ? act.decision.output.rule + 1 : 0,
+                rule ? std::string(brain::word(act.decision.output.action)).c_str() : "", rule ? act.decision.output.support : 0.0);
+  std::string row = buf;
+  for (const std::string& c : *r.commands)
+    if (c != "(done)") row += (row.back() == ',' ? "" : " ") + c;
+  return row + "\n";
+}
+
+const char* kCycleHeader =
+    "cycle,episode_cycle,goals,x,y,ball_x,ball_y,estimated_x,estimated_y,ball_seen,ball_distance,ball_direction,"
+    "goal_seen,goal_distance,goal_direction,source,rule,action,support,commands\n";
+
+PlaySummary summarise(const std::vector<robocup::EpisodeLog>& games, bool print) {
+  PlaySummary s;
+  s.games = static_cast<int>(games.size());
+  double goals = 0, kicks = 0, fitness = 0;
+  for (const robocup::EpisodeLog& g : games) {
+    goals += g.result.goals;
+    kicks += g.result.kicks;
+    fitness += g.fitness;
+    s.games_with_goal += g.result.goals > 0;
+  }
+  const double n = std::max(1, s.games);
+  s.goals_per_game = goals / n;
+  s.kicks_per_game = kicks / n;
+  s.mean_fitness = fitness / n;
+  if (print)
+    std::printf("%d games: %.3f goals per game, %.1f%% of games with at least one goal, mean fitness %.4f\n", s.games,
+                s.goals_per_game, 100.0 * s.games_with_goal / n, s.mean_fitness);
+  return s;
+}
+
+// Game `g` on its own server in `dir`, with the game log on and the per-cycle log beside it.
+robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine& engine, std::uint64_t seed,
+                                const fsys::path& dir, const std::string& provenance) {
+  fsys::create_directories(dir);
+  setup.servers = 1;
+  setup.pitch.dir = fsys::absolute(dir);
+  for (const char* o : {"server::game_logging=true", "server::game_log_dir=.", "server::game_log_fixed=true",
+                        "server::game_log_fixed_name=game", "server::game_log_compression=0"})
+    setup.pitch.server.options.emplace_back(o);
+  robocup::RoboCupEvaluator evaluator(setup, stop_requested());
+  std::string rows;
+  const robocup::EpisodeLog l = evaluator.play_episode(engine, seed, 0, [&](const robocup::CycleRecord& r) {
+    if (r.episode_cycle == 0) rows.clear();  // a replayed episode after a server restart
+    rows += cycle_row(r);
+  });
+  write_atomically(dir / "cycles.csv", kCycleHeader + rows);
+  std::ostringstream y;
+  y << provenance << "game_seed: " << seed << "\nstart: [" << l.result.start_x << ", " << l.result.start_y
+    << "]\ngoals: " << l.result.goals << "\nkicks: " << l.result.kicks << "\ncycles: " << l.result.cycles
+    << "\nend: " << robocup::word(l.result.end) << "\nfitness: " << l.fitness << "\n";
+  write_atomically(dir / "game.yaml", y.str());
+  return l;
+}
+
+PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
+  set_environment(e, brain::Environment::RoboCup);
+  if (!o.server_options.empty()) e.robocup.options_text = read_text(o.server_options);
+  const std::string rules_text = read_text(o.ruleset);
+  const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
+  const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
+  robocup::RoboCupSetup setup = robocup_setup(e, o.threads);
+  catch_interrupts();
+  std::vector<robocup::EpisodeLog> games(static_cast<std::size_t>(o.games));
+  if (!o.log_dir.empty()) {
+    std::ostringstream p;
+    p << "ruleset: " << quoted(o.ruleset) << "\nruleset_header:\n";
+    for (const std::string& line : header_comments(rules_text)) p << "  - " << quoted(line) << "\n";
+    p << "server: " << quoted(setup.pitch.server.binary) << "\nserver_version: " << robocup::server_version(setup.pitch.server.binary)
+      << "\nplay_seed: " << o.seed << "\n";
+    for (int g = 0; g < o.games; ++g) {
+      char name[32];
+      std::snprintf(name, sizeof name, "game-%03d", g + 1);
+      auto& l = games[static_cast<std::size_t>(g)];
+      l = logged_game(setup, engine, evaluation::game_seed(o.seed, g), fsys::path(o.log_dir) / name, p.str());
+      if (print) std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s; log in %s\n", g + 1, l.result.goals,
+                             l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str(),
+                             (fsys::path(o.log_dir) / name).string().c_str());
+    }
+    return summarise(games, print);
+  }
+  robocup::RoboCupEvaluator evaluator(setup, stop_requested());
+  std::atomic<int> next{0};
+  std::mutex print_mutex;
+  std::exception_ptr error;
+  auto work = [&](int k) {
+    try {
+      for (int g; (g = next++) < o.games;) {
+        auto& l = games[static_cast<std::size_t>(g)];
+        l = evaluator.play_episode(engine, evaluation::game_seed(o.seed, g), k);
+        const std::lock_guard lock(print_mutex);
+        if (print) std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s\n", g + 1, l.result.goals,
+                               l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str());
+      }
+    } catch (...) {
+      const std::lock_guard lock(print_mutex);
+      if (!error) error = std::current_exception();
+      next = o.games;
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int k = 1; k < std::min(evaluator.servers(), o.games); ++k) pool.emplace_back(work, k);
+    work(0);
+  }
+  if (error) std::rethrow_exception(error);
+  return summarise(games, print);
+}
+
+}  // namespace
 
 PlaySummary play(const PlayOptions& o, bool print) {
-  const Experiment e = o.config.empty() ? default_experiment() : load_experiment(o.config);
+  Experiment e = o.config.empty() ? default_experiment() : load_experiment(o.config);
+  if (o.environment) set_environment(e, *o.environment);
+  if (e.environment == brain::Environment::RoboCup) return play_robocup(o, std::move(e), print);
   const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, o.seed);

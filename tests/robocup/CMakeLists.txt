@@ -1,0 +1,6 @@
+add_executable(test_robocup test_robocup.cpp)
+target_link_libraries(test_robocup PRIVATE run GTest::gtest_main)
+# The live tests run only when RCSSSERVER names an rcssserver binary; they start the trainer.
+add_dependencies(test_robocup trainer)
+target_compile_definitions(test_robocup PRIVATE FS_TRAINER_BINARY="$<TARGET_FILE:trainer>")
+gtest_discover_tests(test_robocup TEST_PREFIX robocup. DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,293 @@
+#include "robocup/pitch.hpp"
+
+#include <poll.h>
+#include <spdlog/spdlog.h>
+
+#include <cerrno>
+#include <random>
+
+#include "brain/membership.hpp"
+#include "ga/evaluation.hpp"
+#include "rcss/commands.hpp"
+
+namespace robocup {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using Kind = rcss::Message::Kind;
+
+std::string_view word(EpisodeEnd e) {
+  switch (e) {
+    case EpisodeEnd::TargetGoals: return "target_goals";
+    case EpisodeEnd::BallOut: return "ball_out";
+    case EpisodeEnd::TimeUp: return "time_up";
+    default: return "idle";
+  }
+}
+
+Placement start_placement(std::uint64_t seed) {
+  std::mt19937_64 rng(ga::mix_seed(seed, 0x706c616365));  // "place"
+  std::uniform_real_distribution<double> x(-51.5, -1.0), y(-33.0, 33.0);
+  Placement p;
+  p.x = x(rng);
+  p.y = y(rng);
+  return p;
+}
+
+namespace {
+
+bool synch_mode(const std::vector<std::string>& options) {
+  bool synch = false;  // rcssserver's default
+  for (const std::string& o : options)
+    if (o.rfind("server::synch_mode=", 0) == 0) synch = o.substr(19) == "true" || o.substr(19) == "1";
+  return synch;
+}
+
+// Calls that mean the ball left the field or play stopped for a reason a lone player cannot
+// mend: the episode is over.
+bool stops_play(const rcss::RefereeCall& c) {
+  using rcss::PlayMode;
+  switch (c.mode) {
+    case PlayMode::KickIn:
+    case PlayMode::CornerKick:
+    case PlayMode::GoalKick:
+    case PlayMode::FreeKick:
+    case PlayMode::Offside:
+    case PlayMode::Foul:
+    case PlayMode::GoalieCatch:
+    case PlayMode::Penalty: return true;
+    case PlayMode::Goal: return c.side != rcss::Side::Left;  // an own goal
+    default: return false;
+  }
+}
+
+}  // namespace
+
+Pitch::Pitch(const PitchSettings& settings, const std::atomic<bool>& stop)
+    : settings_(settings), stop_(stop), synch_(synch_mode(settings.server.options)) {
+  idle_engine_ = std::make_unique<brain::Engine>(brain::RuleSet{}, brain::default_membership(brain::Environment::RoboCup),
+                                                 brain::EngineOptions{});
+  std::string last_error;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    try {
+      start(settings);
+      return;
+    } catch (const PitchFailure& e) {  // e.g. a port taken between our check and the server's bind
+      last_error = e.what();
+      spdlog::warn("{}; trying again on other ports", last_error);
+    }
+  }
+  throw PitchFailure(last_error);
+}
+
+Pitch::~Pitch() {
+  if (player_link_ && session_ && session_->connected()) {
+    try {
+      player_link_->send(session_->goodbye());
+    } catch (const std::exception&) {  // the server may be gone already
+    }
+  }
+}
+
+void Pitch::fail(const std::string& what) {
+  const bool alive = server_->running();
+  throw PitchFailure("rcssserver (pid " + std::to_string(server_->pid()) + ", port " + std::to_string(server_->port()) +
+                     ") " + what + (alive ? "" : "; it has exited") + "; its log ends:\n" + server_->log_tail());
+}
+
+void Pitch::start(const PitchSettings& s) {
+  player_link_.reset();
+  trainer_.reset();
+  session_.reset();
+  server_.reset();
+  trainer_owes_done_ = player_think_pending_ = fresh_view_ = false;
+  time_ = -1;
+  server_ = std::make_unique<ServerProcess>(s.server, free_base_port(), s.dir);
+  trainer_ = std::make_unique<rcss::Connection>("127.0.0.1", static_cast<std::uint16_t>(server_->port() + 1));
+  session_ = std::make_unique<rcss::Session>(*idle_engine_, s.player);
+  player_link_ = std::make_unique<rcss::Connection>("127.0.0.1", server_->port());
+  const auto deadline = Clock::now() + s.startup;
+  // The trainer first: (init ok), then ear and eye on.
+  bool joined = false;
+  while (!joined) {
+    if (Clock::now() > deadline || !server_->running()) fail("did not answer the trainer's init");
+    if (stop_) throw Interrupted("interrupted while starting rcssserver");
+    trainer_->send(rcss::trainer_init_command(19));
+    for (auto r = trainer_->receive(200ms); r && !joined; r = trainer_->receive(50ms)) {
+      const rcss::Message& m = trainer_decoder_.decode(*r);
+      if (m.kind == Kind::Init) joined = true;
+      if (m.kind == Kind::Error) fail("refused the trainer: " + std::string(m.text));
+    }
+  }
+  trainer_->send(rcss::ear_command(true));
+  trainer_->send(rcss::eye_command(true));
+  // Then the player, until the trainer sees it on the pitch.
+  View view;
+  std::vector<std::string> out;
+  auto next_hello = Clock::now();
+  while (!view.player_seen) {
+    if (Clock::now() > deadline) fail("did not take the player within " + std::to_string(s.startup.count()) + " ms");
+    if (!session_->connected() && Clock::now() >= next_hello) {
+      player_link_->send(session_->hello());
+      next_hello = Clock::now() + 300ms;
+    }
+    if (session_->refused()) fail("refused the player: " + *session_->refused());
+    if (!pump(view, out)) continue;
+    last_view_ = view;
+    if (view.player_seen) break;
+    if (player_think_pending_) {
+      session_->handle("(think)", out);
+      for (const std::string& c : out) player_link_->send(c);
+      player_think_pending_ = false;
+    }
+    answer();
+  }
+  spdlog::debug("rcssserver pid {} ready on port {}", server_->pid(), server_->port());
+}
+
+// Reads datagrams from both links until a cycle is complete: in synch mode the trainer's and
+// (once joined) the player's (think) have come, the player's think left for the caller; in
+// real time a see_global. False when `startup` polling found nothing yet.
+bool Pitch::pump(View& view, std::vector<std::string>& out) {
+  calls_.clear();
+  call_texts_.clear();
+  const bool starting = !view.player_seen && time_ < 0;
+  for (;;) {
+    if (stop_) throw Interrupted("interrupted");
+    const bool complete = synch_ ? trainer_owes_done_ && (player_think_pending_ || !session_->connected())
+                                 : fresh_view_;
+    if (complete) {
+      fresh_view_ = false;
+      time_ = view.time;
+      return true;
+    }
+    pollfd fds[2] = {{trainer_->native_handle(), POLLIN, 0}, {player_link_->native_handle(), POLLIN, 0}};
+    const auto wait = starting ? 100ms : settings_.watchdog;
+    const int r = ::poll(fds, 2, static_cast<int>(wait.count()));
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) fail("could not be polled");
+    if (r == 0) {
+      if (starting && server_->running()) return false;
+      fail("sent nothing for " + std::to_string(wait.count()) + " ms");
+    }
+    if (fds[0].revents) {
+      if (const auto d = trainer_->receive(0ms)) {
+        const rcss::Message& m = trainer_decoder_.decode(*d);
+        if (m.kind == Kind::Think) trainer_owes_done_ = true;
+        else if (m.kind == Kind::Hear && m.hear.sender == rcss::Hear::Sender::Referee && m.hear.referee.changes_mode) {
+          rcss::RefereeCall c = m.hear.referee;
+          call_texts_.emplace_back(c.text);
+          c.text = {};
+          calls_.push_back(c);
+        } else if (m.kind == Kind::SeeGlobal) {
+          view.time = m.time;
+          view.player_seen = false;
+          fresh_view_ = true;
+          for (const rcss::SeenObject& o : m.objects) {
+            if (o.type == rcss::SeenObject::Type::Ball) {
+              view.ball_x = o.x;
+              view.ball_y = o.y;
+            } else if (o.type == rcss::SeenObject::Type::Player && o.unum == 1 && o.team == settings_.player.team) {
+              view.player_seen = true;
+              view.player_x = o.x;
+              view.player_y = o.y;
+            }
+          }
+        } else if (m.kind == Kind::Error) {
+          spdlog::warn("rcssserver port {}: trainer command refused: {}", server_->port(), m.text);
+        }
+      }
+    }
+    if (fds[1].revents) {
+      if (const auto d = player_link_->receive(0ms)) {
+        if (synch_ && *d == "(think)") {
+          player_think_pending_ = true;
+        } else {
+          session_->handle(*d, out);
+          for (const std::string& c : out) player_link_->send(c);
+        }
+      }
+    }
+  }
+}
+
+void Pitch::answer() {
+  if (!trainer_owes_done_) return;
+  trainer_->send(rcss::done_command());
+  trainer_owes_done_ = false;
+}
+
+void Pitch::place(const Placement& p) {
+  trainer_->send(rcss::change_mode_command("play_on"));
+  trainer_->send(rcss::trainer_move_player(settings_.player.team, 1, p.x, p.y, 0));
+  trainer_->send(rcss::trainer_move_ball(0, 0));
+  trainer_->send(rcss::recover_command());
+}
+
+EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const CycleObserver& observer) {
+  const EpisodeRules& rules = settings_.rules;
+  const Placement at = start_placement(seed);
+  EpisodeResult r;
+  r.start_x = at.x;
+  r.start_y = at.y;
+  session_->play(engine, ga::mix_seed(seed, 0x706c6179));  // "play"
+  place(at);
+  const int start = time_;
+  const auto counters = [this] {
+    const rcss::SenseBody& b = session_->world().body();
+    return std::pair{b.kick, b.kick + b.dash + b.turn};
+  };
+  const auto [kicks0, actions0] = counters();
+  int actions = actions0, last_action = start;
+  std::vector<std::string> out;
+  View view = last_view_;
+  for (;;) {
+    // The player decides for the cycle in hand, then the trainer lets the server step.
+    out.clear();
+    if (player_think_pending_) {
+      session_->handle("(think)", out);
+      for (const std::string& c : out) player_link_->send(c);
+      player_think_pending_ = false;
+    }
+    if (observer) observer({time_, time_ - start, session_.get(), &out, r.goals, view.player_x, view.player_y, view.ball_x, view.ball_y});
+    answer();
+    out.clear();
+    pump(view, out);
+    last_view_ = view;
+    ++cycles_;
+    r.cycles = time_ - start;
+    const auto [kicks, now_actions] = counters();
+    r.kicks = kicks - kicks0;
+    if (now_actions != actions) {
+      actions = now_actions;
+      last_action = time_;
+    }
+    bool replace = false;
+    for (const rcss::RefereeCall& c : calls_) {
+      if (c.mode == rcss::PlayMode::Goal && c.side == rcss::Side::Left) {
+        if (++r.goals >= rules.target_goals) {
+          r.end = EpisodeEnd::TargetGoals;
+          return r;
+        }
+        replace = true;
+      } else if (stops_play(c)) {
+        if (rules.ball_out_ends) {
+          r.end = EpisodeEnd::BallOut;
+          return r;
+        }
+        replace = true;
+      }
+    }
+    if (r.cycles >= rules.max_cycles) {
+      r.end = EpisodeEnd::TimeUp;
+      return r;
+    }
+    if (time_ - last_action >= rules.idle_cycles) {
+      r.end = EpisodeEnd::Idle;
+      return r;
+    }
+    if (replace) place(at);  // kick-off again at once, without the 50 after-goal steps
+  }
+}
+
+}  // namespace robocup

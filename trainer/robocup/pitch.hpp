@@ -1,0 +1,130 @@
+// A pitch: one rcssserver of our own with the offline trainer and one fuzzy player joined, on
+// which evaluation episodes run back to back (thesis 4.6.1, Table 8). Both clients live in the
+// calling thread; in synch mode the server steps as soon as both have answered (done).
+//
+// Per episode the trainer places the player at a random spot of its own half facing the goal
+// it attacks and the ball on the centre spot, switches to play_on and restores stamina. After
+// a goal it resets player and ball at once instead of sitting out the referee's 50 frozen
+// after-goal steps. The episode ends at the target goals, when the ball leaves the field, after
+// the maximum game time or after a stretch of cycles without a kick, dash or turn.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "brain/engine.hpp"
+#include "rcss/connection.hpp"
+#include "rcss/session.hpp"
+#include "robocup/server.hpp"
+
+namespace robocup {
+
+struct EpisodeRules {
+  int target_goals = 10;   // Table 8: target fitness 0.05
+  int max_cycles = 1200;   // 120 s of game time
+  int idle_cycles = 100;   // 10 s without a player action
+  bool ball_out_ends = true;
+};
+
+enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle };
+std::string_view word(EpisodeEnd e);
+
+struct EpisodeResult {
+  int goals = 0;
+  int kicks = 0;           // kicks the server executed (the player's sense_body counter)
+  int cycles = 0;          // game cycles the episode lasted (Eq 6's ticks)
+  EpisodeEnd end = EpisodeEnd::TimeUp;
+  double start_x = 0, start_y = 0;
+};
+
+struct Placement {
+  double x = 0, y = 0;  // the player, own-half coordinates; the ball starts on the centre spot
+};
+// The start of an episode with seed `seed`: uniform over the own half, a metre off its lines.
+Placement start_placement(std::uint64_t seed);
+
+struct PitchSettings {
+  ServerSettings server;
+  rcss::SessionConfig player;
+  EpisodeRules rules;
+  std::chrono::milliseconds watchdog{1500};  // no datagram for this long: the pitch has failed
+  std::chrono::milliseconds startup{5000};   // the server must take both clients within this
+  std::filesystem::path dir;                 // run the server here (game logs); empty: scratch
+};
+
+// The server died or stopped answering; the pitch is unusable and must be replaced.
+class PitchFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+// The stop flag was raised (SIGINT).
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What the player did in one cycle of an episode: for per-cycle logs.
+struct CycleRecord {
+  int cycle = 0;                       // game time
+  int episode_cycle = 0;               // cycles since the episode started
+  const rcss::Session* session = nullptr;
+  const std::vector<std::string>* commands = nullptr;  // what the player sent this cycle
+  int goals = 0;                       // so far in this episode
+  double x = 0, y = 0, ball_x = 0, ball_y = 0;  // the trainer's true positions
+};
+using CycleObserver = std::function<void(const CycleRecord&)>;
+
+class Pitch {
+ public:
+  // Starts the server on free ports and joins both clients; throws PitchFailure when it cannot.
+  Pitch(const PitchSettings& settings, const std::atomic<bool>& stop);
+  ~Pitch();
+  Pitch(const Pitch&) = delete;
+  Pitch& operator=(const Pitch&) = delete;
+
+  // One episode with `engine` (which must outlive the call); the seed fixes the placement and
+  // the player's hunt actions. Throws PitchFailure or Interrupted.
+  EpisodeResult play(const brain::Engine& engine, std::uint64_t seed, const CycleObserver& observer = {});
+
+  pid_t server_pid() const { return server_->pid(); }
+  std::uint16_t port() const { return server_->port(); }
+  const ServerProcess& server() const { return *server_; }
+  long long cycles() const { return cycles_; }  // game cycles run on this pitch
+
+ private:
+  struct View {  // the trainer's see_global of one cycle
+    int time = -1;
+    bool player_seen = false;
+    double player_x = 0, player_y = 0, ball_x = 0, ball_y = 0;
+  };
+  void start(const PitchSettings& settings);
+  bool pump(View& view, std::vector<std::string>& player_out);  // until the next cycle is complete
+  void fail(const std::string& what);
+  void place(const Placement& p);
+  void answer();  // the trainer's (done) for the cycle in hand
+
+  PitchSettings settings_;
+  const std::atomic<bool>& stop_;
+  bool synch_ = true;
+  std::unique_ptr<ServerProcess> server_;
+  std::unique_ptr<rcss::Connection> trainer_, player_link_;
+  std::unique_ptr<brain::Engine> idle_engine_;  // decides between episodes
+  std::unique_ptr<rcss::Session> session_;
+  rcss::Decoder trainer_decoder_;
+  bool trainer_owes_done_ = false;
+  bool fresh_view_ = false;  // a see_global not yet consumed (real-time mode)
+  bool player_think_pending_ = false;
+  long long cycles_ = 0;
+  View last_view_;
+  int time_ = -1;
+  std::vector<rcss::RefereeCall> calls_;  // referee calls heard this cycle
+  std::vector<std::string> call_texts_;
+};
+
+}  // namespace robocup

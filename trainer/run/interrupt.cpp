@@ -1,0 +1,20 @@
+#include "run/interrupt.hpp"
+
+#include <csignal>
+
+namespace run {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+}  // namespace
+
+const std::atomic<bool>& stop_requested() { return g_stop; }
+
+void catch_interrupts() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+}  // namespace run
