@@ -12,15 +12,11 @@
 // server in lock step with both clients. The player is the agent's own client loop
 // (run_client with the thesis's RoboCup rule set) on a second thread, or the `agent` binary
 // as a second child process.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <boost/asio/ip/udp.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,10 +35,9 @@
 #include "rcss/client.hpp"
 #include "rcss/commands.hpp"
 #include "rcss/connection.hpp"
+#include "robocup/server.hpp"
 #include "support.hpp"
 #include "support/source_path.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -58,149 +53,17 @@ std::optional<std::string> server_binary() {
 
 std::vector<std::string> training_options() {
   std::ifstream in(test_support::source_path("server-configs/training.options"));
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);) {
-    const auto b = line.find_first_not_of(" \t\r"), e = line.find_last_not_of(" \t\r");
-    if (b == std::string::npos || line[b] == '#') continue;
-    out.push_back(line.substr(b, e - b + 1));
-  }
-  return out;
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return robocup::parse_options(text, "server-configs/training.options");
 }
 
-// A base port P with P, P+1 and P+2 free on 127.0.0.1.
-std::uint16_t free_base_port() {
-  namespace asio = boost::asio;
-  using asio::ip::udp;
-  asio::io_context io;
-  const auto loopback = asio::ip::make_address("127.0.0.1");
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    udp::socket first(io, udp::endpoint(loopback, 0));
-    const std::uint16_t p = first.local_endpoint().port();
-    if (p > 65533) continue;
-    boost::system::error_code e1, e2;
-    udp::socket second(io), third(io);
-    second.open(udp::v4());
-    third.open(udp::v4());
-    second.bind(udp::endpoint(loopback, static_cast<std::uint16_t>(p + 1)), e1);
-    third.bind(udp::endpoint(loopback, static_cast<std::uint16_t>(p + 2)), e2);
-    if (!e1 && !e2) return p;
-  }
-  throw std::runtime_error("no three consecutive free UDP ports on 127.0.0.1");
-}
+using robocup::environment_with;
+using robocup::free_base_port;
+using Child = robocup::ChildProcess;
 
-// The environment of this process with `name` set to `value`.
-std::vector<std::string> environment_with(std::string_view name, const std::string& value) {
-  std::vector<std::string> env;
-  const std::string prefix = std::string(name) + "=";
-  for (char** e = environ; *e; ++e)
-    if (std::string_view(*e).rfind(prefix, 0) != 0) env.emplace_back(*e);
-  env.push_back(prefix + value);
-  return env;
-}
-
-// A child process started in `dir` with stdout and stderr in `dir/log_name`; the destructor
-// stops it by its PID (SIGTERM, then SIGKILL after 0.3 s) if it still runs.
-class Child {
- public:
-  Child(std::vector<std::string> args, std::vector<std::string> env, const fs::path& dir, const std::string& log_name)
-      : log_(dir / log_name) {
-    std::vector<char*> argv, envp;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    for (std::string& e : env) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    const std::string log = log_.string();
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-    const int rc = ::posix_spawn(&pid_, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-      pid_ = -1;
-      throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  ~Child() { stop(); }
-
-  bool running() {
-    if (pid_ <= 0) return false;
-    int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = -1;
-      status_ = status;
-    }
-    return pid_ > 0;
-  }
-  // Waits up to `timeout` for the child to end; its exit code, or nullopt (still running or
-  // killed by a signal).
-  std::optional<int> wait(std::chrono::milliseconds timeout) {
-    const auto deadline = Clock::now() + timeout;
-    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
-    if (running() || !WIFEXITED(status_)) return std::nullopt;
-    return WEXITSTATUS(status_);
-  }
-  void stop() {
-    if (!running()) return;
-    ::kill(pid_, SIGTERM);
-    if (wait(300ms) || !running()) return;  // a synch-mode server may wait out a cycle first
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, &status_, 0);
-    pid_ = -1;
-  }
-  std::string log() const {
-    std::ifstream in(log_);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-
- private:
-  fs::path log_;
-  pid_t pid_ = -1;
-  int status_ = 0;
-};
-
-// One rcssserver on base port `port` with the training options, its configuration directory
-// (RCSS_CONF_DIR) and working directory a fresh scratch directory, removed at the end.
-class ServerProcess {
- public:
-  ServerProcess(const std::string& binary, std::uint16_t port) : port_(port) {
-    char tmpl[] = "/tmp/fs-rcss-live-XXXXXX";
-    if (!::mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
-    dir_ = tmpl;
-    std::vector<std::string> args{binary};
-    for (const std::string& o : training_options()) args.push_back(o);
-    args.push_back("server::port=" + std::to_string(port));
-    args.push_back("server::coach_port=" + std::to_string(port + 1));
-    args.push_back("server::olcoach_port=" + std::to_string(port + 2));
-    try {
-      child_.emplace(std::move(args), environment_with("RCSS_CONF_DIR", dir_.string()), dir_, "server.log");
-    } catch (...) {
-      std::error_code ec;
-      fs::remove_all(dir_, ec);
-      throw;
-    }
-  }
-  ServerProcess(const ServerProcess&) = delete;
-  ServerProcess& operator=(const ServerProcess&) = delete;
-  ~ServerProcess() {
-    child_.reset();  // stops the server
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-  bool running() { return child_->running(); }
-  std::uint16_t port() const { return port_; }
-  const fs::path& dir() const { return dir_; }
-  std::string log() const { return child_->log(); }
-
- private:
-  std::uint16_t port_;
-  fs::path dir_;
-  std::optional<Child> child_;
+// One rcssserver on base port `port` with the training options, in a scratch directory.
+struct ServerProcess : robocup::ServerProcess {
+  ServerProcess(const std::string& binary, std::uint16_t port) : robocup::ServerProcess({binary, training_options()}, port) {}
 };
 
 // The offline trainer on the coach port.

@@ -8,11 +8,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <unistd.h>
 #include <spdlog/spdlog.h>
 #include <thread>
 
 #include "brain/membership.hpp"
 #include "brain/rule_text.hpp"
+#include "ga/chromosome.hpp"
 #include "robocup/evaluator.hpp"
 #include "support/source_path.hpp"
 
@@ -32,9 +35,6 @@ std::vector<std::string> training_options() {
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   return robocup::parse_options(text, "training.options");
 }
-
-// Fetches the ball (Goto Ball when no rule fires) and shoots at the goal once it is close.
-const char* kShooter = "if Ball is VeryNear then KickTowardGoal VeryHigh\n";
 
 robocup::RoboCupSetup live_setup(const std::string& binary, int servers) {
   robocup::RoboCupSetup s;
@@ -68,30 +68,156 @@ TEST(Placement, OwnHalfAndReproducible) {
   EXPECT_NE(robocup::start_placement(1).x, robocup::start_placement(2).x);
 }
 
-TEST(LiveSmoke, ShooterScores) {
+ga::Chromosome chromosome(const std::string& text) { return ga::encode(rules(text)); }
+
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A rule set that never scores: with Random Turn as its default the player keeps acting, so
+// every episode runs its full 1200 cycles.
+const char* kTurner = "if Goal is VeryNear then Turn Left\n";
+
+robocup::RoboCupSetup turner_setup(const std::string& binary) {
+  robocup::RoboCupSetup s = live_setup(binary, 1);
+  s.player.default_action = skills::DefaultAction::Hunt3;
+  return s;
+}
+
+// The Table 5 SimpleSoccer champion fetches the ball (Goto Ball) and dribbles it into the goal
+// on rcssserver too: an evaluation end to end with goals counted from the referee.
+TEST(Live, EvaluationScoresGoals) {
   const auto binary = live_server();
   if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
-  spdlog::set_level(spdlog::level::warn);
   std::atomic<bool> stop{false};
-  robocup::RoboCupEvaluator ev(live_setup(*binary, 1), stop);
-  for (int i = 0; i < 5; ++i) {
-    std::vector<robocup::EpisodeLog> log;
-    const auto t0 = std::chrono::steady_clock::now();
-    const ga::Evaluation e = ev.evaluate_rules(rules(kShooter), 100 + i, 0, &log, [&](const robocup::CycleRecord& r) {
-      if (i > 0 || r.episode_cycle % 25) return;
-      const auto sn = r.session->world().senses();
-      const auto& pose = r.session->world().pose();
-      std::printf("  %d pose (%.1f,%.1f,%.0f) valid %d ball %d %.1f/%.0f goal %d %.1f/%.0f kickable %d src %d cmd %s mode %s\n", r.episode_cycle,
-                  pose.x, pose.y, pose.body, pose.valid, sn.percept.ball_visible, sn.percept.ball_distance, sn.percept.ball_direction,
-                  sn.percept.goal_visible, sn.percept.goal_distance, sn.percept.goal_direction, sn.ball_kickable,
-                  (int)r.session->player().last().source, r.commands->empty() ? "-" : r.commands->front().c_str(),
-                  std::string(r.session->world().play_mode().text).c_str());
-    });
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("fitness %.4f goals %g kicks %g cycles %g end %s start (%.1f,%.1f) %.3f s\n", e.fitness, e.goals, e.kicks,
-                e.ticks, std::string(robocup::word(log[0].result.end)).c_str(), log[0].result.start_x,
-                log[0].result.start_y, s);
+  robocup::RoboCupSetup setup = live_setup(*binary, 1);
+  setup.games = 3;
+  robocup::RoboCupEvaluator ev(setup, stop);
+  const brain::RuleSet champion = brain::load_rules(test_support::source_path("rulesets/table5-champion.rules"));
+  std::vector<robocup::EpisodeLog> log;
+  const ga::Evaluation e = ev.evaluate_rules(champion, 7, 0, &log);
+  ASSERT_EQ(log.size(), 3u);
+  int goals = 0;
+  for (const robocup::EpisodeLog& l : log) {
+    goals += l.result.goals;
+    EXPECT_LE(l.result.cycles, 1200);
+    EXPECT_GE(l.result.kicks, l.result.goals);  // every goal needs a kick
+    if (l.result.end == robocup::EpisodeEnd::TargetGoals) {
+      EXPECT_EQ(l.result.goals, 10);
+    }
+    if (l.result.goals > 0) {
+      EXPECT_DOUBLE_EQ(l.fitness, 0.5 / l.result.goals);
+    }
   }
+  EXPECT_GT(goals, 0);
+  EXPECT_TRUE(e.valid);
+  EXPECT_LE(e.fitness, 0.5);
+  EXPECT_DOUBLE_EQ(e.goals, goals / 3.0);
+  EXPECT_EQ(ev.restarts(), 0);
+}
+
+// A server killed, or one that stops answering (SIGSTOP), mid-batch: the watchdog notices
+// within its 1.5 s, a new server takes over, the episode is played again and every candidate
+// of the batch gets a whole 1200-cycle evaluation.
+void kill_mid_batch(int signal) {
+  const auto binary = live_server();
+  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  std::atomic<bool> stop{false};
+  robocup::RoboCupEvaluator ev(turner_setup(*binary), stop);
+  const ga::Chromosome c = chromosome(kTurner);
+  std::vector<ga::Candidate> batch;
+  for (std::uint64_t i = 0; i < 4; ++i) batch.push_back({&c, i});
+  std::vector<ga::Evaluation> out(batch.size());
+  pid_t victim = -1;
+  std::thread killer([&] {
+    for (int i = 0; i < 2000 && ev.cycles() < 1500; ++i) std::this_thread::sleep_for(5ms);
+    const auto pids = ev.server_pids();
+    if (pids.empty()) return;
+    victim = pids.front();
+    ::kill(victim, signal);
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  ev.evaluate(batch, out);
+  killer.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_GT(victim, 0);
+  if (signal == SIGSTOP) ::kill(victim, SIGKILL);  // stopped processes ignore SIGTERM; ours anyway
+  EXPECT_EQ(ev.restarts(), 1);
+  for (const ga::Evaluation& e : out) {
+    EXPECT_TRUE(e.valid);
+    EXPECT_EQ(e.ticks, 1200);
+    EXPECT_EQ(e.fitness, 1.0);
+  }
+  const auto pids = ev.server_pids();
+  ASSERT_EQ(pids.size(), 1u);
+  EXPECT_NE(pids.front(), victim);
+  EXPECT_LT(seconds, 15.0) << "four episodes and one restart";
+  std::printf("[   live   ] batch of 4 with one restart: %.2f s\n", seconds);
+}
+
+TEST(Live, KilledServerIsReplaced) { kill_mid_batch(SIGKILL); }
+TEST(Live, FrozenServerIsReplaced) { kill_mid_batch(SIGSTOP); }
+
+// `trainer evolve --env robocup`: stopped after one generation and resumed, the run ends with
+// both generations and one episode row per individual and generation; SIGINT during a run stops
+// it with status 130, its servers gone.
+TEST(Live, EvolveResumesAndStopsOnInterrupt) {
+  const auto binary = live_server();
+  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  const fs::path dir = fs::temp_directory_path() / ("fs-robocup-evolve-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream y(dir / "small.yaml");
+    y << "base: " << test_support::source_path("trainer/configs/chapter5/compare-random.yaml") << "\n"
+      << "trials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  servers: 2\n  max_cycles: 300\n";
+  }
+  const auto env = robocup::environment_with("RCSSSERVER", *binary);
+  const std::string trainer = FS_TRAINER_BINARY;
+  const std::string run = (dir / "run").string();
+  {
+    robocup::ChildProcess first({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out", run, "--stop-after", "1"},
+                                env, dir, "first.log");
+    ASSERT_EQ(first.wait(60s), std::optional<int>(0)) << first.log();
+  }
+  EXPECT_EQ(file_text(fs::path(run) / "trial-01" / "episodes.csv").find("\n1,"), std::string::npos);
+  {
+    robocup::ChildProcess resumed({trainer, "evolve", "--resume", run}, env, dir, "resumed.log");
+    ASSERT_EQ(resumed.wait(60s), std::optional<int>(0)) << resumed.log();
+  }
+  const std::string episodes = file_text(fs::path(run) / "trial-01" / "episodes.csv");
+  int rows[2] = {0, 0};
+  std::istringstream in(episodes);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) ++rows[line[0] - '0'];
+  EXPECT_EQ(rows[0], 6);
+  EXPECT_EQ(rows[1], 6);
+  EXPECT_TRUE(fs::exists(fs::path(run) / "best.rules"));
+  EXPECT_NE(file_text(fs::path(run) / "rcssserver.txt").find("version: rcssserver"), std::string::npos);
+
+  // Interrupted: a long run, SIGINT once its servers play.
+  robocup::ChildProcess long_run({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out",
+                                  (dir / "long").string(), "--generations", "1000"},
+                                 env, dir, "long.log");
+  std::vector<pid_t> servers;
+  for (int i = 0; i < 500 && servers.size() < 2; ++i) {
+    std::this_thread::sleep_for(20ms);
+    servers.clear();
+    for (const auto& p : fs::directory_iterator("/proc")) {
+      std::ifstream stat(p.path() / "stat");
+      std::string pid, comm, state;
+      pid_t ppid = 0;
+      if (stat >> pid >> comm >> state >> ppid && ppid == long_run.pid()) servers.push_back(std::stoi(pid));
+    }
+  }
+  ASSERT_EQ(servers.size(), 2u) << long_run.log();
+  std::this_thread::sleep_for(500ms);
+  ::kill(long_run.pid(), SIGINT);
+  EXPECT_EQ(long_run.wait(5s), std::optional<int>(130)) << long_run.log();
+  for (pid_t s : servers) EXPECT_FALSE(fs::exists("/proc/" + std::to_string(s) + "/stat")) << "server " << s << " left running";
+  fs::remove_all(dir);
 }
 
 }  // namespace

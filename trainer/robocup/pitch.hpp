@@ -120,7 +120,7 @@ class Pitch {
   bool trainer_owes_done_ = false;
   bool fresh_view_ = false;  // a see_global not yet consumed (real-time mode)
   bool player_think_pending_ = false;
-  long long cycles_ = 0;
+  std::atomic<long long> cycles_{0};
   View last_view_;
   int time_ = -1;
   std::vector<rcss::RefereeCall> calls_;  // referee calls heard this cycle
