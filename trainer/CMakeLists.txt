@@ -21,7 +21,7 @@ target_link_libraries(robocup PUBLIC evaluation rcss)
 fs_embed_text(robocup training_options ${PROJECT_SOURCE_DIR}/server-configs/training.options)
 
 # run: experiments, run folders (checkpoints, CSV, plots) and the play command.
-add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp run/walk.cpp run/series.cpp run/seeding.cpp run/interrupt.cpp)
+add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp run/walk.cpp run/series.cpp run/seeding.cpp run/interrupt.cpp run/correlate.cpp)
 target_include_directories(run PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(run PUBLIC evaluation landscape robocup)
 

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "rules_command.hpp"
+#include "run/correlate.hpp"
 #include "run/evolve.hpp"
 #include "run/play.hpp"
 #include "run/series.hpp"
@@ -81,6 +82,18 @@ void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int6
   cmd->add_flag("--isotropy", o.isotropy, "compare the walks and give an isotropy verdict (thesis 7.6.3)");
 }
 
+void add_correlate(CLI::App& app, run::CorrelateOptions& o) {
+  CLI::App* cmd = app.add_subcommand("correlate", "Score rule sets in SimpleSoccer and on rcssserver and rank-correlate them");
+  cmd->add_option("--config", o.config, "experiment YAML whose player settings to use")->check(CLI::ExistingFile);
+  cmd->add_option("--ruleset", o.rulesets, "rule files or run folders (their trials' best rule sets)");
+  cmd->add_option("--random", o.random, "random valid rule sets to add (default 20)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--games", o.games, "games per rule set in each environment (default 10)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", o.seed, "seed of the random rule sets and games");
+  cmd->add_option("--threads", o.threads, "SimpleSoccer threads and rcssserver processes (default: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o.out, "write every rule set's scores to this CSV file");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,6 +108,8 @@ int main(int argc, char** argv) {
   add_series(app, series, series_trials, series_generations);
   run::PlayOptions play;
   add_play(app, play);
+  run::CorrelateOptions correlate;
+  add_correlate(app, correlate);
   run::WalkOptions walk;
   std::int64_t walks = 0, steps = 0, walk_seed = -1;
   add_walk(app, walk, walks, steps, walk_seed);
@@ -135,6 +150,10 @@ int main(int argc, char** argv) {
       if (steps > 0) walk.steps = static_cast<int>(steps);
       if (walk_seed >= 0) walk.seed = static_cast<std::uint64_t>(walk_seed);
       return run::walk(walk);
+    }
+    if (app.got_subcommand("correlate")) {
+      run::correlate(correlate);
+      return 0;
     }
     if (app.got_subcommand("play")) {
       run::play(play, true);

@@ -113,10 +113,10 @@ void Pitch::start(const PitchSettings& s) {
     if (Clock::now() > deadline || !server_->running()) fail("did not answer the trainer's init");
     if (stop_) throw Interrupted("interrupted while starting rcssserver");
     trainer_->send(rcss::trainer_init_command(19));
-    for (auto r = trainer_->receive(200ms); r && !joined; r = trainer_->receive(50ms)) {
+    for (auto r = trainer_->receive(200ms); r; r = trainer_->receive(50ms)) {
       const rcss::Message& m = trainer_decoder_.decode(*r);
-      if (m.kind == Kind::Init) joined = true;
       if (m.kind == Kind::Error) fail("refused the trainer: " + std::string(m.text));
+      if ((joined = m.kind == Kind::Init)) break;
     }
   }
   trainer_->send(rcss::ear_command(true));
@@ -225,6 +225,12 @@ void Pitch::place(const Placement& p) {
 }
 
 EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const CycleObserver& observer) {
+  // `engine` lives only as long as this call: hand the player back the idle engine at the end.
+  struct Idle {
+    rcss::Session& session;
+    const brain::Engine& engine;
+    ~Idle() { session.play(engine, 0); }
+  } idle{*session_, *idle_engine_};
   const EpisodeRules& rules = settings_.rules;
   const Placement at = start_placement(seed);
   EpisodeResult r;
