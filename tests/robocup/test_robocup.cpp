@@ -13,10 +13,13 @@
 #include <spdlog/spdlog.h>
 #include <thread>
 
+#include "brain/config_reader.hpp"
 #include "brain/membership.hpp"
 #include "brain/rule_text.hpp"
 #include "ga/chromosome.hpp"
 #include "robocup/evaluator.hpp"
+#include "run/correlate.hpp"
+#include "run/experiment.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -66,6 +69,74 @@ TEST(Placement, OwnHalfAndReproducible) {
     EXPECT_EQ(p.x, robocup::start_placement(s).x);
   }
   EXPECT_NE(robocup::start_placement(1).x, robocup::start_placement(2).x);
+}
+
+TEST(Spearman, RanksWithTies) {
+  EXPECT_DOUBLE_EQ(run::spearman({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0);
+  EXPECT_DOUBLE_EQ(run::spearman({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0);
+  EXPECT_DOUBLE_EQ(run::spearman({1, 1, 1}, {1, 2, 3}), 0.0);  // a constant column
+  // Ties share their mean rank: ranks (1.5, 1.5, 3) against (1, 2, 3).
+  EXPECT_NEAR(run::spearman({5, 5, 9}, {1, 2, 3}), 0.8660254, 1e-6);
+}
+
+// The chapter 5 configs: RoboCup membership (metres), Eq 6, the thesis's Random Turn, Tables 7-9.
+TEST(Experiment, Chapter5Configs) {
+  const run::Experiment t7 = run::load_experiment(test_support::source_path("trainer/configs/chapter5/table7.yaml"));
+  EXPECT_EQ(t7.environment, brain::Environment::RoboCup);
+  EXPECT_EQ(t7.setup.fitness, evaluation::FitnessFunction::RoboCup);
+  EXPECT_EQ(t7.ga.generations, 5);
+  EXPECT_EQ(t7.ga.population, 200);
+  EXPECT_EQ(t7.trials, 10);
+  EXPECT_EQ(t7.setup.player.default_action, skills::DefaultAction::Hunt3);
+  EXPECT_NE(t7.membership_text.find("metres"), std::string::npos);
+  EXPECT_EQ(t7.robocup.rules.max_cycles, 1200);
+  EXPECT_EQ(t7.robocup.rules.idle_cycles, 100);
+  EXPECT_EQ(t7.robocup.rules.target_goals, 10);
+  const int copies[] = {1, 3, 5, 10};
+  for (int k = 1; k <= 4; ++k) {
+    const auto e = run::load_experiment(
+        test_support::source_path("trainer/configs/chapter5/table9-exp" + std::to_string(k) + ".yaml"));
+    EXPECT_EQ(e.seed_copies, copies[k - 1]);
+    EXPECT_EQ(e.environment, brain::Environment::RoboCup);
+  }
+  EXPECT_EQ(run::load_experiment(test_support::source_path("trainer/configs/chapter5/unseeded.yaml")).ga.generations, 25);
+  // The resolved experiment written into a run folder reads back the same.
+  const fs::path dir = fs::temp_directory_path() / ("fs-robocup-yaml-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "membership.yaml") << t7.membership_text;
+  std::ofstream(dir / "simplesoccer.yaml") << t7.simulator_text;
+  std::ofstream(dir / "server.options") << t7.robocup.options_text;
+  std::ofstream(dir / "config.yaml") << run::to_yaml(t7, "membership.yaml", "simplesoccer.yaml", "server.options");
+  const run::Experiment back = run::load_experiment((dir / "config.yaml").string());
+  EXPECT_EQ(back.environment, brain::Environment::RoboCup);
+  EXPECT_EQ(back.robocup.options_text, t7.robocup.options_text);
+  EXPECT_EQ(back.robocup.rules.max_cycles, 1200);
+  EXPECT_EQ(back.setup.fitness, evaluation::FitnessFunction::RoboCup);
+  fs::remove_all(dir);
+}
+
+TEST(Experiment, RoboCupRejectsTheSimpleSoccerFitness) {
+  const fs::path dir = fs::temp_directory_path() / ("fs-robocup-bad-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "environment: robocup\nfitness:\n  function: simplesoccer\n";
+  std::ofstream(dir / "opts.yaml") << "robocup:\n  options: nope.options\n";
+  EXPECT_THROW(run::load_experiment((dir / "bad.yaml").string()), brain::ConfigError);
+  try {
+    run::load_experiment((dir / "opts.yaml").string());
+    ADD_FAILURE();
+  } catch (const brain::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("nope.options"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Server, MissingBinaryExplainsWhatToDo) {
+  try {
+    robocup::server_binary("/nonexistent/rcssserver");
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not an executable"), std::string::npos) << e.what();
+  }
 }
 
 ga::Chromosome chromosome(const std::string& text) { return ga::encode(rules(text)); }

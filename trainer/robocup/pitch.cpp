@@ -143,6 +143,7 @@ void Pitch::start(const PitchSettings& s) {
     answer();
   }
   spdlog::debug("rcssserver pid {} ready on port {}", server_->pid(), server_->port());
+  if (s.on_start) s.on_start(*server_);
 }
 
 // Reads datagrams from both links until a cycle is complete: in synch mode the trainer's and
@@ -205,6 +206,7 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
         } else {
           session_->handle(*d, out);
           for (const std::string& c : out) player_link_->send(c);
+          sent_.insert(sent_.end(), out.begin(), out.end());  // real time: decided on sense_body
         }
       }
     }
@@ -244,18 +246,20 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
     return std::pair{b.kick, b.kick + b.dash + b.turn};
   };
   const auto [kicks0, actions0] = counters();
+  sent_.clear();
   int actions = actions0, last_action = start;
   std::vector<std::string> out;
   View view = last_view_;
   for (;;) {
     // The player decides for the cycle in hand, then the trainer lets the server step.
-    out.clear();
     if (player_think_pending_) {
       session_->handle("(think)", out);
       for (const std::string& c : out) player_link_->send(c);
+      sent_.insert(sent_.end(), out.begin(), out.end());
       player_think_pending_ = false;
     }
-    if (observer) observer({time_, time_ - start, session_.get(), &out, r.goals, view.player_x, view.player_y, view.ball_x, view.ball_y});
+    if (observer) observer({time_, time_ - start, session_.get(), &sent_, r.goals, view.player_x, view.player_y, view.ball_x, view.ball_y});
+    sent_.clear();
     answer();
     out.clear();
     pump(view, out);

@@ -56,6 +56,7 @@ struct PitchSettings {
   std::chrono::milliseconds watchdog{1500};  // no datagram for this long: the pitch has failed
   std::chrono::milliseconds startup{5000};   // the server must take both clients within this
   std::filesystem::path dir;                 // run the server here (game logs); empty: scratch
+  std::function<void(const ServerProcess&)> on_start;  // told of each server once both clients are in
 };
 
 // The server died or stopped answering; the pitch is unusable and must be replaced.
@@ -123,6 +124,7 @@ class Pitch {
   std::atomic<long long> cycles_{0};
   View last_view_;
   int time_ = -1;
+  std::vector<std::string> sent_;  // the player's commands since the last cycle record
   std::vector<rcss::RefereeCall> calls_;  // referee calls heard this cycle
   std::vector<std::string> call_texts_;
 };

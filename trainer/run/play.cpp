@@ -126,6 +126,10 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
   const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
   robocup::RoboCupSetup setup = robocup_setup(e, o.threads);
+  if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P
+    setup.pitch.on_start = [](const robocup::ServerProcess& s) {
+      std::fprintf(stderr, "rcssserver (pid %d) on port %d\n", static_cast<int>(s.pid()), s.port());
+    };
   catch_interrupts();
   std::vector<robocup::EpisodeLog> games(static_cast<std::size_t>(o.games));
   if (!o.log_dir.empty()) {
