@@ -16,3 +16,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_rcss.cpp)
   add_executable(bench_rcss bench_rcss.cpp)
   target_link_libraries(bench_rcss PRIVATE rcss benchmark::benchmark)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_robocup.cpp)
+  add_executable(bench_robocup bench_robocup.cpp)
+  target_link_libraries(bench_robocup PRIVATE robocup benchmark::benchmark)
+endif()

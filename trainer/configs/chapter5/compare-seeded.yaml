@@ -2,8 +2,12 @@
 # the first population holding 20 SimpleSoccer champions once each (a third of it, as Table 9
 # experiment 2 with 60 of 200). Its unseeded twin is compare-random.yaml; same seeds otherwise.
 #   trainer evolve --config trainer/configs/chapter5/compare-seeded.yaml --seed-from RUN_FOLDER
+# Unlike the thesis (Random Turn on rcssserver), the player keeps the Goto Ball default its
+# SimpleSoccer seeds were evolved with (Table 5), so whole rule sets can transfer.
 base: table7.yaml
 name: compare-seeded
 trials: 3
 ga:
   population: 60
+player:
+  default_action: hunt1
