@@ -9,5 +9,6 @@ name: compare-seeded
 trials: 3
 ga:
   population: 60
+  target_fitness: 0            # run all 5 generations: with Goto Ball even random rule sets reach 10 goals
 player:
   default_action: hunt1
