@@ -132,7 +132,7 @@ TEST(Experiment, RoboCupRejectsTheSimpleSoccerFitness) {
 
 TEST(Server, MissingBinaryExplainsWhatToDo) {
   try {
-    robocup::server_binary("/nonexistent/rcssserver");
+    robocup::server_binary(test_support::source_path("server-configs/no-such-rcssserver"));
     ADD_FAILURE();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not an executable"), std::string::npos) << e.what();
