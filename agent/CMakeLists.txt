@@ -6,7 +6,8 @@ add_library(brain
   brain/skillset.cpp
   brain/engine.cpp
   brain/fll.cpp
-  brain/config_reader.cpp)
+  brain/config_reader.cpp
+  brain/text_io.cpp)
 target_include_directories(brain PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(brain PUBLIC yaml-cpp)
 fs_embed_text(brain membership_simplesoccer ${PROJECT_SOURCE_DIR}/rulesets/membership/simplesoccer.yaml)
@@ -25,6 +26,11 @@ add_library(rcss_protocol rcss/sexp.cpp rcss/landmarks.cpp rcss/messages.cpp rcs
 target_include_directories(rcss_protocol PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 add_library(rcss rcss/localise.cpp rcss/world.cpp rcss/session.cpp rcss/connection.cpp rcss/client.cpp)
 target_link_libraries(rcss PUBLIC rcss_protocol skills Boost::headers Eigen3::Eigen spdlog::spdlog Threads::Threads)
+
+# rcss_server: rcssserver processes of our own (the trainer's pitches, the live tests).
+add_library(rcss_server rcss/server.cpp)
+target_include_directories(rcss_server PUBLIC ${PROJECT_SOURCE_DIR}/agent)
+target_link_libraries(rcss_server PUBLIC Boost::headers)
 
 add_executable(agent agent_main.cpp)
 target_link_libraries(agent PRIVATE rcss CLI11::CLI11)

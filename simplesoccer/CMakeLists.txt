@@ -5,7 +5,12 @@ add_library(simplesoccer
   scripted.cpp
   replay.cpp
   render.cpp)
-target_include_directories(simplesoccer PUBLIC ${PROJECT_SOURCE_DIR})
+# Users include "simplesoccer/..."; the include root holds only a link to this folder, so no
+# header of another part is reachable from here.
+set(include_root ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${include_root})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${include_root}/simplesoccer SYMBOLIC)
+target_include_directories(simplesoccer PUBLIC ${include_root})
 target_link_libraries(simplesoccer PUBLIC yaml-cpp)
 fs_embed_text(simplesoccer simplesoccer_default_config ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
 

@@ -1,29 +1,53 @@
+# The trainer's parts, lowest first; each folder is one library, and dependencies point one way:
+# ga <- evaluation <- {simplesoccer_evaluation <- landscape, robocup} <- experiment <- run_folder <- run.
+
+# parallel: the one parallel loop (worker threads claiming items in turn).
+add_library(parallel INTERFACE)
+target_include_directories(parallel INTERFACE ${PROJECT_SOURCE_DIR}/trainer)
+target_link_libraries(parallel INTERFACE Threads::Threads)
+
 # ga: the messy-coded genetic algorithm's representation and operators (thesis 2.2.5, 4.5, 7.3).
 add_library(ga ga/chromosome.cpp ga/operators.cpp ga/selection.cpp ga/evolution.cpp)
 target_include_directories(ga PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(ga PUBLIC brain)
 
-# evaluation: fitness functions and the evaluators the GA calls (SimpleSoccer on every core).
-add_library(evaluation evaluation/fitness.cpp evaluation/simplesoccer_evaluator.cpp)
-target_include_directories(evaluation PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
-target_link_libraries(evaluation PUBLIC ga skills simplesoccer Threads::Threads)
+# evaluation: what every evaluator shares: fitness functions, the mean over games, game seeds,
+# the player setup.
+add_library(evaluation evaluation/fitness.cpp)
+target_link_libraries(evaluation PUBLIC ga skills)
 
-# landscape: random walks over the fitness landscape and their measures (thesis 2.4, chapter 7).
-add_library(landscape landscape/measures.cpp landscape/walk.cpp)
-target_include_directories(landscape PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
-target_link_libraries(landscape PUBLIC evaluation)
+# simplesoccer_evaluation: the SimpleSoccer evaluator, on every core.
+add_library(simplesoccer_evaluation evaluation/simplesoccer_evaluator.cpp)
+target_link_libraries(simplesoccer_evaluation PUBLIC evaluation simplesoccer parallel)
 
-# robocup: evaluation on rcssserver processes of our own (thesis chapter 5): server processes,
-# pitches (trainer and player in one thread) and the evaluator pool.
-add_library(robocup robocup/server.cpp robocup/pitch.cpp robocup/evaluator.cpp)
-target_include_directories(robocup PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
-target_link_libraries(robocup PUBLIC evaluation rcss)
-fs_embed_text(robocup training_options ${PROJECT_SOURCE_DIR}/server-configs/training.options)
+# landscape: random walks over the fitness landscape, their measures and statistics (thesis 2.4,
+# chapter 7; the rank correlation of 4.7.3).
+add_library(landscape landscape/measures.cpp landscape/statistics.cpp landscape/walk.cpp)
+target_link_libraries(landscape PUBLIC simplesoccer_evaluation)
 
-# run: experiments, run folders (checkpoints, CSV, plots) and the play command.
-add_library(run run/experiment.cpp run/evolve.cpp run/files.cpp run/plot.cpp run/play.cpp run/walk.cpp run/series.cpp run/seeding.cpp run/interrupt.cpp run/correlate.cpp)
-target_include_directories(run PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
-target_link_libraries(run PUBLIC evaluation landscape robocup)
+# robocup: evaluation on rcssserver processes of our own (thesis chapter 5): pitches (trainer
+# and player in one thread) and the evaluator pool. Knows nothing of SimpleSoccer.
+add_library(robocup robocup/pitch.cpp robocup/evaluator.cpp)
+target_link_libraries(robocup PUBLIC evaluation rcss rcss_server parallel)
 
-add_executable(trainer main.cpp rules_command.cpp)
+# experiment: experiment files (YAML) resolved into every setting of a run, and back.
+add_library(experiment experiment/experiment.cpp)
+target_link_libraries(experiment PUBLIC simplesoccer_evaluation landscape robocup)
+fs_embed_text(experiment training_options ${PROJECT_SOURCE_DIR}/server-configs/training.options)
+
+# run_folder: the run folder's files (tables, rule files, atomic writes, seeds), written and read.
+add_library(run_folder run_folder/files.cpp run_folder/run_folder.cpp run_folder/seeding.cpp)
+target_link_libraries(run_folder PUBLIC ga robocup)
+
+# plot: line charts and fitness ring graphs as SVG.
+add_library(plot plot/plot.cpp)
+target_include_directories(plot PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
+target_link_libraries(plot PUBLIC brain)
+
+# run: the trainer's commands.
+add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/rules.cpp
+            run/interrupt.cpp)
+target_link_libraries(run PUBLIC experiment run_folder plot)
+
+add_executable(trainer main.cpp)
 target_link_libraries(trainer PRIVATE run CLI11::CLI11)

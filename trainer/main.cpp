@@ -5,10 +5,11 @@
 #include <map>
 #include <spdlog/spdlog.h>
 
-#include "rules_command.hpp"
+#include "brain/membership.hpp"
 #include "run/correlate.hpp"
 #include "run/evolve.hpp"
 #include "run/play.hpp"
+#include "run/rules.hpp"
 #include "run/series.hpp"
 #include "run/walk.hpp"
 
@@ -16,7 +17,7 @@ namespace {
 
 void add_series(CLI::App& app, run::SeriesOptions& o, std::int64_t& trials, std::int64_t& generations) {
   CLI::App* cmd = app.add_subcommand("series", "Run a series of experiments and write the thesis's summary tables");
-  cmd->add_option("--config", o.config, "series YAML, e.g. trainer/configs/chapter6/table16.yaml")
+  cmd->add_option("--config", o.config, "series YAML, e.g. trainer/configs/chapter6/series/table16.yaml")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--trials", trials, "trials per experiment (overrides the experiments)")->check(CLI::Range(1, 100000));
@@ -26,8 +27,13 @@ void add_series(CLI::App& app, run::SeriesOptions& o, std::int64_t& trials, std:
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
 }
 
-const std::map<std::string, brain::Environment> kEnvironments{{"simplesoccer", brain::Environment::SimpleSoccer},
-                                                               {"robocup", brain::Environment::RoboCup}};
+// --env words, from the one table that reads and writes them.
+const std::map<std::string, brain::Environment> kEnvironments = [] {
+  std::map<std::string, brain::Environment> m;
+  for (std::size_t i = 0; i < brain::kEnvironmentWords.words.size(); ++i)
+    m.emplace(brain::kEnvironmentWords.words[i], static_cast<brain::Environment>(i));
+  return m;
+}();
 
 void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed,
                 std::int64_t& generations) {
@@ -62,10 +68,10 @@ void add_play(CLI::App& app, run::PlayOptions& o) {
   cmd->add_option("--replay", o.replay, "write the first game's replay here (watch it with simplesoccer watch|html)");
   cmd->add_option("--env", o.environment, "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
       ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case));
-  cmd->add_option("--threads", o.threads, "SimpleSoccer threads, or rcssserver processes (default: every core)")
+  cmd->add_option("--threads", o.threads, "robocup: rcssserver processes (default: every core); SimpleSoccer games run on one")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--log-dir", o.log_dir, "robocup: one folder per game with the .rcg game log, cycles.csv, game.yaml");
-  cmd->add_option("--server-options", o.server_options, "robocup: server options file, e.g. server-configs/watch.options")
+  cmd->add_option("--server-options", o.server_options, "robocup: server options file, e.g. server-configs/game.options")
       ->check(CLI::ExistingFile);
 }
 
@@ -114,7 +120,7 @@ int main(int argc, char** argv) {
   std::int64_t walks = 0, steps = 0, walk_seed = -1;
   add_walk(app, walk, walks, steps, walk_seed);
 
-  trainer::RulesOptions rules;
+  run::RulesOptions rules;
   CLI::App* rules_cmd = app.add_subcommand("rules", "Read a rule set: print it, export it, or try it");
   rules_cmd->add_option("action", rules.action, "print | fll | decide")
       ->required()
@@ -159,7 +165,7 @@ int main(int argc, char** argv) {
       run::play(play, true);
       return 0;
     }
-    if (rules_cmd->parsed()) return trainer::run_rules(rules);
+    if (rules_cmd->parsed()) return run::run_rules(rules);
   } catch (const std::exception& e) {
     std::cerr << "trainer: error: " << e.what() << "\n";
     return 1;

@@ -31,6 +31,7 @@
 #include "brain/membership.hpp"
 #include "brain/rule.hpp"
 #include "brain/vocabulary.hpp"
+#include "brain/word_table.hpp"
 
 namespace brain {
 
@@ -47,7 +48,9 @@ struct Percept {
 
 enum class Defuzzifier : std::uint8_t { MeanOfMaximum, FuzzyliteMeanOfMaximum };
 enum class Unseen : std::uint8_t { Zero, Complement };
+inline constexpr WordTable<Unseen, 2> kUnseenWords{{"zero", "complement"}};
 enum class TieBreak : std::uint8_t { FirstRule, LastRule };
+inline constexpr WordTable<TieBreak, 2> kTieWords{{"first_rule", "last_rule"}};
 
 struct EngineOptions {
   Mode mode = Mode::Emulation;

@@ -1,16 +1,13 @@
 #include "brain/fll.hpp"
 
-#include <cstdio>
 #include <sstream>
+
+#include "brain/text_io.hpp"
 
 namespace brain {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return format_number(v); }
 
 std::string object_name(Object o) { return o == Object::Ball ? "ball" : "goal"; }
 

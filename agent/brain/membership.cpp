@@ -1,11 +1,11 @@
 #include "brain/membership.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "brain/config_reader.hpp"
+#include "brain/text_io.hpp"
 
 namespace embedded {
 extern const std::string_view membership_simplesoccer;
@@ -99,11 +99,13 @@ Membership parse_membership(std::string_view yaml, const std::string& source) {
 }
 
 Membership load_membership(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open membership file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_membership(text.str(), path);
+  std::string text;
+  try {
+    text = read_text_file(path, "membership file");
+  } catch (const std::runtime_error& err) {
+    throw ConfigError(err.what());
+  }
+  return parse_membership(text, path);
 }
 
 const Membership& default_membership(Environment env) {

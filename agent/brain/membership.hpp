@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "brain/vocabulary.hpp"
+#include "brain/word_table.hpp"
 
 namespace brain {
 
@@ -57,6 +58,7 @@ Membership load_membership(const std::string& path);
 
 // The shipped defaults (rulesets/membership/*.yaml, compiled in).
 enum class Environment { SimpleSoccer, RoboCup };
+inline constexpr WordTable<Environment, 2> kEnvironmentWords{{"simplesoccer", "robocup"}};
 const Membership& default_membership(Environment env);
 
 }  // namespace brain

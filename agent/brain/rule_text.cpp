@@ -1,8 +1,9 @@
 #include "brain/rule_text.hpp"
 
 #include <cctype>
-#include <fstream>
 #include <sstream>
+
+#include "brain/text_io.hpp"
 
 namespace brain {
 namespace {
@@ -224,11 +225,7 @@ RuleSet parse_rules(std::string_view text, const std::string& source, const Skil
 }
 
 RuleSet load_rules(const std::string& path, const SkillSet& skills) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open rule set file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_rules(text.str(), path, skills);
+  return parse_rules(read_text_file(path, "rule set file"), path, skills);
 }
 
 std::string to_text(const Premise& p) {

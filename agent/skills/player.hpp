@@ -20,11 +20,13 @@
 #include <random>
 
 #include "brain/engine.hpp"
+#include "brain/word_table.hpp"
 #include "skills/body.hpp"
 
 namespace skills {
 
 enum class DefaultAction : std::uint8_t { None, Hunt1, Hunt2, Hunt3 };  // Table 3, or nothing
+inline constexpr brain::WordTable<DefaultAction, 4> kDefaultActionWords{{"none", "hunt1", "hunt2", "hunt3"}};
 inline constexpr int kHuntTicks = 10;
 
 // What the player did in its last cycle, for traces.
@@ -32,6 +34,7 @@ struct Act {
   enum class Source : std::uint8_t { Rule, Queued, GoToBall, Default, Idle } source = Source::Idle;
   brain::Decision decision;  // meaningful when source == Rule
 };
+inline constexpr brain::WordTable<Act::Source, 5> kSourceWords{{"rule", "queued", "goto_ball", "default", "idle"}};
 
 class Player {
  public:

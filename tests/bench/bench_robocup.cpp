@@ -55,10 +55,10 @@ double median(std::vector<double> v) {
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-robocup::ServerSettings server_settings() {
+rcss::ServerSettings server_settings() {
   std::ifstream in(test_support::source_path("server-configs/training.options"));
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return {g_binary, robocup::parse_options(text, "training.options")};
+  return {g_binary, rcss::parse_options(text, "training.options")};
 }
 
 std::string message(const std::exception_ptr& error) {
@@ -77,8 +77,8 @@ bool starts_with(std::string_view s, std::string_view head) { return s.substr(0,
 // rcssserver itself in synch mode, with the options and the two clients a pitch has.
 class BareServer {
  public:
-  explicit BareServer(const robocup::ServerSettings& settings)
-      : server_(settings, robocup::free_base_port()),
+  explicit BareServer(const rcss::ServerSettings& settings)
+      : server_(settings, rcss::free_base_port()),
         trainer_("127.0.0.1", static_cast<std::uint16_t>(server_.port() + 1)),
         player_("127.0.0.1", server_.port()) {
     join();
@@ -154,7 +154,7 @@ class BareServer {
       }
   }
 
-  robocup::ServerProcess server_;
+  rcss::ServerProcess server_;
   rcss::Connection trainer_, player_;
   int time_ = 0;  // game time of the player's last sense_body
   bool player_in_ = false;
@@ -166,7 +166,7 @@ void BM_BarePace(benchmark::State& state) {
   const int servers = static_cast<int>(state.range(0));
   std::vector<std::unique_ptr<BareServer>> pool;
   try {
-    const robocup::ServerSettings settings = server_settings();
+    const rcss::ServerSettings settings = server_settings();
     for (int k = 0; k < servers; ++k) pool.push_back(std::make_unique<BareServer>(settings));
   } catch (const std::exception& e) {
     return state.SkipWithError(e.what());
@@ -291,7 +291,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    g_binary = robocup::server_binary(env);
+    g_binary = rcss::server_binary(env);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_robocup: %s\n", e.what());
     return 1;

@@ -11,7 +11,7 @@
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "run/evolve.hpp"
 #include "landscape/walk.hpp"
-#include "run/experiment.hpp"
+#include "experiment/experiment.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -19,7 +19,7 @@ namespace {
 
 // 1000-tick games: no goal target, no inactivity end, so every game runs its full length.
 void BM_FullLengthGamesEvolvedPlayer(benchmark::State& state) {
-  run::Experiment e = run::default_experiment();
+  experiment::Experiment e = experiment::default_experiment();
   e.setup.simulator.goal_target = 0;
   e.setup.simulator.inactivity_ticks = 0;
   const brain::Engine engine(brain::load_rules(test_support::source_path("rulesets/table5-champion.rules")), e.setup.player.membership,
@@ -54,7 +54,7 @@ BENCHMARK(BM_Table5Experiment)->Unit(benchmark::kSecond)->Iterations(1)->UseReal
 
 // One random walk of 100,000 points over the richest landscape of thesis Table 19 (experiment 1).
 void BM_Walk100000Steps(benchmark::State& state) {
-  const run::Experiment e = run::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
+  const experiment::Experiment e = experiment::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
   for (auto _ : state) {
     const auto walks = landscape::random_walks(e.ga, e.skills, e.setup, {1, 100000, e.seed}, 1);
     benchmark::DoNotOptimize(walks);

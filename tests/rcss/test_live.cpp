@@ -35,7 +35,7 @@
 #include "rcss/client.hpp"
 #include "rcss/commands.hpp"
 #include "rcss/connection.hpp"
-#include "robocup/server.hpp"
+#include "rcss/server.hpp"
 #include "support.hpp"
 #include "support/source_path.hpp"
 
@@ -54,16 +54,16 @@ std::optional<std::string> server_binary() {
 std::vector<std::string> training_options() {
   std::ifstream in(test_support::source_path("server-configs/training.options"));
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return robocup::parse_options(text, "server-configs/training.options");
+  return rcss::parse_options(text, "server-configs/training.options");
 }
 
-using robocup::environment_with;
-using robocup::free_base_port;
-using Child = robocup::ChildProcess;
+using rcss::environment_with;
+using rcss::free_base_port;
+using Child = rcss::ChildProcess;
 
 // One rcssserver on base port `port` with the training options, in a scratch directory.
-struct ServerProcess : robocup::ServerProcess {
-  ServerProcess(const std::string& binary, std::uint16_t port) : robocup::ServerProcess({binary, training_options()}, port) {}
+struct ServerProcess : rcss::ServerProcess {
+  ServerProcess(const std::string& binary, std::uint16_t port) : rcss::ServerProcess({binary, training_options()}, port) {}
 };
 
 // The offline trainer on the coach port.

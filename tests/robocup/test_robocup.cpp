@@ -18,8 +18,8 @@
 #include "brain/rule_text.hpp"
 #include "ga/chromosome.hpp"
 #include "robocup/evaluator.hpp"
-#include "run/correlate.hpp"
-#include "run/experiment.hpp"
+#include "landscape/statistics.hpp"
+#include "experiment/experiment.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -30,13 +30,13 @@ using namespace std::chrono_literals;
 std::optional<std::string> live_server() {
   const char* b = std::getenv("RCSSSERVER");
   if (!b || !*b) return std::nullopt;
-  return robocup::server_binary(b);
+  return rcss::server_binary(b);
 }
 
 std::vector<std::string> training_options() {
   std::ifstream in(test_support::source_path("server-configs/training.options"));
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return robocup::parse_options(text, "training.options");
+  return rcss::parse_options(text, "training.options");
 }
 
 robocup::RoboCupSetup live_setup(const std::string& binary, int servers) {
@@ -51,9 +51,9 @@ robocup::RoboCupSetup live_setup(const std::string& binary, int servers) {
 brain::RuleSet rules(const std::string& text) { return brain::parse_rules(text, "test rules", brain::SkillSet::chapter4()); }
 
 TEST(Options, MalformedLineIsNamed) {
-  EXPECT_EQ(robocup::parse_options("# c\n\nserver::a=1\n  server::b=x  \n", "f").size(), 2u);
+  EXPECT_EQ(rcss::parse_options("# c\n\nserver::a=1\n  server::b=x  \n", "f").size(), 2u);
   try {
-    robocup::parse_options("server::a=1\nsynch_mode true\n", "training.options");
+    rcss::parse_options("server::a=1\nsynch_mode true\n", "training.options");
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("training.options:2"), std::string::npos) << e.what();
@@ -72,16 +72,16 @@ TEST(Placement, OwnHalfAndReproducible) {
 }
 
 TEST(Spearman, RanksWithTies) {
-  EXPECT_DOUBLE_EQ(run::spearman({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0);
-  EXPECT_DOUBLE_EQ(run::spearman({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0);
-  EXPECT_DOUBLE_EQ(run::spearman({1, 1, 1}, {1, 2, 3}), 0.0);  // a constant column
+  EXPECT_DOUBLE_EQ(landscape::spearman({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0);
+  EXPECT_DOUBLE_EQ(landscape::spearman({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0);
+  EXPECT_DOUBLE_EQ(landscape::spearman({1, 1, 1}, {1, 2, 3}), 0.0);  // a constant column
   // Ties share their mean rank: ranks (1.5, 1.5, 3) against (1, 2, 3).
-  EXPECT_NEAR(run::spearman({5, 5, 9}, {1, 2, 3}), 0.8660254, 1e-6);
+  EXPECT_NEAR(landscape::spearman({5, 5, 9}, {1, 2, 3}), 0.8660254, 1e-6);
 }
 
 // The chapter 5 configs: RoboCup membership (metres), Eq 6, the thesis's Random Turn, Tables 7-9.
 TEST(Experiment, Chapter5Configs) {
-  const run::Experiment t7 = run::load_experiment(test_support::source_path("trainer/configs/chapter5/table7.yaml"));
+  const experiment::Experiment t7 = experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/table7.yaml"));
   EXPECT_EQ(t7.environment, brain::Environment::RoboCup);
   EXPECT_EQ(t7.setup.fitness, evaluation::FitnessFunction::RoboCup);
   EXPECT_EQ(t7.ga.generations, 5);
@@ -94,20 +94,20 @@ TEST(Experiment, Chapter5Configs) {
   EXPECT_EQ(t7.robocup.rules.target_goals, 10);
   const int copies[] = {1, 3, 5, 10};
   for (int k = 1; k <= 4; ++k) {
-    const auto e = run::load_experiment(
+    const auto e = experiment::load_experiment(
         test_support::source_path("trainer/configs/chapter5/table9-exp" + std::to_string(k) + ".yaml"));
     EXPECT_EQ(e.seed_copies, copies[k - 1]);
     EXPECT_EQ(e.environment, brain::Environment::RoboCup);
   }
-  EXPECT_EQ(run::load_experiment(test_support::source_path("trainer/configs/chapter5/unseeded.yaml")).ga.generations, 25);
+  EXPECT_EQ(experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/unseeded.yaml")).ga.generations, 25);
   // The resolved experiment written into a run folder reads back the same.
   const fs::path dir = fs::temp_directory_path() / ("fs-robocup-yaml-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "membership.yaml") << t7.membership_text;
   std::ofstream(dir / "simplesoccer.yaml") << t7.simulator_text;
   std::ofstream(dir / "server.options") << t7.robocup.options_text;
-  std::ofstream(dir / "config.yaml") << run::to_yaml(t7, "membership.yaml", "simplesoccer.yaml", "server.options");
-  const run::Experiment back = run::load_experiment((dir / "config.yaml").string());
+  std::ofstream(dir / "config.yaml") << experiment::to_yaml(t7, "membership.yaml", "simplesoccer.yaml", "server.options");
+  const experiment::Experiment back = experiment::load_experiment((dir / "config.yaml").string());
   EXPECT_EQ(back.environment, brain::Environment::RoboCup);
   EXPECT_EQ(back.robocup.options_text, t7.robocup.options_text);
   EXPECT_EQ(back.robocup.rules.max_cycles, 1200);
@@ -120,9 +120,9 @@ TEST(Experiment, RoboCupRejectsTheSimpleSoccerFitness) {
   fs::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "environment: robocup\nfitness:\n  function: simplesoccer\n";
   std::ofstream(dir / "opts.yaml") << "robocup:\n  options: nope.options\n";
-  EXPECT_THROW(run::load_experiment((dir / "bad.yaml").string()), brain::ConfigError);
+  EXPECT_THROW(experiment::load_experiment((dir / "bad.yaml").string()), brain::ConfigError);
   try {
-    run::load_experiment((dir / "opts.yaml").string());
+    experiment::load_experiment((dir / "opts.yaml").string());
     ADD_FAILURE();
   } catch (const brain::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("nope.options"), std::string::npos) << e.what();
@@ -132,7 +132,7 @@ TEST(Experiment, RoboCupRejectsTheSimpleSoccerFitness) {
 
 TEST(Server, MissingBinaryExplainsWhatToDo) {
   try {
-    robocup::server_binary(test_support::source_path("server-configs/no-such-rcssserver"));
+    rcss::server_binary(test_support::source_path("server-configs/no-such-rcssserver"));
     ADD_FAILURE();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not an executable"), std::string::npos) << e.what();
@@ -244,17 +244,17 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
     y << "base: " << test_support::source_path("trainer/configs/chapter5/compare-random.yaml") << "\n"
       << "trials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  servers: 2\n  max_cycles: 300\n";
   }
-  const auto env = robocup::environment_with("RCSSSERVER", *binary);
+  const auto env = rcss::environment_with("RCSSSERVER", *binary);
   const std::string trainer = FS_TRAINER_BINARY;
   const std::string run = (dir / "run").string();
   {
-    robocup::ChildProcess first({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out", run, "--stop-after", "1"},
+    rcss::ChildProcess first({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out", run, "--stop-after", "1"},
                                 env, dir, "first.log");
     ASSERT_EQ(first.wait(60s), std::optional<int>(0)) << first.log();
   }
   EXPECT_EQ(file_text(fs::path(run) / "trial-01" / "episodes.csv").find("\n1,"), std::string::npos);
   {
-    robocup::ChildProcess resumed({trainer, "evolve", "--resume", run}, env, dir, "resumed.log");
+    rcss::ChildProcess resumed({trainer, "evolve", "--resume", run}, env, dir, "resumed.log");
     ASSERT_EQ(resumed.wait(60s), std::optional<int>(0)) << resumed.log();
   }
   const std::string episodes = file_text(fs::path(run) / "trial-01" / "episodes.csv");
@@ -269,7 +269,7 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
   EXPECT_NE(file_text(fs::path(run) / "rcssserver.txt").find("version: rcssserver"), std::string::npos);
 
   // Interrupted: a long run, SIGINT once its servers play.
-  robocup::ChildProcess long_run({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out",
+  rcss::ChildProcess long_run({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out",
                                   (dir / "long").string(), "--generations", "1000"},
                                  env, dir, "long.log");
   std::vector<pid_t> servers;

@@ -10,8 +10,8 @@
 #include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
 #include "run/evolve.hpp"
-#include "run/experiment.hpp"
-#include "run/seeding.hpp"
+#include "experiment/experiment.hpp"
+#include "run_folder/seeding.hpp"
 #include "run/series.hpp"
 #include "support/source_path.hpp"
 
@@ -65,7 +65,7 @@ TEST_F(Evolve, WritesARunFolder) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header and four generations
   EXPECT_NO_THROW(brain::load_rules((run / "best.rules").string()));
   // The resolved configuration reproduces the experiment.
-  const run::Experiment e = run::load_experiment((run / "config.yaml").string());
+  const experiment::Experiment e = experiment::load_experiment((run / "config.yaml").string());
   EXPECT_EQ(e.ga.population, 30);
   EXPECT_EQ(e.trials, 2);
   EXPECT_FALSE(e.skills.allows(brain::Action::RunTowardGoal));
@@ -111,13 +111,13 @@ TEST_F(Evolve, SeedsFromAnEarlierRunStartThePopulation) {
   const fsys::path whole = seeded("seeded", 0);
   ASSERT_TRUE(fsys::exists(whole / "seeds/01.rules"));
   EXPECT_NE(read(whole / "seeds.txt").find("trial-01/best.rules"), std::string::npos);
-  const run::Experiment e = run::load_experiment((whole / "config.yaml").string());
-  const auto seeds = run::recorded_seeds(whole, e.skills);
+  const experiment::Experiment e = experiment::load_experiment((whole / "config.yaml").string());
+  const auto seeds = run_folder::recorded_seeds(whole, e.skills);
   ASSERT_FALSE(seeds.empty());
   EXPECT_EQ(seeds[0], brain::load_rules((source / "trial-01/best.rules").string()));
   // The first population holds each seed three times, then random rule sets.
   EXPECT_EQ(e.seed_copies, 3);
-  const ga::Evolution evo(e.ga, e.skills, 1, run::seed_population(seeds, e.seed_copies));
+  const ga::Evolution evo(e.ga, e.skills, 1, run_folder::seed_population(seeds, e.seed_copies));
   for (std::size_t i = 0; i < 3 * seeds.size(); ++i)
     EXPECT_EQ(ga::decode(evo.population()[i].chromosome), seeds[i / 3]);
   // A seeded run resumes like any other.
@@ -164,7 +164,7 @@ void expect_config_error(const fsys::path& dir, const std::string& yaml, const s
   const fsys::path p = dir / "bad.yaml";
   std::ofstream(p) << yaml;
   try {
-    run::load_experiment(p.string());
+    experiment::load_experiment(p.string());
     FAIL() << yaml;
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
@@ -190,7 +190,7 @@ TEST(Experiments, EveryShippedConfigurationLoads) {
   int n = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(test_support::source_path("trainer/configs"))) {
     if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "series") continue;
-    EXPECT_NO_THROW(run::load_experiment(entry.path().string())) << entry.path();
+    EXPECT_NO_THROW(experiment::load_experiment(entry.path().string())) << entry.path();
     ++n;
   }
   EXPECT_GE(n, 20);
@@ -230,14 +230,14 @@ TEST_F(Evolve, ASeriesWritesTheThesisTables) {
 }
 
 TEST(Experiments, BaseExperimentsAreOverridden) {
-  const run::Experiment e = run::load_experiment(test_support::source_path("trainer/configs/chapter4/population-50.yaml"));
+  const experiment::Experiment e = experiment::load_experiment(test_support::source_path("trainer/configs/chapter4/population-50.yaml"));
   EXPECT_EQ(e.name, "population-50");
   EXPECT_EQ(e.ga.population, 50);
   EXPECT_EQ(e.ga.generations, 200);
   EXPECT_EQ(e.trials, 10);
   EXPECT_DOUBLE_EQ(e.ga.crossover_probability, 0.8);  // from table5.yaml
   EXPECT_TRUE(e.skills.allows(brain::Action::DribbleTowardGoal));
-  const run::Experiment lv = run::load_experiment(test_support::source_path("trainer/configs/chapter4/long-view.yaml"));
+  const experiment::Experiment lv = experiment::load_experiment(test_support::source_path("trainer/configs/chapter4/long-view.yaml"));
   EXPECT_DOUBLE_EQ(lv.setup.simulator.view_length, 40.0);
 }
 

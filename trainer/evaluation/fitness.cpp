@@ -1,5 +1,7 @@
 #include "evaluation/fitness.hpp"
 
+#include "ga/random.hpp"
+
 namespace evaluation {
 
 double fitness(FitnessFunction f, const GameOutcome& g, double normaliser) {
@@ -9,19 +11,29 @@ double fitness(FitnessFunction f, const GameOutcome& g, double normaliser) {
   return 0.5 + g.min_ball_goal_distance / (2.0 * normaliser);
 }
 
-std::optional<FitnessFunction> parse_fitness_function(std::string_view w) {
-  if (w == "goals") return FitnessFunction::Goals;
-  if (w == "robocup") return FitnessFunction::RoboCup;
-  if (w == "simplesoccer") return FitnessFunction::SimpleSoccer;
-  return std::nullopt;
+std::uint64_t game_seed(std::uint64_t seed, int k) {
+  return ga::mix_seed(seed, 0x67616d65, static_cast<std::uint64_t>(k));  // "game"
 }
 
-std::string_view word(FitnessFunction f) {
-  switch (f) {
-    case FitnessFunction::Goals: return "goals";
-    case FitnessFunction::RoboCup: return "robocup";
-    default: return "simplesoccer";
-  }
+void GameMean::add(double fitness, const GameOutcome& g) {
+  fitness_ += fitness;
+  sum_.goals += g.goals;
+  sum_.kicks += g.kicks;
+  sum_.ticks += g.ticks;
+  sum_.min_ball_goal_distance += g.min_ball_goal_distance;
+  ++games_;
+}
+
+ga::Evaluation GameMean::mean() const {
+  ga::Evaluation e;
+  e.valid = true;
+  const double n = games_;
+  e.fitness = fitness_ / n;
+  e.goals = sum_.goals / n;
+  e.kicks = sum_.kicks / n;
+  e.ticks = sum_.ticks / n;
+  e.min_ball_goal_distance = sum_.min_ball_goal_distance / n;
+  return e;
 }
 
 }  // namespace evaluation

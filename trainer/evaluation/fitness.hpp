@@ -1,9 +1,12 @@
 // The fitness functions of thesis 4.6.2, all minimised, in (0, 1]. With goals > 0 every one is
-// 1 / (2 goals); they differ in how they reward a game without a goal.
+// 1 / (2 goals); they differ in how they reward a game without a goal. An evaluation of several
+// games takes their mean, every game from its own seed.
 #pragma once
 
-#include <optional>
-#include <string_view>
+#include <cstdint>
+
+#include "brain/word_table.hpp"
+#include "ga/evaluation.hpp"
 
 namespace evaluation {
 
@@ -12,6 +15,8 @@ enum class FitnessFunction {
   RoboCup,       // Equation 6: 1 - kicks / (2 ticks) when the ball was kicked
   SimpleSoccer,  // Equation 7: 0.5 + dist / (2 D) when the ball was kicked
 };
+inline constexpr brain::WordTable<FitnessFunction, 3> kFitnessWords{{"goals", "robocup", "simplesoccer"}};
+inline std::string_view word(FitnessFunction f) { return kFitnessWords.word(f); }
 
 struct GameOutcome {
   int goals = 0;
@@ -24,7 +29,19 @@ struct GameOutcome {
 // ball-movement band spans about 0.508 to 0.769 as in thesis 7.6.1.
 double fitness(FitnessFunction f, const GameOutcome& g, double normaliser);
 
-std::optional<FitnessFunction> parse_fitness_function(std::string_view word);
-std::string_view word(FitnessFunction f);
+// The seed of game `k` of an evaluation with seed `seed`.
+std::uint64_t game_seed(std::uint64_t seed, int k);
+
+// The evaluation of a valid rule set over several games: fitness and counts are means.
+class GameMean {
+ public:
+  void add(double fitness, const GameOutcome& g);
+  ga::Evaluation mean() const;
+
+ private:
+  ga::Evaluation sum_;
+  double fitness_ = 0;
+  int games_ = 0;
+};
 
 }  // namespace evaluation

@@ -1,12 +1,10 @@
 #include "evaluation/simplesoccer_evaluator.hpp"
 
-#include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
+
+#include "ga/random.hpp"
+#include "parallel/parallel_for.hpp"
 
 namespace evaluation {
 namespace {
@@ -42,8 +40,6 @@ skills::Senses senses(const simplesoccer::View& v) {
 
 }  // namespace
 
-std::uint64_t game_seed(std::uint64_t seed, int k) { return ga::mix_seed(seed, 0x67616d65, static_cast<std::uint64_t>(k)); }
-
 GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uint64_t seed,
                       simplesoccer::Replay* replay) {
   game.reset(seed);
@@ -65,60 +61,32 @@ GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uin
 
 SimpleSoccerEvaluator::SimpleSoccerEvaluator(SimpleSoccerSetup setup, int threads)
     : setup_(std::move(setup)),
-      threads_(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {
+      threads_(parallel::worker_count(threads)) {
   simplesoccer::validate(setup_.simulator, "simulator configuration");
   if (setup_.games < 1) throw std::invalid_argument("fitness: games must be at least 1");
 }
 
 ga::Evaluation SimpleSoccerEvaluator::evaluate_one(const ga::Chromosome& chromosome, std::uint64_t seed,
                                                    simplesoccer::Game& game) const {
-  ga::Evaluation e;
   const brain::RuleSet rules = ga::decode(chromosome);
-  if (rules.rules.empty()) return e;  // invalid: no valid rule, fitness 1 (thesis 4.5)
-  e.valid = true;
+  if (rules.rules.empty()) return {};  // invalid: no valid rule, fitness 1 (thesis 4.5)
   const brain::Engine engine(rules, setup_.player.membership, setup_.player.engine);
   skills::Player player(engine, setup_.player.default_action, seed);
-  double f = 0;
-  e.min_ball_goal_distance = 0;
+  GameMean mean;
   for (int k = 0; k < setup_.games; ++k) {
     const GameOutcome g = play_game(game, player, game_seed(seed, k));
-    f += fitness(setup_.fitness, g, setup_.simulator.distance_normaliser());
-    e.goals += g.goals;
-    e.kicks += g.kicks;
-    e.ticks += g.ticks;
-    e.min_ball_goal_distance += g.min_ball_goal_distance;
+    mean.add(fitness(setup_.fitness, g, setup_.simulator.distance_normaliser()), g);
   }
-  const double n = setup_.games;
-  e.fitness = f / n;
-  e.goals /= n;
-  e.kicks /= n;
-  e.ticks /= n;
-  e.min_ball_goal_distance /= n;
-  return e;
+  return mean.mean();
 }
 
 void SimpleSoccerEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) {
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    try {
-      simplesoccer::Game game(setup_.simulator, 1, 0, 0);
-      for (std::size_t i; (i = next++) < batch.size();)
-        out[i] = evaluate_one(*batch[i].chromosome, batch[i].seed, game);
-    } catch (...) {
-      const std::lock_guard lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next = batch.size();
-    }
-  };
-  const int n = std::min<int>(threads_, static_cast<int>(batch.size()));
-  {
-    std::vector<std::jthread> pool;
-    for (int t = 1; t < n; ++t) pool.emplace_back(work);
-    work();
-  }
-  if (error) std::rethrow_exception(error);
+  std::vector<std::optional<simplesoccer::Game>> games(static_cast<std::size_t>(threads_));  // one per worker
+  parallel::parallel_for(batch.size(), threads_, [&](int worker, std::size_t i) {
+    auto& game = games[static_cast<std::size_t>(worker)];
+    if (!game) game.emplace(setup_.simulator, 1, 0, 0);
+    out[i] = evaluate_one(*batch[i].chromosome, batch[i].seed, *game);
+  });
 }
 
 }  // namespace evaluation

@@ -4,20 +4,14 @@
 
 #include <cstdint>
 
-#include "brain/engine.hpp"
 #include "evaluation/fitness.hpp"
+#include "evaluation/player.hpp"
 #include "ga/evaluation.hpp"
 #include "simplesoccer/game.hpp"
 #include "simplesoccer/replay.hpp"
 #include "skills/player.hpp"
 
 namespace evaluation {
-
-struct PlayerSetup {
-  brain::Membership membership;
-  brain::EngineOptions engine;
-  skills::DefaultAction default_action = skills::DefaultAction::Hunt1;
-};
 
 struct SimpleSoccerSetup {
   simplesoccer::Config simulator;
@@ -30,9 +24,6 @@ struct SimpleSoccerSetup {
 // `replay` is given, every tick is recorded into it.
 GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uint64_t seed,
                       simplesoccer::Replay* replay = nullptr);
-
-// The seed of game `k` of an evaluation with seed `seed`.
-std::uint64_t game_seed(std::uint64_t seed, int k);
 
 class SimpleSoccerEvaluator : public ga::Evaluator {
  public:

@@ -30,7 +30,4 @@ class Evaluator {
   virtual void evaluate(std::span<const Candidate> batch, std::span<Evaluation> out) = 0;
 };
 
-// Mixes several numbers into one well-spread 64-bit seed (splitmix64 steps).
-std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0, std::uint64_t d = 0);
-
 }  // namespace ga

@@ -8,20 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace ga {
+#include "brain/text_io.hpp"
+#include "ga/random.hpp"
 
-std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
-  std::uint64_t h = 0x9E3779B97F4A7C15ull;
-  for (std::uint64_t v : {a, b, c, d}) {
-    h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-    h ^= h >> 30;
-    h *= 0xBF58476D1CE4E5B9ull;
-    h ^= h >> 27;
-    h *= 0x94D049BB133111EBull;
-    h ^= h >> 31;
-  }
-  return h;
-}
+namespace ga {
 
 Evolution::Evolution(const GaConfig& config, const brain::SkillSet& skills, std::uint64_t seed,
                      const std::vector<Chromosome>& seeds)
@@ -125,11 +115,7 @@ namespace {
 
 constexpr const char* kMagic = "fuzzy-soccer-checkpoint 2";
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return brain::format_number(v); }  // round-trips
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 14695981039346656037ull;

@@ -3,11 +3,13 @@
 
 #include <utility>
 
+#include "brain/word_table.hpp"
 #include "ga/chromosome.hpp"
 
 namespace ga {
 
 enum class CrossoverMethod { OnePoint, TwoPoint };
+inline constexpr brain::WordTable<CrossoverMethod, 2> kCrossoverWords{{"one_point", "two_point"}};
 
 // Cut and splice: each parent is cut at its own random point(s) and the fragments swapped, so
 // the children may differ in length from their parents; each child is then truncated to

@@ -27,4 +27,18 @@ inline double uniform01(Rng& rng) {  // [0, 1), 53 random bits
 
 inline bool chance(Rng& rng, double p) { return uniform01(rng) < p; }
 
+// Mixes several numbers into one well-spread 64-bit seed (splitmix64 steps).
+inline std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0, std::uint64_t d = 0) {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (std::uint64_t v : {a, b, c, d}) {
+    h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h ^= h >> 30;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 27;
+    h *= 0x94D049BB133111EBull;
+    h ^= h >> 31;
+  }
+  return h;
+}
+
 }  // namespace ga

@@ -4,11 +4,13 @@
 #include <span>
 #include <vector>
 
+#include "brain/word_table.hpp"
 #include "ga/random.hpp"
 
 namespace ga {
 
 enum class SelectionMethod { Roulette, Tournament, Elitist };
+inline constexpr brain::WordTable<SelectionMethod, 3> kSelectionWords{{"roulette", "tournament", "elitist"}};
 
 struct SelectionPolicy {
   SelectionMethod method = SelectionMethod::Roulette;

@@ -1,10 +1,7 @@
 #include "landscape/walk.hpp"
 
-#include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
+#include "ga/random.hpp"
+#include "parallel/parallel_for.hpp"
 
 namespace landscape {
 namespace {
@@ -40,27 +37,9 @@ std::vector<WalkRecord> random_walks(const ga::GaConfig& ga, const brain::SkillS
   const ga::Alphabet alphabet(skills);
   std::vector<WalkRecord> out(static_cast<std::size_t>(settings.walks));
   const std::uint64_t game_seed = ga::mix_seed(settings.seed, 0x67616d65);
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    try {
-      for (int w; (w = next++) < settings.walks;)
-        out[static_cast<std::size_t>(w)] =
-            walk(ga, alphabet, evaluator, settings.steps, ga::mix_seed(settings.seed, static_cast<std::uint64_t>(w)),
-                 game_seed);
-    } catch (...) {
-      const std::lock_guard lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next = settings.walks;
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int t = 1; t < std::min(evaluator.threads(), settings.walks); ++t) pool.emplace_back(work);
-    work();
-  }
-  if (error) std::rethrow_exception(error);
+  parallel::parallel_for(out.size(), evaluator.threads(), [&](int, std::size_t w) {
+    out[w] = walk(ga, alphabet, evaluator, settings.steps, ga::mix_seed(settings.seed, w), game_seed);
+  });
   return out;
 }
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "evaluation/fitness.hpp"
-#include "evaluation/simplesoccer_evaluator.hpp"
+#include "evaluation/player.hpp"
 #include "ga/evaluation.hpp"
 #include "robocup/pitch.hpp"
 

@@ -4,10 +4,9 @@
 #include <spdlog/spdlog.h>
 
 #include <cerrno>
-#include <random>
 
 #include "brain/membership.hpp"
-#include "ga/evaluation.hpp"
+#include "ga/random.hpp"
 #include "rcss/commands.hpp"
 
 namespace robocup {
@@ -16,21 +15,11 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 using Kind = rcss::Message::Kind;
 
-std::string_view word(EpisodeEnd e) {
-  switch (e) {
-    case EpisodeEnd::TargetGoals: return "target_goals";
-    case EpisodeEnd::BallOut: return "ball_out";
-    case EpisodeEnd::TimeUp: return "time_up";
-    default: return "idle";
-  }
-}
-
 Placement start_placement(std::uint64_t seed) {
-  std::mt19937_64 rng(ga::mix_seed(seed, 0x706c616365));  // "place"
-  std::uniform_real_distribution<double> x(-51.5, -1.0), y(-33.0, 33.0);
+  ga::Rng rng(ga::mix_seed(seed, 0x706c616365));  // "place"
   Placement p;
-  p.x = x(rng);
-  p.y = y(rng);
+  p.x = -51.5 + 50.5 * ga::uniform01(rng);
+  p.y = -33.0 + 66.0 * ga::uniform01(rng);
   return p;
 }
 
@@ -102,7 +91,7 @@ void Pitch::start(const PitchSettings& s) {
   server_.reset();
   trainer_owes_done_ = player_think_pending_ = fresh_view_ = false;
   time_ = -1;
-  server_ = std::make_unique<ServerProcess>(s.server, free_base_port(), s.dir);
+  server_ = std::make_unique<rcss::ServerProcess>(s.server, rcss::free_base_port(), s.dir);
   trainer_ = std::make_unique<rcss::Connection>("127.0.0.1", static_cast<std::uint16_t>(server_->port() + 1));
   session_ = std::make_unique<rcss::Session>(*idle_engine_, s.player);
   player_link_ = std::make_unique<rcss::Connection>("127.0.0.1", server_->port());

@@ -19,9 +19,10 @@
 #include <vector>
 
 #include "brain/engine.hpp"
+#include "brain/word_table.hpp"
 #include "rcss/connection.hpp"
 #include "rcss/session.hpp"
-#include "robocup/server.hpp"
+#include "rcss/server.hpp"
 
 namespace robocup {
 
@@ -33,7 +34,8 @@ struct EpisodeRules {
 };
 
 enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle };
-std::string_view word(EpisodeEnd e);
+inline constexpr brain::WordTable<EpisodeEnd, 4> kEpisodeEndWords{{"target_goals", "ball_out", "time_up", "idle"}};
+inline std::string_view word(EpisodeEnd e) { return kEpisodeEndWords.word(e); }
 
 struct EpisodeResult {
   int goals = 0;
@@ -50,13 +52,13 @@ struct Placement {
 Placement start_placement(std::uint64_t seed);
 
 struct PitchSettings {
-  ServerSettings server;
+  rcss::ServerSettings server;
   rcss::SessionConfig player;
   EpisodeRules rules;
   std::chrono::milliseconds watchdog{1500};  // no datagram for this long: the pitch has failed
   std::chrono::milliseconds startup{5000};   // the server must take both clients within this
   std::filesystem::path dir;                 // run the server here (game logs); empty: scratch
-  std::function<void(const ServerProcess&)> on_start;  // told of each server once both clients are in
+  std::function<void(const rcss::ServerProcess&)> on_start;  // told of each server once both clients are in
 };
 
 // The server died or stopped answering; the pitch is unusable and must be replaced.
@@ -95,7 +97,7 @@ class Pitch {
 
   pid_t server_pid() const { return server_->pid(); }
   std::uint16_t port() const { return server_->port(); }
-  const ServerProcess& server() const { return *server_; }
+  const rcss::ServerProcess& server() const { return *server_; }
   long long cycles() const { return cycles_; }  // game cycles run on this pitch
 
  private:
@@ -113,7 +115,7 @@ class Pitch {
   PitchSettings settings_;
   const std::atomic<bool>& stop_;
   bool synch_ = true;
-  std::unique_ptr<ServerProcess> server_;
+  std::unique_ptr<rcss::ServerProcess> server_;
   std::unique_ptr<rcss::Connection> trainer_, player_link_;
   std::unique_ptr<brain::Engine> idle_engine_;  // decides between episodes
   std::unique_ptr<rcss::Session> session_;

@@ -1,45 +1,18 @@
 #include "run/correlate.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <numeric>
 
 #include "brain/rule_text.hpp"
+#include "experiment/experiment.hpp"
+#include "ga/random.hpp"
+#include "landscape/statistics.hpp"
 #include "robocup/evaluator.hpp"
-#include "run/experiment.hpp"
-#include "run/files.hpp"
 #include "run/interrupt.hpp"
-#include "run/seeding.hpp"
+#include "run_folder/files.hpp"
+#include "run_folder/seeding.hpp"
 
 namespace run {
 namespace {
-
-std::vector<double> ranks(const std::vector<double>& v) {
-  std::vector<std::size_t> order(v.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-  std::vector<double> r(v.size());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i;
-    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
-    for (std::size_t k = i; k <= j; ++k) r[order[k]] = (static_cast<double>(i + j) / 2.0) + 1;  // ties share the mean rank
-    i = j + 1;
-  }
-  return r;
-}
-
-double pearson(const std::vector<double>& a, const std::vector<double>& b) {
-  const double n = static_cast<double>(a.size());
-  const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n, mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    sab += (a[i] - ma) * (b[i] - mb);
-    saa += (a[i] - ma) * (a[i] - ma);
-    sbb += (b[i] - mb) * (b[i] - mb);
-  }
-  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
-}
 
 struct Entry {
   std::string name;
@@ -49,18 +22,14 @@ struct Entry {
 
 }  // namespace
 
-double spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.size() < 2) return 0;
-  return pearson(ranks(a), ranks(b));
-}
-
 Correlation correlate(const CorrelateOptions& o) {
-  const Experiment e = o.config.empty() ? default_experiment() : load_experiment(o.config);
+  using experiment::Experiment;
+  const Experiment e = o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
   Experiment soccer = e, robo = e;
-  set_environment(soccer, brain::Environment::SimpleSoccer);
-  set_environment(robo, brain::Environment::RoboCup);
+  experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
+  experiment::set_environment(robo, brain::Environment::RoboCup);
   std::vector<Entry> entries;
-  for (const auto& file : seed_files(o.rulesets))
+  for (const auto& file : run_folder::seed_files(o.rulesets))
     entries.push_back({file.string(), ga::encode(brain::load_rules(file.string(), e.skills)), {}, {}});
   ga::Rng rng(ga::mix_seed(o.seed, 0x72616e64));  // "rand"
   const ga::Alphabet alphabet(e.skills);
@@ -80,7 +49,7 @@ Correlation correlate(const CorrelateOptions& o) {
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i].simplesoccer = out[i];
   robo.setup.games = o.games;
   catch_interrupts();
-  robocup::RoboCupEvaluator(robocup_setup(robo, o.threads), stop_requested()).evaluate(batch, out);
+  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), stop_requested()).evaluate(batch, out);
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i].robocup = out[i];
 
   std::vector<double> fs, fr, gs, gr;
@@ -98,12 +67,12 @@ Correlation correlate(const CorrelateOptions& o) {
                   en.robocup.fitness, en.robocup.goals);
     csv += en.name + row;
   }
-  Correlation c{static_cast<int>(entries.size()), spearman(fs, fr), spearman(gs, gr)};
+  Correlation c{static_cast<int>(entries.size()), landscape::spearman(fs, fr), landscape::spearman(gs, gr)};
   std::printf("%d rule sets, %d games each in SimpleSoccer (%s fitness) and on rcssserver (%s fitness):\n"
               "Spearman rank correlation of fitness %.3f, of goals per game %.3f\n",
               c.rule_sets, o.games, std::string(evaluation::word(soccer.setup.fitness)).c_str(),
               std::string(evaluation::word(robo.setup.fitness)).c_str(), c.fitness_rho, c.goals_rho);
-  if (!o.out.empty()) write_atomically(o.out, csv);
+  if (!o.out.empty()) run_folder::write_atomically(o.out, csv);
   return c;
 }
 

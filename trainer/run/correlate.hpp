@@ -25,9 +25,6 @@ struct Correlation {
   double goals_rho = 0;    // of mean goals per game
 };
 
-// Spearman's rho with average ranks for ties; 0 when a column is constant.
-double spearman(const std::vector<double>& a, const std::vector<double>& b);
-
 Correlation correlate(const CorrelateOptions& options);
 
 }  // namespace run

@@ -7,18 +7,18 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
-#include "brain/rule_text.hpp"
-#include "run/experiment.hpp"
+#include "brain/text_io.hpp"
+#include "experiment/experiment.hpp"
+#include "ga/random.hpp"
+#include "plot/plot.hpp"
 #include "robocup/evaluator.hpp"
-#include "run/files.hpp"
 #include "run/interrupt.hpp"
-#include "run/plot.hpp"
-#include "run/seeding.hpp"
+#include "run_folder/files.hpp"
+#include "run_folder/run_folder.hpp"
+#include "run_folder/seeding.hpp"
 
 namespace run {
 namespace {
@@ -26,46 +26,12 @@ namespace {
 namespace fsys = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string trial_dir(int t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "trial-%02d", t);
-  return buf;
-}
-
-std::string num(double v, int digits = 6) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
-std::string csv_header() {
-  return "generation,average_fitness,best_fitness,goals_0,goals_1,goals_2,goals_3,goals_4,goals_5,goals_6,"
-         "goals_7,goals_8,goals_more_than_8,average_length,average_rules,average_valid_rules,premise_pool,"
-         "consequent_pool,invalid\n";
-}
-
-std::string csv_row(const ga::GenerationStats& s) {
-  std::string r = std::to_string(s.generation) + "," + num(s.average_fitness, 10) + "," + num(s.best_fitness, 10);
-  for (int g : s.goal_histogram) r += "," + std::to_string(g);
-  r += "," + num(s.average_length) + "," + num(s.average_rules) + "," + num(s.average_valid_rules) + "," +
-       std::to_string(s.premise_pool) + "," + std::to_string(s.consequent_pool) + "," + std::to_string(s.invalid) + "\n";
-  return r;
-}
-
-std::string generations_csv(const std::vector<ga::GenerationStats>& history) {
-  std::string s = csv_header();
-  for (const auto& h : history) s += csv_row(h);
-  return s;
-}
-
-std::string rules_file(const ga::Individual& best, const std::string& provenance) {
-  const brain::RuleSet rules = ga::decode(best.chromosome);
-  std::ostringstream s;
-  s << "# " << provenance << "\n# fitness " << num(best.evaluation.fitness, 10) << ", goals "
-    << num(best.evaluation.goals) << ", kicks " << num(best.evaluation.kicks) << "\n\n"
-    << brain::to_text(rules);
-  return s.str();
-}
+using brain::format_number;
+using experiment::Experiment;
+using plot::Chart;
+using plot::Series;
+using run_folder::trial_dir;
+using run_folder::write_atomically;
 
 // Progress: a line rewritten in place on a terminal, plain log lines otherwise.
 class Progress {
@@ -107,25 +73,13 @@ struct TrialResult {
   int generations = 0;
 };
 
-// One row per episode of a RoboCup generation: enough to play any of them again.
-std::string episode_rows(int generation, const std::vector<std::vector<robocup::EpisodeLog>>& batch) {
-  std::string rows;
-  for (std::size_t i = 0; i < batch.size(); ++i)
-    for (const robocup::EpisodeLog& l : batch[i])
-      rows += std::to_string(generation) + "," + std::to_string(i) + "," + std::to_string(l.seed) + "," + num(l.fitness, 10) +
-              "," + std::to_string(l.result.goals) + "," + std::to_string(l.result.kicks) + "," +
-              std::to_string(l.result.cycles) + "," + std::string(robocup::word(l.result.end)) + "," +
-              num(l.result.start_x) + "," + num(l.result.start_y) + "\n";
-  return rows;
-}
-
 class Run {
  public:
   Run(const Experiment& e, fsys::path dir, int threads, int stop_after, std::vector<ga::Chromosome> seeds)
       : e_(e), dir_(std::move(dir)), stop_after_(stop_after), seeds_(std::move(seeds)),
         progress_(e.trials, e.ga.generations) {
     if (e.environment == brain::Environment::RoboCup) {
-      auto r = std::make_unique<robocup::RoboCupEvaluator>(robocup_setup(e, threads), stop_requested());
+      auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads), stop_requested());
       robocup_ = r.get();
       evaluator_ = std::move(r);
     } else {
@@ -145,11 +99,11 @@ class Run {
       const auto start = Clock::now();
       evo.evaluate(*evaluator_);
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      if (robocup_) log_episodes(tdir, evo.generation());
+      if (robocup_) run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), robocup_->last_batch());
       std::ostringstream cp;
       evo.save(cp);
       write_atomically(checkpoint, cp.str());
-      write_atomically(tdir / "generations.csv", generations_csv(evo.history()));
+      write_atomically(tdir / "generations.csv", run_folder::generations_csv(evo.history()));
       progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_);
       snapshot(tdir, t, evo);
       if (stop_after_ > 0 && generations_run_ >= stop_after_ && !evo.finished()) return false;
@@ -159,12 +113,11 @@ class Run {
     result.history = evo.history();
     result.generations = evo.generation() + 1;
     write_atomically(tdir / "best.rules",
-                     rules_file(result.best, "best of " + trial_dir(t) + " of experiment " + e_.name + ", seed " +
+                     run_folder::rules_file(result.best, "best of " + trial_dir(t) + " of experiment " + e_.name + ", seed " +
                                                  std::to_string(e_.seed)));
     return true;
   }
 
-  const Experiment& experiment() const { return e_; }
 
   // The population's fitness ring graph (thesis 7.6.1) at the generations asked for.
   void snapshot(const fsys::path& tdir, int t, const ga::Evolution& evo) const {
@@ -174,29 +127,14 @@ class Run {
     for (const auto& i : evo.population()) fitness.push_back(i.evaluation.fitness);
     char name[40];
     std::snprintf(name, sizeof name, "ring-%04d.svg", g);
-    write_atomically(tdir / name, to_svg(fitness_ring(e_.name + ", " + trial_dir(t) + ", generation " + std::to_string(g),
+    write_atomically(tdir / name, plot::to_svg(plot::fitness_ring(e_.name + ", " + trial_dir(t) + ", generation " + std::to_string(g),
                                                       fitness, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t), static_cast<std::uint64_t>(g)))));
   }
   Progress& progress() { return progress_; }
 
  private:
-  // trial-NN/episodes.csv: rewritten without the rows of this generation and later ones, so a
-  // resumed run leaves no duplicates, then the new rows appended.
-  void log_episodes(const fsys::path& tdir, int generation) const {
-    const fsys::path file = tdir / "episodes.csv";
-    std::string kept = "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y\n";
-    if (std::ifstream in(file); in) {
-      std::string line;
-      std::getline(in, line);
-      while (std::getline(in, line))
-        if (!line.empty() && std::stoi(line) < generation) kept += line + "\n";
-    }
-    write_atomically(file, kept + episode_rows(generation, robocup_->last_batch()));
-  }
-
   ga::Evolution load(const fsys::path& checkpoint) {
-    std::ifstream in(checkpoint, std::ios::binary);
-    if (!in) throw std::runtime_error(checkpoint.string() + ": cannot open checkpoint");
+    std::istringstream in(brain::read_text_file(checkpoint, "checkpoint"));
     return ga::Evolution::load(in, e_.ga, e_.skills, checkpoint.string());
   }
 
@@ -230,7 +168,7 @@ void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<T
   Chart goals{"Players scoring goals, all trials (" + e.name + ")", "generation", "players", 0, 1, {}};
   std::array<std::vector<std::pair<double, double>>, 5> bins;
   for (std::size_t t = 0; t < trials.size(); ++t) {
-    Series a{trials.size() <= 10 ? trial_dir(static_cast<int>(t + 1)) : "", {}, colour(t), 1.0};
+    Series a{trials.size() <= 10 ? trial_dir(static_cast<int>(t + 1)) : "", {}, plot::colour(t), 1.0};
     Series b = a;
     for (const auto& h : trials[t].history) {
       a.points.emplace_back(h.generation, h.average_fitness);
@@ -251,25 +189,25 @@ void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<T
   double top = 1;
   for (std::size_t k = 0; k < 5; ++k) {
     for (const auto& [x, y] : bins[k]) top = std::max(top, y);
-    goals.series.push_back({names[k], bins[k], colour(k), 2.0});
+    goals.series.push_back({names[k], bins[k], plot::colour(k), 2.0});
   }
   goals.y_max = top * 1.05;
-  write_atomically(dir / "average.svg", to_svg(average));
-  write_atomically(dir / "best.svg", to_svg(best));
-  write_atomically(dir / "goals.svg", to_svg(goals));
+  write_atomically(dir / "average.svg", plot::to_svg(average));
+  write_atomically(dir / "best.svg", plot::to_svg(best));
+  write_atomically(dir / "goals.svg", plot::to_svg(goals));
 }
 
 void write_summary(const fsys::path& dir, const Experiment& e, const std::vector<TrialResult>& trials) {
-  std::string csv = "trial,generations,best_fitness,best_goals,final_average_fitness\n";
+  std::vector<run_folder::TrialSummary> rows;
   std::size_t overall = 0;
   for (std::size_t t = 0; t < trials.size(); ++t) {
     const TrialResult& r = trials[t];
-    csv += std::to_string(t + 1) + "," + std::to_string(r.generations) + "," + num(r.best.evaluation.fitness, 10) + "," +
-           num(r.best.evaluation.goals) + "," + num(r.history.back().average_fitness, 10) + "\n";
+    rows.push_back({static_cast<int>(t + 1), r.generations, r.best.evaluation.fitness, r.best.evaluation.goals,
+                    r.history.back().average_fitness});
     if (r.best.evaluation.fitness < trials[overall].best.evaluation.fitness) overall = t;
   }
-  write_atomically(dir / "trials.csv", csv);
-  write_atomically(dir / "best.rules", rules_file(trials[overall].best, "best of all trials of experiment " + e.name +
+  write_atomically(dir / "trials.csv", run_folder::trials_csv(rows));
+  write_atomically(dir / "best.rules", run_folder::rules_file(trials[overall].best, "best of all trials of experiment " + e.name +
                                                                             " (" + trial_dir(static_cast<int>(overall + 1)) +
                                                                             "), seed " + std::to_string(e.seed)));
 }
@@ -283,33 +221,33 @@ int evolve(const EvolveOptions& o) {
     dir = o.resume;
     if (!fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": not a run folder (no config.yaml)");
-    e = load_experiment((dir / "config.yaml").string());
+    e = experiment::load_experiment((dir / "config.yaml").string());
   } else {
-    e = load_experiment(o.config);
-    if (o.environment) set_environment(e, *o.environment);
+    e = experiment::load_experiment(o.config);
+    if (o.environment) experiment::set_environment(e, *o.environment);
     if (o.trials) e.trials = *o.trials;
     if (o.generations) e.ga.generations = *o.generations;
     if (o.seed) e.seed = *o.seed;
-    dir = o.out.empty() ? timestamped_folder(e.name) : fsys::path(o.out);
+    dir = o.out.empty() ? run_folder::timestamped_folder(e.name) : fsys::path(o.out);
     if (fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
     fsys::create_directories(dir);
     write_atomically(dir / "membership.yaml", e.membership_text);
     write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
     if (e.environment == brain::Environment::RoboCup) {
-      const std::string binary = robocup::server_binary(e.robocup.server);
+      const std::string binary = rcss::server_binary(e.robocup.server);
       write_atomically(dir / "server.options", e.robocup.options_text);
-      write_atomically(dir / "rcssserver.txt", "binary: " + binary + "\nversion: " + robocup::server_version(binary) + "\n");
+      write_atomically(dir / "rcssserver.txt", "binary: " + binary + "\nversion: " + rcss::server_version(binary) + "\n");
     }
     if (!o.seed_from.empty()) {
-      const auto files = seed_files(o.seed_from);
-      record_seeds(dir, files, unique_seeds(files, e.skills, o.seed_count), e.skills);
+      const auto files = run_folder::seed_files(o.seed_from);
+      run_folder::record_seeds(dir, files, run_folder::unique_seeds(files, e.skills, o.seed_count), e.skills);
       e.seed_copies = o.copies;
     }
-    write_atomically(dir / "config.yaml", to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
+    write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
   if (e.environment == brain::Environment::RoboCup) catch_interrupts();
-  Run run(e, dir, o.threads, o.stop_after, seed_population(recorded_seeds(dir, e.skills), e.seed_copies));
+  Run run(e, dir, o.threads, o.stop_after, run_folder::seed_population(run_folder::recorded_seeds(dir, e.skills), e.seed_copies));
   run.progress().message("run folder: " + dir.string());
   std::vector<TrialResult> results;
   for (int t = 1; t <= e.trials; ++t) {
@@ -331,7 +269,7 @@ int evolve(const EvolveOptions& o) {
   write_plots(dir, e, results);
   double best = 1;
   for (const auto& r : results) best = std::min(best, r.best.evaluation.fitness);
-  run.progress().message("done: best fitness " + num(best) + "; best rule set in " + (dir / "best.rules").string());
+  run.progress().message("done: best fitness " + format_number(best, 6) + "; best rule set in " + (dir / "best.rules").string());
   return 0;
 }
 

@@ -3,29 +3,24 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "brain/rule_text.hpp"
+#include "brain/text_io.hpp"
+#include "evaluation/simplesoccer_evaluator.hpp"
+#include "experiment/experiment.hpp"
+#include "parallel/parallel_for.hpp"
 #include "robocup/evaluator.hpp"
-#include "run/experiment.hpp"
-#include "run/files.hpp"
 #include "run/interrupt.hpp"
+#include "run_folder/files.hpp"
 
 namespace run {
 namespace {
 
 namespace fsys = std::filesystem;
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using experiment::Experiment;
+using run_folder::write_atomically;
 
 // The comment lines a rule set file starts with: where an evolved rule set came from.
 std::vector<std::string> header_comments(const std::string& text) {
@@ -42,16 +37,6 @@ std::string quoted(const std::string& s) {
   return q + "\"";
 }
 
-std::string_view source_word(skills::Act::Source s) {
-  switch (s) {
-    case skills::Act::Source::Rule: return "rule";
-    case skills::Act::Source::Queued: return "queued";
-    case skills::Act::Source::GoToBall: return "goto_ball";
-    case skills::Act::Source::Default: return "default";
-    default: return "idle";
-  }
-}
-
 // One row of cycles.csv.
 std::string cycle_row(const robocup::CycleRecord& r) {
   const rcss::WorldModel& w = r.session->world();
@@ -62,8 +47,8 @@ std::string cycle_row(const robocup::CycleRecord& r) {
   std::snprintf(buf, sizeof buf, "%d,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.1f,%d,%.2f,%.1f,%.*s,%d,%s,%.3f,",
                 r.cycle, r.episode_cycle, r.goals, r.x, r.y, r.ball_x, r.ball_y, w.pose().x, w.pose().y,
                 s.percept.ball_visible, s.percept.ball_distance, s.percept.ball_direction, s.percept.goal_visible,
-                s.percept.goal_distance, s.percept.goal_direction, static_cast<int>(source_word(act.source).size()),
-                source_word(act.source).data(), rule ? act.decision.output.rule + 1 : 0,
+                s.percept.goal_distance, s.percept.goal_direction, static_cast<int>(skills::kSourceWords.word(act.source).size()),
+                skills::kSourceWords.word(act.source).data(), rule ? act.decision.output.rule + 1 : 0,
                 rule ? std::string(brain::word(act.decision.output.action)).c_str() : "", rule ? act.decision.output.support : 0.0);
   std::string row = buf;
   for (const std::string& c : *r.commands)
@@ -75,15 +60,21 @@ const char* kCycleHeader =
     "cycle,episode_cycle,goals,x,y,ball_x,ball_y,estimated_x,estimated_y,ball_seen,ball_distance,ball_direction,"
     "goal_seen,goal_distance,goal_direction,source,rule,action,support,commands\n";
 
-PlaySummary summarise(const std::vector<robocup::EpisodeLog>& games, bool print) {
+// One game's score, in either environment.
+struct GameScore {
+  int goals = 0, kicks = 0;
+  double fitness = 1;
+};
+
+PlaySummary summarise(const std::vector<GameScore>& games, bool print) {
   PlaySummary s;
   s.games = static_cast<int>(games.size());
   double goals = 0, kicks = 0, fitness = 0;
-  for (const robocup::EpisodeLog& g : games) {
-    goals += g.result.goals;
-    kicks += g.result.kicks;
+  for (const GameScore& g : games) {
+    goals += g.goals;
+    kicks += g.kicks;
     fitness += g.fitness;
-    s.games_with_goal += g.result.goals > 0;
+    s.games_with_goal += g.goals > 0;
   }
   const double n = std::max(1, s.games);
   s.goals_per_game = goals / n;
@@ -120,23 +111,28 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
 }
 
 PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
-  set_environment(e, brain::Environment::RoboCup);
-  if (!o.server_options.empty()) e.robocup.options_text = read_text(o.server_options);
-  const std::string rules_text = read_text(o.ruleset);
+  experiment::set_environment(e, brain::Environment::RoboCup);
+  if (!o.server_options.empty()) e.robocup.options_text = brain::read_text_file(o.server_options, "server options file");
+  const std::string rules_text = brain::read_text_file(o.ruleset, "rule set file");
   const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
-  robocup::RoboCupSetup setup = robocup_setup(e, o.threads);
+  robocup::RoboCupSetup setup = experiment::robocup_setup(e, o.threads);
   if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P
-    setup.pitch.on_start = [](const robocup::ServerProcess& s) {
+    setup.pitch.on_start = [](const rcss::ServerProcess& s) {
       std::fprintf(stderr, "rcssserver (pid %d) on port %d\n", static_cast<int>(s.pid()), s.port());
     };
   catch_interrupts();
   std::vector<robocup::EpisodeLog> games(static_cast<std::size_t>(o.games));
+  const auto scores = [&] {
+    std::vector<GameScore> out;
+    for (const robocup::EpisodeLog& l : games) out.push_back({l.result.goals, l.result.kicks, l.fitness});
+    return out;
+  };
   if (!o.log_dir.empty()) {
     std::ostringstream p;
     p << "ruleset: " << quoted(o.ruleset) << "\nruleset_header:\n";
     for (const std::string& line : header_comments(rules_text)) p << "  - " << quoted(line) << "\n";
-    p << "server: " << quoted(setup.pitch.server.binary) << "\nserver_version: " << robocup::server_version(setup.pitch.server.binary)
+    p << "server: " << quoted(setup.pitch.server.binary) << "\nserver_version: " << rcss::server_version(setup.pitch.server.binary)
       << "\nplay_seed: " << o.seed << "\n";
     for (int g = 0; g < o.games; ++g) {
       char name[32];
@@ -147,69 +143,42 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
                              l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str(),
                              (fsys::path(o.log_dir) / name).string().c_str());
     }
-    return summarise(games, print);
+    return summarise(scores(), print);
   }
   robocup::RoboCupEvaluator evaluator(setup, stop_requested());
-  std::atomic<int> next{0};
   std::mutex print_mutex;
-  std::exception_ptr error;
-  auto work = [&](int k) {
-    try {
-      for (int g; (g = next++) < o.games;) {
-        auto& l = games[static_cast<std::size_t>(g)];
-        l = evaluator.play_episode(engine, evaluation::game_seed(o.seed, g), k);
-        const std::lock_guard lock(print_mutex);
-        if (print) std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s\n", g + 1, l.result.goals,
-                               l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str());
-      }
-    } catch (...) {
-      const std::lock_guard lock(print_mutex);
-      if (!error) error = std::current_exception();
-      next = o.games;
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int k = 1; k < std::min(evaluator.servers(), o.games); ++k) pool.emplace_back(work, k);
-    work(0);
-  }
-  if (error) std::rethrow_exception(error);
-  return summarise(games, print);
+  parallel::parallel_for(games.size(), evaluator.servers(), [&](int k, std::size_t g) {
+    auto& l = games[g];
+    l = evaluator.play_episode(engine, evaluation::game_seed(o.seed, static_cast<int>(g)), k);
+    const std::lock_guard lock(print_mutex);
+    if (print)
+      std::printf("game %zu: %d goals, %d kicks, %d cycles, ended by %s\n", g + 1, l.result.goals, l.result.kicks,
+                  l.result.cycles, std::string(robocup::word(l.result.end)).c_str());
+  });
+  return summarise(scores(), print);
 }
 
 }  // namespace
 
 PlaySummary play(const PlayOptions& o, bool print) {
-  Experiment e = o.config.empty() ? default_experiment() : load_experiment(o.config);
-  if (o.environment) set_environment(e, *o.environment);
+  Experiment e = o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
+  if (o.environment) experiment::set_environment(e, *o.environment);
   if (e.environment == brain::Environment::RoboCup) return play_robocup(o, std::move(e), print);
   const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, o.seed);
   simplesoccer::Game game(e.setup.simulator, 1, 0, o.seed);
-  PlaySummary s;
-  s.games = o.games;
-  double goals = 0, kicks = 0, fitness = 0;
+  std::vector<GameScore> scores;
   for (int g = 0; g < o.games; ++g) {
     simplesoccer::Replay replay;
     const bool record = g == 0 && !o.replay.empty();
     const evaluation::GameOutcome out =
         evaluation::play_game(game, player, evaluation::game_seed(o.seed, g), record ? &replay : nullptr);
     if (record) simplesoccer::save_replay(o.replay, replay);
-    goals += out.goals;
-    kicks += out.kicks;
-    fitness += evaluation::fitness(e.setup.fitness, out, e.setup.simulator.distance_normaliser());
-    s.games_with_goal += out.goals > 0;
+    scores.push_back({out.goals, out.kicks, evaluation::fitness(e.setup.fitness, out, e.setup.simulator.distance_normaliser())});
     if (print) std::printf("game %d: %d goals, %d kicks, %d ticks\n", g + 1, out.goals, out.kicks, out.ticks);
   }
-  const double n = o.games;
-  s.goals_per_game = goals / n;
-  s.kicks_per_game = kicks / n;
-  s.mean_fitness = fitness / n;
-  if (print)
-    std::printf("%d games: %.3f goals per game, %.1f%% of games with at least one goal, mean fitness %.4f\n",
-                o.games, s.goals_per_game, 100.0 * s.games_with_goal / n, s.mean_fitness);
-  return s;
+  return summarise(scores, print);
 }
 
 }  // namespace run

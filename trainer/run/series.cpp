@@ -5,14 +5,15 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "brain/config_reader.hpp"
+#include "brain/text_io.hpp"
+#include "experiment/experiment.hpp"
 #include "run/evolve.hpp"
-#include "run/experiment.hpp"
-#include "run/files.hpp"
+#include "run_folder/files.hpp"
+#include "run_folder/run_folder.hpp"
 
 namespace run {
 namespace {
@@ -34,38 +35,20 @@ struct Row {
   std::vector<Result> results;
 };
 
-std::vector<std::vector<std::string>> read_csv(const fsys::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 // The run folder's trials.csv and generations.csv files, summarised.
 Result summarise(const fsys::path& dir, const std::string& name) {
   Result r;
   r.name = name;
-  const auto trials = read_csv(dir / "trials.csv");
-  for (std::size_t t = 1; t < trials.size(); ++t) {
-    r.best = std::min(r.best, std::stod(trials[t].at(2)));
-    r.goals = std::max(r.goals, std::stod(trials[t].at(3)));
-    r.average += std::stod(trials[t].at(4)) / static_cast<double>(trials.size() - 1);
-    char trial[32];
-    std::snprintf(trial, sizeof trial, "trial-%02zu", t);
-    const auto gens = read_csv(dir / trial / "generations.csv");
-    for (std::size_t g = 1; g < gens.size(); ++g) {
-      for (std::size_t k = 0; k < 10; ++k) {
-        const long long n = std::stoll(gens[g].at(3 + k));
-        r.scoring[k] += n;
-        r.valid += n;  // the goal counts are of valid rule sets only
+  const std::vector<run_folder::TrialSummary> trials = run_folder::read_trials(dir);
+  for (const run_folder::TrialSummary& t : trials) {
+    r.best = std::min(r.best, t.best_fitness);
+    r.goals = std::max(r.goals, t.best_goals);
+    r.average += t.final_average_fitness / static_cast<double>(trials.size());
+    for (const ga::GenerationStats& g : run_folder::read_generations(dir / run_folder::trial_dir(t.trial) / "generations.csv"))
+      for (std::size_t k = 0; k < g.goal_histogram.size(); ++k) {
+        r.scoring[k] += g.goal_histogram[k];
+        r.valid += g.goal_histogram[k];  // the goal counts are of valid rule sets only
       }
-    }
   }
   return r;
 }
@@ -83,11 +66,7 @@ std::string slug(const std::string& label) {
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
-std::string num(double v, int digits = 3) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string num(double v, int digits = 3) { return brain::format_number(v, digits, brain::Notation::Fixed); }
 
 void write_tables(const fsys::path& out, const std::string& name, const std::vector<Row>& rows) {
   std::size_t columns = 0;
@@ -111,8 +90,8 @@ void write_tables(const fsys::path& out, const std::string& name, const std::vec
     for (const Result& x : r.results)
       csv << quoted(r.label) << ',' << x.name << ',' << num(x.average, 6) << ',' << num(x.best, 6) << ',' << num(x.goals, 0) << "\n";
   }
-  write_atomically(out / (name + ".md"), md.str());
-  write_atomically(out / (name + ".csv"), csv.str());
+  run_folder::write_atomically(out / (name + ".md"), md.str());
+  run_folder::write_atomically(out / (name + ".csv"), csv.str());
 
   std::ostringstream md15, csv15;
   md15 << "# " << name << ": valid evaluations and evaluations scoring n goals (thesis Table 15)\n\n"
@@ -129,18 +108,14 @@ void write_tables(const fsys::path& out, const std::string& name, const std::vec
       md15 << "\n";
       csv15 << "\n";
     }
-  write_atomically(out / (name + "-scoring.md"), md15.str());
-  write_atomically(out / (name + "-scoring.csv"), csv15.str());
+  run_folder::write_atomically(out / (name + "-scoring.md"), md15.str());
+  run_folder::write_atomically(out / (name + "-scoring.csv"), csv15.str());
 }
 
 }  // namespace
 
 int series(const SeriesOptions& o) {
-  std::ifstream in(o.config, std::ios::binary);
-  if (!in) throw brain::ConfigError(o.config + ": cannot open series file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const brain::ConfigNode root = brain::ConfigNode::parse(text.str(), o.config);
+  const brain::ConfigNode root = brain::ConfigNode::parse(brain::read_text_file(o.config, "series file"), o.config);
   root.only_keys({"name", "rows"});
   const std::string name = root["name"].text();
   const fsys::path base = fsys::path(o.config).parent_path();
@@ -161,7 +136,7 @@ int series(const SeriesOptions& o) {
   const fsys::path out = o.out.empty() ? fsys::path("runs") / name : fsys::path(o.out);
   for (Row& row : rows)
     for (const std::string& file : row.experiments) {
-      const Experiment e = load_experiment(file);
+      const experiment::Experiment e = experiment::load_experiment(file);
       const fsys::path dir = out / slug(row.label) / e.name;
       if (!fsys::exists(dir / "trials.csv")) {
         EvolveOptions eo;

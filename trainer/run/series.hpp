@@ -6,12 +6,12 @@
 //     - label: HA1
 //       experiments: [ha1/exp01.yaml, ha1/exp02.yaml]   # relative to the series file
 //
-// Each experiment runs into <out>/<row label, as a folder name>/<experiment name>/ (a normal run folder, so an
-// interrupted series resumes where it stopped), then <out> gets
-//   table16.md / table16.csv: per experiment the final population average fitness (mean over
+// Each experiment runs into <out>/<row label, as a folder name>/<experiment name>/ (a normal run
+// folder, so an interrupted series resumes where it stopped), then <out> gets
+//   <name>.md / <name>.csv: per experiment the final population average fitness (mean over
 //     trials), the best fitness and the most goals scored in one game (thesis Table 16);
-//   table15.md / table15.csv: per experiment the valid evaluations and the number of
-//     evaluations scoring 0, 1, ..., 8 and more than 8 goals, over every generation and trial
+//   <name>-scoring.md / <name>-scoring.csv: per experiment the valid evaluations and the number
+//     of evaluations scoring 0, 1, ..., 8 and more than 8 goals, over every generation and trial
 //     (thesis Table 15).
 #pragma once
 

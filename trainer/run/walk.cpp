@@ -9,10 +9,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "brain/text_io.hpp"
+#include "experiment/experiment.hpp"
 #include "landscape/measures.hpp"
-#include "run/experiment.hpp"
-#include "run/files.hpp"
-#include "run/plot.hpp"
+#include "landscape/statistics.hpp"
+#include "plot/plot.hpp"
+#include "run_folder/files.hpp"
 
 namespace run {
 namespace {
@@ -21,11 +23,11 @@ namespace fsys = std::filesystem;
 
 constexpr int kMaxLag = 100;
 
-std::string num(double v, int digits = 5) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
+using landscape::WalkMeasures;
+using plot::Chart;
+using run_folder::write_atomically;
+
+std::string num(double v, int digits = 5) { return brain::format_number(v, digits); }
 
 // What a walk's points did: no ball movement, ball movement without a goal, 1..5, >5 goals.
 std::array<double, 8> distribution(const landscape::WalkRecord& w) {
@@ -45,59 +47,18 @@ std::vector<double> epsilons(double eps_star) {
   return e;
 }
 
-struct WalkMeasures {
-  double mean = 0, variance = 0, r1 = 0, eps_star = 0, h0 = 0, m0 = 0, neutral = 0;
-  int cl = 0;
-};
-
-WalkMeasures measure(const landscape::Series& s) {
-  const std::vector<landscape::Series> one{s};
-  WalkMeasures m;
-  m.mean = landscape::mean(one);
-  m.variance = landscape::variance(one);
-  const auto r = landscape::autocorrelation(one, kMaxLag);
-  m.r1 = r.empty() ? 0 : r[0];
-  m.cl = landscape::correlation_length(r, s.size());
-  m.eps_star = landscape::information_stability(s);
-  m.h0 = landscape::information_content(s, 0);
-  m.m0 = landscape::partial_information_content(s, 0);
-  m.neutral = landscape::neutral_share(s);
-  return m;
-}
-
-// Each walk's r(1) is compared with the pooled r(1). Its standard error comes from the walk
-// itself, by batch means: the walk is cut into 10 blocks and the spread of their r(1) values
-// estimates it, which accounts for the correlation along the walk (1/sqrt(N) would not). A walk
-// more than 3 standard errors from the pooled value makes the landscape look anisotropic from
-// where that walk started.
-double batch_standard_error(const landscape::Series& walk) {
-  constexpr std::size_t kBlocks = 10;
-  const std::size_t len = walk.size() / kBlocks;
-  if (len < 3) return 0;
-  std::vector<double> r1;
-  for (std::size_t b = 0; b < kBlocks; ++b) {
-    const landscape::Series block(walk.begin() + static_cast<long>(b * len), walk.begin() + static_cast<long>((b + 1) * len));
-    r1.push_back(landscape::autocorrelation({block}, 1)[0]);
-  }
-  double m = 0, v = 0;
-  for (double x : r1) m += x / kBlocks;
-  for (double x : r1) v += (x - m) * (x - m) / (kBlocks - 1);
-  return std::sqrt(v / kBlocks);
-}
-
-std::string isotropy(const std::vector<landscape::Series>& series, const std::vector<WalkMeasures>& per_walk, double pooled_r1) {
+std::string isotropy_section(const std::vector<landscape::Series>& series, const std::vector<WalkMeasures>& per_walk, double pooled_r1) {
   std::ostringstream s;
   s << "\n## Isotropy (thesis 7.6.3)\n\nThe walks start at different random points. Each walk's r(1) against the pooled r(1), "
        "in standard errors estimated from 10 blocks of the walk:\n\n| walk | r(1) | standard error | difference |\n|---|---|---|---|\n";
-  double worst = 0;
-  for (std::size_t w = 0; w < series.size(); ++w) {
-    const double se = batch_standard_error(series[w]);
-    const double z = se > 0 ? std::abs(per_walk[w].r1 - pooled_r1) / se : 0;
-    worst = std::max(worst, z);
-    s << "| " << w + 1 << " | " << num(per_walk[w].r1) << " | " << num(se, 3) << " | " << num(z, 3) << " |\n";
+  const landscape::Isotropy test = landscape::isotropy(series, per_walk, pooled_r1);
+  for (std::size_t w = 0; w < test.walks.size(); ++w) {
+    const landscape::IsotropyRow& row = test.walks[w];
+    s << "| " << w + 1 << " | " << num(row.r1) << " | " << num(row.standard_error, 3) << " | " << num(row.difference, 3)
+      << " |\n";
   }
   s << "\n**Verdict:** "
-    << (worst < 3 ? "consistent with statistical isotropy: every walk is within 3 standard errors of the pooled r(1)."
+    << (test.isotropic ? "consistent with statistical isotropy: every walk is within 3 standard errors of the pooled r(1)."
                   : "not consistent with statistical isotropy: a walk differs from the pooled r(1) by 3 standard errors or more.")
     << "\n";
   return s.str();
@@ -106,15 +67,15 @@ std::string isotropy(const std::vector<landscape::Series>& series, const std::ve
 void write_plots(const fsys::path& dir, const std::string& name, const std::vector<double>& r, std::size_t n,
                  const std::vector<landscape::Series>& series, double eps_star) {
   Chart corr{"Autocorrelation (" + name + ")", "lag k", "r(k)", -0.1, 1, {}};
-  Series rk{"r(k)", {}, colour(0), 2};
+  plot::Series rk{"r(k)", {}, plot::colour(0), 2};
   for (std::size_t k = 0; k < r.size(); ++k) rk.points.emplace_back(static_cast<double>(k + 1), r[k]);
   const double b = landscape::correlation_bound(n);
   corr.series = {rk, {"+2/sqrt(N)", {{1, b}, {static_cast<double>(r.size()), b}}, "#d62728", 1},
                  {"-2/sqrt(N)", {{1, -b}, {static_cast<double>(r.size()), -b}}, "#d62728", 1}};
-  write_atomically(dir / "correlogram.svg", to_svg(corr));
+  write_atomically(dir / "correlogram.svg", plot::to_svg(corr));
 
   Chart info{"Information content (" + name + ")", "epsilon", "H, M", 0, 0.5, {}};
-  Series h{"H(eps)", {}, colour(0), 2}, m{"M(eps)", {}, colour(1), 2};
+  plot::Series h{"H(eps)", {}, plot::colour(0), 2}, m{"M(eps)", {}, plot::colour(1), 2};
   for (int i = 0; i <= 100; ++i) {
     const double eps = eps_star * i / 100.0;
     double sh = 0, sm = 0;
@@ -129,42 +90,42 @@ void write_plots(const fsys::path& dir, const std::string& name, const std::vect
   for (const auto& p : h.points) top = std::max(top, p.second);
   info.y_max = top * 1.1;
   info.series = {h, m};
-  write_atomically(dir / "information.svg", to_svg(info));
+  write_atomically(dir / "information.svg", plot::to_svg(info));
 
   std::vector<double> all;
   for (const auto& s : series) all.insert(all.end(), s.begin(), s.end());
   std::sort(all.begin(), all.end());
   Chart cum{"Cumulative fitness distribution (" + name + ")", "fitness", "share of points at or below", 0, 1, {}};
   cum.fixed_x = true;
-  Series c{"", {}, colour(0), 2};
+  plot::Series c{"", {}, plot::colour(0), 2};
   for (std::size_t i = 0; i < all.size(); ++i)
     if (i + 1 == all.size() || all[i + 1] != all[i])
       c.points.emplace_back(all[i], static_cast<double>(i + 1) / static_cast<double>(all.size()));
   cum.series = {c};
-  write_atomically(dir / "cumulative.svg", to_svg(cum));
+  write_atomically(dir / "cumulative.svg", plot::to_svg(cum));
 
   // A ring of at most 20,000 points, spread over the walks.
   std::vector<double> sample;
   const std::size_t stride = std::max<std::size_t>(1, all.size() / 20000);
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.size(); i += stride) sample.push_back(s[i]);
-  write_atomically(dir / "ring.svg", to_svg(fitness_ring("Fitness of the points visited (" + name + ")", sample, 1)));
+  write_atomically(dir / "ring.svg", plot::to_svg(plot::fitness_ring("Fitness of the points visited (" + name + ")", sample, 1)));
 }
 
 }  // namespace
 
 int walk(const WalkOptions& o) {
-  Experiment e = load_experiment(o.config);
+  experiment::Experiment e = experiment::load_experiment(o.config);
   if (o.walks) e.walk.walks = *o.walks;
   if (o.steps) e.walk.steps = *o.steps;
   if (o.seed) e.seed = *o.seed;
   e.walk.seed = e.seed;
-  const fsys::path dir = o.out.empty() ? timestamped_folder(e.name + "-walk") : fsys::path(o.out);
+  const fsys::path dir = o.out.empty() ? run_folder::timestamped_folder(e.name + "-walk") : fsys::path(o.out);
   if (fsys::exists(dir / "summary.md")) throw std::runtime_error(dir.string() + ": already holds a walk");
   fsys::create_directories(dir);
   write_atomically(dir / "membership.yaml", e.membership_text);
   write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
-  write_atomically(dir / "config.yaml", to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
+  write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
 
   const auto start = std::chrono::steady_clock::now();
   const auto records = landscape::random_walks(e.ga, e.skills, e.setup, e.walk, o.threads);
@@ -192,7 +153,7 @@ int walk(const WalkOptions& o) {
   std::vector<WalkMeasures> per_walk;
   WalkMeasures avg;
   for (const auto& s : series) {
-    per_walk.push_back(measure(s));
+    per_walk.push_back(landscape::measure_walk(s, kMaxLag));
     avg.eps_star += per_walk.back().eps_star / static_cast<double>(series.size());
     avg.neutral += per_walk.back().neutral / static_cast<double>(series.size());
   }
@@ -226,7 +187,7 @@ int walk(const WalkOptions& o) {
     md << "| " << w + 1 << " | " << num(m.mean) << " | " << num(m.variance) << " | " << num(m.r1) << " | " << m.cl << " | "
        << num(m.eps_star) << " | " << num(m.h0) << " | " << num(m.m0) << " | " << num(100 * m.neutral, 4) << "% |\n";
   }
-  if (o.isotropy) md << isotropy(series, per_walk, r[0]);
+  if (o.isotropy) md << isotropy_section(series, per_walk, r[0]);
   csv << "mean,," << num(landscape::mean(series), 10) << "\nvariance,," << num(landscape::variance(series), 10)
       << "\nr1,," << num(r[0], 10) << "\ncorrelation_length,," << landscape::correlation_length(r, n) << "\neps_star,,"
       << num(avg.eps_star, 10) << "\nneutral_share,," << num(avg.neutral, 10) << "\n";

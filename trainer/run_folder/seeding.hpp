@@ -9,7 +9,7 @@
 #include "brain/skillset.hpp"
 #include "ga/chromosome.hpp"
 
-namespace run {
+namespace run_folder {
 
 // The rule files a --seed-from path stands for: a run folder gives its trials' best rule sets
 // in trial order, another folder its *.rules files by name, a file itself.
@@ -30,4 +30,4 @@ void record_seeds(const std::filesystem::path& dir, const std::vector<std::files
 // The seeds a run folder recorded, in order (none when it has no seeds/ folder).
 std::vector<brain::RuleSet> recorded_seeds(const std::filesystem::path& dir, const brain::SkillSet& skills);
 
-}  // namespace run
+}  // namespace run_folder

@@ -1,4 +1,4 @@
-#include "run/plot.hpp"
+#include "plot/plot.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,17 +7,15 @@
 #include <random>
 #include <sstream>
 
-namespace run {
+#include "brain/text_io.hpp"
+
+namespace plot {
 namespace {
 
 constexpr double kWidth = 720, kHeight = 440;
 constexpr double kLeft = 70, kRight = 170, kTop = 40, kBottom = 55;
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string fmt(double v) { return brain::format_number(v, 4); }
 
 std::string escape(const std::string& s) {
   std::string out;
@@ -126,4 +124,4 @@ Chart fitness_ring(const std::string& title, const std::vector<double>& fitness,
   return c;
 }
 
-}  // namespace run
+}  // namespace plot

@@ -1,4 +1,4 @@
-// rcssserver processes the trainer runs itself: each on free loopback ports, with its
+// rcssserver processes of our own (the trainer's pitches, the live tests): each on free loopback ports, with its
 // configuration directory (RCSS_CONF_DIR) and working directory in a fresh scratch folder,
 // stopped by its PID when the owner goes away.
 #pragma once
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace robocup {
+namespace rcss {
 
 // The lines of a server options file (`server-configs/*.options`): one `name=value` per line,
 // `#` comments. Throws std::runtime_error naming `source` and the line of a malformed one.
@@ -83,4 +83,4 @@ class ServerProcess {
   std::optional<ChildProcess> child_;
 };
 
-}  // namespace robocup
+}  // namespace rcss

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-namespace run {
+namespace run_folder {
 
 // Writes `text` to a temporary file beside `path`, flushes it to disk and renames it over
 // `path`. Throws std::runtime_error naming the path on failure.
@@ -13,4 +13,4 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
 // runs/<name>-<YYYYmmdd>-<HHMMSS>, the default place of a run's output.
 std::filesystem::path timestamped_folder(const std::string& name);
 
-}  // namespace run
+}  // namespace run_folder

@@ -1,6 +1,5 @@
-#include "rules_command.hpp"
+#include "run/rules.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -8,17 +7,14 @@
 #include "brain/engine.hpp"
 #include "brain/fll.hpp"
 #include "brain/rule_text.hpp"
+#include "brain/text_io.hpp"
 
-namespace trainer {
+namespace run {
 namespace {
 
 brain::SkillSet skills_of(const RulesOptions& o) {
   if (o.skillset.empty()) return brain::SkillSet::full(o.native ? brain::Mode::Native : brain::Mode::Emulation);
-  std::ifstream in(o.skillset, std::ios::binary);
-  if (!in) throw std::runtime_error(o.skillset + ": cannot open skill set file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return brain::parse_skillset(text.str(), o.skillset);
+  return brain::parse_skillset(brain::read_text_file(o.skillset, "skill set file"), o.skillset);
 }
 
 brain::Membership membership_of(const RulesOptions& o) {
@@ -72,4 +68,4 @@ int run_rules(const RulesOptions& o) {
   return 0;
 }
 
-}  // namespace trainer
+}  // namespace run

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-namespace run {
+namespace plot {
 
 struct Series {
   std::string name;  // shown in the legend when not empty
@@ -33,4 +33,4 @@ Chart fitness_ring(const std::string& title, const std::vector<double>& fitness,
 // A qualitative palette, cycled.
 const std::string& colour(std::size_t i);
 
-}  // namespace run
+}  // namespace plot

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace trainer {
+namespace run {
 
 struct RulesOptions {
   std::string action;      // print, fll or decide
@@ -18,4 +18,4 @@ struct RulesOptions {
 
 int run_rules(const RulesOptions& options);
 
-}  // namespace trainer
+}  // namespace run

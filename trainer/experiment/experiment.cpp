@@ -1,11 +1,10 @@
-#include "run/experiment.hpp"
+#include "experiment/experiment.hpp"
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "brain/config_reader.hpp"
+#include "brain/text_io.hpp"
 
 namespace embedded {
 extern const std::string_view membership_simplesoccer;
@@ -14,19 +13,11 @@ extern const std::string_view training_options;
 extern const std::string_view simplesoccer_default_config;
 }  // namespace embedded
 
-namespace run {
+namespace experiment {
 namespace {
 
 using brain::ConfigNode;
 namespace fsys = std::filesystem;
-
-std::string read_file(const fsys::path& path, const ConfigNode& where) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) where.fail("cannot open '" + path.string() + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A key naming "default" (the shipped text) or a file relative to the experiment's folder:
 // puts the text into `text` and returns the name to quote in its errors.
@@ -37,19 +28,19 @@ std::string default_or_file(const ConfigNode& node, const fsys::path& dir, std::
     return shipped_name;
   }
   const fsys::path path = dir / node.text();
-  text = read_file(path, node);
+  try {
+    text = brain::read_text_file(path);
+  } catch (const std::runtime_error&) {
+    node.fail("cannot open '" + path.string() + "'");
+  }
   return path.string();
 }
 
-template <typename E>
-E choice(const ConfigNode& node, std::initializer_list<std::pair<const char*, E>> options) {
+template <typename E, std::size_t N>
+E choice(const ConfigNode& node, const brain::WordTable<E, N>& words) {
   const std::string w = node.text();
-  std::string all;
-  for (const auto& [name, value] : options) {
-    if (w == name) return value;
-    all += (all.empty() ? "" : ", ") + std::string(name);
-  }
-  node.fail("expected one of " + all + ", got '" + w + "'");
+  if (const auto value = words.parse(w)) return *value;
+  node.fail("expected one of " + words.list() + ", got '" + w + "'");
 }
 
 void read_ga(const ConfigNode& n, ga::GaConfig& g) {
@@ -62,15 +53,12 @@ void read_ga(const ConfigNode& n, ga::GaConfig& g) {
   if (n.has("max_length")) g.max_length = static_cast<int>(n["max_length"].integer_in(2, 10000));
   if (n.has("premise_probability")) g.premise_probability = n["premise_probability"].number_in(0, 1);
   if (n.has("selection"))
-    g.selection.method = choice<ga::SelectionMethod>(n["selection"], {{"roulette", ga::SelectionMethod::Roulette},
-                                                                     {"tournament", ga::SelectionMethod::Tournament},
-                                                                     {"elitist", ga::SelectionMethod::Elitist}});
+    g.selection.method = choice(n["selection"], ga::kSelectionWords);
   if (n.has("tournament_size")) g.selection.tournament_size = static_cast<int>(n["tournament_size"].integer_in(1, 1000));
   if (n.has("tournament_selector")) g.selection.tournament_selector = n["tournament_selector"].number_in(0, 1);
   if (n.has("elite_retention")) g.selection.elite_retention = n["elite_retention"].number_in(0, 1);
   if (n.has("crossover"))
-    g.crossover = choice<ga::CrossoverMethod>(n["crossover"], {{"one_point", ga::CrossoverMethod::OnePoint},
-                                                              {"two_point", ga::CrossoverMethod::TwoPoint}});
+    g.crossover = choice(n["crossover"], ga::kCrossoverWords);
   if (n.has("crossover_probability")) g.crossover_probability = n["crossover_probability"].number_in(0, 1);
   if (n.has("mutation_rate")) g.mutation.rate = n["mutation_rate"].number_in(0, 1);
   if (n.has("mutation_probability")) g.mutation.probability = n["mutation_probability"].number_in(0, 1);
@@ -88,15 +76,11 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     p.engine.mode = e.skills.mode;
   }
   if (n.has("default_action"))
-    p.default_action = choice<skills::DefaultAction>(n["default_action"], {{"none", skills::DefaultAction::None},
-                                                                           {"hunt1", skills::DefaultAction::Hunt1},
-                                                                           {"hunt2", skills::DefaultAction::Hunt2},
-                                                                           {"hunt3", skills::DefaultAction::Hunt3}});
+    p.default_action = choice(n["default_action"], skills::kDefaultActionWords);
   if (n.has("unseen"))
-    p.engine.unseen = choice<brain::Unseen>(n["unseen"], {{"zero", brain::Unseen::Zero}, {"complement", brain::Unseen::Complement}});
+    p.engine.unseen = choice(n["unseen"], brain::kUnseenWords);
   if (n.has("ties"))
-    p.engine.ties = choice<brain::TieBreak>(n["ties"], {{"first_rule", brain::TieBreak::FirstRule},
-                                                         {"last_rule", brain::TieBreak::LastRule}});
+    p.engine.ties = choice(n["ties"], brain::kTieWords);
   if (!n.has("membership")) return;
   e.default_membership = n["membership"].text() == "default";
   if (e.default_membership) return set_environment(e, e.environment);
@@ -116,7 +100,7 @@ void read_robocup(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     const std::string source = default_or_file(n["options"], dir, embedded::training_options,
                                                "server-configs/training.options", r.options_text);
     try {
-      robocup::parse_options(r.options_text, source);
+      rcss::parse_options(r.options_text, source);
     } catch (const std::runtime_error& err) {
       n["options"].fail(err.what());
     }
@@ -147,8 +131,8 @@ robocup::RoboCupSetup robocup_setup(const Experiment& e, int servers) {
   s.fitness = e.setup.fitness;
   s.games = e.setup.games;
   s.servers = servers > 0 ? servers : e.robocup.servers;
-  s.pitch.server.binary = robocup::server_binary(e.robocup.server);
-  s.pitch.server.options = robocup::parse_options(e.robocup.options_text, "server options");
+  s.pitch.server.binary = rcss::server_binary(e.robocup.server);
+  s.pitch.server.options = rcss::parse_options(e.robocup.options_text, "server options");
   s.pitch.rules = e.robocup.rules;
   s.pitch.watchdog = std::chrono::milliseconds(e.robocup.watchdog_ms);
   s.pitch.player.default_action = e.setup.player.default_action;
@@ -166,22 +150,14 @@ Experiment default_experiment() {
   return e;
 }
 
-namespace {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-}  // namespace
-
 Experiment load_experiment(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw brain::ConfigError(path + ": cannot open experiment file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const ConfigNode root = ConfigNode::parse(text.str(), path);
+  std::string text;
+  try {
+    text = brain::read_text_file(path, "experiment file");
+  } catch (const std::runtime_error& err) {
+    throw brain::ConfigError(err.what());
+  }
+  const ConfigNode root = ConfigNode::parse(text, path);
   root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots",
                   "walk", "seeding", "robocup"});
   const fsys::path dir = fsys::path(path).parent_path();
@@ -189,8 +165,7 @@ Experiment load_experiment(const std::string& path) {
   Experiment e = root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
   e.name = root.has("name") ? root["name"].text() : fsys::path(path).stem().string();
   if (root.has("environment"))
-    set_environment(e, choice<brain::Environment>(root["environment"], {{"simplesoccer", brain::Environment::SimpleSoccer},
-                                                                        {"robocup", brain::Environment::RoboCup}}));
+    set_environment(e, choice(root["environment"], brain::kEnvironmentWords));
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
   if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));
   if (root.has("ga")) read_ga(root["ga"], e.ga);
@@ -214,9 +189,7 @@ Experiment load_experiment(const std::string& path) {
     const ConfigNode f = root["fitness"];
     f.only_keys({"function", "games"});
     if (f.has("function"))
-      e.setup.fitness = choice<evaluation::FitnessFunction>(f["function"], {{"goals", evaluation::FitnessFunction::Goals},
-                                                                           {"robocup", evaluation::FitnessFunction::RoboCup},
-                                                                           {"simplesoccer", evaluation::FitnessFunction::SimpleSoccer}});
+      e.setup.fitness = choice(f["function"], evaluation::kFitnessWords);
     if (f.has("games")) e.setup.games = static_cast<int>(f["games"].integer_in(1, 100000));
   }
   if (root.has("player")) read_player(root["player"], dir, e);
@@ -237,30 +210,29 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
                     const std::string& simulator_file, const std::string& options_file) {
   const ga::GaConfig& g = e.ga;
   const auto& p = e.setup.player;
-  static const char* selection[] = {"roulette", "tournament", "elitist"};
-  static const char* defaults[] = {"none", "hunt1", "hunt2", "hunt3"};
+  const auto num = [](double v) { return brain::format_number(v); };
   std::ostringstream y;
   y << "# Resolved experiment '" << e.name << "': every setting of this run.\n";
   y << "name: " << e.name << "\n";
-  y << "environment: " << (e.environment == brain::Environment::RoboCup ? "robocup" : "simplesoccer") << "\n";
+  y << "environment: " << brain::kEnvironmentWords.word(e.environment) << "\n";
   y << "trials: " << e.trials << "\nseed: " << e.seed << "\n";
   y << "ga:\n  population: " << g.population << "\n  generations: " << g.generations
     << "\n  max_length: " << g.max_length << "\n  premise_probability: " << num(g.premise_probability)
-    << "\n  selection: " << selection[static_cast<int>(g.selection.method)]
+    << "\n  selection: " << ga::kSelectionWords.word(g.selection.method)
     << "\n  tournament_size: " << g.selection.tournament_size
     << "\n  tournament_selector: " << num(g.selection.tournament_selector)
     << "\n  elite_retention: " << num(g.selection.elite_retention)
-    << "\n  crossover: " << (g.crossover == ga::CrossoverMethod::OnePoint ? "one_point" : "two_point")
+    << "\n  crossover: " << ga::kCrossoverWords.word(g.crossover)
     << "\n  crossover_probability: " << num(g.crossover_probability)
     << "\n  mutation_rate: " << num(g.mutation.rate) << "\n  mutation_probability: " << num(g.mutation.probability)
     << "\n  target_fitness: " << num(g.target_fitness) << "\n  random_search: " << (g.random_search ? "true" : "false")
     << "\n";
   y << "fitness:\n  function: " << evaluation::word(e.setup.fitness) << "\n  games: " << e.setup.games << "\n";
   y << "player:\n" << brain::skillset_yaml(e.skills, "  ");
-  y << "  default_action: " << defaults[static_cast<int>(p.default_action)] << "\n";
+  y << "  default_action: " << skills::kDefaultActionWords.word(p.default_action) << "\n";
   y << "  membership: " << membership_file << "\n";
-  y << "  unseen: " << (p.engine.unseen == brain::Unseen::Zero ? "zero" : "complement") << "\n";
-  y << "  ties: " << (p.engine.ties == brain::TieBreak::FirstRule ? "first_rule" : "last_rule") << "\n";
+  y << "  unseen: " << brain::kUnseenWords.word(p.engine.unseen) << "\n";
+  y << "  ties: " << brain::kTieWords.word(p.engine.ties) << "\n";
   y << "simulator: " << simulator_file << "\n";
   y << "snapshots: [";
   for (std::size_t i = 0; i < e.snapshots.size(); ++i) y << (i ? ", " : "") << e.snapshots[i];
@@ -274,4 +246,4 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   return y.str();
 }
 
-}  // namespace run
+}  // namespace experiment

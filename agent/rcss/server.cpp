@@ -1,4 +1,4 @@
-#include "robocup/server.hpp"
+#include "rcss/server.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -17,7 +17,7 @@
 
 extern char** environ;
 
-namespace robocup {
+namespace rcss {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -193,4 +193,4 @@ std::string ServerProcess::log_tail(std::size_t bytes) const {
   return all.size() > bytes ? "..." + all.substr(all.size() - bytes) : all;
 }
 
-}  // namespace robocup
+}  // namespace rcss

@@ -11,7 +11,7 @@
 #include "landscape/walk.hpp"
 #include "robocup/evaluator.hpp"
 
-namespace run {
+namespace experiment {
 
 // Evaluation on rcssserver (`environment: robocup`, thesis chapter 5).
 struct RoboCupSettings {
@@ -58,4 +58,4 @@ Experiment load_experiment(const std::string& path);
 std::string to_yaml(const Experiment& e, const std::string& membership_file,
                     const std::string& simulator_file, const std::string& options_file = "server.options");
 
-}  // namespace run
+}  // namespace experiment

@@ -1,13 +1,13 @@
-#include "run/seeding.hpp"
+#include "run_folder/seeding.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
 #include "brain/rule_text.hpp"
-#include "run/files.hpp"
+#include "run_folder/files.hpp"
 
-namespace run {
+namespace run_folder {
 
 namespace fsys = std::filesystem;
 
@@ -85,4 +85,4 @@ std::vector<brain::RuleSet> recorded_seeds(const fsys::path& dir, const brain::S
   return out;
 }
 
-}  // namespace run
+}  // namespace run_folder

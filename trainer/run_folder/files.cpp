@@ -1,4 +1,4 @@
-#include "run/files.hpp"
+#include "run_folder/files.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <ctime>
 #include <stdexcept>
 
-namespace run {
+namespace run_folder {
 
 void write_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path tmp = path.string() + ".tmp";
@@ -37,4 +37,4 @@ std::filesystem::path timestamped_folder(const std::string& name) {
   return std::filesystem::path("runs") / (name + "-" + stamp);
 }
 
-}  // namespace run
+}  // namespace run_folder

@@ -1,0 +1,171 @@
+#include "run_folder/run_folder.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "brain/rule_text.hpp"
+#include "brain/text_io.hpp"
+#include "run_folder/files.hpp"
+
+namespace run_folder {
+namespace {
+
+namespace fsys = std::filesystem;
+using brain::format_number;
+
+constexpr const char* kEpisodeHeader = "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y\n";
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+std::string generation_row(const ga::GenerationStats& s) {
+  std::string r = std::to_string(s.generation) + "," + format_number(s.average_fitness, 10) + "," +
+                  format_number(s.best_fitness, 10);
+  for (int g : s.goal_histogram) r += "," + std::to_string(g);
+  r += "," + format_number(s.average_length, 6) + "," + format_number(s.average_rules, 6) + "," +
+       format_number(s.average_valid_rules, 6) + "," + std::to_string(s.premise_pool) + "," +
+       std::to_string(s.consequent_pool) + "," + std::to_string(s.invalid) + "\n";
+  return r;
+}
+
+// The goal-histogram columns: goals_0 .. goals_8, goals_more_than_8.
+std::string goal_column(std::size_t k) {
+  return k + 1 < ga::GenerationStats{}.goal_histogram.size() ? "goals_" + std::to_string(k) : "goals_more_than_8";
+}
+
+}  // namespace
+
+std::string trial_dir(int t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "trial-%02d", t);
+  return buf;
+}
+
+Table Table::read(const fsys::path& path) {
+  Table t;
+  t.source_ = path.string();
+  std::istringstream in(brain::read_text_file(path, "table"));
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(t.source_ + ": empty, no header line");
+  const std::vector<std::string> header = split(line);
+  for (std::size_t c = 0; c < header.size(); ++c) t.columns_[header[c]] = c;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    t.cells_.push_back(split(line));
+    t.lines_.push_back(line);
+    if (t.cells_.back().size() != header.size())
+      throw std::runtime_error(t.source_ + ":" + std::to_string(t.cells_.size() + 1) + ": " +
+                               std::to_string(t.cells_.back().size()) + " cells, the header has " +
+                               std::to_string(header.size()));
+  }
+  return t;
+}
+
+void Table::fail(std::size_t row, const std::string& column, const std::string& what) const {
+  throw std::runtime_error(source_ + ":" + std::to_string(row + 2) + ": column '" + column + "': " + what);
+}
+
+const std::string& Table::text(std::size_t row, const std::string& column) const {
+  const auto c = columns_.find(column);
+  if (c == columns_.end()) fail(row, column, "no such column");
+  return cells_.at(row)[c->second];
+}
+
+double Table::number(std::size_t row, const std::string& column) const {
+  const std::string& s = text(row, column);
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::exception&) {
+  }
+  fail(row, column, "not a number: '" + s + "'");
+}
+
+long long Table::integer(std::size_t row, const std::string& column) const {
+  const std::string& s = text(row, column);
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc{} || end != s.data() + s.size()) fail(row, column, "not an integer: '" + s + "'");
+  return v;
+}
+
+std::string generations_csv(const std::vector<ga::GenerationStats>& history) {
+  std::string s = "generation,average_fitness,best_fitness";
+  for (std::size_t k = 0; k < ga::GenerationStats{}.goal_histogram.size(); ++k) s += "," + goal_column(k);
+  s += ",average_length,average_rules,average_valid_rules,premise_pool,consequent_pool,invalid\n";
+  for (const auto& h : history) s += generation_row(h);
+  return s;
+}
+
+std::vector<ga::GenerationStats> read_generations(const fsys::path& file) {
+  const Table t = Table::read(file);
+  std::vector<ga::GenerationStats> out(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    ga::GenerationStats& s = out[r];
+    s.generation = static_cast<int>(t.integer(r, "generation"));
+    s.average_fitness = t.number(r, "average_fitness");
+    s.best_fitness = t.number(r, "best_fitness");
+    for (std::size_t k = 0; k < s.goal_histogram.size(); ++k)
+      s.goal_histogram[k] = static_cast<int>(t.integer(r, goal_column(k)));
+    s.average_length = t.number(r, "average_length");
+    s.average_rules = t.number(r, "average_rules");
+    s.average_valid_rules = t.number(r, "average_valid_rules");
+    s.premise_pool = static_cast<int>(t.integer(r, "premise_pool"));
+    s.consequent_pool = static_cast<int>(t.integer(r, "consequent_pool"));
+    s.invalid = static_cast<int>(t.integer(r, "invalid"));
+  }
+  return out;
+}
+
+std::string trials_csv(const std::vector<TrialSummary>& trials) {
+  std::string csv = "trial,generations,best_fitness,best_goals,final_average_fitness\n";
+  for (const TrialSummary& t : trials)
+    csv += std::to_string(t.trial) + "," + std::to_string(t.generations) + "," + format_number(t.best_fitness, 10) +
+           "," + format_number(t.best_goals, 6) + "," + format_number(t.final_average_fitness, 10) + "\n";
+  return csv;
+}
+
+std::vector<TrialSummary> read_trials(const fsys::path& dir) {
+  const Table t = Table::read(dir / "trials.csv");
+  std::vector<TrialSummary> out(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    out[r] = {static_cast<int>(t.integer(r, "trial")), static_cast<int>(t.integer(r, "generations")),
+              t.number(r, "best_fitness"), t.number(r, "best_goals"), t.number(r, "final_average_fitness")};
+  return out;
+}
+
+void write_episodes(const fsys::path& file, int generation,
+                    const std::vector<std::vector<robocup::EpisodeLog>>& batch) {
+  std::string rows = kEpisodeHeader;
+  if (fsys::exists(file)) {
+    const Table kept = Table::read(file);
+    for (std::size_t r = 0; r < kept.rows(); ++r)
+      if (kept.integer(r, "generation") < generation) rows += kept.line(r) + "\n";
+  }
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    for (const robocup::EpisodeLog& l : batch[i])
+      rows += std::to_string(generation) + "," + std::to_string(i) + "," + std::to_string(l.seed) + "," +
+              format_number(l.fitness, 10) + "," + std::to_string(l.result.goals) + "," +
+              std::to_string(l.result.kicks) + "," + std::to_string(l.result.cycles) + "," +
+              std::string(robocup::word(l.result.end)) + "," + format_number(l.result.start_x, 6) + "," +
+              format_number(l.result.start_y, 6) + "\n";
+  write_atomically(file, rows);
+}
+
+std::string rules_file(const ga::Individual& best, const std::string& provenance) {
+  std::ostringstream s;
+  s << "# " << provenance << "\n# fitness " << format_number(best.evaluation.fitness, 10) << ", goals "
+    << format_number(best.evaluation.goals, 6) << ", kicks " << format_number(best.evaluation.kicks, 6) << "\n\n"
+    << brain::to_text(ga::decode(best.chromosome));
+  return s.str();
+}
+
+}  // namespace run_folder

@@ -1,0 +1,60 @@
+// The run folder's tables and rule files, written and read in one place (the layout is in
+// run/evolve.hpp and the README): trial-NN/generations.csv, trials.csv, trial-NN/episodes.csv
+// and the best.rules files. Tables are read back by header name, never by column position.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ga/evolution.hpp"
+#include "robocup/evaluator.hpp"
+
+namespace run_folder {
+
+// "trial-NN", the folder of trial `t` (from 1).
+std::string trial_dir(int t);
+
+// A comma-separated table with a header line. Errors name the file, the line and the column.
+class Table {
+ public:
+  static Table read(const std::filesystem::path& path);
+  std::size_t rows() const { return cells_.size(); }
+  const std::string& text(std::size_t row, const std::string& column) const;
+  double number(std::size_t row, const std::string& column) const;
+  long long integer(std::size_t row, const std::string& column) const;
+  const std::string& line(std::size_t row) const { return lines_[row]; }  // as it stands in the file
+
+ private:
+  [[noreturn]] void fail(std::size_t row, const std::string& column, const std::string& what) const;
+  std::string source_;
+  std::map<std::string, std::size_t> columns_;
+  std::vector<std::vector<std::string>> cells_;
+  std::vector<std::string> lines_;
+};
+
+// trial-NN/generations.csv: one row per generation.
+std::string generations_csv(const std::vector<ga::GenerationStats>& history);
+std::vector<ga::GenerationStats> read_generations(const std::filesystem::path& file);
+
+// trials.csv: one row per finished trial.
+struct TrialSummary {
+  int trial = 0;
+  int generations = 0;
+  double best_fitness = 1;
+  double best_goals = 0;
+  double final_average_fitness = 1;
+};
+std::string trials_csv(const std::vector<TrialSummary>& trials);
+std::vector<TrialSummary> read_trials(const std::filesystem::path& dir);
+
+// trial-NN/episodes.csv of a RoboCup run: every episode of every generation, enough to play
+// any of them again. Rows of `generation` and later (left by an interrupted run) are replaced.
+void write_episodes(const std::filesystem::path& file, int generation,
+                    const std::vector<std::vector<robocup::EpisodeLog>>& batch);
+
+// A best.rules file: its provenance and score as comments, then the rule text.
+std::string rules_file(const ga::Individual& best, const std::string& provenance);
+
+}  // namespace run_folder
