@@ -48,9 +48,7 @@ std::string dash_command(double power) { return call("dash", {power}); }
 std::string dash_command(double power, double direction) { return call("dash", {power, direction}); }
 std::string kick_command(double power, double direction) { return call("kick", {power, direction}); }
 std::string move_command(double x, double y) { return call("move", {x, y}); }
-std::string turn_neck_command(double angle) { return call("turn_neck", {angle}); }
 std::string change_view_command(std::string_view width) { return "(change_view " + std::string(width) + ")"; }
-std::string catch_command(double direction) { return call("catch", {direction}); }
 std::string say_command(std::string_view message) {
   std::string m(message.substr(0, kMaxCommand - 9));
   for (char& c : m)
@@ -58,7 +56,6 @@ std::string say_command(std::string_view message) {
   return "(say \"" + m + "\")";
 }
 std::string done_command() { return "(done)"; }
-std::string synch_see_command() { return "(synch_see)"; }
 std::string gaussian_see_command() { return "(gaussian_see)"; }
 
 std::string trainer_init_command(int version) { return "(init (version " + std::to_string(version) + "))"; }
@@ -72,8 +69,6 @@ std::string trainer_move_player(std::string_view team, int unum, double x, doubl
          format_number(y) + " " + format_number(body) + " 0 0)";
 }
 std::string change_mode_command(std::string_view mode) { return "(change_mode " + std::string(mode) + ")"; }
-std::string start_command() { return "(start)"; }
-std::string look_command() { return "(look)"; }
 std::string recover_command() { return "(recover)"; }
 
 bool valid_team_name(std::string_view team) {

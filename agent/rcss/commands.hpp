@@ -24,12 +24,9 @@ std::string dash_command(double power);
 std::string dash_command(double power, double direction);  // v13+ servers
 std::string kick_command(double power, double direction);
 std::string move_command(double x, double y);
-std::string turn_neck_command(double angle);
 std::string change_view_command(std::string_view width);  // narrow | normal | wide
-std::string catch_command(double direction);
 std::string say_command(std::string_view message);
 std::string done_command();
-std::string synch_see_command();
 std::string gaussian_see_command();
 
 // Offline trainer commands.
@@ -39,8 +36,6 @@ std::string ear_command(bool on);
 std::string trainer_move_ball(double x, double y);
 std::string trainer_move_player(std::string_view team, int unum, double x, double y, double body);
 std::string change_mode_command(std::string_view mode);
-std::string start_command();
-std::string look_command();
 std::string recover_command();  // every player's stamina back to full
 
 // Whether the server accepts a team name: 1..15 characters in '+'..'_' or 'a'..'z'.

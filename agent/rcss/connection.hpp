@@ -26,10 +26,7 @@ class Connection {
   // first one sets the per-client port. The view is valid until the next receive().
   std::optional<std::string_view> receive(std::chrono::milliseconds timeout);
 
-  bool switched() const { return switched_; }
-  std::uint16_t server_port() const { return server_.port(); }
   std::uint16_t peer_port() const { return peer_.port(); }
-  std::uint16_t local_port() const { return socket_.local_endpoint().port(); }
   int native_handle() { return socket_.native_handle(); }  // to poll several links at once
 
  private:

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "rcss/commands.hpp"
 #include "rcss/messages.hpp"
 #include "rcss/world.hpp"
 #include "skills/player.hpp"
@@ -42,7 +43,7 @@ class Session {
   std::string hello() const;  // init or reconnect
   // Handles one datagram; `out` is cleared and receives the commands to send, in order.
   void handle(std::string_view datagram, std::vector<std::string>& out);
-  std::string goodbye() const { return "(bye)"; }
+  std::string goodbye() const { return bye_command(); }
   // From now on the player decides with `engine` (which must outlive the session), its hunt
   // actions seeded by `seed`: the trainer plays one evaluation after another this way.
   void play(const brain::Engine& engine, std::uint64_t seed);

@@ -1,6 +1,6 @@
-// The small body interface the skills are written against (DESIGN: brain <- skills <-
-// {SimpleSoccer adapter, rcssserver player}): what a player perceives each cycle and the
-// primitive commands it can issue, one per cycle.
+// The small body interface the skills are written against, so that one skill code serves both
+// bodies (dependencies: brain <- skills <- {SimpleSoccer adapter, rcssserver player}): what a
+// player perceives each cycle and the primitive commands it can issue, one per cycle.
 #pragma once
 
 #include "brain/engine.hpp"

@@ -1,0 +1,130 @@
+// The run folder's tables: what evolve writes, series reads back by header name, and bad
+// tables give errors that name the file, the line and the column.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "brain/text_io.hpp"
+#include "run_folder/run_folder.hpp"
+
+namespace {
+
+namespace fsys = std::filesystem;
+
+class RunFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fsys::temp_directory_path() / ("run-folder-test-" + std::to_string(::getpid()) + "-" +
+                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fsys::remove_all(dir_);
+    fsys::create_directories(dir_);
+  }
+  void TearDown() override { fsys::remove_all(dir_); }
+  fsys::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  std::string error_of(const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fsys::path dir_;
+};
+
+ga::GenerationStats stats(int g) {
+  ga::GenerationStats s;
+  s.generation = g;
+  s.average_fitness = 0.912345678912 - g * 0.01;
+  s.best_fitness = 0.25;
+  for (std::size_t k = 0; k < s.goal_histogram.size(); ++k) s.goal_histogram[k] = static_cast<int>(k * 3 + g);
+  s.average_length = 31.5;
+  s.average_rules = 7.25;
+  s.average_valid_rules = 3.125;
+  s.premise_pool = 40 + g;
+  s.consequent_pool = 30;
+  s.invalid = g;
+  return s;
+}
+
+TEST_F(RunFolder, GenerationsReadBackAsWritten) {
+  const std::string csv = run_folder::generations_csv({stats(0), stats(1), stats(2)});
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "generation,average_fitness,best_fitness,goals_0,goals_1,goals_2,goals_3,goals_4,goals_5,goals_6,goals_7,"
+            "goals_8,goals_more_than_8,average_length,average_rules,average_valid_rules,premise_pool,"
+            "consequent_pool,invalid");
+  const auto back = run_folder::read_generations(write("generations.csv", csv));
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back[2].goal_histogram, stats(2).goal_histogram);
+  EXPECT_EQ(back[1].premise_pool, 41);
+  EXPECT_EQ(run_folder::generations_csv(back), csv);
+}
+
+TEST_F(RunFolder, ColumnsAreFoundByNameNotPosition) {
+  write("trials.csv",
+        "final_average_fitness,best_goals,trial,best_fitness,generations\n0.75,3,1,0.1666666667,25\n0.8,1,2,0.5,25\n");
+  const auto trials = run_folder::read_trials(dir_);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_EQ(trials[0].trial, 1);
+  EXPECT_EQ(trials[0].generations, 25);
+  EXPECT_DOUBLE_EQ(trials[0].best_goals, 3);
+  EXPECT_DOUBLE_EQ(trials[1].best_fitness, 0.5);
+  EXPECT_DOUBLE_EQ(trials[1].final_average_fitness, 0.8);
+}
+
+TEST_F(RunFolder, TrialsReadBackAsWritten) {
+  const std::vector<run_folder::TrialSummary> rows{{1, 25, 0.083333333333, 6, 0.61}, {2, 12, 1, 0, 0.99}};
+  write("trials.csv", run_folder::trials_csv(rows));
+  EXPECT_EQ(run_folder::trials_csv(run_folder::read_trials(dir_)), run_folder::trials_csv(rows));
+}
+
+TEST_F(RunFolder, BadTablesNameFileLineAndColumn) {
+  const auto garbage = write("g.csv", "generation,best_fitness\n0,0.5\n1,zebra\n");
+  EXPECT_NE(error_of([&] { run_folder::Table::read(garbage).number(1, "best_fitness"); }).find("g.csv:3: column 'best_fitness': not a number: 'zebra'"),
+            std::string::npos);
+  const auto missing = write("m.csv", "generation,average_fitness\n0,0.5\n");
+  EXPECT_NE(error_of([&] { run_folder::read_generations(missing); }).find("column 'best_fitness': no such column"),
+            std::string::npos);
+  const auto truncated = write("t.csv", "trial,generations,best_fitness,best_goals,final_average_fitness\n1,25,0.5\n");
+  EXPECT_NE(error_of([&] { run_folder::Table::read(truncated); }).find("t.csv:2: 3 cells, the header has 5"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { run_folder::read_trials(dir_ / "nowhere"); }).find("cannot open"), std::string::npos);
+}
+
+TEST_F(RunFolder, EpisodesOfARepeatedGenerationAreReplaced) {
+  robocup::EpisodeLog l;
+  l.seed = 42;
+  l.fitness = 0.5;
+  l.result.goals = 1;
+  const fsys::path file = dir_ / "episodes.csv";
+  run_folder::write_episodes(file, 0, {{l}, {l}});
+  run_folder::write_episodes(file, 1, {{l}, {l}});
+  run_folder::write_episodes(file, 1, {{l}, {l}});  // generation 1 played again after a resume
+  const run_folder::Table t = run_folder::Table::read(file);
+  ASSERT_EQ(t.rows(), 4u);
+  EXPECT_EQ(t.integer(1, "generation"), 0);
+  EXPECT_EQ(t.integer(2, "generation"), 1);
+  EXPECT_EQ(t.integer(3, "individual"), 1);
+  EXPECT_EQ(t.text(3, "end"), "time_up");
+  EXPECT_EQ(t.integer(3, "seed"), 42);
+}
+
+TEST(TrialDir, IsZeroPadded) {
+  EXPECT_EQ(run_folder::trial_dir(3), "trial-03");
+  EXPECT_EQ(run_folder::trial_dir(123), "trial-123");
+}
+
+TEST(FormatNumber, GeneralAndFixed) {
+  EXPECT_EQ(brain::format_number(0.1), "0.10000000000000001");  // 17 digits round-trip
+  EXPECT_EQ(brain::format_number(0.123456789, 4), "0.1235");
+  EXPECT_EQ(brain::format_number(2.0 / 3, 3, brain::Notation::Fixed), "0.667");
+  EXPECT_EQ(brain::format_number(1e300, 0, brain::Notation::Fixed).size(), 301u);  // no fixed-size buffer
+}
+
+}  // namespace
