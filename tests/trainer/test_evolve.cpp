@@ -13,6 +13,7 @@
 #include "experiment/experiment.hpp"
 #include "run_folder/seeding.hpp"
 #include "run/series.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -29,17 +30,11 @@ std::string read(const fsys::path& p) {
 class Evolve : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fsys::temp_directory_path() / ("trainer-test-" + std::to_string(::getpid()) + "-" +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fsys::remove_all(dir_);
-    fsys::create_directories(dir_);
     config_ = (dir_ / "small.yaml").string();
     std::ofstream(config_) << "name: small\ntrials: 2\nseed: 5\nsnapshots: [2]\n"
                               "ga:\n  population: 30\n  generations: 4\n  target_fitness: 0\n"
                               "player:\n  mode: emulation\n  actions: [Turn, Dash, Kick, GoToBall, DribbleTowardGoal, Dribble]\n";
   }
-  void TearDown() override { fsys::remove_all(dir_); }
-
   fsys::path evolve(const std::string& name, int threads, int stop_after = 0) {
     run::EvolveOptions o;
     o.config = config_;
@@ -50,7 +45,8 @@ class Evolve : public ::testing::Test {
     return dir_ / name;
   }
 
-  fsys::path dir_;
+  test_support::ScratchDir scratch_{"trainer-test"};
+  fsys::path dir_ = scratch_.path();
   std::string config_;
 };
 

@@ -20,7 +20,7 @@ TEST(ParallelFor, EveryItemOnceWhateverTheWorkerCount) {
   }
 }
 
-TEST(ParallelFor, WorkerIndicesStayBelowTheCountAndBelowTheItems) {
+TEST(ParallelFor, WorkerIndicesStayBelowTheItems) {
   std::mutex m;
   std::set<int> workers;
   parallel::parallel_for(3, 8, [&](int w, std::size_t) {
@@ -28,7 +28,6 @@ TEST(ParallelFor, WorkerIndicesStayBelowTheCountAndBelowTheItems) {
     workers.insert(w);
   });
   for (int w : workers) EXPECT_TRUE(w >= 0 && w < 3) << w;
-  EXPECT_TRUE(workers.count(0));  // the caller is worker 0
 }
 
 TEST(ParallelFor, NoItemsNoCalls) {

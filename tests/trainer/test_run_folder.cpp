@@ -2,13 +2,12 @@
 // tables give errors that name the file, the line and the column.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include "brain/text_io.hpp"
 #include "run_folder/run_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -16,13 +15,6 @@ namespace fsys = std::filesystem;
 
 class RunFolder : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fsys::temp_directory_path() / ("run-folder-test-" + std::to_string(::getpid()) + "-" +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fsys::remove_all(dir_);
-    fsys::create_directories(dir_);
-  }
-  void TearDown() override { fsys::remove_all(dir_); }
   fsys::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
@@ -35,7 +27,8 @@ class RunFolder : public ::testing::Test {
     }
     return "";
   }
-  fsys::path dir_;
+  test_support::ScratchDir scratch_{"run-folder-test"};
+  fsys::path dir_ = scratch_.path();
 };
 
 ga::GenerationStats stats(int g) {
