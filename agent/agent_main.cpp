@@ -2,21 +2,13 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "brain/engine.hpp"
 #include "brain/rule_text.hpp"
 #include "rcss/client.hpp"
 #include "rcss/commands.hpp"
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
-
-}  // namespace
+#include "rcss/interrupt.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Play a fuzzy rule set as one player on an rcssserver"};
@@ -51,9 +43,8 @@ int main(int argc, char** argv) {
     const brain::RuleSet rules = brain::load_rules(ruleset);
     const brain::Engine engine(rules, brain::default_membership(brain::Environment::RoboCup));
     rcss::Session player(engine, session);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    const rcss::ClientResult r = rcss::run_client(player, client, g_stop);
+    rcss::catch_interrupts();
+    const rcss::ClientResult r = rcss::run_client(player, client, rcss::stop_requested());
     const int code = rcss::exit_code(r.outcome);
     if (code == 0) spdlog::info("{} ({} cycles, {} commands)", r.message, player.stats().cycles, player.stats().body_commands);
     else std::cerr << "agent: error: " << r.message << "\n";

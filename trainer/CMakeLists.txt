@@ -45,8 +45,7 @@ target_include_directories(plot PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(plot PUBLIC brain)
 
 # run: the trainer's commands.
-add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/rules.cpp
-            run/interrupt.cpp)
+add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/rules.cpp)
 target_link_libraries(run PUBLIC experiment run_folder plot)
 
 add_executable(trainer main.cpp)

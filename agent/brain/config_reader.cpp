@@ -3,7 +3,17 @@
 #include <cmath>
 #include <sstream>
 
+#include "brain/text_io.hpp"
+
 namespace brain {
+
+std::string read_config_text(const std::string& path, std::string_view what) {
+  try {
+    return read_text_file(path, what);
+  } catch (const std::runtime_error& err) {
+    throw ConfigError(err.what());
+  }
+}
 
 ConfigNode ConfigNode::parse(std::string_view text, const std::string& source) {
   try {

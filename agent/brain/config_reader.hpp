@@ -15,6 +15,9 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The whole of a configuration file; a ConfigError "PATH: cannot open WHAT" when it cannot be read.
+std::string read_config_text(const std::string& path, std::string_view what);
+
 // A YAML node with the way it was reached, so that errors can say where.
 class ConfigNode {
  public:

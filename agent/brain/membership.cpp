@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "brain/config_reader.hpp"
-#include "brain/text_io.hpp"
 
 namespace embedded {
 extern const std::string_view membership_simplesoccer;
@@ -99,13 +98,7 @@ Membership parse_membership(std::string_view yaml, const std::string& source) {
 }
 
 Membership load_membership(const std::string& path) {
-  std::string text;
-  try {
-    text = read_text_file(path, "membership file");
-  } catch (const std::runtime_error& err) {
-    throw ConfigError(err.what());
-  }
-  return parse_membership(text, path);
+  return parse_membership(read_config_text(path, "membership file"), path);
 }
 
 const Membership& default_membership(Environment env) {

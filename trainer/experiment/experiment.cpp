@@ -151,13 +151,7 @@ Experiment default_experiment() {
 }
 
 Experiment load_experiment(const std::string& path) {
-  std::string text;
-  try {
-    text = brain::read_text_file(path, "experiment file");
-  } catch (const std::runtime_error& err) {
-    throw brain::ConfigError(err.what());
-  }
-  const ConfigNode root = ConfigNode::parse(text, path);
+  const ConfigNode root = ConfigNode::parse(brain::read_config_text(path, "experiment file"), path);
   root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots",
                   "walk", "seeding", "robocup"});
   const fsys::path dir = fsys::path(path).parent_path();

@@ -7,7 +7,7 @@
 #include "ga/random.hpp"
 #include "landscape/statistics.hpp"
 #include "robocup/evaluator.hpp"
-#include "run/interrupt.hpp"
+#include "rcss/interrupt.hpp"
 #include "run_folder/files.hpp"
 #include "run_folder/seeding.hpp"
 
@@ -48,8 +48,8 @@ Correlation correlate(const CorrelateOptions& o) {
   evaluation::SimpleSoccerEvaluator(soccer.setup, o.threads).evaluate(batch, out);
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i].simplesoccer = out[i];
   robo.setup.games = o.games;
-  catch_interrupts();
-  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), stop_requested()).evaluate(batch, out);
+  rcss::catch_interrupts();
+  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), rcss::stop_requested()).evaluate(batch, out);
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i].robocup = out[i];
 
   std::vector<double> fs, fr, gs, gr;

@@ -15,7 +15,7 @@
 #include "ga/random.hpp"
 #include "plot/plot.hpp"
 #include "robocup/evaluator.hpp"
-#include "run/interrupt.hpp"
+#include "rcss/interrupt.hpp"
 #include "run_folder/files.hpp"
 #include "run_folder/run_folder.hpp"
 #include "run_folder/seeding.hpp"
@@ -79,7 +79,7 @@ class Run {
       : e_(e), dir_(std::move(dir)), stop_after_(stop_after), seeds_(std::move(seeds)),
         progress_(e.trials, e.ga.generations) {
     if (e.environment == brain::Environment::RoboCup) {
-      auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads), stop_requested());
+      auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads), rcss::stop_requested());
       robocup_ = r.get();
       evaluator_ = std::move(r);
     } else {
@@ -246,7 +246,7 @@ int evolve(const EvolveOptions& o) {
     }
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
-  if (e.environment == brain::Environment::RoboCup) catch_interrupts();
+  if (e.environment == brain::Environment::RoboCup) rcss::catch_interrupts();
   Run run(e, dir, o.threads, o.stop_after, run_folder::seed_population(run_folder::recorded_seeds(dir, e.skills), e.seed_copies));
   run.progress().message("run folder: " + dir.string());
   std::vector<TrialResult> results;

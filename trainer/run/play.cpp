@@ -12,7 +12,7 @@
 #include "experiment/experiment.hpp"
 #include "parallel/parallel_for.hpp"
 #include "robocup/evaluator.hpp"
-#include "run/interrupt.hpp"
+#include "rcss/interrupt.hpp"
 #include "run_folder/files.hpp"
 
 namespace run {
@@ -95,7 +95,7 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
   for (const char* o : {"server::game_logging=true", "server::game_log_dir=.", "server::game_log_fixed=true",
                         "server::game_log_fixed_name=game", "server::game_log_compression=0"})
     setup.pitch.server.options.emplace_back(o);
-  robocup::RoboCupEvaluator evaluator(setup, stop_requested());
+  robocup::RoboCupEvaluator evaluator(setup, rcss::stop_requested());
   std::string rows;
   const robocup::EpisodeLog l = evaluator.play_episode(engine, seed, 0, [&](const robocup::CycleRecord& r) {
     if (r.episode_cycle == 0) rows.clear();  // a replayed episode after a server restart
@@ -121,7 +121,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
     setup.pitch.on_start = [](const rcss::ServerProcess& s) {
       std::fprintf(stderr, "rcssserver (pid %d) on port %d\n", static_cast<int>(s.pid()), s.port());
     };
-  catch_interrupts();
+  rcss::catch_interrupts();
   std::vector<robocup::EpisodeLog> games(static_cast<std::size_t>(o.games));
   const auto scores = [&] {
     std::vector<GameScore> out;
@@ -145,7 +145,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
     }
     return summarise(scores(), print);
   }
-  robocup::RoboCupEvaluator evaluator(setup, stop_requested());
+  robocup::RoboCupEvaluator evaluator(setup, rcss::stop_requested());
   std::mutex print_mutex;
   parallel::parallel_for(games.size(), evaluator.servers(), [&](int k, std::size_t g) {
     auto& l = games[g];

@@ -115,7 +115,7 @@ void write_tables(const fsys::path& out, const std::string& name, const std::vec
 }  // namespace
 
 int series(const SeriesOptions& o) {
-  const brain::ConfigNode root = brain::ConfigNode::parse(brain::read_text_file(o.config, "series file"), o.config);
+  const brain::ConfigNode root = brain::ConfigNode::parse(brain::read_config_text(o.config, "series file"), o.config);
   root.only_keys({"name", "rows"});
   const std::string name = root["name"].text();
   const fsys::path base = fsys::path(o.config).parent_path();

@@ -1,8 +1,8 @@
-#include "run/interrupt.hpp"
+#include "rcss/interrupt.hpp"
 
 #include <csignal>
 
-namespace run {
+namespace rcss {
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -17,4 +17,4 @@ void catch_interrupts() {
   std::signal(SIGTERM, on_signal);
 }
 
-}  // namespace run
+}  // namespace rcss
