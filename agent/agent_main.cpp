@@ -1,6 +1,6 @@
 // The `agent` command: one fuzzy rule-based player on an rcssserver.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <iostream>
 
@@ -20,16 +20,20 @@ int main(int argc, char** argv) {
   app.add_option("--port", client.port, "server player port")->capture_default_str();
   app.add_option("--team", session.team, "team name (1-15 of + - . / 0-9 : A-Z _ a-z ...)")->required();
   app.add_option("--ruleset", ruleset, "rule set file")->required()->check(CLI::ExistingFile);
-  app.add_option("--version", session.version, "protocol version")->check(CLI::Range(7, 19))->capture_default_str();
+  app.add_option("--version", session.version, "protocol version")
+      ->check(CLI::Range(7, 19))
+      ->capture_default_str();
   app.add_flag("--goalie", session.goalie, "join as the team's goalie");
   app.add_option("--log-level", level, "trace | debug | info | warn | error | off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
       ->capture_default_str();
   app.add_option("--seed", session.seed, "seed of the random hunt turns")->capture_default_str();
-  app.add_option("--reconnect", session.reconnect_unum, "rejoin as this uniform number")->check(CLI::Range(1, 11));
+  app.add_option("--reconnect", session.reconnect_unum, "rejoin as this uniform number")
+      ->check(CLI::Range(1, 11));
   app.add_flag("--gaussian-see", session.gaussian_see, "ask a v19 server for gaussian see noise");
   app.add_flag("--directional", session.directional, "dash and kick in the skill's direction (not thesis)");
-  app.add_option("--timeout", timeout, "seconds without an answer before giving up")->check(CLI::Range(0.1, 600.0))
+  app.add_option("--timeout", timeout, "seconds without an answer before giving up")
+      ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -46,8 +50,11 @@ int main(int argc, char** argv) {
     rcss::catch_interrupts();
     const rcss::ClientResult r = rcss::run_client(player, client, rcss::stop_requested());
     const int code = rcss::exit_code(r.outcome);
-    if (code == 0) spdlog::info("{} ({} cycles, {} commands)", r.message, player.stats().cycles, player.stats().body_commands);
-    else std::cerr << "agent: error: " << r.message << "\n";
+    if (code == 0)
+      spdlog::info("{} ({} cycles, {} commands)", r.message, player.stats().cycles,
+                   player.stats().body_commands);
+    else
+      std::cerr << "agent: error: " << r.message << "\n";
     return code;
   } catch (const std::exception& e) {
     std::cerr << "agent: error: " << e.what() << "\n";

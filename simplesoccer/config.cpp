@@ -22,7 +22,8 @@ class Reader {
   [[noreturn]] void fail(const YAML::Node* node, const std::string& key, const std::string& msg) const {
     std::ostringstream out;
     out << source_;
-    if (node != nullptr && node->Mark().line >= 0) out << ':' << node->Mark().line + 1 << ':' << node->Mark().column + 1;
+    if (node != nullptr && node->Mark().line >= 0)
+      out << ':' << node->Mark().line + 1 << ':' << node->Mark().column + 1;
     out << ": " << key << ": " << msg;
     throw ConfigError(out.str());
   }
@@ -31,7 +32,8 @@ class Reader {
     if (!node.IsMap()) fail(&node, key, "expected a mapping of keys");
   }
 
-  void only_keys(const YAML::Node& map, const std::string& prefix, std::initializer_list<const char*> keys) const {
+  void only_keys(const YAML::Node& map, const std::string& prefix,
+                 std::initializer_list<const char*> keys) const {
     for (const auto& kv : map) {
       const auto k = kv.first.as<std::string>();
       bool known = false;
@@ -50,7 +52,8 @@ class Reader {
     }
   }
 
-  void read_int(const YAML::Node& map, const std::string& prefix, const char* k, int lo, int hi, int& out) const {
+  void read_int(const YAML::Node& map, const std::string& prefix, const char* k, int lo, int hi,
+                int& out) const {
     const YAML::Node node = map[k];
     if (!node) return;
     const auto v = scalar<long long>(node, prefix + k, "an integer");
@@ -59,8 +62,8 @@ class Reader {
   }
 
   // lo_open: the lower bound itself is not allowed.
-  void read_real(const YAML::Node& map, const std::string& prefix, const char* k, double lo, double hi, bool lo_open,
-                 bool hi_open, double& out) const {
+  void read_real(const YAML::Node& map, const std::string& prefix, const char* k, double lo, double hi,
+                 bool lo_open, bool hi_open, double& out) const {
     const YAML::Node node = map[k];
     if (!node) return;
     const auto v = scalar<double>(node, prefix + k, "a number");
@@ -121,8 +124,9 @@ void read_vision(const Reader& r, const YAML::Node& n, Config& c) {
 
 void read_actions(const Reader& r, const YAML::Node& n, Config& c) {
   r.require_map(n, "actions");
-  r.only_keys(n, "actions.", {"kickable_distance", "dash_cells_at_full_power", "kick_cells_at_full_power",
-                              "robocup_emulation"});
+  r.only_keys(
+      n, "actions.",
+      {"kickable_distance", "dash_cells_at_full_power", "kick_cells_at_full_power", "robocup_emulation"});
   r.read_real(n, "actions.", "kickable_distance", 0.0, 100.0, false, false, c.kickable_distance);
   r.read_int(n, "actions.", "dash_cells_at_full_power", 0, 1000, c.dash_cells_at_full_power);
   r.read_int(n, "actions.", "kick_cells_at_full_power", 0, 1000, c.kick_cells_at_full_power);
@@ -131,12 +135,14 @@ void read_actions(const Reader& r, const YAML::Node& n, Config& c) {
 
 void read_game(const Reader& r, const YAML::Node& n, Config& c) {
   r.require_map(n, "game");
-  r.only_keys(n, "game.", {"tick_limit", "inactivity_ticks", "goal_target", "kick_off", "ball_start",
-                           "reset_players_after_goal"});
+  r.only_keys(n, "game.",
+              {"tick_limit", "inactivity_ticks", "goal_target", "kick_off", "ball_start",
+               "reset_players_after_goal"});
   r.read_int(n, "game.", "tick_limit", 1, 1000000000, c.tick_limit);
   r.read_int(n, "game.", "inactivity_ticks", 0, 1000000000, c.inactivity_ticks);
   r.read_int(n, "game.", "goal_target", 0, 1000000, c.goal_target);
-  if (const int k = r.read_choice(n, "game.", "kick_off", {"west", "east"}); k >= 0) c.kick_off = static_cast<Side>(k);
+  if (const int k = r.read_choice(n, "game.", "kick_off", {"west", "east"}); k >= 0)
+    c.kick_off = static_cast<Side>(k);
   if (const int b = r.read_choice(n, "game.", "ball_start", {"random_centre_line", "centre_spot"}); b >= 0)
     c.ball_start = static_cast<BallStart>(b);
   r.read_bool(n, "game.", "reset_players_after_goal", c.reset_players_after_goal);
@@ -149,7 +155,9 @@ double Config::distance_normaliser() const {
 }
 
 void validate(const Config& c, const std::string& source) {
-  auto fail = [&](const char* key, const std::string& msg) { throw ConfigError(source + ": " + key + ": " + msg); };
+  auto fail = [&](const char* key, const std::string& msg) {
+    throw ConfigError(source + ": " + key + ": " + msg);
+  };
   if (c.length % 2 == 0) fail("field.length", "must be odd so the centre line is one column");
   if (c.width % 2 == 0) fail("field.width", "must be odd so the goals are centred on one row");
   if (c.goal_width % 2 == 0 || c.goal_width > c.width)
@@ -186,6 +194,8 @@ Config load_config(const std::string& path) {
   return parse_config(text.str(), path);
 }
 
-Config default_config() { return parse_config(embedded::simplesoccer_default_config, "simplesoccer/config/default.yaml"); }
+Config default_config() {
+  return parse_config(embedded::simplesoccer_default_config, "simplesoccer/config/default.yaml");
+}
 
 }  // namespace simplesoccer

@@ -91,7 +91,8 @@ void Game::reset(std::uint64_t seed) {
 }
 
 void Game::place_for_kick_off() {
-  const int y = cfg_.ball_start == BallStart::CentreSpot ? cfg_.centre_y() : uniform_int(rng_, 0, cfg_.width - 1);
+  const int y =
+      cfg_.ball_start == BallStart::CentreSpot ? cfg_.centre_y() : uniform_int(rng_, 0, cfg_.width - 1);
   ball_.cell = {cfg_.centre_x(), y};
   ball_.motion = Motion{};
   ball_.last_kicker = -1;
@@ -122,7 +123,9 @@ bool Game::in_centre_circle(Cell c) const {
   return distance(c, {cfg_.centre_x(), cfg_.centre_y()}) <= cfg_.centre_circle_radius + 1e-9;
 }
 
-bool Game::kickable(int p) const { return distance(players_[p].cell, ball_.cell) <= cfg_.kickable_distance + 1e-9; }
+bool Game::kickable(int p) const {
+  return distance(players_[p].cell, ball_.cell) <= cfg_.kickable_distance + 1e-9;
+}
 
 void Game::command(int player, const Command& cmd) { players_[player].pending = cmd; }
 
@@ -292,7 +295,8 @@ bool Game::in_view(const Player& pl, double cs, double sn, Cell target) const {
   const double dy = target.y - pl.cell.y;
   const double f = dx * cs + dy * sn;
   const double l = dy * cs - dx * sn;
-  return std::abs(f - diamond_a_) * diamond_b_ + std::abs(l) * diamond_a_ <= diamond_a_ * diamond_b_ * (1.0 + 1e-9);
+  return std::abs(f - diamond_a_) * diamond_b_ + std::abs(l) * diamond_a_ <=
+         diamond_a_ * diamond_b_ * (1.0 + 1e-9);
 }
 
 void Game::see(const Player& pl, double cs, double sn, Cell target, Seen& out) const {
@@ -321,7 +325,8 @@ void Game::update_view(int p) {
   for (int q = 0; q < count_; ++q) {
     if (q == p) continue;
     see(pl, cs, sn, players_[q].cell, s);
-    if (s.visible) v.seen_players[v.seen_player_count++] = {q, players_[q].team, s.cell, s.direction, s.distance};
+    if (s.visible)
+      v.seen_players[v.seen_player_count++] = {q, players_[q].team, s.cell, s.direction, s.distance};
   }
 }
 

@@ -26,8 +26,12 @@ struct Command {
 
   static constexpr Command none() { return {}; }
   static constexpr Command turn(double dir) { return {CommandType::Turn, dir, 0.0, false}; }
-  static constexpr Command dash(double dir, double pow, bool fc = false) { return {CommandType::Dash, dir, pow, fc}; }
-  static constexpr Command kick(double dir, double pow, bool fc = false) { return {CommandType::Kick, dir, pow, fc}; }
+  static constexpr Command dash(double dir, double pow, bool fc = false) {
+    return {CommandType::Dash, dir, pow, fc};
+  }
+  static constexpr Command kick(double dir, double pow, bool fc = false) {
+    return {CommandType::Kick, dir, pow, fc};
+  }
 };
 
 // One object as a player sees it. direction is relative to facing in (-180, 180]; distance is
@@ -51,29 +55,31 @@ struct SeenPlayer {
 struct View {
   int id = 0;
   Side team = Side::West;
-  Cell self;            // always known
-  double facing = 0.0;  // absolute degrees, always known
+  Cell self;                    // always known
+  double facing = 0.0;          // absolute degrees, always known
   Side attacking = Side::East;  // end of the goal this player scores in
   Seen ball;
-  std::array<Seen, 2> goals;  // indexed by index(Side) of the goal's end
-  bool ball_kickable = false; // true even when the ball is not visible (e.g. just behind)
+  std::array<Seen, 2> goals;   // indexed by index(Side) of the goal's end
+  bool ball_kickable = false;  // true even when the ball is not visible (e.g. just behind)
   std::array<SeenPlayer, kMaxPlayers - 1> seen_players;
   int seen_player_count = 0;
 
   const Seen& attacked_goal() const { return goals[index(attacking)]; }
   const Seen& defended_goal() const { return goals[index(opponent(attacking))]; }
-  std::span<const SeenPlayer> players() const { return {seen_players.data(), static_cast<std::size_t>(seen_player_count)}; }
+  std::span<const SeenPlayer> players() const {
+    return {seen_players.data(), static_cast<std::size_t>(seen_player_count)};
+  }
 };
 
 enum class EndReason : std::uint8_t { None, TickLimit, Inactivity, GoalTarget };
 const char* name(EndReason r);
 
 struct PlayerStats {
-  int goals = 0;       // scored into the goal its team attacks (credited to the last kicker)
-  int own_goals = 0;   // last kicker when the ball entered its own team's goal
-  int kicks = 0;       // successful kicks (ball within kickable distance)
+  int goals = 0;      // scored into the goal its team attacks (credited to the last kicker)
+  int own_goals = 0;  // last kicker when the ball entered its own team's goal
+  int kicks = 0;      // successful kicks (ball within kickable distance)
   int cells_moved = 0;
-  int turns = 0;       // times the facing changed (turn command or `face`)
+  int turns = 0;  // times the facing changed (turn command or `face`)
   bool acted() const { return kicks + cells_moved + turns > 0; }
 };
 
@@ -90,10 +96,10 @@ struct Stats {
 
 // What happened during the last tick (for replays and adapters).
 struct TickEvents {
-  int kicker = -1;        // player whose kick took effect, or -1
+  int kicker = -1;  // player whose kick took effect, or -1
   bool goal = false;
   Side goal_for = Side::West;  // team credited with the goal
-  int scorer = -1;        // last kicker when the goal went in, or -1
+  int scorer = -1;             // last kicker when the goal went in, or -1
 };
 
 class Game {

@@ -50,6 +50,8 @@ inline double direction_to(Cell a, Cell b) {
 }
 
 // Rounds half away from zero (std::lround semantics) without the long conversion.
-inline int round_to_int(double v) { return static_cast<int>(v < 0.0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5)); }
+inline int round_to_int(double v) {
+  return static_cast<int>(v < 0.0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5));
+}
 
 }  // namespace simplesoccer

@@ -1,6 +1,6 @@
 // simplesoccer: try the simulator without the GA (demo) and watch replays (watch, html).
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -38,13 +38,14 @@ void html(const std::string& path, const std::string& out_path) {
   std::cout << "wrote " << out_path << " (" << r.frames.size() << " frames)\n";
 }
 
-void demo(const std::string& config_path, std::uint64_t seed, int west, int east, const std::string& replay_path) {
+void demo(const std::string& config_path, std::uint64_t seed, int west, int east,
+          const std::string& replay_path) {
   const ss::Config cfg = config_path.empty() ? ss::default_config() : ss::load_config(config_path);
   const ss::Replay r = ss::play_demo(cfg, west, east, seed);
   ss::save_replay(replay_path, r);
   const ss::Frame& last = r.frames.back();
-  std::cout << "ticks " << last.tick << ", west " << last.score[0] << " - " << last.score[1] << " east, ended by "
-            << r.end_reason << "; replay written to " << replay_path << '\n';
+  std::cout << "ticks " << last.tick << ", west " << last.score[0] << " - " << last.score[1]
+            << " east, ended by " << r.end_reason << "; replay written to " << replay_path << '\n';
 }
 
 }  // namespace
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   int west = 1, east = 0;
 
-  auto* w = app.add_subcommand("watch", "Animate a replay in the terminal (plain frames when not a terminal)");
+  auto* w =
+      app.add_subcommand("watch", "Animate a replay in the terminal (plain frames when not a terminal)");
   w->add_option("replay", replay_path, "Replay file")->required()->check(CLI::ExistingFile);
   w->add_option("--fps", fps, "Ticks per second")->check(CLI::Range(0.1, 1000.0));
 

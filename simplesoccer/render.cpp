@@ -38,14 +38,18 @@ void put_cell(std::ostringstream& out, const Replay& r, const Frame& f, int x, i
   const bool ball = f.ball == Cell{x, y};
   if (p >= 0) {
     const char* colour = r.teams[p] == Side::West ? "\x1b[1;34m" : "\x1b[1;31m";
-    if (ansi) out << colour << (ball ? "\x1b[43m" : "") << player_letter(r, p) << kReset;
-    else out << (ball ? '@' : player_letter(r, p));
+    if (ansi)
+      out << colour << (ball ? "\x1b[43m" : "") << player_letter(r, p) << kReset;
+    else
+      out << (ball ? '@' : player_letter(r, p));
   } else if (ball) {
     out << (ansi ? "\x1b[1;33mo\x1b[0m" : "o");
   } else {
     const char c = background(r, x, y);
-    if (ansi && c != ' ') out << "\x1b[32m" << c << kReset;
-    else out << c;
+    if (ansi && c != ' ')
+      out << "\x1b[32m" << c << kReset;
+    else
+      out << c;
   }
 }
 
@@ -79,7 +83,8 @@ void write_json(std::ostringstream& out, const Replay& r) {
     out << (i ? "," : "") << '[' << f.tick << ',' << f.ball.x << ',' << f.ball.y << ',' << f.score[0] << ','
         << f.score[1] << ',' << f.kicker << ',' << f.goal_for << ",[";
     for (std::size_t p = 0; p < f.players.size(); ++p)
-      out << (p ? "," : "") << f.players[p].cell.x << ',' << f.players[p].cell.y << ',' << f.players[p].facing;
+      out << (p ? "," : "") << f.players[p].cell.x << ',' << f.players[p].cell.y << ','
+          << f.players[p].facing;
     out << "]]";
   }
   out << "]}";

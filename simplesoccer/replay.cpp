@@ -39,13 +39,14 @@ const Replay& Recorder::finish() {
 
 void write_replay(std::ostream& out, const Replay& r) {
   out << "simplesoccer-replay 1\n";
-  out << "field " << r.length << ' ' << r.width << ' ' << r.goal_width << ' ' << r.centre_circle_radius << '\n';
+  out << "field " << r.length << ' ' << r.width << ' ' << r.goal_width << ' ' << r.centre_circle_radius
+      << '\n';
   out << "teams ";
   for (const Side s : r.teams) out << (s == Side::West ? 'W' : 'E');
   out << '\n';
   for (const Frame& f : r.frames) {
-    out << "frame " << f.tick << ' ' << f.ball.x << ' ' << f.ball.y << ' ' << f.score[0] << ' ' << f.score[1] << ' '
-        << f.kicker << ' ' << f.goal_for;
+    out << "frame " << f.tick << ' ' << f.ball.x << ' ' << f.ball.y << ' ' << f.score[0] << ' ' << f.score[1]
+        << ' ' << f.kicker << ' ' << f.goal_for;
     for (const FramePlayer& p : f.players) out << ' ' << p.cell.x << ' ' << p.cell.y << ' ' << p.facing;
     out << '\n';
   }

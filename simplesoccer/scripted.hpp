@@ -16,7 +16,8 @@ class BallChaser {
  public:
   BallChaser(const Config& config, Side team, double dash_power = 40.0, double kick_power = 60.0)
       : goal_(config.goal_cell(opponent(team))),
-        patrol_{Cell{config.centre_x(), config.width / 4}, Cell{config.centre_x(), config.width - 1 - config.width / 4}},
+        patrol_{Cell{config.centre_x(), config.width / 4},
+                Cell{config.centre_x(), config.width - 1 - config.width / 4}},
         dash_power_(dash_power),
         kick_power_(kick_power) {}
 
@@ -41,7 +42,9 @@ class BallChaser {
   }
 
  private:
-  static double relative(const View& v, Cell target) { return normalize_degrees(direction_to(v.self, target) - v.facing); }
+  static double relative(const View& v, Cell target) {
+    return normalize_degrees(direction_to(v.self, target) - v.facing);
+  }
   Command toward(double dir) const {
     return std::abs(dir) > 20.0 ? Command::turn(dir) : Command::dash(0.0, dash_power_);
   }

@@ -1,9 +1,9 @@
 // The trainer command line.
 #include <CLI/CLI.hpp>
 
+#include <spdlog/spdlog.h>
 #include <iostream>
 #include <map>
-#include <spdlog/spdlog.h>
 
 #include "brain/membership.hpp"
 #include "run/correlate.hpp"
@@ -16,15 +16,18 @@
 namespace {
 
 void add_series(CLI::App& app, run::SeriesOptions& o, std::int64_t& trials, std::int64_t& generations) {
-  CLI::App* cmd = app.add_subcommand("series", "Run a series of experiments and write the thesis's summary tables");
+  CLI::App* cmd =
+      app.add_subcommand("series", "Run a series of experiments and write the thesis's summary tables");
   cmd->add_option("--config", o.config, "series YAML, e.g. trainer/configs/chapter6/series/table16.yaml")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--trials", trials, "trials per experiment (overrides the experiments)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--trials", trials, "trials per experiment (overrides the experiments)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--generations", generations, "generations per trial (overrides the experiments)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--out", o.out, "series folder (default runs/<series>); an existing one is resumed");
-  cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 // --env words, from the one table that reads and writes them.
@@ -37,65 +40,92 @@ const std::map<std::string, brain::Environment> kEnvironments = [] {
 
 void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed,
                 std::int64_t& generations) {
-  CLI::App* cmd = app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer or on rcssserver (thesis chapters 4-5)");
-  auto* config = cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter4/table5.yaml")
-                     ->check(CLI::ExistingFile);
-  auto* resume = cmd->add_option("--resume", o.resume, "continue the run in this folder from its last checkpoint")
-                     ->check(CLI::ExistingDirectory);
+  CLI::App* cmd =
+      app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer or on rcssserver (thesis chapters 4-5)");
+  auto* config =
+      cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter4/table5.yaml")
+          ->check(CLI::ExistingFile);
+  auto* resume =
+      cmd->add_option("--resume", o.resume, "continue the run in this folder from its last checkpoint")
+          ->check(CLI::ExistingDirectory);
   config->excludes(resume);
-  cmd->add_option("--env", o.environment, "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
+  cmd->add_option("--env", o.environment,
+                  "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
       ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case))
       ->excludes(resume);
-  cmd->add_option("--trials", trials, "number of independent runs (overrides the config)")->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", seed, "seed of the whole run (overrides the config)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--generations", generations, "generations per trial (overrides the config)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--trials", trials, "number of independent runs (overrides the config)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", seed, "seed of the whole run (overrides the config)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--generations", generations, "generations per trial (overrides the config)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--out", o.out, "run folder (default runs/<experiment>-<date>-<time>)");
-  cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--stop-after", o.stop_after, "stop after this many generations, as if killed (for tests)")
       ->group("");
-  cmd->add_option("--seed-from", o.seed_from, "run folders or rule files whose best rule sets seed the first population");
-  cmd->add_option("--seed-count", o.seed_count, "distinct seeds to take (default 20)")->check(CLI::Range(1, 1000000));
-  cmd->add_option("--copies", o.copies, "copies of each seed in the first population (default 1)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed-from", o.seed_from,
+                  "run folders or rule files whose best rule sets seed the first population");
+  cmd->add_option("--seed-count", o.seed_count, "distinct seeds to take (default 20)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--copies", o.copies, "copies of each seed in the first population (default 1)")
+      ->check(CLI::Range(1, 1000000));
 }
 
 void add_play(CLI::App& app, run::PlayOptions& o) {
-  CLI::App* cmd = app.add_subcommand("play", "Play games with a rule set (SimpleSoccer or rcssserver) and count goals");
+  CLI::App* cmd =
+      app.add_subcommand("play", "Play games with a rule set (SimpleSoccer or rcssserver) and count goals");
   cmd->add_option("--ruleset", o.ruleset, "rule set file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--config", o.config, "experiment YAML whose player and simulator settings to use")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--games", o.games, "games to play, each from a random start")->check(CLI::Range(1, 100000000));
+  cmd->add_option("--games", o.games, "games to play, each from a random start")
+      ->check(CLI::Range(1, 100000000));
   cmd->add_option("--seed", o.seed, "seed of the random starts");
-  cmd->add_option("--replay", o.replay, "write the first game's replay here (watch it with simplesoccer watch|html)");
-  cmd->add_option("--env", o.environment, "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
+  cmd->add_option("--replay", o.replay,
+                  "write the first game's replay here (watch it with simplesoccer watch|html)");
+  cmd->add_option("--env", o.environment,
+                  "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
       ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case));
-  cmd->add_option("--threads", o.threads, "robocup: rcssserver processes (default: every core); SimpleSoccer games run on one")
+  cmd->add_option("--threads", o.threads,
+                  "robocup: rcssserver processes (default: every core); SimpleSoccer games run on one")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--log-dir", o.log_dir, "robocup: one folder per game with the .rcg game log, cycles.csv, game.yaml");
-  cmd->add_option("--server-options", o.server_options, "robocup: server options file, e.g. server-configs/game.options")
+  cmd->add_option("--log-dir", o.log_dir,
+                  "robocup: one folder per game with the .rcg game log, cycles.csv, game.yaml");
+  cmd->add_option("--server-options", o.server_options,
+                  "robocup: server options file, e.g. server-configs/game.options")
       ->check(CLI::ExistingFile);
 }
 
-void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int64_t& steps, std::int64_t& seed) {
-  CLI::App* cmd = app.add_subcommand("walk", "Random walks over the fitness landscape and their measures (thesis chapter 7)");
+void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int64_t& steps,
+              std::int64_t& seed) {
+  CLI::App* cmd = app.add_subcommand(
+      "walk", "Random walks over the fitness landscape and their measures (thesis chapter 7)");
   cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter7/exp01.yaml")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--walks", walks, "number of walks (overrides the config)")->check(CLI::Range(1, 100000));
-  cmd->add_option("--steps", steps, "points per walk (overrides the config)")->check(CLI::Range(2, 100000000));
+  cmd->add_option("--steps", steps, "points per walk (overrides the config)")
+      ->check(CLI::Range(2, 100000000));
   cmd->add_option("--seed", seed, "seed (overrides the config)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o.out, "walk folder (default runs/<experiment>-walk-<date>-<time>)");
-  cmd->add_option("--threads", o.threads, "walks run at once (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o.threads, "walks run at once (default: every core)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--isotropy", o.isotropy, "compare the walks and give an isotropy verdict (thesis 7.6.3)");
 }
 
 void add_correlate(CLI::App& app, run::CorrelateOptions& o) {
-  CLI::App* cmd = app.add_subcommand("correlate", "Score rule sets in SimpleSoccer and on rcssserver and rank-correlate them");
-  cmd->add_option("--config", o.config, "experiment YAML whose player settings to use")->check(CLI::ExistingFile);
+  CLI::App* cmd = app.add_subcommand(
+      "correlate", "Score rule sets in SimpleSoccer and on rcssserver and rank-correlate them");
+  cmd->add_option("--config", o.config, "experiment YAML whose player settings to use")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--ruleset", o.rulesets, "rule files or run folders (their trials' best rule sets)");
-  cmd->add_option("--random", o.random, "random valid rule sets to add (default 20)")->check(CLI::Range(0, 100000));
-  cmd->add_option("--games", o.games, "games per rule set in each environment (default 10)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--random", o.random, "random valid rule sets to add (default 20)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--games", o.games, "games per rule set in each environment (default 10)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o.seed, "seed of the random rule sets and games");
-  cmd->add_option("--threads", o.threads, "SimpleSoccer threads and rcssserver processes (default: every core)")
+  cmd->add_option("--threads", o.threads,
+                  "SimpleSoccer threads and rcssserver processes (default: every core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o.out, "write every rule set's scores to this CSV file");
 }

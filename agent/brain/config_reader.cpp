@@ -36,13 +36,9 @@ std::string ConfigNode::where() const {
   return out.str();
 }
 
-void ConfigNode::fail(const std::string& message) const {
-  throw ConfigError(where() + ": " + message);
-}
+void ConfigNode::fail(const std::string& message) const { throw ConfigError(where() + ": " + message); }
 
-bool ConfigNode::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined();
-}
+bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 
 ConfigNode ConfigNode::operator[](const std::string& key) const {
   if (!node_.IsMap()) fail("expected a mapping");
@@ -73,8 +69,8 @@ std::size_t ConfigNode::size() const {
 }
 
 ConfigNode ConfigNode::at(std::size_t index) const {
-  if (!node_.IsSequence() || index >= node_.size()) fail("expected a list with an element " +
-                                                          std::to_string(index));
+  if (!node_.IsSequence() || index >= node_.size())
+    fail("expected a list with an element " + std::to_string(index));
   return ConfigNode(node_[index], source_, path_ + "[" + std::to_string(index) + "]");
 }
 
@@ -102,8 +98,7 @@ long long ConfigNode::integer_in(long long lo, long long hi) const {
   const double v = number();
   if (v != std::floor(v)) fail("expected a whole number, got '" + node_.Scalar() + "'");
   if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-    fail("value " + node_.Scalar() + " is outside [" + std::to_string(lo) + ", " +
-         std::to_string(hi) + "]");
+    fail("value " + node_.Scalar() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<long long>(v);
 }
 

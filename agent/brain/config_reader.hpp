@@ -32,8 +32,8 @@ class ConfigNode {
   // Rejects keys not in `allowed`, so that typos do not pass silently.
   void only_keys(const std::vector<std::string>& allowed) const;
 
-  std::size_t size() const;                 // of a sequence
-  ConfigNode at(std::size_t index) const;   // of a sequence
+  std::size_t size() const;                // of a sequence
+  ConfigNode at(std::size_t index) const;  // of a sequence
   bool is_sequence() const { return node_.IsSequence(); }
 
   double number() const;

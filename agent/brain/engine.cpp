@@ -85,14 +85,15 @@ Engine::Engine(const RuleSet& rules, const Membership& membership, EngineOptions
     for (std::size_t i = 0; i < rule.premises.size(); ++i) {
       const Premise& p = rule.premises[i];
       const bool ends = p.next == Connector::Or || i + 1 == rule.premises.size();
-      premises_.push_back(static_cast<std::uint8_t>(literal_index(p.object, p.term, p.negated) |
-                                                    (ends ? kEndsGroup : 0)));
+      premises_.push_back(
+          static_cast<std::uint8_t>(literal_index(p.object, p.term, p.negated) | (ends ? kEndsGroup : 0)));
       used_terms_[static_cast<std::size_t>(p.object)] |= 1u << static_cast<int>(p.term);
     }
     cr.end = static_cast<std::uint16_t>(premises_.size());
     cr.slot = static_cast<std::uint8_t>(slot_of[a]);
     cr.direction_contribution =
-        c.direction ? static_cast<std::int16_t>(direction_index[a][static_cast<std::size_t>(*c.direction)]) : -1;
+        c.direction ? static_cast<std::int16_t>(direction_index[a][static_cast<std::size_t>(*c.direction)])
+                    : -1;
     cr.power_contribution =
         c.power ? static_cast<std::int16_t>(power_index[a][static_cast<std::size_t>(*c.power)]) : -1;
     if (c.direction == Direction::TowardBall) cr.needs |= 1;
@@ -170,14 +171,13 @@ void Engine::fire(const Percept& p, Scratch& s) const {
 
 Trapezoid Engine::direction_set(const Percept& p, std::uint8_t set) const {
   if (set < kDirectionCount) return membership_.direction_sets[set];
-  const double centre = set == static_cast<std::uint8_t>(Direction::TowardBall) ? p.ball_direction
-                                                                               : p.goal_direction;
+  const double centre =
+      set == static_cast<std::uint8_t>(Direction::TowardBall) ? p.ball_direction : p.goal_direction;
   const double w = membership_.toward_half_width;
   return {centre - w, centre, centre, centre + w};
 }
 
-double Engine::analytic_mom(const Percept& p, const Scratch& s, const Output& out,
-                            bool direction) const {
+double Engine::analytic_mom(const Percept& p, const Scratch& s, const Output& out, bool direction) const {
   const Universe& u = direction ? membership_.direction : membership_.power;
   double height = 0;
   for (std::uint16_t i = out.first; i < out.end; ++i) height = std::max(height, s.alpha[i]);
@@ -208,8 +208,7 @@ double Engine::analytic_mom(const Percept& p, const Scratch& s, const Output& ou
   return length > 0 ? moment / length : point_sum / points;
 }
 
-double Engine::sampled_mom(const Percept& p, const Scratch& s, const Output& out,
-                           bool direction) const {
+double Engine::sampled_mom(const Percept& p, const Scratch& s, const Output& out, bool direction) const {
   const Universe& u = direction ? membership_.direction : membership_.power;
   const int resolution = options_.resolution;
   const double dx = (u.max - u.min) / resolution;
@@ -236,8 +235,7 @@ double Engine::sampled_mom(const Percept& p, const Scratch& s, const Output& out
   return 0.5 * (smallest + largest);
 }
 
-double Engine::defuzzify(const Percept& p, const Scratch& s, const Output& out,
-                         bool direction) const {
+double Engine::defuzzify(const Percept& p, const Scratch& s, const Output& out, bool direction) const {
   return options_.defuzzifier == Defuzzifier::MeanOfMaximum ? analytic_mom(p, s, out, direction)
                                                             : sampled_mom(p, s, out, direction);
 }

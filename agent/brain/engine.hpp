@@ -64,12 +64,12 @@ struct EngineOptions {
 // (Turn a direction, the others a power); in native mode Dash and Kick carry both.
 struct ActionOutput {
   Action action = Action::DoNothing;
-  double support = 0;       // 0 when none of its rules fired
+  double support = 0;  // 0 when none of its rules fired
   bool has_direction = false;
-  double direction = 0;     // degrees, when has_direction
+  double direction = 0;  // degrees, when has_direction
   bool has_power = false;
-  double power = 0;         // percent, when has_power
-  int rule = -1;            // the first rule with this support
+  double power = 0;  // percent, when has_power
+  int rule = -1;     // the first rule with this support
 };
 
 // What the player does this cycle. `fired` is false when no rule has any support: then the
@@ -99,7 +99,7 @@ class Engine {
   struct Contribution {  // one consequent set of one action, clipped at its strongest rule
     std::uint8_t set;    // Direction or Power index
   };
-  struct Output {        // one output variable (direction or power) of one action
+  struct Output {                      // one output variable (direction or power) of one action
     std::uint16_t first = 0, end = 0;  // range in contributions_
   };
   struct ActionSlot {
@@ -107,11 +107,11 @@ class Engine {
     Output direction, power;
   };
   struct CompiledRule {
-    std::uint16_t first, end;            // range in premises_
-    std::uint8_t slot;                   // index in slots_
-    std::int16_t direction_contribution; // index in contributions_, or -1
+    std::uint16_t first, end;             // range in premises_
+    std::uint8_t slot;                    // index in slots_
+    std::int16_t direction_contribution;  // index in contributions_, or -1
     std::int16_t power_contribution;
-    std::uint8_t needs;                  // bit 0: ball must be seen, bit 1: goal must be seen
+    std::uint8_t needs;  // bit 0: ball must be seen, bit 1: goal must be seen
   };
   struct Scratch;
 

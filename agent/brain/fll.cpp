@@ -12,16 +12,15 @@ std::string num(double v) { return format_number(v); }
 std::string object_name(Object o) { return o == Object::Ball ? "ball" : "goal"; }
 
 std::string trapezoid(const std::string& name, const Trapezoid& t) {
-  return "  term: " + name + " Trapezoid " + num(t.a) + " " + num(t.b) + " " + num(t.c) + " " +
-         num(t.d) + "\n";
+  return "  term: " + name + " Trapezoid " + num(t.a) + " " + num(t.b) + " " + num(t.c) + " " + num(t.d) +
+         "\n";
 }
 
 template <std::size_t N, typename Name>
 std::string variable(const std::string& kind, const std::string& name, const Universe& u,
                      const std::array<Trapezoid, N>& sets, Name set_name, const std::string& extra) {
-  std::string s = kind + ": " + name + "\n  enabled: true\n  range: " + num(u.min) + " " +
-                  num(u.max) + "\n  lock-range: " + (kind == "InputVariable" ? "true" : "false") +
-                  "\n" + extra;
+  std::string s = kind + ": " + name + "\n  enabled: true\n  range: " + num(u.min) + " " + num(u.max) +
+                  "\n  lock-range: " + (kind == "InputVariable" ? "true" : "false") + "\n" + extra;
   for (std::size_t i = 0; i < N; ++i) s += trapezoid(std::string(set_name(i)), sets[i]);
   return s;
 }
@@ -33,8 +32,7 @@ std::string proposition(const Premise& p, Unseen unseen) {
   const std::string var = o + (is_distance(p.term) ? "_distance" : "_direction");
   const std::string prop = var + (p.negated ? " is not " : " is ") + std::string(word(p.term));
   // An unseen object: 0 for IS; for IS NOT 0 (Unseen::Zero) or 1 (Unseen::Complement).
-  if (p.negated && unseen == Unseen::Complement)
-    return "(" + prop + " or " + o + "_visible is not yes)";
+  if (p.negated && unseen == Unseen::Complement) return "(" + prop + " or " + o + "_visible is not yes)";
   return "(" + prop + " and " + visible + ")";
 }
 
@@ -122,8 +120,8 @@ std::string to_fll(const RuleSet& rules, const Membership& m, const EngineOption
         << "  lock-range: false\n  aggregation: none\n  defuzzifier: WeightedAverage Automatic\n"
         << "  default: 0\n  lock-previous: false\n  term: fired Ramp 0 1\n";
     if (s.direction) {
-      out << variable("OutputVariable", a + "_direction", m.direction, m.direction_sets,
-                      direction_name, value_extra);
+      out << variable("OutputVariable", a + "_direction", m.direction, m.direction_sets, direction_name,
+                      value_extra);
       out << toward_term("TowardBall", "ball_direction", m.toward_half_width);
       out << toward_term("TowardGoal", "goal_direction", m.toward_half_width);
     }
@@ -158,9 +156,8 @@ std::string fld_input_header() {
 }
 
 std::string fld_inputs(const Percept& p) {
-  return num(p.ball_distance) + " " + num(p.ball_direction) + " " + (p.ball_visible ? "1" : "0") +
-         " " + num(p.goal_distance) + " " + num(p.goal_direction) + " " +
-         (p.goal_visible ? "1" : "0");
+  return num(p.ball_distance) + " " + num(p.ball_direction) + " " + (p.ball_visible ? "1" : "0") + " " +
+         num(p.goal_distance) + " " + num(p.goal_direction) + " " + (p.goal_visible ? "1" : "0");
 }
 
 }  // namespace brain

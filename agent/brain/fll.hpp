@@ -20,8 +20,8 @@
 
 namespace brain {
 
-std::string to_fll(const RuleSet& rules, const Membership& membership,
-                   const EngineOptions& options, const std::string& name = "rule_set");
+std::string to_fll(const RuleSet& rules, const Membership& membership, const EngineOptions& options,
+                   const std::string& name = "rule_set");
 
 // One FLD line of input values, in the order of the FLL inputs.
 std::string fld_inputs(const Percept& p);

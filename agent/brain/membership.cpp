@@ -24,8 +24,7 @@ Universe read_range(const ConfigNode& node) {
 
 Trapezoid read_trapezoid(const ConfigNode& node, const Universe& u) {
   if (node.size() != 4) node.fail("expected four numbers [a, b, c, d]");
-  Trapezoid t{node.at(0).number(), node.at(1).number(), node.at(2).number(),
-              node.at(3).number()};
+  Trapezoid t{node.at(0).number(), node.at(1).number(), node.at(2).number(), node.at(3).number()};
   if (!(t.a <= t.b && t.b <= t.c && t.c <= t.d)) node.fail("expected a <= b <= c <= d");
   if (t.a < u.min || t.d > u.max) node.fail("the set leaves the range");
   return t;
@@ -50,12 +49,11 @@ void check_covered(const ConfigNode& node, const Universe& u, const std::array<T
 }
 
 template <typename E, std::size_t N>
-std::array<Trapezoid, N> read_sets(const ConfigNode& variable, const Universe& u,
-                                   std::string_view (*name)(E), int offset) {
+std::array<Trapezoid, N> read_sets(const ConfigNode& variable, const Universe& u, std::string_view (*name)(E),
+                                   int offset) {
   const ConfigNode sets = variable["sets"];
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < N; ++i)
-    names.emplace_back(name(static_cast<E>(static_cast<int>(i) + offset)));
+  for (std::size_t i = 0; i < N; ++i) names.emplace_back(name(static_cast<E>(static_cast<int>(i) + offset)));
   sets.only_keys(names);
   std::array<Trapezoid, N> out{};
   for (std::size_t i = 0; i < N; ++i) out[i] = read_trapezoid(sets[names[i]], u);
@@ -83,8 +81,7 @@ Membership parse_membership(std::string_view yaml, const std::string& source) {
   m.direction = read_range(direction);
   if (m.direction.min != -180 || m.direction.max != 180)
     direction["range"].fail("directions are degrees in [-180, 180]");
-  m.direction_sets =
-      read_sets<Term, kDirectionCount>(direction, m.direction, term_word, kDistanceCount);
+  m.direction_sets = read_sets<Term, kDirectionCount>(direction, m.direction, term_word, kDistanceCount);
 
   const ConfigNode power = root["power"];
   power.only_keys({"range", "sets"});

@@ -51,9 +51,7 @@ class Lexer {
       }
     }
   }
-  static bool is_word_char(char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  }
+  static bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
   void step() {
     if (text_[pos_] == '\n') {
       ++line_;
@@ -140,8 +138,9 @@ class Parser {
     conjunction(out, depth + 1);
     Token close = lexer_.take();
     if (is_keyword(close, "or"))
-      fail(close, "'or' inside parentheses cannot be written as a flat rule: parentheses may "
-                  "only group premises joined by 'and'");
+      fail(close,
+           "'or' inside parentheses cannot be written as a flat rule: parentheses may "
+           "only group premises joined by 'and'");
     if (close.text != ")") fail(close, "expected 'and' or ')', got " + describe(close));
   }
 
@@ -159,10 +158,11 @@ class Parser {
     Token set = lexer_.take();
     auto t = parse_term(set.text);
     if (!t)
-      fail(set, "expected a distance set (At ... VeryFar), a direction set (Left180 ... "
-                "Right180) or Visible, got " + describe(set));
-    if (*t == Term::Visible && p.object != Object::Ball)
-      fail(set, "only the Ball can be Visible or not");
+      fail(set,
+           "expected a distance set (At ... VeryFar), a direction set (Left180 ... "
+           "Right180) or Visible, got " +
+               describe(set));
+    if (*t == Term::Visible && p.object != Object::Ball) fail(set, "only the Ball can be Visible or not");
     if (!skills_.allows(*t)) fail(set, "the Visible premise is not in this skill set");
     p.term = *t;
     return p;
@@ -213,10 +213,8 @@ std::string conjunction_text(const std::vector<Premise>& group) {
 
 }  // namespace
 
-ParseError::ParseError(const std::string& source, int line, int column,
-                       const std::string& message)
-    : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                         ": " + message),
+ParseError::ParseError(const std::string& source, int line, int column, const std::string& message)
+    : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message),
       line_(line),
       column_(column) {}
 

@@ -36,9 +36,9 @@ RuleSet parse_rules(std::string_view text, const std::string& source,
                     const SkillSet& skills = SkillSet::full());
 RuleSet load_rules(const std::string& path, const SkillSet& skills = SkillSet::full());
 
-std::string to_text(const Premise& premise);     // "Ball is not Near"
+std::string to_text(const Premise& premise);        // "Ball is not Near"
 std::string to_text(const Consequent& consequent);  // "Turn SlightlyLeft"
-std::string to_text(const Rule& rule);          // one block, thesis layout
-std::string to_text(const RuleSet& rules);      // blocks separated by blank lines
+std::string to_text(const Rule& rule);              // one block, thesis layout
+std::string to_text(const RuleSet& rules);          // blocks separated by blank lines
 
 }  // namespace brain

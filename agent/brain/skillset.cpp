@@ -28,8 +28,7 @@ std::string violation(const Consequent& c, const SkillSet& skills) {
   const Signature sig = signature(c.action, skills.mode);
   const char* mode = skills.mode == Mode::Native ? "native" : "RoboCup-emulation";
   if (sig.direction != c.direction.has_value())
-    return action + (sig.direction ? " needs a direction" : " takes no direction") + " in " +
-           mode + " mode";
+    return action + (sig.direction ? " needs a direction" : " takes no direction") + " in " + mode + " mode";
   if (sig.power != c.power.has_value())
     return action + (sig.power ? " needs a power" : " takes no power") + " in " + mode + " mode";
   return {};
@@ -69,9 +68,12 @@ SkillSet read_skillset(const ConfigNode& root) {
   SkillSet s;
   const ConfigNode mode = root["mode"];
   const std::string m = mode.text();
-  if (m == "emulation") s.mode = Mode::Emulation;
-  else if (m == "native") s.mode = Mode::Native;
-  else mode.fail("expected 'emulation' or 'native', got '" + m + "'");
+  if (m == "emulation")
+    s.mode = Mode::Emulation;
+  else if (m == "native")
+    s.mode = Mode::Native;
+  else
+    mode.fail("expected 'emulation' or 'native', got '" + m + "'");
   const ConfigNode actions = root["actions"];
   for (std::size_t i = 0; i < actions.size(); ++i) {
     const ConfigNode a = actions.at(i);

@@ -38,7 +38,8 @@ SkillSet parse_skillset(std::string_view yaml, const std::string& source);
 // Reads the skill-set keys (mode, actions, visible_premise, toward_directions) of a mapping
 // that may hold other keys too.
 SkillSet read_skillset(const ConfigNode& node);
-inline const std::vector<std::string> kSkillSetKeys{"mode", "actions", "visible_premise", "toward_directions"};
+inline const std::vector<std::string> kSkillSetKeys{"mode", "actions", "visible_premise",
+                                                    "toward_directions"};
 std::string skillset_yaml(const SkillSet& skills, const std::string& indent);
 
 }  // namespace brain

@@ -7,26 +7,33 @@ namespace {
 
 constexpr std::array<std::string_view, kObjectCount> kObjects{"Ball", "Goal"};
 constexpr std::array<std::string_view, kTermCount> kTerms{
-    "At", "VeryNear", "Near", "SlightlyNear", "MediumDistant", "SlightlyFar", "Far", "VeryFar",
-    "Left180", "VeryLeft", "Left", "SlightlyLeft", "Straight", "SlightlyRight", "Right",
-    "VeryRight", "Right180", "Visible"};
+    "At",       "VeryNear",      "Near",    "SlightlyNear", "MediumDistant", "SlightlyFar",
+    "Far",      "VeryFar",       "Left180", "VeryLeft",     "Left",          "SlightlyLeft",
+    "Straight", "SlightlyRight", "Right",   "VeryRight",    "Right180",      "Visible"};
 constexpr std::array<std::string_view, kConsequentDirectionCount> kDirections{
-    "Left180", "VeryLeft", "Left", "SlightlyLeft", "Straight", "SlightlyRight", "Right",
-    "VeryRight", "Right180", "TowardBall", "TowardGoal"};
+    "Left180", "VeryLeft",  "Left",     "SlightlyLeft", "Straight",  "SlightlyRight",
+    "Right",   "VeryRight", "Right180", "TowardBall",   "TowardGoal"};
 constexpr std::array<std::string_view, kPowerCount> kPowers{
     "VeryLow", "Low", "SlightlyLow", "MediumPower", "SlightlyHigh", "High", "VeryHigh"};
 // The RoboCup rule set of thesis 4.7.6.1 speaks of kick and dash strength instead.
 constexpr std::array<std::string_view, kPowerCount> kPowerAliases{
     "VerySoft", "Soft", "SlightlySoft", "Medium", "SlightlyHard", "Hard", "VeryHard"};
-constexpr std::array<std::string_view, kActionCount> kActions{
-    "Turn", "Dash", "Kick", "RunTowardGoal", "RunTowardBall", "GoToBall", "KickTowardGoal",
-    "DribbleTowardGoal", "Dribble", "DoNothing", "Hunt"};
+constexpr std::array<std::string_view, kActionCount> kActions{"Turn",
+                                                              "Dash",
+                                                              "Kick",
+                                                              "RunTowardGoal",
+                                                              "RunTowardBall",
+                                                              "GoToBall",
+                                                              "KickTowardGoal",
+                                                              "DribbleTowardGoal",
+                                                              "Dribble",
+                                                              "DoNothing",
+                                                              "Hunt"};
 
 bool iequal(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
       return false;
   }
   return true;
@@ -61,9 +68,7 @@ std::string_view word(Connector c) { return c == Connector::And ? "and" : "or"; 
 
 std::optional<Object> parse_object(std::string_view s) { return find<Object>(kObjects, s); }
 std::optional<Term> parse_term(std::string_view s) { return find<Term>(kTerms, s); }
-std::optional<Direction> parse_direction(std::string_view s) {
-  return find<Direction>(kDirections, s);
-}
+std::optional<Direction> parse_direction(std::string_view s) { return find<Direction>(kDirections, s); }
 std::optional<Power> parse_power(std::string_view s) {
   if (auto p = find<Power>(kPowers, s)) return p;
   return find<Power>(kPowerAliases, s);

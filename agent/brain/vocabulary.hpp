@@ -13,8 +13,23 @@ inline constexpr int kObjectCount = 2;
 
 // Premise sets: eight distance sets, nine direction sets, and VISIBLE (thesis 6.5.4).
 enum class Term : std::uint8_t {
-  At, VeryNear, Near, SlightlyNear, MediumDistant, SlightlyFar, Far, VeryFar,
-  Left180, VeryLeft, Left, SlightlyLeft, Straight, SlightlyRight, Right, VeryRight, Right180,
+  At,
+  VeryNear,
+  Near,
+  SlightlyNear,
+  MediumDistant,
+  SlightlyFar,
+  Far,
+  VeryFar,
+  Left180,
+  VeryLeft,
+  Left,
+  SlightlyLeft,
+  Straight,
+  SlightlyRight,
+  Right,
+  VeryRight,
+  Right180,
   Visible
 };
 inline constexpr int kDistanceCount = 8;
@@ -22,25 +37,39 @@ inline constexpr int kDirectionCount = 9;
 inline constexpr int kTermCount = kDistanceCount + kDirectionCount + 1;
 
 constexpr bool is_distance(Term t) { return static_cast<int>(t) < kDistanceCount; }
-constexpr bool is_direction(Term t) {
-  return !is_distance(t) && t != Term::Visible;
-}
+constexpr bool is_direction(Term t) { return !is_distance(t) && t != Term::Visible; }
 
 // Consequent directions: the nine direction sets plus TOWARDBALL and TOWARDGOAL (thesis 6.3).
 enum class Direction : std::uint8_t {
-  Left180, VeryLeft, Left, SlightlyLeft, Straight, SlightlyRight, Right, VeryRight, Right180,
-  TowardBall, TowardGoal
+  Left180,
+  VeryLeft,
+  Left,
+  SlightlyLeft,
+  Straight,
+  SlightlyRight,
+  Right,
+  VeryRight,
+  Right180,
+  TowardBall,
+  TowardGoal
 };
 inline constexpr int kConsequentDirectionCount = kDirectionCount + 2;
 
-enum class Power : std::uint8_t {
-  VeryLow, Low, SlightlyLow, MediumPower, SlightlyHigh, High, VeryHigh
-};
+enum class Power : std::uint8_t { VeryLow, Low, SlightlyLow, MediumPower, SlightlyHigh, High, VeryHigh };
 inline constexpr int kPowerCount = 7;
 
 enum class Action : std::uint8_t {
-  Turn, Dash, Kick, RunTowardGoal, RunTowardBall, GoToBall, KickTowardGoal, DribbleTowardGoal,
-  Dribble, DoNothing, Hunt
+  Turn,
+  Dash,
+  Kick,
+  RunTowardGoal,
+  RunTowardBall,
+  GoToBall,
+  KickTowardGoal,
+  DribbleTowardGoal,
+  Dribble,
+  DoNothing,
+  Hunt
 };
 inline constexpr int kActionCount = 11;
 

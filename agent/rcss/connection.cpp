@@ -23,7 +23,8 @@ Connection::Connection(const std::string& host, std::uint16_t port) : socket_(io
 }
 
 void Connection::send(std::string_view command) {
-  if (command.size() >= kMaxCommand) throw std::length_error("command of " + std::to_string(command.size()) + " bytes not sent");
+  if (command.size() >= kMaxCommand)
+    throw std::length_error("command of " + std::to_string(command.size()) + " bytes not sent");
   out_.assign(command);
   out_.push_back('\0');
   boost::system::error_code ec;
@@ -34,7 +35,8 @@ void Connection::send(std::string_view command) {
 std::optional<std::string_view> Connection::receive(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() < 0) return std::nullopt;
     pollfd fd{socket_.native_handle(), POLLIN, 0};
     const int r = ::poll(&fd, 1, static_cast<int>(left.count()));

@@ -20,7 +20,7 @@ struct LineGeometry {
   std::string_view name;  // "l l", "l r", "l t", "l b"
   bool vertical;          // x = coordinate (left/right) or y = coordinate (top/bottom)
   double coordinate;
-  double normal_deg;      // outward normal, server angle convention
+  double normal_deg;  // outward normal, server angle convention
 };
 
 inline constexpr double kPitchHalfLength = 52.5;

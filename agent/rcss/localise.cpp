@@ -19,7 +19,7 @@ struct LandmarkObs {
   double rx, ry;  // the landmark in the head frame
 };
 struct LineObs {
-  double head;        // radians, implied global head direction
+  double head;  // radians, implied global head direction
   bool vertical;
   double coordinate;  // implied x (vertical line) or y
   double var_head, var_coord;
@@ -33,7 +33,7 @@ struct Problem {
   const Prior* prior = nullptr;
 };
 
-double wrap(double a) {  // radians to (-pi, pi]
+double wrap(double a) {                                          // radians to (-pi, pi]
   if (a > -std::numbers::pi && a <= std::numbers::pi) return a;  // what remainder() returns
   a = std::remainder(a, 2 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
@@ -65,8 +65,15 @@ void collect(std::span<const SeenObject> objects, const NoiseModel& noise, Probl
       const Landmark& l = landmarks()[static_cast<std::size_t>(o.landmark)];
       const double sd = noise.distance_sd(o.distance);
       const double b = o.direction * kDeg;
-      p.lm[static_cast<std::size_t>(p.n_lm++)] = {l.x, l.y, o.distance, b, o.has_distance, sd * sd, sb * sb,
-                                                  o.distance * std::cos(b), o.distance * std::sin(b)};
+      p.lm[static_cast<std::size_t>(p.n_lm++)] = {l.x,
+                                                  l.y,
+                                                  o.distance,
+                                                  b,
+                                                  o.has_distance,
+                                                  sd * sd,
+                                                  sb * sb,
+                                                  o.distance * std::cos(b),
+                                                  o.distance * std::sin(b)};
     } else if (o.type == T::Line && o.has_distance && p.n_ln < 4) {
       p.ln[static_cast<std::size_t>(p.n_ln++)] = line_obs(o, noise);
     }
@@ -85,7 +92,11 @@ bool initial_guess(const Problem& p, Eigen::Vector3d& s) {
       const auto& b = p.lm[static_cast<std::size_t>(j)];
       if (!a.has_distance || !b.has_distance) continue;
       const double sep = (a.rx - b.rx) * (a.rx - b.rx) + (a.ry - b.ry) * (a.ry - b.ry);
-      if (sep > best) { best = sep; bi = i; bj = j; }
+      if (sep > best) {
+        best = sep;
+        bi = i;
+        bj = j;
+      }
     }
   double theta = 0;
   if (bi >= 0) {
@@ -128,8 +139,10 @@ Normal build(const Problem& p, const Eigen::Vector3d& s, bool use_prior) {
   for (int i = 0; i < p.n_ln; ++i) {
     const LineObs& l = p.ln[static_cast<std::size_t>(i)];
     n.add({0, 0, 1}, wrap(l.head - s.z()), l.var_head);
-    if (l.vertical) n.add({1, 0, 0}, l.coordinate - s.x(), l.var_coord);
-    else n.add({0, 1, 0}, l.coordinate - s.y(), l.var_coord);
+    if (l.vertical)
+      n.add({1, 0, 0}, l.coordinate - s.x(), l.var_coord);
+    else
+      n.add({0, 1, 0}, l.coordinate - s.y(), l.var_coord);
   }
   if (use_prior && p.prior) {
     const Prior& q = *p.prior;

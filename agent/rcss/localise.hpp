@@ -13,10 +13,10 @@ enum class SeeNoise : std::uint8_t { Quantised, Gaussian };
 
 struct NoiseModel {
   SeeNoise kind = SeeNoise::Quantised;
-  double land_qstep = 0.01;           // server quantize_step_l
-  double land_dist_rate = 0.00125;    // player_type land_dist_noise_rate (gaussian_see)
-  double land_focus_rate = 0.00125;   // land_focus_dist_noise_rate
-  double direction_sd_deg = 0.2887;   // integer rounding: uniform +-0.5 degrees
+  double land_qstep = 0.01;          // server quantize_step_l
+  double land_dist_rate = 0.00125;   // player_type land_dist_noise_rate (gaussian_see)
+  double land_focus_rate = 0.00125;  // land_focus_dist_noise_rate
+  double direction_sd_deg = 0.2887;  // integer rounding: uniform +-0.5 degrees
   double distance_sd(double d) const;
 };
 

@@ -9,23 +9,37 @@ namespace {
 // Positional (v7) parameter names, in the order the server sends them (ServerParam,
 // PlayerParam and PlayerType registration order in rcssserver); later values stay unnamed.
 constexpr std::array<std::string_view, 36> kServerParamV7{
-    "goal_width", "inertia_moment", "player_size", "player_decay", "player_rand", "player_weight",
-    "player_speed_max", "player_accel_max", "stamina_max", "stamina_inc_max", "recover_init",
-    "recover_dec_thr", "recover_min", "recover_dec", "effort_init", "effort_dec_thr", "effort_min",
-    "effort_dec", "effort_inc_thr", "effort_inc", "kick_rand", "team_actuator_noise",
-    "prand_factor_l", "prand_factor_r", "kick_rand_factor_l", "kick_rand_factor_r", "ball_size",
-    "ball_decay", "ball_rand", "ball_weight", "ball_speed_max", "ball_accel_max",
-    "dash_power_rate", "kick_power_rate", "kickable_margin", "control_radius"};
-constexpr std::array<std::string_view, 19> kPlayerParamV7{
-    "player_types", "subs_max", "pt_max", "player_speed_max_delta_min",
-    "player_speed_max_delta_max", "stamina_inc_max_delta_factor", "player_decay_delta_min",
-    "player_decay_delta_max", "inertia_moment_delta_factor", "dash_power_rate_delta_min",
-    "dash_power_rate_delta_max", "player_size_delta_factor", "kickable_margin_delta_min",
-    "kickable_margin_delta_max", "kick_rand_delta_factor", "extra_stamina_delta_min",
-    "extra_stamina_delta_max", "effort_max_delta_factor", "effort_min_delta_factor"};
+    "goal_width",         "inertia_moment",      "player_size",      "player_decay",    "player_rand",
+    "player_weight",      "player_speed_max",    "player_accel_max", "stamina_max",     "stamina_inc_max",
+    "recover_init",       "recover_dec_thr",     "recover_min",      "recover_dec",     "effort_init",
+    "effort_dec_thr",     "effort_min",          "effort_dec",       "effort_inc_thr",  "effort_inc",
+    "kick_rand",          "team_actuator_noise", "prand_factor_l",   "prand_factor_r",  "kick_rand_factor_l",
+    "kick_rand_factor_r", "ball_size",           "ball_decay",       "ball_rand",       "ball_weight",
+    "ball_speed_max",     "ball_accel_max",      "dash_power_rate",  "kick_power_rate", "kickable_margin",
+    "control_radius"};
+constexpr std::array<std::string_view, 19> kPlayerParamV7{"player_types",
+                                                          "subs_max",
+                                                          "pt_max",
+                                                          "player_speed_max_delta_min",
+                                                          "player_speed_max_delta_max",
+                                                          "stamina_inc_max_delta_factor",
+                                                          "player_decay_delta_min",
+                                                          "player_decay_delta_max",
+                                                          "inertia_moment_delta_factor",
+                                                          "dash_power_rate_delta_min",
+                                                          "dash_power_rate_delta_max",
+                                                          "player_size_delta_factor",
+                                                          "kickable_margin_delta_min",
+                                                          "kickable_margin_delta_max",
+                                                          "kick_rand_delta_factor",
+                                                          "extra_stamina_delta_min",
+                                                          "extra_stamina_delta_max",
+                                                          "effort_max_delta_factor",
+                                                          "effort_min_delta_factor"};
 constexpr std::array<std::string_view, 11> kPlayerTypeV7{
-    "player_speed_max", "stamina_inc_max", "player_decay", "inertia_moment", "dash_power_rate",
-    "player_size", "kickable_margin", "kick_rand", "extra_stamina", "effort_max", "effort_min"};
+    "player_speed_max", "stamina_inc_max", "player_decay",    "inertia_moment",
+    "dash_power_rate",  "player_size",     "kickable_margin", "kick_rand",
+    "extra_stamina",    "effort_max",      "effort_min"};
 
 bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
@@ -42,16 +56,29 @@ struct ModeWord {
   PlayMode mode;
 };
 constexpr std::array<ModeWord, 24> kModes{{
-    {"before_kick_off", PlayMode::BeforeKickOff}, {"play_on", PlayMode::PlayOn},
-    {"time_over", PlayMode::TimeOver}, {"kick_off", PlayMode::KickOff},
-    {"kick_in", PlayMode::KickIn}, {"free_kick", PlayMode::FreeKick},
-    {"indirect_free_kick", PlayMode::FreeKick}, {"corner_kick", PlayMode::CornerKick},
-    {"goal_kick", PlayMode::GoalKick}, {"goal", PlayMode::Goal}, {"drop_ball", PlayMode::DropBall},
-    {"offside", PlayMode::Offside}, {"half_time", PlayMode::HalfTime}, {"time_up", PlayMode::TimeUp},
-    {"time_up_without_a_team", PlayMode::TimeUp}, {"time_extended", PlayMode::TimeExtended},
-    {"foul_charge", PlayMode::Foul}, {"foul_push", PlayMode::Foul}, {"back_pass", PlayMode::Foul},
-    {"free_kick_fault", PlayMode::Foul}, {"catch_fault", PlayMode::Foul},
-    {"illegal_defense", PlayMode::Foul}, {"goalie_catch_ball", PlayMode::GoalieCatch},
+    {"before_kick_off", PlayMode::BeforeKickOff},
+    {"play_on", PlayMode::PlayOn},
+    {"time_over", PlayMode::TimeOver},
+    {"kick_off", PlayMode::KickOff},
+    {"kick_in", PlayMode::KickIn},
+    {"free_kick", PlayMode::FreeKick},
+    {"indirect_free_kick", PlayMode::FreeKick},
+    {"corner_kick", PlayMode::CornerKick},
+    {"goal_kick", PlayMode::GoalKick},
+    {"goal", PlayMode::Goal},
+    {"drop_ball", PlayMode::DropBall},
+    {"offside", PlayMode::Offside},
+    {"half_time", PlayMode::HalfTime},
+    {"time_up", PlayMode::TimeUp},
+    {"time_up_without_a_team", PlayMode::TimeUp},
+    {"time_extended", PlayMode::TimeExtended},
+    {"foul_charge", PlayMode::Foul},
+    {"foul_push", PlayMode::Foul},
+    {"back_pass", PlayMode::Foul},
+    {"free_kick_fault", PlayMode::Foul},
+    {"catch_fault", PlayMode::Foul},
+    {"illegal_defense", PlayMode::Foul},
+    {"goalie_catch_ball", PlayMode::GoalieCatch},
     {"penalty", PlayMode::Penalty},
 }};
 
@@ -99,9 +126,9 @@ double Message::param(std::string_view name, double fallback) const {
 
 std::string_view kind_name(Message::Kind kind) {
   static constexpr std::array<std::string_view, 17> names{
-      "malformed", "unknown", "init", "reconnect", "server_param", "player_param", "player_type",
-      "sense_body", "see", "see_global", "hear", "think", "ok", "error", "warning",
-      "change_player_type", "score"};
+      "malformed",   "unknown",    "init",    "reconnect",          "server_param", "player_param",
+      "player_type", "sense_body", "see",     "see_global",         "hear",         "think",
+      "ok",          "error",      "warning", "change_player_type", "score"};
   return names[static_cast<std::size_t>(kind)];
 }
 
@@ -135,16 +162,26 @@ const Message& Decoder::decode(std::string_view datagram) {
   msg_.head = h;
   using K = Message::Kind;
   bool ok = true;
-  if (h == "init" || h == "reconnect") ok = decode_init(m);
-  else if (h == "server_param" || h == "player_param" || h == "player_type") ok = decode_params(m);
-  else if (h == "sense_body") ok = decode_sense_body(m);
-  else if (h == "see") ok = decode_see(m, false);
-  else if (h == "see_global") ok = decode_see(m, true);
-  else if (h == "hear") ok = decode_hear(m);
-  else if (h == "think") msg_.kind = K::Think;
-  else if (h == "ok" || h == "error" || h == "warning") ok = decode_words(m);
-  else if (h == "change_player_type" || h == "score") ok = decode_words(m);
-  else msg_.kind = K::Unknown;
+  if (h == "init" || h == "reconnect")
+    ok = decode_init(m);
+  else if (h == "server_param" || h == "player_param" || h == "player_type")
+    ok = decode_params(m);
+  else if (h == "sense_body")
+    ok = decode_sense_body(m);
+  else if (h == "see")
+    ok = decode_see(m, false);
+  else if (h == "see_global")
+    ok = decode_see(m, true);
+  else if (h == "hear")
+    ok = decode_hear(m);
+  else if (h == "think")
+    msg_.kind = K::Think;
+  else if (h == "ok" || h == "error" || h == "warning")
+    ok = decode_words(m);
+  else if (h == "change_player_type" || h == "score")
+    ok = decode_words(m);
+  else
+    msg_.kind = K::Unknown;
   if (!ok) {
     msg_.kind = K::Malformed;
     if (msg_.reason.empty()) msg_.reason = "unexpected arguments";
@@ -177,11 +214,11 @@ bool Decoder::decode_init(Node m) {
 
 bool Decoder::decode_params(Node m) {
   const std::string_view h = m.first().text();
-  msg_.kind = h == "server_param" ? Message::Kind::ServerParam
+  msg_.kind = h == "server_param"   ? Message::Kind::ServerParam
               : h == "player_param" ? Message::Kind::PlayerParam
                                     : Message::Kind::PlayerType;
   std::span<const std::string_view> names =
-      h == "server_param" ? std::span<const std::string_view>(kServerParamV7)
+      h == "server_param"   ? std::span<const std::string_view>(kServerParamV7)
       : h == "player_param" ? std::span<const std::string_view>(kPlayerParamV7)
                             : std::span<const std::string_view>(kPlayerTypeV7);
   bool positional_id = h == "player_type";
@@ -241,15 +278,24 @@ bool Decoder::decode_sense_body(Node m) {
       b.speed_direction = num(v2, 0);
     } else if (name == "head_angle") {
       b.head_angle = num(v1, 0);
-    } else if (name == "kick") b.kick = count(v1);
-    else if (name == "dash") b.dash = count(v1);
-    else if (name == "turn") b.turn = count(v1);
-    else if (name == "say") b.say = count(v1);
-    else if (name == "turn_neck") b.turn_neck = count(v1);
-    else if (name == "catch") b.catch_count = count(v1);
-    else if (name == "move") b.move = count(v1);
-    else if (name == "change_view") b.change_view = count(v1);
-    else if (name == "collision") b.collision = v1.text();
+    } else if (name == "kick")
+      b.kick = count(v1);
+    else if (name == "dash")
+      b.dash = count(v1);
+    else if (name == "turn")
+      b.turn = count(v1);
+    else if (name == "say")
+      b.say = count(v1);
+    else if (name == "turn_neck")
+      b.turn_neck = count(v1);
+    else if (name == "catch")
+      b.catch_count = count(v1);
+    else if (name == "move")
+      b.move = count(v1);
+    else if (name == "change_view")
+      b.change_view = count(v1);
+    else if (name == "collision")
+      b.collision = v1.text();
   }
   return true;
 }
@@ -269,11 +315,16 @@ bool Decoder::decode_object(Node o, bool global, SeenObject& out) const {
     } else {
       out.type = T::Other;
     }
-  } else if (w == "b" || w == "ball") out.type = T::Ball;
-  else if (w == "B" || w == "Ball") out.type = T::CloseBall;
-  else if (w == "F" || w == "Flag") out.type = T::CloseFlag;
-  else if (w == "G" || w == "Goal") out.type = T::CloseGoal;
-  else if (w == "P" || w == "Player") out.type = T::ClosePlayer;
+  } else if (w == "b" || w == "ball")
+    out.type = T::Ball;
+  else if (w == "B" || w == "Ball")
+    out.type = T::CloseBall;
+  else if (w == "F" || w == "Flag")
+    out.type = T::CloseFlag;
+  else if (w == "G" || w == "Goal")
+    out.type = T::CloseGoal;
+  else if (w == "P" || w == "Player")
+    out.type = T::ClosePlayer;
   else if (w == "p" || w == "player") {
     out.type = T::Player;
     const Node team = name.child(1);
@@ -301,8 +352,15 @@ bool Decoder::decode_object(Node o, bool global, SeenObject& out) const {
     if (n < 2) return false;
     out.x = v[0];
     out.y = v[1];
-    if (n >= 4) { out.vx = v[2]; out.vy = v[3]; }
-    if (n >= 6) { out.has_body = true; out.body_direction = v[4]; out.head_direction = v[5]; }
+    if (n >= 4) {
+      out.vx = v[2];
+      out.vy = v[3];
+    }
+    if (n >= 6) {
+      out.has_body = true;
+      out.body_direction = v[4];
+      out.head_direction = v[5];
+    }
     return true;
   }
   if (n == 1) {  // direction only
@@ -312,8 +370,16 @@ bool Decoder::decode_object(Node o, bool global, SeenObject& out) const {
   out.has_distance = true;
   out.distance = v[0];
   out.direction = v[1];
-  if (n >= 4) { out.has_change = true; out.dist_change = v[2]; out.dir_change = v[3]; }
-  if (n >= 6) { out.has_body = true; out.body_direction = v[4]; out.head_direction = v[5]; }
+  if (n >= 4) {
+    out.has_change = true;
+    out.dist_change = v[2];
+    out.dir_change = v[3];
+  }
+  if (n >= 6) {
+    out.has_body = true;
+    out.body_direction = v[4];
+    out.head_direction = v[5];
+  }
   return true;
 }
 
@@ -392,8 +458,11 @@ bool Decoder::decode_hear(Node m) {
 bool Decoder::decode_words(Node m) {
   const std::string_view h = m.first().text();
   using K = Message::Kind;
-  msg_.kind = h == "ok" ? K::Ok : h == "error" ? K::Error : h == "warning" ? K::Warning
-            : h == "score" ? K::Score : K::ChangePlayerType;
+  msg_.kind = h == "ok"        ? K::Ok
+              : h == "error"   ? K::Error
+              : h == "warning" ? K::Warning
+              : h == "score"   ? K::Score
+                               : K::ChangePlayerType;
   const Node a = m.child(1);
   if (msg_.kind == K::Score) {
     const auto t = a.integer(), l = a.next().integer(), r = a.next().next().integer();

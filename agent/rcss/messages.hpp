@@ -18,16 +18,33 @@ enum class Side : std::int8_t { None = 0, Left = 1, Right = -1 };
 
 // Play modes the agent acts on; the referee's exact words are kept in RefereeCall::text.
 enum class PlayMode : std::uint8_t {
-  Unknown, BeforeKickOff, PlayOn, TimeOver, KickOff, KickIn, FreeKick, CornerKick, GoalKick,
-  Goal, DropBall, Offside, HalfTime, TimeUp, TimeExtended, Foul, GoalieCatch, Penalty, Other
+  Unknown,
+  BeforeKickOff,
+  PlayOn,
+  TimeOver,
+  KickOff,
+  KickIn,
+  FreeKick,
+  CornerKick,
+  GoalKick,
+  Goal,
+  DropBall,
+  Offside,
+  HalfTime,
+  TimeUp,
+  TimeExtended,
+  Foul,
+  GoalieCatch,
+  Penalty,
+  Other
 };
 
 struct RefereeCall {
-  std::string_view text;       // e.g. "goal_l_1"
+  std::string_view text;  // e.g. "goal_l_1"
   PlayMode mode = PlayMode::Unknown;
-  Side side = Side::None;      // the team the call is for (the scorer for Goal)
-  int number = 0;              // goal_l_N: the score N; yellow_card_l_N: the player
-  bool changes_mode = true;    // false for yellow/red cards and other notes
+  Side side = Side::None;    // the team the call is for (the scorer for Goal)
+  int number = 0;            // goal_l_N: the score N; yellow_card_l_N: the player
+  bool changes_mode = true;  // false for yellow/red cards and other notes
 };
 RefereeCall parse_referee(std::string_view text);
 
@@ -44,26 +61,36 @@ struct SenseBody {
   double stamina = 0, effort = 0, capacity = -1;
   double speed = 0, speed_direction = 0;  // speed direction relative to the head (v6+)
   bool has_speed_direction = false;
-  double head_angle = 0;                  // neck angle relative to the body
-  int kick = 0, dash = 0, turn = 0, say = 0, turn_neck = 0, catch_count = 0, move = 0,
-      change_view = 0;
+  double head_angle = 0;  // neck angle relative to the body
+  int kick = 0, dash = 0, turn = 0, say = 0, turn_neck = 0, catch_count = 0, move = 0, change_view = 0;
   std::string_view collision;
 };
 
 struct SeenObject {
-  enum class Type : std::uint8_t { Flag, Goal, Line, Ball, Player, CloseFlag, CloseGoal, CloseBall, ClosePlayer, Other };
+  enum class Type : std::uint8_t {
+    Flag,
+    Goal,
+    Line,
+    Ball,
+    Player,
+    CloseFlag,
+    CloseGoal,
+    CloseBall,
+    ClosePlayer,
+    Other
+  };
   Type type = Type::Other;
-  int landmark = -1;            // index into landmarks() for Flag and Goal
-  Line line = Line::Left;       // for Line
+  int landmark = -1;       // index into landmarks() for Flag and Goal
+  Line line = Line::Left;  // for Line
   bool has_distance = false;
   double distance = 0;
-  double direction = 0;         // degrees relative to the head (see); global x for see_global
+  double direction = 0;  // degrees relative to the head (see); global x for see_global
   bool has_change = false;
   double dist_change = 0, dir_change = 0;
   bool has_body = false;
   double body_direction = 0, head_direction = 0;
-  std::string_view team;        // players; may be empty when too far
-  int unum = 0;                 // 0 when unknown
+  std::string_view team;  // players; may be empty when too far
+  int unum = 0;           // 0 when unknown
   bool goalie = false;
   // see_global only: absolute position, velocity and angles
   double x = 0, y = 0, vx = 0, vy = 0;
@@ -73,21 +100,36 @@ struct Hear {
   enum class Sender : std::uint8_t { Referee, Self, Coach, Player, Ally, Opponent, Other };
   int time = 0;
   Sender sender = Sender::Other;
-  double direction = 0;         // Player/Ally/Opponent: where the voice came from
-  int unum = 0;                 // Ally, or the trainer's (p "Team" N)
-  std::string_view team;        // the trainer's (p "Team" N)
-  std::string_view text;        // said message or referee call
-  RefereeCall referee;          // when sender == Referee
+  double direction = 0;   // Player/Ally/Opponent: where the voice came from
+  int unum = 0;           // Ally, or the trainer's (p "Team" N)
+  std::string_view team;  // the trainer's (p "Team" N)
+  std::string_view text;  // said message or referee call
+  RefereeCall referee;    // when sender == Referee
 };
 
 struct Message {
   enum class Kind : std::uint8_t {
-    Malformed, Unknown, Init, Reconnect, ServerParam, PlayerParam, PlayerType, SenseBody, See,
-    SeeGlobal, Hear, Think, Ok, Error, Warning, ChangePlayerType, Score
+    Malformed,
+    Unknown,
+    Init,
+    Reconnect,
+    ServerParam,
+    PlayerParam,
+    PlayerType,
+    SenseBody,
+    See,
+    SeeGlobal,
+    Hear,
+    Think,
+    Ok,
+    Error,
+    Warning,
+    ChangePlayerType,
+    Score
   };
   Kind kind = Kind::Unknown;
-  std::string_view head;        // the first word: "see", "sense_body", ...
-  std::string_view reason;      // why Malformed
+  std::string_view head;    // the first word: "see", "sense_body", ...
+  std::string_view reason;  // why Malformed
   // Init: (init SIDE UNUM MODE) for players, (init ok) for trainers; Reconnect: (reconnect SIDE MODE)
   Side side = Side::None;
   int unum = 0;

@@ -35,8 +35,8 @@ std::vector<std::string> parse_options(std::string_view text, const std::string&
     const auto eq = option.find('=');
     if (eq == std::string::npos || eq == 0 || option.find("::") == std::string::npos ||
         option.find_first_of(" \t") != std::string::npos)
-      throw std::runtime_error(source + ":" + std::to_string(n) + ": expected one option as server::name=value, got '" +
-                               option + "'");
+      throw std::runtime_error(source + ":" + std::to_string(n) +
+                               ": expected one option as server::name=value, got '" + option + "'");
     out.push_back(std::move(option));
   }
   return out;
@@ -47,8 +47,9 @@ std::string server_binary(const std::string& configured) {
   if (b.empty())
     if (const char* env = std::getenv("RCSSSERVER")) b = env;
   if (b.empty())
-    throw std::runtime_error("no rcssserver binary: set RCSSSERVER or robocup.server in the experiment "
-                             "(install rcssserver 17 or newer from github.com/rcsoccersim/rcssserver)");
+    throw std::runtime_error(
+        "no rcssserver binary: set RCSSSERVER or robocup.server in the experiment "
+        "(install rcssserver 17 or newer from github.com/rcsoccersim/rcssserver)");
   if (::access(b.c_str(), X_OK) != 0 || fs::is_directory(b))
     throw std::runtime_error("rcssserver binary '" + b + "' is not an executable file");
   return b;
@@ -68,7 +69,8 @@ std::string server_version(const std::string& binary) {
   const fs::path tmpl = scratch_dir();
   std::string version = "unknown";
   {
-    ChildProcess child({binary, "--version"}, environment_with("RCSS_CONF_DIR", tmpl.string()), tmpl, "version.txt");
+    ChildProcess child({binary, "--version"}, environment_with("RCSS_CONF_DIR", tmpl.string()), tmpl,
+                       "version.txt");
     child.wait(3000ms);
     std::istringstream in(child.log());
     for (std::string line; std::getline(in, line);)

@@ -1,6 +1,6 @@
-// rcssserver processes of our own (the trainer's pitches, the live tests): each on free loopback ports, with its
-// configuration directory (RCSS_CONF_DIR) and working directory in a fresh scratch folder,
-// stopped by its PID when the owner goes away.
+// rcssserver processes of our own (the trainer's pitches, the live tests): each on free loopback ports, with
+// its configuration directory (RCSS_CONF_DIR) and working directory in a fresh scratch folder, stopped by its
+// PID when the owner goes away.
 #pragma once
 
 #include <sys/types.h>

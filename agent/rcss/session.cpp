@@ -24,7 +24,9 @@ class Session::Body : public skills::Body {
     p = std::clamp(p, -100.0, 100.0);
     set(directional_ && d != 0 ? dash_command(p, d) : dash_command(p));
   }
-  void kick(double d, double p) override { set(kick_command(std::clamp(p, 0.0, 100.0), directional_ ? d : 0.0)); }
+  void kick(double d, double p) override {
+    set(kick_command(std::clamp(p, 0.0, 100.0), directional_ ? d : 0.0));
+  }
   const std::optional<std::string>& command() const { return command_; }
   double moment() const { return moment_; }
 
@@ -38,7 +40,9 @@ class Session::Body : public skills::Body {
 };
 
 Session::Session(const brain::Engine& engine, SessionConfig config)
-    : config_(std::move(config)), player_(engine, config_.default_action, config_.seed), world_(config_.world) {}
+    : config_(std::move(config)),
+      player_(engine, config_.default_action, config_.seed),
+      world_(config_.world) {}
 
 void Session::play(const brain::Engine& engine, std::uint64_t seed) {
   player_ = skills::Player(engine, config_.default_action, seed);
@@ -155,11 +159,12 @@ void Session::decide(std::vector<std::string>& out) {
   if (spdlog::should_log(spdlog::level::debug)) {
     const brain::Percept& p = senses.percept;
     const Estimate& e = world_.pose();
-    spdlog::debug("cycle {}: pose ({:.2f},{:.2f},{:.1f}) ball {} {:.1f}/{:.0f} goal {} {:.1f}/{:.0f} {} -> {}",
-                  world_.time(), e.x, e.y, e.body, p.ball_visible ? "seen" : "unseen", p.ball_distance,
-                  p.ball_direction, p.goal_visible ? "known" : "unknown", p.goal_distance, p.goal_direction,
-                  player_.last().decision.fired ? brain::word(player_.last().decision.output.action) : "default",
-                  body.command().value_or("nothing"));
+    spdlog::debug(
+        "cycle {}: pose ({:.2f},{:.2f},{:.1f}) ball {} {:.1f}/{:.0f} goal {} {:.1f}/{:.0f} {} -> {}",
+        world_.time(), e.x, e.y, e.body, p.ball_visible ? "seen" : "unseen", p.ball_distance,
+        p.ball_direction, p.goal_visible ? "known" : "unknown", p.goal_distance, p.goal_direction,
+        player_.last().decision.fired ? brain::word(player_.last().decision.output.action) : "default",
+        body.command().value_or("nothing"));
   }
 }
 

@@ -21,12 +21,12 @@ struct SessionConfig {
   std::string team = "FuzzySoccer";
   int version = 19;
   bool goalie = false;
-  int reconnect_unum = 0;          // > 0: (reconnect TEAM UNUM) instead of init
+  int reconnect_unum = 0;             // > 0: (reconnect TEAM UNUM) instead of init
   double start_x = -10, start_y = 0;  // place before kick-off, own-half coordinates
   // Dash and kick in the skill's direction. Off by default: as in the thesis the player turns
   // and then dashes or kicks straight ahead.
   bool directional = false;
-  bool gaussian_see = false;       // ask a v19 server for gaussian see noise
+  bool gaussian_see = false;  // ask a v19 server for gaussian see noise
   skills::DefaultAction default_action = skills::DefaultAction::Hunt3;  // thesis: Random Turn
   std::uint64_t seed = 1;
   WorldConfig world;
@@ -70,7 +70,7 @@ class Session {
   WorldModel world_;
   bool connected_ = false, finished_ = false;
   std::optional<std::string> refused_;
-  int synch_ = -1;              // -1 unknown, 0 no, 1 yes
+  int synch_ = -1;  // -1 unknown, 0 no, 1 yes
   bool think_since_body_ = false;
   bool decided_this_step_ = false;
   std::string mode_text_;

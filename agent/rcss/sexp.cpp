@@ -1,7 +1,7 @@
 #include "rcss/sexp.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <charconv>
 
 namespace rcss {
@@ -21,7 +21,7 @@ bool is_delimiter(char c) { return kClass[static_cast<unsigned char>(c)] & kDeli
 // Plain decimals ("-0.352", "62.8") as integer / 10^k: both exact, so the quotient is the
 // correctly rounded value, as from_chars gives, at a fraction of its cost. Others: nullopt.
 std::optional<double> plain_decimal(std::string_view t) {
-  static constexpr std::array<double, 16> kPow10{1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7,
+  static constexpr std::array<double, 16> kPow10{1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                                  1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   std::size_t i = 0;
   const bool negative = !t.empty() && t[0] == '-';
@@ -30,7 +30,10 @@ std::optional<double> plain_decimal(std::string_view t) {
   int digits = 0, decimals = -1;
   for (; i < t.size(); ++i) {
     const char c = t[i];
-    if (c == '.' && decimals < 0) { decimals = 0; continue; }
+    if (c == '.' && decimals < 0) {
+      decimals = 0;
+      continue;
+    }
     if (c < '0' || c > '9' || digits == 15) return std::nullopt;
     mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
     ++digits;
@@ -74,8 +77,10 @@ inline std::uint32_t Sexp::add(Node::Kind kind, std::string_view text, std::uint
   const auto i = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back({kind, 0, 0, 0, text});
   Entry& p = nodes_[parent];
-  if (p.last) nodes_[p.last].next = i;
-  else p.first = i;
+  if (p.last)
+    nodes_[p.last].next = i;
+  else
+    p.first = i;
   p.last = i;
   return i;
 }

@@ -26,11 +26,11 @@ class Node {
   bool is_list() const { return valid() && kind() == Kind::List; }
   bool is_atom() const { return valid() && kind() == Kind::Atom; }
   bool is_atom(std::string_view word) const { return is_atom() && text() == word; }
-  std::string_view text() const;  // atom or string contents (without quotes); empty for lists
-  Node first() const;             // first child of a list, or invalid
-  Node next() const;              // next sibling, or invalid
-  Node child(int i) const;        // i-th child, or invalid
-  int size() const;               // number of children
+  std::string_view text() const;         // atom or string contents (without quotes); empty for lists
+  Node first() const;                    // first child of a list, or invalid
+  Node next() const;                     // next sibling, or invalid
+  Node child(int i) const;               // i-th child, or invalid
+  int size() const;                      // number of children
   std::optional<double> number() const;  // an atom that is entirely a number
   std::optional<int> integer() const;    // an atom that is entirely an integer
 
@@ -59,7 +59,10 @@ class Sexp {
     std::string_view text;
   };
   std::uint32_t add(Node::Kind kind, std::string_view text, std::uint32_t parent);
-  bool fail(std::string_view why) { error_ = why; return false; }
+  bool fail(std::string_view why) {
+    error_ = why;
+    return false;
+  }
 
   std::vector<Entry> nodes_;
   std::string_view error_;
@@ -67,7 +70,9 @@ class Sexp {
 
 // The node accessors are inline: decoders call them for every atom of every message.
 inline Node::Kind Node::kind() const { return sexp_->nodes_[index_].kind; }
-inline std::string_view Node::text() const { return valid() ? sexp_->nodes_[index_].text : std::string_view{}; }
+inline std::string_view Node::text() const {
+  return valid() ? sexp_->nodes_[index_].text : std::string_view{};
+}
 
 inline Node Node::first() const {
   if (!valid()) return {};

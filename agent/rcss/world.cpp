@@ -25,8 +25,7 @@ void WorldModel::apply(const Message& m) {
       break;
     case K::ServerParam:
     case K::PlayerType: on_params(m); break;
-    case K::ChangePlayerType:
-      break;  // heterogeneous types are the coach's business; the agent keeps type 0
+    case K::ChangePlayerType: break;  // heterogeneous types are the coach's business; the agent keeps type 0
     case K::SenseBody: on_sense_body(m.body); break;
     case K::See: on_see(m); break;
     case K::Hear:

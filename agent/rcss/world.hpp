@@ -13,7 +13,7 @@
 namespace rcss {
 
 struct WorldConfig {
-  int ball_memory = 3;  // cycles a ball out of sight is still believed where predicted
+  int ball_memory = 3;      // cycles a ball out of sight is still believed where predicted
   double max_goal_sd = 10;  // metres: a vaguer position estimate makes the goal "unseen"
 };
 
@@ -22,20 +22,20 @@ struct PlayerPhysics {
 };
 
 struct Estimate {
-  bool valid = false;      // localised at least once since the last teleport
+  bool valid = false;  // localised at least once since the last teleport
   double x = 0, y = 0;
-  double body = 0;         // global body direction, degrees
-  double neck = 0;         // head relative to body (sense_body head_angle)
+  double body = 0;  // global body direction, degrees
+  double neck = 0;  // head relative to body (sense_body head_angle)
   double sd_position = 1e3, sd_head = 180;
-  int last_fix = -1;       // step of the last see-based fix
+  int last_fix = -1;  // step of the last see-based fix
   double head() const { return normalize_deg(body + neck); }
 };
 
 struct BallMemory {
   bool known = false;
-  int seen_step = -1;          // step of the last sighting
-  double distance = 0, direction = 0;  // as seen then, direction relative to the head
-  double x = 0, y = 0, vx = 0, vy = 0; // global, when the pose was known
+  int seen_step = -1;                   // step of the last sighting
+  double distance = 0, direction = 0;   // as seen then, direction relative to the head
+  double x = 0, y = 0, vx = 0, vy = 0;  // global, when the pose was known
   bool global = false;
 };
 

@@ -18,8 +18,8 @@ class Body {
   // Whether dash and kick go in the direction given. When not (rcssserver's old dash, or
   // SimpleSoccer's RoboCup-emulation mode), a skill that must go some way turns first.
   virtual bool directional() const = 0;
-  virtual void turn(double direction) = 0;               // degrees, + = right
-  virtual void dash(double direction, double power) = 0; // power in percent
+  virtual void turn(double direction) = 0;                // degrees, + = right
+  virtual void dash(double direction, double power) = 0;  // power in percent
   virtual void kick(double direction, double power) = 0;
 };
 

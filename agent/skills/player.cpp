@@ -93,13 +93,17 @@ void Player::perform(const brain::ActionOutput& out, const Senses& s, Body& body
   switch (out.action) {
     case Action::Turn: push({Kind::Turn, out.direction, 0}); break;
     case Action::Dash:
-      if (out.has_direction) aim(Kind::Dash, out.direction, power, body);
-      else push({Kind::Dash, 0, power});
+      if (out.has_direction)
+        aim(Kind::Dash, out.direction, power, body);
+      else
+        push({Kind::Dash, 0, power});
       break;
     case Action::Kick:
       if (!s.ball_kickable) break;
-      if (out.has_direction) aim(Kind::Kick, out.direction, power, body);
-      else push({Kind::Kick, 0, power});
+      if (out.has_direction)
+        aim(Kind::Kick, out.direction, power, body);
+      else
+        push({Kind::Kick, 0, power});
       break;
     case Action::RunTowardGoal:
       if (p.goal_visible) aim(Kind::Dash, p.goal_direction, power, body);
@@ -145,8 +149,10 @@ void Player::hunt(DefaultAction which, const Senses& s, Body& body) {
   switch (which) {
     case DefaultAction::None: break;
     case DefaultAction::Hunt1:  // Goto Ball
-      if (!p.ball_visible) run_random(body);
-      else if (!s.ball_kickable) aim(Primitive::Kind::Dash, p.ball_direction, kHuntPower, body);
+      if (!p.ball_visible)
+        run_random(body);
+      else if (!s.ball_kickable)
+        aim(Primitive::Kind::Dash, p.ball_direction, kHuntPower, body);
       break;
     case DefaultAction::Hunt2:  // Locate Ball
       if (!p.ball_visible) run_random(body);

@@ -34,7 +34,8 @@ struct Act {
   enum class Source : std::uint8_t { Rule, Queued, GoToBall, Default, Idle } source = Source::Idle;
   brain::Decision decision;  // meaningful when source == Rule
 };
-inline constexpr brain::WordTable<Act::Source, 5> kSourceWords{{"rule", "queued", "goto_ball", "default", "idle"}};
+inline constexpr brain::WordTable<Act::Source, 5> kSourceWords{
+    {"rule", "queued", "goto_ball", "default", "idle"}};
 
 class Player {
  public:
@@ -66,7 +67,7 @@ class Player {
   std::array<Primitive, 4> queue_{};
   int size_ = 0, next_ = 0;
   bool going_to_ball_ = false;
-  int hunting_ = 0;             // cycles left of a random hunt run
+  int hunting_ = 0;  // cycles left of a random hunt run
   Primitive hunt_run_{};
   double go_power_ = 0;
   Act last_;

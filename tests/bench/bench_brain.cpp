@@ -6,13 +6,13 @@
 // evaluates the exported engine on an FLD file) and side by side with our engine.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "brain/fll.hpp"
 #include "brain/rule_text.hpp"
@@ -48,7 +48,8 @@ std::vector<RuleSet> rule_sets(Mode mode) {
   std::vector<RuleSet> out;
   while (out.size() < kRuleSets) {
     ga::Chromosome c;
-    do c = ga::random_chromosome(rng, alphabet, 64); while (c.size() != 64);
+    do c = ga::random_chromosome(rng, alphabet, 64);
+    while (c.size() != 64);
     RuleSet rs = ga::decode(c);
     if (!rs.rules.empty()) out.push_back(std::move(rs));
   }
@@ -91,9 +92,9 @@ void BM_Decide64GeneFuzzyliteCompatible(benchmark::State& state) {
   run(state, es);
 }
 void BM_DecideThesisSimpleSoccerRuleSet(benchmark::State& state) {
-  static const std::vector<Engine> es{Engine(
-      load_rules(test_support::source_path("rulesets/thesis-simplesoccer.rules")),
-      default_membership(Environment::SimpleSoccer))};
+  static const std::vector<Engine> es{
+      Engine(load_rules(test_support::source_path("rulesets/thesis-simplesoccer.rules")),
+             default_membership(Environment::SimpleSoccer))};
   run(state, es);
 }
 BENCHMARK(BM_Decide64GeneEmulation);
@@ -178,9 +179,12 @@ void compare_with_fuzzylite() {
   for (const char* name : {"thesis-simplesoccer", "thesis-robocup"})
     cases.emplace_back(name, load_rules(test_support::source_path("rulesets/") + name + ".rules"));
   const auto random = rule_sets(Mode::Emulation);
-  for (int i = 0; i < 5; ++i) cases.emplace_back("random-64-gene-" + std::to_string(i), random[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 5; ++i)
+    cases.emplace_back("random-64-gene-" + std::to_string(i), random[static_cast<std::size_t>(i)]);
 
-  std::printf("\nSide by side, ns per evaluation of one percept (%d percepts, fuzzylite: mean of 20 passes):\n", kPercepts);
+  std::printf(
+      "\nSide by side, ns per evaluation of one percept (%d percepts, fuzzylite: mean of 20 passes):\n",
+      kPercepts);
   std::printf("%-22s %5s %12s %14s %14s %9s\n", "rule set", "rules", "fuzzylite", "ours decide",
               "ours all acts", "speed-up");
   double sum_ratio = 0;
@@ -189,14 +193,17 @@ void compare_with_fuzzylite() {
     options.defuzzifier = Defuzzifier::FuzzyliteMeanOfMaximum;  // the same sampled work as fuzzylite
     const Engine compatible(rs, default_membership(Environment::SimpleSoccer), options);
     const Engine analytic(rs, default_membership(Environment::SimpleSoccer));
-    const double theirs = fuzzylite_ns_per_row(command, dir, to_fll(rs, default_membership(Environment::SimpleSoccer), options), ps, 20);
+    const double theirs = fuzzylite_ns_per_row(
+        command, dir, to_fll(rs, default_membership(Environment::SimpleSoccer), options), ps, 20);
     const double decide = ours_ns_per_row([&](const Percept& p) { return analytic.decide(p); }, ps, 2000);
-    const double all = ours_ns_per_row([&](const Percept& p) { return compatible.evaluate(p).size(); }, ps, 200);
-    std::printf("%-22s %5zu %12.0f %14.1f %14.1f %8.0fx\n", name.c_str(), rs.rules.size(), theirs, decide, all,
-                theirs / decide);
+    const double all =
+        ours_ns_per_row([&](const Percept& p) { return compatible.evaluate(p).size(); }, ps, 200);
+    std::printf("%-22s %5zu %12.0f %14.1f %14.1f %8.0fx\n", name.c_str(), rs.rules.size(), theirs, decide,
+                all, theirs / decide);
     sum_ratio += theirs / decide;
   }
-  std::printf("mean speed-up of decide() over fuzzylite: %.0fx\n", sum_ratio / static_cast<double>(cases.size()));
+  std::printf("mean speed-up of decide() over fuzzylite: %.0fx\n",
+              sum_ratio / static_cast<double>(cases.size()));
   std::printf("(\"ours all acts\" computes every action's sampled mean of maximum, as fuzzylite does)\n");
   std::filesystem::remove_all(dir);
 }

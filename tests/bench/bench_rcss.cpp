@@ -27,7 +27,8 @@ std::vector<std::string> cycle_messages() {
 }
 
 const brain::Engine& engine() {
-  static const brain::RuleSet rules = brain::load_rules(test_support::source_path("rulesets/thesis-robocup.rules"));
+  static const brain::RuleSet rules =
+      brain::load_rules(test_support::source_path("rulesets/thesis-robocup.rules"));
   static const brain::Engine e(rules, brain::default_membership(brain::Environment::RoboCup));
   return e;
 }

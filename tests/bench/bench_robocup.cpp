@@ -7,8 +7,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -53,7 +53,9 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
 }
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 rcss::ServerSettings server_settings() {
   std::ifstream in(test_support::source_path("server-configs/training.options"));
@@ -106,8 +108,10 @@ class BareServer {
       for (auto wait = 200ms; !ok; wait = 50ms) {  // stop reading at (init ok): nothing else is due
         const auto r = trainer_.receive(wait);
         if (!r) break;
-        if (starts_with(*r, "(init ok")) ok = true;
-        else if (starts_with(*r, "(error")) fail("refused the trainer: " + std::string(*r));
+        if (starts_with(*r, "(init ok"))
+          ok = true;
+        else if (starts_with(*r, "(error"))
+          fail("refused the trainer: " + std::string(*r));
       }
     }
     trainer_.send("(ear on)");
@@ -224,7 +228,9 @@ void BM_Evaluation(benchmark::State& state) {
     for (int k = 0; k < servers; ++k) {
       const ga::Evaluation e = ev->evaluate_rules(rules, static_cast<std::uint64_t>(k), k);
       if (e.ticks != kCycles)
-        return state.SkipWithError(("warm-up episode lasted " + std::to_string(static_cast<int>(e.ticks)) + " cycles, not 1200").c_str());
+        return state.SkipWithError(
+            ("warm-up episode lasted " + std::to_string(static_cast<int>(e.ticks)) + " cycles, not 1200")
+                .c_str());
     }
   } catch (const std::exception& e) {
     return state.SkipWithError(e.what());
@@ -245,7 +251,8 @@ void BM_Evaluation(benchmark::State& state) {
     const double wall = seconds_since(t0);
     for (const ga::Evaluation& e : out) {
       if (e.ticks != kCycles)
-        return state.SkipWithError(("an episode lasted " + std::to_string(static_cast<int>(e.ticks)) + " cycles, not 1200").c_str());
+        return state.SkipWithError(
+            ("an episode lasted " + std::to_string(static_cast<int>(e.ticks)) + " cycles, not 1200").c_str());
       cycles += e.ticks;
     }
     state.SetIterationTime(wall);
@@ -276,8 +283,10 @@ void print_summary() {
   std::printf("  %-22s %12.0f %12.0f %10.2f\n", "bare pace", b1, b2, ratio(b2, b1));
   std::printf("  %-22s %12.0f %12.0f %10.2f\n", "evaluation", e1, e2, ratio(e2, e1));
   std::printf("  %-22s %12.2f %12.2f\n", "ratio evaluation/bare", ratio(e1, b1), ratio(e2, b2));
-  std::printf("  %-22s %12.3f %12.3f\n", "s per eval (1 pitch)", ratio(kCycles, e1), ratio(2.0 * kCycles, e2));
-  std::printf("  %-22s %12.0f %12.0f\n", "evaluations per min", ratio(60.0 * e1, kCycles), ratio(60.0 * e2, kCycles));
+  std::printf("  %-22s %12.3f %12.3f\n", "s per eval (1 pitch)", ratio(kCycles, e1),
+              ratio(2.0 * kCycles, e2));
+  std::printf("  %-22s %12.0f %12.0f\n", "evaluations per min", ratio(60.0 * e1, kCycles),
+              ratio(60.0 * e2, kCycles));
 }
 
 }  // namespace
@@ -287,7 +296,8 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   const char* env = std::getenv("RCSSSERVER");
   if (!env || !*env) {
-    std::printf("bench_robocup: RCSSSERVER is not set; set it to an rcssserver binary to measure. Nothing run.\n");
+    std::printf(
+        "bench_robocup: RCSSSERVER is not set; set it to an rcssserver binary to measure. Nothing run.\n");
     return 0;
   }
   try {

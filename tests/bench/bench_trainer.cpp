@@ -9,21 +9,20 @@
 
 #include "brain/rule_text.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
-#include "run/evolve.hpp"
-#include "landscape/walk.hpp"
 #include "experiment/experiment.hpp"
+#include "landscape/walk.hpp"
+#include "run/evolve.hpp"
 #include "support/source_path.hpp"
 
 namespace {
-
 
 // 1000-tick games: no goal target, no inactivity end, so every game runs its full length.
 void BM_FullLengthGamesEvolvedPlayer(benchmark::State& state) {
   experiment::Experiment e = experiment::default_experiment();
   e.setup.simulator.goal_target = 0;
   e.setup.simulator.inactivity_ticks = 0;
-  const brain::Engine engine(brain::load_rules(test_support::source_path("rulesets/table5-champion.rules")), e.setup.player.membership,
-                             e.setup.player.engine);
+  const brain::Engine engine(brain::load_rules(test_support::source_path("rulesets/table5-champion.rules")),
+                             e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, 1);
   simplesoccer::Game game(e.setup.simulator, 1, 0, 1);
   std::uint64_t seed = 0, ticks = 0, goals = 0;
@@ -33,7 +32,8 @@ void BM_FullLengthGamesEvolvedPlayer(benchmark::State& state) {
     goals += static_cast<std::uint64_t>(out.goals);
   }
   state.counters["ticks/s"] = benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
-  state.counters["games/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["games/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["goals/game"] = static_cast<double>(goals) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_FullLengthGamesEvolvedPlayer)->Unit(benchmark::kMicrosecond);
@@ -54,7 +54,8 @@ BENCHMARK(BM_Table5Experiment)->Unit(benchmark::kSecond)->Iterations(1)->UseReal
 
 // One random walk of 100,000 points over the richest landscape of thesis Table 19 (experiment 1).
 void BM_Walk100000Steps(benchmark::State& state) {
-  const experiment::Experiment e = experiment::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
+  const experiment::Experiment e =
+      experiment::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
   for (auto _ : state) {
     const auto walks = landscape::random_walks(e.ga, e.skills, e.setup, {1, 100000, e.seed}, 1);
     benchmark::DoNotOptimize(walks);

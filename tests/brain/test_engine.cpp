@@ -66,13 +66,21 @@ TEST(Engine, MeanOfMaximumAveragesPointsWhenEveryPlateauIsAPoint) {
 
 TEST(Engine, AndIsMinOrIsMaxAndAndBindsTighter) {
   // Near(4.5) = 0.75, SlightlyNear(4.5) = 0.25.
-  EXPECT_DOUBLE_EQ(engine("if Ball is Near and Ball is SlightlyNear then Dash Low").decide(ball_at(4.5)).output.support, 0.25);
-  EXPECT_DOUBLE_EQ(engine("if Ball is Near or Ball is SlightlyNear then Dash Low").decide(ball_at(4.5)).output.support, 0.75);
+  EXPECT_DOUBLE_EQ(
+      engine("if Ball is Near and Ball is SlightlyNear then Dash Low").decide(ball_at(4.5)).output.support,
+      0.25);
+  EXPECT_DOUBLE_EQ(
+      engine("if Ball is Near or Ball is SlightlyNear then Dash Low").decide(ball_at(4.5)).output.support,
+      0.75);
   // Near(4) = 1, Far(4) = 0, Straight(90) = 0: Near or (Far and Straight) = 1, whereas reading
   // left to right, (Near or Far) and Straight, would give 0.
   const Percept p = with_goal(ball_at(4), 10, 90);
-  EXPECT_DOUBLE_EQ(engine("if Ball is Near or Ball is Far and Goal is Straight then Dash Low").decide(p).output.support, 1.0);
-  EXPECT_DOUBLE_EQ(engine("if Ball is Far and Goal is Straight or Ball is Near then Dash Low").decide(p).output.support, 1.0);
+  EXPECT_DOUBLE_EQ(
+      engine("if Ball is Near or Ball is Far and Goal is Straight then Dash Low").decide(p).output.support,
+      1.0);
+  EXPECT_DOUBLE_EQ(
+      engine("if Ball is Far and Goal is Straight or Ball is Near then Dash Low").decide(p).output.support,
+      1.0);
 }
 
 TEST(Engine, IsNotIsTheComplement) {
@@ -85,7 +93,8 @@ TEST(Engine, AnUnseenObjectBelongsToNoSet) {
   ASSERT_TRUE(d.fired);
   EXPECT_DOUBLE_EQ(d.output.support, 1.0);
   EXPECT_FALSE(engine("if Ball is Near then Dash Low").decide(nothing).fired);
-  EXPECT_DOUBLE_EQ(engine("if Goal is not Far and Ball is not At then Dash Low").decide(nothing).output.support, 1.0);
+  EXPECT_DOUBLE_EQ(
+      engine("if Goal is not Far and Ball is not At then Dash Low").decide(nothing).output.support, 1.0);
 }
 
 TEST(Engine, UnseenCanAlsoMeanUnknown) {
@@ -94,7 +103,8 @@ TEST(Engine, UnseenCanAlsoMeanUnknown) {
   const Percept nothing;
   EXPECT_FALSE(engine("if Ball is not Near then Dash Low", zero).decide(nothing).fired);
   EXPECT_FALSE(engine("if Goal is not Far or Ball is Near then Dash Low", zero).decide(nothing).fired);
-  EXPECT_DOUBLE_EQ(engine("if Ball is not Near then Dash Low", zero).decide(ball_at(4.5)).output.support, 0.25);
+  EXPECT_DOUBLE_EQ(engine("if Ball is not Near then Dash Low", zero).decide(ball_at(4.5)).output.support,
+                   0.25);
 }
 
 TEST(Engine, VisibleIsCrispAndItsNegationIsItsComplement) {
@@ -109,10 +119,10 @@ TEST(Engine, VisibleIsCrispAndItsNegationIsItsComplement) {
 TEST(Engine, TheStrongestActionWinsAndTiesGoToTheEarlierRule) {
   const std::string kick = "if Ball is Near then Kick Low\n";
   const std::string dash = "if Ball is SlightlyNear then Dash High\n";
-  EXPECT_EQ(engine(kick + dash).decide(ball_at(4.5)).output.action, Action::Kick);   // 0.75 > 0.25
-  EXPECT_EQ(engine(kick + dash).decide(ball_at(5.5)).output.action, Action::Dash);   // 0.25 < 0.75
-  EXPECT_EQ(engine(kick + dash).decide(ball_at(5)).output.action, Action::Kick);     // tie
-  EXPECT_EQ(engine(dash + kick).decide(ball_at(5)).output.action, Action::Dash);     // tie
+  EXPECT_EQ(engine(kick + dash).decide(ball_at(4.5)).output.action, Action::Kick);  // 0.75 > 0.25
+  EXPECT_EQ(engine(kick + dash).decide(ball_at(5.5)).output.action, Action::Dash);  // 0.25 < 0.75
+  EXPECT_EQ(engine(kick + dash).decide(ball_at(5)).output.action, Action::Kick);    // tie
+  EXPECT_EQ(engine(dash + kick).decide(ball_at(5)).output.action, Action::Dash);    // tie
   const Decision d = engine(dash + kick).decide(ball_at(5));
   EXPECT_EQ(d.output.rule, 0);
 }
@@ -159,7 +169,8 @@ TEST(Engine, FuzzyliteCompatibleModeSamplesTheFirstPlateau) {
 }
 
 TEST(Engine, EvaluateReportsEveryActionInOrderOfAppearance) {
-  const Engine e = engine("if Ball is Far then Dash Low\nif Ball is Near then Kick Low\nif Ball is At then Dash High");
+  const Engine e =
+      engine("if Ball is Far then Dash Low\nif Ball is Near then Kick Low\nif Ball is At then Dash High");
   const auto all = e.evaluate(ball_at(4));
   ASSERT_EQ(all.size(), 2u);
   EXPECT_EQ(all[0].action, Action::Dash);

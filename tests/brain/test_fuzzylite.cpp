@@ -4,13 +4,13 @@
 // Skips when the fuzzylite command is not installed (Debian package `fuzzylite`).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "brain/fll.hpp"
 #include "ga/chromosome.hpp"
@@ -43,8 +43,7 @@ Percept random_percept(ga::Rng& rng) {
 
 // Runs fuzzylite on the exported engine; one row of output values per percept.
 std::vector<std::vector<double>> run_fuzzylite(const std::string& command, const std::string& fll,
-                                               const std::vector<Percept>& percepts,
-                                               const fsys::path& dir) {
+                                               const std::vector<Percept>& percepts, const fsys::path& dir) {
   std::ofstream(dir / "engine.fll") << fll;
   {
     std::ofstream in(dir / "inputs.fld");
@@ -52,8 +51,8 @@ std::vector<std::vector<double>> run_fuzzylite(const std::string& command, const
   }
   const std::string cmd = command + " -i " + (dir / "engine.fll").string() + " -of fld -d " +
                           (dir / "inputs.fld").string() + " -o " + (dir / "out.fld").string() +
-                          " -decimals 12 -dheader false -dinputs false > " +
-                          (dir / "log.txt").string() + " 2>&1";
+                          " -decimals 12 -dheader false -dinputs false > " + (dir / "log.txt").string() +
+                          " 2>&1";
   if (std::system(cmd.c_str()) != 0) {
     std::ifstream log(dir / "log.txt");
     std::stringstream s;

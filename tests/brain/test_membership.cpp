@@ -80,11 +80,15 @@ void expect_error(const std::string& from, const std::string& to, const std::str
 }
 
 TEST(Membership, BadFilesGiveErrorsThatNameTheKey) {
-  expect_error("Near:          [2, 4, 4, 6]", "Nearish:       [2, 4, 4, 6]", "'distance.sets.Nearish': unknown key");
-  expect_error("Near:          [2, 4, 4, 6]", "Near:          [2, 4, 3, 6]", "'distance.sets.Near': expected a <= b <= c <= d");
+  expect_error("Near:          [2, 4, 4, 6]", "Nearish:       [2, 4, 4, 6]",
+               "'distance.sets.Nearish': unknown key");
+  expect_error("Near:          [2, 4, 4, 6]", "Near:          [2, 4, 3, 6]",
+               "'distance.sets.Near': expected a <= b <= c <= d");
   expect_error("Near:          [2, 4, 4, 6]", "Near:          [2, 4, 6]", "expected four numbers");
-  expect_error("VeryHigh:      [80, 95, 100, 100]", "VeryHigh:      [80, 95, 100, 120]", "'power.sets.VeryHigh': the set leaves the range");
-  expect_error("Near:          [2, 4, 4, 6]", "Near:          [2, 4, 4, x]", "'distance.sets.Near[3]': expected a number");
+  expect_error("VeryHigh:      [80, 95, 100, 100]", "VeryHigh:      [80, 95, 100, 120]",
+               "'power.sets.VeryHigh': the set leaves the range");
+  expect_error("Near:          [2, 4, 4, 6]", "Near:          [2, 4, 4, x]",
+               "'distance.sets.Near[3]': expected a number");
   expect_error("VeryFar:       [14, 18, 70, 70]", "VeryFar:       [14, 18, 60, 60]", "no set covers 60");
   expect_error("range: [-180, 180]", "range: [-90, 90]", "directions are degrees in [-180, 180]");
   expect_error("  half_width: 20", "  half_width: 0", "'toward.half_width': value 0 is outside");
@@ -101,7 +105,8 @@ TEST(Membership, ErrorsGiveTheLine) {
     parse_membership(yaml, "m.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("m.yaml:" + std::to_string(line) + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("m.yaml:" + std::to_string(line) + ":"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -75,8 +75,8 @@ TEST(RuleText, ThesisRuleSetsRoundTrip) {
 }
 
 TEST(RuleText, PrintsInTheThesisLayout) {
-  const RuleSet rs = parse_rules(
-      "if Goal is VeryNear or Goal is At and Goal is VeryRight then Kick Low", "x");
+  const RuleSet rs =
+      parse_rules("if Goal is VeryNear or Goal is At and Goal is VeryRight then Kick Low", "x");
   EXPECT_EQ(to_text(rs), "if Goal is VeryNear or\n   (Goal is At and Goal is VeryRight)\nthen Kick Low\n");
 }
 
@@ -103,7 +103,8 @@ void expect_error(const std::string& text, int line, int column, const std::stri
     EXPECT_EQ(e.column(), column) << e.what();
     const std::string what = e.what();
     EXPECT_NE(what.find("my.rules:" + std::to_string(line) + ":" + std::to_string(column) + ": "),
-              std::string::npos) << what;
+              std::string::npos)
+        << what;
     EXPECT_NE(what.find(fragment), std::string::npos) << what;
   }
 }
@@ -149,15 +150,18 @@ namespace {
 TEST(RuleText, GarbageNeverCrashesTheReader) {
   // Random bytes and random soups of the language's own words: either a rule set or a
   // ParseError, never anything else.
-  const std::vector<std::string> words{"if", "then", "and", "or", "not", "is", "(", ")", "Ball", "Goal",
-                                       "Near", "Far", "Left", "Turn", "Kick", "Low", "Hunt", "#", "\n", "Visible"};
+  const std::vector<std::string> words{"if",   "then", "and",  "or",   "not", "is",     "(",
+                                       ")",    "Ball", "Goal", "Near", "Far", "Left",   "Turn",
+                                       "Kick", "Low",  "Hunt", "#",    "\n",  "Visible"};
   ga::Rng rng(17);
   for (int i = 0; i < 3000; ++i) {
     std::string text;
     const int n = ga::uniform_int(rng, 0, 30);
     for (int k = 0; k < n; ++k) {
-      if (i % 2) text += static_cast<char>(ga::uniform_int(rng, 0, 255));
-      else text += words[ga::uniform_below(rng, words.size())] + " ";
+      if (i % 2)
+        text += static_cast<char>(ga::uniform_int(rng, 0, 255));
+      else
+        text += words[ga::uniform_below(rng, words.size())] + " ";
     }
     try {
       const brain::RuleSet rs = brain::parse_rules(text, "fuzz");

@@ -8,8 +8,8 @@ namespace {
 using namespace brain;
 
 TEST(SkillSet, ReadsYaml) {
-  const SkillSet s = parse_skillset(
-      "mode: native\nactions: [Turn, Dash, Kick, Hunt]\nvisible_premise: true\n", "s.yaml");
+  const SkillSet s =
+      parse_skillset("mode: native\nactions: [Turn, Dash, Kick, Hunt]\nvisible_premise: true\n", "s.yaml");
   EXPECT_EQ(s.mode, Mode::Native);
   EXPECT_TRUE(s.allows(Action::Hunt));
   EXPECT_FALSE(s.allows(Action::Dribble));
@@ -29,7 +29,8 @@ void expect_config_error(const std::string& yaml, const std::string& fragment) {
 TEST(SkillSet, BadValuesNameTheKeyAndLine) {
   expect_config_error("mode: fast\nactions: [Turn]\n", "skills.yaml:1:7: key 'mode'");
   expect_config_error("mode: native\nactions: [Turn, Fly]\n", "key 'actions[1]': unknown action 'Fly'");
-  expect_config_error("mode: native\nactions: [Turn]\nvisibel_premise: true\n", "'visibel_premise': unknown key");
+  expect_config_error("mode: native\nactions: [Turn]\nvisibel_premise: true\n",
+                      "'visibel_premise': unknown key");
   expect_config_error("mode: native\n", "missing key 'actions'");
   expect_config_error("mode: [native\n", "skills.yaml:");
   expect_config_error("mode: native\nactions: [Turn]\ntoward_directions: 3\n", "expected true or false");

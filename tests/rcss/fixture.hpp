@@ -26,7 +26,8 @@ inline std::vector<Datagram> read_capture(const std::string& name) {
   if (!in) throw std::runtime_error("cannot open fixture " + name);
   std::vector<Datagram> out;
   for (std::string line; std::getline(in, line);) {
-    if (line.size() < 3 || line[0] == '#' || (line.rfind("S> ", 0) != 0 && line.rfind("C> ", 0) != 0)) continue;
+    if (line.size() < 3 || line[0] == '#' || (line.rfind("S> ", 0) != 0 && line.rfind("C> ", 0) != 0))
+      continue;
     const std::size_t a = line.find(' ', 3), b = line.find(' ', a + 1);
     Datagram d{line[0] == 'S', std::stoi(line.substr(3, a - 3)), std::stod(line.substr(a + 1, b - a - 1)),
                line.substr(b + 1)};

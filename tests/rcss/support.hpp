@@ -10,7 +10,8 @@
 namespace rcss_test {
 
 inline const brain::Engine& thesis_engine() {
-  static const brain::RuleSet rules = brain::load_rules(test_support::source_path("rulesets/thesis-robocup.rules"));
+  static const brain::RuleSet rules =
+      brain::load_rules(test_support::source_path("rulesets/thesis-robocup.rules"));
   static const brain::Engine engine(rules, brain::default_membership(brain::Environment::RoboCup));
   return engine;
 }

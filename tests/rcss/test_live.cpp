@@ -16,6 +16,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <spdlog/spdlog.h>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -23,11 +24,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
-#include <spdlog/spdlog.h>
 #include <string>
 #include <thread>
 #include <vector>
@@ -63,7 +63,8 @@ using Child = rcss::ChildProcess;
 
 // One rcssserver on base port `port` with the training options, in a scratch directory.
 struct ServerProcess : rcss::ServerProcess {
-  ServerProcess(const std::string& binary, std::uint16_t port) : rcss::ServerProcess({binary, training_options()}, port) {}
+  ServerProcess(const std::string& binary, std::uint16_t port)
+      : rcss::ServerProcess({binary, training_options()}, port) {}
 };
 
 // The offline trainer on the coach port.
@@ -165,7 +166,8 @@ struct Watch {
 // The trainer's side of a game: kicks off once the player is on the pitch, places player and
 // ball, then records see_global and answers every (think) with (done) until `enough` says so
 // (checked on each think; the last think stays unanswered). False when the server went silent.
-bool run_trainer(Trainer& trainer, const Placement& at, Watch& w, const std::function<bool(const Watch&)>& enough) {
+bool run_trainer(Trainer& trainer, const Placement& at, Watch& w,
+                 const std::function<bool(const Watch&)>& enough) {
   const auto deadline = Clock::now() + 30s;
   Pose player{};
   bool player_seen = false;
@@ -186,7 +188,8 @@ bool run_trainer(Trainer& trainer, const Placement& at, Watch& w, const std::fun
       }
       // The placed ball lies still until the player kicks it or runs into it.
       if (ball && player_seen && w.kick_off >= 0 && m->time > w.kick_off && w.touched < 0 &&
-          (std::hypot(ball->x - at.ball_x, ball->y - at.ball_y) > 1e-3 || std::hypot(ball->vx, ball->vy) > 1e-3)) {
+          (std::hypot(ball->x - at.ball_x, ball->y - at.ball_y) > 1e-3 ||
+           std::hypot(ball->vx, ball->vy) > 1e-3)) {
         w.touched = m->time;
         w.touch_distance = std::hypot(ball->x - player.x, ball->y - player.y);
       }
@@ -265,11 +268,12 @@ TEST(Live, AgentLocalisesAndTouchesTheBall) {
   for (const auto& [time, k] : kicks)
     if (w.touched >= 0 && time <= w.touched) kicked = k;
   const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
-  std::printf("[   live   ] %d trainer cycles, %.2f s; %d sees compared: mean %.3f m worst %.3f m "
-              "(heading worst %.2f deg); ball first touched %d cycles after kick-off (%d kicks by then, "
-              "ball %.2f m from the player)\n",
-              w.cycles, seconds, err.n, err.mean(), err.worst, err.heading_worst,
-              w.touched >= 0 ? w.touched - w.kick_off : -1, kicked, w.touch_distance);
+  std::printf(
+      "[   live   ] %d trainer cycles, %.2f s; %d sees compared: mean %.3f m worst %.3f m "
+      "(heading worst %.2f deg); ball first touched %d cycles after kick-off (%d kicks by then, "
+      "ball %.2f m from the player)\n",
+      w.cycles, seconds, err.n, err.mean(), err.worst, err.heading_worst,
+      w.touched >= 0 ? w.touched - w.kick_off : -1, kicked, w.touch_distance);
   EXPECT_GT(err.n, 50);
   EXPECT_LT(err.mean(), 0.2);
   EXPECT_LT(err.worst, 0.5);
@@ -287,10 +291,11 @@ TEST(Live, AgentCommandPlaysAndExitsAtTimeOver) {
   Trainer& trainer = *live.trainer;
   trainer.link.send(rcss::ear_command(true));
   trainer.link.send(rcss::eye_command(true));
-  Child agent({FS_AGENT_BINARY, "--host", "127.0.0.1", "--port", std::to_string(live.server->port()), "--team", kTeam,
-               "--ruleset", test_support::source_path("rulesets/thesis-robocup.rules"), "--log-level", "warn",
-               "--timeout", "5"},
-              environment_with("RCSS_CONF_DIR", live.server->dir().string()), live.server->dir(), "agent.log");
+  Child agent({FS_AGENT_BINARY, "--host", "127.0.0.1", "--port", std::to_string(live.server->port()),
+               "--team", kTeam, "--ruleset", test_support::source_path("rulesets/thesis-robocup.rules"),
+               "--log-level", "warn", "--timeout", "5"},
+              environment_with("RCSS_CONF_DIR", live.server->dir().string()), live.server->dir(),
+              "agent.log");
 
   const Placement at{-10, 0, 0, -9.4, 0};  // 0.6 m ahead: kickable (1.085 m)
   Watch w;

@@ -126,9 +126,10 @@ TEST(Localise, CapturedSeesAgainstTrainerGroundTruth) {
     model.add(std::hypot(world.pose().x - t->x, world.pose().y - t->y),
               rcss::normalize_deg(world.pose().body - t->body));
   }
-  std::printf("[ captured ] %d sees: fix mean %.3f m worst %.3f m (heading worst %.2f deg); "
-              "world model mean %.3f m worst %.3f m\n",
-              fix.n, fix.mean(), fix.worst, fix.heading_worst, model.mean(), model.worst);
+  std::printf(
+      "[ captured ] %d sees: fix mean %.3f m worst %.3f m (heading worst %.2f deg); "
+      "world model mean %.3f m worst %.3f m\n",
+      fix.n, fix.mean(), fix.worst, fix.heading_worst, model.mean(), model.worst);
   EXPECT_GT(fix.n, 50);
   EXPECT_LT(fix.mean(), 0.2);
   EXPECT_LT(fix.worst, 0.5);
@@ -144,7 +145,8 @@ TEST(Localise, GaussianCaptureOfAStillPlayer) {
   for (const auto& line : rcss_test::read_capture("gaussian_see.txt")) {
     if (!line.from_server) continue;
     const rcss::Message& m = d.decode(line.text);
-    if (m.kind == rcss::Message::Kind::Ok && m.text == "gaussian_see") world.set_noise(rcss::SeeNoise::Gaussian);
+    if (m.kind == rcss::Message::Kind::Ok && m.text == "gaussian_see")
+      world.set_noise(rcss::SeeNoise::Gaussian);
     world.apply(m);
     if (m.kind != rcss::Message::Kind::See) continue;
     const double e = std::hypot(world.pose().x + 10, world.pose().y);

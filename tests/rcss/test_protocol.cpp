@@ -92,8 +92,8 @@ TEST(Decoder, SurvivesRandomAndMutatedInput) {
 // Every server line of every capture decodes to its kind; only the monitor's (show ...) is
 // unknown to a player.
 TEST(Decoder, EveryCapturedServerMessageDecodes) {
-  for (const char* file : {"player_init_v19.txt", "player_init_v7.txt", "goal_episode.txt", "trainer_session.txt",
-                           "gaussian_see.txt", "errors.txt"}) {
+  for (const char* file : {"player_init_v19.txt", "player_init_v7.txt", "goal_episode.txt",
+                           "trainer_session.txt", "gaussian_see.txt", "errors.txt"}) {
     rcss::Decoder d;
     int n = 0;
     for (const auto& line : rcss_test::read_capture(file)) {
@@ -158,7 +158,8 @@ TEST(Decoder, SenseBodyV19AndV7) {
   rcss::Decoder d;
   const Message& b = d.decode(
       "(sense_body 3 (view_mode high normal) (stamina 7945 1 130555) (speed 0.24 -3) (head_angle 0) (kick 0) "
-      "(dash 1) (turn 1) (say 0) (turn_neck 0) (catch 0) (move 8) (change_view 0) (change_focus 0) (arm (movable 0) "
+      "(dash 1) (turn 1) (say 0) (turn_neck 0) (catch 0) (move 8) (change_view 0) (change_focus 0) (arm "
+      "(movable 0) "
       "(expires 0) (target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) (count 0)) "
       "(collision none) (foul (charged 0) (card none)) (focus_point 0 0))");
   ASSERT_EQ(b.kind, K::SenseBody);
@@ -171,8 +172,9 @@ TEST(Decoder, SenseBodyV19AndV7) {
   EXPECT_EQ(b.body.dash, 1);
   EXPECT_EQ(b.body.move, 8);
   EXPECT_EQ(b.body.collision, "none");
-  const Message& v7 = d.decode("(sense_body 3 (view_mode high normal) (stamina 7945 1) (speed 0.23 1) (head_angle 0) "
-                               "(kick 0) (dash 1) (turn 1) (say 0) (turn_neck 0) (catch 0) (move 8) (change_view 0))");
+  const Message& v7 = d.decode(
+      "(sense_body 3 (view_mode high normal) (stamina 7945 1) (speed 0.23 1) (head_angle 0) "
+      "(kick 0) (dash 1) (turn 1) (say 0) (turn_neck 0) (catch 0) (move 8) (change_view 0))");
   ASSERT_EQ(v7.kind, K::SenseBody);
   EXPECT_EQ(v7.body.capacity, -1);
   EXPECT_EQ(v7.body.turn, 1);
@@ -265,7 +267,8 @@ std::string reencode(const std::string& text) {
 
 TEST(Commands, ReproduceCapturedPlayerCommands) {
   int n = 0;
-  for (const char* file : {"player_init_v19.txt", "player_init_v7.txt", "goal_episode.txt", "gaussian_see.txt"})
+  for (const char* file :
+       {"player_init_v19.txt", "player_init_v7.txt", "goal_episode.txt", "gaussian_see.txt"})
     for (const auto& line : rcss_test::read_capture(file))
       if (!line.from_server) {
         EXPECT_EQ(reencode(line.text), line.text) << file;
@@ -306,9 +309,20 @@ TEST(Landmarks, FoundByTheirWordsOnly) {
     EXPECT_EQ(find(words), std::optional<int>(static_cast<int>(i))) << name;
   }
   using namespace std::string_view_literals;
-  for (const auto& miss : std::vector<std::vector<std::string_view>>{
-           {}, {""}, {"f"}, {"g"}, {"f", "t", "r", "5"}, {"f", "t", "r", "500"}, {"f", "t", "r", "10", "x"},
-           {"x", "c"}, {"F", "c"}, {"f", "c "}, {"fc"}, {"\0f"sv, "c"}, {"\0\0f c"sv}, {"l", "r"}}) {
+  for (const auto& miss : std::vector<std::vector<std::string_view>>{{},
+                                                                     {""},
+                                                                     {"f"},
+                                                                     {"g"},
+                                                                     {"f", "t", "r", "5"},
+                                                                     {"f", "t", "r", "500"},
+                                                                     {"f", "t", "r", "10", "x"},
+                                                                     {"x", "c"},
+                                                                     {"F", "c"},
+                                                                     {"f", "c "},
+                                                                     {"fc"},
+                                                                     {"\0f"sv, "c"},
+                                                                     {"\0\0f c"sv},
+                                                                     {"l", "r"}}) {
     EXPECT_FALSE(find(miss)) << miss.size();
   }
 }

@@ -29,8 +29,10 @@ Replay replay(const char* file, rcss::SessionConfig config = {}) {
         ++done;
         EXPECT_EQ(i + 1, out.size()) << "(done) must come last";
       }
-      if (out[i].rfind("(move", 0) == 0) ++r.moves;
-      else if (rcss_test::is_body_command(out[i])) ++r.actions;
+      if (out[i].rfind("(move", 0) == 0)
+        ++r.moves;
+      else if (rcss_test::is_body_command(out[i]))
+        ++r.actions;
       r.sent.push_back(out[i]);
     }
     EXPECT_LE(body, 1) << "cycle " << line.cycle;
@@ -44,7 +46,7 @@ Replay replay(const char* file, rcss::SessionConfig config = {}) {
 TEST(Session, SynchCyclesV19) {
   const Replay r = replay("player_init_v19.txt");
   EXPECT_EQ(r.thinks, 38);  // 8 before kick-off, then cycles 1-30
-  EXPECT_EQ(r.moves, 1);  // once before kick-off
+  EXPECT_EQ(r.moves, 1);    // once before kick-off
   EXPECT_EQ(r.sent.front(), "(move -10 0)");
   EXPECT_GT(r.actions, 20);  // plays after kick-off
 }

@@ -57,7 +57,10 @@ void serve(Peer& p, const std::string& file, int& thinks, int& violations) {
     int body = 0;
     for (;;) {
       const auto c = p.receive(p.player_port, 2000ms);
-      if (!c) { ++violations; break; }
+      if (!c) {
+        ++violations;
+        break;
+      }
       p.on_player_port.push_back(*c);
       body += rcss_test::is_body_command(*c);
       if (*c == "(done)") break;

@@ -3,23 +3,23 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <spdlog/spdlog.h>
+#include <unistd.h>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
-#include <spdlog/spdlog.h>
 #include <thread>
 
 #include "brain/config_reader.hpp"
 #include "brain/membership.hpp"
 #include "brain/rule_text.hpp"
-#include "ga/chromosome.hpp"
-#include "robocup/evaluator.hpp"
-#include "landscape/statistics.hpp"
 #include "experiment/experiment.hpp"
+#include "ga/chromosome.hpp"
+#include "landscape/statistics.hpp"
+#include "robocup/evaluator.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -48,7 +48,9 @@ robocup::RoboCupSetup live_setup(const std::string& binary, int servers) {
   return s;
 }
 
-brain::RuleSet rules(const std::string& text) { return brain::parse_rules(text, "test rules", brain::SkillSet::chapter4()); }
+brain::RuleSet rules(const std::string& text) {
+  return brain::parse_rules(text, "test rules", brain::SkillSet::chapter4());
+}
 
 TEST(Options, MalformedLineIsNamed) {
   EXPECT_EQ(rcss::parse_options("# c\n\nserver::a=1\n  server::b=x  \n", "f").size(), 2u);
@@ -81,7 +83,8 @@ TEST(Spearman, RanksWithTies) {
 
 // The chapter 5 configs: RoboCup membership (metres), Eq 6, the thesis's Random Turn, Tables 7-9.
 TEST(Experiment, Chapter5Configs) {
-  const experiment::Experiment t7 = experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/table7.yaml"));
+  const experiment::Experiment t7 =
+      experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/table7.yaml"));
   EXPECT_EQ(t7.environment, brain::Environment::RoboCup);
   EXPECT_EQ(t7.setup.fitness, evaluation::FitnessFunction::RoboCup);
   EXPECT_EQ(t7.ga.generations, 5);
@@ -99,14 +102,17 @@ TEST(Experiment, Chapter5Configs) {
     EXPECT_EQ(e.seed_copies, copies[k - 1]);
     EXPECT_EQ(e.environment, brain::Environment::RoboCup);
   }
-  EXPECT_EQ(experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/unseeded.yaml")).ga.generations, 25);
+  EXPECT_EQ(experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/unseeded.yaml"))
+                .ga.generations,
+            25);
   // The resolved experiment written into a run folder reads back the same.
   const fs::path dir = fs::temp_directory_path() / ("fs-robocup-yaml-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "membership.yaml") << t7.membership_text;
   std::ofstream(dir / "simplesoccer.yaml") << t7.simulator_text;
   std::ofstream(dir / "server.options") << t7.robocup.options_text;
-  std::ofstream(dir / "config.yaml") << experiment::to_yaml(t7, "membership.yaml", "simplesoccer.yaml", "server.options");
+  std::ofstream(dir / "config.yaml") << experiment::to_yaml(t7, "membership.yaml", "simplesoccer.yaml",
+                                                            "server.options");
   const experiment::Experiment back = experiment::load_experiment((dir / "config.yaml").string());
   EXPECT_EQ(back.environment, brain::Environment::RoboCup);
   EXPECT_EQ(back.robocup.options_text, t7.robocup.options_text);
@@ -165,7 +171,8 @@ TEST(Live, EvaluationScoresGoals) {
   robocup::RoboCupSetup setup = live_setup(*binary, 1);
   setup.games = 3;
   robocup::RoboCupEvaluator ev(setup, stop);
-  const brain::RuleSet champion = brain::load_rules(test_support::source_path("rulesets/table5-champion.rules"));
+  const brain::RuleSet champion =
+      brain::load_rules(test_support::source_path("rulesets/table5-champion.rules"));
   std::vector<robocup::EpisodeLog> log;
   const ga::Evaluation e = ev.evaluate_rules(champion, 7, 0, &log);
   ASSERT_EQ(log.size(), 3u);
@@ -248,8 +255,9 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
   const std::string trainer = FS_TRAINER_BINARY;
   const std::string run = (dir / "run").string();
   {
-    rcss::ChildProcess first({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out", run, "--stop-after", "1"},
-                                env, dir, "first.log");
+    rcss::ChildProcess first(
+        {trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out", run, "--stop-after", "1"},
+        env, dir, "first.log");
     ASSERT_EQ(first.wait(60s), std::optional<int>(0)) << first.log();
   }
   EXPECT_EQ(file_text(fs::path(run) / "trial-01" / "episodes.csv").find("\n1,"), std::string::npos);
@@ -270,8 +278,8 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
 
   // Interrupted: a long run, SIGINT once its servers play.
   rcss::ChildProcess long_run({trainer, "evolve", "--config", (dir / "small.yaml").string(), "--out",
-                                  (dir / "long").string(), "--generations", "1000"},
-                                 env, dir, "long.log");
+                               (dir / "long").string(), "--generations", "1000"},
+                              env, dir, "long.log");
   std::vector<pid_t> servers;
   for (int i = 0; i < 500 && servers.size() < 2; ++i) {
     std::this_thread::sleep_for(20ms);
@@ -287,7 +295,8 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
   std::this_thread::sleep_for(500ms);
   ::kill(long_run.pid(), SIGINT);
   EXPECT_EQ(long_run.wait(5s), std::optional<int>(130)) << long_run.log();
-  for (pid_t s : servers) EXPECT_FALSE(fs::exists("/proc/" + std::to_string(s) + "/stat")) << "server " << s << " left running";
+  for (pid_t s : servers)
+    EXPECT_FALSE(fs::exists("/proc/" + std::to_string(s) + "/stat")) << "server " << s << " left running";
   fs::remove_all(dir);
 }
 

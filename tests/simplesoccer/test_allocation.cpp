@@ -17,7 +17,8 @@ TEST(Allocation, TicksCommandsAndViewsDoNotAllocate) {
   for (int i = 0; i < 3000 && !game.over(); ++i) {
     chasers.command(game);
     game.tick();
-    for (int p = 0; p < game.player_count(); ++p) checksum += static_cast<double>(game.view(p).players().size());
+    for (int p = 0; p < game.player_count(); ++p)
+      checksum += static_cast<double>(game.view(p).players().size());
     if (game.over()) game.reset(static_cast<std::uint64_t>(i));
   }
   EXPECT_EQ(test_support::allocations() - before, 0);

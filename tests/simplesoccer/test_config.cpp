@@ -81,10 +81,12 @@ TEST(Config, OutOfRangeValuesAreNamed) {
   EXPECT_NE(error_of("vision:\n  length: 0\n").find("vision.length"), std::string::npos);
   EXPECT_NE(error_of("game:\n  tick_limit: 0\n").find("game.tick_limit: must be an integer in [1,"),
             std::string::npos);
-  EXPECT_NE(error_of("actions:\n  kickable_distance: -1\n").find("actions.kickable_distance"), std::string::npos);
+  EXPECT_NE(error_of("actions:\n  kickable_distance: -1\n").find("actions.kickable_distance"),
+            std::string::npos);
   EXPECT_NE(error_of("field:\n  length: 60\n").find("field.length: must be odd"), std::string::npos);
   EXPECT_NE(error_of("field:\n  goal_width: 33\n").find("field.goal_width"), std::string::npos);
-  EXPECT_NE(error_of("field:\n  centre_circle_radius: 40\n").find("field.centre_circle_radius"), std::string::npos);
+  EXPECT_NE(error_of("field:\n  centre_circle_radius: 40\n").find("field.centre_circle_radius"),
+            std::string::npos);
   const std::string e = error_of("game:\n  kick_off: north\n");
   EXPECT_NE(e.find("game.kick_off: must be one of west, east, got 'north'"), std::string::npos) << e;
 }

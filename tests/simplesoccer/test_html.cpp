@@ -38,7 +38,8 @@ std::string read_file(const fs::path& p) {
 std::uint32_t be32(const std::string& s, std::size_t at) {
   return (std::uint32_t{static_cast<unsigned char>(s[at])} << 24U) |
          (std::uint32_t{static_cast<unsigned char>(s[at + 1])} << 16U) |
-         (std::uint32_t{static_cast<unsigned char>(s[at + 2])} << 8U) | std::uint32_t{static_cast<unsigned char>(s[at + 3])};
+         (std::uint32_t{static_cast<unsigned char>(s[at + 2])} << 8U) |
+         std::uint32_t{static_cast<unsigned char>(s[at + 3])};
 }
 
 struct Image {
@@ -62,7 +63,11 @@ void unfilter(const std::vector<unsigned char>& raw, Image& img) {
     const unsigned char* up = y > 0 ? out - stride : nullptr;
     for (std::size_t i = 0; i < stride; ++i) {
       const int a = i >= bpp ? out[i - bpp] : 0, b = up ? up[i] : 0, c = (up && i >= bpp) ? up[i - bpp] : 0;
-      const int pred = type == 1 ? a : type == 2 ? b : type == 3 ? (a + b) / 2 : type == 4 ? paeth(a, b, c) : 0;
+      const int pred = type == 1   ? a
+                       : type == 2 ? b
+                       : type == 3 ? (a + b) / 2
+                       : type == 4 ? paeth(a, b, c)
+                                   : 0;
       out[i] = static_cast<unsigned char>(in[i] + pred);
     }
   }
@@ -88,7 +93,8 @@ Image decode_png(const std::string& png) {
   }
   std::vector<unsigned char> raw((img.width * img.channels + 1) * img.height);
   uLongf size = static_cast<uLongf>(raw.size());
-  EXPECT_EQ(uncompress(raw.data(), &size, reinterpret_cast<const Bytef*>(idat.data()), static_cast<uLong>(idat.size())),
+  EXPECT_EQ(uncompress(raw.data(), &size, reinterpret_cast<const Bytef*>(idat.data()),
+                       static_cast<uLong>(idat.size())),
             Z_OK);
   if (size == raw.size()) unfilter(raw, img);
   return img;
@@ -119,7 +125,8 @@ class Chromium : public ::testing::Test {
  protected:
   void SetUp() override {
     binary_ = chromium_binary();
-    if (binary_.empty()) GTEST_SKIP() << "no chromium binary (install the Debian package `chromium` or set CHROMIUM)";
+    if (binary_.empty())
+      GTEST_SKIP() << "no chromium binary (install the Debian package `chromium` or set CHROMIUM)";
     dir_ = fs::temp_directory_path() / ("ss_html_" + std::to_string(getpid()));
     fs::create_directories(dir_);
     const ss::Replay r = demo_replay();
@@ -135,8 +142,9 @@ class Chromium : public ::testing::Test {
     const std::string cmd = "timeout 90 '" + binary_ +
                             "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                             " --disable-background-networking --disable-component-update --disable-sync"
-                            " --user-data-dir='" + (dir_ / profile).string() + "' --window-size=1000,700 " + mode +
-                            " 'file://" + (dir_ / "replay.html").string() + "' > '" + out.string() + "' 2>/dev/null";
+                            " --user-data-dir='" +
+                            (dir_ / profile).string() + "' --window-size=1000,700 " + mode + " 'file://" +
+                            (dir_ / "replay.html").string() + "' > '" + out.string() + "' 2>/dev/null";
     return std::system(cmd.c_str());
   }
 
@@ -149,8 +157,10 @@ class Chromium : public ::testing::Test {
 TEST_F(Chromium, ScriptRunsAndShowsTheTickCounter) {
   ASSERT_EQ(run("--dump-dom", "profile-dom", dir_ / "dom.html"), 0);
   const std::string dom = read_file(dir_ / "dom.html");
-  EXPECT_NE(dom.find("data-drawn=\"" + std::to_string(frames_) + "\""), std::string::npos) << dom.substr(0, 400);
-  EXPECT_TRUE(std::regex_search(dom, std::regex("id=\"tick\">tick \\d+ / " + std::to_string(last_tick_) + "<")));
+  EXPECT_NE(dom.find("data-drawn=\"" + std::to_string(frames_) + "\""), std::string::npos)
+      << dom.substr(0, 400);
+  EXPECT_TRUE(
+      std::regex_search(dom, std::regex("id=\"tick\">tick \\d+ / " + std::to_string(last_tick_) + "<")));
   EXPECT_TRUE(std::regex_search(dom, std::regex("west \\d+ - \\d+ east")));
 }
 

@@ -48,7 +48,8 @@ TEST(Replay, MalformedInputNamesTheLine) {
   } catch (const ss::ReplayError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.replay:4:"), std::string::npos) << e.what();
   }
-  std::istringstream truncated("simplesoccer-replay 1\nfield 61 31 7 5\nteams W\nframe 0 30 15 0 0 -1 -1 3 4 0\n");
+  std::istringstream truncated(
+      "simplesoccer-replay 1\nfield 61 31 7 5\nteams W\nframe 0 30 15 0 0 -1 -1 3 4 0\n");
   EXPECT_THROW(ss::read_replay(truncated, "t"), ss::ReplayError);
   std::istringstream wrong("hello\n");
   EXPECT_THROW(ss::read_replay(wrong, "t"), ss::ReplayError);
@@ -74,7 +75,7 @@ TEST(Terminal, FrameShowsFieldPlayersAndBall) {
   EXPECT_EQ(rows[1 + 5][1 + 10], 'a');
   EXPECT_EQ(rows[1 + 20][1 + 50], 'A');
   EXPECT_EQ(rows[1 + 15][1 + 30], 'o');
-  EXPECT_EQ(rows[1 + 15][0], '[');   // goal mouth rows 12..18
+  EXPECT_EQ(rows[1 + 15][0], '[');  // goal mouth rows 12..18
   EXPECT_EQ(rows[1 + 11][0], '#');
   EXPECT_EQ(rows[1 + 12][62], ']');
   EXPECT_EQ(rows[1 + 2][1 + 30], ':');

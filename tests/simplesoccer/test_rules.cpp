@@ -108,7 +108,8 @@ TEST(Trial, PlayersStartInTheirOwnHalfFacingTheGoalTheyAttack) {
 
 TEST(Trial, BallStartCoversTheWholeCentreLine) {
   std::set<int> rows;
-  for (std::uint64_t seed = 1; seed <= 500; ++seed) rows.insert(ss::Game(ss::default_config(), 1, 0, seed).ball().y);
+  for (std::uint64_t seed = 1; seed <= 500; ++seed)
+    rows.insert(ss::Game(ss::default_config(), 1, 0, seed).ball().y);
   EXPECT_EQ(rows.size(), 31U);
 }
 

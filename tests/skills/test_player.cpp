@@ -40,8 +40,8 @@ skills::Senses sees(double ball_distance, double ball_direction, bool kickable, 
 
 struct Fixture {
   Fixture(const std::string& rules, DefaultAction d = DefaultAction::None, Mode mode = Mode::Emulation)
-      : engine(parse_rules(rules, "test", SkillSet::full(mode)), default_membership(Environment::SimpleSoccer),
-               EngineOptions{mode}),
+      : engine(parse_rules(rules, "test", SkillSet::full(mode)),
+               default_membership(Environment::SimpleSoccer), EngineOptions{mode}),
         player(engine, d, 1) {}
   std::vector<std::string> run(const std::vector<skills::Senses>& cycles) {
     for (const auto& s : cycles) player.act(s, body);
@@ -75,8 +75,9 @@ TEST(Skills, KickTowardGoalNeedsTheGoalAndTheBall) {
 
 TEST(Skills, GoToBallKeepsGoingUntilTheBallIsKickable) {
   Fixture f("if Ball is VeryFar then GoToBall Low");  // fires only at the start
-  EXPECT_EQ(f.run({sees(30, 10, false), sees(8, 5, false), sees(3, -4, false), sees(1, 0, true), sees(1, 0, true)}),
-            (std::vector<std::string>{"dash 10 20", "dash 5 20", "dash -4 20"}));
+  EXPECT_EQ(
+      f.run({sees(30, 10, false), sees(8, 5, false), sees(3, -4, false), sees(1, 0, true), sees(1, 0, true)}),
+      (std::vector<std::string>{"dash 10 20", "dash 5 20", "dash -4 20"}));
 }
 
 TEST(Skills, RunTowardBallDashesOnce) {
@@ -86,13 +87,15 @@ TEST(Skills, RunTowardBallDashesOnce) {
 
 TEST(Skills, EmulationDashAndKickGoStraightAhead) {
   Fixture f("if Ball is At then Kick Low\nif Ball is Far then Dash Low");
-  EXPECT_EQ(f.run({sees(1, 40, true), sees(14, 40, false)}), (std::vector<std::string>{"kick 0 20", "dash 0 20"}));
+  EXPECT_EQ(f.run({sees(1, 40, true), sees(14, 40, false)}),
+            (std::vector<std::string>{"kick 0 20", "dash 0 20"}));
 }
 
 TEST(Skills, NativeDashAndKickTakeTheirDirection) {
   Fixture f("if Ball is At then Kick Right Low\nif Ball is Far then Dash TowardBall Low", DefaultAction::None,
             Mode::Native);
-  EXPECT_EQ(f.run({sees(1, 0, true), sees(14, 33, false)}), (std::vector<std::string>{"kick 45 20", "dash 33 20"}));
+  EXPECT_EQ(f.run({sees(1, 0, true), sees(14, 33, false)}),
+            (std::vector<std::string>{"kick 45 20", "dash 33 20"}));
 }
 
 TEST(Skills, DefaultActionWhenNoRuleFiresOrTheSkillCannotAct) {

@@ -14,21 +14,28 @@ Premise P(Object o, bool negated, Term t, Connector c) { return {o, negated, t, 
 Consequent C(Action a, std::optional<Direction> d, std::optional<Power> p) { return {a, d, p}; }
 
 TEST(Chromosome, DecodesThesisFigure27) {
-  const Chromosome c{P(Object::Ball, false, Term::Left, Connector::And), P(Object::Ball, false, Term::At, Connector::Or),
-                     P(Object::Goal, true, Term::Far, Connector::Or), C(Action::Dribble, std::nullopt, Power::Low)};
-  EXPECT_EQ(to_text(ga::decode(c)), "if (Ball is Left and Ball is At) or\n   Goal is not Far\nthen Dribble Low\n");
+  const Chromosome c{
+      P(Object::Ball, false, Term::Left, Connector::And), P(Object::Ball, false, Term::At, Connector::Or),
+      P(Object::Goal, true, Term::Far, Connector::Or), C(Action::Dribble, std::nullopt, Power::Low)};
+  EXPECT_EQ(to_text(ga::decode(c)),
+            "if (Ball is Left and Ball is At) or\n   Goal is not Far\nthen Dribble Low\n");
 }
 
 TEST(Chromosome, DecodesThesisFigure28) {
-  const Chromosome c{P(Object::Ball, false, Term::Near, Connector::Or), P(Object::Ball, true, Term::Far, Connector::And),
-                     P(Object::Goal, false, Term::Near, Connector::And), C(Action::RunTowardBall, std::nullopt, Power::Low),
-                     P(Object::Ball, false, Term::At, Connector::And), P(Object::Goal, false, Term::VeryNear, Connector::Or),
-                     C(Action::KickTowardGoal, std::nullopt, Power::MediumPower), P(Object::Ball, false, Term::Left, Connector::And),
+  const Chromosome c{P(Object::Ball, false, Term::Near, Connector::Or),
+                     P(Object::Ball, true, Term::Far, Connector::And),
+                     P(Object::Goal, false, Term::Near, Connector::And),
+                     C(Action::RunTowardBall, std::nullopt, Power::Low),
+                     P(Object::Ball, false, Term::At, Connector::And),
+                     P(Object::Goal, false, Term::VeryNear, Connector::Or),
+                     C(Action::KickTowardGoal, std::nullopt, Power::MediumPower),
+                     P(Object::Ball, false, Term::Left, Connector::And),
                      C(Action::Turn, Direction::Left, std::nullopt)};
   const RuleSet expected = parse_rules(
       "if Ball is Near or Ball is not Far and Goal is Near then RunTowardBall Low\n"
       "if Ball is At and Goal is VeryNear then KickTowardGoal MediumPower\n"
-      "if Ball is Left then Turn Left\n", "figure 28");
+      "if Ball is Left then Turn Left\n",
+      "figure 28");
   EXPECT_EQ(ga::decode(c), expected);
 }
 
@@ -77,7 +84,8 @@ TEST(Chromosome, AlphabetsFollowTheSkillSet) {
   EXPECT_EQ(ga::Alphabet(all).consequents.size(), 209u);
   SkillSet base;
   base.mode = Mode::Native;
-  for (Action a : {Action::Turn, Action::Dash, Action::Kick}) base.actions[static_cast<std::size_t>(a)] = true;
+  for (Action a : {Action::Turn, Action::Dash, Action::Kick})
+    base.actions[static_cast<std::size_t>(a)] = true;
   EXPECT_EQ(ga::Alphabet(base).consequents.size(), 135u);
   // Emulation mode, the ten actions of Table 2: 9 turns, 8 x 7 powered actions, DoNothing.
   EXPECT_EQ(ga::Alphabet(SkillSet::chapter4()).consequents.size(), 9u + 8u * 7u + 1u);

@@ -9,10 +9,10 @@
 
 #include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
-#include "run/evolve.hpp"
 #include "experiment/experiment.hpp"
-#include "run_folder/seeding.hpp"
+#include "run/evolve.hpp"
 #include "run/series.hpp"
+#include "run_folder/seeding.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
 
@@ -33,7 +33,8 @@ class Evolve : public ::testing::Test {
     config_ = (dir_ / "small.yaml").string();
     std::ofstream(config_) << "name: small\ntrials: 2\nseed: 5\nsnapshots: [2]\n"
                               "ga:\n  population: 30\n  generations: 4\n  target_fitness: 0\n"
-                              "player:\n  mode: emulation\n  actions: [Turn, Dash, Kick, GoToBall, DribbleTowardGoal, Dribble]\n";
+                              "player:\n  mode: emulation\n  actions: [Turn, Dash, Kick, GoToBall, "
+                              "DribbleTowardGoal, Dribble]\n";
   }
   fsys::path evolve(const std::string& name, int threads, int stop_after = 0) {
     run::EvolveOptions o;
@@ -52,10 +53,10 @@ class Evolve : public ::testing::Test {
 
 TEST_F(Evolve, WritesARunFolder) {
   const fsys::path run = evolve("a", 2);
-  for (const char* f : {"config.yaml", "membership.yaml", "simplesoccer.yaml", "best.rules", "trials.csv",
-                        "average.svg", "best.svg", "goals.svg", "trial-01/generations.csv",
-                        "trial-01/checkpoint.txt", "trial-01/best.rules", "trial-02/best.rules",
-                        "trial-01/ring-0002.svg"})
+  for (const char* f :
+       {"config.yaml", "membership.yaml", "simplesoccer.yaml", "best.rules", "trials.csv", "average.svg",
+        "best.svg", "goals.svg", "trial-01/generations.csv", "trial-01/checkpoint.txt", "trial-01/best.rules",
+        "trial-02/best.rules", "trial-01/ring-0002.svg"})
     EXPECT_TRUE(fsys::exists(run / f)) << f;
   const std::string csv = read(run / "trial-02/generations.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header and four generations
@@ -69,7 +70,8 @@ TEST_F(Evolve, WritesARunFolder) {
   // The ring graph shows every rule set of the population (30) at generation 2.
   const std::string ring = read(run / "trial-01/ring-0002.svg");
   std::size_t dots = 0;
-  for (std::size_t at = ring.find("<circle"); at != std::string::npos; at = ring.find("<circle", at + 1)) ++dots;
+  for (std::size_t at = ring.find("<circle"); at != std::string::npos; at = ring.find("<circle", at + 1))
+    ++dots;
   EXPECT_EQ(dots, 30u);
 }
 
@@ -137,7 +139,9 @@ TEST_F(Evolve, ACorruptCheckpointIsAClearError) {
     run::evolve(o);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("checkpoint.txt: bad checkpoint: checksum mismatch"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("checkpoint.txt: bad checkpoint: checksum mismatch"),
+              std::string::npos)
+        << e.what();
   }
   std::ofstream(cp, std::ios::binary) << text.substr(0, text.size() / 3);
   try {
@@ -184,7 +188,8 @@ namespace {
 
 TEST(Experiments, EveryShippedConfigurationLoads) {
   int n = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test_support::source_path("trainer/configs"))) {
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(test_support::source_path("trainer/configs"))) {
     if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "series") continue;
     EXPECT_NO_THROW(experiment::load_experiment(entry.path().string())) << entry.path();
     ++n;
@@ -194,7 +199,8 @@ TEST(Experiments, EveryShippedConfigurationLoads) {
 
 TEST_F(Evolve, ASeriesWritesTheThesisTables) {
   std::ofstream(dir_ / "other.yaml") << "base: small.yaml\nname: other\nfitness:\n  function: goals\n";
-  std::ofstream(dir_ / "s.yaml") << "name: mine\nrows:\n  - label: Two, kinds\n    experiments: [small.yaml, other.yaml]\n";
+  std::ofstream(dir_ / "s.yaml")
+      << "name: mine\nrows:\n  - label: Two, kinds\n    experiments: [small.yaml, other.yaml]\n";
   run::SeriesOptions o;
   o.config = (dir_ / "s.yaml").string();
   o.out = (dir_ / "out").string();
@@ -226,14 +232,16 @@ TEST_F(Evolve, ASeriesWritesTheThesisTables) {
 }
 
 TEST(Experiments, BaseExperimentsAreOverridden) {
-  const experiment::Experiment e = experiment::load_experiment(test_support::source_path("trainer/configs/chapter4/population-50.yaml"));
+  const experiment::Experiment e =
+      experiment::load_experiment(test_support::source_path("trainer/configs/chapter4/population-50.yaml"));
   EXPECT_EQ(e.name, "population-50");
   EXPECT_EQ(e.ga.population, 50);
   EXPECT_EQ(e.ga.generations, 200);
   EXPECT_EQ(e.trials, 10);
   EXPECT_DOUBLE_EQ(e.ga.crossover_probability, 0.8);  // from table5.yaml
   EXPECT_TRUE(e.skills.allows(brain::Action::DribbleTowardGoal));
-  const experiment::Experiment lv = experiment::load_experiment(test_support::source_path("trainer/configs/chapter4/long-view.yaml"));
+  const experiment::Experiment lv =
+      experiment::load_experiment(test_support::source_path("trainer/configs/chapter4/long-view.yaml"));
   EXPECT_DOUBLE_EQ(lv.setup.simulator.view_length, 40.0);
 }
 

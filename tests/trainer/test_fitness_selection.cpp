@@ -13,7 +13,8 @@ using evaluation::GameOutcome;
 
 TEST(Fitness, GoalsScoreOneOverTwiceTheGoalsInEveryFunction) {
   // Thesis Table 4.
-  for (FitnessFunction f : {FitnessFunction::Goals, FitnessFunction::RoboCup, FitnessFunction::SimpleSoccer}) {
+  for (FitnessFunction f :
+       {FitnessFunction::Goals, FitnessFunction::RoboCup, FitnessFunction::SimpleSoccer}) {
     EXPECT_DOUBLE_EQ(evaluation::fitness(f, {1, 3, 500, 0}, 64), 0.5);
     EXPECT_DOUBLE_EQ(evaluation::fitness(f, {3, 9, 500, 0}, 64), 1.0 / 6);
     EXPECT_DOUBLE_EQ(evaluation::fitness(f, {10, 20, 500, 0}, 64), 0.05);
@@ -23,7 +24,7 @@ TEST(Fitness, GoalsScoreOneOverTwiceTheGoalsInEveryFunction) {
 
 TEST(Fitness, CompositesRewardMovingTheBall) {
   EXPECT_DOUBLE_EQ(evaluation::fitness(FitnessFunction::Goals, {0, 5, 1000, 10}, 64), 1.0);
-  EXPECT_DOUBLE_EQ(evaluation::fitness(FitnessFunction::RoboCup, {0, 100, 1000, 10}, 64), 0.95);  // Eq 6
+  EXPECT_DOUBLE_EQ(evaluation::fitness(FitnessFunction::RoboCup, {0, 100, 1000, 10}, 64), 0.95);     // Eq 6
   EXPECT_DOUBLE_EQ(evaluation::fitness(FitnessFunction::SimpleSoccer, {0, 1, 1000, 32}, 64), 0.75);  // Eq 7
 }
 
@@ -33,7 +34,8 @@ TEST(Fitness, SimpleSoccerBandMatchesThesis761) {
   const double d = simplesoccer::default_config().distance_normaliser();
   EXPECT_NEAR(d, std::sqrt(16.0 * 16 + 62 * 62), 1e-12);
   EXPECT_NEAR(evaluation::fitness(FitnessFunction::SimpleSoccer, {0, 1, 10, 1.0}, d), 0.508, 0.0005);
-  EXPECT_NEAR(evaluation::fitness(FitnessFunction::SimpleSoccer, {0, 1, 10, std::hypot(15.0, 31.0)}, d), 0.769, 0.0005);
+  EXPECT_NEAR(evaluation::fitness(FitnessFunction::SimpleSoccer, {0, 1, 10, std::hypot(15.0, 31.0)}, d),
+              0.769, 0.0005);
 }
 
 TEST(Selection, RouletteSlicesAreProportionalToOneOverFitness) {

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
+#include "experiment/experiment.hpp"
 #include "ga/random.hpp"
 #include "landscape/measures.hpp"
 #include "landscape/walk.hpp"
-#include "experiment/experiment.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -72,7 +72,8 @@ TEST(Measures, InformationContentCountsBlocksOverTheStringLength) {
 }
 
 TEST(Walk, IsReproducibleAndIndependentOfThreads) {
-  experiment::Experiment e = experiment::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
+  experiment::Experiment e =
+      experiment::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
   const landscape::WalkSettings w{3, 300, 9};
   const auto one = landscape::random_walks(e.ga, e.skills, e.setup, w, 1);
   const auto two = landscape::random_walks(e.ga, e.skills, e.setup, w, 2);

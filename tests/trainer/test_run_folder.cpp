@@ -49,7 +49,8 @@ ga::GenerationStats stats(int g) {
 TEST_F(RunFolder, GenerationsReadBackAsWritten) {
   const std::string csv = run_folder::generations_csv({stats(0), stats(1), stats(2)});
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "generation,average_fitness,best_fitness,goals_0,goals_1,goals_2,goals_3,goals_4,goals_5,goals_6,goals_7,"
+            "generation,average_fitness,best_fitness,goals_0,goals_1,goals_2,goals_3,goals_4,goals_5,goals_6,"
+            "goals_7,"
             "goals_8,goals_more_than_8,average_length,average_rules,average_valid_rules,premise_pool,"
             "consequent_pool,invalid");
   const auto back = run_folder::read_generations(write("generations.csv", csv));
@@ -61,7 +62,8 @@ TEST_F(RunFolder, GenerationsReadBackAsWritten) {
 
 TEST_F(RunFolder, ColumnsAreFoundByNameNotPosition) {
   write("trials.csv",
-        "final_average_fitness,best_goals,trial,best_fitness,generations\n0.75,3,1,0.1666666667,25\n0.8,1,2,0.5,25\n");
+        "final_average_fitness,best_goals,trial,best_fitness,generations\n0.75,3,1,0.1666666667,25\n0.8,1,2,"
+        "0.5,25\n");
   const auto trials = run_folder::read_trials(dir_);
   ASSERT_EQ(trials.size(), 2u);
   EXPECT_EQ(trials[0].trial, 1);
@@ -79,15 +81,20 @@ TEST_F(RunFolder, TrialsReadBackAsWritten) {
 
 TEST_F(RunFolder, BadTablesNameFileLineAndColumn) {
   const auto garbage = write("g.csv", "generation,best_fitness\n0,0.5\n1,zebra\n");
-  EXPECT_NE(error_of([&] { run_folder::Table::read(garbage).number(1, "best_fitness"); }).find("g.csv:3: column 'best_fitness': not a number: 'zebra'"),
+  EXPECT_NE(error_of([&] {
+              run_folder::Table::read(garbage).number(1, "best_fitness");
+            }).find("g.csv:3: column 'best_fitness': not a number: 'zebra'"),
             std::string::npos);
   const auto missing = write("m.csv", "generation,average_fitness\n0,0.5\n");
-  EXPECT_NE(error_of([&] { run_folder::read_generations(missing); }).find("column 'best_fitness': no such column"),
-            std::string::npos);
-  const auto truncated = write("t.csv", "trial,generations,best_fitness,best_goals,final_average_fitness\n1,25,0.5\n");
+  EXPECT_NE(
+      error_of([&] { run_folder::read_generations(missing); }).find("column 'best_fitness': no such column"),
+      std::string::npos);
+  const auto truncated =
+      write("t.csv", "trial,generations,best_fitness,best_goals,final_average_fitness\n1,25,0.5\n");
   EXPECT_NE(error_of([&] { run_folder::Table::read(truncated); }).find("t.csv:2: 3 cells, the header has 5"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { run_folder::read_trials(dir_ / "nowhere"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(error_of([&] { run_folder::read_trials(dir_ / "nowhere"); }).find("cannot open"),
+            std::string::npos);
 }
 
 TEST_F(RunFolder, EpisodesOfARepeatedGenerationAreReplaced) {

@@ -60,8 +60,7 @@ GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uin
 }
 
 SimpleSoccerEvaluator::SimpleSoccerEvaluator(SimpleSoccerSetup setup, int threads)
-    : setup_(std::move(setup)),
-      threads_(parallel::worker_count(threads)) {
+    : setup_(std::move(setup)), threads_(parallel::worker_count(threads)) {
   simplesoccer::validate(setup_.simulator, "simulator configuration");
   if (setup_.games < 1) throw std::invalid_argument("fitness: games must be at least 1");
 }

@@ -52,13 +52,13 @@ void read_ga(const ConfigNode& n, ga::GaConfig& g) {
   if (n.has("generations")) g.generations = static_cast<int>(n["generations"].integer_in(1, 1000000));
   if (n.has("max_length")) g.max_length = static_cast<int>(n["max_length"].integer_in(2, 10000));
   if (n.has("premise_probability")) g.premise_probability = n["premise_probability"].number_in(0, 1);
-  if (n.has("selection"))
-    g.selection.method = choice(n["selection"], ga::kSelectionWords);
-  if (n.has("tournament_size")) g.selection.tournament_size = static_cast<int>(n["tournament_size"].integer_in(1, 1000));
-  if (n.has("tournament_selector")) g.selection.tournament_selector = n["tournament_selector"].number_in(0, 1);
+  if (n.has("selection")) g.selection.method = choice(n["selection"], ga::kSelectionWords);
+  if (n.has("tournament_size"))
+    g.selection.tournament_size = static_cast<int>(n["tournament_size"].integer_in(1, 1000));
+  if (n.has("tournament_selector"))
+    g.selection.tournament_selector = n["tournament_selector"].number_in(0, 1);
   if (n.has("elite_retention")) g.selection.elite_retention = n["elite_retention"].number_in(0, 1);
-  if (n.has("crossover"))
-    g.crossover = choice(n["crossover"], ga::kCrossoverWords);
+  if (n.has("crossover")) g.crossover = choice(n["crossover"], ga::kCrossoverWords);
   if (n.has("crossover_probability")) g.crossover_probability = n["crossover_probability"].number_in(0, 1);
   if (n.has("mutation_rate")) g.mutation.rate = n["mutation_rate"].number_in(0, 1);
   if (n.has("mutation_probability")) g.mutation.probability = n["mutation_probability"].number_in(0, 1);
@@ -75,12 +75,9 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     e.skills = brain::read_skillset(n);
     p.engine.mode = e.skills.mode;
   }
-  if (n.has("default_action"))
-    p.default_action = choice(n["default_action"], skills::kDefaultActionWords);
-  if (n.has("unseen"))
-    p.engine.unseen = choice(n["unseen"], brain::kUnseenWords);
-  if (n.has("ties"))
-    p.engine.ties = choice(n["ties"], brain::kTieWords);
+  if (n.has("default_action")) p.default_action = choice(n["default_action"], skills::kDefaultActionWords);
+  if (n.has("unseen")) p.engine.unseen = choice(n["unseen"], brain::kUnseenWords);
+  if (n.has("ties")) p.engine.ties = choice(n["ties"], brain::kTieWords);
   if (!n.has("membership")) return;
   e.default_membership = n["membership"].text() == "default";
   if (e.default_membership) return set_environment(e, e.environment);
@@ -89,7 +86,8 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
 }
 
 void read_robocup(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
-  n.only_keys({"server", "servers", "options", "target_goals", "max_cycles", "idle_cycles", "ball_out_ends", "watchdog_ms"});
+  n.only_keys({"server", "servers", "options", "target_goals", "max_cycles", "idle_cycles", "ball_out_ends",
+               "watchdog_ms"});
   RoboCupSettings& r = e.robocup;
   if (n.has("server")) {
     r.server = n["server"].text();
@@ -105,7 +103,8 @@ void read_robocup(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
       n["options"].fail(err.what());
     }
   }
-  if (n.has("target_goals")) r.rules.target_goals = static_cast<int>(n["target_goals"].integer_in(1, 1000000));
+  if (n.has("target_goals"))
+    r.rules.target_goals = static_cast<int>(n["target_goals"].integer_in(1, 1000000));
   if (n.has("max_cycles")) r.rules.max_cycles = static_cast<int>(n["max_cycles"].integer_in(1, 100000000));
   if (n.has("idle_cycles")) r.rules.idle_cycles = static_cast<int>(n["idle_cycles"].integer_in(1, 100000000));
   if (n.has("ball_out_ends")) r.rules.ball_out_ends = n["ball_out_ends"].boolean();
@@ -152,21 +151,22 @@ Experiment default_experiment() {
 
 Experiment load_experiment(const std::string& path) {
   const ConfigNode root = ConfigNode::parse(brain::read_config_text(path, "experiment file"), path);
-  root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator", "snapshots",
-                  "walk", "seeding", "robocup"});
+  root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator",
+                  "snapshots", "walk", "seeding", "robocup"});
   const fsys::path dir = fsys::path(path).parent_path();
   // An experiment may name a base experiment and change only some of its settings.
-  Experiment e = root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
+  Experiment e =
+      root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
   e.name = root.has("name") ? root["name"].text() : fsys::path(path).stem().string();
-  if (root.has("environment"))
-    set_environment(e, choice(root["environment"], brain::kEnvironmentWords));
+  if (root.has("environment")) set_environment(e, choice(root["environment"], brain::kEnvironmentWords));
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
   if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));
   if (root.has("ga")) read_ga(root["ga"], e.ga);
   if (root.has("snapshots")) {
     const ConfigNode s = root["snapshots"];
     e.snapshots.clear();
-    for (std::size_t i = 0; i < s.size(); ++i) e.snapshots.push_back(static_cast<int>(s.at(i).integer_in(1, 1000000)));
+    for (std::size_t i = 0; i < s.size(); ++i)
+      e.snapshots.push_back(static_cast<int>(s.at(i).integer_in(1, 1000000)));
   }
   if (root.has("seeding")) {
     const ConfigNode sd = root["seeding"];
@@ -182,15 +182,17 @@ Experiment load_experiment(const std::string& path) {
   if (root.has("fitness")) {
     const ConfigNode f = root["fitness"];
     f.only_keys({"function", "games"});
-    if (f.has("function"))
-      e.setup.fitness = choice(f["function"], evaluation::kFitnessWords);
+    if (f.has("function")) e.setup.fitness = choice(f["function"], evaluation::kFitnessWords);
     if (f.has("games")) e.setup.games = static_cast<int>(f["games"].integer_in(1, 100000));
   }
   if (root.has("player")) read_player(root["player"], dir, e);
   if (root.has("robocup")) read_robocup(root["robocup"], dir, e);
-  if (e.environment == brain::Environment::RoboCup && e.setup.fitness == evaluation::FitnessFunction::SimpleSoccer) {
+  if (e.environment == brain::Environment::RoboCup &&
+      e.setup.fitness == evaluation::FitnessFunction::SimpleSoccer) {
     const ConfigNode where = root.has("fitness") ? root["fitness"] : root;
-    where.fail("the simplesoccer fitness function (Eq 7) needs SimpleSoccer; a robocup experiment takes robocup (Eq 6) or goals");
+    where.fail(
+        "the simplesoccer fitness function (Eq 7) needs SimpleSoccer; a robocup experiment takes robocup (Eq "
+        "6) or goals");
   }
   if (root.has("simulator")) {
     const std::string source = default_or_file(root["simulator"], dir, embedded::simplesoccer_default_config,
@@ -218,10 +220,12 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
     << "\n  elite_retention: " << num(g.selection.elite_retention)
     << "\n  crossover: " << ga::kCrossoverWords.word(g.crossover)
     << "\n  crossover_probability: " << num(g.crossover_probability)
-    << "\n  mutation_rate: " << num(g.mutation.rate) << "\n  mutation_probability: " << num(g.mutation.probability)
-    << "\n  target_fitness: " << num(g.target_fitness) << "\n  random_search: " << (g.random_search ? "true" : "false")
+    << "\n  mutation_rate: " << num(g.mutation.rate)
+    << "\n  mutation_probability: " << num(g.mutation.probability)
+    << "\n  target_fitness: " << num(g.target_fitness)
+    << "\n  random_search: " << (g.random_search ? "true" : "false") << "\n";
+  y << "fitness:\n  function: " << evaluation::word(e.setup.fitness) << "\n  games: " << e.setup.games
     << "\n";
-  y << "fitness:\n  function: " << evaluation::word(e.setup.fitness) << "\n  games: " << e.setup.games << "\n";
   y << "player:\n" << brain::skillset_yaml(e.skills, "  ");
   y << "  default_action: " << skills::kDefaultActionWords.word(p.default_action) << "\n";
   y << "  membership: " << membership_file << "\n";
@@ -230,13 +234,15 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   y << "simulator: " << simulator_file << "\n";
   y << "snapshots: [";
   for (std::size_t i = 0; i < e.snapshots.size(); ++i) y << (i ? ", " : "") << e.snapshots[i];
-  y << "]\nseeding:\n  copies: " << e.seed_copies << "\nwalk:\n  walks: " << e.walk.walks << "\n  steps: " << e.walk.steps << "\n";
+  y << "]\nseeding:\n  copies: " << e.seed_copies << "\nwalk:\n  walks: " << e.walk.walks
+    << "\n  steps: " << e.walk.steps << "\n";
   if (e.environment != brain::Environment::RoboCup) return y.str();
   const RoboCupSettings& r = e.robocup;
   y << "robocup:\n  server: " << (r.server.empty() ? "env" : r.server) << "\n  servers: " << r.servers
     << "\n  options: " << options_file << "\n  target_goals: " << r.rules.target_goals
     << "\n  max_cycles: " << r.rules.max_cycles << "\n  idle_cycles: " << r.rules.idle_cycles
-    << "\n  ball_out_ends: " << (r.rules.ball_out_ends ? "true" : "false") << "\n  watchdog_ms: " << r.watchdog_ms << "\n";
+    << "\n  ball_out_ends: " << (r.rules.ball_out_ends ? "true" : "false")
+    << "\n  watchdog_ms: " << r.watchdog_ms << "\n";
   return y.str();
 }
 

@@ -15,15 +15,15 @@ namespace experiment {
 
 // Evaluation on rcssserver (`environment: robocup`, thesis chapter 5).
 struct RoboCupSettings {
-  std::string server;            // rcssserver binary; empty: $RCSSSERVER
-  int servers = 0;               // servers in parallel; 0: one per core
-  robocup::EpisodeRules rules;   // Table 8
-  int watchdog_ms = 1500;        // a server silent this long is restarted
-  std::string options_text;      // server options, server-configs/training.options by default
+  std::string server;           // rcssserver binary; empty: $RCSSSERVER
+  int servers = 0;              // servers in parallel; 0: one per core
+  robocup::EpisodeRules rules;  // Table 8
+  int watchdog_ms = 1500;       // a server silent this long is restarted
+  std::string options_text;     // server options, server-configs/training.options by default
 };
 
 struct Experiment {
-  std::string name;         // from the file name
+  std::string name;  // from the file name
   int trials = 20;
   std::uint64_t seed = 1;
   ga::GaConfig ga;
@@ -31,12 +31,12 @@ struct Experiment {
   brain::Environment environment = brain::Environment::SimpleSoccer;
   evaluation::SimpleSoccerSetup setup;  // simulator, player, fitness function, games
   RoboCupSettings robocup;
-  std::vector<int> snapshots;           // generations whose population fitness ring is drawn
-  int seed_copies = 1;                  // copies of each seed rule set in the first population
-  landscape::WalkSettings walk;         // trainer walk: walks, steps (the seed is `seed`)
-  std::string membership_text;          // the YAML the membership functions came from
-  bool default_membership = true;       // the shipped functions of the environment
-  std::string simulator_text;           // the YAML the simulator configuration came from
+  std::vector<int> snapshots;      // generations whose population fitness ring is drawn
+  int seed_copies = 1;             // copies of each seed rule set in the first population
+  landscape::WalkSettings walk;    // trainer walk: walks, steps (the seed is `seed`)
+  std::string membership_text;     // the YAML the membership functions came from
+  bool default_membership = true;  // the shipped functions of the environment
+  std::string simulator_text;      // the YAML the simulator configuration came from
 };
 
 // The chapter 4 defaults: Table 5 GA settings, the ten Table 2 skills in emulation mode,

@@ -44,14 +44,15 @@ brain::Consequent random_consequent(Rng& rng, const Alphabet& alphabet) {
   return alphabet.consequents[uniform_below(rng, alphabet.consequents.size())];
 }
 
-Chromosome random_chromosome(Rng& rng, const Alphabet& alphabet, int max_length,
-                             double premise_probability) {
+Chromosome random_chromosome(Rng& rng, const Alphabet& alphabet, int max_length, double premise_probability) {
   const int length = uniform_int(rng, 2, max_length);
   Chromosome c;
   c.reserve(static_cast<std::size_t>(length));
   for (int i = 0; i + 1 < length; ++i) {
-    if (chance(rng, premise_probability)) c.emplace_back(random_premise(rng, alphabet));
-    else c.emplace_back(random_consequent(rng, alphabet));
+    if (chance(rng, premise_probability))
+      c.emplace_back(random_premise(rng, alphabet));
+    else
+      c.emplace_back(random_consequent(rng, alphabet));
   }
   c.emplace_back(random_consequent(rng, alphabet));
   return c;
@@ -103,8 +104,8 @@ std::string gene_text(const Gene& gene) {
   using namespace brain;
   std::string s;
   if (const auto* p = std::get_if<Premise>(&gene)) {
-    s = "P " + std::string(word(p->object)) + (p->negated ? " not " : " is ") + std::string(word(p->term)) + " " +
-        std::string(word(p->next));
+    s = "P " + std::string(word(p->object)) + (p->negated ? " not " : " is ") + std::string(word(p->term)) +
+        " " + std::string(word(p->next));
     return s;
   }
   const auto& c = std::get<Consequent>(gene);

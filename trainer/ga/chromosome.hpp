@@ -20,7 +20,7 @@ inline bool is_consequent(const Gene& g) { return std::holds_alternative<brain::
 
 // The alleles a skill set allows (thesis 4.5 value ranges, restricted as in Table 13).
 struct Alphabet {
-  std::vector<brain::Premise> premises;      // connector left And; drawn separately
+  std::vector<brain::Premise> premises;  // connector left And; drawn separately
   std::vector<brain::Consequent> consequents;
   explicit Alphabet(const brain::SkillSet& skills);
 };

@@ -16,9 +16,9 @@ struct Candidate {
 };
 
 struct Evaluation {
-  double fitness = 1.0;      // minimised, in (0, 1]
-  bool valid = false;        // the rule set has at least one valid rule
-  double goals = 0;          // means over the games played (one game by default)
+  double fitness = 1.0;  // minimised, in (0, 1]
+  bool valid = false;    // the rule set has at least one valid rule
+  double goals = 0;      // means over the games played (one game by default)
   double kicks = 0;
   double ticks = 0;
   double min_ball_goal_distance = 0;

@@ -21,7 +21,8 @@ Evolution::Evolution(const GaConfig& config, const brain::SkillSet& skills, std:
   for (const Chromosome& c : seeds) {
     if (population_.size() == static_cast<std::size_t>(config_.population)) break;
     Chromosome copy = c;
-    if (copy.size() > static_cast<std::size_t>(config_.max_length)) copy.resize(static_cast<std::size_t>(config_.max_length));
+    if (copy.size() > static_cast<std::size_t>(config_.max_length))
+      copy.resize(static_cast<std::size_t>(config_.max_length));
     population_.push_back({std::move(copy), {}});
   }
   while (population_.size() < static_cast<std::size_t>(config_.population))
@@ -32,7 +33,8 @@ void Evolution::evaluate(Evaluator& evaluator) {
   std::vector<Candidate> batch;
   batch.reserve(population_.size());
   for (std::size_t i = 0; i < population_.size(); ++i)
-    batch.push_back({&population_[i].chromosome, mix_seed(seed_, static_cast<std::uint64_t>(generation_) + 1, i)});
+    batch.push_back(
+        {&population_[i].chromosome, mix_seed(seed_, static_cast<std::uint64_t>(generation_) + 1, i)});
   std::vector<Evaluation> out(population_.size());
   evaluator.evaluate(batch, out);
   for (std::size_t i = 0; i < population_.size(); ++i) {
@@ -127,8 +129,8 @@ std::uint64_t fnv1a(const std::string& s) {
 }
 
 void write_evaluation(std::ostream& out, const Evaluation& e) {
-  out << num(e.fitness) << ' ' << e.valid << ' ' << num(e.goals) << ' ' << num(e.kicks) << ' '
-      << num(e.ticks) << ' ' << num(e.min_ball_goal_distance);
+  out << num(e.fitness) << ' ' << e.valid << ' ' << num(e.goals) << ' ' << num(e.kicks) << ' ' << num(e.ticks)
+      << ' ' << num(e.min_ball_goal_distance);
 }
 
 void write_individual(std::ostream& out, const Individual& i) {

@@ -68,7 +68,9 @@ class Evolution {
                         const std::string& source);
 
  private:
-  Chromosome fresh(Rng& rng) const { return random_chromosome(rng, alphabet_, config_.max_length, config_.premise_probability); }
+  Chromosome fresh(Rng& rng) const {
+    return random_chromosome(rng, alphabet_, config_.max_length, config_.premise_probability);
+  }
   GenerationStats measure() const;
 
   GaConfig config_;

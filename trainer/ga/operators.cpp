@@ -34,7 +34,8 @@ std::pair<Chromosome, Chromosome> crossover(Rng& rng, const Chromosome& a, const
     Chromosome child(outer.begin(), outer.begin() + static_cast<long>(o1));
     child.insert(child.end(), inner.begin() + static_cast<long>(i1), inner.begin() + static_cast<long>(i2));
     child.insert(child.end(), outer.begin() + static_cast<long>(o2), outer.end());
-    if (child.size() > static_cast<std::size_t>(max_length)) child.resize(static_cast<std::size_t>(max_length));
+    if (child.size() > static_cast<std::size_t>(max_length))
+      child.resize(static_cast<std::size_t>(max_length));
     return child;
   };
   return {exchange(a, a1, a2, b, b1, b2), exchange(b, b1, b2, a, a1, a2)};
@@ -44,8 +45,10 @@ void mutate(Rng& rng, Chromosome& c, const Alphabet& alphabet, int count) {
   if (c.empty()) return;
   for (int i = 0; i < count; ++i) {
     Gene& g = c[static_cast<std::size_t>(uniform_below(rng, c.size()))];
-    if (is_consequent(g)) g = random_consequent(rng, alphabet);
-    else g = random_premise(rng, alphabet);
+    if (is_consequent(g))
+      g = random_consequent(rng, alphabet);
+    else
+      g = random_premise(rng, alphabet);
   }
 }
 

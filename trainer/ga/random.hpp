@@ -13,7 +13,8 @@ using Rng = std::mt19937_64;
 inline std::uint64_t uniform_below(Rng& rng, std::uint64_t n) {
   const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
   std::uint64_t x;
-  do x = rng(); while (x >= limit);
+  do x = rng();
+  while (x >= limit);
   return x % n;
 }
 

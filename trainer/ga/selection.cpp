@@ -41,10 +41,12 @@ std::size_t Selector::tournament(Rng& rng) const {
 
 std::vector<std::size_t> elites(std::span<const double> fitness, const SelectionPolicy& policy) {
   if (policy.method != SelectionMethod::Elitist) return {};
-  const auto n = static_cast<std::size_t>(std::ceil(policy.elite_retention * static_cast<double>(fitness.size()) - 1e-9));
+  const auto n = static_cast<std::size_t>(
+      std::ceil(policy.elite_retention * static_cast<double>(fitness.size()) - 1e-9));
   std::vector<std::size_t> order(fitness.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] < fitness[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return fitness[a] < fitness[b]; });
   order.resize(std::min(n, order.size()));
   return order;
 }

@@ -53,7 +53,7 @@ int correlation_length(const std::vector<double>& r, std::size_t walk_length) {
   const double bound = correlation_bound(walk_length);
   for (std::size_t k = 0; k < r.size(); ++k)
     if (std::abs(r[k]) < bound) return static_cast<int>(k);  // lag k+1 is the first inside
-  return static_cast<int>(r.size());  // significant at every lag computed
+  return static_cast<int>(r.size());                         // significant at every lag computed
 }
 
 std::vector<int> symbols(const Series& walk, double eps) {

@@ -15,7 +15,8 @@ std::vector<double> ranks(const std::vector<double>& v) {
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i;
     while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
-    for (std::size_t k = i; k <= j; ++k) r[order[k]] = (static_cast<double>(i + j) / 2.0) + 1;  // ties share the mean rank
+    for (std::size_t k = i; k <= j; ++k)
+      r[order[k]] = (static_cast<double>(i + j) / 2.0) + 1;  // ties share the mean rank
     i = j + 1;
   }
   return r;
@@ -23,7 +24,8 @@ std::vector<double> ranks(const std::vector<double>& v) {
 
 double pearson(const std::vector<double>& a, const std::vector<double>& b) {
   const double n = static_cast<double>(a.size());
-  const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n, mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
+  const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n,
+               mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
   double sab = 0, saa = 0, sbb = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     sab += (a[i] - ma) * (b[i] - mb);
@@ -56,7 +58,8 @@ double batch_standard_error(const Series& walk) {
   if (len < 3) return 0;
   std::vector<double> r1;
   for (std::size_t b = 0; b < kBlocks; ++b) {
-    const Series block(walk.begin() + static_cast<long>(b * len), walk.begin() + static_cast<long>((b + 1) * len));
+    const Series block(walk.begin() + static_cast<long>(b * len),
+                       walk.begin() + static_cast<long>((b + 1) * len));
     r1.push_back(autocorrelation({block}, 1)[0]);
   }
   double m = 0, v = 0;
@@ -65,7 +68,8 @@ double batch_standard_error(const Series& walk) {
   return std::sqrt(v / kBlocks);
 }
 
-Isotropy isotropy(const std::vector<Series>& walks, const std::vector<WalkMeasures>& per_walk, double pooled_r1) {
+Isotropy isotropy(const std::vector<Series>& walks, const std::vector<WalkMeasures>& per_walk,
+                  double pooled_r1) {
   Isotropy out;
   double worst = 0;
   for (std::size_t w = 0; w < walks.size(); ++w) {

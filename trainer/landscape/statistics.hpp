@@ -29,7 +29,8 @@ struct Isotropy {
   std::vector<IsotropyRow> walks;
   bool isotropic = true;
 };
-Isotropy isotropy(const std::vector<Series>& walks, const std::vector<WalkMeasures>& per_walk, double pooled_r1);
+Isotropy isotropy(const std::vector<Series>& walks, const std::vector<WalkMeasures>& per_walk,
+                  double pooled_r1);
 
 // Spearman's rho with average ranks for ties; 0 when a column is constant or shorter than 2.
 double spearman(const std::vector<double>& a, const std::vector<double>& b);

@@ -31,8 +31,8 @@ WalkRecord walk(const ga::GaConfig& config, const ga::Alphabet& alphabet,
 }  // namespace
 
 std::vector<WalkRecord> random_walks(const ga::GaConfig& ga, const brain::SkillSet& skills,
-                                     const evaluation::SimpleSoccerSetup& setup,
-                                     const WalkSettings& settings, int threads) {
+                                     const evaluation::SimpleSoccerSetup& setup, const WalkSettings& settings,
+                                     int threads) {
   const evaluation::SimpleSoccerEvaluator evaluator(setup, threads);
   const ga::Alphabet alphabet(skills);
   std::vector<WalkRecord> out(static_cast<std::size_t>(settings.walks));

@@ -36,7 +36,7 @@ struct WalkSettings {
 
 // Runs the walks, `threads` at a time (0: every core); walk w depends on (seed, w) only.
 std::vector<WalkRecord> random_walks(const ga::GaConfig& ga, const brain::SkillSet& skills,
-                                     const evaluation::SimpleSoccerSetup& setup,
-                                     const WalkSettings& settings, int threads);
+                                     const evaluation::SimpleSoccerSetup& setup, const WalkSettings& settings,
+                                     int threads);
 
 }  // namespace landscape

@@ -35,7 +35,8 @@ void parallel_for(std::size_t count, int workers, Body&& body) {
       next = count;
     }
   };
-  const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, workers)), count));
+  const int n =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, workers)), count));
   {
     std::vector<std::jthread> pool;
     for (int k = 1; k < n; ++k) pool.emplace_back(work, k);

@@ -20,10 +20,14 @@ std::string fmt(double v) { return brain::format_number(v, 4); }
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -69,23 +73,30 @@ std::string to_svg(const Chart& c) {
   const double ph = kHeight - kTop - kBottom;
   const double pw = c.square ? ph : kWidth - kLeft - kRight;
   auto px = [&](double x) { return kLeft + (x - x_min) / (x_max - x_min) * pw; };
-  auto py = [&](double y) { return kTop + (1 - (std::clamp(y, c.y_min, c.y_max) - c.y_min) / (c.y_max - c.y_min)) * ph; };
+  auto py = [&](double y) {
+    return kTop + (1 - (std::clamp(y, c.y_min, c.y_max) - c.y_min) / (c.y_max - c.y_min)) * ph;
+  };
 
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << kHeight
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << kLeft + pw / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << escape(c.title) << "</text>\n";
+  o << "<text x=\"" << kLeft + pw / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
+    << escape(c.title) << "</text>\n";
   for (double t : ticks(c.y_min, c.y_max)) {
     o << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + pw << "\" y1=\"" << py(t) << "\" y2=\"" << py(t)
-      << "\" stroke=\"#ddd\"/>\n<text x=\"" << kLeft - 6 << "\" y=\"" << py(t) + 4 << "\" text-anchor=\"end\">" << fmt(t) << "</text>\n";
+      << "\" stroke=\"#ddd\"/>\n<text x=\"" << kLeft - 6 << "\" y=\"" << py(t) + 4
+      << "\" text-anchor=\"end\">" << fmt(t) << "</text>\n";
   }
   for (double t : ticks(x_min, x_max))
-    o << "<text x=\"" << px(t) << "\" y=\"" << kTop + ph + 18 << "\" text-anchor=\"middle\">" << fmt(t) << "</text>\n";
+    o << "<text x=\"" << px(t) << "\" y=\"" << kTop + ph + 18 << "\" text-anchor=\"middle\">" << fmt(t)
+      << "</text>\n";
   o << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"black\"/>\n";
-  o << "<text x=\"" << kLeft + pw / 2 << "\" y=\"" << kHeight - 12 << "\" text-anchor=\"middle\">" << escape(c.x_label) << "</text>\n";
-  o << "<text transform=\"translate(18," << kTop + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">" << escape(c.y_label) << "</text>\n";
+  o << "<text x=\"" << kLeft + pw / 2 << "\" y=\"" << kHeight - 12 << "\" text-anchor=\"middle\">"
+    << escape(c.x_label) << "</text>\n";
+  o << "<text transform=\"translate(18," << kTop + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
+    << escape(c.y_label) << "</text>\n";
   int legend = 0;
   for (const Series& s : c.series) {
     if (s.points.empty()) continue;
@@ -95,15 +106,17 @@ std::string to_svg(const Chart& c) {
         o << "<circle cx=\"" << fmt(px(x)) << "\" cy=\"" << fmt(py(y)) << "\" r=\"" << s.width << "\"/>";
       o << "</g>\n";
     } else {
-      o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"" << s.width << "\" points=\"";
+      o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"" << s.width
+        << "\" points=\"";
       for (const auto& [x, y] : s.points) o << fmt(px(x)) << ',' << fmt(py(y)) << ' ';
       o << "\"/>\n";
     }
     if (s.name.empty()) continue;
     const double ly = kTop + 10 + 18 * legend++;
-    o << "<line x1=\"" << kLeft + pw + 12 << "\" x2=\"" << kLeft + pw + 32 << "\" y1=\"" << ly << "\" y2=\"" << ly
-      << "\" stroke=\"" << s.colour << "\" stroke-width=\"" << std::max(2.0, s.width) << "\"/>\n<text x=\"" << kLeft + pw + 38
-      << "\" y=\"" << ly + 4 << "\">" << escape(s.name) << "</text>\n";
+    o << "<line x1=\"" << kLeft + pw + 12 << "\" x2=\"" << kLeft + pw + 32 << "\" y1=\"" << ly << "\" y2=\""
+      << ly << "\" stroke=\"" << s.colour << "\" stroke-width=\"" << std::max(2.0, s.width)
+      << "\"/>\n<text x=\"" << kLeft + pw + 38 << "\" y=\"" << ly + 4 << "\">" << escape(s.name)
+      << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();

@@ -21,7 +21,7 @@ struct Chart {
   std::vector<Series> series;
   bool fixed_x = false;  // use x_min, x_max instead of the data's extent
   double x_min = 0, x_max = 1;
-  bool square = false;   // equal scales on both axes (the fitness ring graph)
+  bool square = false;  // equal scales on both axes (the fitness ring graph)
 };
 
 std::string to_svg(const Chart& chart);

@@ -17,7 +17,8 @@ RoboCupEvaluator::RoboCupEvaluator(RoboCupSetup setup, const std::atomic<bool>& 
     : setup_(std::move(setup)), stop_(stop) {
   if (setup_.games < 1) throw std::invalid_argument("fitness: games must be at least 1");
   if (setup_.fitness == evaluation::FitnessFunction::SimpleSoccer)
-    throw std::invalid_argument("fitness: the simplesoccer function (Eq 7) needs SimpleSoccer; use robocup (Eq 6) or goals");
+    throw std::invalid_argument(
+        "fitness: the simplesoccer function (Eq 7) needs SimpleSoccer; use robocup (Eq 6) or goals");
   setup_.pitch.player.default_action = setup_.player.default_action;
   pitches_.resize(static_cast<std::size_t>(parallel::worker_count(setup_.servers)));
 }
@@ -63,15 +64,16 @@ EpisodeLog RoboCupEvaluator::play_episode(const brain::Engine& engine, std::uint
       }
       ++restarts_;
       if (attempt >= setup_.attempts)
-        throw std::runtime_error("rcssserver failed " + std::to_string(attempt) + " times in a row on one episode; last: " +
-                                 failure.what());
+        throw std::runtime_error("rcssserver failed " + std::to_string(attempt) +
+                                 " times in a row on one episode; last: " + failure.what());
       spdlog::warn("{}\nrestarting that server and playing the episode again", failure.what());
     }
   }
 }
 
 ga::Evaluation RoboCupEvaluator::evaluate_rules(const brain::RuleSet& rules, std::uint64_t seed, int k,
-                                                std::vector<EpisodeLog>* episodes, const CycleObserver& observer) {
+                                                std::vector<EpisodeLog>* episodes,
+                                                const CycleObserver& observer) {
   if (rules.rules.empty()) return {};  // invalid: no valid rule, fitness 1 (thesis 4.5)
   const brain::Engine engine(rules, setup_.player.membership, setup_.player.engine);
   evaluation::GameMean mean;

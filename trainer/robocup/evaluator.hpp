@@ -18,10 +18,10 @@ namespace robocup {
 struct RoboCupSetup {
   evaluation::PlayerSetup player;  // membership (metres), engine options, default action
   evaluation::FitnessFunction fitness = evaluation::FitnessFunction::RoboCup;  // Eq 6
-  int games = 1;                   // episodes per evaluation; fitness is their mean
+  int games = 1;  // episodes per evaluation; fitness is their mean
   PitchSettings pitch;
-  int servers = 0;                 // 0: one per core
-  int attempts = 3;                // pitches a candidate may wear out before the run stops
+  int servers = 0;   // 0: one per core
+  int attempts = 3;  // pitches a candidate may wear out before the run stops
 };
 
 // One evaluation's episodes, for the run folder.
@@ -37,10 +37,12 @@ class RoboCupEvaluator : public ga::Evaluator {
   ~RoboCupEvaluator() override;
   void evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) override;
   // One episode on pitch `k` (started if need be), replacing a failed pitch and playing again.
-  EpisodeLog play_episode(const brain::Engine& engine, std::uint64_t seed, int k, const CycleObserver& observer = {});
+  EpisodeLog play_episode(const brain::Engine& engine, std::uint64_t seed, int k,
+                          const CycleObserver& observer = {});
   // One rule set, `games` episodes, on pitch `k` (started if need be).
   ga::Evaluation evaluate_rules(const brain::RuleSet& rules, std::uint64_t seed, int k,
-                                std::vector<EpisodeLog>* episodes = nullptr, const CycleObserver& observer = {});
+                                std::vector<EpisodeLog>* episodes = nullptr,
+                                const CycleObserver& observer = {});
 
   int servers() const { return static_cast<int>(pitches_.size()); }
   int restarts() const { return restarts_; }

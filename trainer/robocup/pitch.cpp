@@ -54,8 +54,8 @@ bool stops_play(const rcss::RefereeCall& c) {
 
 Pitch::Pitch(const PitchSettings& settings, const std::atomic<bool>& stop)
     : settings_(settings), stop_(stop), synch_(synch_mode(settings.server.options)) {
-  idle_engine_ = std::make_unique<brain::Engine>(brain::RuleSet{}, brain::default_membership(brain::Environment::RoboCup),
-                                                 brain::EngineOptions{});
+  idle_engine_ = std::make_unique<brain::Engine>(
+      brain::RuleSet{}, brain::default_membership(brain::Environment::RoboCup), brain::EngineOptions{});
   std::string last_error;
   for (int attempt = 0; attempt < 3; ++attempt) {
     try {
@@ -80,8 +80,9 @@ Pitch::~Pitch() {
 
 void Pitch::fail(const std::string& what) {
   const bool alive = server_->running();
-  throw PitchFailure("rcssserver (pid " + std::to_string(server_->pid()) + ", port " + std::to_string(server_->port()) +
-                     ") " + what + (alive ? "" : "; it has exited") + "; its log ends:\n" + server_->log_tail());
+  throw PitchFailure("rcssserver (pid " + std::to_string(server_->pid()) + ", port " +
+                     std::to_string(server_->port()) + ") " + what + (alive ? "" : "; it has exited") +
+                     "; its log ends:\n" + server_->log_tail());
 }
 
 void Pitch::start(const PitchSettings& s) {
@@ -115,7 +116,8 @@ void Pitch::start(const PitchSettings& s) {
   std::vector<std::string> out;
   auto next_hello = Clock::now();
   while (!view.player_seen) {
-    if (Clock::now() > deadline) fail("did not take the player within " + std::to_string(s.startup.count()) + " ms");
+    if (Clock::now() > deadline)
+      fail("did not take the player within " + std::to_string(s.startup.count()) + " ms");
     if (!session_->connected() && Clock::now() >= next_hello) {
       player_link_->send(session_->hello());
       next_hello = Clock::now() + 300ms;
@@ -144,8 +146,8 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
   const bool starting = !view.player_seen && time_ < 0;
   for (;;) {
     if (stop_) throw Interrupted("interrupted");
-    const bool complete = synch_ ? trainer_owes_done_ && (player_think_pending_ || !session_->connected())
-                                 : fresh_view_;
+    const bool complete =
+        synch_ ? trainer_owes_done_ && (player_think_pending_ || !session_->connected()) : fresh_view_;
     if (complete) {
       fresh_view_ = false;
       time_ = view.time;
@@ -163,8 +165,10 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
     if (fds[0].revents) {
       if (const auto d = trainer_->receive(0ms)) {
         const rcss::Message& m = trainer_decoder_.decode(*d);
-        if (m.kind == Kind::Think) trainer_owes_done_ = true;
-        else if (m.kind == Kind::Hear && m.hear.sender == rcss::Hear::Sender::Referee && m.hear.referee.changes_mode) {
+        if (m.kind == Kind::Think)
+          trainer_owes_done_ = true;
+        else if (m.kind == Kind::Hear && m.hear.sender == rcss::Hear::Sender::Referee &&
+                 m.hear.referee.changes_mode) {
           rcss::RefereeCall c = m.hear.referee;
           call_texts_.emplace_back(c.text);
           c.text = {};
@@ -177,7 +181,8 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
             if (o.type == rcss::SeenObject::Type::Ball) {
               view.ball_x = o.x;
               view.ball_y = o.y;
-            } else if (o.type == rcss::SeenObject::Type::Player && o.unum == 1 && o.team == settings_.player.team) {
+            } else if (o.type == rcss::SeenObject::Type::Player && o.unum == 1 &&
+                       o.team == settings_.player.team) {
               view.player_seen = true;
               view.player_x = o.x;
               view.player_y = o.y;
@@ -247,7 +252,9 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
       sent_.insert(sent_.end(), out.begin(), out.end());
       player_think_pending_ = false;
     }
-    if (observer) observer({time_, time_ - start, session_.get(), &sent_, r.goals, view.player_x, view.player_y, view.ball_x, view.ball_y});
+    if (observer)
+      observer({time_, time_ - start, session_.get(), &sent_, r.goals, view.player_x, view.player_y,
+                view.ball_x, view.ball_y});
     sent_.clear();
     answer();
     out.clear();

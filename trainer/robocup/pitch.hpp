@@ -21,26 +21,27 @@
 #include "brain/engine.hpp"
 #include "brain/word_table.hpp"
 #include "rcss/connection.hpp"
-#include "rcss/session.hpp"
 #include "rcss/server.hpp"
+#include "rcss/session.hpp"
 
 namespace robocup {
 
 struct EpisodeRules {
-  int target_goals = 10;   // Table 8: target fitness 0.05
-  int max_cycles = 1200;   // 120 s of game time
-  int idle_cycles = 100;   // 10 s without a player action
+  int target_goals = 10;  // Table 8: target fitness 0.05
+  int max_cycles = 1200;  // 120 s of game time
+  int idle_cycles = 100;  // 10 s without a player action
   bool ball_out_ends = true;
 };
 
 enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle };
-inline constexpr brain::WordTable<EpisodeEnd, 4> kEpisodeEndWords{{"target_goals", "ball_out", "time_up", "idle"}};
+inline constexpr brain::WordTable<EpisodeEnd, 4> kEpisodeEndWords{
+    {"target_goals", "ball_out", "time_up", "idle"}};
 inline std::string_view word(EpisodeEnd e) { return kEpisodeEndWords.word(e); }
 
 struct EpisodeResult {
   int goals = 0;
-  int kicks = 0;           // kicks the server executed (the player's sense_body counter)
-  int cycles = 0;          // game cycles the episode lasted (Eq 6's ticks)
+  int kicks = 0;   // kicks the server executed (the player's sense_body counter)
+  int cycles = 0;  // game cycles the episode lasted (Eq 6's ticks)
   EpisodeEnd end = EpisodeEnd::TimeUp;
   double start_x = 0, start_y = 0;
 };
@@ -74,12 +75,12 @@ class Interrupted : public std::runtime_error {
 
 // What the player did in one cycle of an episode: for per-cycle logs.
 struct CycleRecord {
-  int cycle = 0;                       // game time
-  int episode_cycle = 0;               // cycles since the episode started
+  int cycle = 0;          // game time
+  int episode_cycle = 0;  // cycles since the episode started
   const rcss::Session* session = nullptr;
   const std::vector<std::string>* commands = nullptr;  // what the player sent this cycle
-  int goals = 0;                       // so far in this episode
-  double x = 0, y = 0, ball_x = 0, ball_y = 0;  // the trainer's true positions
+  int goals = 0;                                       // so far in this episode
+  double x = 0, y = 0, ball_x = 0, ball_y = 0;         // the trainer's true positions
 };
 using CycleObserver = std::function<void(const CycleRecord&)>;
 
@@ -126,7 +127,7 @@ class Pitch {
   std::atomic<long long> cycles_{0};
   View last_view_;
   int time_ = -1;
-  std::vector<std::string> sent_;  // the player's commands since the last cycle record
+  std::vector<std::string> sent_;         // the player's commands since the last cycle record
   std::vector<rcss::RefereeCall> calls_;  // referee calls heard this cycle
   std::vector<std::string> call_texts_;
 };

@@ -6,8 +6,8 @@
 #include "experiment/experiment.hpp"
 #include "ga/random.hpp"
 #include "landscape/statistics.hpp"
-#include "robocup/evaluator.hpp"
 #include "rcss/interrupt.hpp"
+#include "robocup/evaluator.hpp"
 #include "run_folder/files.hpp"
 #include "run_folder/seeding.hpp"
 
@@ -24,7 +24,8 @@ struct Entry {
 
 Correlation correlate(const CorrelateOptions& o) {
   using experiment::Experiment;
-  const Experiment e = o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
+  const Experiment e =
+      o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
   Experiment soccer = e, robo = e;
   experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
   experiment::set_environment(robo, brain::Environment::RoboCup);
@@ -39,17 +40,20 @@ Correlation correlate(const CorrelateOptions& o) {
     while (ga::decode(c).rules.empty());  // only valid rule sets: an invalid one scores 1 everywhere
     entries.push_back({"random-" + std::to_string(i + 1), std::move(c), {}, {}});
   }
-  if (entries.size() < 2) throw std::runtime_error("correlate: give at least two rule sets (--ruleset or --random)");
+  if (entries.size() < 2)
+    throw std::runtime_error("correlate: give at least two rule sets (--ruleset or --random)");
 
   std::vector<ga::Candidate> batch;
-  for (std::size_t i = 0; i < entries.size(); ++i) batch.push_back({&entries[i].chromosome, ga::mix_seed(o.seed, i)});
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    batch.push_back({&entries[i].chromosome, ga::mix_seed(o.seed, i)});
   std::vector<ga::Evaluation> out(batch.size());
   soccer.setup.games = o.games;
   evaluation::SimpleSoccerEvaluator(soccer.setup, o.threads).evaluate(batch, out);
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i].simplesoccer = out[i];
   robo.setup.games = o.games;
   rcss::catch_interrupts();
-  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), rcss::stop_requested()).evaluate(batch, out);
+  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), rcss::stop_requested())
+      .evaluate(batch, out);
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i].robocup = out[i];
 
   std::vector<double> fs, fr, gs, gr;
@@ -60,18 +64,19 @@ Correlation correlate(const CorrelateOptions& o) {
     fr.push_back(en.robocup.fitness);
     gs.push_back(en.simplesoccer.goals);
     gr.push_back(en.robocup.goals);
-    std::printf("%-48.48s %12.4f %8.2f %12.4f %8.2f\n", en.name.c_str(), en.simplesoccer.fitness, en.simplesoccer.goals,
-                en.robocup.fitness, en.robocup.goals);
+    std::printf("%-48.48s %12.4f %8.2f %12.4f %8.2f\n", en.name.c_str(), en.simplesoccer.fitness,
+                en.simplesoccer.goals, en.robocup.fitness, en.robocup.goals);
     char row[160];
     std::snprintf(row, sizeof row, ",%.6f,%.4f,%.6f,%.4f\n", en.simplesoccer.fitness, en.simplesoccer.goals,
                   en.robocup.fitness, en.robocup.goals);
     csv += en.name + row;
   }
   Correlation c{static_cast<int>(entries.size()), landscape::spearman(fs, fr), landscape::spearman(gs, gr)};
-  std::printf("%d rule sets, %d games each in SimpleSoccer (%s fitness) and on rcssserver (%s fitness):\n"
-              "Spearman rank correlation of fitness %.3f, of goals per game %.3f\n",
-              c.rule_sets, o.games, std::string(evaluation::word(soccer.setup.fitness)).c_str(),
-              std::string(evaluation::word(robo.setup.fitness)).c_str(), c.fitness_rho, c.goals_rho);
+  std::printf(
+      "%d rule sets, %d games each in SimpleSoccer (%s fitness) and on rcssserver (%s fitness):\n"
+      "Spearman rank correlation of fitness %.3f, of goals per game %.3f\n",
+      c.rule_sets, o.games, std::string(evaluation::word(soccer.setup.fitness)).c_str(),
+      std::string(evaluation::word(robo.setup.fitness)).c_str(), c.fitness_rho, c.goals_rho);
   if (!o.out.empty()) run_folder::write_atomically(o.out, csv);
   return c;
 }

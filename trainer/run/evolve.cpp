@@ -14,8 +14,8 @@
 #include "experiment/experiment.hpp"
 #include "ga/random.hpp"
 #include "plot/plot.hpp"
-#include "robocup/evaluator.hpp"
 #include "rcss/interrupt.hpp"
+#include "robocup/evaluator.hpp"
 #include "run_folder/files.hpp"
 #include "run_folder/run_folder.hpp"
 #include "run_folder/seeding.hpp"
@@ -37,18 +37,22 @@ using run_folder::write_atomically;
 class Progress {
  public:
   Progress(int trials, int generations) : trials_(trials), generations_(generations), tty_(::isatty(2)) {}
-  void generation(int trial, const ga::GenerationStats& s, int evaluations, double seconds, int done_generations) {
+  void generation(int trial, const ga::GenerationStats& s, int evaluations, double seconds,
+                  int done_generations) {
     total_evaluations_ += evaluations;
     total_seconds_ += seconds;
     const double rate = total_seconds_ > 0 ? total_evaluations_ / total_seconds_ : 0;
     const double per_generation = done_generations > 0 ? total_seconds_ / done_generations : 0;
     const int left = trials_ * generations_ - (((trial - 1) * generations_) + s.generation + 1);
     char line[200];
-    std::snprintf(line, sizeof line, "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s",
-                  trial, trials_, s.generation + 1, generations_, s.best_fitness, s.average_fitness, rate,
+    std::snprintf(line, sizeof line,
+                  "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s", trial,
+                  trials_, s.generation + 1, generations_, s.best_fitness, s.average_fitness, rate,
                   eta(per_generation * left).c_str());
-    if (tty_) std::fprintf(stderr, "\r%-110s", line);
-    else std::fprintf(stderr, "%s\n", line);
+    if (tty_)
+      std::fprintf(stderr, "\r%-110s", line);
+    else
+      std::fprintf(stderr, "%s\n", line);
   }
   void message(const std::string& m) {
     if (tty_) std::fprintf(stderr, "\r%-110s\r", "");
@@ -76,10 +80,14 @@ struct TrialResult {
 class Run {
  public:
   Run(const Experiment& e, fsys::path dir, int threads, int stop_after, std::vector<ga::Chromosome> seeds)
-      : e_(e), dir_(std::move(dir)), stop_after_(stop_after), seeds_(std::move(seeds)),
+      : e_(e),
+        dir_(std::move(dir)),
+        stop_after_(stop_after),
+        seeds_(std::move(seeds)),
         progress_(e.trials, e.ga.generations) {
     if (e.environment == brain::Environment::RoboCup) {
-      auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads), rcss::stop_requested());
+      auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads),
+                                                           rcss::stop_requested());
       robocup_ = r.get();
       evaluator_ = std::move(r);
     } else {
@@ -92,14 +100,17 @@ class Run {
     const fsys::path tdir = dir_ / trial_dir(t);
     fsys::create_directories(tdir);
     const fsys::path checkpoint = tdir / "checkpoint.txt";
-    ga::Evolution evo = fsys::exists(checkpoint) ? load(checkpoint)
-                                                 : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)), seeds_);
+    ga::Evolution evo =
+        fsys::exists(checkpoint)
+            ? load(checkpoint)
+            : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)), seeds_);
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
     while (!evo.finished()) {
       const auto start = Clock::now();
       evo.evaluate(*evaluator_);
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      if (robocup_) run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), robocup_->last_batch());
+      if (robocup_)
+        run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), robocup_->last_batch());
       std::ostringstream cp;
       evo.save(cp);
       write_atomically(checkpoint, cp.str());
@@ -113,11 +124,10 @@ class Run {
     result.history = evo.history();
     result.generations = evo.generation() + 1;
     write_atomically(tdir / "best.rules",
-                     run_folder::rules_file(result.best, "best of " + trial_dir(t) + " of experiment " + e_.name + ", seed " +
-                                                 std::to_string(e_.seed)));
+                     run_folder::rules_file(result.best, "best of " + trial_dir(t) + " of experiment " +
+                                                             e_.name + ", seed " + std::to_string(e_.seed)));
     return true;
   }
-
 
   // The population's fitness ring graph (thesis 7.6.1) at the generations asked for.
   void snapshot(const fsys::path& tdir, int t, const ga::Evolution& evo) const {
@@ -127,8 +137,11 @@ class Run {
     for (const auto& i : evo.population()) fitness.push_back(i.evaluation.fitness);
     char name[40];
     std::snprintf(name, sizeof name, "ring-%04d.svg", g);
-    write_atomically(tdir / name, plot::to_svg(plot::fitness_ring(e_.name + ", " + trial_dir(t) + ", generation " + std::to_string(g),
-                                                      fitness, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t), static_cast<std::uint64_t>(g)))));
+    write_atomically(
+        tdir / name,
+        plot::to_svg(plot::fitness_ring(
+            e_.name + ", " + trial_dir(t) + ", generation " + std::to_string(g), fitness,
+            ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t), static_cast<std::uint64_t>(g)))));
   }
   Progress& progress() { return progress_; }
 
@@ -158,12 +171,18 @@ Series mean_of(const std::vector<Series>& trials) {
       ++sums[g].second;
     }
   Series mean{"mean of trials", {}, "#000000", 2.5};
-  for (std::size_t g = 0; g < sums.size(); ++g) mean.points.emplace_back(static_cast<double>(g), sums[g].first / sums[g].second);
+  for (std::size_t g = 0; g < sums.size(); ++g)
+    mean.points.emplace_back(static_cast<double>(g), sums[g].first / sums[g].second);
   return mean;
 }
 
 void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<TrialResult>& trials) {
-  Chart average{"Average fitness per generation (" + e.name + ")", "generation", "population average fitness", 0, 1, {}};
+  Chart average{"Average fitness per generation (" + e.name + ")",
+                "generation",
+                "population average fitness",
+                0,
+                1,
+                {}};
   Chart best{"Best fitness per generation (" + e.name + ")", "generation", "best fitness", 0, 1, {}};
   Chart goals{"Players scoring goals, all trials (" + e.name + ")", "generation", "players", 0, 1, {}};
   std::array<std::vector<std::pair<double, double>>, 5> bins;
@@ -174,10 +193,12 @@ void write_plots(const fsys::path& dir, const Experiment& e, const std::vector<T
       a.points.emplace_back(h.generation, h.average_fitness);
       b.points.emplace_back(h.generation, h.best_fitness);
       for (std::size_t k = 0; k < 5; ++k) {
-        if (bins[k].size() <= static_cast<std::size_t>(h.generation)) bins[k].resize(static_cast<std::size_t>(h.generation) + 1, {h.generation, 0});
+        if (bins[k].size() <= static_cast<std::size_t>(h.generation))
+          bins[k].resize(static_cast<std::size_t>(h.generation) + 1, {h.generation, 0});
         int players = h.goal_histogram[k + 1];
         if (k == 4)  // the last bin of the plot is "more than 4"
-          for (std::size_t more = 6; more < h.goal_histogram.size(); ++more) players += h.goal_histogram[more];
+          for (std::size_t more = 6; more < h.goal_histogram.size(); ++more)
+            players += h.goal_histogram[more];
         bins[k][static_cast<std::size_t>(h.generation)].second += players;
       }
     }
@@ -202,14 +223,16 @@ void write_summary(const fsys::path& dir, const Experiment& e, const std::vector
   std::size_t overall = 0;
   for (std::size_t t = 0; t < trials.size(); ++t) {
     const TrialResult& r = trials[t];
-    rows.push_back({static_cast<int>(t + 1), r.generations, r.best.evaluation.fitness, r.best.evaluation.goals,
-                    r.history.back().average_fitness});
+    rows.push_back({static_cast<int>(t + 1), r.generations, r.best.evaluation.fitness,
+                    r.best.evaluation.goals, r.history.back().average_fitness});
     if (r.best.evaluation.fitness < trials[overall].best.evaluation.fitness) overall = t;
   }
   write_atomically(dir / "trials.csv", run_folder::trials_csv(rows));
-  write_atomically(dir / "best.rules", run_folder::rules_file(trials[overall].best, "best of all trials of experiment " + e.name +
-                                                                            " (" + trial_dir(static_cast<int>(overall + 1)) +
-                                                                            "), seed " + std::to_string(e.seed)));
+  write_atomically(
+      dir / "best.rules",
+      run_folder::rules_file(trials[overall].best, "best of all trials of experiment " + e.name + " (" +
+                                                       trial_dir(static_cast<int>(overall + 1)) + "), seed " +
+                                                       std::to_string(e.seed)));
 }
 
 }  // namespace
@@ -237,7 +260,8 @@ int evolve(const EvolveOptions& o) {
     if (e.environment == brain::Environment::RoboCup) {
       const std::string binary = rcss::server_binary(e.robocup.server);
       write_atomically(dir / "server.options", e.robocup.options_text);
-      write_atomically(dir / "rcssserver.txt", "binary: " + binary + "\nversion: " + rcss::server_version(binary) + "\n");
+      write_atomically(dir / "rcssserver.txt",
+                       "binary: " + binary + "\nversion: " + rcss::server_version(binary) + "\n");
     }
     if (!o.seed_from.empty()) {
       const auto files = run_folder::seed_files(o.seed_from);
@@ -247,20 +271,22 @@ int evolve(const EvolveOptions& o) {
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
   if (e.environment == brain::Environment::RoboCup) rcss::catch_interrupts();
-  Run run(e, dir, o.threads, o.stop_after, run_folder::seed_population(run_folder::recorded_seeds(dir, e.skills), e.seed_copies));
+  Run run(e, dir, o.threads, o.stop_after,
+          run_folder::seed_population(run_folder::recorded_seeds(dir, e.skills), e.seed_copies));
   run.progress().message("run folder: " + dir.string());
   std::vector<TrialResult> results;
   for (int t = 1; t <= e.trials; ++t) {
     TrialResult r;
     try {
       if (!run.run_trial(t, r)) {
-        run.progress().message("stopped after " + std::to_string(o.stop_after) + " generations; resume with --resume " +
-                               dir.string());
+        run.progress().message("stopped after " + std::to_string(o.stop_after) +
+                               " generations; resume with --resume " + dir.string());
         return 0;
       }
     } catch (const robocup::Interrupted&) {
-      run.progress().message("interrupted: servers stopped; the last finished generation is kept; resume with --resume " +
-                             dir.string());
+      run.progress().message(
+          "interrupted: servers stopped; the last finished generation is kept; resume with --resume " +
+          dir.string());
       return 130;
     }
     results.push_back(std::move(r));
@@ -269,7 +295,8 @@ int evolve(const EvolveOptions& o) {
   write_plots(dir, e, results);
   double best = 1;
   for (const auto& r : results) best = std::min(best, r.best.evaluation.fitness);
-  run.progress().message("done: best fitness " + format_number(best, 6) + "; best rule set in " + (dir / "best.rules").string());
+  run.progress().message("done: best fitness " + format_number(best, 6) + "; best rule set in " +
+                         (dir / "best.rules").string());
   return 0;
 }
 

@@ -17,25 +17,25 @@
 #include <cstdint>
 #include <optional>
 
-#include "brain/membership.hpp"
 #include <string>
 #include <vector>
+#include "brain/membership.hpp"
 
 namespace run {
 
 struct EvolveOptions {
-  std::string config;            // experiment YAML (not with resume)
-  std::string resume;            // run folder to continue
-  std::string out;               // run folder; default runs/<experiment>-<time>
+  std::string config;                             // experiment YAML (not with resume)
+  std::string resume;                             // run folder to continue
+  std::string out;                                // run folder; default runs/<experiment>-<time>
   std::optional<brain::Environment> environment;  // --env: overrides the experiment's
   std::optional<int> trials;
   std::optional<int> generations;
   std::optional<std::uint64_t> seed;
-  int threads = 0;               // 0: every core
-  int stop_after = 0;            // testing aid: stop after this many generations (0: never)
+  int threads = 0;                     // 0: every core
+  int stop_after = 0;                  // testing aid: stop after this many generations (0: never)
   std::vector<std::string> seed_from;  // run folders or rule files whose rule sets seed the population
-  int seed_count = 20;           // distinct seeds taken from them (thesis Table 9: 20)
-  int copies = 1;                // copies of each seed (thesis Table 9: 1, 3, 5 or 10)
+  int seed_count = 20;                 // distinct seeds taken from them (thesis Table 9: 20)
+  int copies = 1;                      // copies of each seed (thesis Table 9: 1, 3, 5 or 10)
 };
 
 // Returns the process exit status.

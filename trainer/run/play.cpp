@@ -11,8 +11,8 @@
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "experiment/experiment.hpp"
 #include "parallel/parallel_for.hpp"
-#include "robocup/evaluator.hpp"
 #include "rcss/interrupt.hpp"
+#include "robocup/evaluator.hpp"
 #include "run_folder/files.hpp"
 
 namespace run {
@@ -44,12 +44,15 @@ std::string cycle_row(const robocup::CycleRecord& r) {
   const skills::Act& act = r.session->player().last();
   const bool rule = act.source == skills::Act::Source::Rule;
   char buf[400];
-  std::snprintf(buf, sizeof buf, "%d,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.1f,%d,%.2f,%.1f,%.*s,%d,%s,%.3f,",
-                r.cycle, r.episode_cycle, r.goals, r.x, r.y, r.ball_x, r.ball_y, w.pose().x, w.pose().y,
-                s.percept.ball_visible, s.percept.ball_distance, s.percept.ball_direction, s.percept.goal_visible,
-                s.percept.goal_distance, s.percept.goal_direction, static_cast<int>(skills::kSourceWords.word(act.source).size()),
+  std::snprintf(buf, sizeof buf,
+                "%d,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.2f,%.1f,%d,%.2f,%.1f,%.*s,%d,%s,%.3f,", r.cycle,
+                r.episode_cycle, r.goals, r.x, r.y, r.ball_x, r.ball_y, w.pose().x, w.pose().y,
+                s.percept.ball_visible, s.percept.ball_distance, s.percept.ball_direction,
+                s.percept.goal_visible, s.percept.goal_distance, s.percept.goal_direction,
+                static_cast<int>(skills::kSourceWords.word(act.source).size()),
                 skills::kSourceWords.word(act.source).data(), rule ? act.decision.output.rule + 1 : 0,
-                rule ? std::string(brain::word(act.decision.output.action)).c_str() : "", rule ? act.decision.output.support : 0.0);
+                rule ? std::string(brain::word(act.decision.output.action)).c_str() : "",
+                rule ? act.decision.output.support : 0.0);
   std::string row = buf;
   for (const std::string& c : *r.commands)
     if (c != "(done)") row += (row.back() == ',' ? "" : " ") + c;
@@ -57,7 +60,8 @@ std::string cycle_row(const robocup::CycleRecord& r) {
 }
 
 const char* kCycleHeader =
-    "cycle,episode_cycle,goals,x,y,ball_x,ball_y,estimated_x,estimated_y,ball_seen,ball_distance,ball_direction,"
+    "cycle,episode_cycle,goals,x,y,ball_x,ball_y,estimated_x,estimated_y,ball_seen,ball_distance,ball_"
+    "direction,"
     "goal_seen,goal_distance,goal_direction,source,rule,action,support,commands\n";
 
 // One game's score, in either environment.
@@ -81,8 +85,8 @@ PlaySummary summarise(const std::vector<GameScore>& games, bool print) {
   s.kicks_per_game = kicks / n;
   s.mean_fitness = fitness / n;
   if (print)
-    std::printf("%d games: %.3f goals per game, %.1f%% of games with at least one goal, mean fitness %.4f\n", s.games,
-                s.goals_per_game, 100.0 * s.games_with_goal / n, s.mean_fitness);
+    std::printf("%d games: %.3f goals per game, %.1f%% of games with at least one goal, mean fitness %.4f\n",
+                s.games, s.goals_per_game, 100.0 * s.games_with_goal / n, s.mean_fitness);
   return s;
 }
 
@@ -112,7 +116,8 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
 
 PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
   experiment::set_environment(e, brain::Environment::RoboCup);
-  if (!o.server_options.empty()) e.robocup.options_text = brain::read_text_file(o.server_options, "server options file");
+  if (!o.server_options.empty())
+    e.robocup.options_text = brain::read_text_file(o.server_options, "server options file");
   const std::string rules_text = brain::read_text_file(o.ruleset, "rule set file");
   const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
@@ -132,16 +137,18 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
     std::ostringstream p;
     p << "ruleset: " << quoted(o.ruleset) << "\nruleset_header:\n";
     for (const std::string& line : header_comments(rules_text)) p << "  - " << quoted(line) << "\n";
-    p << "server: " << quoted(setup.pitch.server.binary) << "\nserver_version: " << rcss::server_version(setup.pitch.server.binary)
-      << "\nplay_seed: " << o.seed << "\n";
+    p << "server: " << quoted(setup.pitch.server.binary)
+      << "\nserver_version: " << rcss::server_version(setup.pitch.server.binary) << "\nplay_seed: " << o.seed
+      << "\n";
     for (int g = 0; g < o.games; ++g) {
       char name[32];
       std::snprintf(name, sizeof name, "game-%03d", g + 1);
       auto& l = games[static_cast<std::size_t>(g)];
       l = logged_game(setup, engine, evaluation::game_seed(o.seed, g), fsys::path(o.log_dir) / name, p.str());
-      if (print) std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s; log in %s\n", g + 1, l.result.goals,
-                             l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str(),
-                             (fsys::path(o.log_dir) / name).string().c_str());
+      if (print)
+        std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s; log in %s\n", g + 1, l.result.goals,
+                    l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str(),
+                    (fsys::path(o.log_dir) / name).string().c_str());
     }
     return summarise(scores(), print);
   }
@@ -152,8 +159,8 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
     l = evaluator.play_episode(engine, evaluation::game_seed(o.seed, static_cast<int>(g)), k);
     const std::lock_guard lock(print_mutex);
     if (print)
-      std::printf("game %zu: %d goals, %d kicks, %d cycles, ended by %s\n", g + 1, l.result.goals, l.result.kicks,
-                  l.result.cycles, std::string(robocup::word(l.result.end)).c_str());
+      std::printf("game %zu: %d goals, %d kicks, %d cycles, ended by %s\n", g + 1, l.result.goals,
+                  l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str());
   });
   return summarise(scores(), print);
 }
@@ -175,7 +182,8 @@ PlaySummary play(const PlayOptions& o, bool print) {
     const evaluation::GameOutcome out =
         evaluation::play_game(game, player, evaluation::game_seed(o.seed, g), record ? &replay : nullptr);
     if (record) simplesoccer::save_replay(o.replay, replay);
-    scores.push_back({out.goals, out.kicks, evaluation::fitness(e.setup.fitness, out, e.setup.simulator.distance_normaliser())});
+    scores.push_back({out.goals, out.kicks,
+                      evaluation::fitness(e.setup.fitness, out, e.setup.simulator.distance_normaliser())});
     if (print) std::printf("game %d: %d goals, %d kicks, %d ticks\n", g + 1, out.goals, out.kicks, out.ticks);
   }
   return summarise(scores, print);

@@ -19,14 +19,14 @@ namespace run {
 
 struct PlayOptions {
   std::string ruleset;
-  std::string config;       // experiment YAML for the player and simulator settings; empty: defaults
+  std::string config;  // experiment YAML for the player and simulator settings; empty: defaults
   int games = 100;
   std::uint64_t seed = 1;
-  std::string replay;       // write the first game's replay here
-  int threads = 0;                  // robocup: rcssserver processes (SimpleSoccer games run on one thread)
+  std::string replay;  // write the first game's replay here
+  int threads = 0;     // robocup: rcssserver processes (SimpleSoccer games run on one thread)
   std::optional<brain::Environment> environment;  // overrides the config's
-  std::string log_dir;              // robocup: write game-NNN folders here
-  std::string server_options;       // robocup: options file instead of the experiment's
+  std::string log_dir;                            // robocup: write game-NNN folders here
+  std::string server_options;                     // robocup: options file instead of the experiment's
 };
 
 struct PlaySummary {

@@ -13,7 +13,8 @@ namespace run {
 namespace {
 
 brain::SkillSet skills_of(const RulesOptions& o) {
-  if (o.skillset.empty()) return brain::SkillSet::full(o.native ? brain::Mode::Native : brain::Mode::Emulation);
+  if (o.skillset.empty())
+    return brain::SkillSet::full(o.native ? brain::Mode::Native : brain::Mode::Emulation);
   return brain::parse_skillset(brain::read_text_file(o.skillset, "skill set file"), o.skillset);
 }
 
@@ -63,8 +64,10 @@ int run_rules(const RulesOptions& o) {
     std::cout << "\n";
   }
   const brain::Decision d = engine.decide(p);
-  if (!d.fired) std::cout << "chosen: none (no rule fired; the default action applies)\n";
-  else std::cout << "chosen: " << brain::word(d.output.action) << " (rule " << d.output.rule + 1 << ")\n";
+  if (!d.fired)
+    std::cout << "chosen: none (no rule fired; the default action applies)\n";
+  else
+    std::cout << "chosen: " << brain::word(d.output.action) << " (rule " << d.output.rule + 1 << ")\n";
   return 0;
 }
 

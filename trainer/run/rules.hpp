@@ -7,9 +7,9 @@
 namespace run {
 
 struct RulesOptions {
-  std::string action;      // print, fll or decide
+  std::string action;  // print, fll or decide
   std::string file;
-  std::string skillset;    // YAML skill set; empty: every word, in the mode below
+  std::string skillset;  // YAML skill set; empty: every word, in the mode below
   bool native = false;
   std::string membership;  // YAML membership functions; empty: the shipped defaults
   bool robocup = false;    // default membership for RoboCup (metres) instead of SimpleSoccer

@@ -44,7 +44,8 @@ Result summarise(const fsys::path& dir, const std::string& name) {
     r.best = std::min(r.best, t.best_fitness);
     r.goals = std::max(r.goals, t.best_goals);
     r.average += t.final_average_fitness / static_cast<double>(trials.size());
-    for (const ga::GenerationStats& g : run_folder::read_generations(dir / run_folder::trial_dir(t.trial) / "generations.csv"))
+    for (const ga::GenerationStats& g :
+         run_folder::read_generations(dir / run_folder::trial_dir(t.trial) / "generations.csv"))
       for (std::size_t k = 0; k < g.goal_histogram.size(); ++k) {
         r.scoring[k] += g.goal_histogram[k];
         r.valid += g.goal_histogram[k];  // the goal counts are of valid rule sets only
@@ -57,8 +58,10 @@ Result summarise(const fsys::path& dir, const std::string& name) {
 std::string slug(const std::string& label) {
   std::string out;
   for (char c : label) {
-    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    else if (!out.empty() && out.back() != '-') out += '-';
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!out.empty() && out.back() != '-')
+      out += '-';
   }
   while (!out.empty() && out.back() == '-') out.pop_back();
   return out.empty() ? "row" : out;
@@ -72,7 +75,8 @@ void write_tables(const fsys::path& out, const std::string& name, const std::vec
   std::size_t columns = 0;
   for (const Row& r : rows) columns = std::max(columns, r.results.size());
   std::ostringstream md, csv;
-  md << "# " << name << ": final average fitness, best fitness and most goals (thesis Table 16)\n\n| series | metric |";
+  md << "# " << name
+     << ": final average fitness, best fitness and most goals (thesis Table 16)\n\n| series | metric |";
   for (std::size_t c = 0; c < columns; ++c) md << ' ' << c + 1 << " |";
   md << "\n|---|---|";
   for (std::size_t c = 0; c < columns; ++c) md << "---|";
@@ -83,19 +87,25 @@ void write_tables(const fsys::path& out, const std::string& name, const std::vec
       md << "| " << r.label << " | " << metric << " |";
       for (const Result& x : r.results) {
         const std::string metric_s = metric;
-        md << ' ' << (metric_s == "Avg" ? num(x.average) : metric_s == "Best" ? num(x.best) : num(x.goals, 0)) << " |";
+        md << ' '
+           << (metric_s == "Avg"    ? num(x.average)
+               : metric_s == "Best" ? num(x.best)
+                                    : num(x.goals, 0))
+           << " |";
       }
       md << "\n";
     }
     for (const Result& x : r.results)
-      csv << quoted(r.label) << ',' << x.name << ',' << num(x.average, 6) << ',' << num(x.best, 6) << ',' << num(x.goals, 0) << "\n";
+      csv << quoted(r.label) << ',' << x.name << ',' << num(x.average, 6) << ',' << num(x.best, 6) << ','
+          << num(x.goals, 0) << "\n";
   }
   run_folder::write_atomically(out / (name + ".md"), md.str());
   run_folder::write_atomically(out / (name + ".csv"), csv.str());
 
   std::ostringstream md15, csv15;
   md15 << "# " << name << ": valid evaluations and evaluations scoring n goals (thesis Table 15)\n\n"
-       << "| series | experiment | valid | 0 | 1 | 2 | 3 | 4 | 5 | 6 | 7 | 8 | >8 |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "| series | experiment | valid | 0 | 1 | 2 | 3 | 4 | 5 | 6 | 7 | 8 | >8 "
+          "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   csv15 << "series,experiment,valid,g0,g1,g2,g3,g4,g5,g6,g7,g8,more_than_8\n";
   for (const Row& r : rows)
     for (const Result& x : r.results) {
@@ -115,7 +125,8 @@ void write_tables(const fsys::path& out, const std::string& name, const std::vec
 }  // namespace
 
 int series(const SeriesOptions& o) {
-  const brain::ConfigNode root = brain::ConfigNode::parse(brain::read_config_text(o.config, "series file"), o.config);
+  const brain::ConfigNode root =
+      brain::ConfigNode::parse(brain::read_config_text(o.config, "series file"), o.config);
   root.only_keys({"name", "rows"});
   const std::string name = root["name"].text();
   const fsys::path base = fsys::path(o.config).parent_path();

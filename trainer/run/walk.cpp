@@ -33,8 +33,10 @@ std::string num(double v, int digits = 5) { return brain::format_number(v, digit
 std::array<double, 8> distribution(const landscape::WalkRecord& w) {
   std::array<double, 8> d{};
   for (const landscape::Step& s : w) {
-    if (s.goals > 0) ++d[static_cast<std::size_t>(std::min(s.goals, 6) + 1)];
-    else ++d[s.kicks > 0 ? 1 : 0];
+    if (s.goals > 0)
+      ++d[static_cast<std::size_t>(std::min(s.goals, 6) + 1)];
+    else
+      ++d[s.kicks > 0 ? 1 : 0];
   }
   return d;
 }
@@ -47,19 +49,24 @@ std::vector<double> epsilons(double eps_star) {
   return e;
 }
 
-std::string isotropy_section(const std::vector<landscape::Series>& series, const std::vector<WalkMeasures>& per_walk, double pooled_r1) {
+std::string isotropy_section(const std::vector<landscape::Series>& series,
+                             const std::vector<WalkMeasures>& per_walk, double pooled_r1) {
   std::ostringstream s;
-  s << "\n## Isotropy (thesis 7.6.3)\n\nThe walks start at different random points. Each walk's r(1) against the pooled r(1), "
-       "in standard errors estimated from 10 blocks of the walk:\n\n| walk | r(1) | standard error | difference |\n|---|---|---|---|\n";
+  s << "\n## Isotropy (thesis 7.6.3)\n\nThe walks start at different random points. Each walk's r(1) against "
+       "the pooled r(1), "
+       "in standard errors estimated from 10 blocks of the walk:\n\n| walk | r(1) | standard error | "
+       "difference |\n|---|---|---|---|\n";
   const landscape::Isotropy test = landscape::isotropy(series, per_walk, pooled_r1);
   for (std::size_t w = 0; w < test.walks.size(); ++w) {
     const landscape::IsotropyRow& row = test.walks[w];
-    s << "| " << w + 1 << " | " << num(row.r1) << " | " << num(row.standard_error, 3) << " | " << num(row.difference, 3)
-      << " |\n";
+    s << "| " << w + 1 << " | " << num(row.r1) << " | " << num(row.standard_error, 3) << " | "
+      << num(row.difference, 3) << " |\n";
   }
   s << "\n**Verdict:** "
-    << (test.isotropic ? "consistent with statistical isotropy: every walk is within 3 standard errors of the pooled r(1)."
-                  : "not consistent with statistical isotropy: a walk differs from the pooled r(1) by 3 standard errors or more.")
+    << (test.isotropic ? "consistent with statistical isotropy: every walk is within 3 standard errors of "
+                         "the pooled r(1)."
+                       : "not consistent with statistical isotropy: a walk differs from the pooled r(1) by 3 "
+                         "standard errors or more.")
     << "\n";
   return s.str();
 }
@@ -70,7 +77,8 @@ void write_plots(const fsys::path& dir, const std::string& name, const std::vect
   plot::Series rk{"r(k)", {}, plot::colour(0), 2};
   for (std::size_t k = 0; k < r.size(); ++k) rk.points.emplace_back(static_cast<double>(k + 1), r[k]);
   const double b = landscape::correlation_bound(n);
-  corr.series = {rk, {"+2/sqrt(N)", {{1, b}, {static_cast<double>(r.size()), b}}, "#d62728", 1},
+  corr.series = {rk,
+                 {"+2/sqrt(N)", {{1, b}, {static_cast<double>(r.size()), b}}, "#d62728", 1},
                  {"-2/sqrt(N)", {{1, -b}, {static_cast<double>(r.size()), -b}}, "#d62728", 1}};
   write_atomically(dir / "correlogram.svg", plot::to_svg(corr));
 
@@ -95,7 +103,8 @@ void write_plots(const fsys::path& dir, const std::string& name, const std::vect
   std::vector<double> all;
   for (const auto& s : series) all.insert(all.end(), s.begin(), s.end());
   std::sort(all.begin(), all.end());
-  Chart cum{"Cumulative fitness distribution (" + name + ")", "fitness", "share of points at or below", 0, 1, {}};
+  Chart cum{
+      "Cumulative fitness distribution (" + name + ")", "fitness", "share of points at or below", 0, 1, {}};
   cum.fixed_x = true;
   plot::Series c{"", {}, plot::colour(0), 2};
   for (std::size_t i = 0; i < all.size(); ++i)
@@ -109,7 +118,8 @@ void write_plots(const fsys::path& dir, const std::string& name, const std::vect
   const std::size_t stride = std::max<std::size_t>(1, all.size() / 20000);
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.size(); i += stride) sample.push_back(s[i]);
-  write_atomically(dir / "ring.svg", plot::to_svg(plot::fitness_ring("Fitness of the points visited (" + name + ")", sample, 1)));
+  write_atomically(dir / "ring.svg", plot::to_svg(plot::fitness_ring(
+                                         "Fitness of the points visited (" + name + ")", sample, 1)));
 }
 
 }  // namespace
@@ -138,8 +148,8 @@ int walk(const WalkOptions& o) {
     std::string csv = "step,fitness,goals,kicks\n";
     for (std::size_t i = 0; i < records[w].size(); ++i) {
       s.push_back(records[w][i].fitness);
-      csv += std::to_string(i) + "," + num(records[w][i].fitness, 10) + "," + std::to_string(records[w][i].goals) + "," +
-             std::to_string(records[w][i].kicks) + "\n";
+      csv += std::to_string(i) + "," + num(records[w][i].fitness, 10) + "," +
+             std::to_string(records[w][i].goals) + "," + std::to_string(records[w][i].kicks) + "\n";
     }
     char name[32];
     std::snprintf(name, sizeof name, "walk-%02zu.csv", w + 1);
@@ -159,15 +169,18 @@ int walk(const WalkOptions& o) {
   }
 
   std::ostringstream md, csv;
-  md << "# Landscape walk: " << e.name << "\n\n" << records.size() << " walks of " << n << " points, seed " << e.seed
-     << ", " << num(seconds, 3) << " s.\nAutocorrelation is pooled over the walks around one grand mean; H, M and eps* are "
+  md << "# Landscape walk: " << e.name << "\n\n"
+     << records.size() << " walks of " << n << " points, seed " << e.seed << ", " << num(seconds, 3)
+     << " s.\nAutocorrelation is pooled over the walks around one grand mean; H, M and eps* are "
      << "means over the walks; neutral means a fitness difference of at most eps.\n\n";
   md << "| measure | value |\n|---|---|\n";
-  md << "| mean fitness | " << num(landscape::mean(series)) << " |\n| fitness variance | " << num(landscape::variance(series))
-     << " |\n| r(1) | " << num(r[0]) << " |\n| correlation length | " << landscape::correlation_length(r, n)
-     << " |\n| 2/sqrt(N) | " << num(landscape::correlation_bound(n)) << " |\n| eps* | " << num(avg.eps_star)
-     << " |\n| neutral steps (eps = 0) | " << num(100 * avg.neutral, 4) << "% |\n\n";
-  static const char* bins[] = {"no ball movement", "ball movement", "1 goal", "2 goals", "3 goals", "4 goals", "5 goals", "more than 5 goals"};
+  md << "| mean fitness | " << num(landscape::mean(series)) << " |\n| fitness variance | "
+     << num(landscape::variance(series)) << " |\n| r(1) | " << num(r[0]) << " |\n| correlation length | "
+     << landscape::correlation_length(r, n) << " |\n| 2/sqrt(N) | " << num(landscape::correlation_bound(n))
+     << " |\n| eps* | " << num(avg.eps_star) << " |\n| neutral steps (eps = 0) | "
+     << num(100 * avg.neutral, 4) << "% |\n\n";
+  static const char* bins[] = {"no ball movement", "ball movement", "1 goal",  "2 goals",
+                               "3 goals",          "4 goals",       "5 goals", "more than 5 goals"};
   md << "Points per walk (mean over walks):\n\n| outcome | points |\n|---|---|\n";
   for (std::size_t k = 0; k < dist.size(); ++k) md << "| " << bins[k] << " | " << num(dist[k], 7) << " |\n";
   md << "\n| eps | H(eps) | M(eps) |\n|---|---|---|\n";
@@ -181,18 +194,22 @@ int walk(const WalkOptions& o) {
     md << "| " << num(eps, 4) << " | " << num(h) << " | " << num(m) << " |\n";
     csv << "H," << num(eps, 6) << "," << num(h, 8) << "\nM," << num(eps, 6) << "," << num(m, 8) << "\n";
   }
-  md << "\nPer walk:\n\n| walk | mean | variance | r(1) | CL | eps* | H(0) | M(0) | neutral |\n|---|---|---|---|---|---|---|---|---|\n";
+  md << "\nPer walk:\n\n| walk | mean | variance | r(1) | CL | eps* | H(0) | M(0) | neutral "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t w = 0; w < per_walk.size(); ++w) {
     const WalkMeasures& m = per_walk[w];
-    md << "| " << w + 1 << " | " << num(m.mean) << " | " << num(m.variance) << " | " << num(m.r1) << " | " << m.cl << " | "
-       << num(m.eps_star) << " | " << num(m.h0) << " | " << num(m.m0) << " | " << num(100 * m.neutral, 4) << "% |\n";
+    md << "| " << w + 1 << " | " << num(m.mean) << " | " << num(m.variance) << " | " << num(m.r1) << " | "
+       << m.cl << " | " << num(m.eps_star) << " | " << num(m.h0) << " | " << num(m.m0) << " | "
+       << num(100 * m.neutral, 4) << "% |\n";
   }
   if (o.isotropy) md << isotropy_section(series, per_walk, r[0]);
-  csv << "mean,," << num(landscape::mean(series), 10) << "\nvariance,," << num(landscape::variance(series), 10)
-      << "\nr1,," << num(r[0], 10) << "\ncorrelation_length,," << landscape::correlation_length(r, n) << "\neps_star,,"
-      << num(avg.eps_star, 10) << "\nneutral_share,," << num(avg.neutral, 10) << "\n";
+  csv << "mean,," << num(landscape::mean(series), 10) << "\nvariance,,"
+      << num(landscape::variance(series), 10) << "\nr1,," << num(r[0], 10) << "\ncorrelation_length,,"
+      << landscape::correlation_length(r, n) << "\neps_star,," << num(avg.eps_star, 10) << "\nneutral_share,,"
+      << num(avg.neutral, 10) << "\n";
   for (std::size_t k = 0; k < r.size(); ++k) csv << "r," << k + 1 << "," << num(r[k], 10) << "\n";
-  for (std::size_t k = 0; k < dist.size(); ++k) csv << "points," << bins[k] << "," << num(dist[k], 10) << "\n";
+  for (std::size_t k = 0; k < dist.size(); ++k)
+    csv << "points," << bins[k] << "," << num(dist[k], 10) << "\n";
   write_atomically(dir / "summary.md", md.str());
   write_atomically(dir / "measures.csv", csv.str());
   write_plots(dir, e.name, r, n, series, avg.eps_star);

@@ -15,7 +15,8 @@ namespace {
 namespace fsys = std::filesystem;
 using brain::format_number;
 
-constexpr const char* kEpisodeHeader = "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y\n";
+constexpr const char* kEpisodeHeader =
+    "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y\n";
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
@@ -37,7 +38,8 @@ std::string generation_row(const ga::GenerationStats& s) {
 
 // The goal-histogram columns: goals_0 .. goals_8, goals_more_than_8.
 std::string goal_column(std::size_t k) {
-  return k + 1 < ga::GenerationStats{}.goal_histogram.size() ? "goals_" + std::to_string(k) : "goals_more_than_8";
+  return k + 1 < ga::GenerationStats{}.goal_histogram.size() ? "goals_" + std::to_string(k)
+                                                             : "goals_more_than_8";
 }
 
 }  // namespace
@@ -128,8 +130,9 @@ std::vector<ga::GenerationStats> read_generations(const fsys::path& file) {
 std::string trials_csv(const std::vector<TrialSummary>& trials) {
   std::string csv = "trial,generations,best_fitness,best_goals,final_average_fitness\n";
   for (const TrialSummary& t : trials)
-    csv += std::to_string(t.trial) + "," + std::to_string(t.generations) + "," + format_number(t.best_fitness, 10) +
-           "," + format_number(t.best_goals, 6) + "," + format_number(t.final_average_fitness, 10) + "\n";
+    csv += std::to_string(t.trial) + "," + std::to_string(t.generations) + "," +
+           format_number(t.best_fitness, 10) + "," + format_number(t.best_goals, 6) + "," +
+           format_number(t.final_average_fitness, 10) + "\n";
   return csv;
 }
 
@@ -163,7 +166,8 @@ void write_episodes(const fsys::path& file, int generation,
 std::string rules_file(const ga::Individual& best, const std::string& provenance) {
   std::ostringstream s;
   s << "# " << provenance << "\n# fitness " << format_number(best.evaluation.fitness, 10) << ", goals "
-    << format_number(best.evaluation.goals, 6) << ", kicks " << format_number(best.evaluation.kicks, 6) << "\n\n"
+    << format_number(best.evaluation.goals, 6) << ", kicks " << format_number(best.evaluation.kicks, 6)
+    << "\n\n"
     << brain::to_text(ga::decode(best.chromosome));
   return s.str();
 }

@@ -40,8 +40,9 @@ std::vector<ga::GenerationStats> read_generations(const std::filesystem::path& f
 
 // trials.csv: one row per finished trial.
 struct TrialSummary {
-  int trial = 0, generations = 0;                                      // trial from 1
-  double best_fitness = 1, best_goals = 0, final_average_fitness = 1;  // of the trial's best and last population
+  int trial = 0, generations = 0;  // trial from 1
+  double best_fitness = 1, best_goals = 0,
+         final_average_fitness = 1;  // of the trial's best and last population
 };
 std::string trials_csv(const std::vector<TrialSummary>& trials);
 std::vector<TrialSummary> read_trials(const std::filesystem::path& dir);

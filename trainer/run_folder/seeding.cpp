@@ -55,8 +55,8 @@ std::vector<ga::Chromosome> seed_population(const std::vector<brain::RuleSet>& s
 }
 
 // Writes the seeds into the run folder (seeds/NN.rules, and seeds.txt naming their sources).
-void record_seeds(const fsys::path& dir, const std::vector<fsys::path>& files, const std::vector<brain::RuleSet>& seeds,
-                  const brain::SkillSet& skills) {
+void record_seeds(const fsys::path& dir, const std::vector<fsys::path>& files,
+                  const std::vector<brain::RuleSet>& seeds, const brain::SkillSet& skills) {
   if (seeds.empty()) return;
   fsys::create_directories(dir / "seeds");
   std::string list = "# seed, the rule file it was read from (the first file holding that rule set)\n";

@@ -1,6 +1,6 @@
 // libFuzzer target: the s-expression reader and every decoder must survive any datagram.
-// Build: CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DFS_FUZZ=ON && cmake --build build/fuzz --target fuzz_rcss
-// Run:   build/fuzz/agent/fuzz_rcss -max_len=8192 tests/rcss/fixtures/corpus (any seed folder)
+// Build: CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DFS_FUZZ=ON && cmake --build build/fuzz --target
+// fuzz_rcss Run:   build/fuzz/agent/fuzz_rcss -max_len=8192 tests/rcss/fixtures/corpus (any seed folder)
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
