@@ -17,3 +17,6 @@ endif()
 if(FS_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Dependencies point one way (tools/check-layers holds the allowed includes of every folder).
+add_test(NAME layers COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layers)
