@@ -7,10 +7,12 @@
 #include <unistd.h>
 
 #include <boost/asio/ip/udp.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -57,11 +59,59 @@ std::string server_binary(const std::string& configured) {
 
 namespace {
 
+constexpr const char* kScratchPrefix = "fs-rcss-";
+
+// Scratch folders of processes that are gone (killed before they could clean up), removed once
+// per process; each folder names its owner in a file `owner`.
+void remove_stale_scratch_dirs() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+      if (entry.path().filename().string().rfind(kScratchPrefix, 0) != 0) continue;
+      std::ifstream owner(entry.path() / "owner");
+      long pid = 0;
+      if (owner >> pid && pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+        fs::remove_all(entry.path(), ec);
+    }
+  });
+}
+
 fs::path scratch_dir() {
-  std::string tmpl = (fs::temp_directory_path() / "fs-rcss-XXXXXX").string();
+  remove_stale_scratch_dirs();
+  std::string tmpl = (fs::temp_directory_path() / (std::string(kScratchPrefix) + "XXXXXX")).string();
   if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a scratch folder for rcssserver");
+  std::ofstream(fs::path(tmpl) / "owner") << ::getpid() << "\n";
   return tmpl;
 }
+
+// The read end of the lifeline: a pipe whose write end only this process holds (close-on-exec,
+// so no child inherits it). Its descriptors sit above 10, clear of the 3 the guard reads.
+int lifeline() {
+  static const int read_end = [] {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0)
+      throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    const int r = ::fcntl(fds[0], F_DUPFD_CLOEXEC, 10), w = ::fcntl(fds[1], F_DUPFD_CLOEXEC, 10);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    if (r < 0 || w < 0) throw std::runtime_error("cannot place the lifeline pipe");
+    return r;  // the write end stays open, unused, until this process ends
+  }();
+  return read_end;
+}
+
+// Runs the program ("$@") in this process group, with a watcher beside it: when the lifeline
+// (descriptor 3) reaches end of file, our process is gone, and the watcher leaves the group
+// (setsid), kills the whole group and removes the scratch folder ($1, if not empty).
+constexpr const char* kGuard =
+    "scratch=$1; shift\n"
+    "{ cat <&3 >/dev/null 2>&1\n"
+    "  exec setsid sh -c 'kill -KILL -\"$1\" 2>/dev/null; sleep 0.2; [ -z \"$2\" ] || rm -rf -- \"$2\"' "
+    "guard $$ \"$scratch\"\n"
+    "} </dev/null &\n"
+    "exec 3<&-\n"
+    "exec \"$@\"\n";
 
 }  // namespace
 
@@ -70,7 +120,7 @@ std::string server_version(const std::string& binary) {
   std::string version = "unknown";
   {
     ChildProcess child({binary, "--version"}, environment_with("RCSS_CONF_DIR", tmpl.string()), tmpl,
-                       "version.txt");
+                       "version.txt", tmpl);
     child.wait(3000ms);
     std::istringstream in(child.log());
     for (std::string line; std::getline(in, line);)
@@ -114,8 +164,12 @@ std::vector<std::string> environment_with(std::string_view name, const std::stri
 }
 
 ChildProcess::ChildProcess(std::vector<std::string> args, std::vector<std::string> env, const fs::path& dir,
-                           const std::string& log_name)
+                           const std::string& log_name, const fs::path& scratch)
     : log_(dir / log_name) {
+  const std::string program = args.at(0);
+  if (::access(program.c_str(), X_OK) != 0)
+    throw std::runtime_error("cannot start " + program + ": " + std::strerror(errno));
+  args.insert(args.begin(), {"/bin/sh", "-c", kGuard, "fs-guard", scratch.string()});
   std::vector<char*> argv, envp;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -127,13 +181,27 @@ ChildProcess::ChildProcess(std::vector<std::string> args, std::vector<std::strin
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_adddup2(&actions, lifeline(), 3);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  const int rc = ::posix_spawn(&pid_, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  for (int s : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD, SIGHUP}) sigaddset(&defaults, s);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setpgroup(&attributes, 0);  // a group of its own, led by the program
+  posix_spawnattr_setflags(&attributes,
+                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  const int rc = ::posix_spawn(&pid_, "/bin/sh", &actions, &attributes, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     pid_ = -1;
-    throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
+    throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
   }
+  group_ = pid_;
 }
 
 bool ChildProcess::running() {
@@ -154,12 +222,15 @@ std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
 }
 
 void ChildProcess::stop() {
-  if (!running()) return;
-  ::kill(pid_, SIGTERM);
-  if (wait(300ms) || !running()) return;  // a synch-mode server may wait out a cycle first
-  ::kill(pid_, SIGKILL);
-  ::waitpid(pid_, &status_, 0);
+  if (group_ <= 0) return;
+  if (running()) {
+    ::kill(-group_, SIGTERM);
+    wait(300ms);  // a synch-mode server may wait out a cycle first
+  }
+  ::kill(-group_, SIGKILL);  // whatever is left: the watcher, a wrapper's children
+  if (pid_ > 0) ::waitpid(pid_, &status_, 0);
   pid_ = -1;
+  group_ = -1;
 }
 
 std::string ChildProcess::log() const {
@@ -176,7 +247,8 @@ ServerProcess::ServerProcess(const ServerSettings& settings, std::uint16_t port,
   args.push_back("server::coach_port=" + std::to_string(port + 1));
   args.push_back("server::olcoach_port=" + std::to_string(port + 2));
   try {
-    child_.emplace(std::move(args), environment_with("RCSS_CONF_DIR", dir_.string()), dir_, "server.log");
+    child_.emplace(std::move(args), environment_with("RCSS_CONF_DIR", dir_.string()), dir_, "server.log",
+                   own_dir_ ? dir_ : fs::path());
   } catch (...) {
     std::error_code ec;
     if (own_dir_) fs::remove_all(dir_, ec);

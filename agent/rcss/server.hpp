@@ -28,12 +28,15 @@ std::string server_version(const std::string& binary);
 // A base port P with P, P+1 and P+2 free on 127.0.0.1 (player, trainer, online coach).
 std::uint16_t free_base_port();
 
-// A child process started in `dir` with stdout and stderr in `dir/log_name`; stop() and the
-// destructor end it by its PID (SIGTERM, then SIGKILL after 0.3 s).
+// A child process started in `dir` with stdout and stderr in `dir/log_name`, in a process group
+// of its own. stop() and the destructor end the whole group (a wrapper script's children too):
+// SIGTERM, then SIGKILL after 0.3 s. Nothing outlives us: a watcher in the group holds the read
+// end of a pipe whose only write end is ours, so when this process dies in any way (kill -9,
+// OOM) the kernel closes it and the watcher kills the group and removes `scratch` (if given).
 class ChildProcess {
  public:
   ChildProcess(std::vector<std::string> args, std::vector<std::string> env, const std::filesystem::path& dir,
-               const std::string& log_name);
+               const std::string& log_name, const std::filesystem::path& scratch = {});
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
   ~ChildProcess() { stop(); }
@@ -48,7 +51,8 @@ class ChildProcess {
 
  private:
   std::filesystem::path log_;
-  pid_t pid_ = -1;
+  pid_t pid_ = -1;    // the program's (after the guard's exec), until it is reaped
+  pid_t group_ = -1;  // its process group, until stop() has ended it
   int status_ = 0;
 };
 

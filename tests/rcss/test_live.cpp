@@ -37,6 +37,7 @@
 #include "rcss/connection.hpp"
 #include "rcss/server.hpp"
 #include "support.hpp"
+#include "support/live_server.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -45,17 +46,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::optional<std::string> server_binary() {
-  const char* b = std::getenv("RCSSSERVER");
-  if (!b || !*b || ::access(b, X_OK) != 0 || fs::is_directory(b)) return std::nullopt;
-  return std::string(b);
-}
-
-std::vector<std::string> training_options() {
-  std::ifstream in(test_support::source_path("server-configs/training.options"));
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return rcss::parse_options(text, "server-configs/training.options");
-}
+using test_support::training_options;
 
 using rcss::environment_with;
 using rcss::free_base_port;
@@ -214,11 +205,10 @@ bool run_trainer(Trainer& trainer, const Placement& at, Watch& w,
 // of the captured-see test (test_localise.cpp: within 0.5 m, mean under 0.2 m, heading within
 // 2 degrees), and it reaches the still ball 15 m away and touches it within 200 cycles.
 TEST(Live, AgentLocalisesAndTouchesTheBall) {
-  const auto binary = server_binary();
-  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  FS_REQUIRE_LIVE_SERVER(binary);
   const auto started = Clock::now();
   spdlog::set_level(std::getenv("LIVE_DEBUG") ? spdlog::level::debug : spdlog::level::warn);
-  Live live(*binary);
+  Live live(binary);
   Trainer& trainer = *live.trainer;
   trainer.link.send(rcss::ear_command(true));
   trainer.link.send(rcss::eye_command(true));
@@ -285,9 +275,8 @@ TEST(Live, AgentLocalisesAndTouchesTheBall) {
 // The `agent` command itself, with the thesis's defaults (Random Turn): given a kickable ball
 // it plays it at once, and when the trainer ends the game it says bye and exits 0.
 TEST(Live, AgentCommandPlaysAndExitsAtTimeOver) {
-  const auto binary = server_binary();
-  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
-  Live live(*binary);
+  FS_REQUIRE_LIVE_SERVER(binary);
+  Live live(binary);
   Trainer& trainer = *live.trainer;
   trainer.link.send(rcss::ear_command(true));
   trainer.link.send(rcss::eye_command(true));

@@ -20,6 +20,8 @@
 #include "ga/chromosome.hpp"
 #include "landscape/statistics.hpp"
 #include "robocup/evaluator.hpp"
+#include "support/live_server.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -27,17 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-std::optional<std::string> live_server() {
-  const char* b = std::getenv("RCSSSERVER");
-  if (!b || !*b) return std::nullopt;
-  return rcss::server_binary(b);
-}
-
-std::vector<std::string> training_options() {
-  std::ifstream in(test_support::source_path("server-configs/training.options"));
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return rcss::parse_options(text, "training.options");
-}
+using test_support::training_options;
 
 robocup::RoboCupSetup live_setup(const std::string& binary, int servers) {
   robocup::RoboCupSetup s;
@@ -165,10 +157,9 @@ robocup::RoboCupSetup turner_setup(const std::string& binary) {
 // The Table 5 SimpleSoccer champion fetches the ball (Goto Ball) and dribbles it into the goal
 // on rcssserver too: an evaluation end to end with goals counted from the referee.
 TEST(Live, EvaluationScoresGoals) {
-  const auto binary = live_server();
-  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  FS_REQUIRE_LIVE_SERVER(binary);
   std::atomic<bool> stop{false};
-  robocup::RoboCupSetup setup = live_setup(*binary, 1);
+  robocup::RoboCupSetup setup = live_setup(binary, 1);
   setup.games = 3;
   robocup::RoboCupEvaluator ev(setup, stop);
   const brain::RuleSet champion =
@@ -199,10 +190,9 @@ TEST(Live, EvaluationScoresGoals) {
 // within its 1.5 s, a new server takes over, the episode is played again and every candidate
 // of the batch gets a whole 1200-cycle evaluation.
 void kill_mid_batch(int signal) {
-  const auto binary = live_server();
-  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  FS_REQUIRE_LIVE_SERVER(binary);
   std::atomic<bool> stop{false};
-  robocup::RoboCupEvaluator ev(turner_setup(*binary), stop);
+  robocup::RoboCupEvaluator ev(turner_setup(binary), stop);
   const ga::Chromosome c = chromosome(kTurner);
   std::vector<ga::Candidate> batch;
   for (std::uint64_t i = 0; i < 4; ++i) batch.push_back({&c, i});
@@ -241,8 +231,7 @@ TEST(Live, FrozenServerIsReplaced) { kill_mid_batch(SIGSTOP); }
 // both generations and one episode row per individual and generation; SIGINT during a run stops
 // it with status 130, its servers gone.
 TEST(Live, EvolveResumesAndStopsOnInterrupt) {
-  const auto binary = live_server();
-  if (!binary) GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";
+  FS_REQUIRE_LIVE_SERVER(binary);
   const fs::path dir = fs::temp_directory_path() / ("fs-robocup-evolve-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -251,7 +240,7 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
     y << "base: " << test_support::source_path("trainer/configs/chapter5/compare-random.yaml") << "\n"
       << "trials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  servers: 2\n  max_cycles: 300\n";
   }
-  const auto env = rcss::environment_with("RCSSSERVER", *binary);
+  const auto env = rcss::environment_with("RCSSSERVER", binary);
   const std::string trainer = FS_TRAINER_BINARY;
   const std::string run = (dir / "run").string();
   {
@@ -288,7 +277,8 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
       std::ifstream stat(p.path() / "stat");
       std::string pid, comm, state;
       pid_t ppid = 0;
-      if (stat >> pid >> comm >> state >> ppid && ppid == long_run.pid()) servers.push_back(std::stoi(pid));
+      if (stat >> pid >> comm >> state >> ppid && ppid == long_run.pid() && comm == "(rcssserver)")
+        servers.push_back(std::stoi(pid));
     }
   }
   ASSERT_EQ(servers.size(), 2u) << long_run.log();
@@ -298,6 +288,90 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
   for (pid_t s : servers)
     EXPECT_FALSE(fs::exists("/proc/" + std::to_string(s) + "/stat")) << "server " << s << " left running";
   fs::remove_all(dir);
+}
+
+// A process is gone when /proc no longer lists it or it is a zombie nobody reaped yet.
+bool gone(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string p, comm, state;
+  return !(stat >> p >> comm >> state) || state == "Z";
+}
+
+// The processes whose environment holds `marker` (FS_TEST_MARK=...), ours excluded.
+std::vector<pid_t> marked_processes(const std::string& marker) {
+  std::vector<pid_t> found;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == ::getpid()) continue;
+    std::ifstream in(entry.path() / "environ", std::ios::binary);
+    const std::string env{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (env.find(marker) != std::string::npos && !gone(std::stoi(name))) found.push_back(std::stoi(name));
+  }
+  return found;
+}
+
+// kill -9 of the trainer in the middle of a RoboCup run: within 2 s no rcssserver of it and no
+// scratch folder is left, although nothing of the trainer ran to clean up.
+TEST(Live, NothingOutlivesAKilledTrainer) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  test_support::ScratchDir dir("fs-robocup-kill");
+  const auto env = rcss::environment_with("RCSSSERVER", binary);
+  rcss::ChildProcess play(
+      {FS_TRAINER_BINARY, "play", "--env", "robocup", "--ruleset",
+       test_support::source_path("rulesets/table5-champion.rules"), "--games", "1000", "--threads", "2"},
+      env, dir.path(), "play.log");
+  std::vector<pid_t> servers;
+  for (int i = 0; i < 500 && servers.size() < 2; ++i) {  // "rcssserver (pid N) on port P" per server
+    std::this_thread::sleep_for(20ms);
+    servers.clear();
+    std::istringstream log(play.log());
+    for (std::string line; std::getline(log, line);)
+      if (line.rfind("rcssserver (pid ", 0) == 0) servers.push_back(std::stoi(line.substr(16)));
+  }
+  ASSERT_EQ(servers.size(), 2u) << play.log();
+  std::vector<fs::path> scratch;
+  for (pid_t s : servers) scratch.push_back(fs::read_symlink("/proc/" + std::to_string(s) + "/cwd"));
+  for (const fs::path& d : scratch) ASSERT_EQ(d.filename().string().rfind("fs-rcss-", 0), 0u) << d;
+  std::this_thread::sleep_for(300ms);
+  ::kill(play.pid(), SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  auto all_clean = [&] {
+    for (pid_t s : servers)
+      if (!gone(s)) return false;
+    for (const fs::path& d : scratch)
+      if (fs::exists(d)) return false;
+    return true;
+  };
+  while (!all_clean() && std::chrono::steady_clock::now() - killed < 2s) std::this_thread::sleep_for(20ms);
+  for (pid_t s : servers) EXPECT_TRUE(gone(s)) << "server " << s << " outlived the trainer";
+  for (const fs::path& d : scratch) EXPECT_FALSE(fs::exists(d)) << d << " outlived the trainer";
+  std::printf("[   live   ] after kill -9 of the trainer, clean in %.2f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count());
+}
+
+// RCSSSERVER may be a wrapper script that runs the server as its child: when the evaluator is
+// done, neither the wrapper nor the server it started is left.
+TEST(Live, AWrappedServerLeavesNoChildren) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  test_support::ScratchDir dir("fs-robocup-wrapper");
+  const fs::path wrapper = dir.path() / "rcssserver-wrapper";
+  std::ofstream(wrapper) << "#!/bin/sh\n\"" << binary << "\" \"$@\"\necho wrapper done\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  const std::string marker = "FS_TEST_MARK=wrapper-" + std::to_string(::getpid());
+  ::putenv(const_cast<char*>(marker.c_str()));
+  {
+    std::atomic<bool> stop{false};
+    robocup::RoboCupSetup setup = live_setup(wrapper.string(), 2);
+    robocup::RoboCupEvaluator ev(setup, stop);
+    const ga::Chromosome c = chromosome(kTurner);
+    std::vector<ga::Candidate> batch{{&c, 1}, {&c, 2}};
+    std::vector<ga::Evaluation> out(batch.size());
+    ev.evaluate(batch, out);
+    EXPECT_GE(marked_processes(marker).size(), 4u)
+        << "two wrappers and their two servers (and watchers) while they run";
+  }
+  EXPECT_TRUE(marked_processes(marker).empty());
+  ::unsetenv("FS_TEST_MARK");
 }
 
 }  // namespace
