@@ -86,19 +86,28 @@ fs::path scratch_dir() {
 }
 
 // The read end of the lifeline: a pipe whose write end only this process holds (close-on-exec,
-// so no child inherits it). Its descriptors sit above 10, clear of the 3 the guard reads.
+// so no child inherits it). Its descriptors sit above 10, clear of the 3 the guard reads. A
+// process forked from ours (without exec) makes its own, and lets go of the one it inherited.
 int lifeline() {
-  static const int read_end = [] {
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0)
-      throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-    const int r = ::fcntl(fds[0], F_DUPFD_CLOEXEC, 10), w = ::fcntl(fds[1], F_DUPFD_CLOEXEC, 10);
-    ::close(fds[0]);
-    ::close(fds[1]);
-    if (r < 0 || w < 0) throw std::runtime_error("cannot place the lifeline pipe");
-    return r;  // the write end stays open, unused, until this process ends
-  }();
-  return read_end;
+  static std::mutex mutex;
+  static pid_t owner = -1;
+  static int read_end = -1, write_end = -1;
+  const std::lock_guard lock(mutex);
+  if (owner == ::getpid()) return read_end;
+  if (owner > 0) {
+    ::close(read_end);
+    ::close(write_end);
+  }
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+  read_end = ::fcntl(fds[0], F_DUPFD_CLOEXEC, 10);
+  write_end = ::fcntl(fds[1], F_DUPFD_CLOEXEC, 10);
+  ::close(fds[0]);
+  ::close(fds[1]);
+  if (read_end < 0 || write_end < 0) throw std::runtime_error("cannot place the lifeline pipe");
+  owner = ::getpid();
+  return read_end;  // the write end stays open, unused, until this process ends
 }
 
 // Runs the program ("$@") in this process group, with a watcher beside it: when the lifeline

@@ -36,10 +36,10 @@ inline std::vector<std::string> training_options() {
 }  // namespace test_support
 
 // Declares `const std::string binary` (the server), or skips the test (fails it under CI).
-#define FS_REQUIRE_LIVE_SERVER(binary)                                                        \
-  const std::optional<std::string> binary##_or = test_support::live_server();                 \
-  if (!binary##_or) {                                                                         \
+#define FS_REQUIRE_LIVE_SERVER(binary)                                                              \
+  const std::optional<std::string> binary##_or = test_support::live_server();                       \
+  if (!binary##_or) {                                                                               \
     if (test_support::under_ci()) FAIL() << "CI=true but RCSSSERVER is not set: .ci/run builds it"; \
-    GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";          \
-  }                                                                                           \
+    GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";                 \
+  }                                                                                                 \
   const std::string binary = *binary##_or
