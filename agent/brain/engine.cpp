@@ -100,7 +100,9 @@ Engine::Engine(const RuleSet& rules, const Membership& membership, EngineOptions
     if (c.direction == Direction::TowardGoal) cr.needs |= 2;
     rules_.push_back(cr);
   }
-  if (premises_.size() > 0xFFFF) throw std::invalid_argument("engine: rule set too long");
+  if (premises_.size() > kMaxPremises)
+    throw std::invalid_argument("engine: rule set too long: " + std::to_string(premises_.size()) +
+                                " premises, at most " + std::to_string(kMaxPremises));
 }
 
 void Engine::fuzzify(const Percept& p, double* literal) const {

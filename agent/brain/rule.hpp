@@ -33,6 +33,11 @@ struct Rule {
   friend bool operator==(const Rule&, const Rule&) = default;
 };
 
+// The most premises a rule set may have in all (the engine indexes them with 16 bits), and the
+// deepest nesting of parentheses the rule reader follows.
+inline constexpr std::size_t kMaxPremises = 0xFFFF;
+inline constexpr int kMaxNesting = 100;
+
 struct RuleSet {
   std::vector<Rule> rules;
   friend bool operator==(const RuleSet&, const RuleSet&) = default;

@@ -87,7 +87,15 @@ class Parser {
 
   RuleSet rule_set() {
     RuleSet out;
-    while (!lexer_.peek().end()) out.rules.push_back(rule());
+    std::size_t premises = 0;
+    while (!lexer_.peek().end()) {
+      const Token start = lexer_.peek();
+      out.rules.push_back(rule());
+      premises += out.rules.back().premises.size();
+      if (premises > kMaxPremises)
+        fail(start, "the rule set grows past " + std::to_string(kMaxPremises) +
+                        " premises, the most a player takes");
+    }
     return out;
   }
 
@@ -134,7 +142,8 @@ class Parser {
       out.push_back(premise());
       return;
     }
-    lexer_.take();
+    const Token open = lexer_.take();
+    if (depth >= kMaxNesting) fail(open, "parentheses nested deeper than " + std::to_string(kMaxNesting));
     conjunction(out, depth + 1);
     Token close = lexer_.take();
     if (is_keyword(close, "or"))
@@ -223,7 +232,7 @@ RuleSet parse_rules(std::string_view text, const std::string& source, const Skil
 }
 
 RuleSet load_rules(const std::string& path, const SkillSet& skills) {
-  return parse_rules(read_text_file(path, "rule set file"), path, skills);
+  return parse_rules(read_text_file(path, "rule set file", kMaxRuleFileBytes), path, skills);
 }
 
 std::string to_text(const Premise& p) {

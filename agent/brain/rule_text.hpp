@@ -21,6 +21,9 @@
 
 namespace brain {
 
+// Rule files larger than this are refused (a rule set at the premise limit takes about 2 MB).
+inline constexpr std::size_t kMaxRuleFileBytes = 16 << 20;
+
 class ParseError : public std::runtime_error {
  public:
   ParseError(const std::string& source, int line, int column, const std::string& message);

@@ -134,6 +134,50 @@ TEST(RuleText, SkillSetDecidesWhichWordsAreAllowed) {
   EXPECT_NO_THROW(parse_rules("if Ball is Near then Dash Left Low", "x", SkillSet::full(Mode::Native)));
 }
 
+// Hostile rule files get located errors, never a crash or unbounded memory.
+TEST(RuleText, DeepParenthesesAreALocatedError) {
+  const int n = 30000;  // deep enough to overflow the stack of an unbounded reader
+  const std::string text =
+      "if " + std::string(n, '(') + "Ball is Near" + std::string(n, ')') + " then Dash Low";
+  try {
+    parse_rules(text, "deep.rules");
+    FAIL() << "accepted";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("deep.rules:1:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 100"), std::string::npos) << e.what();
+  }
+  const std::string ok =
+      "if " + std::string(100, '(') + "Ball is Near" + std::string(100, ')') + " then Dash Low";
+  EXPECT_NO_THROW(parse_rules(ok, "ok.rules"));
+}
+
+TEST(RuleText, AnEndlessFileIsRefused) {
+  try {
+    load_rules("/dev/zero");
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: rule set file larger than 16777216 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(RuleText, RuleSetsPastThePlayersLimitAreALocatedError) {
+  std::string text;
+  for (int r = 0; r < 3300; ++r) {  // 3300 rules of 20 premises: past 65535
+    text += "if Ball is Near";
+    for (int k = 1; k < 20; ++k) text += " and Goal is Far";
+    text += " then Dash Low\n";
+  }
+  try {
+    parse_rules(text, "long.rules");
+    FAIL() << "accepted";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("long.rules:3277:1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("past 65535 premises"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RuleText, MissingFileIsAClearError) {
   try {
     load_rules("no-such-dir/none.rules");

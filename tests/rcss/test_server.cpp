@@ -65,8 +65,8 @@ TEST(ChildProcess, NothingOutlivesAnOwnerKilledWithoutCleanup) {
   ASSERT_GE(owner, 0);
   if (owner == 0) {  // the owner: starts a child, then dies as by kill -9 (no destructors)
     try {
-      static rcss::ChildProcess child({"/bin/sh", "-c", "echo $$ > " + pidfile.string() + "; exec sleep 100"}, {},
-                                      dir.path(), "log.txt", scratch);
+      static rcss::ChildProcess child({"/bin/sh", "-c", "echo $$ > " + pidfile.string() + "; exec sleep 100"},
+                                      {}, dir.path(), "log.txt", scratch);
       if (read_pid(pidfile) <= 0) ::_exit(2);
     } catch (...) {
       ::_exit(3);

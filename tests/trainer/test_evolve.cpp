@@ -245,4 +245,22 @@ TEST(Experiments, BaseExperimentsAreOverridden) {
   EXPECT_DOUBLE_EQ(lv.setup.simulator.view_length, 40.0);
 }
 
+// An experiment whose base names itself, or two that name each other, is an error that shows
+// the chain (not a stack overflow).
+TEST_F(Evolve, CyclesOfBaseExperimentsShowTheChain) {
+  std::ofstream(dir_ / "self.yaml") << "base: self.yaml\n";
+  std::ofstream(dir_ / "a.yaml") << "base: b.yaml\n";
+  std::ofstream(dir_ / "b.yaml") << "trials: 2\nbase: a.yaml\n";
+  for (const auto& [file, chain] : {std::pair{"self.yaml", "self.yaml -> " + (dir_ / "self.yaml").string()},
+                                    std::pair{"a.yaml", "b.yaml -> " + (dir_ / "a.yaml").string()}}) {
+    try {
+      experiment::load_experiment((dir_ / file).string());
+      FAIL() << file << " loaded";
+    } catch (const brain::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("base experiments form a cycle"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(chain), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace

@@ -149,14 +149,38 @@ Experiment default_experiment() {
   return e;
 }
 
-Experiment load_experiment(const std::string& path) {
+namespace {
+
+constexpr std::size_t kMaxBaseChain = 32;
+
+// `chain`: the files that named this one as their base, outermost first.
+Experiment load_experiment(const std::string& path, std::vector<fsys::path> chain);
+
+// The base experiment `node` names, refusing a cycle or an overlong chain and showing it.
+Experiment load_base(const ConfigNode& node, const fsys::path& dir, std::vector<fsys::path> chain) {
+  const fsys::path base = dir / node.text();
+  std::error_code ec;
+  const fsys::path canonical = fsys::weakly_canonical(base, ec);
+  const auto shown = [&] {
+    std::string s;
+    for (const fsys::path& p : chain) s += p.string() + " -> ";
+    return s + base.string();
+  };
+  for (const fsys::path& p : chain)
+    if (fsys::weakly_canonical(p, ec) == canonical) node.fail("base experiments form a cycle: " + shown());
+  if (chain.size() >= kMaxBaseChain)
+    node.fail("more than " + std::to_string(kMaxBaseChain) + " base experiments in a chain: " + shown());
+  return load_experiment(base.string(), std::move(chain));
+}
+
+Experiment load_experiment(const std::string& path, std::vector<fsys::path> chain) {
+  chain.emplace_back(path);
   const ConfigNode root = ConfigNode::parse(brain::read_config_text(path, "experiment file"), path);
   root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator",
                   "snapshots", "walk", "seeding", "robocup"});
   const fsys::path dir = fsys::path(path).parent_path();
   // An experiment may name a base experiment and change only some of its settings.
-  Experiment e =
-      root.has("base") ? load_experiment((dir / root["base"].text()).string()) : default_experiment();
+  Experiment e = root.has("base") ? load_base(root["base"], dir, chain) : default_experiment();
   e.name = root.has("name") ? root["name"].text() : fsys::path(path).stem().string();
   if (root.has("environment")) set_environment(e, choice(root["environment"], brain::kEnvironmentWords));
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
@@ -201,6 +225,10 @@ Experiment load_experiment(const std::string& path) {
   }
   return e;
 }
+
+}  // namespace
+
+Experiment load_experiment(const std::string& path) { return load_experiment(path, {}); }
 
 std::string to_yaml(const Experiment& e, const std::string& membership_file,
                     const std::string& simulator_file, const std::string& options_file) {
