@@ -1,6 +1,7 @@
 #include "simplesoccer/render.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace simplesoccer {
@@ -73,9 +74,30 @@ std::string render_frame(const Replay& r, std::size_t frame, bool ansi) {
 
 namespace {
 
+// A JSON string that is also safe inside <script>: quotes, backslashes and control characters
+// escaped, and <, > and & as \u00XX, so no text can close the script element.
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || c == '<' || c == '>' || c == '&') {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 void write_json(std::ostringstream& out, const Replay& r) {
   out << "{\"length\":" << r.length << ",\"width\":" << r.width << ",\"goalWidth\":" << r.goal_width
-      << ",\"circle\":" << r.centre_circle_radius << ",\"end\":\"" << r.end_reason << "\",\"teams\":\"";
+      << ",\"circle\":" << r.centre_circle_radius << ",\"end\":" << json_string(r.end_reason)
+      << ",\"teams\":\"";
   for (const Side s : r.teams) out << (s == Side::West ? 'W' : 'E');
   out << "\",\"frames\":[";
   for (std::size_t i = 0; i < r.frames.size(); ++i) {

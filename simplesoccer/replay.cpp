@@ -108,8 +108,12 @@ Replay read_replay(std::istream& in, const std::string& source) {
   lp.expect(in, rest, "simplesoccer-replay");
   if (!(rest >> version) || version != 1) lp.fail("unsupported replay version");
   lp.expect(in, rest, "field");
-  if (!(rest >> r.length >> r.width >> r.goal_width >> r.centre_circle_radius) || r.length < 1 || r.width < 1)
+  if (!(rest >> r.length >> r.width >> r.goal_width >> r.centre_circle_radius))
     lp.fail("malformed field line");
+  // The bounds of a simulator configuration (config.cpp), so a viewer never draws a giant field.
+  if (r.length < 1 || r.length > 1001 || r.width < 1 || r.width > 1001 || r.goal_width < 1 ||
+      r.goal_width > r.width || r.centre_circle_radius < 0 || r.centre_circle_radius > r.length)
+    lp.fail("field out of range (length and width 1..1001, goal width at most the width)");
   lp.expect(in, rest, "teams");
   std::string teams;
   rest >> teams;
@@ -121,6 +125,9 @@ Replay read_replay(std::istream& in, const std::string& source) {
   while (lp.next(in, rest, keyword)) {
     if (keyword == "end") {
       rest >> r.end_reason;
+      if (r.end_reason.empty() || r.end_reason.size() > 40 ||
+          r.end_reason.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
+        lp.fail("the end reason must be a word of lower-case letters and underscores");
       if (r.frames.empty()) lp.fail("replay has no frames");
       return r;
     }

@@ -164,6 +164,21 @@ TEST_F(Chromium, ScriptRunsAndShowsTheTickCounter) {
   EXPECT_TRUE(std::regex_search(dom, std::regex("west \\d+ - \\d+ east")));
 }
 
+// A replay whose texts try to close the script element runs nothing in the viewer: the page
+// still draws, and the injected script never ran.
+TEST_F(Chromium, AHostileReplayRunsNoScript) {
+  ss::Replay r = demo_replay();
+  r.end_reason = "</script><script>document.body.dataset.injected='yes'</script><script>";
+  const std::string page = ss::html_page(r);
+  EXPECT_EQ(page.find("</script><script>document"), std::string::npos);
+  std::ofstream(dir_ / "replay.html") << page;
+  ASSERT_EQ(run("--dump-dom", "profile-hostile", dir_ / "dom.html"), 0);
+  const std::string dom = read_file(dir_ / "dom.html");
+  EXPECT_EQ(dom.find("data-injected"), std::string::npos) << "the injected script ran";
+  EXPECT_NE(dom.find("data-drawn=\"" + std::to_string(frames_) + "\""), std::string::npos)
+      << dom.substr(0, 400);
+}
+
 TEST_F(Chromium, ScreenshotShowsTheField) {
   const fs::path shot = dir_ / "shot.png";
   ASSERT_EQ(run("--screenshot='" + shot.string() + "'", "profile-shot", dir_ / "log.txt"), 0);

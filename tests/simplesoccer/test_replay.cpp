@@ -55,6 +55,28 @@ TEST(Replay, MalformedInputNamesTheLine) {
   EXPECT_THROW(ss::read_replay(wrong, "t"), ss::ReplayError);
 }
 
+// A giant field (a viewer would hang drawing it) and an end text that is not a word are
+// located errors.
+TEST(Replay, HostileFieldsAndEndTextsAreRefused) {
+  const auto error = [](const std::string& text) {
+    std::istringstream in(text);
+    try {
+      ss::read_replay(in, "hostile.replay");
+    } catch (const ss::ReplayError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string frame = "frame 0 30 15 0 0 -1 -1 3 4 0\n";
+  EXPECT_NE(error("simplesoccer-replay 1\nfield 100000 100000 7 5\nteams W\n" + frame + "end x\n")
+                .find("hostile.replay:2: field out of range"),
+            std::string::npos);
+  EXPECT_NE(error("simplesoccer-replay 1\nfield 61 31 7 5\nteams W\n" + frame + "end </script>\n")
+                .find("hostile.replay:5: the end reason must be a word"),
+            std::string::npos);
+  EXPECT_EQ(error("simplesoccer-replay 1\nfield 61 31 7 5\nteams W\n" + frame + "end goal_target\n"), "");
+}
+
 TEST(Terminal, FrameShowsFieldPlayersAndBall) {
   ss::Game g(ss::default_config(), 1, 1, 1);
   g.place_player(0, {10, 5}, 0.0);
