@@ -5,13 +5,16 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
+#include <tuple>
 
 #include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
 #include "experiment/experiment.hpp"
 #include "run/evolve.hpp"
 #include "run/series.hpp"
+#include "run_folder/run_folder.hpp"
 #include "run_folder/seeding.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
@@ -150,6 +153,91 @@ TEST_F(Evolve, ACorruptCheckpointIsAClearError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("bad checkpoint"), std::string::npos) << e.what();
   }
+}
+
+// The message of resuming `dir`, or "" when it resumes.
+std::string resume_error(const fsys::path& dir) {
+  run::EvolveOptions o;
+  o.resume = dir.string();
+  try {
+    run::evolve(o);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A checkpoint edited by hand and signed again, as a hostile or careless user could.
+void resign(const fsys::path& cp, const std::function<void(std::string&)>& edit) {
+  std::string text = read(cp);
+  text = text.substr(0, text.rfind("checksum "));
+  edit(text);
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ofstream(cp, std::ios::binary) << text << "checksum " << h << "\n";
+}
+
+TEST_F(Evolve, AResumeRefusesAFolderThatNoLongerMatches) {
+  const fsys::path cut = evolve("cut", 2, 2);
+  // an edited setting
+  const std::string config = read(cut / "config.yaml");
+  std::string edited = config;
+  edited.replace(edited.find("seed: 5"), 7, "seed: 6");
+  std::ofstream(cut / "config.yaml", std::ios::binary) << edited;
+  std::string error = resume_error(cut);
+  EXPECT_NE(
+      error.find("trial-01/checkpoint.txt: the run's settings changed since this checkpoint: config.yaml "
+                 "had 'seed: 5', now 'seed: 6'"),
+      std::string::npos)
+      << error;
+  std::ofstream(cut / "config.yaml", std::ios::binary) << config;
+  EXPECT_EQ(resume_error(cut), "");  // the folder as it was resumes
+  // one trial's checkpoint copied into another (trial 1 finished, trial 2 not yet begun)
+  const fsys::path copied = evolve("copied", 2);
+  fsys::remove(copied / "trials.csv");
+  fsys::remove(copied / "trial-02/best.rules");
+  fsys::copy_file(copied / "trial-01/checkpoint.txt", copied / "trial-02/checkpoint.txt",
+                  fsys::copy_options::overwrite_existing);
+  error = resume_error(copied);
+  EXPECT_NE(error.find("trial-02/checkpoint.txt: belongs to trial 1 of its run, not trial 2"),
+            std::string::npos)
+      << error;
+}
+
+TEST_F(Evolve, CheckpointFieldsAreRangeChecked) {
+  const fsys::path cut = evolve("cut", 2, 2);
+  const fsys::path cp = cut / "trial-01/checkpoint.txt";
+  const std::string good = read(cp);
+  const auto replace_line = [](const std::string& key, const std::string& with) {
+    return [=](std::string& text) {
+      const auto at = text.find("\n" + key + " ") + 1;
+      text.replace(at, text.find('\n', at) - at, with);
+    };
+  };
+  for (const auto& [key, with, expected] :
+       {std::tuple{"generation", "generation 2147483647 1", "generation 2147483647 is outside 0..3"},
+        std::tuple{"generation", "generation -7 1", "generation -7 is outside 0..3"},
+        std::tuple{"history", "history 0", "history of 0 generations does not fit generation 1"}}) {
+    std::ofstream(cp, std::ios::binary) << good;
+    resign(cp, replace_line(key, with));
+    const std::string error = resume_error(cut);
+    EXPECT_NE(error.find(expected), std::string::npos) << with << ": " << error;
+  }
+}
+
+TEST_F(Evolve, TwoTrainersNeverShareARunFolder) {
+  const fsys::path cut = evolve("cut", 2, 2);
+  {
+    run_folder::FolderLock held(cut);  // as a first `--resume` still running would
+    const std::string error = resume_error(cut);
+    EXPECT_NE(error.find("in use by another trainer (pid " + std::to_string(::getpid()) + ")"),
+              std::string::npos)
+        << error;
+  }
+  EXPECT_EQ(resume_error(cut), "");
 }
 
 TEST_F(Evolve, RefusesToOverwriteARun) {

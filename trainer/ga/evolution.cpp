@@ -115,7 +115,8 @@ GenerationStats Evolution::measure() const {
 
 namespace {
 
-constexpr const char* kMagic = "fuzzy-soccer-checkpoint 2";
+constexpr const char* kMagic = "fuzzy-soccer-checkpoint 3";
+constexpr const char* kMagicWithoutProvenance = "fuzzy-soccer-checkpoint 2";  // still read
 
 std::string num(double v) { return brain::format_number(v); }  // round-trips
 
@@ -210,9 +211,14 @@ Individual read_individual(Reader& r) {
 
 }  // namespace
 
-void Evolution::save(std::ostream& out) const {
+void Evolution::save(std::ostream& out, const std::string& provenance) const {
   std::ostringstream body;
   body << kMagic << '\n';
+  std::istringstream lines(provenance);
+  std::vector<std::string> kept;
+  for (std::string l; std::getline(lines, l);) kept.push_back(l);
+  body << "provenance " << kept.size() << '\n';
+  for (const std::string& l : kept) body << l << '\n';
   body << "seed " << seed_ << '\n';
   body << "generation " << generation_ << ' ' << evaluated_ << '\n';
   body << "rng " << rng_ << '\n';
@@ -232,9 +238,19 @@ void Evolution::save(std::ostream& out) const {
 }
 
 Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain::SkillSet& skills,
-                          const std::string& source) {
+                          const std::string& source, std::string* provenance) {
   Reader r(in, source);
-  if (r.raw() != kMagic) r.fail("not a checkpoint (bad first line)");
+  const std::string magic = r.raw();
+  if (magic != kMagic && magic != kMagicWithoutProvenance) r.fail("not a checkpoint (bad first line)");
+  if (provenance) provenance->clear();
+  if (magic == kMagic) {
+    std::istringstream p = r.line("provenance");
+    const auto lines = r.get<std::size_t>(p, "line count");
+    for (std::size_t i = 0; i < lines; ++i) {
+      const std::string l = r.raw();
+      if (provenance) *provenance += l + "\n";
+    }
+  }
   std::istringstream seed_line = r.line("seed");
   const auto seed = r.get<std::uint64_t>(seed_line, "seed");
   Evolution e(config, skills, seed);
@@ -242,6 +258,10 @@ Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain:
   std::istringstream gen = r.line("generation");
   e.generation_ = r.get<int>(gen, "generation");
   e.evaluated_ = r.get<int>(gen, "evaluated flag") != 0;
+  if (e.generation_ < 0 || e.generation_ >= config.generations)
+    r.fail("generation " + std::to_string(e.generation_) + " is outside 0.." +
+           std::to_string(config.generations - 1) + " (the run has " + std::to_string(config.generations) +
+           " generations)");
   std::istringstream rng = r.line("rng");
   if (!(rng >> e.rng_)) r.fail("bad random engine state");
   std::istringstream best = r.line("best");
@@ -255,10 +275,18 @@ Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain:
   for (std::size_t i = 0; i < n; ++i) e.population_.push_back(read_individual(r));
   std::istringstream hist = r.line("history");
   const auto h = r.get<std::size_t>(hist, "history size");
+  // One row per evaluated generation: generations before this one, and this one once evaluated.
+  if (h != static_cast<std::size_t>(e.generation_) + (e.evaluated_ ? 1 : 0))
+    r.fail("history of " + std::to_string(h) + " generations does not fit generation " +
+           std::to_string(e.generation_) + (e.evaluated_ ? " (evaluated)" : ""));
+  if (e.has_best_ != (h > 0))
+    r.fail("a best individual must be there exactly when a generation was evaluated");
   for (std::size_t i = 0; i < h; ++i) {
     std::istringstream s = r.line("stats");
     GenerationStats g;
     g.generation = r.get<int>(s, "generation");
+    if (g.generation != static_cast<int>(i))
+      r.fail("history row " + std::to_string(i) + " is of generation " + std::to_string(g.generation));
     g.average_fitness = r.get<double>(s, "average");
     g.best_fitness = r.get<double>(s, "best");
     for (int& k : g.goal_histogram) k = r.get<int>(s, "histogram");

@@ -63,9 +63,11 @@ class Evolution {
   const GaConfig& config() const { return config_; }
 
   // Checkpoints hold everything the run depends on, so a resumed run continues bit for bit.
-  void save(std::ostream& out) const;
+  // `provenance` (lines of text, kept as they are) says what the checkpoint belongs to; the
+  // caller compares it when loading. Fields are range-checked after the checksum.
+  void save(std::ostream& out, const std::string& provenance = {}) const;
   static Evolution load(std::istream& in, const GaConfig& config, const brain::SkillSet& skills,
-                        const std::string& source);
+                        const std::string& source, std::string* provenance = nullptr);
 
  private:
   Chromosome fresh(Rng& rng) const {

@@ -102,7 +102,7 @@ class Run {
     const fsys::path checkpoint = tdir / "checkpoint.txt";
     ga::Evolution evo =
         fsys::exists(checkpoint)
-            ? load(checkpoint)
+            ? load(checkpoint, t)
             : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)), seeds_);
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
     while (!evo.finished()) {
@@ -112,7 +112,7 @@ class Run {
       if (robocup_)
         run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), robocup_->last_batch());
       std::ostringstream cp;
-      evo.save(cp);
+      evo.save(cp, run_folder::checkpoint_provenance(dir_, t));
       write_atomically(checkpoint, cp.str());
       write_atomically(tdir / "generations.csv", run_folder::generations_csv(evo.history()));
       progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_);
@@ -146,9 +146,12 @@ class Run {
   Progress& progress() { return progress_; }
 
  private:
-  ga::Evolution load(const fsys::path& checkpoint) {
+  ga::Evolution load(const fsys::path& checkpoint, int t) {
     std::istringstream in(brain::read_text_file(checkpoint, "checkpoint"));
-    return ga::Evolution::load(in, e_.ga, e_.skills, checkpoint.string());
+    std::string provenance;
+    ga::Evolution evo = ga::Evolution::load(in, e_.ga, e_.skills, checkpoint.string(), &provenance);
+    run_folder::check_provenance(provenance, run_folder::checkpoint_provenance(dir_, t), checkpoint);
+    return evo;
   }
 
   const Experiment& e_;
@@ -240,10 +243,12 @@ void write_summary(const fsys::path& dir, const Experiment& e, const std::vector
 int evolve(const EvolveOptions& o) {
   fsys::path dir;
   Experiment e;
+  std::optional<run_folder::FolderLock> lock;  // held until the run ends
   if (!o.resume.empty()) {
     dir = o.resume;
     if (!fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": not a run folder (no config.yaml)");
+    lock.emplace(dir);
     e = experiment::load_experiment((dir / "config.yaml").string());
   } else {
     e = experiment::load_experiment(o.config);
@@ -255,6 +260,9 @@ int evolve(const EvolveOptions& o) {
     if (fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
     fsys::create_directories(dir);
+    lock.emplace(dir);
+    if (fsys::exists(dir / "config.yaml"))  // another trainer got here first
+      throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
     write_atomically(dir / "membership.yaml", e.membership_text);
     write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
     if (e.environment == brain::Environment::RoboCup) {

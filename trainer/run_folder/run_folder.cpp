@@ -1,7 +1,13 @@
 #include "run_folder/run_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -161,6 +167,69 @@ void write_episodes(const fsys::path& file, int generation,
               std::string(robocup::word(l.result.end)) + "," + format_number(l.result.start_x, 6) + "," +
               format_number(l.result.start_y, 6) + "\n";
   write_atomically(file, rows);
+}
+
+std::string checkpoint_provenance(const fsys::path& dir, int trial) {
+  std::string p = "trial " + std::to_string(trial) + "\n";
+  for (const char* name : {"config.yaml", "membership.yaml", "simplesoccer.yaml", "server.options"}) {
+    if (!fsys::exists(dir / name)) continue;
+    std::istringstream in(brain::read_text_file(dir / name, "run settings file"));
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    p += "file " + std::string(name) + " " + std::to_string(lines.size()) + "\n";
+    for (const std::string& l : lines) p += "| " + l + "\n";
+  }
+  return p;
+}
+
+void check_provenance(const std::string& recorded, const std::string& current, const fsys::path& checkpoint) {
+  if (recorded.empty() || recorded == current) return;
+  std::istringstream was(recorded), is(current);
+  std::string file = "the run folder", a, b;
+  for (int line = 0;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(was, a)),
+               more_b = static_cast<bool>(std::getline(is, b));
+    if (!more_a && !more_b) break;
+    if (line == 0 && a != b)
+      throw std::runtime_error(checkpoint.string() + ": belongs to " + a + " of its run, not " + b +
+                               " (copied from another trial?); refusing to resume");
+    if (a.rfind("file ", 0) == 0 && a == b) file = a.substr(5, a.rfind(' ') - 5);
+    if (a != b) {
+      const auto shown = [](const std::string& s) {
+        return s.rfind("| ", 0) == 0 ? "'" + s.substr(2) + "'"
+               : s.empty()           ? std::string("nothing")
+                                     : "'" + s + "'";
+      };
+      throw std::runtime_error(checkpoint.string() +
+                               ": the run's settings changed since this checkpoint: " + file + " had " +
+                               shown(a) + ", now " + shown(b) + "; refusing to resume a mixed run");
+    }
+  }
+}
+
+FolderLock::FolderLock(const fsys::path& dir) {
+  const fsys::path file = dir / ".lock";
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw std::runtime_error(file.string() + ": cannot open the lock file: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    std::string holder(32, '\0');
+    const ssize_t n = ::pread(fd_, holder.data(), holder.size(), 0);
+    holder.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == '\0')) holder.pop_back();
+    ::close(fd_);
+    throw std::runtime_error(dir.string() + ": in use by another trainer" +
+                             (holder.empty() ? std::string() : " (pid " + holder + ")") +
+                             "; two runs must not write one folder");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+    // the lock holds without the pid; only the message of a second trainer is poorer
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
 }
 
 std::string rules_file(const ga::Individual& best, const std::string& provenance) {

@@ -52,6 +52,28 @@ std::vector<TrialSummary> read_trials(const std::filesystem::path& dir);
 void write_episodes(const std::filesystem::path& file, int generation,
                     const std::vector<std::vector<robocup::EpisodeLog>>& batch);
 
+// What a trial's checkpoint belongs to: the trial and the run folder's settings files
+// (config.yaml, membership.yaml, simplesoccer.yaml, server.options) as they are now. Stored in
+// every checkpoint; a resume compares it with the folder and refuses a mismatch, naming it.
+std::string checkpoint_provenance(const std::filesystem::path& dir, int trial);
+// Throws std::runtime_error naming `checkpoint` and the first difference (a copied checkpoint,
+// an edited setting). An empty `recorded` (checkpoints before provenance) passes.
+void check_provenance(const std::string& recorded, const std::string& current,
+                      const std::filesystem::path& checkpoint);
+
+// An exclusive lock on a run folder for as long as the object lives (released by the kernel
+// when the process dies), so two trainers never write one folder.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // A best.rules file: its provenance and score as comments, then the rule text.
 std::string rules_file(const ga::Individual& best, const std::string& provenance);
 
