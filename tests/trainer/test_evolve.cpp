@@ -228,6 +228,20 @@ TEST_F(Evolve, CheckpointFieldsAreRangeChecked) {
   }
 }
 
+// Run folders written before checkpoints carried their provenance still resume.
+TEST_F(Evolve, CheckpointsWithoutProvenanceStillResume) {
+  const fsys::path cut = evolve("cut", 2, 2);
+  for (const char* trial : {"trial-01/checkpoint.txt"})
+    resign(cut / trial, [](std::string& text) {
+      const auto start = text.find("provenance ");
+      const auto end = text.find("\nseed ") + 1;
+      text = "fuzzy-soccer-checkpoint 2\n" + text.substr(end);
+      ASSERT_NE(start, std::string::npos);
+    });
+  EXPECT_EQ(resume_error(cut), "");
+  EXPECT_EQ(read(cut / "trials.csv"), read(evolve("whole", 2) / "trials.csv"));
+}
+
 TEST_F(Evolve, TwoTrainersNeverShareARunFolder) {
   const fsys::path cut = evolve("cut", 2, 2);
   {
