@@ -6,6 +6,7 @@
 #include <map>
 
 #include "brain/membership.hpp"
+#include "robocup/pitch.hpp"
 #include "run/correlate.hpp"
 #include "run/evolve.hpp"
 #include "run/play.hpp"
@@ -196,6 +197,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (rules_cmd->parsed()) return run::run_rules(rules);
+  } catch (const robocup::Interrupted&) {  // SIGINT or SIGTERM during play or correlate
+    std::cerr << "trainer: interrupted; servers stopped\n";
+    return 130;
   } catch (const std::exception& e) {
     std::cerr << "trainer: error: " << e.what() << "\n";
     return 1;

@@ -210,7 +210,7 @@ ChildProcess::ChildProcess(std::vector<std::string> args, std::vector<std::strin
     pid_ = -1;
     throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
   }
-  group_ = pid_;
+  group_ = started_ = pid_;
 }
 
 bool ChildProcess::running() {

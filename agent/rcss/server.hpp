@@ -46,13 +46,14 @@ class ChildProcess {
   // killed by a signal).
   std::optional<int> wait(std::chrono::milliseconds timeout);
   void stop();
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return started_; }  // as started, also once it has ended (for messages)
   std::string log() const;
 
  private:
   std::filesystem::path log_;
   pid_t pid_ = -1;    // the program's (after the guard's exec), until it is reaped
   pid_t group_ = -1;  // its process group, until stop() has ended it
+  pid_t started_ = -1;
   int status_ = 0;
 };
 

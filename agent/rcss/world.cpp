@@ -1,5 +1,7 @@
 #include "rcss/world.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -40,29 +42,43 @@ void WorldModel::set_mode(const RefereeCall& call) {
   mode_text_.assign(call.text);
 }
 
+namespace {
+
+// A parameter the player's arithmetic relies on: a value that is not finite or lies outside
+// what any server configuration gives keeps the fallback, with a warning (a NaN moment of
+// inertia would make every turn (turn 0)).
+double checked(const Message& m, std::string_view name, double fallback, double lo, double hi) {
+  const double v = m.param(name, fallback);
+  if (std::isfinite(v) && v >= lo && v <= hi) return v;
+  spdlog::warn("server parameter {} = {} is outside [{}, {}]; keeping {}", name, v, lo, hi, fallback);
+  return fallback;
+}
+
+void read_physics(const Message& m, PlayerPhysics& p) {
+  p.decay = checked(m, "player_decay", p.decay, 0, 1);
+  p.inertia_moment = checked(m, "inertia_moment", p.inertia_moment, 0, 100);
+  p.size = checked(m, "player_size", p.size, 0.01, 10);
+  p.kickable_margin = checked(m, "kickable_margin", p.kickable_margin, 0.01, 10);
+}
+
+}  // namespace
+
 void WorldModel::on_params(const Message& m) {
   if (m.kind == Message::Kind::ServerParam) {
-    ball_size_ = m.param("ball_size", ball_size_);
-    ball_decay_ = m.param("ball_decay", ball_decay_);
-    noise_.land_qstep = m.param("quantize_step_l", noise_.land_qstep);
-    PlayerPhysics& p = physics_;
-    p.decay = m.param("player_decay", p.decay);
-    p.inertia_moment = m.param("inertia_moment", p.inertia_moment);
-    p.size = m.param("player_size", p.size);
-    p.kickable_margin = m.param("kickable_margin", p.kickable_margin);
-    types_[0] = p;
+    ball_size_ = checked(m, "ball_size", ball_size_, 0.01, 10);
+    ball_decay_ = checked(m, "ball_decay", ball_decay_, 0, 1);
+    noise_.land_qstep = checked(m, "quantize_step_l", noise_.land_qstep, 0, 1);
+    read_physics(m, physics_);
+    types_[0] = physics_;
     return;
   }
   if (m.unum < 0 || m.unum >= static_cast<int>(types_.size())) return;
   PlayerPhysics& t = types_[static_cast<std::size_t>(m.unum)];
-  t.decay = m.param("player_decay", t.decay);
-  t.inertia_moment = m.param("inertia_moment", t.inertia_moment);
-  t.size = m.param("player_size", t.size);
-  t.kickable_margin = m.param("kickable_margin", t.kickable_margin);
+  read_physics(m, t);
   if (m.unum == type_) {
     physics_ = t;
-    noise_.land_dist_rate = m.param("land_dist_noise_rate", noise_.land_dist_rate);
-    noise_.land_focus_rate = m.param("land_focus_dist_noise_rate", noise_.land_focus_rate);
+    noise_.land_dist_rate = checked(m, "land_dist_noise_rate", noise_.land_dist_rate, 0, 1);
+    noise_.land_focus_rate = checked(m, "land_focus_dist_noise_rate", noise_.land_focus_rate, 0, 1);
   }
 }
 

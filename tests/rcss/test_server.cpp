@@ -83,6 +83,17 @@ TEST(ChildProcess, NothingOutlivesAnOwnerKilledWithoutCleanup) {
   EXPECT_FALSE(fs::exists(scratch)) << "the scratch folder outlived its owner";
 }
 
+// Messages about a server that died (the watchdog's) name the pid it ran as, never -1.
+TEST(ChildProcess, KeepsItsPidForMessagesAfterItEnded) {
+  test_support::ScratchDir dir("fs-child-pid");
+  rcss::ChildProcess child({"/bin/true"}, {}, dir.path(), "log.txt");
+  const pid_t pid = child.pid();
+  EXPECT_EQ(child.wait(2s), std::optional<int>(0));
+  EXPECT_FALSE(child.running());
+  EXPECT_GT(pid, 0);
+  EXPECT_EQ(child.pid(), pid);
+}
+
 TEST(ChildProcess, AMissingProgramIsAClearError) {
   test_support::ScratchDir dir("fs-child-missing");
   try {

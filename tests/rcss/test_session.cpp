@@ -116,4 +116,28 @@ TEST(Session, DecidesOnSenseBodyWithoutSynchMode) {
   EXPECT_EQ(body, 5);  // ball unseen: a random hunt turn each cycle
 }
 
+// A server parameter the player's arithmetic needs, sent as nan or out of range, keeps its
+// default (with a warning) instead of turning every later turn into (turn 0).
+TEST(Session, NonFiniteServerParametersKeepTheirDefaults) {
+  rcss::Session s(rcss_test::thesis_engine(), {});
+  std::vector<std::string> out;
+  int replaced = 0;
+  for (const auto& line : rcss_test::read_capture("player_init_v19.txt")) {
+    if (!line.from_server) continue;
+    std::string text = line.text;
+    for (const char* name : {"(inertia_moment ", "(player_decay ", "(ball_decay "}) {
+      const bool params = text.rfind("(server_param", 0) == 0 || text.rfind("(player_type", 0) == 0;
+      const auto at = params ? text.find(name) : std::string::npos;
+      if (at == std::string::npos) continue;
+      const auto value = at + std::string(name).size();
+      text.replace(value, text.find(')', value) - value, "nan");
+      ++replaced;
+    }
+    s.handle(text, out);
+  }
+  EXPECT_EQ(replaced, 3 + 2 * 18);  // server_param, and every player_type
+  EXPECT_EQ(s.world().physics().inertia_moment, 5);
+  EXPECT_DOUBLE_EQ(s.world().physics().decay, 0.4);
+}
+
 }  // namespace

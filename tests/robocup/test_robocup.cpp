@@ -128,6 +128,30 @@ TEST(Experiment, RoboCupRejectsTheSimpleSoccerFitness) {
   fs::remove_all(dir);
 }
 
+// Options without the referee would let every game score 0 and the run "succeed": refused,
+// naming the file, in an experiment and in `trainer play --server-options`.
+TEST(Experiment, ServerOptionsWithoutTheRefereeAreRefused) {
+  test_support::ScratchDir dir("fs-robocup-referee");
+  std::ofstream(dir.path() / "quiet.options") << "server::synch_mode=true\nserver::coach=true\n";
+  std::ofstream(dir.path() / "quiet.yaml") << "environment: robocup\nrobocup:\n  options: quiet.options\n";
+  try {
+    experiment::load_experiment((dir.path() / "quiet.yaml").string());
+    ADD_FAILURE();
+  } catch (const brain::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("quiet.options: needs server::coach_w_referee=true"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("quiet.yaml:3"), std::string::npos) << e.what();
+  }
+  rcss::ChildProcess play({FS_TRAINER_BINARY, "play", "--env", "robocup", "--ruleset",
+                           test_support::source_path("rulesets/table5-champion.rules"), "--server-options",
+                           (dir.path() / "quiet.options").string()},
+                          rcss::environment_with("RCSSSERVER", "/bin/true"), dir.path(), "play.log");
+  EXPECT_EQ(play.wait(30s), std::optional<int>(1)) << play.log();
+  EXPECT_NE(play.log().find("quiet.options: needs server::coach_w_referee=true"), std::string::npos)
+      << play.log();
+}
+
 TEST(Server, MissingBinaryExplainsWhatToDo) {
   try {
     rcss::server_binary(test_support::source_path("server-configs/no-such-rcssserver"));
@@ -310,11 +334,12 @@ std::vector<pid_t> marked_processes(const std::string& marker) {
   return found;
 }
 
-// kill -9 of the trainer in the middle of a RoboCup run: within 2 s no rcssserver of it and no
-// scratch folder is left, although nothing of the trainer ran to clean up.
-TEST(Live, NothingOutlivesAKilledTrainer) {
+// `trainer play --env robocup` stopped by `signal` in the middle of its games: within 2 s no
+// rcssserver of it and no scratch folder is left. With kill -9 nothing of the trainer runs to
+// clean up; SIGINT stops it with status 130, as the README promises.
+void stop_play(int signal) {
   FS_REQUIRE_LIVE_SERVER(binary);
-  test_support::ScratchDir dir("fs-robocup-kill");
+  test_support::ScratchDir dir("fs-robocup-stop");
   const auto env = rcss::environment_with("RCSSSERVER", binary);
   rcss::ChildProcess play(
       {FS_TRAINER_BINARY, "play", "--env", "robocup", "--ruleset",
@@ -333,8 +358,11 @@ TEST(Live, NothingOutlivesAKilledTrainer) {
   for (pid_t s : servers) scratch.push_back(fs::read_symlink("/proc/" + std::to_string(s) + "/cwd"));
   for (const fs::path& d : scratch) ASSERT_EQ(d.filename().string().rfind("fs-rcss-", 0), 0u) << d;
   std::this_thread::sleep_for(300ms);
-  ::kill(play.pid(), SIGKILL);
-  const auto killed = std::chrono::steady_clock::now();
+  ::kill(play.pid(), signal);
+  const auto stopped = std::chrono::steady_clock::now();
+  if (signal == SIGINT) {
+    EXPECT_EQ(play.wait(5s), std::optional<int>(130)) << play.log();
+  }
   auto all_clean = [&] {
     for (pid_t s : servers)
       if (!gone(s)) return false;
@@ -342,12 +370,15 @@ TEST(Live, NothingOutlivesAKilledTrainer) {
       if (fs::exists(d)) return false;
     return true;
   };
-  while (!all_clean() && std::chrono::steady_clock::now() - killed < 2s) std::this_thread::sleep_for(20ms);
+  while (!all_clean() && std::chrono::steady_clock::now() - stopped < 2s) std::this_thread::sleep_for(20ms);
   for (pid_t s : servers) EXPECT_TRUE(gone(s)) << "server " << s << " outlived the trainer";
   for (const fs::path& d : scratch) EXPECT_FALSE(fs::exists(d)) << d << " outlived the trainer";
-  std::printf("[   live   ] after kill -9 of the trainer, clean in %.2f s\n",
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count());
+  std::printf("[   live   ] after signal %d to the trainer, clean in %.2f s\n", signal,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count());
 }
+
+TEST(Live, NothingOutlivesAKilledTrainer) { stop_play(SIGKILL); }
+TEST(Live, PlayStopsOnInterruptWithStatus130) { stop_play(SIGINT); }
 
 // RCSSSERVER may be a wrapper script that runs the server as its child: when the evaluator is
 // done, neither the wrapper nor the server it started is left.

@@ -98,8 +98,8 @@ void read_robocup(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     const std::string source = default_or_file(n["options"], dir, embedded::training_options,
                                                "server-configs/training.options", r.options_text);
     try {
-      rcss::parse_options(r.options_text, source);
-    } catch (const std::runtime_error& err) {
+      robocup::require_referee(rcss::parse_options(r.options_text, source), source);
+    } catch (const std::exception& err) {
       n["options"].fail(err.what());
     }
   }

@@ -25,12 +25,30 @@ Placement start_placement(std::uint64_t seed) {
 
 namespace {
 
-bool synch_mode(const std::vector<std::string>& options) {
-  bool synch = false;  // rcssserver's default
+// The value the options give `name` (the last one wins, as on the server's command line).
+bool option_on(const std::vector<std::string>& options, const std::string& name, bool fallback) {
+  bool on = fallback;
+  const std::string prefix = name + "=";
   for (const std::string& o : options)
-    if (o.rfind("server::synch_mode=", 0) == 0) synch = o.substr(19) == "true" || o.substr(19) == "1";
-  return synch;
+    if (o.rfind(prefix, 0) == 0) on = o.substr(prefix.size()) == "true" || o.substr(prefix.size()) == "1";
+  return on;
 }
+
+bool synch_mode(const std::vector<std::string>& options) {
+  return option_on(options, "server::synch_mode", false);  // rcssserver's default
+}
+
+}  // namespace
+
+void require_referee(const std::vector<std::string>& options, const std::string& source) {
+  if (!option_on(options, "server::coach_w_referee", false))
+    throw std::invalid_argument(
+        source +
+        ": needs server::coach_w_referee=true: without it the offline trainer is refused or "
+        "the referee is off, and no goal would ever count");
+}
+
+namespace {
 
 // Calls that mean the ball left the field or play stopped for a reason a lone player cannot
 // mend: the episode is over.
@@ -54,6 +72,7 @@ bool stops_play(const rcss::RefereeCall& c) {
 
 Pitch::Pitch(const PitchSettings& settings, const std::atomic<bool>& stop)
     : settings_(settings), stop_(stop), synch_(synch_mode(settings.server.options)) {
+  require_referee(settings.server.options, "rcssserver options");
   idle_engine_ = std::make_unique<brain::Engine>(
       brain::RuleSet{}, brain::default_membership(brain::Environment::RoboCup), brain::EngineOptions{});
   std::string last_error;

@@ -52,6 +52,10 @@ struct Placement {
 // The start of an episode with seed `seed`: uniform over the own half, a metre off its lines.
 Placement start_placement(std::uint64_t seed);
 
+// Pitches need the offline trainer with the referee on; throws std::invalid_argument naming
+// `source` when the options do not give server::coach_w_referee=true.
+void require_referee(const std::vector<std::string>& options, const std::string& source);
+
 struct PitchSettings {
   rcss::ServerSettings server;
   rcss::SessionConfig player;

@@ -116,8 +116,10 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
 
 PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
   experiment::set_environment(e, brain::Environment::RoboCup);
-  if (!o.server_options.empty())
+  if (!o.server_options.empty()) {
     e.robocup.options_text = brain::read_text_file(o.server_options, "server options file");
+    robocup::require_referee(rcss::parse_options(e.robocup.options_text, o.server_options), o.server_options);
+  }
   const std::string rules_text = brain::read_text_file(o.ruleset, "rule set file");
   const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
