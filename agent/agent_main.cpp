@@ -6,6 +6,7 @@
 
 #include "brain/engine.hpp"
 #include "brain/rule_text.hpp"
+#include "brain/text_io.hpp"
 #include "rcss/client.hpp"
 #include "rcss/commands.hpp"
 #include "rcss/interrupt.hpp"
@@ -54,10 +55,10 @@ int main(int argc, char** argv) {
       spdlog::info("{} ({} cycles, {} commands)", r.message, player.stats().cycles,
                    player.stats().body_commands);
     else
-      std::cerr << "agent: error: " << r.message << "\n";
+      std::cerr << "agent: error: " << brain::printable(r.message, 2000) << "\n";
     return code;
   } catch (const std::exception& e) {
-    std::cerr << "agent: error: " << e.what() << "\n";
+    std::cerr << "agent: error: " << brain::printable(e.what(), 2000) << "\n";
     return 1;
   }
 }

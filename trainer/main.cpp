@@ -6,6 +6,7 @@
 #include <map>
 
 #include "brain/membership.hpp"
+#include "brain/text_io.hpp"
 #include "robocup/pitch.hpp"
 #include "run/correlate.hpp"
 #include "run/evolve.hpp"
@@ -201,7 +202,7 @@ int main(int argc, char** argv) {
     std::cerr << "trainer: interrupted; servers stopped\n";
     return 130;
   } catch (const std::exception& e) {
-    std::cerr << "trainer: error: " << e.what() << "\n";
+    std::cerr << "trainer: error: " << brain::printable(e.what(), 2000) << "\n";
     return 1;
   }
   return 0;

@@ -1,5 +1,6 @@
 #include "brain/config_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -15,10 +16,40 @@ std::string read_config_text(const std::string& path, std::string_view what) {
   }
 }
 
+namespace {
+
+// yaml-cpp keeps both entries of a repeated key and reads the first: a setting written twice
+// would silently lose its second value, so it is an error (walked without recursion).
+void reject_duplicate_keys(const YAML::Node& root, const std::string& source) {
+  std::vector<YAML::Node> pending{root};
+  while (!pending.empty()) {
+    const YAML::Node node = pending.back();
+    pending.pop_back();
+    if (node.IsMap()) {
+      std::vector<std::string> seen;
+      for (const auto& item : node) {
+        const std::string key = item.first.IsScalar() ? item.first.Scalar() : "";
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+          const YAML::Mark m = item.first.Mark();
+          throw ConfigError(source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
+                            ": key '" + printable(key, 60) + "' appears twice in one mapping");
+        }
+        seen.push_back(key);
+        pending.push_back(item.second);
+      }
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) pending.push_back(item);
+    }
+  }
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::parse(std::string_view text, const std::string& source) {
   try {
     YAML::Node root = YAML::Load(std::string(text));
     if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping at the top level");
+    reject_duplicate_keys(root, source);
     return ConfigNode(root, source, "");
   } catch (const YAML::Exception& e) {
     std::ostringstream out;
@@ -36,7 +67,9 @@ std::string ConfigNode::where() const {
   return out.str();
 }
 
-void ConfigNode::fail(const std::string& message) const { throw ConfigError(where() + ": " + message); }
+void ConfigNode::fail(const std::string& message) const {
+  throw ConfigError(where() + ": " + printable(message, 400));
+}
 
 bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 

@@ -77,7 +77,7 @@ bool is_keyword(const Token& t, std::string_view keyword) {
 }
 
 std::string describe(const Token& t) {
-  return t.end() ? std::string("the end of the file") : "'" + std::string(t.text) + "'";
+  return t.end() ? std::string("the end of the file") : "'" + printable(t.text, 60) + "'";
 }
 
 class Parser {

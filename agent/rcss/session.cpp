@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brain/text_io.hpp"
 #include "rcss/commands.hpp"
 
 namespace rcss {
@@ -57,7 +58,8 @@ void Session::note_once(std::string_view what, std::string_view detail) {
   std::string key(what);
   key += ':';
   key += detail.substr(0, 40);
-  if (noted_.size() < 256 && noted_.insert(key).second) spdlog::warn("rcssserver {}: {}", what, detail);
+  if (noted_.size() < 256 && noted_.insert(key).second)
+    spdlog::warn("rcssserver {}: {}", what, brain::printable(detail, 200));
 }
 
 void Session::handle(std::string_view datagram, std::vector<std::string>& out) {
@@ -107,7 +109,7 @@ void Session::on_message(const Message& m, std::vector<std::string>& out) {
       return;
     case K::Hear:
       if (m.hear.sender == Hear::Sender::Referee) {
-        spdlog::info("cycle {}: referee {}", m.hear.time, m.hear.referee.text);
+        spdlog::info("cycle {}: referee {}", m.hear.time, brain::printable(m.hear.referee.text, 60));
         if (m.hear.referee.mode == PlayMode::TimeOver) {
           finished_ = true;
           out.push_back(goodbye());

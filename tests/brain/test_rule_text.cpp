@@ -151,6 +151,23 @@ TEST(RuleText, DeepParenthesesAreALocatedError) {
   EXPECT_NO_THROW(parse_rules(ok, "ok.rules"));
 }
 
+TEST(RuleText, ErrorsShowTokensEscapedAndShort) {
+  const auto error = [](const std::string& text) {
+    try {
+      parse_rules(text, "bytes.rules");
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string control = error("if Ball is \x1b[2J then Dash Low");
+  EXPECT_EQ(control.find('\x1b'), std::string::npos);
+  EXPECT_NE(control.find("got '\\x1b'"), std::string::npos) << control;
+  const std::string huge = error("if Ball is " + std::string(5 << 20, 'y') + " then Dash Low");
+  EXPECT_LT(huge.size(), 400u) << huge.substr(0, 400);
+  EXPECT_NE(huge.find("more bytes]"), std::string::npos) << huge.substr(0, 400);
+}
+
 TEST(RuleText, AnEndlessFileIsRefused) {
   try {
     load_rules("/dev/zero");

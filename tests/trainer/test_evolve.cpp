@@ -284,6 +284,26 @@ TEST_F(Evolve, BadConfigurationsNameTheKey) {
   expect_config_error(dir_, "trials: [1\n", "bad.yaml:");
 }
 
+// Hostile settings: a key given twice, a name that climbs out of runs/, and texts full of
+// control bytes or megabytes long, which errors show escaped and cut short.
+TEST_F(Evolve, HostileSettingsAreLocatedErrors) {
+  expect_config_error(dir_, "trials: 2\nseed: 4\ntrials: 3\n", "bad.yaml:3:1: key 'trials' appears twice");
+  expect_config_error(dir_, "ga:\n  population: 20\n  population: 30\n",
+                      "bad.yaml:3:3: key 'population' appears twice");
+  expect_config_error(dir_, "name: ../x\n", "the experiment name '../x' must be");
+  expect_config_error(dir_, "name: /tmp/x\n", "as it names a folder");
+  expect_config_error(dir_, "ga:\n  selection: \"\\e[31mred\\x07\"\n", "got '\\x1b[31mred\\x07'");
+  const fsys::path p = dir_ / "huge.yaml";
+  std::ofstream(p) << "ga:\n  selection: " << std::string(5 << 20, 'x') << "\n";
+  try {
+    experiment::load_experiment(p.string());
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_LT(std::string(e.what()).size(), 600u);
+    EXPECT_NE(std::string(e.what()).find("more bytes]"), std::string::npos);
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -129,6 +129,10 @@ int series(const SeriesOptions& o) {
       brain::ConfigNode::parse(brain::read_config_text(o.config, "series file"), o.config);
   root.only_keys({"name", "rows"});
   const std::string name = root["name"].text();
+  if (!brain::is_plain_name(name))
+    root["name"].fail(
+        "the series name '" + name +
+        "' must be 1-100 letters, digits, '.', '_' or '-', not first '.', as it names a folder");
   const fsys::path base = fsys::path(o.config).parent_path();
   std::vector<Row> rows;
   const brain::ConfigNode list = root["rows"];
