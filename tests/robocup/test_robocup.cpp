@@ -274,6 +274,16 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
     ASSERT_EQ(first.wait(60s), std::optional<int>(0)) << first.log();
   }
   EXPECT_EQ(file_text(fs::path(run) / "trial-01" / "episodes.csv").find("\n1,"), std::string::npos);
+  {  // a damaged episode log stops the resume before any play, naming the line
+    const fs::path damaged = dir / "damaged";
+    fs::copy(run, damaged, fs::copy_options::recursive);
+    fs::remove(damaged / ".lock");
+    std::ofstream(damaged / "trial-01" / "episodes.csv", std::ios::app) << "garbage\n";
+    rcss::ChildProcess resumed({trainer, "evolve", "--resume", damaged.string()}, env, dir, "damaged.log");
+    EXPECT_EQ(resumed.wait(60s), std::optional<int>(1)) << resumed.log();
+    EXPECT_NE(resumed.log().find("episodes.csv:8: 1 cells, the header has 10"), std::string::npos)
+        << resumed.log();
+  }
   {
     rcss::ChildProcess resumed({trainer, "evolve", "--resume", run}, env, dir, "resumed.log");
     ASSERT_EQ(resumed.wait(60s), std::optional<int>(0)) << resumed.log();

@@ -112,7 +112,23 @@ TEST_F(RunFolder, EpisodesOfARepeatedGenerationAreReplaced) {
   EXPECT_EQ(t.integer(2, "generation"), 1);
   EXPECT_EQ(t.integer(3, "individual"), 1);
   EXPECT_EQ(t.text(3, "end"), "time_up");
-  EXPECT_EQ(t.integer(3, "seed"), 42);
+  EXPECT_EQ(t.seed(3, "seed"), 42u);
+}
+
+TEST_F(RunFolder, DamagedEpisodeLogsAreFoundBeforeAnyPlay) {
+  robocup::EpisodeLog l;
+  l.seed = 12612740072060474475ull;  // seeds use all 64 bits
+  const fsys::path file = dir_ / "episodes.csv";
+  run_folder::write_episodes(file, 0, {{l}, {l}});
+  EXPECT_NO_THROW(run_folder::check_episodes(file));
+  EXPECT_NO_THROW(run_folder::check_episodes(dir_ / "none.csv"));  // a run without episodes yet
+  std::ofstream(file, std::ios::app) << "zebra,0,1,0.5,0,0,10,time_up,0,0\n";
+  EXPECT_NE(error_of([&] { run_folder::check_episodes(file); }).find("episodes.csv:4: column 'generation'"),
+            std::string::npos);
+  run_folder::write_episodes(dir_ / "cut.csv", 0, {{l}});
+  std::ofstream(dir_ / "cut.csv", std::ios::app) << "1,0,77,0.5,0\n";  // a truncated row
+  EXPECT_NE(error_of([&] { run_folder::check_episodes(dir_ / "cut.csv"); }).find("cut.csv:3: 5 cells"),
+            std::string::npos);
 }
 
 TEST(TrialDir, IsZeroPadded) {

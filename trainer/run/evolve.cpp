@@ -105,6 +105,7 @@ class Run {
             ? load(checkpoint, t)
             : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)), seeds_);
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
+    if (robocup_) run_folder::check_episodes(tdir / "episodes.csv");  // before any episode is played
     while (!evo.finished()) {
       const auto start = Clock::now();
       evo.evaluate(*evaluator_);

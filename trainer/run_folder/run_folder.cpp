@@ -105,6 +105,14 @@ long long Table::integer(std::size_t row, const std::string& column) const {
   return v;
 }
 
+std::uint64_t Table::seed(std::size_t row, const std::string& column) const {
+  const std::string& s = text(row, column);
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc{} || end != s.data() + s.size()) fail(row, column, "not a seed: '" + s + "'");
+  return v;
+}
+
 std::string generations_csv(const std::vector<ga::GenerationStats>& history) {
   std::string s = "generation,average_fitness,best_fitness";
   for (std::size_t k = 0; k < ga::GenerationStats{}.goal_histogram.size(); ++k) s += "," + goal_column(k);
@@ -230,6 +238,20 @@ FolderLock::FolderLock(const fsys::path& dir) {
 
 FolderLock::~FolderLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
+void check_episodes(const fsys::path& file) {
+  if (!fsys::exists(file)) return;
+  const Table t = Table::read(file);
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    for (const char* column : {"generation", "individual", "goals", "kicks", "cycles"}) t.integer(r, column);
+    t.seed(r, "seed");
+    for (const char* column : {"fitness", "start_x", "start_y"}) t.number(r, column);
+    if (!robocup::kEpisodeEndWords.parse(t.text(r, "end")))
+      throw std::runtime_error(file.string() + ":" + std::to_string(r + 2) + ": column 'end': '" +
+                               brain::printable(t.text(r, "end"), 40) + "' is none of " +
+                               robocup::kEpisodeEndWords.list());
+  }
 }
 
 std::string rules_file(const ga::Individual& best, const std::string& provenance) {

@@ -3,6 +3,7 @@
 // and the best.rules files. Tables are read back by header name, never by column position.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -24,6 +25,7 @@ class Table {
   const std::string& text(std::size_t row, const std::string& column) const;
   double number(std::size_t row, const std::string& column) const;
   long long integer(std::size_t row, const std::string& column) const;
+  std::uint64_t seed(std::size_t row, const std::string& column) const;   // 0 .. 2^64 - 1
   const std::string& line(std::size_t row) const { return lines_[row]; }  // as it stands in the file
 
  private:
@@ -51,6 +53,9 @@ std::vector<TrialSummary> read_trials(const std::filesystem::path& dir);
 // any of them again. Rows of `generation` and later (left by an interrupted run) are replaced.
 void write_episodes(const std::filesystem::path& file, int generation,
                     const std::vector<std::vector<robocup::EpisodeLog>>& batch);
+// Reads an episode log through (if there is one), so that a damaged one stops a resume at once,
+// naming the line, instead of after a generation of play.
+void check_episodes(const std::filesystem::path& file);
 
 // What a trial's checkpoint belongs to: the trial and the run folder's settings files
 // (config.yaml, membership.yaml, simplesoccer.yaml, server.options) as they are now. Stored in
