@@ -13,6 +13,7 @@ endif()
 option(FS_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(FS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FS_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(FS_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz builds and runs them)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -34,6 +35,20 @@ if(FS_SANITIZE)
                       -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+if(FS_FUZZ)
+  # Every library instrumented for coverage and checked by the sanitizers; the fuzz_* targets
+  # link libFuzzer's main (fs_fuzz_target).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+function(fs_fuzz_target name source)
+  if(FS_FUZZ)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE ${ARGN})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endif()
+endfunction()
 
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)

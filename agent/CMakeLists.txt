@@ -35,11 +35,6 @@ target_link_libraries(rcss_server PUBLIC Boost::headers)
 add_executable(agent agent_main.cpp)
 target_link_libraries(agent PRIVATE rcss CLI11::CLI11)
 
-# The libFuzzer target for the reader and decoders: needs clang (CXX=clang++), never built by default.
-option(FS_FUZZ "Build the libFuzzer target fuzz_rcss (clang only)" OFF)
-if(FS_FUZZ)
-  add_executable(fuzz_rcss rcss/fuzz/fuzz_decode.cpp rcss/sexp.cpp rcss/landmarks.cpp rcss/messages.cpp)
-  target_include_directories(fuzz_rcss PRIVATE ${PROJECT_SOURCE_DIR}/agent)
-  target_compile_options(fuzz_rcss PRIVATE -fsanitize=fuzzer,address,undefined -g)
-  target_link_options(fuzz_rcss PRIVATE -fsanitize=fuzzer,address,undefined)
-endif()
+# libFuzzer targets (FS_FUZZ, clang only): the server message reader and the rule reader.
+fs_fuzz_target(fuzz_rcss rcss/fuzz/fuzz_decode.cpp rcss_protocol)
+fs_fuzz_target(fuzz_rules brain/fuzz/fuzz_rules.cpp brain)

@@ -154,7 +154,11 @@ namespace {
 constexpr std::size_t kMaxBaseChain = 32;
 
 // `chain`: the files that named this one as their base, outermost first.
-Experiment load_experiment(const std::string& path, std::vector<fsys::path> chain);
+Experiment parse_experiment(std::string_view text, const std::string& path, std::vector<fsys::path> chain);
+
+Experiment load_experiment(const std::string& path, std::vector<fsys::path> chain) {
+  return parse_experiment(brain::read_config_text(path, "experiment file"), path, std::move(chain));
+}
 
 // The base experiment `node` names, refusing a cycle or an overlong chain and showing it.
 Experiment load_base(const ConfigNode& node, const fsys::path& dir, std::vector<fsys::path> chain) {
@@ -173,9 +177,9 @@ Experiment load_base(const ConfigNode& node, const fsys::path& dir, std::vector<
   return load_experiment(base.string(), std::move(chain));
 }
 
-Experiment load_experiment(const std::string& path, std::vector<fsys::path> chain) {
+Experiment parse_experiment(std::string_view text, const std::string& path, std::vector<fsys::path> chain) {
   chain.emplace_back(path);
-  const ConfigNode root = ConfigNode::parse(brain::read_config_text(path, "experiment file"), path);
+  const ConfigNode root = ConfigNode::parse(text, path);
   root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator",
                   "snapshots", "walk", "seeding", "robocup"});
   const fsys::path dir = fsys::path(path).parent_path();
@@ -234,6 +238,10 @@ Experiment load_experiment(const std::string& path, std::vector<fsys::path> chai
 }  // namespace
 
 Experiment load_experiment(const std::string& path) { return load_experiment(path, {}); }
+
+Experiment parse_experiment(std::string_view text, const std::string& path) {
+  return parse_experiment(text, path, {});
+}
 
 std::string to_yaml(const Experiment& e, const std::string& membership_file,
                     const std::string& simulator_file, const std::string& options_file) {

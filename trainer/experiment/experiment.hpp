@@ -52,6 +52,8 @@ robocup::RoboCupSetup robocup_setup(const Experiment& e, int servers = 0);
 
 // Throws brain::ConfigError (or simplesoccer::ConfigError) naming the file, key and line.
 Experiment load_experiment(const std::string& path);
+// The same from the file's text; `path` places its relative file names and gives its name.
+Experiment parse_experiment(std::string_view text, const std::string& path);
 
 // The resolved experiment as YAML, with every key explicit; it refers to the membership and
 // simulator files (and for RoboCup the server options file) by the given names, written beside it.
