@@ -28,7 +28,7 @@ add_library(rcss rcss/localise.cpp rcss/world.cpp rcss/session.cpp rcss/connecti
 target_link_libraries(rcss PUBLIC rcss_protocol skills Boost::headers Eigen3::Eigen spdlog::spdlog Threads::Threads)
 
 # rcss_server: rcssserver processes of our own (the trainer's pitches, the live tests).
-add_library(rcss_server rcss/server.cpp)
+add_library(rcss_server rcss/server.cpp rcss/isolation.cpp)
 target_include_directories(rcss_server PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(rcss_server PUBLIC Boost::headers)
 

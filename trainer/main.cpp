@@ -40,10 +40,26 @@ const std::map<std::string, brain::Environment> kEnvironments = [] {
   return m;
 }();
 
+// --isolation words, likewise.
+const std::map<std::string, rcss::Isolation> kIsolations = [] {
+  std::map<std::string, rcss::Isolation> m;
+  for (std::size_t i = 0; i < rcss::kIsolationWords.words.size(); ++i)
+    m.emplace(rcss::kIsolationWords.words[i], static_cast<rcss::Isolation>(i));
+  return m;
+}();
+
+void add_isolation(CLI::App* cmd, rcss::Isolation& isolation) {
+  cmd->add_option("--isolation", isolation,
+                  "robocup: off | preferred | required: the servers in a network namespace of their own, "
+                  "reachable only from here (default preferred: warn when the kernel refuses)")
+      ->transform(CLI::CheckedTransformer(kIsolations));
+}
+
 void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed,
                 std::int64_t& generations) {
   CLI::App* cmd =
       app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer or on rcssserver (thesis chapters 4-5)");
+  add_isolation(cmd, o.isolation);
   auto* config =
       cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter4/table5.yaml")
           ->check(CLI::ExistingFile);
@@ -77,6 +93,7 @@ void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std:
 void add_play(CLI::App& app, run::PlayOptions& o) {
   CLI::App* cmd =
       app.add_subcommand("play", "Play games with a rule set (SimpleSoccer or rcssserver) and count goals");
+  add_isolation(cmd, o.isolation);
   cmd->add_option("--ruleset", o.ruleset, "rule set file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--config", o.config, "experiment YAML whose player and simulator settings to use")
       ->check(CLI::ExistingFile);
@@ -118,6 +135,7 @@ void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int6
 void add_correlate(CLI::App& app, run::CorrelateOptions& o) {
   CLI::App* cmd = app.add_subcommand(
       "correlate", "Score rule sets in SimpleSoccer and on rcssserver and rank-correlate them");
+  add_isolation(cmd, o.isolation);
   cmd->add_option("--config", o.config, "experiment YAML whose player settings to use")
       ->check(CLI::ExistingFile);
   cmd->add_option("--ruleset", o.rulesets, "rule files or run folders (their trials' best rule sets)");

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 #include <unistd.h>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -390,6 +391,69 @@ void stop_play(int signal) {
 TEST(Live, NothingOutlivesAKilledTrainer) { stop_play(SIGKILL); }
 TEST(Live, PlayStopsOnInterruptWithStatus130) { stop_play(SIGINT); }
 
+// The local UDP ports of this process's network namespace (/proc/net/udp).
+std::vector<int> local_udp_ports() {
+  std::vector<int> ports;
+  std::ifstream in("/proc/net/udp");
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string slot, local;
+    row >> slot >> local;
+    ports.push_back(std::stoi(local.substr(local.find(':') + 1), nullptr, 16));
+  }
+  return ports;
+}
+
+// The server of a running `trainer play` and its port, from "rcssserver (pid N) on port P".
+std::pair<pid_t, int> first_server(const rcss::ChildProcess& play) {
+  for (int i = 0; i < 500; ++i) {
+    std::istringstream log(play.log());
+    for (std::string line; std::getline(log, line);)
+      if (line.rfind("rcssserver (pid ", 0) == 0)
+        return {std::stoi(line.substr(16)), std::stoi(line.substr(line.rfind(' ') + 1))};
+    std::this_thread::sleep_for(20ms);
+  }
+  return {-1, -1};
+}
+
+std::string net_namespace(pid_t pid) {
+  return fs::read_symlink("/proc/" + (pid > 0 ? std::to_string(pid) : std::string("self")) + "/ns/net")
+      .string();
+}
+
+// Training servers listen on every interface; isolated, they have no socket in the namespace
+// the trainer was started in, so nothing outside the trainer can join a pitch. With isolation
+// off, the same check sees the server's ports (so the check can fail).
+TEST(Live, IsolatedServersHaveNoSocketOutsideTheTrainer) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  test_support::ScratchDir dir("fs-robocup-isolation");
+  const auto env = rcss::environment_with("RCSSSERVER", binary);
+  for (const char* mode : {"required", "off"}) {
+    rcss::ChildProcess play({FS_TRAINER_BINARY, "play", "--env", "robocup", "--ruleset",
+                             test_support::source_path("rulesets/table5-champion.rules"), "--games", "1000",
+                             "--threads", "1", "--isolation", mode},
+                            env, dir.path(), std::string("play-") + mode + ".log");
+    const auto [server, port] = first_server(play);
+    if (server < 0 && play.log().find("required but unavailable") != std::string::npos &&
+        !test_support::under_ci())
+      GTEST_SKIP() << "this kernel refuses network namespaces: " << play.log();
+    ASSERT_GT(server, 0) << play.log();
+    const std::vector<int> ports = local_udp_ports();
+    const bool visible = std::find(ports.begin(), ports.end(), port) != ports.end();
+    if (std::string(mode) == "required") {
+      EXPECT_NE(net_namespace(server), net_namespace(-1));
+      EXPECT_FALSE(visible) << "port " << port << " is open in the trainer's original namespace";
+    } else {
+      EXPECT_EQ(net_namespace(server), net_namespace(-1));
+      EXPECT_TRUE(visible) << "port " << port;
+    }
+    ::kill(play.pid(), SIGINT);
+    EXPECT_EQ(play.wait(5s), std::optional<int>(130)) << play.log();
+  }
+}
+
 // RCSSSERVER may be a wrapper script that runs the server as its child: when the evaluator is
 // done, neither the wrapper nor the server it started is left.
 TEST(Live, AWrappedServerLeavesNoChildren) {
@@ -411,6 +475,8 @@ TEST(Live, AWrappedServerLeavesNoChildren) {
     EXPECT_GE(marked_processes(marker).size(), 4u)
         << "two wrappers and their two servers (and watchers) while they run";
   }
+  // SIGKILL is delivered asynchronously: give the kernel a moment to finish them.
+  for (int i = 0; i < 50 && !marked_processes(marker).empty(); ++i) std::this_thread::sleep_for(20ms);
   EXPECT_TRUE(marked_processes(marker).empty());
   ::unsetenv("FS_TEST_MARK");
 }

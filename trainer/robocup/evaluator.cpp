@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
+
 #include "ga/chromosome.hpp"
 #include "parallel/parallel_for.hpp"
 
@@ -12,6 +14,20 @@ namespace {
 evaluation::GameOutcome outcome(const EpisodeResult& r) { return {r.goals, r.kicks, r.cycles, 0}; }
 
 }  // namespace
+
+std::string isolate_servers(rcss::Isolation mode) {
+  static const std::string done = [mode] {
+    const rcss::IsolationResult r = rcss::isolate_network(mode);
+    if (r.isolated || mode == rcss::Isolation::Off) return r.isolated ? r.detail : std::string("off");
+    std::fprintf(
+        stderr,
+        "warning: cannot isolate the training servers (%s); they listen on every network interface of "
+        "this machine\n",
+        r.detail.c_str());
+    return "unavailable: " + r.detail;
+  }();
+  return done;
+}
 
 RoboCupEvaluator::RoboCupEvaluator(RoboCupSetup setup, const std::atomic<bool>& stop)
     : setup_(std::move(setup)), stop_(stop) {

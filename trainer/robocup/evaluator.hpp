@@ -11,6 +11,7 @@
 #include "evaluation/fitness.hpp"
 #include "evaluation/player.hpp"
 #include "ga/evaluation.hpp"
+#include "rcss/isolation.hpp"
 #include "robocup/pitch.hpp"
 
 namespace robocup {
@@ -30,6 +31,11 @@ struct EpisodeLog {
   EpisodeResult result;
   double fitness = 1;
 };
+
+// Moves this process into a network namespace of its own (rcss/isolation.hpp) so that the
+// servers it starts are reachable only from here; once per process, before any thread starts.
+// When the kernel refuses and `mode` allows it, warns once on stderr. Returns what was done.
+std::string isolate_servers(rcss::Isolation mode);
 
 class RoboCupEvaluator : public ga::Evaluator {
  public:

@@ -23,6 +23,7 @@ struct Entry {
 }  // namespace
 
 Correlation correlate(const CorrelateOptions& o) {
+  robocup::isolate_servers(o.isolation);  // before any thread, SimpleSoccer's included
   using experiment::Experiment;
   const Experiment e =
       o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "rcss/isolation.hpp"
+
 namespace run {
 
 struct CorrelateOptions {
@@ -15,8 +17,9 @@ struct CorrelateOptions {
   int random = 20;                    // random rule sets added, of the experiment's skill set
   int games = 10;                     // games per rule set in each environment
   std::uint64_t seed = 1;
-  int threads = 0;  // SimpleSoccer threads and rcssserver processes
-  std::string out;  // CSV of every rule set's scores; empty: none
+  int threads = 0;                                         // SimpleSoccer threads and rcssserver processes
+  std::string out;                                         // CSV of every rule set's scores; empty: none
+  rcss::Isolation isolation = rcss::Isolation::Preferred;  // the servers' network namespace
 };
 
 struct Correlation {

@@ -251,6 +251,8 @@ int evolve(const EvolveOptions& o) {
       throw std::runtime_error(dir.string() + ": not a run folder (no config.yaml)");
     lock.emplace(dir);
     e = experiment::load_experiment((dir / "config.yaml").string());
+    if (e.environment == brain::Environment::RoboCup)
+      robocup::isolate_servers(o.isolation);  // before any thread
   } else {
     e = experiment::load_experiment(o.config);
     if (o.environment) experiment::set_environment(e, *o.environment);
@@ -267,10 +269,12 @@ int evolve(const EvolveOptions& o) {
     write_atomically(dir / "membership.yaml", e.membership_text);
     write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
     if (e.environment == brain::Environment::RoboCup) {
+      const std::string isolation = robocup::isolate_servers(o.isolation);  // before any thread
       const std::string binary = rcss::server_binary(e.robocup.server);
       write_atomically(dir / "server.options", e.robocup.options_text);
-      write_atomically(dir / "rcssserver.txt",
-                       "binary: " + binary + "\nversion: " + rcss::server_version(binary) + "\n");
+      write_atomically(dir / "rcssserver.txt", "binary: " + binary +
+                                                   "\nversion: " + rcss::server_version(binary) +
+                                                   "\nisolation: " + isolation + "\n");
     }
     if (!o.seed_from.empty()) {
       const auto files = run_folder::seed_files(o.seed_from);

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 #include "brain/membership.hpp"
+#include "rcss/isolation.hpp"
 
 namespace run {
 
@@ -36,6 +37,7 @@ struct EvolveOptions {
   std::vector<std::string> seed_from;  // run folders or rule files whose rule sets seed the population
   int seed_count = 20;                 // distinct seeds taken from them (thesis Table 9: 20)
   int copies = 1;                      // copies of each seed (thesis Table 9: 1, 3, 5 or 10)
+  rcss::Isolation isolation = rcss::Isolation::Preferred;  // RoboCup: the servers\' network namespace
 };
 
 // Returns the process exit status.

@@ -116,6 +116,7 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
 
 PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
   experiment::set_environment(e, brain::Environment::RoboCup);
+  const std::string isolation = robocup::isolate_servers(o.isolation);  // before any thread
   if (!o.server_options.empty()) {
     e.robocup.options_text = brain::read_text_file(o.server_options, "server options file");
     robocup::require_referee(rcss::parse_options(e.robocup.options_text, o.server_options), o.server_options);
@@ -140,8 +141,8 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
     p << "ruleset: " << quoted(o.ruleset) << "\nruleset_header:\n";
     for (const std::string& line : header_comments(rules_text)) p << "  - " << quoted(line) << "\n";
     p << "server: " << quoted(setup.pitch.server.binary)
-      << "\nserver_version: " << rcss::server_version(setup.pitch.server.binary) << "\nplay_seed: " << o.seed
-      << "\n";
+      << "\nserver_version: " << rcss::server_version(setup.pitch.server.binary)
+      << "\nisolation: " << quoted(isolation) << "\nplay_seed: " << o.seed << "\n";
     for (int g = 0; g < o.games; ++g) {
       char name[32];
       std::snprintf(name, sizeof name, "game-%03d", g + 1);

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "brain/membership.hpp"
+#include "rcss/isolation.hpp"
 
 namespace run {
 
@@ -27,6 +28,7 @@ struct PlayOptions {
   std::optional<brain::Environment> environment;  // overrides the config's
   std::string log_dir;                            // robocup: write game-NNN folders here
   std::string server_options;                     // robocup: options file instead of the experiment's
+  rcss::Isolation isolation = rcss::Isolation::Preferred;  // robocup: the servers' network namespace
 };
 
 struct PlaySummary {
