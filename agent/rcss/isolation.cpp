@@ -66,7 +66,8 @@ IsolationResult isolate_network(Isolation mode) {
   if (mode == Isolation::Off) return {false, "switched off"};
   const IsolationResult r = try_isolate();
   if (!r.isolated && mode == Isolation::Required)
-    throw std::runtime_error("network isolation of the training servers is required but unavailable: " + r.detail);
+    throw std::runtime_error("network isolation of the training servers is required but unavailable: " +
+                             r.detail);
   return r;
 }
 

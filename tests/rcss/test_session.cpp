@@ -2,6 +2,12 @@
 // command and exactly one (done), which comes last.
 #include <gtest/gtest.h>
 
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <memory>
+#include <sstream>
+
 #include "fixture.hpp"
 #include "rcss/session.hpp"
 #include "support.hpp"
@@ -138,6 +144,24 @@ TEST(Session, NonFiniteServerParametersKeepTheirDefaults) {
   EXPECT_EQ(replaced, 3 + 2 * 18);  // server_param, and every player_type
   EXPECT_EQ(s.world().physics().inertia_moment, 5);
   EXPECT_DOUBLE_EQ(s.world().physics().decay, 0.4);
+}
+
+// Whatever a server sends, the agent's log shows it with control bytes escaped and cut short.
+TEST(Session, LogsShowServerTextEscapedAndShort) {
+  std::ostringstream captured;
+  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(captured);
+  auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", sink));
+  rcss::Session s(rcss_test::thesis_engine(), {});
+  std::vector<std::string> out;
+  s.handle("(error \x1b[2J\x07" + std::string(5 << 20, 'z') + ")", out);
+  s.handle("(" + std::string(100000, 'q') + "\x1b)", out);
+  spdlog::set_default_logger(previous);
+  const std::string log = captured.str();
+  EXPECT_FALSE(log.empty());
+  EXPECT_EQ(log.find('\x1b'), std::string::npos);
+  EXPECT_EQ(log.find('\x07'), std::string::npos);
+  EXPECT_LT(log.size(), 2000u) << log.substr(0, 300);
 }
 
 }  // namespace
