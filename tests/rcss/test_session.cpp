@@ -154,7 +154,10 @@ TEST(Session, LogsShowServerTextEscapedAndShort) {
   spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", sink));
   rcss::Session s(rcss_test::thesis_engine(), {});
   std::vector<std::string> out;
-  s.handle("(error \x1b[2J\x07bell)", out);  // within a datagram's 8 KB
+  s.handle(
+      "(error \x1b[2J\x07"
+      "bell)",
+      out);  // within a datagram's 8 KB
   s.handle("(warning " + std::string(7000, 'w') + "\x1b)", out);
   spdlog::set_default_logger(previous);
   const std::string log = captured.str();
