@@ -12,26 +12,14 @@ enum class Object : std::uint8_t { Ball, Goal };
 inline constexpr int kObjectCount = 2;
 
 // Premise sets: eight distance sets, nine direction sets, and VISIBLE (thesis 6.5.4).
+// (rows as the thesis groups the sets)
+// clang-format off
 enum class Term : std::uint8_t {
-  At,
-  VeryNear,
-  Near,
-  SlightlyNear,
-  MediumDistant,
-  SlightlyFar,
-  Far,
-  VeryFar,
-  Left180,
-  VeryLeft,
-  Left,
-  SlightlyLeft,
-  Straight,
-  SlightlyRight,
-  Right,
-  VeryRight,
-  Right180,
+  At, VeryNear, Near, SlightlyNear, MediumDistant, SlightlyFar, Far, VeryFar,
+  Left180, VeryLeft, Left, SlightlyLeft, Straight, SlightlyRight, Right, VeryRight, Right180,
   Visible
 };
+// clang-format on
 inline constexpr int kDistanceCount = 8;
 inline constexpr int kDirectionCount = 9;
 inline constexpr int kTermCount = kDistanceCount + kDirectionCount + 1;
@@ -40,37 +28,23 @@ constexpr bool is_distance(Term t) { return static_cast<int>(t) < kDistanceCount
 constexpr bool is_direction(Term t) { return !is_distance(t) && t != Term::Visible; }
 
 // Consequent directions: the nine direction sets plus TOWARDBALL and TOWARDGOAL (thesis 6.3).
+// clang-format off
 enum class Direction : std::uint8_t {
-  Left180,
-  VeryLeft,
-  Left,
-  SlightlyLeft,
-  Straight,
-  SlightlyRight,
-  Right,
-  VeryRight,
-  Right180,
-  TowardBall,
-  TowardGoal
+  Left180, VeryLeft, Left, SlightlyLeft, Straight, SlightlyRight, Right, VeryRight, Right180,
+  TowardBall, TowardGoal
 };
+// clang-format on
 inline constexpr int kConsequentDirectionCount = kDirectionCount + 2;
 
 enum class Power : std::uint8_t { VeryLow, Low, SlightlyLow, MediumPower, SlightlyHigh, High, VeryHigh };
 inline constexpr int kPowerCount = 7;
 
+// clang-format off
 enum class Action : std::uint8_t {
-  Turn,
-  Dash,
-  Kick,
-  RunTowardGoal,
-  RunTowardBall,
-  GoToBall,
-  KickTowardGoal,
-  DribbleTowardGoal,
-  Dribble,
-  DoNothing,
-  Hunt
+  Turn, Dash, Kick, RunTowardGoal, RunTowardBall, GoToBall, KickTowardGoal, DribbleTowardGoal,
+  Dribble, DoNothing, Hunt
 };
+// clang-format on
 inline constexpr int kActionCount = 11;
 
 enum class Connector : std::uint8_t { And, Or };

@@ -17,27 +17,12 @@ namespace rcss {
 enum class Side : std::int8_t { None = 0, Left = 1, Right = -1 };
 
 // Play modes the agent acts on; the referee's exact words are kept in RefereeCall::text.
+// clang-format off
 enum class PlayMode : std::uint8_t {
-  Unknown,
-  BeforeKickOff,
-  PlayOn,
-  TimeOver,
-  KickOff,
-  KickIn,
-  FreeKick,
-  CornerKick,
-  GoalKick,
-  Goal,
-  DropBall,
-  Offside,
-  HalfTime,
-  TimeUp,
-  TimeExtended,
-  Foul,
-  GoalieCatch,
-  Penalty,
-  Other
+  Unknown, BeforeKickOff, PlayOn, TimeOver, KickOff, KickIn, FreeKick, CornerKick, GoalKick,
+  Goal, DropBall, Offside, HalfTime, TimeUp, TimeExtended, Foul, GoalieCatch, Penalty, Other
 };
+// clang-format on
 
 struct RefereeCall {
   std::string_view text;  // e.g. "goal_l_1"
