@@ -71,19 +71,24 @@ void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std:
                   "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
       ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case))
       ->excludes(resume);
+  // A resumed run keeps the settings it was started with (its config.yaml).
   cmd->add_option("--trials", trials, "number of independent runs (overrides the config)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, 100000))
+      ->excludes(resume);
   cmd->add_option("--seed", seed, "seed of the whole run (overrides the config)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(resume);
   cmd->add_option("--generations", generations, "generations per trial (overrides the config)")
-      ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--out", o.out, "run folder (default runs/<experiment>-<date>-<time>)");
+      ->check(CLI::Range(1, 1000000))
+      ->excludes(resume);
+  cmd->add_option("--out", o.out, "run folder (default runs/<experiment>-<date>-<time>)")->excludes(resume);
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--stop-after", o.stop_after, "stop after this many generations, as if killed (for tests)")
       ->group("");
   cmd->add_option("--seed-from", o.seed_from,
-                  "run folders or rule files whose best rule sets seed the first population");
+                  "run folders or rule files whose best rule sets seed the first population")
+      ->excludes(resume);
   cmd->add_option("--seed-count", o.seed_count, "distinct seeds to take (default 20)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--copies", o.copies, "copies of each seed in the first population (default 1)")

@@ -1,8 +1,8 @@
 #include "brain/config_reader.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <unordered_set>
 
 #include "brain/text_io.hpp"
 
@@ -19,23 +19,29 @@ std::string read_config_text(const std::string& path, std::string_view what) {
 namespace {
 
 // yaml-cpp keeps both entries of a repeated key and reads the first: a setting written twice
-// would silently lose its second value, so it is an error (walked without recursion).
-void reject_duplicate_keys(const YAML::Node& root, const std::string& source) {
+// would silently lose its second value, so it is an error. The walk needs no recursion, and it
+// visits at most one node per byte of text: aliases revisit nodes (an anchor may even contain
+// itself, `a: &x [*x]`, or nest "billion laughs"), and past that bound the file is refused.
+void reject_duplicate_keys(const YAML::Node& root, const std::string& source, std::size_t text_size) {
   std::vector<YAML::Node> pending{root};
+  std::size_t visits = 0;
   while (!pending.empty()) {
+    if (++visits > text_size + 16)
+      throw ConfigError(source +
+                        ": aliases repeat more of the file than it holds (a recursive or exploding alias)");
     const YAML::Node node = pending.back();
     pending.pop_back();
     if (node.IsMap()) {
-      std::vector<std::string> seen;
+      std::unordered_set<std::string> seen;
       for (const auto& item : node) {
-        const std::string key = item.first.IsScalar() ? item.first.Scalar() : "";
-        if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        pending.push_back(item.second);
+        if (!item.first.IsScalar()) continue;  // settings have plain keys; others fail as unknown keys
+        const std::string& key = item.first.Scalar();
+        if (!seen.insert(key).second) {
           const YAML::Mark m = item.first.Mark();
           throw ConfigError(source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
                             ": key '" + printable(key, 60) + "' appears twice in one mapping");
         }
-        seen.push_back(key);
-        pending.push_back(item.second);
       }
     } else if (node.IsSequence()) {
       for (const auto& item : node) pending.push_back(item);
@@ -49,7 +55,7 @@ ConfigNode ConfigNode::parse(std::string_view text, const std::string& source) {
   try {
     YAML::Node root = YAML::Load(std::string(text));
     if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping at the top level");
-    reject_duplicate_keys(root, source);
+    reject_duplicate_keys(root, source, text.size());
     return ConfigNode(root, source, "");
   } catch (const YAML::Exception& e) {
     std::ostringstream out;

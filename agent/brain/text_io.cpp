@@ -11,6 +11,10 @@ namespace brain {
 std::string read_text_file(const std::filesystem::path& path, std::string_view what, std::size_t max_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open " + std::string(what));
+  // A device or a pipe (/dev/zero, /dev/stdin) would be read for ever or block: files only.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path.string() + ": " + std::string(what) + " is not a regular file");
   std::string text;
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {

@@ -8,8 +8,8 @@
 
 namespace brain {
 
-// The whole file, bytes as they are. Throws std::runtime_error "PATH: cannot open WHAT", or
-// "PATH: WHAT larger than N bytes" (so /dev/zero or a runaway file cannot eat the memory).
+// The whole file, bytes as they are. Throws std::runtime_error "PATH: cannot open WHAT", "PATH:
+// WHAT is not a regular file" (/dev/zero, a pipe) or "PATH: WHAT larger than N bytes".
 inline constexpr std::size_t kMaxTextFileBytes = std::size_t{256} << 20;
 std::string read_text_file(const std::filesystem::path& path, std::string_view what = "file",
                            std::size_t max_bytes = kMaxTextFileBytes);

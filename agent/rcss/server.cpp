@@ -54,7 +54,7 @@ std::string server_binary(const std::string& configured) {
         "(install rcssserver 17 or newer from github.com/rcsoccersim/rcssserver)");
   if (::access(b.c_str(), X_OK) != 0 || fs::is_directory(b))
     throw std::runtime_error("rcssserver binary '" + b + "' is not an executable file");
-  return b;
+  return fs::absolute(b).string();  // the server starts in its own folder: a relative path would break
 }
 
 namespace {
@@ -98,6 +98,7 @@ int lifeline() {
     ::close(read_end);
     ::close(write_end);
   }
+  owner = read_end = write_end = -1;
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
@@ -186,11 +187,15 @@ ChildProcess::ChildProcess(std::vector<std::string> args, std::vector<std::strin
   envp.push_back(nullptr);
   const std::string log = log_.string();
   posix_spawn_file_actions_t actions;
+  const int lifeline_fd = lifeline();  // may throw: before anything needs releasing
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_adddup2(&actions, lifeline(), 3);
+  posix_spawn_file_actions_adddup2(&actions, lifeline_fd, 3);
+  // Nothing else of ours reaches the child: sockets (Asio's are not close-on-exec), the other
+  // servers' probe ports, temporary files.
+  posix_spawn_file_actions_addclosefrom_np(&actions, 4);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
@@ -216,9 +221,13 @@ ChildProcess::ChildProcess(std::vector<std::string> args, std::vector<std::strin
 bool ChildProcess::running() {
   if (pid_ <= 0) return false;
   int status = 0;
-  if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+  const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+  if (r == pid_) {
     pid_ = -1;
     status_ = status;
+  } else if (r < 0 && errno == ECHILD) {  // reaped elsewhere (SIGCHLD ignored): it has ended
+    pid_ = -1;
+    status_ = 0;
   }
   return pid_ > 0;
 }

@@ -1,4 +1,8 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "brain/rule_text.hpp"
 #include "ga/chromosome.hpp"
@@ -168,15 +172,21 @@ TEST(RuleText, ErrorsShowTokensEscapedAndShort) {
   EXPECT_NE(huge.find("more bytes]"), std::string::npos) << huge.substr(0, 400);
 }
 
-TEST(RuleText, AnEndlessFileIsRefused) {
-  try {
-    load_rules("/dev/zero");
-    FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/zero: rule set file larger than 16777216 bytes"),
-              std::string::npos)
-        << e.what();
-  }
+TEST(RuleText, EndlessAndHugeFilesAreRefused) {
+  const auto error = [](const std::string& path) {
+    try {
+      load_rules(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error("/dev/zero").find("/dev/zero: rule set file is not a regular file"), std::string::npos);
+  const std::string huge =
+      std::filesystem::temp_directory_path() / ("huge-" + std::to_string(::getpid()) + ".rules");
+  std::ofstream(huge) << std::string((16 << 20) + 1, ' ');
+  EXPECT_NE(error(huge).find("rule set file larger than 16777216 bytes"), std::string::npos) << error(huge);
+  std::filesystem::remove(huge);
 }
 
 TEST(RuleText, RuleSetsPastThePlayersLimitAreALocatedError) {

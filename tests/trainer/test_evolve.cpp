@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -190,7 +191,14 @@ TEST_F(Evolve, AResumeRefusesAFolderThatNoLongerMatches) {
   std::string error = resume_error(cut);
   EXPECT_NE(
       error.find("trial-01/checkpoint.txt: the run's settings changed since this checkpoint: config.yaml "
-                 "had 'seed: 5', now 'seed: 6'"),
+                 "line 5 had 'seed: 5', now 'seed: 6'"),
+      std::string::npos)
+      << error;
+  std::ofstream(cut / "config.yaml", std::ios::binary) << config + "# a note\n";  // one line more
+  error = resume_error(cut);
+  EXPECT_NE(
+      error.find("config.yaml line " + std::to_string(std::count(config.begin(), config.end(), '\n') + 1) +
+                 " had nothing, now '# a note'"),
       std::string::npos)
       << error;
   std::ofstream(cut / "config.yaml", std::ios::binary) << config;
@@ -291,6 +299,15 @@ TEST_F(Evolve, HostileSettingsAreLocatedErrors) {
   expect_config_error(dir_, "ga:\n  population: 20\n  population: 30\n",
                       "bad.yaml:3:3: key 'population' appears twice");
   expect_config_error(dir_, "name: ../x\n", "the experiment name '../x' must be");
+  // An alias that contains itself, and "billion laughs": refused at once, not walked for ever.
+  expect_config_error(dir_, "ga: &x [*x]\n", "a recursive or exploding alias");
+  std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";  // each row ten of the one before
+  for (int i = 1; i < 9; ++i) {
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) laughs += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  expect_config_error(dir_, laughs, "a recursive or exploding alias");
   expect_config_error(dir_, "name: /tmp/x\n", "as it names a folder");
   expect_config_error(dir_, "ga:\n  selection: \"\\e[31mred\\x07\"\n", "got '\\x1b[31mred\\x07'");
   const fsys::path p = dir_ / "huge.yaml";

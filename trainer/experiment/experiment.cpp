@@ -163,15 +163,20 @@ Experiment load_experiment(const std::string& path, std::vector<fsys::path> chai
 // The base experiment `node` names, refusing a cycle or an overlong chain and showing it.
 Experiment load_base(const ConfigNode& node, const fsys::path& dir, std::vector<fsys::path> chain) {
   const fsys::path base = dir / node.text();
-  std::error_code ec;
-  const fsys::path canonical = fsys::weakly_canonical(base, ec);
+  // Where the file system cannot tell, the absolute path without . and .. compares instead.
+  const auto canonical_of = [](const fsys::path& p) {
+    std::error_code ec;
+    fsys::path c = fsys::weakly_canonical(p, ec);
+    return ec || c.empty() ? fsys::absolute(p).lexically_normal() : c;
+  };
+  const fsys::path canonical = canonical_of(base);
   const auto shown = [&] {
     std::string s;
     for (const fsys::path& p : chain) s += p.string() + " -> ";
     return s + base.string();
   };
   for (const fsys::path& p : chain)
-    if (fsys::weakly_canonical(p, ec) == canonical) node.fail("base experiments form a cycle: " + shown());
+    if (canonical_of(p) == canonical) node.fail("base experiments form a cycle: " + shown());
   if (chain.size() >= kMaxBaseChain)
     node.fail("more than " + std::to_string(kMaxBaseChain) + " base experiments in a chain: " + shown());
   return load_experiment(base.string(), std::move(chain));

@@ -238,19 +238,17 @@ void Evolution::save(std::ostream& out, const std::string& provenance) const {
 }
 
 Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain::SkillSet& skills,
-                          const std::string& source, std::string* provenance) {
+                          const std::string& source, const std::function<void(const std::string&)>& check) {
   Reader r(in, source);
   const std::string magic = r.raw();
   if (magic != kMagic && magic != kMagicWithoutProvenance) r.fail("not a checkpoint (bad first line)");
-  if (provenance) provenance->clear();
+  std::string provenance;
   if (magic == kMagic) {
     std::istringstream p = r.line("provenance");
     const auto lines = r.get<std::size_t>(p, "line count");
-    for (std::size_t i = 0; i < lines; ++i) {
-      const std::string l = r.raw();
-      if (provenance) *provenance += l + "\n";
-    }
+    for (std::size_t i = 0; i < lines; ++i) provenance += r.raw() + "\n";
   }
+  if (check) check(provenance);
   std::istringstream seed_line = r.line("seed");
   const auto seed = r.get<std::uint64_t>(seed_line, "seed");
   Evolution e(config, skills, seed);

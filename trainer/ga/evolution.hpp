@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -63,11 +64,13 @@ class Evolution {
   const GaConfig& config() const { return config_; }
 
   // Checkpoints hold everything the run depends on, so a resumed run continues bit for bit.
-  // `provenance` (lines of text, kept as they are) says what the checkpoint belongs to; the
-  // caller compares it when loading. Fields are range-checked after the checksum.
+  // `provenance` (lines of text, kept as they are) says what the checkpoint belongs to; loading
+  // hands it to `check` (empty for checkpoints from before provenance) before anything else is
+  // read, so a mismatch is reported as such. Fields are range-checked after the checksum.
   void save(std::ostream& out, const std::string& provenance = {}) const;
   static Evolution load(std::istream& in, const GaConfig& config, const brain::SkillSet& skills,
-                        const std::string& source, std::string* provenance = nullptr);
+                        const std::string& source,
+                        const std::function<void(const std::string& provenance)>& check = {});
 
  private:
   Chromosome fresh(Rng& rng) const {

@@ -16,17 +16,21 @@ evaluation::GameOutcome outcome(const EpisodeResult& r) { return {r.goals, r.kic
 }  // namespace
 
 std::string isolate_servers(rcss::Isolation mode) {
-  static const std::string done = [mode] {
-    const rcss::IsolationResult r = rcss::isolate_network(mode);
-    if (r.isolated || mode == rcss::Isolation::Off) return r.isolated ? r.detail : std::string("off");
-    std::fprintf(
-        stderr,
-        "warning: cannot isolate the training servers (%s); they listen on every network interface of "
-        "this machine\n",
-        r.detail.c_str());
-    return "unavailable: " + r.detail;
+  // Once per process (a process cannot leave its namespace); later calls only check their mode.
+  static const rcss::IsolationResult result = [mode] {
+    rcss::IsolationResult r = rcss::isolate_network(mode);
+    if (!r.isolated && mode == rcss::Isolation::Preferred)
+      std::fprintf(
+          stderr,
+          "warning: cannot isolate the training servers (%s); they listen on every network interface "
+          "of this machine\n",
+          r.detail.c_str());
+    return r;
   }();
-  return done;
+  if (mode == rcss::Isolation::Required && !result.isolated)
+    throw std::runtime_error("network isolation of the training servers is required but unavailable: " +
+                             result.detail);
+  return result.isolated ? result.detail : "none (" + result.detail + ")";
 }
 
 RoboCupEvaluator::RoboCupEvaluator(RoboCupSetup setup, const std::atomic<bool>& stop)

@@ -149,10 +149,9 @@ class Run {
  private:
   ga::Evolution load(const fsys::path& checkpoint, int t) {
     std::istringstream in(brain::read_text_file(checkpoint, "checkpoint"));
-    std::string provenance;
-    ga::Evolution evo = ga::Evolution::load(in, e_.ga, e_.skills, checkpoint.string(), &provenance);
-    run_folder::check_provenance(provenance, run_folder::checkpoint_provenance(dir_, t), checkpoint);
-    return evo;
+    return ga::Evolution::load(in, e_.ga, e_.skills, checkpoint.string(), [&](const std::string& recorded) {
+      run_folder::check_provenance(recorded, run_folder::checkpoint_provenance(dir_, t), checkpoint);
+    });
   }
 
   const Experiment& e_;
@@ -245,6 +244,7 @@ int evolve(const EvolveOptions& o) {
   fsys::path dir;
   Experiment e;
   std::optional<run_folder::FolderLock> lock;  // held until the run ends
+  std::string isolation;                       // RoboCup: what isolate_servers did
   if (!o.resume.empty()) {
     dir = o.resume;
     if (!fsys::exists(dir / "config.yaml"))
@@ -259,6 +259,8 @@ int evolve(const EvolveOptions& o) {
     if (o.trials) e.trials = *o.trials;
     if (o.generations) e.ga.generations = *o.generations;
     if (o.seed) e.seed = *o.seed;
+    // Before any thread, and before the folder is made (a refusal leaves nothing behind).
+    if (e.environment == brain::Environment::RoboCup) isolation = robocup::isolate_servers(o.isolation);
     dir = o.out.empty() ? run_folder::timestamped_folder(e.name) : fsys::path(o.out);
     if (fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
@@ -269,7 +271,6 @@ int evolve(const EvolveOptions& o) {
     write_atomically(dir / "membership.yaml", e.membership_text);
     write_atomically(dir / "simplesoccer.yaml", e.simulator_text);
     if (e.environment == brain::Environment::RoboCup) {
-      const std::string isolation = robocup::isolate_servers(o.isolation);  // before any thread
       const std::string binary = rcss::server_binary(e.robocup.server);
       write_atomically(dir / "server.options", e.robocup.options_text);
       write_atomically(dir / "rcssserver.txt", "binary: " + binary +

@@ -62,14 +62,17 @@ Table Table::read(const fsys::path& path) {
   std::istringstream in(brain::read_text_file(path, "table"));
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(t.source_ + ": empty, no header line");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   const std::vector<std::string> header = split(line);
   for (std::size_t c = 0; c < header.size(); ++c) t.columns_[header[c]] = c;
-  while (std::getline(in, line)) {
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     t.cells_.push_back(split(line));
     t.lines_.push_back(line);
+    t.numbers_.push_back(number);
     if (t.cells_.back().size() != header.size())
-      throw std::runtime_error(t.source_ + ":" + std::to_string(t.cells_.size() + 1) + ": " +
+      throw std::runtime_error(t.source_ + ":" + std::to_string(number) + ": " +
                                std::to_string(t.cells_.back().size()) + " cells, the header has " +
                                std::to_string(header.size()));
   }
@@ -77,7 +80,8 @@ Table Table::read(const fsys::path& path) {
 }
 
 void Table::fail(std::size_t row, const std::string& column, const std::string& what) const {
-  throw std::runtime_error(source_ + ":" + std::to_string(row + 2) + ": column '" + column + "': " + what);
+  throw std::runtime_error(source_ + ":" + std::to_string(numbers_.at(row)) + ": column '" + column +
+                           "': " + what);
 }
 
 const std::string& Table::text(std::size_t row, const std::string& column) const {
@@ -190,29 +194,55 @@ std::string checkpoint_provenance(const fsys::path& dir, int trial) {
   return p;
 }
 
+namespace {
+
+// A provenance text split into its trial line and, per settings file, its lines.
+struct Provenance {
+  std::string trial;
+  std::map<std::string, std::vector<std::string>> files;
+};
+
+Provenance split_provenance(const std::string& text) {
+  Provenance p;
+  std::istringstream in(text);
+  std::getline(in, p.trial);
+  std::vector<std::string>* file = nullptr;
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("file ", 0) == 0)
+      file = &p.files[l.substr(5, l.rfind(' ') - 5)];
+    else if (file && l.rfind("| ", 0) == 0)
+      file->push_back(l.substr(2));
+  }
+  return p;
+}
+
+}  // namespace
+
 void check_provenance(const std::string& recorded, const std::string& current, const fsys::path& checkpoint) {
   if (recorded.empty() || recorded == current) return;
-  std::istringstream was(recorded), is(current);
-  std::string file = "the run folder", a, b;
-  for (int line = 0;; ++line) {
-    const bool more_a = static_cast<bool>(std::getline(was, a)),
-               more_b = static_cast<bool>(std::getline(is, b));
-    if (!more_a && !more_b) break;
-    if (line == 0 && a != b)
-      throw std::runtime_error(checkpoint.string() + ": belongs to " + a + " of its run, not " + b +
-                               " (copied from another trial?); refusing to resume");
-    if (a.rfind("file ", 0) == 0 && a == b) file = a.substr(5, a.rfind(' ') - 5);
-    if (a != b) {
-      const auto shown = [](const std::string& s) {
-        return s.rfind("| ", 0) == 0 ? "'" + s.substr(2) + "'"
-               : s.empty()           ? std::string("nothing")
-                                     : "'" + s + "'";
-      };
-      throw std::runtime_error(checkpoint.string() +
-                               ": the run's settings changed since this checkpoint: " + file + " had " +
-                               shown(a) + ", now " + shown(b) + "; refusing to resume a mixed run");
-    }
+  const Provenance was = split_provenance(recorded), is = split_provenance(current);
+  const std::string refuse = "; refusing to resume a mixed run";
+  if (was.trial != is.trial)
+    throw std::runtime_error(checkpoint.string() + ": belongs to " + was.trial + " of its run, not " +
+                             is.trial + " (copied from another trial?); refusing to resume");
+  const auto quoted = [](const std::vector<std::string>& lines, std::size_t i) {
+    return i < lines.size() ? "'" + brain::printable(lines[i], 120) + "'" : std::string("nothing");
+  };
+  for (const auto& [name, lines] : was.files) {
+    const auto now = is.files.find(name);
+    if (now == is.files.end())
+      throw std::runtime_error(checkpoint.string() + ": the run's " + name +
+                               " is gone since this checkpoint" + refuse);
+    for (std::size_t i = 0; i < std::max(lines.size(), now->second.size()); ++i)
+      if (i >= lines.size() || i >= now->second.size() || lines[i] != now->second[i])
+        throw std::runtime_error(
+            checkpoint.string() + ": the run's settings changed since this checkpoint: " + name + " line " +
+            std::to_string(i + 1) + " had " + quoted(lines, i) + ", now " + quoted(now->second, i) + refuse);
   }
+  for (const auto& [name, lines] : is.files)
+    if (!was.files.count(name))
+      throw std::runtime_error(checkpoint.string() + ": the run has a " + name +
+                               " it did not have at this checkpoint" + refuse);
 }
 
 FolderLock::FolderLock(const fsys::path& dir) {
@@ -248,7 +278,7 @@ void check_episodes(const fsys::path& file) {
     t.seed(r, "seed");
     for (const char* column : {"fitness", "start_x", "start_y"}) t.number(r, column);
     if (!robocup::kEpisodeEndWords.parse(t.text(r, "end")))
-      throw std::runtime_error(file.string() + ":" + std::to_string(r + 2) + ": column 'end': '" +
+      throw std::runtime_error(file.string() + ":" + std::to_string(t.line_number(r)) + ": column 'end': '" +
                                brain::printable(t.text(r, "end"), 40) + "' is none of " +
                                robocup::kEpisodeEndWords.list());
   }

@@ -27,6 +27,7 @@ class Table {
   long long integer(std::size_t row, const std::string& column) const;
   std::uint64_t seed(std::size_t row, const std::string& column) const;   // 0 .. 2^64 - 1
   const std::string& line(std::size_t row) const { return lines_[row]; }  // as it stands in the file
+  std::size_t line_number(std::size_t row) const { return numbers_[row]; }
 
  private:
   [[noreturn]] void fail(std::size_t row, const std::string& column, const std::string& what) const;
@@ -34,6 +35,7 @@ class Table {
   std::map<std::string, std::size_t> columns_;
   std::vector<std::vector<std::string>> cells_;
   std::vector<std::string> lines_;
+  std::vector<std::size_t> numbers_;  // each row's line in the file
 };
 
 // trial-NN/generations.csv: one row per generation.
