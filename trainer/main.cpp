@@ -32,21 +32,15 @@ void add_series(CLI::App& app, run::SeriesOptions& o, std::int64_t& trials, std:
       ->check(CLI::NonNegativeNumber);
 }
 
-// --env words, from the one table that reads and writes them.
-const std::map<std::string, brain::Environment> kEnvironments = [] {
-  std::map<std::string, brain::Environment> m;
-  for (std::size_t i = 0; i < brain::kEnvironmentWords.words.size(); ++i)
-    m.emplace(brain::kEnvironmentWords.words[i], static_cast<brain::Environment>(i));
+// An option's words for CLI11, from the one table that reads and writes them.
+template <typename E, std::size_t N>
+std::map<std::string, E> word_map(const brain::WordTable<E, N>& table) {
+  std::map<std::string, E> m;
+  for (std::size_t i = 0; i < N; ++i) m.emplace(table.words[i], static_cast<E>(i));
   return m;
-}();
-
-// --isolation words, likewise.
-const std::map<std::string, rcss::Isolation> kIsolations = [] {
-  std::map<std::string, rcss::Isolation> m;
-  for (std::size_t i = 0; i < rcss::kIsolationWords.words.size(); ++i)
-    m.emplace(rcss::kIsolationWords.words[i], static_cast<rcss::Isolation>(i));
-  return m;
-}();
+}
+const auto kEnvironments = word_map(brain::kEnvironmentWords);
+const auto kIsolations = word_map(rcss::kIsolationWords);
 
 void add_isolation(CLI::App* cmd, rcss::Isolation& isolation) {
   cmd->add_option("--isolation", isolation,

@@ -21,6 +21,8 @@ std::string printable(std::string_view text, std::size_t max_bytes = 200);
 // A name that can be one folder or file name anywhere: 1-100 of letters, digits, '.', '_', '-',
 // not starting with '.', so it never climbs out of (or hides in) the folder it is put in.
 bool is_plain_name(std::string_view name);
+inline constexpr std::string_view kPlainNameRule =
+    "must be 1-100 letters, digits, '.', '_' or '-', not first '.', as it names a folder";
 
 // printf-style: `digits` significant digits (%g; 17 round-trips a double), or with `fixed`
 // `digits` digits after the point (%f).

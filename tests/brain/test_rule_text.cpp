@@ -6,6 +6,7 @@
 
 #include "brain/rule_text.hpp"
 #include "ga/chromosome.hpp"
+#include "support/error_of.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -157,12 +158,7 @@ TEST(RuleText, DeepParenthesesAreALocatedError) {
 
 TEST(RuleText, ErrorsShowTokensEscapedAndShort) {
   const auto error = [](const std::string& text) {
-    try {
-      parse_rules(text, "bytes.rules");
-    } catch (const ParseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test_support::error_of([&] { parse_rules(text, "bytes.rules"); });
   };
   const std::string control = error("if Ball is \x1b[2J then Dash Low");
   EXPECT_EQ(control.find('\x1b'), std::string::npos);
@@ -174,12 +170,7 @@ TEST(RuleText, ErrorsShowTokensEscapedAndShort) {
 
 TEST(RuleText, EndlessAndHugeFilesAreRefused) {
   const auto error = [](const std::string& path) {
-    try {
-      load_rules(path);
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test_support::error_of([&] { load_rules(path); });
   };
   EXPECT_NE(error("/dev/zero").find("/dev/zero: rule set file is not a regular file"), std::string::npos);
   const std::string huge =

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "rcss/server.hpp"
+#include "support/processes.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
@@ -18,17 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-bool gone(pid_t pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string p, comm, state;
-  return !(stat >> p >> comm >> state) || state == "Z";
-}
-
-bool gone_within(pid_t pid, std::chrono::milliseconds limit) {
-  const auto end = std::chrono::steady_clock::now() + limit;
-  while (!gone(pid) && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(10ms);
-  return gone(pid);
-}
+using test_support::gone;
+using test_support::gone_within;
 
 // The pid a shell child wrote into `file` (waits for it).
 pid_t read_pid(const fs::path& file) {
@@ -97,10 +89,12 @@ TEST(ChildProcess, KeepsItsPidForMessagesAfterItEnded) {
 TEST(ChildProcess, AMissingProgramIsAClearError) {
   test_support::ScratchDir dir("fs-child-missing");
   try {
-    rcss::ChildProcess child({"/no/such/program"}, {}, dir.path(), "log.txt");
+    rcss::ChildProcess child({(dir.path() / "no-such-program").string()}, {}, dir.path(), "log.txt");
     FAIL() << "started";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot start /no/such/program"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot start " + (dir.path() / "no-such-program").string()),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -22,6 +22,7 @@
 #include "landscape/statistics.hpp"
 #include "robocup/evaluator.hpp"
 #include "support/live_server.hpp"
+#include "support/processes.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
 
@@ -308,7 +309,7 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
   for (int i = 0; i < 500 && servers.size() < 2; ++i) {
     std::this_thread::sleep_for(20ms);
     servers.clear();
-    for (const auto& p : fs::directory_iterator("/proc")) {
+    for (const auto& p : fs::directory_iterator(test_support::kProc)) {
       std::ifstream stat(p.path() / "stat");
       std::string pid, comm, state;
       pid_t ppid = 0;
@@ -320,22 +321,31 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
   std::this_thread::sleep_for(500ms);
   ::kill(long_run.pid(), SIGINT);
   EXPECT_EQ(long_run.wait(5s), std::optional<int>(130)) << long_run.log();
-  for (pid_t s : servers)
-    EXPECT_FALSE(fs::exists("/proc/" + std::to_string(s) + "/stat")) << "server " << s << " left running";
+  for (pid_t s : servers) EXPECT_TRUE(test_support::gone(s)) << "server " << s << " left running";
   fs::remove_all(dir);
 }
 
-// A process is gone when /proc no longer lists it or it is a zombie nobody reaped yet.
-bool gone(pid_t pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string p, comm, state;
-  return !(stat >> p >> comm >> state) || state == "Z";
+using test_support::gone;
+
+// The servers of a running `trainer play`, pid and port, from its lines "rcssserver (pid N) on
+// port P" (waits until `count` are there, or about 10 s).
+std::vector<std::pair<pid_t, int>> servers_of(const rcss::ChildProcess& play, std::size_t count) {
+  std::vector<std::pair<pid_t, int>> servers;
+  for (int i = 0; i < 500 && servers.size() < count; ++i) {
+    std::this_thread::sleep_for(20ms);
+    servers.clear();
+    std::istringstream log(play.log());
+    for (std::string line; std::getline(log, line);)
+      if (line.rfind("rcssserver (pid ", 0) == 0)
+        servers.emplace_back(std::stoi(line.substr(16)), std::stoi(line.substr(line.rfind(' ') + 1)));
+  }
+  return servers;
 }
 
 // The processes whose environment holds `marker` (FS_TEST_MARK=...), ours excluded.
 std::vector<pid_t> marked_processes(const std::string& marker) {
   std::vector<pid_t> found;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
+  for (const auto& entry : fs::directory_iterator(test_support::kProc)) {
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == ::getpid()) continue;
     std::ifstream in(entry.path() / "environ", std::ios::binary);
@@ -357,16 +367,10 @@ void stop_play(int signal) {
        test_support::source_path("rulesets/table5-champion.rules"), "--games", "1000", "--threads", "2"},
       env, dir.path(), "play.log");
   std::vector<pid_t> servers;
-  for (int i = 0; i < 500 && servers.size() < 2; ++i) {  // "rcssserver (pid N) on port P" per server
-    std::this_thread::sleep_for(20ms);
-    servers.clear();
-    std::istringstream log(play.log());
-    for (std::string line; std::getline(log, line);)
-      if (line.rfind("rcssserver (pid ", 0) == 0) servers.push_back(std::stoi(line.substr(16)));
-  }
+  for (const auto& [pid, port] : servers_of(play, 2)) servers.push_back(pid);
   ASSERT_EQ(servers.size(), 2u) << play.log();
   std::vector<fs::path> scratch;
-  for (pid_t s : servers) scratch.push_back(fs::read_symlink("/proc/" + std::to_string(s) + "/cwd"));
+  for (pid_t s : servers) scratch.push_back(fs::read_symlink(test_support::proc_dir(s) / "cwd"));
   for (const fs::path& d : scratch) ASSERT_EQ(d.filename().string().rfind("fs-rcss-", 0), 0u) << d;
   std::this_thread::sleep_for(300ms);
   ::kill(play.pid(), signal);
@@ -391,10 +395,10 @@ void stop_play(int signal) {
 TEST(Live, NothingOutlivesAKilledTrainer) { stop_play(SIGKILL); }
 TEST(Live, PlayStopsOnInterruptWithStatus130) { stop_play(SIGINT); }
 
-// The local UDP ports of this process's network namespace (/proc/net/udp).
+// The local UDP ports of this process's network namespace.
 std::vector<int> local_udp_ports() {
   std::vector<int> ports;
-  std::ifstream in("/proc/net/udp");
+  std::ifstream in(test_support::proc_dir() / "net" / "udp");
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
@@ -406,21 +410,8 @@ std::vector<int> local_udp_ports() {
   return ports;
 }
 
-// The server of a running `trainer play` and its port, from "rcssserver (pid N) on port P".
-std::pair<pid_t, int> first_server(const rcss::ChildProcess& play) {
-  for (int i = 0; i < 500; ++i) {
-    std::istringstream log(play.log());
-    for (std::string line; std::getline(log, line);)
-      if (line.rfind("rcssserver (pid ", 0) == 0)
-        return {std::stoi(line.substr(16)), std::stoi(line.substr(line.rfind(' ') + 1))};
-    std::this_thread::sleep_for(20ms);
-  }
-  return {-1, -1};
-}
-
 std::string net_namespace(pid_t pid) {
-  return fs::read_symlink("/proc/" + (pid > 0 ? std::to_string(pid) : std::string("self")) + "/ns/net")
-      .string();
+  return fs::read_symlink(test_support::proc_dir(pid) / "ns" / "net").string();
 }
 
 // Training servers listen on every interface; isolated, they have no socket in the namespace
@@ -435,7 +426,8 @@ TEST(Live, IsolatedServersHaveNoSocketOutsideTheTrainer) {
                              test_support::source_path("rulesets/table5-champion.rules"), "--games", "1000",
                              "--threads", "1", "--isolation", mode},
                             env, dir.path(), std::string("play-") + mode + ".log");
-    const auto [server, port] = first_server(play);
+    const auto found = servers_of(play, 1);
+    const auto [server, port] = found.empty() ? std::pair<pid_t, int>{-1, -1} : found.front();
     if (server < 0 && play.log().find("required but unavailable") != std::string::npos &&
         !test_support::under_ci())
       GTEST_SKIP() << "this kernel refuses network namespaces: " << play.log();

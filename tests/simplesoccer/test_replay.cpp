@@ -6,6 +6,7 @@
 #include "simplesoccer/render.hpp"
 #include "simplesoccer/replay.hpp"
 #include "support.hpp"
+#include "support/error_of.hpp"
 
 namespace ss = simplesoccer;
 
@@ -60,12 +61,7 @@ TEST(Replay, MalformedInputNamesTheLine) {
 TEST(Replay, HostileFieldsAndEndTextsAreRefused) {
   const auto error = [](const std::string& text) {
     std::istringstream in(text);
-    try {
-      ss::read_replay(in, "hostile.replay");
-    } catch (const ss::ReplayError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return test_support::error_of([&] { ss::read_replay(in, "hostile.replay"); });
   };
   const std::string frame = "frame 0 30 15 0 0 -1 -1 3 4 0\n";
   EXPECT_NE(error("simplesoccer-replay 1\nfield 100000 100000 7 5\nteams W\n" + frame + "end x\n")

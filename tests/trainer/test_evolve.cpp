@@ -17,6 +17,7 @@
 #include "run/series.hpp"
 #include "run_folder/run_folder.hpp"
 #include "run_folder/seeding.hpp"
+#include "support/error_of.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
 
@@ -160,12 +161,7 @@ TEST_F(Evolve, ACorruptCheckpointIsAClearError) {
 std::string resume_error(const fsys::path& dir) {
   run::EvolveOptions o;
   o.resume = dir.string();
-  try {
-    run::evolve(o);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::error_of([&] { run::evolve(o); });
 }
 
 // A checkpoint edited by hand and signed again, as a hostile or careless user could.
@@ -239,13 +235,10 @@ TEST_F(Evolve, CheckpointFieldsAreRangeChecked) {
 // Run folders written before checkpoints carried their provenance still resume.
 TEST_F(Evolve, CheckpointsWithoutProvenanceStillResume) {
   const fsys::path cut = evolve("cut", 2, 2);
-  for (const char* trial : {"trial-01/checkpoint.txt"})
-    resign(cut / trial, [](std::string& text) {
-      const auto start = text.find("provenance ");
-      const auto end = text.find("\nseed ") + 1;
-      text = "fuzzy-soccer-checkpoint 2\n" + text.substr(end);
-      ASSERT_NE(start, std::string::npos);
-    });
+  resign(cut / "trial-01/checkpoint.txt", [](std::string& text) {  // back to format 2
+    ASSERT_NE(text.find("\nprovenance "), std::string::npos);
+    text = "fuzzy-soccer-checkpoint 2\n" + text.substr(text.find("\nseed ") + 1);
+  });
   EXPECT_EQ(resume_error(cut), "");
   EXPECT_EQ(read(cut / "trials.csv"), read(evolve("whole", 2) / "trials.csv"));
 }

@@ -7,25 +7,19 @@
 
 #include "brain/text_io.hpp"
 #include "run_folder/run_folder.hpp"
+#include "support/error_of.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
 
 namespace fsys = std::filesystem;
+using test_support::error_of;
 
 class RunFolder : public ::testing::Test {
  protected:
   fsys::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
-  }
-  std::string error_of(const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-    return "";
   }
   test_support::ScratchDir scratch_{"run-folder-test"};
   fsys::path dir_ = scratch_.path();

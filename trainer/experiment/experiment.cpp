@@ -194,8 +194,7 @@ Experiment parse_experiment(std::string_view text, const std::string& path, std:
   // The name becomes a folder under runs/: one plain path component, never a way out of it.
   if (!brain::is_plain_name(e.name))
     (root.has("name") ? root["name"] : root)
-        .fail("the experiment name '" + e.name +
-              "' must be 1-100 letters, digits, '.', '_' or '-', not first '.', as it names a folder");
+        .fail("the experiment name '" + e.name + "' " + std::string(brain::kPlainNameRule));
   if (root.has("environment")) set_environment(e, choice(root["environment"], brain::kEnvironmentWords));
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
   if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));

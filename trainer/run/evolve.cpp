@@ -84,6 +84,7 @@ class Run {
         dir_(std::move(dir)),
         stop_after_(stop_after),
         seeds_(std::move(seeds)),
+        settings_(run_folder::settings_record(dir_)),
         progress_(e.trials, e.ga.generations) {
     if (e.environment == brain::Environment::RoboCup) {
       auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads),
@@ -113,7 +114,7 @@ class Run {
       if (robocup_)
         run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), robocup_->last_batch());
       std::ostringstream cp;
-      evo.save(cp, run_folder::checkpoint_provenance(dir_, t));
+      evo.save(cp, run_folder::checkpoint_provenance(t, settings_));
       write_atomically(checkpoint, cp.str());
       write_atomically(tdir / "generations.csv", run_folder::generations_csv(evo.history()));
       progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_);
@@ -150,7 +151,7 @@ class Run {
   ga::Evolution load(const fsys::path& checkpoint, int t) {
     std::istringstream in(brain::read_text_file(checkpoint, "checkpoint"));
     return ga::Evolution::load(in, e_.ga, e_.skills, checkpoint.string(), [&](const std::string& recorded) {
-      run_folder::check_provenance(recorded, run_folder::checkpoint_provenance(dir_, t), checkpoint);
+      run_folder::check_provenance(recorded, run_folder::checkpoint_provenance(t, settings_), checkpoint);
     });
   }
 
@@ -160,6 +161,7 @@ class Run {
   robocup::RoboCupEvaluator* robocup_ = nullptr;  // evaluator_, when it plays on rcssserver
   int stop_after_;
   std::vector<ga::Chromosome> seeds_;
+  std::string settings_;  // the run's settings files as the run started: every checkpoint records them
   int generations_run_ = 0;
   Progress progress_;
 };

@@ -60,9 +60,9 @@ std::string cycle_row(const robocup::CycleRecord& r) {
 }
 
 const char* kCycleHeader =
-    "cycle,episode_cycle,goals,x,y,ball_x,ball_y,estimated_x,estimated_y,ball_seen,ball_distance,ball_"
-    "direction,"
-    "goal_seen,goal_distance,goal_direction,source,rule,action,support,commands\n";
+    "cycle,episode_cycle,goals,x,y,ball_x,ball_y,estimated_x,estimated_y,"
+    "ball_seen,ball_distance,ball_direction,goal_seen,goal_distance,goal_direction,"
+    "source,rule,action,support,commands\n";
 
 // One game's score, in either environment.
 struct GameScore {
@@ -121,8 +121,8 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
     e.robocup.options_text = brain::read_text_file(o.server_options, "server options file");
     robocup::require_referee(rcss::parse_options(e.robocup.options_text, o.server_options), o.server_options);
   }
-  const std::string rules_text = brain::read_text_file(o.ruleset, "rule set file");
-  const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
+  const std::string rules_text = brain::read_text_file(o.ruleset, "rule set file", brain::kMaxRuleFileBytes);
+  const brain::RuleSet rules = brain::parse_rules(rules_text, o.ruleset, e.skills);
   const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
   robocup::RoboCupSetup setup = experiment::robocup_setup(e, o.threads);
   if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P

@@ -130,9 +130,7 @@ int series(const SeriesOptions& o) {
   root.only_keys({"name", "rows"});
   const std::string name = root["name"].text();
   if (!brain::is_plain_name(name))
-    root["name"].fail(
-        "the series name '" + name +
-        "' must be 1-100 letters, digits, '.', '_' or '-', not first '.', as it names a folder");
+    root["name"].fail("the series name '" + name + "' " + std::string(brain::kPlainNameRule));
   const fsys::path base = fsys::path(o.config).parent_path();
   std::vector<Row> rows;
   const brain::ConfigNode list = root["rows"];

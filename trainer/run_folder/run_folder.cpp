@@ -181,8 +181,8 @@ void write_episodes(const fsys::path& file, int generation,
   write_atomically(file, rows);
 }
 
-std::string checkpoint_provenance(const fsys::path& dir, int trial) {
-  std::string p = "trial " + std::to_string(trial) + "\n";
+std::string settings_record(const fsys::path& dir) {
+  std::string p;
   for (const char* name : {"config.yaml", "membership.yaml", "simplesoccer.yaml", "server.options"}) {
     if (!fsys::exists(dir / name)) continue;
     std::istringstream in(brain::read_text_file(dir / name, "run settings file"));
@@ -192,6 +192,10 @@ std::string checkpoint_provenance(const fsys::path& dir, int trial) {
     for (const std::string& l : lines) p += "| " + l + "\n";
   }
   return p;
+}
+
+std::string checkpoint_provenance(int trial, const std::string& settings) {
+  return "trial " + std::to_string(trial) + "\n" + settings;
 }
 
 namespace {

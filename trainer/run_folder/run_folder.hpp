@@ -59,10 +59,12 @@ void write_episodes(const std::filesystem::path& file, int generation,
 // naming the line, instead of after a generation of play.
 void check_episodes(const std::filesystem::path& file);
 
-// What a trial's checkpoint belongs to: the trial and the run folder's settings files
-// (config.yaml, membership.yaml, simplesoccer.yaml, server.options) as they are now. Stored in
-// every checkpoint; a resume compares it with the folder and refuses a mismatch, naming it.
-std::string checkpoint_provenance(const std::filesystem::path& dir, int trial);
+// What a trial's checkpoint belongs to: the trial, and the run folder's settings files
+// (config.yaml, membership.yaml, simplesoccer.yaml, server.options) as `settings_record` reads
+// them when a run starts. Stored in every checkpoint; a resume compares it with the folder and
+// refuses a mismatch, naming it.
+std::string settings_record(const std::filesystem::path& dir);
+std::string checkpoint_provenance(int trial, const std::string& settings);
 // Throws std::runtime_error naming `checkpoint` and the first difference (a copied checkpoint,
 // an edited setting). An empty `recorded` (checkpoints before provenance) passes.
 void check_provenance(const std::string& recorded, const std::string& current,

@@ -1,0 +1,34 @@
+// Processes as /proc shows them, for the tests that check nothing outlives its owner.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+namespace test_support {
+
+// The kernel's process table, and the folder of `pid` in it (of this process for 0 or less).
+inline const std::filesystem::path kProc{"/proc"};
+inline std::filesystem::path proc_dir(pid_t pid = 0) {
+  return kProc / (pid > 0 ? std::to_string(pid) : std::string("self"));
+}
+
+// Gone: /proc no longer lists it, or it is a zombie nobody reaped yet.
+inline bool gone(pid_t pid) {
+  std::ifstream stat(proc_dir(pid) / "stat");
+  std::string p, comm, state;
+  return !(stat >> p >> comm >> state) || state == "Z";
+}
+
+inline bool gone_within(pid_t pid, std::chrono::milliseconds limit) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!gone(pid) && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return gone(pid);
+}
+
+}  // namespace test_support
