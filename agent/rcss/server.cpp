@@ -51,7 +51,8 @@ std::string server_binary(const std::string& configured) {
   if (b.empty())
     throw std::runtime_error(
         "no rcssserver binary: set RCSSSERVER or robocup.server in the experiment "
-        "(install rcssserver 17 or newer from github.com/rcsoccersim/rcssserver)");
+        "(install rcssserver 17 or newer from github.com/rcsoccersim/rcssserver, or build a release "
+        "with tools/build-rcssserver SOURCE.tar.gz)");
   if (::access(b.c_str(), X_OK) != 0 || fs::is_directory(b))
     throw std::runtime_error("rcssserver binary '" + b + "' is not an executable file");
   return fs::absolute(b).string();  // the server starts in its own folder: a relative path would break
