@@ -18,6 +18,11 @@ add_library(skills skills/player.cpp)
 target_include_directories(skills PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(skills PUBLIC brain)
 
+# profile: the player a rule set was evolved as, and the rule file that carries it.
+add_library(profile profile/profile.cpp profile/rule_file.cpp)
+target_include_directories(profile PUBLIC ${PROJECT_SOURCE_DIR}/agent)
+target_link_libraries(profile PUBLIC skills)
+
 # rcss: the rcssserver client: s-expression reader, message decoders, command encoders, world
 # model and localisation (Eigen), the player session and the UDP connection (Boost.Asio).
 find_package(Boost 1.74 REQUIRED)
@@ -33,7 +38,7 @@ target_include_directories(rcss_server PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(rcss_server PUBLIC Boost::headers)
 
 add_executable(agent agent_main.cpp)
-target_link_libraries(agent PRIVATE rcss CLI11::CLI11)
+target_link_libraries(agent PRIVATE rcss profile CLI11::CLI11)
 
 # libFuzzer targets (FS_FUZZ, clang only): the server message reader and the rule reader.
 fs_fuzz_target(fuzz_rcss rcss/fuzz/fuzz_decode.cpp rcss_protocol)

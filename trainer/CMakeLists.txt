@@ -32,13 +32,13 @@ target_link_libraries(robocup PUBLIC evaluation rcss rcss_server parallel)
 
 # experiment: experiment files (YAML) resolved into every setting of a run, and back.
 add_library(experiment experiment/experiment.cpp)
-target_link_libraries(experiment PUBLIC simplesoccer_evaluation landscape robocup)
+target_link_libraries(experiment PUBLIC simplesoccer_evaluation landscape robocup profile)
 fs_embed_text(experiment training_options ${PROJECT_SOURCE_DIR}/server-configs/training.options)
 fs_fuzz_target(fuzz_experiment experiment/fuzz/fuzz_experiment.cpp experiment)
 
 # run_folder: the run folder's files (tables, rule files, atomic writes, seeds), written and read.
 add_library(run_folder run_folder/files.cpp run_folder/run_folder.cpp run_folder/seeding.cpp)
-target_link_libraries(run_folder PUBLIC ga robocup)
+target_link_libraries(run_folder PUBLIC ga robocup profile)
 
 # plot: line charts and fitness ring graphs as SVG.
 add_library(plot plot/plot.cpp)

@@ -35,6 +35,7 @@ class ConfigNode {
   std::size_t size() const;                // of a sequence
   ConfigNode at(std::size_t index) const;  // of a sequence
   bool is_sequence() const { return node_.IsSequence(); }
+  bool is_map() const { return node_.IsMap(); }
 
   double number() const;
   double number_in(double lo, double hi) const;

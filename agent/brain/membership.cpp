@@ -1,6 +1,7 @@
 #include "brain/membership.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <sstream>
 #include <vector>
 
@@ -67,7 +68,11 @@ std::string_view power_word(Power p) { return word(p); }
 }  // namespace
 
 Membership parse_membership(std::string_view yaml, const std::string& source) {
-  const ConfigNode root = ConfigNode::parse(yaml, source);
+  return read_membership(ConfigNode::parse(yaml, source));
+}
+
+Membership read_membership(const ConfigNode& root) {
+  if (!root.is_map()) root.fail("expected a mapping of distance, direction, power and toward");
   root.only_keys({"distance", "direction", "power", "toward"});
   Membership m;
   const ConfigNode distance = root["distance"];
@@ -92,6 +97,40 @@ Membership parse_membership(std::string_view yaml, const std::string& source) {
   toward.only_keys({"half_width"});
   m.toward_half_width = toward["half_width"].number_in(1e-6, 180);
   return m;
+}
+
+namespace {
+
+// The shortest text that reads back as the same double.
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+template <std::size_t N, typename Name>
+std::string variable_yaml(const char* name, const Universe& u, const std::array<Trapezoid, N>& sets,
+                          Name set_name, const std::string& indent) {
+  std::string y = indent + name + ":\n" + indent + "  range: [" + shortest(u.min) + ", " + shortest(u.max) +
+                  "]\n" + indent + "  sets:\n";
+  for (std::size_t i = 0; i < N; ++i) {
+    const Trapezoid& t = sets[i];
+    y += indent + "    " + std::string(set_name(i)) + ": [" + shortest(t.a) + ", " + shortest(t.b) + ", " +
+         shortest(t.c) + ", " + shortest(t.d) + "]\n";
+  }
+  return y;
+}
+
+}  // namespace
+
+std::string membership_yaml(const Membership& m, const std::string& indent) {
+  const auto term = [](std::size_t i) { return word(static_cast<Term>(i)); };
+  const auto direction = [](std::size_t i) { return word(static_cast<Term>(i + kDistanceCount)); };
+  const auto power = [](std::size_t i) { return word(static_cast<Power>(i)); };
+  return variable_yaml("distance", m.distance, m.distance_sets, term, indent) +
+         variable_yaml("direction", m.direction, m.direction_sets, direction, indent) +
+         variable_yaml("power", m.power, m.power_sets, power, indent) + indent + "toward:\n" + indent +
+         "  half_width: " + shortest(m.toward_half_width) + "\n";
 }
 
 Membership load_membership(const std::string& path) {

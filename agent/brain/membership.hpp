@@ -18,6 +18,7 @@ struct Interval {
 
 struct Trapezoid {
   double a = 0, b = 0, c = 0, d = 0;
+  friend bool operator==(const Trapezoid&, const Trapezoid&) = default;
 
   double operator()(double x) const {
     if (x < a || x > d) return 0.0;
@@ -34,6 +35,7 @@ struct Universe {
   double min = 0;
   double max = 0;
   double clamp(double x) const { return x < min ? min : (x > max ? max : x); }
+  friend bool operator==(const Universe&, const Universe&) = default;
 };
 
 struct Membership {
@@ -46,15 +48,23 @@ struct Membership {
   // TowardBall / TowardGoal: a triangle of this half-width centred on the target's direction.
   double toward_half_width = 20;
 
+  friend bool operator==(const Membership&, const Membership&) = default;
+
   const Trapezoid& set(Term t) const {
     const auto i = static_cast<std::size_t>(t);
     return is_distance(t) ? distance_sets[i] : direction_sets[i - kDistanceCount];
   }
 };
 
+class ConfigNode;
+
 // Reads membership functions from YAML; errors name `source`, the key and its line.
 Membership parse_membership(std::string_view yaml, const std::string& source);
 Membership load_membership(const std::string& path);
+// The same from a mapping of a larger file (a rule file's player profile).
+Membership read_membership(const ConfigNode& node);
+// The functions as YAML that read_membership takes back unchanged, each line led by `indent`.
+std::string membership_yaml(const Membership& m, const std::string& indent);
 
 // The shipped defaults (rulesets/membership/*.yaml, compiled in).
 enum class Environment { SimpleSoccer, RoboCup };

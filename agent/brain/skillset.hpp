@@ -16,6 +16,7 @@ struct SkillSet {
   std::array<bool, kActionCount> actions{};  // indexed by Action
   bool visible_premise = false;              // "Ball is [not] Visible" (thesis 6.5.4)
   bool toward_directions = false;            // TowardBall / TowardGoal consequents (thesis 6.3)
+  friend bool operator==(const SkillSet&, const SkillSet&) = default;
 
   bool allows(Action a) const { return actions[static_cast<std::size_t>(a)]; }
   bool allows(Term t) const { return t != Term::Visible || visible_premise; }

@@ -115,7 +115,7 @@ TEST_F(Evolve, SeedsFromAnEarlierRunStartThePopulation) {
   ASSERT_TRUE(fsys::exists(whole / "seeds/01.rules"));
   EXPECT_NE(read(whole / "seeds.txt").find("trial-01/best.rules"), std::string::npos);
   const experiment::Experiment e = experiment::load_experiment((whole / "config.yaml").string());
-  const auto seeds = run_folder::recorded_seeds(whole, e.skills);
+  const auto seeds = run_folder::recorded_seeds(whole, experiment::player_profile(e));
   ASSERT_FALSE(seeds.empty());
   EXPECT_EQ(seeds[0], brain::load_rules((source / "trial-01/best.rules").string()));
   // The first population holds each seed three times, then random rule sets.

@@ -12,6 +12,7 @@ struct PlayerSetup {
   brain::Membership membership;
   brain::EngineOptions engine;
   skills::DefaultAction default_action = skills::DefaultAction::Hunt1;
+  bool directional = false;  // on rcssserver: dash and kick in the skill's direction (not thesis)
 };
 
 }  // namespace evaluation

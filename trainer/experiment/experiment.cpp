@@ -68,7 +68,7 @@ void read_ga(const ConfigNode& n, ga::GaConfig& g) {
 
 void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
   std::vector<std::string> keys = brain::kSkillSetKeys;
-  keys.insert(keys.end(), {"default_action", "membership", "unseen", "ties"});
+  keys.insert(keys.end(), {"default_action", "membership", "unseen", "ties", "directional"});
   n.only_keys(keys);
   evaluation::PlayerSetup& p = e.setup.player;
   if (n.has("mode") || n.has("actions")) {
@@ -78,6 +78,7 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
   if (n.has("default_action")) p.default_action = choice(n["default_action"], skills::kDefaultActionWords);
   if (n.has("unseen")) p.engine.unseen = choice(n["unseen"], brain::kUnseenWords);
   if (n.has("ties")) p.engine.ties = choice(n["ties"], brain::kTieWords);
+  if (n.has("directional")) p.directional = n["directional"].boolean();
   if (!n.has("membership")) return;
   e.default_membership = n["membership"].text() == "default";
   if (e.default_membership) return set_environment(e, e.environment);
@@ -135,7 +136,47 @@ robocup::RoboCupSetup robocup_setup(const Experiment& e, int servers) {
   s.pitch.rules = e.robocup.rules;
   s.pitch.watchdog = std::chrono::milliseconds(e.robocup.watchdog_ms);
   s.pitch.player.default_action = e.setup.player.default_action;
+  s.pitch.player.directional = e.setup.player.directional;
   return s;
+}
+
+profile::Profile player_profile(const Experiment& e) {
+  profile::Profile p;
+  const evaluation::PlayerSetup& s = e.setup.player;
+  p.skills = e.skills;
+  p.default_action = s.default_action;
+  p.unseen = s.engine.unseen;
+  p.ties = s.engine.ties;
+  p.directional = s.directional;
+  // Functions equal to the shipped ones of the environment are those (a resumed run reads them
+  // from its folder's membership.yaml).
+  if (!e.default_membership && s.membership != brain::default_membership(e.environment)) {
+    p.membership = s.membership;
+    p.membership_source = "inline";
+  }
+  return p;
+}
+
+std::vector<std::string> apply_profile(Experiment& e, const profile::Profile& p, const std::string& source) {
+  const profile::Profile was = player_profile(e);
+  std::vector<std::string> warnings;
+  for (const std::string& key : profile::differences(was, p))
+    warnings.push_back(source + ": the profile's " + key + " is " + profile::value_of(p, key) +
+                       ", the experiment's " + profile::value_of(was, key) + ": playing the profile's");
+  evaluation::PlayerSetup& s = e.setup.player;
+  e.skills = p.skills;
+  s.engine.mode = p.skills.mode;
+  s.engine.unseen = p.unseen;
+  s.engine.ties = p.ties;
+  s.default_action = p.default_action;
+  s.directional = p.directional;
+  e.default_membership = !p.membership;
+  if (p.membership) {
+    s.membership = *p.membership;
+    e.membership_text = brain::membership_yaml(*p.membership, "");
+  }
+  set_environment(e, e.environment);  // the shipped functions of the environment, when default
+  return warnings;
 }
 
 Experiment default_experiment() {
@@ -276,6 +317,7 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   y << "  membership: " << membership_file << "\n";
   y << "  unseen: " << brain::kUnseenWords.word(p.engine.unseen) << "\n";
   y << "  ties: " << brain::kTieWords.word(p.engine.ties) << "\n";
+  y << "  directional: " << (p.directional ? "true" : "false") << "\n";
   y << "simulator: " << simulator_file << "\n";
   y << "snapshots: [";
   for (std::size_t i = 0; i < e.snapshots.size(); ++i) y << (i ? ", " : "") << e.snapshots[i];

@@ -9,6 +9,7 @@
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "ga/evolution.hpp"
 #include "landscape/walk.hpp"
+#include "profile/profile.hpp"
 #include "robocup/evaluator.hpp"
 
 namespace experiment {
@@ -46,6 +47,12 @@ Experiment default_experiment();
 // Switches the environment; shipped membership functions follow it, and on rcssserver the
 // SimpleSoccer fitness (Eq 7) becomes the RoboCup one (Eq 6).
 void set_environment(Experiment& e, brain::Environment env);
+
+// The player profile of the experiment's player section, as rule files the run writes carry it.
+profile::Profile player_profile(const Experiment& e);
+// Plays `p`, the profile of rule file `source`, instead of the experiment's player section;
+// returns a warning line for each key on which they differed.
+std::vector<std::string> apply_profile(Experiment& e, const profile::Profile& p, const std::string& source);
 
 // The evaluator setup of a RoboCup experiment; `servers` > 0 overrides the experiment's.
 robocup::RoboCupSetup robocup_setup(const Experiment& e, int servers = 0);

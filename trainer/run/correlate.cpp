@@ -1,11 +1,14 @@
 #include "run/correlate.hpp"
 
 #include <cstdio>
+#include <filesystem>
+#include <map>
 
 #include "brain/rule_text.hpp"
 #include "experiment/experiment.hpp"
 #include "ga/random.hpp"
 #include "landscape/statistics.hpp"
+#include "profile/rule_file.hpp"
 #include "rcss/interrupt.hpp"
 #include "robocup/evaluator.hpp"
 #include "run_folder/files.hpp"
@@ -14,11 +17,46 @@
 namespace run {
 namespace {
 
+namespace fsys = std::filesystem;
+
 struct Entry {
   std::string name;
   ga::Chromosome chromosome;
+  profile::Profile player;  // the rule file's profile, or the experiment's player
+  std::uint64_t seed = 0;   // of its games: by its place in the list
   ga::Evaluation simplesoccer, robocup;
 };
+
+// Scores the entries with one player profile, in both environments.
+void score(const experiment::Experiment& e, const CorrelateOptions& o, std::vector<Entry*> entries) {
+  std::vector<ga::Candidate> batch;
+  for (const Entry* en : entries) batch.push_back({&en->chromosome, en->seed});
+  std::vector<ga::Evaluation> out(batch.size());
+  experiment::Experiment soccer = e, robo = e;
+  experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
+  experiment::set_environment(robo, brain::Environment::RoboCup);
+  soccer.setup.games = robo.setup.games = o.games;
+  evaluation::SimpleSoccerEvaluator(soccer.setup, o.threads).evaluate(batch, out);
+  for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->simplesoccer = out[i];
+  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), rcss::stop_requested())
+      .evaluate(batch, out);
+  for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->robocup = out[i];
+}
+
+// Writes the random rule sets beside the CSV (NAME-rules/random-N.rules), so that each row of
+// it can be played again.
+void write_random(const std::vector<Entry>& entries, const CorrelateOptions& o) {
+  const fsys::path dir = fsys::path(o.out).replace_extension("").string() + "-rules";
+  for (const Entry& en : entries) {
+    if (en.name.rfind("random-", 0) != 0) continue;
+    fsys::create_directories(dir);
+    const profile::RuleFile f{{"# " + en.name + " of trainer correlate, seed " + std::to_string(o.seed)},
+                              true,
+                              en.player,
+                              ga::decode(en.chromosome)};
+    run_folder::write_atomically(dir / (en.name + ".rules"), profile::to_text(f));
+  }
+}
 
 }  // namespace
 
@@ -27,35 +65,39 @@ Correlation correlate(const CorrelateOptions& o) {
   using experiment::Experiment;
   const Experiment e =
       o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
-  Experiment soccer = e, robo = e;
-  experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
-  experiment::set_environment(robo, brain::Environment::RoboCup);
+  const profile::Profile player = experiment::player_profile(e);
   std::vector<Entry> entries;
-  for (const auto& file : run_folder::seed_files(o.rulesets))
-    entries.push_back({file.string(), ga::encode(brain::load_rules(file.string(), e.skills)), {}, {}});
+  for (const auto& file : run_folder::seed_files(o.rulesets)) {
+    const profile::RuleFile f = profile::load_rule_file(file.string(), player);
+    entries.push_back(
+        {file.string(), ga::encode(f.rules), f.profile, ga::mix_seed(o.seed, entries.size()), {}, {}});
+  }
   ga::Rng rng(ga::mix_seed(o.seed, 0x72616e64));  // "rand"
   const ga::Alphabet alphabet(e.skills);
   for (int i = 0; i < o.random; ++i) {
     ga::Chromosome c;
     do c = ga::random_chromosome(rng, alphabet, e.ga.max_length, e.ga.premise_probability);
     while (ga::decode(c).rules.empty());  // only valid rule sets: an invalid one scores 1 everywhere
-    entries.push_back({"random-" + std::to_string(i + 1), std::move(c), {}, {}});
+    entries.push_back({"random-" + std::to_string(i + 1),
+                       std::move(c),
+                       player,
+                       ga::mix_seed(o.seed, entries.size()),
+                       {},
+                       {}});
   }
   if (entries.size() < 2)
     throw std::runtime_error("correlate: give at least two rule sets (--ruleset or --random)");
 
-  std::vector<ga::Candidate> batch;
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    batch.push_back({&entries[i].chromosome, ga::mix_seed(o.seed, i)});
-  std::vector<ga::Evaluation> out(batch.size());
-  soccer.setup.games = o.games;
-  evaluation::SimpleSoccerEvaluator(soccer.setup, o.threads).evaluate(batch, out);
-  for (std::size_t i = 0; i < entries.size(); ++i) entries[i].simplesoccer = out[i];
-  robo.setup.games = o.games;
+  // Each rule set plays as its profile says: the entries of one profile are scored together.
   rcss::catch_interrupts();
-  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), rcss::stop_requested())
-      .evaluate(batch, out);
-  for (std::size_t i = 0; i < entries.size(); ++i) entries[i].robocup = out[i];
+  std::map<std::string, std::vector<Entry*>> by_player;
+  for (Entry& en : entries) by_player[profile::to_yaml(en.player)].push_back(&en);
+  for (const auto& [yaml, group] : by_player) {
+    Experiment g = e;
+    for (const std::string& w : experiment::apply_profile(g, group.front()->player, group.front()->name))
+      if (!o.config.empty()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    score(g, o, group);
+  }
 
   std::vector<double> fs, fr, gs, gr;
   std::string csv = "rule_set,simplesoccer_fitness,simplesoccer_goals,robocup_fitness,robocup_goals\n";
@@ -73,12 +115,18 @@ Correlation correlate(const CorrelateOptions& o) {
     csv += en.name + row;
   }
   Correlation c{static_cast<int>(entries.size()), landscape::spearman(fs, fr), landscape::spearman(gs, gr)};
+  Experiment soccer = e, robo = e;  // for the names of their fitness functions
+  experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
+  experiment::set_environment(robo, brain::Environment::RoboCup);
   std::printf(
       "%d rule sets, %d games each in SimpleSoccer (%s fitness) and on rcssserver (%s fitness):\n"
       "Spearman rank correlation of fitness %.3f, of goals per game %.3f\n",
       c.rule_sets, o.games, std::string(evaluation::word(soccer.setup.fitness)).c_str(),
       std::string(evaluation::word(robo.setup.fitness)).c_str(), c.fitness_rho, c.goals_rho);
-  if (!o.out.empty()) run_folder::write_atomically(o.out, csv);
+  if (!o.out.empty()) {
+    run_folder::write_atomically(o.out, csv);
+    write_random(entries, o);
+  }
   return c;
 }
 

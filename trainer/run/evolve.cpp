@@ -126,8 +126,10 @@ class Run {
     result.history = evo.history();
     result.generations = evo.generation() + 1;
     write_atomically(tdir / "best.rules",
-                     run_folder::rules_file(result.best, "best of " + trial_dir(t) + " of experiment " +
-                                                             e_.name + ", seed " + std::to_string(e_.seed)));
+                     run_folder::rules_file(result.best,
+                                            "best of " + trial_dir(t) + " of experiment " + e_.name +
+                                                ", seed " + std::to_string(e_.seed),
+                                            experiment::player_profile(e_)));
     return true;
   }
 
@@ -233,11 +235,12 @@ void write_summary(const fsys::path& dir, const Experiment& e, const std::vector
     if (r.best.evaluation.fitness < trials[overall].best.evaluation.fitness) overall = t;
   }
   write_atomically(dir / "trials.csv", run_folder::trials_csv(rows));
-  write_atomically(
-      dir / "best.rules",
-      run_folder::rules_file(trials[overall].best, "best of all trials of experiment " + e.name + " (" +
-                                                       trial_dir(static_cast<int>(overall + 1)) + "), seed " +
-                                                       std::to_string(e.seed)));
+  write_atomically(dir / "best.rules",
+                   run_folder::rules_file(trials[overall].best,
+                                          "best of all trials of experiment " + e.name + " (" +
+                                              trial_dir(static_cast<int>(overall + 1)) + "), seed " +
+                                              std::to_string(e.seed),
+                                          experiment::player_profile(e)));
 }
 
 }  // namespace
@@ -281,14 +284,19 @@ int evolve(const EvolveOptions& o) {
     }
     if (!o.seed_from.empty()) {
       const auto files = run_folder::seed_files(o.seed_from);
-      run_folder::record_seeds(dir, files, run_folder::unique_seeds(files, e.skills, o.seed_count), e.skills);
+      const profile::Profile player = experiment::player_profile(e);
+      std::vector<std::string> warnings;
+      const auto seeds = run_folder::unique_seeds(files, player, o.seed_count, warnings);
+      for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+      run_folder::record_seeds(dir, files, seeds, player);
       e.seed_copies = o.copies;
     }
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
   if (e.environment == brain::Environment::RoboCup) rcss::catch_interrupts();
   Run run(e, dir, o.threads, o.stop_after,
-          run_folder::seed_population(run_folder::recorded_seeds(dir, e.skills), e.seed_copies));
+          run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
+                                      e.seed_copies));
   run.progress().message("run folder: " + dir.string());
   std::vector<TrialResult> results;
   for (int t = 1; t <= e.trials; ++t) {

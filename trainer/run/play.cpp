@@ -11,6 +11,7 @@
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "experiment/experiment.hpp"
 #include "parallel/parallel_for.hpp"
+#include "profile/rule_file.hpp"
 #include "rcss/interrupt.hpp"
 #include "robocup/evaluator.hpp"
 #include "run_folder/files.hpp"
@@ -21,15 +22,6 @@ namespace {
 namespace fsys = std::filesystem;
 using experiment::Experiment;
 using run_folder::write_atomically;
-
-// The comment lines a rule set file starts with: where an evolved rule set came from.
-std::vector<std::string> header_comments(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line) && (line.empty() || line[0] == '#');)
-    if (line.size() > 1) lines.push_back(line.substr(line.find_first_not_of("# ")));
-  return lines;
-}
 
 std::string quoted(const std::string& s) {
   std::string q = "\"";
@@ -114,16 +106,14 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
   return l;
 }
 
-PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
+PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::RuleFile& file, bool print) {
   experiment::set_environment(e, brain::Environment::RoboCup);
   const std::string isolation = robocup::isolate_servers(o.isolation);  // before any thread
   if (!o.server_options.empty()) {
     e.robocup.options_text = brain::read_text_file(o.server_options, "server options file");
     robocup::require_referee(rcss::parse_options(e.robocup.options_text, o.server_options), o.server_options);
   }
-  const std::string rules_text = brain::read_text_file(o.ruleset, "rule set file", brain::kMaxRuleFileBytes);
-  const brain::RuleSet rules = brain::parse_rules(rules_text, o.ruleset, e.skills);
-  const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
+  const brain::Engine engine(file.rules, e.setup.player.membership, e.setup.player.engine);
   robocup::RoboCupSetup setup = experiment::robocup_setup(e, o.threads);
   if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P
     setup.pitch.on_start = [](const rcss::ServerProcess& s) {
@@ -139,7 +129,11 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
   if (!o.log_dir.empty()) {
     std::ostringstream p;
     p << "ruleset: " << quoted(o.ruleset) << "\nruleset_header:\n";
-    for (const std::string& line : header_comments(rules_text)) p << "  - " << quoted(line) << "\n";
+    for (const std::string& line : profile::header_text(file)) p << "  - " << quoted(line) << "\n";
+    p << "player:  # "
+      << (file.has_profile ? "the rule file's profile" : "the rule file has none: the experiment's") << "\n";
+    std::istringstream profile_lines(profile::to_yaml(experiment::player_profile(e)));
+    for (std::string line; std::getline(profile_lines, line);) p << "  " << line << "\n";
     p << "server: " << quoted(setup.pitch.server.binary)
       << "\nserver_version: " << rcss::server_version(setup.pitch.server.binary)
       << "\nisolation: " << quoted(isolation) << "\nplay_seed: " << o.seed << "\n";
@@ -168,14 +162,25 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, bool print) {
   return summarise(scores(), print);
 }
 
+// The rule file, read with its profile, which then wins over the experiment's player section
+// (with a warning per key on which a given experiment differs).
+profile::RuleFile read_rule_file(const PlayOptions& o, Experiment& e) {
+  const profile::Profile experiment_player = experiment::player_profile(e);
+  profile::RuleFile file = profile::load_rule_file(o.ruleset, experiment_player);
+  if (!file.has_profile) return file;
+  for (const std::string& w : experiment::apply_profile(e, file.profile, o.ruleset))
+    if (!o.config.empty()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  return file;
+}
+
 }  // namespace
 
 PlaySummary play(const PlayOptions& o, bool print) {
   Experiment e = o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
   if (o.environment) experiment::set_environment(e, *o.environment);
-  if (e.environment == brain::Environment::RoboCup) return play_robocup(o, std::move(e), print);
-  const brain::RuleSet rules = brain::load_rules(o.ruleset, e.skills);
-  const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
+  const profile::RuleFile file = read_rule_file(o, e);
+  if (e.environment == brain::Environment::RoboCup) return play_robocup(o, std::move(e), file, print);
+  const brain::Engine engine(file.rules, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, o.seed);
   simplesoccer::Game game(e.setup.simulator, 1, 0, o.seed);
   std::vector<GameScore> scores;

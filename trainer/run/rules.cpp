@@ -8,6 +8,7 @@
 #include "brain/fll.hpp"
 #include "brain/rule_text.hpp"
 #include "brain/text_io.hpp"
+#include "profile/rule_file.hpp"
 
 namespace run {
 namespace {
@@ -18,10 +19,9 @@ brain::SkillSet skills_of(const RulesOptions& o) {
   return brain::parse_skillset(brain::read_text_file(o.skillset, "skill set file"), o.skillset);
 }
 
-brain::Membership membership_of(const RulesOptions& o) {
+brain::Membership membership_of(const RulesOptions& o, const profile::Profile& p) {
   if (!o.membership.empty()) return brain::load_membership(o.membership);
-  return brain::default_membership(o.robocup ? brain::Environment::RoboCup
-                                             : brain::Environment::SimpleSoccer);
+  return p.membership_in(o.robocup ? brain::Environment::RoboCup : brain::Environment::SimpleSoccer);
 }
 
 // "distance,direction" or "none".
@@ -40,23 +40,29 @@ void read_object(const std::string& text, const char* what, bool& visible, doubl
 }  // namespace
 
 int run_rules(const RulesOptions& o) {
-  const brain::SkillSet skills = skills_of(o);
-  const brain::RuleSet rules = brain::load_rules(o.file, skills);
+  profile::Profile fallback;
+  fallback.skills = skills_of(o);
+  const profile::RuleFile file = profile::load_rule_file(o.file, fallback);
+  const bool skills_given = !o.skillset.empty() || o.native;
+  // A skill set given on the command line must fit the rules too, whatever the profile says.
+  if (file.has_profile && skills_given) brain::load_rules(o.file, fallback.skills);
+  const brain::RuleSet& rules = file.rules;
   if (o.action == "print") {
-    std::cout << brain::to_text(rules);
+    std::cout << profile::to_text(file);
     return 0;
   }
-  brain::EngineOptions options;
-  options.mode = skills.mode;
+  brain::EngineOptions options = file.profile.engine();
+  if (skills_given) options.mode = fallback.skills.mode;
+  const brain::Membership membership = membership_of(o, file.profile);
   if (o.action == "fll") {
-    std::cout << brain::to_fll(rules, membership_of(o), options);
+    std::cout << brain::to_fll(rules, membership, options);
     return 0;
   }
   // decide
   brain::Percept p;
   read_object(o.ball, "ball", p.ball_visible, p.ball_distance, p.ball_direction);
   read_object(o.goal, "goal", p.goal_visible, p.goal_distance, p.goal_direction);
-  const brain::Engine engine(rules, membership_of(o), options);
+  const brain::Engine engine(rules, membership, options);
   for (const brain::ActionOutput& a : engine.evaluate(p)) {
     std::cout << brain::word(a.action) << " support " << a.support;
     if (a.support > 0 && a.has_direction) std::cout << " direction " << a.direction;

@@ -13,6 +13,7 @@
 
 #include "brain/rule_text.hpp"
 #include "brain/text_io.hpp"
+#include "profile/rule_file.hpp"
 #include "run_folder/files.hpp"
 
 namespace run_folder {
@@ -288,13 +289,15 @@ void check_episodes(const fsys::path& file) {
   }
 }
 
-std::string rules_file(const ga::Individual& best, const std::string& provenance) {
-  std::ostringstream s;
-  s << "# " << provenance << "\n# fitness " << format_number(best.evaluation.fitness, 10) << ", goals "
-    << format_number(best.evaluation.goals, 6) << ", kicks " << format_number(best.evaluation.kicks, 6)
-    << "\n\n"
-    << brain::to_text(ga::decode(best.chromosome));
-  return s.str();
+std::string rules_file(const ga::Individual& best, const std::string& provenance,
+                       const profile::Profile& player) {
+  profile::RuleFile f{{"# " + provenance, "# fitness " + format_number(best.evaluation.fitness, 10) +
+                                              ", goals " + format_number(best.evaluation.goals, 6) +
+                                              ", kicks " + format_number(best.evaluation.kicks, 6)},
+                      true,
+                      player,
+                      ga::decode(best.chromosome)};
+  return profile::to_text(f);
 }
 
 }  // namespace run_folder

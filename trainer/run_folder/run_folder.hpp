@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ga/evolution.hpp"
+#include "profile/profile.hpp"
 #include "robocup/evaluator.hpp"
 
 namespace run_folder {
@@ -83,7 +84,9 @@ class FolderLock {
   int fd_ = -1;
 };
 
-// A best.rules file: its provenance and score as comments, then the rule text.
-std::string rules_file(const ga::Individual& best, const std::string& provenance);
+// A best.rules file: its provenance and score as comments, the player profile it was evolved
+// as, then the rule text.
+std::string rules_file(const ga::Individual& best, const std::string& provenance,
+                       const profile::Profile& player);
 
 }  // namespace run_folder

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "brain/rule_text.hpp"
+#include "brain/text_io.hpp"
+#include "profile/rule_file.hpp"
 #include "run_folder/files.hpp"
 
 namespace run_folder {
@@ -36,13 +38,34 @@ std::vector<fsys::path> seed_files(const std::vector<std::string>& paths) {
   return out;
 }
 
-std::vector<brain::RuleSet> unique_seeds(const std::vector<fsys::path>& files, const brain::SkillSet& skills,
-                                         int count) {
+namespace {
+
+// A seed file read with its own profile, its rules checked against the run's skill set.
+profile::RuleFile read_seed(const fsys::path& f, const profile::Profile& run) {
+  const std::string text = brain::read_text_file(f, "seed rule file", brain::kMaxRuleFileBytes);
+  profile::RuleFile file = profile::parse_rule_file(text, f.string(), run);
+  if (file.profile.skills != run.skills)
+    brain::parse_rules(text, f.string() + " (this run's skill set)", run.skills);
+  return file;
+}
+
+}  // namespace
+
+std::vector<brain::RuleSet> unique_seeds(const std::vector<fsys::path>& files, const profile::Profile& run,
+                                         int count, std::vector<std::string>& warnings) {
   std::vector<brain::RuleSet> out;
   for (const fsys::path& f : files) {
     if (static_cast<int>(out.size()) == count) break;
-    brain::RuleSet rs = brain::load_rules(f.string(), skills);
-    if (std::find(out.begin(), out.end(), rs) == out.end()) out.push_back(std::move(rs));
+    profile::RuleFile file = read_seed(f, run);
+    if (std::find(out.begin(), out.end(), file.rules) != out.end()) continue;
+    out.push_back(std::move(file.rules));
+    std::string keys;
+    for (const std::string& k : profile::differences(file.profile, run))
+      keys += (keys.empty() ? "" : ", ") + k + " " + profile::value_of(file.profile, k) +
+              " (this run: " + profile::value_of(run, k) + ")";
+    if (!keys.empty())
+      warnings.push_back(f.string() + ": evolved as another player: " + keys +
+                         "; seeded as this run's player");
   }
   return out;
 }
@@ -56,7 +79,7 @@ std::vector<ga::Chromosome> seed_population(const std::vector<brain::RuleSet>& s
 
 // Writes the seeds into the run folder (seeds/NN.rules, and seeds.txt naming their sources).
 void record_seeds(const fsys::path& dir, const std::vector<fsys::path>& files,
-                  const std::vector<brain::RuleSet>& seeds, const brain::SkillSet& skills) {
+                  const std::vector<brain::RuleSet>& seeds, const profile::Profile& run) {
   if (seeds.empty()) return;
   fsys::create_directories(dir / "seeds");
   std::string list = "# seed, the rule file it was read from (the first file holding that rule set)\n";
@@ -64,24 +87,26 @@ void record_seeds(const fsys::path& dir, const std::vector<fsys::path>& files,
     char name[32];
     std::snprintf(name, sizeof name, "%02zu.rules", i + 1);
     for (const fsys::path& f : files)
-      if (brain::load_rules(f.string(), skills) == seeds[i]) {
+      if (read_seed(f, run).rules == seeds[i]) {
         list += std::string(name) + " " + f.string() + "\n";
         break;
       }
-    write_atomically(dir / "seeds" / name, brain::to_text(seeds[i]));
+    write_atomically(
+        dir / "seeds" / name,
+        profile::to_text({{"# seed " + std::to_string(i + 1) + " of this run"}, true, run, seeds[i]}));
   }
   write_atomically(dir / "seeds.txt", list);
 }
 
 // The seeds a run folder recorded, in order.
-std::vector<brain::RuleSet> recorded_seeds(const fsys::path& dir, const brain::SkillSet& skills) {
+std::vector<brain::RuleSet> recorded_seeds(const fsys::path& dir, const profile::Profile& run) {
   if (!fsys::exists(dir / "seeds")) return {};
   std::vector<fsys::path> files;
   for (const auto& entry : fsys::directory_iterator(dir / "seeds"))
     if (entry.path().extension() == ".rules") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   std::vector<brain::RuleSet> out;
-  for (const fsys::path& f : files) out.push_back(brain::load_rules(f.string(), skills));
+  for (const fsys::path& f : files) out.push_back(read_seed(f, run).rules);
   return out;
 }
 
