@@ -76,14 +76,20 @@ int main(int argc, char** argv) {
   app.add_option("--default-action", overrides.default_action,
                  "instead of the profile's: none | hunt1 | hunt2 | hunt3")
       ->check(CLI::IsMember({"none", "hunt1", "hunt2", "hunt3"}));
-  app.add_flag("--directional,!--no-directional", overrides.directional,
-               "instead of the profile's: dash and kick in the skill's direction (not thesis), or not");
+  bool directional = false, straight = false;
+  CLI::Option* on =
+      app.add_flag("--directional", directional,
+                   "instead of the profile's: dash and kick in the skill's direction (not thesis)");
+  app.add_flag("--no-directional", straight,
+               "instead of the profile's: turn, then dash and kick straight ahead")
+      ->excludes(on);
   app.add_option("--membership", overrides.membership, "instead of the profile's: YAML membership functions")
       ->check(CLI::ExistingFile);
   app.add_option("--timeout", timeout, "seconds without an answer before giving up")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (directional || straight) overrides.directional = directional;
 
   spdlog::set_level(spdlog::level::from_str(level));
   if (!rcss::valid_team_name(session.team)) {

@@ -52,8 +52,8 @@ Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path&
   for (const std::string& key : kKeys)
     if (!node.has(key)) node.fail("the player profile lacks '" + key + "' (every key of it is required)");
   if (node["profile"].integer_in(1, 1000) != kVersion)
-    node["profile"].fail("this is profile version " + node["profile"].text() + "; this program reads version " +
-                         std::to_string(kVersion));
+    node["profile"].fail("this is profile version " + node["profile"].text() +
+                         "; this program reads version " + std::to_string(kVersion));
   Profile p;
   p.skills = brain::read_skillset(node);
   p.default_action = choice(node["default_action"], skills::kDefaultActionWords);

@@ -56,8 +56,9 @@ struct Profile {
 };
 
 // The keys of a profile in the order they are written.
-inline const std::vector<std::string> kKeys{"profile", "mode",   "actions", "visible_premise", "toward_directions",
-                                            "default_action", "unseen", "ties", "directional", "membership"};
+inline const std::vector<std::string> kKeys{
+    "profile",        "mode",   "actions", "visible_premise", "toward_directions",
+    "default_action", "unseen", "ties",    "directional",     "membership"};
 
 // Reads a profile from a YAML mapping; a membership file it names is relative to `dir`. Every
 // key is required, so that a profile says all it means; errors name the source, line and key.

@@ -14,6 +14,8 @@ namespace {
 using namespace brain;
 
 const std::string kRulesets = test_support::source_path("rulesets/");
+// The rule sets of thesis 4.7.6 transcribed exactly as printed (words, parentheses, line breaks).
+const std::string kAsPrinted = test_support::source_path("tests/brain/fixtures/");
 
 TEST(RuleText, ParsesTheThesisExample) {
   const RuleSet rs = parse_rules("if Ball is Near and Goal is not Far then KickTowardGoal Low", "x");
@@ -54,7 +56,7 @@ TEST(RuleText, PowerAliasesOfTheRoboCupRuleSetPrintCanonically) {
 }
 
 TEST(RuleText, LoadsTheThesisRoboCupRuleSet) {
-  const RuleSet rs = load_rules(kRulesets + "thesis-robocup.rules");
+  const RuleSet rs = load_rules(kAsPrinted + "thesis-robocup.as-printed");
   ASSERT_EQ(rs.rules.size(), 5u);
   EXPECT_EQ(rs.rules[0].premises.size(), 10u);
   EXPECT_EQ(rs.rules[0].consequent, (Consequent{Action::Kick, std::nullopt, Power::VeryLow}));
@@ -64,7 +66,7 @@ TEST(RuleText, LoadsTheThesisRoboCupRuleSet) {
 }
 
 TEST(RuleText, LoadsTheThesisSimpleSoccerRuleSet) {
-  const RuleSet rs = load_rules(kRulesets + "thesis-simplesoccer.rules");
+  const RuleSet rs = load_rules(kAsPrinted + "thesis-simplesoccer.as-printed");
   ASSERT_EQ(rs.rules.size(), 10u);
   EXPECT_EQ(rs.rules[0].premises, (std::vector<Premise>{{Object::Ball, true, Term::Near}}));
   EXPECT_EQ(rs.rules[1].premises.size(), 12u);
@@ -73,9 +75,11 @@ TEST(RuleText, LoadsTheThesisSimpleSoccerRuleSet) {
 }
 
 TEST(RuleText, ThesisRuleSetsRoundTrip) {
-  for (const char* name : {"thesis-robocup.rules", "thesis-simplesoccer.rules"}) {
-    const RuleSet rs = load_rules(kRulesets + name);
+  for (const char* name : {"thesis-robocup", "thesis-simplesoccer"}) {
+    const RuleSet rs = load_rules(kAsPrinted + name + ".as-printed");
     EXPECT_EQ(parse_rules(to_text(rs), "printed"), rs) << name;
+    // The shipped rule files are these rule sets, in the printer's layout.
+    EXPECT_EQ(load_rules(kRulesets + name + ".rules"), rs) << name;
   }
 }
 
