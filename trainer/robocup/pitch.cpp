@@ -48,10 +48,6 @@ void require_referee(const std::vector<std::string>& options, const std::string&
         "the referee is off, and no goal would ever count");
 }
 
-namespace {
-
-// Calls that mean the ball left the field or play stopped for a reason a lone player cannot
-// mend: the episode is over.
 bool stops_play(const rcss::RefereeCall& c) {
   using rcss::PlayMode;
   switch (c.mode) {
@@ -67,8 +63,6 @@ bool stops_play(const rcss::RefereeCall& c) {
     default: return false;
   }
 }
-
-}  // namespace
 
 Pitch::Pitch(const PitchSettings& settings, const std::atomic<bool>& stop)
     : settings_(settings), stop_(stop), synch_(synch_mode(settings.server.options)) {
