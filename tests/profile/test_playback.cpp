@@ -77,9 +77,12 @@ TEST(Playback, TrainerWrittenFilesPlayTheSameCopiedAlone) {
     // Without its profile the same rules play as another player.
     write(alone, brain::to_text(f.rules));
     const run::PlaySummary bare = play(alone);
-    std::printf("%s: in its run %.4f (%.2f kicks), copied alone %.4f, without its profile %.4f (%.2f kicks)\n", name,
-                in_run.mean_fitness, in_run.kicks_per_game, copied.mean_fitness, bare.mean_fitness, bare.kicks_per_game);
-    EXPECT_TRUE(bare.mean_fitness != in_run.mean_fitness || bare.kicks_per_game != in_run.kicks_per_game) << name;
+    std::printf(
+        "%s: in its run %.4f (%.2f kicks), copied alone %.4f, without its profile %.4f (%.2f kicks)\n", name,
+        in_run.mean_fitness, in_run.kicks_per_game, copied.mean_fitness, bare.mean_fitness,
+        bare.kicks_per_game);
+    EXPECT_TRUE(bare.mean_fitness != in_run.mean_fitness || bare.kicks_per_game != in_run.kicks_per_game)
+        << name;
   }
 }
 
@@ -95,7 +98,8 @@ TEST(Playback, SeedsCarryTheRunsPlayer) {
   const std::string text = brain::read_text_file(dir.path() / "seeded/seeds/01.rules");
   const profile::RuleFile seed = profile::parse_rule_file(text, "01.rules");
   ASSERT_TRUE(seed.has_profile);
-  EXPECT_EQ(seed.profile, profile::parse_rule_file(brain::read_text_file(source / "best.rules"), "b").profile);
+  EXPECT_EQ(seed.profile,
+            profile::parse_rule_file(brain::read_text_file(source / "best.rules"), "b").profile);
   EXPECT_EQ(profile::to_text(seed), text);
 }
 
@@ -149,7 +153,8 @@ TEST(Playback, BadProfilesStopTheAgentAndTheTrainer) {
     const std::string file = (dir.path() / "bad.rules").string();
     const Agent agent(dir.path(), {"--ruleset", file});
     EXPECT_EQ(agent.code, std::optional<int>(1)) << agent.log;
-    EXPECT_NE(agent.log.find("agent: error: " + file.substr(0, file.size() - 9)), std::string::npos) << agent.log;
+    EXPECT_NE(agent.log.find("agent: error: " + file.substr(0, file.size() - 9)), std::string::npos)
+        << agent.log;
     EXPECT_NE(agent.log.find(expected), std::string::npos) << replacement << ": " << agent.log;
     EXPECT_EQ(agent.log.find("plays "), std::string::npos) << agent.log;
     rcss::ChildProcess play({FS_TRAINER_BINARY, "play", "--ruleset", file, "--games", "1"},

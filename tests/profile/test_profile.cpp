@@ -96,7 +96,8 @@ TEST(RuleFile, MembershipFileIsBesideTheRuleFile) {
   const RuleFile f = parse_rule_file(text, (dir.path() / "t.rules").string());
   ASSERT_TRUE(f.profile.membership);
   EXPECT_EQ(*f.profile.membership, brain::default_membership(brain::Environment::RoboCup));
-  const std::string err = error_of([&] { parse_rule_file(with_line(11, "#| membership: gone.yaml"), "t.rules"); });
+  const std::string err =
+      error_of([&] { parse_rule_file(with_line(11, "#| membership: gone.yaml"), "t.rules"); });
   EXPECT_NE(err.find("t.rules:11:"), std::string::npos) << err;
   EXPECT_NE(err.find("gone.yaml"), std::string::npos) << err;
 }
@@ -125,11 +126,11 @@ TEST(RuleFile, BadProfilesAreLocatedErrors) {
       {3, "#| mode: [emulation", "t.rules:"},  // YAML syntax
       {5, "#| visible_premise: maybe", "t.rules:5:"},
       {7, "#| default_action: hunt9", "t.rules:7:"},
-      {9, "#| tie: last_rule", "t.rules:"},       // unknown key (and 'ties' missing)
-      {10, "#| directionl: true", "directionl"},  // unknown key
-      {2, "#| profile: 2", "t.rules:2:"},         // a later format
-      {4, "#| actions: [Turn, Dash]", "t.rules:13:"},       // the rule's Kick is not in the skill set
-      {3, "#| mode: native", "t.rules:13:"},                // Kick High lacks its direction in native mode
+      {9, "#| tie: last_rule", "t.rules:"},            // unknown key (and 'ties' missing)
+      {10, "#| directionl: true", "directionl"},       // unknown key
+      {2, "#| profile: 2", "t.rules:2:"},              // a later format
+      {4, "#| actions: [Turn, Dash]", "t.rules:13:"},  // the rule's Kick is not in the skill set
+      {3, "#| mode: native", "t.rules:13:"},           // Kick High lacks its direction in native mode
   };
   for (const BadProfile& c : cases) {
     const std::string err = error_of([&] { parse_rule_file(with_line(c.line, c.text), "t.rules"); });
@@ -144,12 +145,14 @@ TEST(RuleFile, BadProfilesAreLocatedErrors) {
   });
   EXPECT_NE(direction.find("t.rules:15:"), std::string::npos) << direction;
   // The profile belongs at the head.
-  const std::string late = error_of([&] { parse_rule_file(std::string(kProfile) + "#| ties: first_rule\n", "t.rules"); });
+  const std::string late =
+      error_of([&] { parse_rule_file(std::string(kProfile) + "#| ties: first_rule\n", "t.rules"); });
   EXPECT_NE(late.find("t.rules:14:1: a player profile line"), std::string::npos) << late;
 }
 
 TEST(RuleFile, ColumnsOfProfileErrorsAreTheFiles) {
-  const std::string err = error_of([&] { parse_rule_file(with_line(6, "#| toward_directions: sometimes"), "t.rules"); });
+  const std::string err =
+      error_of([&] { parse_rule_file(with_line(6, "#| toward_directions: sometimes"), "t.rules"); });
   EXPECT_NE(err.find("t.rules:6:23"), std::string::npos) << err;
 }
 

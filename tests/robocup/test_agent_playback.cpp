@@ -10,14 +10,20 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 
+#include "brain/text_io.hpp"
 #include "evaluation/fitness.hpp"
+#include "profile/rule_file.hpp"
 #include "rcss/commands.hpp"
 #include "rcss/connection.hpp"
 #include "rcss/server.hpp"
 #include "robocup/pitch.hpp"
+#include "run/correlate.hpp"
 #include "support/live_server.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
@@ -42,7 +48,8 @@ Episodes agent_episodes(const std::string& binary, const std::string& rules) {
   rcss::Connection trainer("127.0.0.1", static_cast<std::uint16_t>(server.port() + 1));
   rcss::Decoder decoder;
   for (const auto until = Clock::now() + 5s;;) {
-    if (Clock::now() > until) throw std::runtime_error("rcssserver did not take the trainer:\n" + server.log());
+    if (Clock::now() > until)
+      throw std::runtime_error("rcssserver did not take the trainer:\n" + server.log());
     trainer.send(rcss::trainer_init_command(19));
     const auto r = trainer.receive(300ms);
     if (r && decoder.decode(*r).kind == Kind::Init) break;
@@ -80,8 +87,10 @@ Episodes agent_episodes(const std::string& binary, const std::string& rules) {
                m.hear.referee.changes_mode) {
       const rcss::RefereeCall& c = m.hear.referee;
       if (c.mode == rcss::PlayMode::Goal && c.side == rcss::Side::Left) {
-        if (++goals >= 10) end_episode();
-        else place();
+        if (++goals >= 10)
+          end_episode();
+        else
+          place();
       } else if (robocup::stops_play(c)) {
         end_episode();
       }
@@ -133,6 +142,47 @@ TEST(Live, AgentScoresAsTrainerPlayWithTheTable5Champion) {
 
 TEST(Live, AgentScoresAsTrainerPlayWithTheThesisRoboCupRuleSet) {
   expect_same_play("rulesets/thesis-robocup.rules");
+}
+
+// trainer correlate plays each rule file as its profile says, and writes its random rule sets
+// with the experiment's player so that every row can be played again.
+TEST(Live, CorrelatePlaysEachFileAsItsProfileSays) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  const test_support::ScratchDir dir("correlate");
+  const std::string champion = test_support::source_path("rulesets/table5-champion.rules");
+  std::string text = brain::read_text_file(champion);
+  text.replace(text.find("#| default_action: hunt1"), 24, "#| default_action: hunt3");
+  const std::filesystem::path turner = dir.path() / "random-turn.rules";
+  std::ofstream(turner) << text;
+  run::CorrelateOptions o;
+  o.rulesets = {champion, turner.string()};
+  o.random = 2;
+  o.games = 3;
+  o.threads = 1;
+  o.out = (dir.path() / "scores.csv").string();
+  o.isolation = rcss::Isolation::Off;
+  setenv("RCSSSERVER", binary.c_str(), 1);
+  run::correlate(o);
+  const std::string csv = brain::read_text_file(o.out);
+  std::printf("[   live   ] %s", csv.c_str());
+  // The same rules as Random Turn never reach the ball on rcssserver; as Goto Ball they score.
+  const auto robocup_goals = [&](const std::string& name) {
+    const std::size_t row = csv.find(name + ",");
+    std::size_t at = row;
+    for (int comma = 0; comma < 4; ++comma) at = csv.find(',', at) + 1;
+    return std::stod(csv.substr(at, csv.find('\n', at) - at));
+  };
+  EXPECT_GT(robocup_goals(champion), 0);
+  EXPECT_EQ(robocup_goals(turner.string()), 0);
+  for (const char* name : {"random-1.rules", "random-2.rules"}) {
+    const std::filesystem::path f = dir.path() / "scores-rules" / name;
+    ASSERT_TRUE(std::filesystem::exists(f)) << f;
+    const std::string written = brain::read_text_file(f);
+    const profile::RuleFile r = profile::parse_rule_file(written, f.string());
+    EXPECT_TRUE(r.has_profile);
+    EXPECT_EQ(r.profile.default_action, skills::DefaultAction::Hunt1);  // the default experiment's player
+    EXPECT_EQ(profile::to_text(r), written);
+  }
 }
 
 }  // namespace

@@ -32,4 +32,5 @@ player:
   membership: default          # default (rulesets/membership/simplesoccer.yaml) or a file
   unseen: complement           # an unseen object is in no set: IS gives 0, IS NOT 1; zero: both 0
   ties: first_rule             # equal support: the earlier rule's action (first_rule) or the later
+  directional: false           # rcssserver: true dashes and kicks in the skill's direction (not thesis)
 simulator: default             # default (simplesoccer/config/default.yaml) or a file
