@@ -40,6 +40,6 @@ target_link_libraries(rcss_server PUBLIC Boost::headers)
 add_executable(agent agent_main.cpp)
 target_link_libraries(agent PRIVATE rcss profile CLI11::CLI11)
 
-# libFuzzer targets (FS_FUZZ, clang only): the server message reader and the rule reader.
+# libFuzzer targets (FS_FUZZ, clang only): the server message reader and the rule file reader.
 fs_fuzz_target(fuzz_rcss rcss/fuzz/fuzz_decode.cpp rcss_protocol)
-fs_fuzz_target(fuzz_rules brain/fuzz/fuzz_rules.cpp brain)
+fs_fuzz_target(fuzz_rules profile/fuzz/fuzz_rules.cpp profile)
