@@ -8,6 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "brain/word_table.hpp"
+
 namespace brain {
 
 class ConfigError : public std::runtime_error {
@@ -42,6 +44,13 @@ class ConfigNode {
   long long integer_in(long long lo, long long hi) const;
   bool boolean() const;
   std::string text() const;
+  // One of the words of `words`, or an error listing them.
+  template <typename E, std::size_t N>
+  E word(const WordTable<E, N>& words) const {
+    const std::string w = text();
+    if (const auto value = words.parse(w)) return *value;
+    fail("expected one of " + words.list() + ", got '" + w + "'");
+  }
   const std::string& path() const { return path_; }
 
  private:

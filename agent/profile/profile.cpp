@@ -19,13 +19,6 @@ const brain::Membership& Profile::membership_in(brain::Environment env) const {
 
 namespace {
 
-template <typename E, std::size_t N>
-E choice(const brain::ConfigNode& node, const brain::WordTable<E, N>& words) {
-  const std::string w = node.text();
-  if (const auto value = words.parse(w)) return *value;
-  node.fail("expected one of " + words.list() + ", got '" + brain::printable(w, 60) + "'");
-}
-
 void read_membership(const brain::ConfigNode& node, const std::filesystem::path& dir, Profile& p) {
   if (node.is_map()) {
     p.membership = brain::read_membership(node);
@@ -56,9 +49,9 @@ Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path&
                          "; this program reads version " + std::to_string(kVersion));
   Profile p;
   p.skills = brain::read_skillset(node);
-  p.default_action = choice(node["default_action"], skills::kDefaultActionWords);
-  p.unseen = choice(node["unseen"], brain::kUnseenWords);
-  p.ties = choice(node["ties"], brain::kTieWords);
+  p.default_action = node["default_action"].word(skills::kDefaultActionWords);
+  p.unseen = node["unseen"].word(brain::kUnseenWords);
+  p.ties = node["ties"].word(brain::kTieWords);
   p.directional = node["directional"].boolean();
   read_membership(node["membership"], dir, p);
   return p;

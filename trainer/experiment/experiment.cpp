@@ -36,13 +36,6 @@ std::string default_or_file(const ConfigNode& node, const fsys::path& dir, std::
   return path.string();
 }
 
-template <typename E, std::size_t N>
-E choice(const ConfigNode& node, const brain::WordTable<E, N>& words) {
-  const std::string w = node.text();
-  if (const auto value = words.parse(w)) return *value;
-  node.fail("expected one of " + words.list() + ", got '" + w + "'");
-}
-
 void read_ga(const ConfigNode& n, ga::GaConfig& g) {
   n.only_keys({"population", "generations", "max_length", "premise_probability", "selection",
                "tournament_size", "tournament_selector", "elite_retention", "crossover",
@@ -52,13 +45,13 @@ void read_ga(const ConfigNode& n, ga::GaConfig& g) {
   if (n.has("generations")) g.generations = static_cast<int>(n["generations"].integer_in(1, 1000000));
   if (n.has("max_length")) g.max_length = static_cast<int>(n["max_length"].integer_in(2, 10000));
   if (n.has("premise_probability")) g.premise_probability = n["premise_probability"].number_in(0, 1);
-  if (n.has("selection")) g.selection.method = choice(n["selection"], ga::kSelectionWords);
+  if (n.has("selection")) g.selection.method = n["selection"].word(ga::kSelectionWords);
   if (n.has("tournament_size"))
     g.selection.tournament_size = static_cast<int>(n["tournament_size"].integer_in(1, 1000));
   if (n.has("tournament_selector"))
     g.selection.tournament_selector = n["tournament_selector"].number_in(0, 1);
   if (n.has("elite_retention")) g.selection.elite_retention = n["elite_retention"].number_in(0, 1);
-  if (n.has("crossover")) g.crossover = choice(n["crossover"], ga::kCrossoverWords);
+  if (n.has("crossover")) g.crossover = n["crossover"].word(ga::kCrossoverWords);
   if (n.has("crossover_probability")) g.crossover_probability = n["crossover_probability"].number_in(0, 1);
   if (n.has("mutation_rate")) g.mutation.rate = n["mutation_rate"].number_in(0, 1);
   if (n.has("mutation_probability")) g.mutation.probability = n["mutation_probability"].number_in(0, 1);
@@ -75,9 +68,9 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     e.skills = brain::read_skillset(n);
     p.engine.mode = e.skills.mode;
   }
-  if (n.has("default_action")) p.default_action = choice(n["default_action"], skills::kDefaultActionWords);
-  if (n.has("unseen")) p.engine.unseen = choice(n["unseen"], brain::kUnseenWords);
-  if (n.has("ties")) p.engine.ties = choice(n["ties"], brain::kTieWords);
+  if (n.has("default_action")) p.default_action = n["default_action"].word(skills::kDefaultActionWords);
+  if (n.has("unseen")) p.engine.unseen = n["unseen"].word(brain::kUnseenWords);
+  if (n.has("ties")) p.engine.ties = n["ties"].word(brain::kTieWords);
   if (n.has("directional")) p.directional = n["directional"].boolean();
   if (!n.has("membership")) return;
   e.default_membership = n["membership"].text() == "default";
@@ -236,7 +229,7 @@ Experiment parse_experiment(std::string_view text, const std::string& path, std:
   if (!brain::is_plain_name(e.name))
     (root.has("name") ? root["name"] : root)
         .fail("the experiment name '" + e.name + "' " + std::string(brain::kPlainNameRule));
-  if (root.has("environment")) set_environment(e, choice(root["environment"], brain::kEnvironmentWords));
+  if (root.has("environment")) set_environment(e, root["environment"].word(brain::kEnvironmentWords));
   if (root.has("trials")) e.trials = static_cast<int>(root["trials"].integer_in(1, 100000));
   if (root.has("seed")) e.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, (1ll << 53)));
   if (root.has("ga")) read_ga(root["ga"], e.ga);
@@ -260,7 +253,7 @@ Experiment parse_experiment(std::string_view text, const std::string& path, std:
   if (root.has("fitness")) {
     const ConfigNode f = root["fitness"];
     f.only_keys({"function", "games"});
-    if (f.has("function")) e.setup.fitness = choice(f["function"], evaluation::kFitnessWords);
+    if (f.has("function")) e.setup.fitness = f["function"].word(evaluation::kFitnessWords);
     if (f.has("games")) e.setup.games = static_cast<int>(f["games"].integer_in(1, 100000));
   }
   if (root.has("player")) read_player(root["player"], dir, e);
