@@ -11,8 +11,10 @@ namespace {
 
 bool profile_line(std::string_view line) { return line.substr(0, 2) == "#|"; }
 
+// Without trailing blanks and carriage returns, which printing would not keep.
 std::string_view trimmed(std::string_view line) {
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
+    line.remove_suffix(1);
   return line;
 }
 

@@ -103,6 +103,26 @@ TEST(Playback, SeedsCarryTheRunsPlayer) {
   EXPECT_EQ(profile::to_text(seed), text);
 }
 
+// A run folder written before rule files carried profiles (seeds of bare rules, no
+// `directional` key in its config.yaml) resumes, and what it writes now carries the profile.
+TEST(Playback, RunFoldersFromBeforeProfilesResume) {
+  const test_support::ScratchDir dir("old-run");
+  const fs::path old = dir.path() / "run";
+  fs::copy(test_support::source_path("tests/profile/fixtures/run-before-profiles"), old,
+           fs::copy_options::recursive);
+  run::EvolveOptions r;
+  r.resume = old.string();
+  r.threads = 1;
+  ASSERT_EQ(run::evolve(r), 0);
+  for (const char* name : {"best.rules", "trial-01/best.rules", "trial-02/best.rules"}) {
+    const std::string text = brain::read_text_file(old / name);
+    const profile::RuleFile f = profile::parse_rule_file(text, name);
+    EXPECT_TRUE(f.has_profile) << name;
+    EXPECT_EQ(f.profile.default_action, skills::DefaultAction::Hunt1) << name;
+    EXPECT_FALSE(f.profile.membership) << name;  // the shipped functions, as the run's config named them
+  }
+}
+
 // The agent binary, run against a port where no server listens: it reads its rule file first.
 struct Agent {
   explicit Agent(const fs::path& dir, std::vector<std::string> args) {

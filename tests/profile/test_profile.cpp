@@ -150,6 +150,13 @@ TEST(RuleFile, BadProfilesAreLocatedErrors) {
   EXPECT_NE(late.find("t.rules:14:1: a player profile line"), std::string::npos) << late;
 }
 
+TEST(RuleFile, HeaderLinesLoseTrailingBlanksAndCarriageReturns) {
+  // Found by fuzz_rules: a header line ending in two carriage returns printed back differently.
+  const RuleFile f = parse_rule_file("# a \r\r\nif Ball is At then Kick High\r\n", "t.rules");
+  EXPECT_EQ(f.header, std::vector<std::string>{"# a"});
+  EXPECT_EQ(parse_rule_file(profile::to_text(f), "printed").header, f.header);
+}
+
 TEST(RuleFile, ColumnsOfProfileErrorsAreTheFiles) {
   const std::string err =
       error_of([&] { parse_rule_file(with_line(6, "#| toward_directions: sometimes"), "t.rules"); });
