@@ -184,4 +184,31 @@ TEST(Playback, BadProfilesStopTheAgentAndTheTrainer) {
   }
 }
 
+// With both a profile and an experiment, the profile wins and each differing key is named.
+TEST(Playback, PlayWarnsWhereTheExperimentsPlayerDiffers) {
+  const test_support::ScratchDir dir("warn");
+  const std::string champion = test_support::source_path("rulesets/table5-champion.rules");
+  write(dir.path() / "hunt2.yaml",
+        "base: " + test_support::source_path("trainer/configs/chapter4/table5.yaml") +
+            "\nplayer:\n  default_action: hunt2\n  ties: last_rule\n");
+  rcss::ChildProcess play({FS_TRAINER_BINARY, "play", "--ruleset", champion, "--games", "30", "--config",
+                           (dir.path() / "hunt2.yaml").string()},
+                          rcss::environment_with("FS_UNUSED", ""), dir.path(), "play.log");
+  ASSERT_EQ(play.wait(60s), std::optional<int>(0)) << play.log();
+  EXPECT_NE(play.log().find(
+                "warning: " + champion +
+                ": the profile's default_action is hunt1, the experiment's hunt2: playing the profile's"),
+            std::string::npos)
+      << play.log();
+  EXPECT_NE(play.log().find("the profile's ties is first_rule, the experiment's last_rule"),
+            std::string::npos)
+      << play.log();
+  // It played the profile: the same as without the experiment.
+  run::PlayOptions o;
+  o.ruleset = champion;
+  o.games = 30;
+  const std::string alone = std::to_string(run::play(o, false).goals_per_game).substr(0, 4);
+  EXPECT_NE(play.log().find("30 games: " + alone), std::string::npos) << alone << "\n" << play.log();
+}
+
 }  // namespace
