@@ -45,9 +45,14 @@ add_library(plot plot/plot.cpp)
 target_include_directories(plot PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(plot PUBLIC brain)
 
+# view: rcssserver game logs (.rcg) and the page that plays them back in a browser.
+add_library(view view/rcg.cpp view/page.cpp)
+target_link_libraries(view PUBLIC run_folder rcss_protocol)
+fs_fuzz_target(fuzz_rcg view/fuzz/fuzz_rcg.cpp view)
+
 # run: the trainer's commands.
-add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/rules.cpp)
-target_link_libraries(run PUBLIC experiment run_folder plot)
+add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/rules.cpp run/view.cpp)
+target_link_libraries(run PUBLIC experiment run_folder plot view)
 
 add_executable(trainer main.cpp)
 target_link_libraries(trainer PRIVATE run CLI11::CLI11)

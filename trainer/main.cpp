@@ -13,6 +13,7 @@
 #include "run/play.hpp"
 #include "run/rules.hpp"
 #include "run/series.hpp"
+#include "run/view.hpp"
 #include "run/walk.hpp"
 
 namespace {
@@ -182,6 +183,14 @@ int main(int argc, char** argv) {
   rules_cmd->add_option("--ball", rules.ball, "decide: ball DISTANCE,DIRECTION or none")->default_str("none");
   rules_cmd->add_option("--goal", rules.goal, "decide: goal DISTANCE,DIRECTION or none")->default_str("none");
 
+  run::ViewOptions view;
+  CLI::App* view_cmd =
+      app.add_subcommand("view", "Write a page that plays back an rcssserver game log (.rcg) in a browser");
+  view_cmd->add_option("game", view.game, "game log (rcg versions 4-6)")->required();
+  view_cmd->add_option("--cycles", view.cycles,
+                       "our player's per-cycle log (default: cycles.csv beside the game log)");
+  view_cmd->add_option("--out", view.out, "the page to write")->required();
+
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);  // the player session reports every referee call at info
   try {
@@ -215,6 +224,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (rules_cmd->parsed()) return run::run_rules(rules);
+    if (view_cmd->parsed()) return run::view_game(view);
   } catch (const robocup::Interrupted&) {  // SIGINT or SIGTERM during play or correlate
     std::cerr << "trainer: interrupted; servers stopped\n";
     return 130;

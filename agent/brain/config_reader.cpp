@@ -54,7 +54,13 @@ void reject_duplicate_keys(const YAML::Node& root, const std::string& source, st
 ConfigNode ConfigNode::parse(std::string_view text, const std::string& source) {
   try {
     YAML::Node root = YAML::Load(std::string(text));
-    if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping at the top level");
+    if (!root.IsMap()) {
+      const YAML::Mark m = root.Mark();
+      throw ConfigError(
+          source +
+          (m.is_null() ? "" : ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1)) +
+          ": expected a YAML mapping at the top level");
+    }
     reject_duplicate_keys(root, source, text.size());
     return ConfigNode(root, source, "");
   } catch (const YAML::Exception& e) {
@@ -90,7 +96,11 @@ ConfigNode ConfigNode::operator[](const std::string& key) const {
 std::vector<std::string> ConfigNode::keys() const {
   if (!node_.IsMap()) fail("expected a mapping");
   std::vector<std::string> out;
-  for (const auto& item : node_) out.push_back(item.first.as<std::string>());
+  for (const auto& item : node_) {
+    if (!item.first.IsScalar())
+      ConfigNode(item.first, source_, path_).fail("a key that is not a plain word (a list or a mapping)");
+    out.push_back(item.first.Scalar());
+  }
   return out;
 }
 

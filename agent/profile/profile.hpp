@@ -10,7 +10,8 @@
 //   default_action: hunt1          # none | hunt1 | hunt2 | hunt3 (thesis Table 3)
 //   unseen: complement             # how IS NOT reads an unseen object (brain/engine.hpp)
 //   ties: first_rule               # which of equally supported actions wins
-//   directional: false             # rcssserver: dash and kick in the skill's direction
+//   directional: false             # rcssserver only: dash and kick in the skill's direction (in
+//                                  #   SimpleSoccer the simulator's robocup_emulation decides)
 //   membership: default            # default | a YAML file beside the rule file | the functions
 //
 // `membership: default` means the shipped functions of the environment the rule set plays in

@@ -10,6 +10,11 @@ namespace profile {
 namespace {
 
 bool profile_line(std::string_view line) { return line.substr(0, 2) == "#|"; }
+// "#|" after leading blanks: meant as a profile line, but YAML would read it shifted.
+bool indented_profile_line(std::string_view line) {
+  const std::size_t first = line.find_first_not_of(" \t");
+  return first != std::string_view::npos && first > 0 && line.substr(first, 2) == "#|";
+}
 
 // Without trailing blanks and carriage returns, which printing would not keep.
 std::string_view trimmed(std::string_view line) {
@@ -25,19 +30,24 @@ RuleFile parse_rule_file(std::string_view text, const std::string& source, const
   // The profile's YAML keeps every line where it was ("#|" becomes two spaces, other lines
   // empty), so the YAML reader's lines and columns are the file's.
   std::string yaml;
-  bool in_header = true, in_rules = false;
-  int line_number = 0;
+  bool in_header = true, in_rules = false, any_yaml = false;
+  int line_number = 0, first_profile_line = 0;
   for (std::size_t at = 0; at < text.size();) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
     const std::string_view line = trimmed(text.substr(at, end - at));
     at = end + 1;
     ++line_number;
+    if (indented_profile_line(line))
+      throw brain::ParseError(source, line_number, 1,
+                              "a player profile line (\"#|\") must start at the line's first column");
     if (profile_line(line)) {
       if (in_rules)
         throw brain::ParseError(source, line_number, 1,
                                 "a player profile line (\"#|\") after the first rule: the profile "
                                 "belongs at the head of the file");
+      if (!f.has_profile) first_profile_line = line_number;
       f.has_profile = true;
+      any_yaml = any_yaml || line.find_first_not_of(" \t", 2) != std::string_view::npos;
       in_header = false;
       yaml += "  " + std::string(line.substr(2)) + "\n";
       continue;
@@ -51,6 +61,9 @@ RuleFile parse_rule_file(std::string_view text, const std::string& source, const
       in_header = false;
     if (first != std::string_view::npos && !comment) in_rules = true;
   }
+  if (f.has_profile && !any_yaml)
+    throw brain::ParseError(source, first_profile_line, 1,
+                            "an empty player profile (\"#|\" lines without YAML)");
   if (f.has_profile) {
     const brain::ConfigNode root = brain::ConfigNode::parse(yaml, source);
     f.profile = read_profile(root, std::filesystem::path(source).parent_path());

@@ -136,6 +136,16 @@ TEST(RuleFile, BadProfilesAreLocatedErrors) {
     const std::string err = error_of([&] { parse_rule_file(with_line(c.line, c.text), "t.rules"); });
     EXPECT_NE(err.find(c.expected), std::string::npos) << c.text << ": " << err;
   }
+  // Where YAML itself has no line to give, the reader still names one.
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"#| [a]: 1", "t.rules:1:4: a key that is not a plain word"},
+           {"#| profile 1", "t.rules:1:4: expected a YAML mapping"},
+           {"#|", "t.rules:1:1: an empty player profile"},
+           {"  #| profile: 1", "t.rules:1:1: a player profile line (\"#|\") must start"}}) {
+    const std::string err =
+        error_of([&] { parse_rule_file(text + "\nif Ball is At then Kick High\n", "t.rules"); });
+    EXPECT_NE(err.find(expected), std::string::npos) << text << ": " << err;
+  }
   // Every key is required.
   const std::string missing = error_of([&] { parse_rule_file(with_line(8, "#"), "t.rules"); });
   EXPECT_NE(missing.find("lacks 'unseen'"), std::string::npos) << missing;

@@ -14,91 +14,17 @@
 #include "simplesoccer/render.hpp"
 #include "simplesoccer/replay.hpp"
 #include "support.hpp"
+#include "support/chromium.hpp"
 
 namespace ss = simplesoccer;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string chromium_binary() {
-  if (const char* env = std::getenv("CHROMIUM"); env != nullptr && *env != '\0') return env;
-  for (const char* name : {"chromium", "chromium-browser", "google-chrome", "google-chrome-stable"})
-    for (const char* dir : {"/usr/bin", "/usr/local/bin"})
-      if (access((std::string(dir) + "/" + name).c_str(), X_OK) == 0) return std::string(dir) + "/" + name;
-  return "";
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::uint32_t be32(const std::string& s, std::size_t at) {
-  return (std::uint32_t{static_cast<unsigned char>(s[at])} << 24U) |
-         (std::uint32_t{static_cast<unsigned char>(s[at + 1])} << 16U) |
-         (std::uint32_t{static_cast<unsigned char>(s[at + 2])} << 8U) |
-         std::uint32_t{static_cast<unsigned char>(s[at + 3])};
-}
-
-struct Image {
-  std::uint32_t width = 0, height = 0, channels = 0;
-  std::vector<unsigned char> pixels;  // rows of width * channels bytes
-};
-
-unsigned char paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  return static_cast<unsigned char>(pa <= pb && pa <= pc ? a : (pb <= pc ? b : c));
-}
-
-// Undoes the per-row PNG filters in place (8-bit samples).
-void unfilter(const std::vector<unsigned char>& raw, Image& img) {
-  const std::size_t stride = img.width * img.channels, bpp = img.channels;
-  img.pixels.assign(stride * img.height, 0);
-  for (std::size_t y = 0; y < img.height; ++y) {
-    const unsigned char type = raw[y * (stride + 1)];
-    const unsigned char* in = &raw[y * (stride + 1) + 1];
-    unsigned char* out = &img.pixels[y * stride];
-    const unsigned char* up = y > 0 ? out - stride : nullptr;
-    for (std::size_t i = 0; i < stride; ++i) {
-      const int a = i >= bpp ? out[i - bpp] : 0, b = up ? up[i] : 0, c = (up && i >= bpp) ? up[i - bpp] : 0;
-      const int pred = type == 1   ? a
-                       : type == 2 ? b
-                       : type == 3 ? (a + b) / 2
-                       : type == 4 ? paeth(a, b, c)
-                                   : 0;
-      out[i] = static_cast<unsigned char>(in[i] + pred);
-    }
-  }
-}
-
-// Decodes an 8-bit RGB or RGBA, non-interlaced PNG (what Chromium writes); fails the test otherwise.
-Image decode_png(const std::string& png) {
-  Image img;
-  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  std::string idat;
-  for (std::size_t at = 8; at + 8 <= png.size();) {
-    const std::uint32_t len = be32(png, at);
-    const std::string type = png.substr(at + 4, 4);
-    if (type == "IHDR") {
-      img.width = be32(png, at + 8);
-      img.height = be32(png, at + 12);
-      EXPECT_EQ(png[at + 16], 8) << "bit depth";
-      EXPECT_EQ(png[at + 20], 0) << "interlace";
-      img.channels = png[at + 17] == 6 ? 4 : 3;
-    }
-    if (type == "IDAT") idat += png.substr(at + 8, len);
-    at += 12 + len;
-  }
-  std::vector<unsigned char> raw((img.width * img.channels + 1) * img.height);
-  uLongf size = static_cast<uLongf>(raw.size());
-  EXPECT_EQ(uncompress(raw.data(), &size, reinterpret_cast<const Bytef*>(idat.data()),
-                       static_cast<uLong>(idat.size())),
-            Z_OK);
-  if (size == raw.size()) unfilter(raw, img);
-  return img;
-}
+using test_support::chromium_binary;
+using test_support::decode_png;
+using test_support::Image;
+using test_support::read_file;
 
 double field_green_fraction(const Image& img) {
   if (img.pixels.empty()) return 0.0;

@@ -154,8 +154,12 @@ std::vector<std::string> apply_profile(Experiment& e, const profile::Profile& p,
   const profile::Profile was = player_profile(e);
   std::vector<std::string> warnings;
   for (const std::string& key : profile::differences(was, p))
-    warnings.push_back(source + ": the profile's " + key + " is " + profile::value_of(p, key) +
-                       ", the experiment's " + profile::value_of(was, key) + ": playing the profile's");
+    warnings.push_back(source + ": the profile's " +
+                       (key == "membership" && p.membership && was.membership
+                            ? std::string("membership functions differ from the experiment's")
+                            : key + " is " + profile::value_of(p, key) + ", the experiment's " +
+                                  profile::value_of(was, key)) +
+                       ": playing the profile's");
   evaluation::PlayerSetup& s = e.setup.player;
   e.skills = p.skills;
   s.engine.mode = p.skills.mode;

@@ -66,9 +66,15 @@ Correlation correlate(const CorrelateOptions& o) {
   const Experiment e =
       o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
   const profile::Profile player = experiment::player_profile(e);
+  const profile::Profile fallback = o.config.empty() ? profile::Profile{} : player;  // as `trainer play`
   std::vector<Entry> entries;
   for (const auto& file : run_folder::seed_files(o.rulesets)) {
-    const profile::RuleFile f = profile::load_rule_file(file.string(), player);
+    const profile::RuleFile f = profile::load_rule_file(file.string(), fallback);
+    if (!o.config.empty() && f.has_profile) {
+      Experiment copy = e;
+      for (const std::string& w : experiment::apply_profile(copy, f.profile, file.string()))
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
+    }
     entries.push_back(
         {file.string(), ga::encode(f.rules), f.profile, ga::mix_seed(o.seed, entries.size()), {}, {}});
   }
@@ -94,8 +100,7 @@ Correlation correlate(const CorrelateOptions& o) {
   for (Entry& en : entries) by_player[profile::to_yaml(en.player)].push_back(&en);
   for (const auto& [yaml, group] : by_player) {
     Experiment g = e;
-    for (const std::string& w : experiment::apply_profile(g, group.front()->player, group.front()->name))
-      if (!o.config.empty()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    experiment::apply_profile(g, group.front()->player, group.front()->name);
     score(g, o, group);
   }
 

@@ -14,6 +14,7 @@
 #include "profile/rule_file.hpp"
 #include "rcss/interrupt.hpp"
 #include "robocup/evaluator.hpp"
+#include "run/view.hpp"
 #include "run_folder/files.hpp"
 
 namespace run {
@@ -84,20 +85,25 @@ PlaySummary summarise(const std::vector<GameScore>& games, bool print) {
 
 // Game `g` on its own server in `dir`, with the game log on and the per-cycle log beside it.
 robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine& engine, std::uint64_t seed,
-                                const fsys::path& dir, const std::string& provenance) {
+                                const fsys::path& dir, const std::string& provenance,
+                                const std::string& ruleset) {
   fsys::create_directories(dir);
   setup.servers = 1;
   setup.pitch.dir = fsys::absolute(dir);
   for (const char* o : {"server::game_logging=true", "server::game_log_dir=.", "server::game_log_fixed=true",
                         "server::game_log_fixed_name=game", "server::game_log_compression=0"})
     setup.pitch.server.options.emplace_back(o);
-  robocup::RoboCupEvaluator evaluator(setup, rcss::stop_requested());
   std::string rows;
-  const robocup::EpisodeLog l = evaluator.play_episode(engine, seed, 0, [&](const robocup::CycleRecord& r) {
-    if (r.episode_cycle == 0) rows.clear();  // a replayed episode after a server restart
-    rows += cycle_row(r);
-  });
+  robocup::EpisodeLog l;
+  {  // the server writes the whole game log when it ends, with the evaluator
+    robocup::RoboCupEvaluator evaluator(setup, rcss::stop_requested());
+    l = evaluator.play_episode(engine, seed, 0, [&](const robocup::CycleRecord& r) {
+      if (r.episode_cycle == 0) rows.clear();  // a replayed episode after a server restart
+      rows += cycle_row(r);
+    });
+  }
   write_atomically(dir / "cycles.csv", kCycleHeader + rows);
+  write_game_page(dir.string(), dir.filename().string() + " of " + fsys::path(ruleset).filename().string());
   std::ostringstream y;
   y << provenance << "game_seed: " << seed << "\nstart: [" << l.result.start_x << ", " << l.result.start_y
     << "]\ngoals: " << l.result.goals << "\nkicks: " << l.result.kicks << "\ncycles: " << l.result.cycles
@@ -141,7 +147,8 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
       char name[32];
       std::snprintf(name, sizeof name, "game-%03d", g + 1);
       auto& l = games[static_cast<std::size_t>(g)];
-      l = logged_game(setup, engine, evaluation::game_seed(o.seed, g), fsys::path(o.log_dir) / name, p.str());
+      l = logged_game(setup, engine, evaluation::game_seed(o.seed, g), fsys::path(o.log_dir) / name, p.str(),
+                      o.ruleset);
       if (print)
         std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s; log in %s\n", g + 1, l.result.goals,
                     l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str(),
@@ -163,13 +170,13 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
 }
 
 // The rule file, read with its profile, which then wins over the experiment's player section
-// (with a warning per key on which a given experiment differs).
+// (with a warning per key on which a given experiment differs). Without a profile it plays as
+// the given experiment's player, or without one as Profile{}, as in `agent`.
 profile::RuleFile read_rule_file(const PlayOptions& o, Experiment& e) {
-  const profile::Profile experiment_player = experiment::player_profile(e);
-  profile::RuleFile file = profile::load_rule_file(o.ruleset, experiment_player);
-  if (!file.has_profile) return file;
+  const profile::Profile fallback = o.config.empty() ? profile::Profile{} : experiment::player_profile(e);
+  profile::RuleFile file = profile::load_rule_file(o.ruleset, fallback);
   for (const std::string& w : experiment::apply_profile(e, file.profile, o.ruleset))
-    if (!o.config.empty()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (!o.config.empty() && file.has_profile) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return file;
 }
 
@@ -177,8 +184,8 @@ profile::RuleFile read_rule_file(const PlayOptions& o, Experiment& e) {
 
 PlaySummary play(const PlayOptions& o, bool print) {
   Experiment e = o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
+  const profile::RuleFile file = read_rule_file(o, e);  // in the experiment's own environment
   if (o.environment) experiment::set_environment(e, *o.environment);
-  const profile::RuleFile file = read_rule_file(o, e);
   if (e.environment == brain::Environment::RoboCup) return play_robocup(o, std::move(e), file, print);
   const brain::Engine engine(file.rules, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, o.seed);

@@ -1,0 +1,156 @@
+// The game log reader and the page that plays a game back, on a real rcssserver 19 log
+// (fixtures/README.md): what the page draws at a cycle is where the log puts ball and player,
+// and its panel shows the rule that fired then. The browser tests need Chromium.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "brain/text_io.hpp"
+#include "support/chromium.hpp"
+#include "support/error_of.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/source_path.hpp"
+#include "view/page.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::error_of;
+
+const std::string kGame = test_support::source_path("tests/view/fixtures/game.rcg");
+const std::string kCycles = test_support::source_path("tests/view/fixtures/cycles.csv");
+
+TEST(Rcg, ReadsARealGameLog) {
+  const view::GameLog log = view::load_rcg(kGame);
+  EXPECT_EQ(log.version, 6);
+  EXPECT_EQ(log.team_l, "FuzzySoccer");
+  EXPECT_EQ(log.team_r, "");
+  ASSERT_EQ(log.shows.size(), 200u);
+  // (show 150 ((b) 4.2819 -0.0579 ...) ((l 1) 0 0x1 0.6523 0.3279 0.2466 0.0017 -2.39 0 ...) ...):
+  // of the 22 player slots only ours is on the field.
+  const view::Show& s = log.shows[149];
+  EXPECT_EQ(s.time, 150);
+  EXPECT_DOUBLE_EQ(s.ball_x, 4.2819);
+  EXPECT_DOUBLE_EQ(s.ball_y, -0.0579);
+  ASSERT_EQ(s.players.size(), 1u);
+  EXPECT_EQ(s.players[0].side, 'l');
+  EXPECT_EQ(s.players[0].unum, 1);
+  EXPECT_DOUBLE_EQ(s.players[0].x, 0.6523);
+  EXPECT_DOUBLE_EQ(s.players[0].body, -2.39);
+  EXPECT_EQ(log.modes[static_cast<std::size_t>(s.mode)], "play_on");
+  EXPECT_EQ(log.shows.back().score_l, 2);  // the two goals of the game
+}
+
+TEST(Rcg, BadLogsAreLocatedErrors) {
+  const std::string text = brain::read_text_file(kGame);
+  const std::size_t cut = text.find("(show 120 ") + 700;  // inside the show of cycle 120
+  const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(cut), '\n')) + 1;
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"", "g.rcg:1: empty file"},
+      {"hello world\n", "g.rcg:1: not a text game log"},
+      {std::string("\x1f\x8b\x08\x00", 4), "g.rcg:1: not a text game log"},
+      {"ULG3\n", "g.rcg:1: game log version 'ULG3'"},
+      {"ULG6\n(playmode 1 play_on)\n", "g.rcg:2: the log holds no show record"},
+      {"ULG6\n(show 1 ((b) 0 x 0 0))\n", "g.rcg:2: expected a number for the ball's y"},
+      {"ULG6\n(show 1 ((b) 0 0 0 0) ((l 12) 0 0x1 0 0 0 0 0 0))\n", "g.rcg:2: player number 12"},
+      {"ULG6\n(show 1 ((b) 0 0 0 0) ((l 1) 0 zz 0 0 0 0 0 0))\n", "g.rcg:2: a player state 'zz'"},
+      {text.substr(0, cut), "g.rcg:" + std::to_string(line) + ": unreadable record"},
+  };
+  for (const auto& [input, expected] : cases) {
+    const std::string err = error_of([&] { view::parse_rcg(input, "g.rcg"); });
+    EXPECT_NE(err.find(expected), std::string::npos) << expected << "\ngot: " << err;
+  }
+}
+
+TEST(Page, IsSelfContainedAndEscapesTheLogsTexts) {
+  view::GameLog log = view::load_rcg(kGame);
+  log.team_l = "</script><script>alert(1)</script>";
+  const std::string page = view::game_page(log, view::load_cycles(kCycles), "t");
+  EXPECT_EQ(page.find("http://"), std::string::npos);
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+  EXPECT_EQ(page.find("src="), std::string::npos);
+  EXPECT_EQ(page.find("</script><script>alert"), std::string::npos);
+  for (const char* part : {"<canvas", "id=\"play\"", "type=\"range\"", "id=\"why\"", "keydown"})
+    EXPECT_NE(page.find(part), std::string::npos) << part;
+}
+
+class Browser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    chromium_ = test_support::chromium_binary();
+    if (chromium_.empty()) GTEST_SKIP() << "no chromium binary (install the Debian package `chromium` or set CHROMIUM)";
+    log_ = view::load_rcg(kGame);
+    cycles_ = view::load_cycles(kCycles);
+    std::ofstream(dir_.path() / "game.html") << view::game_page(log_, cycles_, "fixture");
+  }
+  // Headless Chromium on the page opened at `cycle`, with `mode` (--dump-dom or --screenshot=F).
+  int run(const std::string& mode, int cycle, const std::string& profile, const fs::path& out) const {
+    const std::string cmd = "timeout 90 '" + chromium_ +
+                            "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                            " --disable-background-networking --disable-component-update --disable-sync"
+                            " --user-data-dir='" +
+                            (dir_.path() / profile).string() + "' --window-size=940,760 " + mode + " 'file://" +
+                            (dir_.path() / "game.html").string() + "#cycle=" + std::to_string(cycle) + "' > '" +
+                            out.string() + "' 2>/dev/null";
+    return std::system(cmd.c_str());
+  }
+
+  test_support::ScratchDir dir_{"view"};
+  std::string chromium_;
+  view::GameLog log_;
+  std::vector<view::PlayerCycle> cycles_;
+};
+
+// The canvas sits at the page's top left, 8 px per metre with a 5 m margin (page.cpp).
+std::uint32_t px(double x) { return static_cast<std::uint32_t>(std::lround((x + 57.5) * 8)); }
+std::uint32_t py(double y) { return static_cast<std::uint32_t>(std::lround((y + 39) * 8)); }
+
+// Away from the white lines the ball could be mistaken for: the halfway line, the centre circle,
+// the penalty and goal areas.
+bool off_the_lines(double x, double y) {
+  return std::abs(x) > 1.5 && std::abs(x) < 35 && std::abs(y) < 33 && std::abs(std::hypot(x, y) - 9.15) > 1.5;
+}
+
+TEST_F(Browser, DrawsBallAndPlayerWhereTheLogPutsThem) {
+  std::vector<const view::Show*> picked;  // two cycles well apart, the ball away from the player
+  for (const view::Show& s : log_.shows)
+    if (s.time >= 20 && s.players.size() == 1 && std::hypot(s.ball_x - s.players[0].x, s.ball_y - s.players[0].y) > 4 &&
+        off_the_lines(s.ball_x, s.ball_y) && (picked.empty() || s.time > picked.back()->time + 60))
+      picked.push_back(&s);
+  ASSERT_GE(picked.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const view::Show& s = *picked[k];
+    const fs::path shot = dir_.path() / ("shot-" + std::to_string(k) + ".png");
+    ASSERT_EQ(run("--screenshot='" + shot.string() + "'", s.time, "profile-" + std::to_string(k), dir_.path() / "log"), 0);
+    const test_support::Image img = test_support::decode_png(test_support::read_file(shot));
+    const test_support::Rgb ball = test_support::pixel(img, px(s.ball_x), py(s.ball_y));
+    const test_support::Rgb player = test_support::pixel(img, px(s.players[0].x), py(s.players[0].y));
+    std::printf("[  page    ] cycle %d: ball (%.2f, %.2f) rgb %d,%d,%d; player (%.2f, %.2f) rgb %d,%d,%d\n", s.time,
+                s.ball_x, s.ball_y, ball.r, ball.g, ball.b, s.players[0].x, s.players[0].y, player.r, player.g, player.b);
+    EXPECT_GT(ball.r, 230) << s.time;  // white
+    EXPECT_GT(ball.g, 230) << s.time;
+    EXPECT_GT(ball.b, 230) << s.time;
+    EXPECT_GT(player.r, 200) << s.time;  // the left team's yellow
+    EXPECT_GT(player.g, 170) << s.time;
+    EXPECT_LT(player.b, 100) << s.time;
+  }
+}
+
+TEST_F(Browser, PanelShowsTheRuleThatFiredThatCycle) {
+  const auto fired = std::find_if(cycles_.begin(), cycles_.end(), [](const view::PlayerCycle& c) { return c.source == "rule"; });
+  ASSERT_NE(fired, cycles_.end());
+  ASSERT_EQ(run("--dump-dom", fired->cycle, "profile-dom", dir_.path() / "dom.html"), 0);
+  const std::string dom = test_support::read_file(dir_.path() / "dom.html");
+  char support[32];
+  std::snprintf(support, sizeof support, "%.3f", fired->support);
+  const std::string expected = "rule " + std::to_string(fired->rule) + " (" + fired->action + ") fired with support " + support;
+  EXPECT_NE(dom.find(expected), std::string::npos) << expected << "\n" << dom.substr(dom.find("id=\"why\""), 300);
+  EXPECT_NE(dom.find("data-cycle=\"" + std::to_string(fired->cycle) + "\""), std::string::npos);
+  EXPECT_NE(dom.find("data-drawn=\"200\""), std::string::npos);
+  EXPECT_NE(dom.find("sent " + fired->commands), std::string::npos) << fired->commands;
+}
+
+}  // namespace

@@ -1,0 +1,21 @@
+// `trainer view GAME.rcg [--cycles cycles.csv] --out PAGE.html`: a self-contained page that plays
+// back an rcssserver game log in the browser (view/page.hpp), with our player's per-cycle log
+// when one is given or lies beside the game log.
+#pragma once
+
+#include <string>
+
+namespace run {
+
+struct ViewOptions {
+  std::string game;    // .rcg
+  std::string cycles;  // cycles.csv; empty: the one beside the game log, if any
+  std::string out;     // the page
+};
+
+int view_game(const ViewOptions& options);
+
+// The page of a game folder of `trainer play --log-dir` (game.rcg, cycles.csv), as game.html.
+void write_game_page(const std::string& dir, const std::string& title);
+
+}  // namespace run
