@@ -31,7 +31,8 @@ TEST(Live, PlayWithLogDirWritesTheGameAndItsPage) {
   o.isolation = rcss::Isolation::Off;
   run::play(o, false);
   const fs::path game = dir.path() / "logs/game-001";
-  for (const char* f : {"game.rcg", "cycles.csv", "game.yaml", "game.html"}) EXPECT_TRUE(fs::exists(game / f)) << f;
+  for (const char* f : {"game.rcg", "cycles.csv", "game.yaml", "game.html"})
+    EXPECT_TRUE(fs::exists(game / f)) << f;
   const view::GameLog log = view::load_rcg((game / "game.rcg").string());
   const std::vector<view::PlayerCycle> cycles = view::load_cycles(game / "cycles.csv");
   EXPECT_GE(log.shows.size(), 150u);

@@ -47,7 +47,8 @@ TEST(Rcg, ReadsARealGameLog) {
 TEST(Rcg, BadLogsAreLocatedErrors) {
   const std::string text = brain::read_text_file(kGame);
   const std::size_t cut = text.find("(show 120 ") + 700;  // inside the show of cycle 120
-  const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(cut), '\n')) + 1;
+  const int line =
+      static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(cut), '\n')) + 1;
   const std::vector<std::pair<std::string, std::string>> cases{
       {"", "g.rcg:1: empty file"},
       {"hello world\n", "g.rcg:1: not a text game log"},
@@ -81,7 +82,8 @@ class Browser : public ::testing::Test {
  protected:
   void SetUp() override {
     chromium_ = test_support::chromium_binary();
-    if (chromium_.empty()) GTEST_SKIP() << "no chromium binary (install the Debian package `chromium` or set CHROMIUM)";
+    if (chromium_.empty())
+      GTEST_SKIP() << "no chromium binary (install the Debian package `chromium` or set CHROMIUM)";
     log_ = view::load_rcg(kGame);
     cycles_ = view::load_cycles(kCycles);
     std::ofstream(dir_.path() / "game.html") << view::game_page(log_, cycles_, "fixture");
@@ -92,9 +94,9 @@ class Browser : public ::testing::Test {
                             "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                             " --disable-background-networking --disable-component-update --disable-sync"
                             " --user-data-dir='" +
-                            (dir_.path() / profile).string() + "' --window-size=940,760 " + mode + " 'file://" +
-                            (dir_.path() / "game.html").string() + "#cycle=" + std::to_string(cycle) + "' > '" +
-                            out.string() + "' 2>/dev/null";
+                            (dir_.path() / profile).string() + "' --window-size=940,760 " + mode +
+                            " 'file://" + (dir_.path() / "game.html").string() +
+                            "#cycle=" + std::to_string(cycle) + "' > '" + out.string() + "' 2>/dev/null";
     return std::system(cmd.c_str());
   }
 
@@ -117,19 +119,23 @@ bool off_the_lines(double x, double y) {
 TEST_F(Browser, DrawsBallAndPlayerWhereTheLogPutsThem) {
   std::vector<const view::Show*> picked;  // two cycles well apart, the ball away from the player
   for (const view::Show& s : log_.shows)
-    if (s.time >= 20 && s.players.size() == 1 && std::hypot(s.ball_x - s.players[0].x, s.ball_y - s.players[0].y) > 4 &&
+    if (s.time >= 20 && s.players.size() == 1 &&
+        std::hypot(s.ball_x - s.players[0].x, s.ball_y - s.players[0].y) > 4 &&
         off_the_lines(s.ball_x, s.ball_y) && (picked.empty() || s.time > picked.back()->time + 60))
       picked.push_back(&s);
   ASSERT_GE(picked.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {
     const view::Show& s = *picked[k];
     const fs::path shot = dir_.path() / ("shot-" + std::to_string(k) + ".png");
-    ASSERT_EQ(run("--screenshot='" + shot.string() + "'", s.time, "profile-" + std::to_string(k), dir_.path() / "log"), 0);
+    ASSERT_EQ(run("--screenshot='" + shot.string() + "'", s.time, "profile-" + std::to_string(k),
+                  dir_.path() / "log"),
+              0);
     const test_support::Image img = test_support::decode_png(test_support::read_file(shot));
     const test_support::Rgb ball = test_support::pixel(img, px(s.ball_x), py(s.ball_y));
     const test_support::Rgb player = test_support::pixel(img, px(s.players[0].x), py(s.players[0].y));
-    std::printf("[  page    ] cycle %d: ball (%.2f, %.2f) rgb %d,%d,%d; player (%.2f, %.2f) rgb %d,%d,%d\n", s.time,
-                s.ball_x, s.ball_y, ball.r, ball.g, ball.b, s.players[0].x, s.players[0].y, player.r, player.g, player.b);
+    std::printf("[  page    ] cycle %d: ball (%.2f, %.2f) rgb %d,%d,%d; player (%.2f, %.2f) rgb %d,%d,%d\n",
+                s.time, s.ball_x, s.ball_y, ball.r, ball.g, ball.b, s.players[0].x, s.players[0].y, player.r,
+                player.g, player.b);
     EXPECT_GT(ball.r, 230) << s.time;  // white
     EXPECT_GT(ball.g, 230) << s.time;
     EXPECT_GT(ball.b, 230) << s.time;
@@ -140,14 +146,17 @@ TEST_F(Browser, DrawsBallAndPlayerWhereTheLogPutsThem) {
 }
 
 TEST_F(Browser, PanelShowsTheRuleThatFiredThatCycle) {
-  const auto fired = std::find_if(cycles_.begin(), cycles_.end(), [](const view::PlayerCycle& c) { return c.source == "rule"; });
+  const auto fired = std::find_if(cycles_.begin(), cycles_.end(),
+                                  [](const view::PlayerCycle& c) { return c.source == "rule"; });
   ASSERT_NE(fired, cycles_.end());
   ASSERT_EQ(run("--dump-dom", fired->cycle, "profile-dom", dir_.path() / "dom.html"), 0);
   const std::string dom = test_support::read_file(dir_.path() / "dom.html");
   char support[32];
   std::snprintf(support, sizeof support, "%.3f", fired->support);
-  const std::string expected = "rule " + std::to_string(fired->rule) + " (" + fired->action + ") fired with support " + support;
-  EXPECT_NE(dom.find(expected), std::string::npos) << expected << "\n" << dom.substr(dom.find("id=\"why\""), 300);
+  const std::string expected =
+      "rule " + std::to_string(fired->rule) + " (" + fired->action + ") fired with support " + support;
+  EXPECT_NE(dom.find(expected), std::string::npos) << expected << "\n"
+                                                   << dom.substr(dom.find("id=\"why\""), 300);
   EXPECT_NE(dom.find("data-cycle=\"" + std::to_string(fired->cycle) + "\""), std::string::npos);
   EXPECT_NE(dom.find("data-drawn=\"200\""), std::string::npos);
   EXPECT_NE(dom.find("sent " + fired->commands), std::string::npos) << fired->commands;

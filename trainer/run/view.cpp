@@ -15,7 +15,8 @@ int view_game(const ViewOptions& o) {
   std::string cycles = o.cycles;
   if (cycles.empty() && fsys::exists(fsys::path(o.game).parent_path() / "cycles.csv"))
     cycles = (fsys::path(o.game).parent_path() / "cycles.csv").string();
-  const std::vector<view::PlayerCycle> rows = cycles.empty() ? std::vector<view::PlayerCycle>{} : view::load_cycles(cycles);
+  const std::vector<view::PlayerCycle> rows =
+      cycles.empty() ? std::vector<view::PlayerCycle>{} : view::load_cycles(cycles);
   run_folder::write_atomically(o.out, view::game_page(log, rows, fsys::path(o.game).filename().string()));
   std::printf("%s: %zu cycles%s\n", o.out.c_str(), log.shows.size(),
               cycles.empty() ? "" : (", our player's log from " + cycles).c_str());
@@ -24,8 +25,8 @@ int view_game(const ViewOptions& o) {
 
 void write_game_page(const std::string& dir, const std::string& title) {
   const fsys::path d(dir);
-  run_folder::write_atomically(
-      d / "game.html", view::game_page(view::load_rcg((d / "game.rcg").string()), view::load_cycles(d / "cycles.csv"), title));
+  run_folder::write_atomically(d / "game.html", view::game_page(view::load_rcg((d / "game.rcg").string()),
+                                                                view::load_cycles(d / "cycles.csv"), title));
 }
 
 }  // namespace run

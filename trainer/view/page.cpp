@@ -76,8 +76,8 @@ void write_json(std::ostream& o, const GameLog& log, const std::vector<PlayerCyc
     const PlayerCycle& c = cycles[i];
     char buf[160];
     std::snprintf(buf, sizeof buf, "\"%d\":[%ld,%ld,%d,%.2f,%.1f,%d,%.2f,%.1f,", c.cycle, cm(c.estimated_x),
-                  cm(c.estimated_y), c.ball_seen, c.ball_distance, c.ball_direction, c.goal_seen, c.goal_distance,
-                  c.goal_direction);
+                  cm(c.estimated_y), c.ball_seen, c.ball_distance, c.ball_direction, c.goal_seen,
+                  c.goal_distance, c.goal_direction);
     o << (i ? "," : "") << buf << json(c.source) << ',' << c.rule << ',' << json(c.action) << ','
       << std::lround(c.support * 1000) << ',' << json(c.commands) << ']';
   }
@@ -133,19 +133,24 @@ function player(id, x, y, body) {
   g.fillText(String(Math.abs(id)), X(x), Y(y) + r + 1);
 }
 const f1 = v => v.toFixed(1), f2 = v => v.toFixed(2);
-function why(o) {
+function why(o, truth) {
   if (!o) return "";
   const seen = (s, d, a) => s ? f2(d) + " m at " + f1(a) + " deg" : "unseen";
   const acted = o[8] === "rule" ? "rule " + o[9] + " (" + o[10] + ") fired with support " + (o[11] / 1000).toFixed(3)
                                 : o[8] === "default" ? "no rule: the default action" : o[8];
-  return "estimate (" + f2(o[0] / 100) + ", " + f2(o[1] / 100) + ")   ball " + seen(o[2], o[3], o[4]) +
+  const at = truth ? "true (" + f2(truth[0]) + ", " + f2(truth[1]) + ")   " : "";
+  return at + "estimate (" + f2(o[0] / 100) + ", " + f2(o[1] / 100) + ")   ball " + seen(o[2], o[3], o[4]) +
          "   goal " + seen(o[5], o[6], o[7]) + "\n" + acted + "   sent " + (o[12] || "nothing");
 }
 function show(i) {
   index = i; slider.value = i;
   const s = G.shows[i], p = s[6], ours = G.ours[String(s[0])];
   field();
-  for (let k = 0; k < p.length; k += 4) player(p[k], p[k + 1] / 100, p[k + 2] / 100, p[k + 3]);
+  let truth = null;  // our player: left number 1
+  for (let k = 0; k < p.length; k += 4) {
+    player(p[k], p[k + 1] / 100, p[k + 2] / 100, p[k + 3]);
+    if (p[k] === 1) truth = [p[k + 1] / 100, p[k + 2] / 100];
+  }
   if (ours) {
     g.strokeStyle = "#00e5ff"; g.lineWidth = 2;
     g.beginPath(); g.arc(X(ours[0] / 100), Y(ours[1] / 100), 1.2 * S, 0, 2 * Math.PI); g.stroke();
@@ -155,7 +160,7 @@ function show(i) {
   const last = G.shows[G.shows.length - 1][0];
   document.getElementById("state").textContent = "cycle " + s[0] + " / " + last + "   " + G.modes[s[3]] + "   " +
       (G.teams[0] || "left") + " " + s[4] + " - " + s[5] + " " + (G.teams[1] || "right");
-  document.getElementById("why").textContent = why(ours);
+  document.getElementById("why").textContent = why(ours, truth);
   document.body.dataset.cycle = String(s[0]);
 }
 function schedule() {
@@ -188,6 +193,7 @@ if (wanted) {
 }
 show(start); schedule();
 document.body.dataset.drawn = String(G.shows.length);
+document.body.dataset.loadMs = String(Math.round(performance.now()));  // page start to first frame
 </script></body></html>
 )JS";
 

@@ -22,7 +22,7 @@ struct PlayerCycle {
   bool ball_seen = false, goal_seen = false;
   double ball_distance = 0, ball_direction = 0, goal_distance = 0, goal_direction = 0;
   std::string source, action, commands;  // source: rule, queued, goto_ball, default or idle
-  int rule = 0;                           // from 1, when source is rule
+  int rule = 0;                          // from 1, when source is rule
   double support = 0;
 };
 

@@ -17,7 +17,8 @@ class Reader {
     const std::string_view head = next_line();
     if (head.size() < 4 || head.substr(0, 3) != "ULG")
       fail(head.empty() ? "empty file: not an rcssserver game log"
-                        : "not a text game log (no ULG4, ULG5 or ULG6 header; binary and compressed logs are not read)");
+                        : "not a text game log (no ULG4, ULG5 or ULG6 header; binary and compressed logs are "
+                          "not read)");
     log_.version = head[3] - '0';
     if (head.size() != 4 || log_.version < 4 || log_.version > 6)
       fail("game log version '" + brain::printable(head, 20) + "': this reader takes ULG4, ULG5 and ULG6");
@@ -42,18 +43,21 @@ class Reader {
     at_ = end + 1;
     ++line_;
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
-    if (line.size() > rcss::Sexp::kMaxText) fail("a record longer than " + std::to_string(rcss::Sexp::kMaxText) + " bytes");
+    if (line.size() > rcss::Sexp::kMaxText)
+      fail("a record longer than " + std::to_string(rcss::Sexp::kMaxText) + " bytes");
     return line;
   }
 
   double number(const rcss::Node& n, const char* what) const {
     const auto v = n.number();
-    if (!v) fail(std::string("expected a number for ") + what + ", got '" + brain::printable(n.text(), 30) + "'");
+    if (!v)
+      fail(std::string("expected a number for ") + what + ", got '" + brain::printable(n.text(), 30) + "'");
     return *v;
   }
   int integer(const rcss::Node& n, const char* what) const {
     const auto v = n.integer();
-    if (!v) fail(std::string("expected an integer for ") + what + ", got '" + brain::printable(n.text(), 30) + "'");
+    if (!v)
+      fail(std::string("expected an integer for ") + what + ", got '" + brain::printable(n.text(), 30) + "'");
     return *v;
   }
 

@@ -21,8 +21,8 @@ struct LoggedPlayer {
 struct Show {
   int time = 0;
   double ball_x = 0, ball_y = 0;
-  int mode = 0;                    // index into GameLog::modes
-  int score_l = 0, score_r = 0;    // as of this show
+  int mode = 0;                       // index into GameLog::modes
+  int score_l = 0, score_r = 0;       // as of this show
   std::vector<LoggedPlayer> players;  // those on the field
 };
 
