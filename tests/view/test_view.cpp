@@ -44,6 +44,24 @@ TEST(Rcg, ReadsARealGameLog) {
   EXPECT_EQ(log.shows.back().score_l, 2);  // the two goals of the game
 }
 
+// Versions 4 and 5 (rcssserver 19 with server::game_log_version=4 or 5): a few lines of each.
+TEST(Rcg, ReadsVersions4And5) {
+  const view::GameLog v4 = view::load_rcg(test_support::source_path("tests/view/fixtures/v4.rcg"));
+  EXPECT_EQ(v4.version, 4);
+  ASSERT_EQ(v4.shows.size(), 3u);
+  EXPECT_EQ(v4.shows[1].time, 51);
+  EXPECT_DOUBLE_EQ(v4.shows[1].ball_x, 25.4983);
+  ASSERT_EQ(v4.shows[1].players.size(), 1u);
+  EXPECT_DOUBLE_EQ(v4.shows[1].players[0].x, 13.9854);
+  EXPECT_DOUBLE_EQ(v4.shows[1].players[0].body, 0.534);
+  const view::GameLog v5 = view::load_rcg(test_support::source_path("tests/view/fixtures/v5.rcg"));
+  EXPECT_EQ(v5.version, 5);
+  ASSERT_EQ(v5.shows.size(), 3u);
+  EXPECT_DOUBLE_EQ(v5.shows[1].ball_y, 2.8607);
+  EXPECT_DOUBLE_EQ(v5.shows[1].players[0].y, 1.2236);
+  EXPECT_EQ(v5.team_l, "FuzzySoccer");
+}
+
 TEST(Rcg, BadLogsAreLocatedErrors) {
   const std::string text = brain::read_text_file(kGame);
   const std::size_t cut = text.find("(show 120 ") + 700;  // inside the show of cycle 120
