@@ -74,6 +74,8 @@ TEST(Rcg, BadLogsAreLocatedErrors) {
       {"ULG3\n", "g.rcg:1: game log version 'ULG3'"},
       {"ULG6\n(playmode 1 play_on)\n", "g.rcg:2: the log holds no show record"},
       {"ULG6\n(show 1 ((b) 0 x 0 0))\n", "g.rcg:2: expected a number for the ball's y"},
+      {"ULG6\n(show 1 ((b) nan 0 0 0))\n", "g.rcg:2: expected a number for the ball's x, got 'nan'"},
+      {"ULG6\n(show 1 ((b) 0 1e300 0 0))\n", "g.rcg:2: expected a number for the ball's y"},
       {"ULG6\n(show 1 ((b) 0 0 0 0) ((l 12) 0 0x1 0 0 0 0 0 0))\n", "g.rcg:2: player number 12"},
       {"ULG6\n(show 1 ((b) 0 0 0 0) ((l 1) 0 zz 0 0 0 0 0 0))\n", "g.rcg:2: a player state 'zz'"},
       {text.substr(0, cut), "g.rcg:" + std::to_string(line) + ": unreadable record"},
@@ -82,6 +84,19 @@ TEST(Rcg, BadLogsAreLocatedErrors) {
     const std::string err = error_of([&] { view::parse_rcg(input, "g.rcg"); });
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\ngot: " << err;
   }
+}
+
+TEST(Cycles, NonFiniteNumbersAreLocatedErrors) {
+  const test_support::ScratchDir dir("cycles");
+  std::string text = brain::read_text_file(kCycles);
+  const std::size_t row3 = text.find('\n', text.find('\n', text.find('\n') + 1) + 1) + 1;  // line 4
+  std::size_t at = row3;
+  for (int comma = 0; comma < 7; ++comma) at = text.find(',', at) + 1;  // estimated_x, the 8th column
+  text.replace(at, text.find(',', at) - at, "nan");
+  std::ofstream(dir.path() / "cycles.csv") << text;
+  const std::string err = error_of([&] { view::load_cycles(dir.path() / "cycles.csv"); });
+  EXPECT_NE(err.find("cycles.csv:4: column 'estimated_x': nan is not a finite number"), std::string::npos)
+      << err;
 }
 
 TEST(Page, IsSelfContainedAndEscapesTheLogsTexts) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "run_folder/run_folder.hpp"
 
@@ -12,6 +13,11 @@ std::vector<PlayerCycle> load_cycles(const std::filesystem::path& path) {
   const run_folder::Table t = run_folder::Table::read(path);
   std::vector<PlayerCycle> out(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
+    for (const char* column : {"estimated_x", "estimated_y", "ball_distance", "ball_direction",
+                               "goal_distance", "goal_direction", "support"})
+      if (const double v = t.number(r, column); !std::isfinite(v) || std::abs(v) > 1e4)
+        throw std::runtime_error(path.string() + ":" + std::to_string(t.line_number(r)) + ": column '" +
+                                 column + "': " + t.text(r, column) + " is not a finite number within 10 km");
     PlayerCycle& c = out[r];
     c.cycle = static_cast<int>(t.integer(r, "cycle"));
     c.estimated_x = t.number(r, "estimated_x");

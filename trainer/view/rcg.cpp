@@ -1,6 +1,7 @@
 #include "view/rcg.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include "brain/text_io.hpp"
@@ -48,9 +49,10 @@ class Reader {
     return line;
   }
 
+  // Finite and within 10 km: the page holds positions as whole centimetres.
   double number(const rcss::Node& n, const char* what) const {
     const auto v = n.number();
-    if (!v)
+    if (!v || !std::isfinite(*v) || std::abs(*v) > 1e4)
       fail(std::string("expected a number for ") + what + ", got '" + brain::printable(n.text(), 30) + "'");
     return *v;
   }
