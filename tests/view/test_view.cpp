@@ -80,6 +80,12 @@ TEST(Rcg, BadLogsAreLocatedErrors) {
       {"ULG6\n(show 1 ((b) 0 0 0 0) ((l 1) 0 zz 0 0 0 0 0 0))\n", "g.rcg:2: a player state 'zz'"},
       {text.substr(0, cut), "g.rcg:" + std::to_string(line) + ": unreadable record"},
   };
+  // A team graphic's XPM rows in a msg record hold unescaped quotes and brackets: skipped.
+  const view::GameLog logo = view::parse_rcg(
+      "ULG6\n(msg 1 1 \"(team_graphic_l (0 0 \"8 8 2 1\" \"a c #000000\" \"( c None\" \"a(aaaaaa\"))\")\n"
+      "(show 1 ((b) 1 2 0 0))\n",
+      "logo.rcg");
+  EXPECT_EQ(logo.shows.size(), 1u);
   for (const auto& [input, expected] : cases) {
     const std::string err = error_of([&] { view::parse_rcg(input, "g.rcg"); });
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\ngot: " << err;
@@ -102,6 +108,8 @@ TEST(Cycles, NonFiniteNumbersAreLocatedErrors) {
 TEST(Page, IsSelfContainedAndEscapesTheLogsTexts) {
   view::GameLog log = view::load_rcg(kGame);
   log.team_l = "</script><script>alert(1)</script>";
+  log.team_r = "\xc3\x9cnited\xe2\x80\xa8";  // UTF-8 passes; U+2028 would end a JS line
+  EXPECT_NE(view::game_page(log, {}, "t").find("\"\xc3\x9cnited\\u2028\""), std::string::npos);
   const std::string page = view::game_page(log, view::load_cycles(kCycles), "t");
   EXPECT_EQ(page.find("http://"), std::string::npos);
   EXPECT_EQ(page.find("https://"), std::string::npos);

@@ -103,12 +103,16 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
     });
   }
   write_atomically(dir / "cycles.csv", kCycleHeader + rows);
-  write_game_page(dir.string(), dir.filename().string() + " of " + fsys::path(ruleset).filename().string());
   std::ostringstream y;
   y << provenance << "game_seed: " << seed << "\nstart: [" << l.result.start_x << ", " << l.result.start_y
     << "]\ngoals: " << l.result.goals << "\nkicks: " << l.result.kicks << "\ncycles: " << l.result.cycles
     << "\nend: " << robocup::word(l.result.end) << "\nfitness: " << l.fitness << "\n";
   write_atomically(dir / "game.yaml", y.str());
+  try {  // the game's results are kept whatever the page does
+    write_game_page(dir.string(), dir.filename().string() + " of " + fsys::path(ruleset).filename().string());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: no game.html: %s\n", brain::printable(e.what(), 400).c_str());
+  }
   return l;
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "brain/text_io.hpp"
 #include "run_folder/run_folder.hpp"
 
 namespace view {
@@ -17,9 +18,17 @@ std::vector<PlayerCycle> load_cycles(const std::filesystem::path& path) {
                                "goal_distance", "goal_direction", "support"})
       if (const double v = t.number(r, column); !std::isfinite(v) || std::abs(v) > 1e4)
         throw std::runtime_error(path.string() + ":" + std::to_string(t.line_number(r)) + ": column '" +
-                                 column + "': " + t.text(r, column) + " is not a finite number within 10 km");
+                                 column + "': " + brain::printable(t.text(r, column), 30) +
+                                 " is not a finite number within 10 km");
     PlayerCycle& c = out[r];
-    c.cycle = static_cast<int>(t.integer(r, "cycle"));
+    const auto bounded = [&](const char* column, long long hi) {
+      const long long v = t.integer(r, column);
+      if (v < 0 || v > hi)
+        throw std::runtime_error(path.string() + ":" + std::to_string(t.line_number(r)) + ": column '" +
+                                 column + "': " + std::to_string(v) + " is outside 0.." + std::to_string(hi));
+      return static_cast<int>(v);
+    };
+    c.cycle = bounded("cycle", 100000000);
     c.estimated_x = t.number(r, "estimated_x");
     c.estimated_y = t.number(r, "estimated_y");
     c.ball_seen = t.integer(r, "ball_seen") != 0;
@@ -29,7 +38,7 @@ std::vector<PlayerCycle> load_cycles(const std::filesystem::path& path) {
     c.goal_distance = t.number(r, "goal_distance");
     c.goal_direction = t.number(r, "goal_direction");
     c.source = t.text(r, "source");
-    c.rule = static_cast<int>(t.integer(r, "rule"));
+    c.rule = bounded("rule", 65535);
     c.action = t.text(r, "action");
     c.support = t.number(r, "support");
     c.commands = t.text(r, "commands");
@@ -39,15 +48,21 @@ std::vector<PlayerCycle> load_cycles(const std::filesystem::path& path) {
 
 namespace {
 
-// A JSON string that is also safe inside a <script> element.
+// A JSON string that is also safe inside a <script> element. UTF-8 passes through, but for the
+// line separators U+2028 and U+2029.
 std::string json(const std::string& s) {
   std::string out = "\"";
-  for (const char ch : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
+    if (c == 0xe2 && s.compare(i, 2, "\xe2\x80") == 0 && i + 2 < s.size() &&
+        (s[i + 2] == '\xa8' || s[i + 2] == '\xa9')) {
+      out += s[i + 2] == '\xa8' ? "\\u2028" : "\\u2029";
+      i += 2;
+    } else if (c == '"' || c == '\\') {
       out += '\\';
       out += ch;
-    } else if (c < 0x20 || c == '<' || c == '>' || c == '&' || c >= 0x7f) {
+    } else if (c < 0x20 || c == '<' || c == '>' || c == '&' || c == 0x7f) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       out += buf;

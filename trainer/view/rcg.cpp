@@ -25,7 +25,8 @@ class Reader {
       fail("game log version '" + brain::printable(head, 20) + "': this reader takes ULG4, ULG5 and ULG6");
     while (at_ < text_.size()) {
       const std::string_view line = next_line();
-      if (line.empty()) continue;
+      // msg records are free text: a team graphic's XPM rows hold unescaped quotes and brackets.
+      if (line.empty() || line.substr(0, 5) == "(msg ") continue;
       if (!sexp_.parse(line)) fail("unreadable record: " + std::string(sexp_.error()));
       record(sexp_.message());
     }
@@ -85,11 +86,12 @@ class Reader {
     // server_param, player_param, player_type, msg and drawing records: nothing to draw.
   }
 
-  int mode_index(const std::string& name) {
+  int mode_index(const std::string& raw) {
+    const std::string name = brain::printable(raw, 40);
     for (std::size_t i = 0; i < log_.modes.size(); ++i)
       if (log_.modes[i] == name) return static_cast<int>(i);
     if (log_.modes.size() >= 64) fail("more than 64 distinct play modes");
-    log_.modes.push_back(brain::printable(name, 40));
+    log_.modes.push_back(name);
     return static_cast<int>(log_.modes.size() - 1);
   }
 
