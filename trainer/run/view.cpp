@@ -18,7 +18,7 @@ int view_game(const ViewOptions& o) {
   const std::vector<view::PlayerCycle> rows =
       cycles.empty() ? std::vector<view::PlayerCycle>{} : view::load_cycles(cycles);
   run_folder::write_atomically(o.out, view::game_page(log, rows, fsys::path(o.game).filename().string()));
-  std::printf("%s: %zu cycles%s\n", o.out.c_str(), log.shows.size(),
+  std::printf("%s: %zu shows%s\n", o.out.c_str(), log.shows.size(),
               cycles.empty() ? "" : (", our player's log from " + cycles).c_str());
   return 0;
 }
