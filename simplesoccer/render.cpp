@@ -72,18 +72,21 @@ std::string render_frame(const Replay& r, std::size_t frame, bool ansi) {
   return out.str();
 }
 
-namespace {
-
-// A JSON string that is also safe inside <script>: quotes, backslashes and control characters
-// escaped, and <, > and & as \u00XX, so no text can close the script element.
-std::string json_string(const std::string& s) {
+std::string json_string(std::string_view s) {
   std::string out = "\"";
-  for (const char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
     const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
+    if (u == 0xe2 && s.substr(i + 1, 2) == "\x80\xa8") {  // U+2028 and U+2029 end a JavaScript line
+      out += "\\u2028";
+      i += 2;
+    } else if (u == 0xe2 && s.substr(i + 1, 2) == "\x80\xa9") {
+      out += "\\u2029";
+      i += 2;
+    } else if (c == '"' || c == '\\') {
       out += '\\';
       out += c;
-    } else if (u < 0x20 || c == '<' || c == '>' || c == '&') {
+    } else if (u < 0x20 || u == 0x7f || c == '<' || c == '>' || c == '&') {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", u);
       out += buf;
@@ -93,6 +96,8 @@ std::string json_string(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
 
 void write_json(std::ostringstream& out, const Replay& r) {
   out << "{\"length\":" << r.length << ",\"width\":" << r.width << ",\"goalWidth\":" << r.goal_width

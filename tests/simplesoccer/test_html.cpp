@@ -65,13 +65,8 @@ class Chromium : public ::testing::Test {
   }
   // Runs headless Chromium on the page with `mode` (--dump-dom or --screenshot=...); returns its exit status.
   int run(const std::string& mode, const std::string& profile, const fs::path& out) const {
-    const std::string cmd = "timeout 90 '" + binary_ +
-                            "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-                            " --disable-background-networking --disable-component-update --disable-sync"
-                            " --user-data-dir='" +
-                            (dir_ / profile).string() + "' --window-size=1000,700 " + mode + " 'file://" +
-                            (dir_ / "replay.html").string() + "' > '" + out.string() + "' 2>/dev/null";
-    return std::system(cmd.c_str());
+    return test_support::run_chromium(binary_, dir_ / profile, "1000,700", mode,
+                                      "file://" + (dir_ / "replay.html").string(), out);
   }
 
   std::string binary_;

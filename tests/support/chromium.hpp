@@ -95,6 +95,20 @@ inline Image decode_png(const std::string& png) {
   return img;
 }
 
+// Headless Chromium on `url` with `mode` (--dump-dom, or --screenshot=FILE), its profile in
+// `profile`, a window of `window` ("W,H") and what it prints in `out`; returns its exit status.
+inline int run_chromium(const std::string& binary, const std::filesystem::path& profile,
+                        const std::string& window, const std::string& mode, const std::string& url,
+                        const std::filesystem::path& out) {
+  const std::string cmd = "timeout 90 '" + binary +
+                          "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                          " --disable-background-networking --disable-component-update --disable-sync"
+                          " --user-data-dir='" +
+                          profile.string() + "' --window-size=" + window + " " + mode + " '" + url + "' > '" +
+                          out.string() + "' 2>/dev/null";
+  return std::system(cmd.c_str());
+}
+
 // The colour at pixel (x, y).
 struct Rgb {
   int r = 0, g = 0, b = 0;

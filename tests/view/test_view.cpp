@@ -131,14 +131,9 @@ class Browser : public ::testing::Test {
   }
   // Headless Chromium on the page opened at `cycle`, with `mode` (--dump-dom or --screenshot=F).
   int run(const std::string& mode, int cycle, const std::string& profile, const fs::path& out) const {
-    const std::string cmd = "timeout 90 '" + chromium_ +
-                            "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-                            " --disable-background-networking --disable-component-update --disable-sync"
-                            " --user-data-dir='" +
-                            (dir_.path() / profile).string() + "' --window-size=940,760 " + mode +
-                            " 'file://" + (dir_.path() / "game.html").string() +
-                            "#cycle=" + std::to_string(cycle) + "' > '" + out.string() + "' 2>/dev/null";
-    return std::system(cmd.c_str());
+    return test_support::run_chromium(
+        chromium_, dir_.path() / profile, "940,760", mode,
+        "file://" + (dir_.path() / "game.html").string() + "#cycle=" + std::to_string(cycle), out);
   }
 
   test_support::ScratchDir dir_{"view"};

@@ -7,6 +7,7 @@
 
 #include "brain/text_io.hpp"
 #include "run_folder/run_folder.hpp"
+#include "simplesoccer/render.hpp"
 
 namespace view {
 
@@ -48,38 +49,15 @@ std::vector<PlayerCycle> load_cycles(const std::filesystem::path& path) {
 
 namespace {
 
-// A JSON string that is also safe inside a <script> element. UTF-8 passes through, but for the
-// line separators U+2028 and U+2029.
-std::string json(const std::string& s) {
-  std::string out = "\"";
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char ch = s[i];
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == 0xe2 && s.compare(i, 2, "\xe2\x80") == 0 && i + 2 < s.size() &&
-        (s[i + 2] == '\xa8' || s[i + 2] == '\xa9')) {
-      out += s[i + 2] == '\xa8' ? "\\u2028" : "\\u2029";
-      i += 2;
-    } else if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c < 0x20 || c == '<' || c == '>' || c == '&' || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
+using simplesoccer::json_string;
 
 long cm(double metres) { return std::lround(metres * 100); }
 
 void write_json(std::ostream& o, const GameLog& log, const std::vector<PlayerCycle>& cycles,
                 const std::string& title) {
-  o << "{\"title\":" << json(title) << ",\"teams\":[" << json(log.team_l) << "," << json(log.team_r)
-    << "],\"modes\":[";
-  for (std::size_t i = 0; i < log.modes.size(); ++i) o << (i ? "," : "") << json(log.modes[i]);
+  o << "{\"title\":" << json_string(title) << ",\"teams\":[" << json_string(log.team_l) << ","
+    << json_string(log.team_r) << "],\"modes\":[";
+  for (std::size_t i = 0; i < log.modes.size(); ++i) o << (i ? "," : "") << json_string(log.modes[i]);
   o << "],\"shows\":[";
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
@@ -99,8 +77,8 @@ void write_json(std::ostream& o, const GameLog& log, const std::vector<PlayerCyc
     std::snprintf(buf, sizeof buf, "\"%d\":[%ld,%ld,%d,%.2f,%.1f,%d,%.2f,%.1f,", c.cycle, cm(c.estimated_x),
                   cm(c.estimated_y), c.ball_seen, c.ball_distance, c.ball_direction, c.goal_seen,
                   c.goal_distance, c.goal_direction);
-    o << (i ? "," : "") << buf << json(c.source) << ',' << c.rule << ',' << json(c.action) << ','
-      << std::lround(c.support * 1000) << ',' << json(c.commands) << ']';
+    o << (i ? "," : "") << buf << json_string(c.source) << ',' << c.rule << ',' << json_string(c.action)
+      << ',' << std::lround(c.support * 1000) << ',' << json_string(c.commands) << ']';
   }
   o << "}}";
 }
