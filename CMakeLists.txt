@@ -13,6 +13,7 @@ endif()
 option(FS_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(FS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FS_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+set(FS_MPI AUTO CACHE STRING "Open MPI for distributed evaluation: AUTO (when found), ON (required) or OFF")
 option(FS_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz builds and runs them)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -54,6 +55,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+if(FS_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+elseif(FS_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # Turns a data file into a C++ source that defines `embedded::NAME`, a std::string_view,, so shipped
 # defaults (membership functions, configs) are compiled in and binaries run from anywhere.

@@ -1,5 +1,6 @@
 # The trainer's parts, lowest first; each folder is one library, and dependencies point one way:
-# ga <- evaluation <- {simplesoccer_evaluation <- landscape, robocup} <- experiment <- run_folder <- run.
+# ga <- evaluation <- {simplesoccer_evaluation <- landscape, robocup} <- experiment <- {run_folder, distributed}
+# <- run.
 
 # parallel: the one parallel loop (worker threads claiming items in turn).
 add_library(parallel INTERFACE)
@@ -50,9 +51,18 @@ add_library(view view/rcg.cpp view/page.cpp)
 target_link_libraries(view PUBLIC run_folder rcss_protocol simplesoccer)
 fs_fuzz_target(fuzz_rcg view/fuzz/fuzz_rcg.cpp view)
 
+# distributed: evaluation farmed out over the ranks of an Open MPI job (rank 0 runs the command,
+# every rank evaluates). Without MPI (FS_MPI=OFF, or not found) every job is one process.
+add_library(distributed distributed/job.cpp distributed/wire.cpp distributed/farm.cpp)
+target_link_libraries(distributed PUBLIC experiment)
+if(MPI_CXX_FOUND)
+  target_link_libraries(distributed PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(distributed PRIVATE FS_HAVE_MPI=1)
+endif()
+
 # run: the trainer's commands.
 add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/rules.cpp run/view.cpp)
-target_link_libraries(run PUBLIC experiment run_folder plot view)
+target_link_libraries(run PUBLIC experiment run_folder plot view distributed)
 
 add_executable(trainer main.cpp)
 target_link_libraries(trainer PRIVATE run CLI11::CLI11)

@@ -7,6 +7,8 @@
 
 #include "brain/membership.hpp"
 #include "brain/text_io.hpp"
+#include "distributed/farm.hpp"
+#include "distributed/job.hpp"
 #include "robocup/pitch.hpp"
 #include "run/correlate.hpp"
 #include "run/evolve.hpp"
@@ -127,7 +129,7 @@ void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int6
       ->check(CLI::Range(2, 100000000));
   cmd->add_option("--seed", seed, "seed (overrides the config)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o.out, "walk folder (default runs/<experiment>-walk-<date>-<time>)");
-  cmd->add_option("--threads", o.threads, "walks run at once (default: every core)")
+  cmd->add_option("--threads", o.threads, "evaluation threads (default: every core; per rank under mpirun)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--isotropy", o.isotropy, "compare the walks and give an isotropy verdict (thesis 7.6.3)");
 }
@@ -152,7 +154,26 @@ void add_correlate(CLI::App& app, run::CorrelateOptions& o) {
 
 }  // namespace
 
+int run_command(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  try {
+    // Under mpirun every rank starts here: rank 0 runs the command, the others serve it.
+    distributed::Job job(argc, argv);
+    if (job.rank() > 0) {
+      spdlog::set_level(spdlog::level::off);  // progress and logs come from rank 0 only
+      return distributed::serve(job);
+    }
+    const int status = run_command(argc, argv);
+    if (status != 0 && status != 130 && job.size() > 1) job.abort(status);  // workers may wait on us
+    return status;
+  } catch (const std::exception& e) {
+    std::cerr << "trainer: error: " << brain::printable(e.what(), 2000) << "\n";
+    return 1;
+  }
+}
+
+int run_command(int argc, char** argv) {
   CLI::App app{"Evolve, play and study fuzzy rule-based soccer players"};
   app.require_subcommand(1);
 

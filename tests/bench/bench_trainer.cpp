@@ -57,7 +57,8 @@ void BM_Walk100000Steps(benchmark::State& state) {
   const experiment::Experiment e =
       experiment::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
   for (auto _ : state) {
-    const auto walks = landscape::random_walks(e.ga, e.skills, e.setup, {1, 100000, e.seed}, 1);
+    evaluation::SimpleSoccerEvaluator evaluator(e.setup, 1);
+    const auto walks = landscape::random_walks(e.ga, e.skills, evaluator, {1, 100000, e.seed}, 1);
     benchmark::DoNotOptimize(walks);
   }
 }

@@ -75,8 +75,9 @@ TEST(Walk, IsReproducibleAndIndependentOfThreads) {
   experiment::Experiment e =
       experiment::load_experiment(test_support::source_path("trainer/configs/chapter7/exp01.yaml"));
   const landscape::WalkSettings w{3, 300, 9};
-  const auto one = landscape::random_walks(e.ga, e.skills, e.setup, w, 1);
-  const auto two = landscape::random_walks(e.ga, e.skills, e.setup, w, 2);
+  evaluation::SimpleSoccerEvaluator threads1(e.setup, 1), threads2(e.setup, 2);
+  const auto one = landscape::random_walks(e.ga, e.skills, threads1, w, 1);
+  const auto two = landscape::random_walks(e.ga, e.skills, threads2, w, 2);
   ASSERT_EQ(one.size(), 3u);
   for (std::size_t k = 0; k < one.size(); ++k) {
     ASSERT_EQ(one[k].size(), 300u);

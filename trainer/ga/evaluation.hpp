@@ -1,10 +1,12 @@
 // The one interface through which the GA sees evaluation: a batch of (chromosome, seed) in,
 // one record per candidate out. Implementations (threads over SimpleSoccer, a pool of
-// rcssserver processes) must make each record depend on its candidate and seed only.
+// rcssserver processes, the ranks of an MPI job) must make each record depend on its
+// candidate and seed only.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include "ga/chromosome.hpp"
 
@@ -28,6 +30,8 @@ class Evaluator {
  public:
   virtual ~Evaluator() = default;
   virtual void evaluate(std::span<const Candidate> batch, std::span<Evaluation> out) = 0;
+  // What the last batch took, for progress lines (where it ran, how fast); empty by default.
+  virtual std::string report() const { return {}; }
 };
 
 }  // namespace ga

@@ -15,7 +15,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "evaluation/simplesoccer_evaluator.hpp"
 #include "ga/evolution.hpp"
 
 namespace landscape {
@@ -34,9 +33,11 @@ struct WalkSettings {
   std::uint64_t seed = 1;
 };
 
-// Runs the walks, `threads` at a time (0: every core); walk w depends on (seed, w) only.
+// Runs the walks side by side: the next stretch of points of every walk is one batch for
+// `evaluator` (threads, or the ranks of an MPI job). Walk w depends on (seed, w) only, since a
+// walk's steps never depend on the fitness of its points. The walks' steps are taken on
+// `threads` threads (0: every core), a walk to a thread.
 std::vector<WalkRecord> random_walks(const ga::GaConfig& ga, const brain::SkillSet& skills,
-                                     const evaluation::SimpleSoccerSetup& setup, const WalkSettings& settings,
-                                     int threads);
+                                     ga::Evaluator& evaluator, const WalkSettings& settings, int threads);
 
 }  // namespace landscape

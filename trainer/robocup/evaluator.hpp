@@ -37,7 +37,16 @@ struct EpisodeLog {
 // When the kernel refuses and `mode` allows it, warns once on stderr. Returns what was done.
 std::string isolate_servers(rcss::Isolation mode);
 
-class RoboCupEvaluator : public ga::Evaluator {
+// An evaluator that may keep each candidate's RoboCup episodes of its last batch (run folders
+// write them to episodes.csv).
+class EpisodeSource {
+ public:
+  virtual ~EpisodeSource() = default;
+  // By candidate; nullptr when this evaluator plays no RoboCup episodes.
+  virtual const std::vector<std::vector<EpisodeLog>>* episodes() const = 0;
+};
+
+class RoboCupEvaluator : public ga::Evaluator, public EpisodeSource {
  public:
   RoboCupEvaluator(RoboCupSetup setup, const std::atomic<bool>& stop);
   ~RoboCupEvaluator() override;
@@ -56,6 +65,7 @@ class RoboCupEvaluator : public ga::Evaluator {
   std::vector<pid_t> server_pids() const;  // of the pitches running now (tests kill them)
   // The episodes of the last batch, by candidate.
   const std::vector<std::vector<EpisodeLog>>& last_batch() const { return last_batch_; }
+  const std::vector<std::vector<EpisodeLog>>* episodes() const override { return &last_batch_; }
   const RoboCupSetup& setup() const { return setup_; }
 
  private:

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "brain/rule_text.hpp"
+#include "distributed/farm.hpp"
 #include "experiment/experiment.hpp"
 #include "ga/random.hpp"
 #include "landscape/statistics.hpp"
@@ -36,10 +37,9 @@ void score(const experiment::Experiment& e, const CorrelateOptions& o, std::vect
   experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
   experiment::set_environment(robo, brain::Environment::RoboCup);
   soccer.setup.games = robo.setup.games = o.games;
-  evaluation::SimpleSoccerEvaluator(soccer.setup, o.threads).evaluate(batch, out);
+  distributed::evaluator(soccer, o.threads)->evaluate(batch, out);
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->simplesoccer = out[i];
-  robocup::RoboCupEvaluator(experiment::robocup_setup(robo, o.threads), rcss::stop_requested())
-      .evaluate(batch, out);
+  distributed::evaluator(robo, o.threads)->evaluate(batch, out);
   for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->robocup = out[i];
 }
 
@@ -61,7 +61,7 @@ void write_random(const std::vector<Entry>& entries, const CorrelateOptions& o) 
 }  // namespace
 
 Correlation correlate(const CorrelateOptions& o) {
-  robocup::isolate_servers(o.isolation);  // before any thread, SimpleSoccer's included
+  robocup::isolate_servers(distributed::isolation(o.isolation));  // before any thread, SimpleSoccer's included
   using experiment::Experiment;
   const Experiment e =
       o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "brain/text_io.hpp"
+#include "distributed/farm.hpp"
 #include "experiment/experiment.hpp"
 #include "ga/random.hpp"
 #include "plot/plot.hpp"
@@ -38,17 +39,17 @@ class Progress {
  public:
   Progress(int trials, int generations) : trials_(trials), generations_(generations), tty_(::isatty(2)) {}
   void generation(int trial, const ga::GenerationStats& s, int evaluations, double seconds,
-                  int done_generations) {
+                  int done_generations, const std::string& report) {
     total_evaluations_ += evaluations;
     total_seconds_ += seconds;
     const double rate = total_seconds_ > 0 ? total_evaluations_ / total_seconds_ : 0;
     const double per_generation = done_generations > 0 ? total_seconds_ / done_generations : 0;
     const int left = trials_ * generations_ - (((trial - 1) * generations_) + s.generation + 1);
-    char line[200];
+    char line[400];
     std::snprintf(line, sizeof line,
-                  "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s", trial,
+                  "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s%s%s", trial,
                   trials_, s.generation + 1, generations_, s.best_fitness, s.average_fitness, rate,
-                  eta(per_generation * left).c_str());
+                  eta(per_generation * left).c_str(), report.empty() ? "" : "  ", report.c_str());
     if (tty_)
       std::fprintf(stderr, "\r%-110s", line);
     else
@@ -86,14 +87,7 @@ class Run {
         seeds_(std::move(seeds)),
         settings_(run_folder::settings_record(dir_)),
         progress_(e.trials, e.ga.generations) {
-    if (e.environment == brain::Environment::RoboCup) {
-      auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads),
-                                                           rcss::stop_requested());
-      robocup_ = r.get();
-      evaluator_ = std::move(r);
-    } else {
-      evaluator_ = std::make_unique<evaluation::SimpleSoccerEvaluator>(e.setup, threads);
-    }
+    evaluator_ = distributed::evaluator(e, threads);
   }
 
   // False when stopped early by stop_after.
@@ -106,18 +100,20 @@ class Run {
             ? load(checkpoint, t)
             : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)), seeds_);
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
-    if (robocup_) run_folder::check_episodes(tdir / "episodes.csv");  // before any episode is played
+    if (distributed::episodes(*evaluator_))  // before any episode is played
+      run_folder::check_episodes(tdir / "episodes.csv");
     while (!evo.finished()) {
       const auto start = Clock::now();
       evo.evaluate(*evaluator_);
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      if (robocup_)
-        run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), robocup_->last_batch());
+      if (const auto* episodes = distributed::episodes(*evaluator_))
+        run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), *episodes);
       std::ostringstream cp;
       evo.save(cp, run_folder::checkpoint_provenance(t, settings_));
       write_atomically(checkpoint, cp.str());
       write_atomically(tdir / "generations.csv", run_folder::generations_csv(evo.history()));
-      progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_);
+      progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_,
+                           evaluator_->report());
       snapshot(tdir, t, evo);
       if (stop_after_ > 0 && generations_run_ >= stop_after_ && !evo.finished()) return false;
       if (!evo.finished()) evo.breed();
@@ -160,7 +156,6 @@ class Run {
   const Experiment& e_;
   fsys::path dir_;
   std::unique_ptr<ga::Evaluator> evaluator_;
-  robocup::RoboCupEvaluator* robocup_ = nullptr;  // evaluator_, when it plays on rcssserver
   int stop_after_;
   std::vector<ga::Chromosome> seeds_;
   std::string settings_;  // the run's settings files as the run started: every checkpoint records them
@@ -257,7 +252,7 @@ int evolve(const EvolveOptions& o) {
     lock.emplace(dir);
     e = experiment::load_experiment((dir / "config.yaml").string());
     if (e.environment == brain::Environment::RoboCup)
-      robocup::isolate_servers(o.isolation);  // before any thread
+      robocup::isolate_servers(distributed::isolation(o.isolation));  // before any thread
   } else {
     e = experiment::load_experiment(o.config);
     if (o.environment) experiment::set_environment(e, *o.environment);
@@ -265,7 +260,8 @@ int evolve(const EvolveOptions& o) {
     if (o.generations) e.ga.generations = *o.generations;
     if (o.seed) e.seed = *o.seed;
     // Before any thread, and before the folder is made (a refusal leaves nothing behind).
-    if (e.environment == brain::Environment::RoboCup) isolation = robocup::isolate_servers(o.isolation);
+    if (e.environment == brain::Environment::RoboCup)
+      isolation = robocup::isolate_servers(distributed::isolation(o.isolation));
     dir = o.out.empty() ? run_folder::timestamped_folder(e.name) : fsys::path(o.out);
     if (fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
@@ -293,7 +289,9 @@ int evolve(const EvolveOptions& o) {
     }
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
-  if (e.environment == brain::Environment::RoboCup) rcss::catch_interrupts();
+  // RoboCup runs stop their servers on a signal; MPI runs stop with a resume hint when mpirun ends them.
+  if (e.environment == brain::Environment::RoboCup || distributed::job_size() > 1)
+    rcss::catch_interrupts();
   Run run(e, dir, o.threads, o.stop_after,
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
                                       e.seed_copies));
@@ -307,10 +305,9 @@ int evolve(const EvolveOptions& o) {
                                " generations; resume with --resume " + dir.string());
         return 0;
       }
-    } catch (const robocup::Interrupted&) {
-      run.progress().message(
-          "interrupted: servers stopped; the last finished generation is kept; resume with --resume " +
-          dir.string());
+    } catch (const robocup::Interrupted& stop) {
+      run.progress().message(std::string(stop.what()) +
+                             "; the last finished generation is kept; resume with --resume " + dir.string());
       return 130;
     }
     results.push_back(std::move(r));

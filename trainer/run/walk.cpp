@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "brain/text_io.hpp"
+#include "distributed/farm.hpp"
 #include "experiment/experiment.hpp"
 #include "landscape/measures.hpp"
 #include "landscape/statistics.hpp"
@@ -138,7 +139,8 @@ int walk(const WalkOptions& o) {
   write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
 
   const auto start = std::chrono::steady_clock::now();
-  const auto records = landscape::random_walks(e.ga, e.skills, e.setup, e.walk, o.threads);
+  const std::unique_ptr<ga::Evaluator> evaluator = distributed::evaluator(e, o.threads);
+  const auto records = landscape::random_walks(e.ga, e.skills, *evaluator, e.walk, o.threads);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<landscape::Series> series;
