@@ -1,6 +1,7 @@
 // Speed of evaluation: full-length SimpleSoccer games with an evolved fuzzy player deciding
 // every tick, the whole 20-trial Table 5 experiment (the default main job), and one
-// 100,000-step landscape walk.
+// 100,000-step landscape walk; and what bounds an MPI job's scaling: rank 0's breeding of a
+// thesis-scale generation and the messages of one.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <filesystem>
 
 #include "brain/rule_text.hpp"
+#include "distributed/wire.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "experiment/experiment.hpp"
 #include "landscape/walk.hpp"
@@ -63,6 +65,56 @@ void BM_Walk100000Steps(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Walk100000Steps)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// A stand-in for evaluation that costs nothing: fitness drawn from the candidate's seed.
+class FreeEvaluator : public ga::Evaluator {
+ public:
+  void evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) override {
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      out[i] = {0.5 + static_cast<double>(batch[i].seed % 1000) / 2000.0, true, 0, 0, 1000, 10};
+  }
+};
+
+// The Table 11 GA of chapter 6 (500 rule sets): rank 0's work per generation besides waiting.
+ga::Evolution table11_population() {
+  const experiment::Experiment e =
+      experiment::load_experiment(test_support::source_path("trainer/configs/chapter6/table11.yaml"));
+  return ga::Evolution(e.ga, e.skills, 1);
+}
+
+void BM_BreedThesisGeneration(benchmark::State& state) {
+  ga::Evolution evo = table11_population();
+  FreeEvaluator free;
+  for (auto _ : state) {
+    evo.evaluate(free);
+    evo.breed();
+  }
+}
+BENCHMARK(BM_BreedThesisGeneration)->Unit(benchmark::kMillisecond);
+
+// One generation's messages: its chunks encoded and decoded, and their records.
+void BM_GenerationMessages(benchmark::State& state) {
+  ga::Evolution evo = table11_population();
+  FreeEvaluator free;
+  evo.evaluate(free);
+  evo.breed();
+  std::vector<ga::Candidate> batch;
+  for (std::size_t i = 0; i < evo.population().size(); ++i)
+    batch.push_back({&evo.population()[i].chromosome, i});
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const distributed::Bytes chunk = distributed::encode_chunk(1, 0, batch);
+    const distributed::Chunk back = distributed::decode_chunk(chunk);
+    distributed::Records r;
+    r.evaluations.resize(back.chromosomes.size());
+    r.episodes.resize(back.chromosomes.size());
+    const distributed::Bytes records = distributed::encode(r);
+    benchmark::DoNotOptimize(distributed::decode_records(records));
+    bytes = chunk.size() + records.size();
+  }
+  state.counters["bytes/generation"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_GenerationMessages)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

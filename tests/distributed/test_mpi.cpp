@@ -25,10 +25,10 @@ namespace fsys = std::filesystem;
 using namespace std::chrono_literals;
 
 // Skips without Open MPI; under CI=true, where tools/setup installs it, a skip fails.
-#define FS_REQUIRE_MPI()                                                                      \
-  if (std::string(FS_MPIEXEC).empty()) {                                                      \
+#define FS_REQUIRE_MPI()                                                                     \
+  if (std::string(FS_MPIEXEC).empty()) {                                                     \
     if (test_support::under_ci()) FAIL() << "CI=true but the trainer was built without MPI"; \
-    GTEST_SKIP() << "the trainer was built without Open MPI (tools/setup installs it)";       \
+    GTEST_SKIP() << "the trainer was built without Open MPI (tools/setup installs it)";      \
   }
 
 std::string read(const fsys::path& p) {
@@ -47,13 +47,25 @@ std::vector<std::string> mpirun(int ranks, const std::vector<std::string>& train
   return a;
 }
 
+// The environment of mpirun and its ranks, with `name` set to `value`. Open MPI leaves its own
+// allocations to the process's exit, which LeakSanitizer would report in every rank, so leak
+// checks are off there (address and undefined-behaviour checks stay on); our code in the ranks
+// is leak-checked in process by the other tests.
+std::vector<std::string> mpi_environment(const std::string& name = "FS_UNUSED",
+                                         const std::string& value = "") {
+  std::vector<std::string> env = rcss::environment_with(name, value);
+  for (std::string& v : env)
+    if (v.rfind("ASAN_OPTIONS=", 0) == 0) v += ":detect_leaks=0";
+  return env;
+}
+
 struct Finished {
   std::optional<int> code;
   std::string log;
 };
 
 Finished run(const std::vector<std::string>& args, const fsys::path& dir, const std::string& log) {
-  rcss::ChildProcess p(args, rcss::environment_with("FS_UNUSED", ""), dir, log);
+  rcss::ChildProcess p(args, mpi_environment(), dir, log);
   Finished f;
   f.code = p.wait(300s);
   f.log = p.log();
@@ -102,8 +114,8 @@ class Mpi : public ::testing::Test {
 TEST_F(Mpi, ATable5SizedEvolveEqualsTheThreadedRun) {
   FS_REQUIRE_MPI();
   const fsys::path mpi = dir_ / "mpi";
-  const Finished f =
-      run(mpirun(3, {"evolve", "--config", config(), "--out", mpi.string(), "--threads", "1"}), dir_, "mpi.log");
+  const Finished f = run(mpirun(3, {"evolve", "--config", config(), "--out", mpi.string(), "--threads", "1"}),
+                         dir_, "mpi.log");
   ASSERT_EQ(f.code, std::optional<int>(0)) << f.log;
   // Progress comes from rank 0 alone, with each rank's evaluation rate.
   EXPECT_NE(f.log.find("evaluations/s by rank: 0:"), std::string::npos) << f.log;
@@ -115,13 +127,14 @@ TEST_F(Mpi, ATable5SizedEvolveEqualsTheThreadedRun) {
 TEST_F(Mpi, ASeriesAndAWalkEqualTheirThreadedRuns) {
   FS_REQUIRE_MPI();
   const std::string series = test_support::source_path("trainer/configs/chapter6/series/table14.yaml");
-  const std::vector<std::string> series_args{"series", "--config", series, "--trials", "2", "--generations", "3"};
+  const std::vector<std::string> series_args{"series", "--config",      series, "--trials",
+                                             "2",      "--generations", "3"};
   auto with = [](std::vector<std::string> a, const std::vector<std::string>& more) {
     a.insert(a.end(), more.begin(), more.end());
     return a;
   };
-  const Finished t = run(with({FS_TRAINER_BINARY}, with(series_args, {"--out", (dir_ / "st").string()})), dir_,
-                         "st.log");
+  const Finished t =
+      run(with({FS_TRAINER_BINARY}, with(series_args, {"--out", (dir_ / "st").string()})), dir_, "st.log");
   ASSERT_EQ(t.code, std::optional<int>(0)) << t.log;
   const Finished m =
       run(mpirun(3, with(series_args, {"--out", (dir_ / "sm").string(), "--threads", "1"})), dir_, "sm.log");
@@ -133,14 +146,14 @@ TEST_F(Mpi, ASeriesAndAWalkEqualTheirThreadedRuns) {
       "walk",    "--config", test_support::source_path("trainer/configs/chapter7/exp01.yaml"),
       "--walks", "3",        "--steps",
       "2500",    "--seed",   "4"};
-  const Finished wt = run(with({FS_TRAINER_BINARY}, with(walk_args, {"--out", (dir_ / "wt").string()})), dir_,
-                          "wt.log");
+  const Finished wt =
+      run(with({FS_TRAINER_BINARY}, with(walk_args, {"--out", (dir_ / "wt").string()})), dir_, "wt.log");
   ASSERT_EQ(wt.code, std::optional<int>(0)) << wt.log;
   const Finished wm =
       run(mpirun(3, with(walk_args, {"--out", (dir_ / "wm").string(), "--threads", "1"})), dir_, "wm.log");
   ASSERT_EQ(wm.code, std::optional<int>(0)) << wm.log;
   expect_same_folders(dir_ / "wt", dir_ / "wm", {"summary.md"});  // its third line gives the seconds
-  const auto without_seconds = [](std::string md) {  // "3 walks of 2500 points, seed 4, 0.41 s."
+  const auto without_seconds = [](std::string md) {               // "3 walks of 2500 points, seed 4, 0.41 s."
     const std::size_t at = md.find(", seed 4, ");
     return md.erase(at, md.find(" s.\n", at) - at);
   };
@@ -164,7 +177,7 @@ TEST_F(Mpi, AKilledWorkerStopsTheRunWhichThenResumesIdentically) {
   FS_REQUIRE_MPI();
   const fsys::path cut = dir_ / "cut";
   rcss::ChildProcess job(mpirun(3, {"evolve", "--config", config(), "--out", cut.string(), "--threads", "1"}),
-                         rcss::environment_with("FS_UNUSED", ""), dir_, "cut.log");
+                         mpi_environment(), dir_, "cut.log");
   const auto deadline = std::chrono::steady_clock::now() + 120s;
   while (!fsys::exists(cut / "trial-01/checkpoint.txt") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(5ms);
@@ -188,6 +201,72 @@ TEST_F(Mpi, AKilledWorkerStopsTheRunWhichThenResumesIdentically) {
   const Finished resumed = run({FS_TRAINER_BINARY, "evolve", "--resume", cut.string()}, dir_, "resume.log");
   ASSERT_EQ(resumed.code, std::optional<int>(0)) << resumed.log;
   expect_same_folders(threaded("whole"), cut, {".lock"});
+}
+
+}  // namespace
+
+namespace {
+
+// The evaluations per second that the last progress line gives rank `rank`.
+double rate_of(const std::string& log, int rank) {
+  const std::size_t line = log.rfind("evaluations/s by rank:");
+  if (line == std::string::npos) return -1;
+  const std::size_t at = log.find(" " + std::to_string(rank) + ":", line);
+  return at == std::string::npos ? -1 : std::stod(log.substr(at + 3));
+}
+
+// On rcssserver, each rank plays on servers of its own, and the run folder records every
+// episode wherever it was played.
+TEST_F(Mpi, RoboCupRanksPlayOnServersOfTheirOwn) {
+  FS_REQUIRE_MPI();
+  FS_REQUIRE_LIVE_SERVER(binary);
+  std::ofstream(dir_ / "small.yaml") << "base: "
+                                     << test_support::source_path(
+                                            "trainer/configs/chapter5/compare-random.yaml")
+                                     << "\ntrials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  "
+                                        "max_cycles: 300\n";
+  const fsys::path out = dir_ / "robocup";
+  rcss::ChildProcess job(mpirun(2, {"evolve", "--config", (dir_ / "small.yaml").string(), "--out",
+                                    out.string(), "--threads", "1"}),
+                         mpi_environment("RCSSSERVER", binary), dir_, "robocup.log");
+  ASSERT_EQ(job.wait(120s), std::optional<int>(0)) << job.log();
+  EXPECT_GT(rate_of(job.log(), 0), 0) << job.log();
+  EXPECT_GT(rate_of(job.log(), 1), 0) << job.log();
+  std::istringstream episodes(read(out / "trial-01/episodes.csv"));
+  int rows[2] = {0, 0};
+  std::string line;
+  std::getline(episodes, line);
+  while (std::getline(episodes, line)) ++rows[line.at(0) - '0'];
+  EXPECT_EQ(rows[0], 6);
+  EXPECT_EQ(rows[1], 6);
+  EXPECT_TRUE(fsys::exists(out / "best.rules"));
+}
+
+// A worker that cannot build its evaluator (here: no rcssserver on its node) stops the run
+// with an error that names its rank and host.
+TEST_F(Mpi, AWorkersErrorNamesItsRankAndHost) {
+  FS_REQUIRE_MPI();
+  FS_REQUIRE_LIVE_SERVER(binary);
+  const std::vector<std::string> trainer{
+      "evolve",
+      "--config",
+      test_support::source_path("trainer/configs/chapter5/compare-random.yaml"),
+      "--out",
+      (dir_ / "run").string(),
+      "--threads",
+      "1"};
+  std::vector<std::string> args = mpirun(1, trainer);  // then the second rank, with its own RCSSSERVER
+  args.insert(args.end(),
+              {":", "-x", "RCSSSERVER=" + (dir_ / "no-server").string(), "-n", "1", FS_TRAINER_BINARY});
+  args.insert(args.end(), trainer.begin(), trainer.end());
+  rcss::ChildProcess job(args, mpi_environment("RCSSSERVER", binary), dir_, "failing.log");
+  const Finished f{job.wait(60s), job.log()};
+  EXPECT_EQ(f.code, std::optional<int>(1)) << f.log;
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  EXPECT_NE(f.log.find("trainer: error: rank 1 (host " + std::string(host) + ", pid "), std::string::npos)
+      << f.log;
+  EXPECT_NE(f.log.find("no-server"), std::string::npos) << f.log;
 }
 
 }  // namespace

@@ -60,8 +60,9 @@ TEST(Wire, RecordsArriveAsSent) {
 
 // A worker rebuilds the experiment from its texts: the same settings, to the last key.
 TEST(Wire, ExperimentsTravelWhole) {
-  for (const char* file : {"trainer/configs/chapter4/table5.yaml", "trainer/configs/chapter6/skills/exp03.yaml",
-                           "trainer/configs/chapter5/table7.yaml"}) {
+  for (const char* file :
+       {"trainer/configs/chapter4/table5.yaml", "trainer/configs/chapter6/skills/exp03.yaml",
+        "trainer/configs/chapter5/table7.yaml"}) {
     const experiment::Experiment e = experiment::load_experiment(test_support::source_path(file));
     const distributed::Setup s =
         distributed::decode_setup(distributed::encode(distributed::setup_of(e, 5, 3)));
@@ -99,7 +100,8 @@ TEST(Wire, DamagedMessagesAreNamedErrors) {
             std::string::npos);
   // A count no honest message has fails before anything is allocated.
   Bytes huge(24, 0xff);
-  EXPECT_NE(test_support::error_of([&] { distributed::decode_chunk(huge); }).find("count"), std::string::npos);
+  EXPECT_NE(test_support::error_of([&] { distributed::decode_chunk(huge); }).find("count"),
+            std::string::npos);
   EXPECT_NE(test_support::error_of([&] { distributed::decode_records(Bytes(8, 0)); }).find("damaged records"),
             std::string::npos);
   EXPECT_NE(test_support::error_of([&] { distributed::decode_setup(Bytes(3, 0)); }).find("damaged setup"),

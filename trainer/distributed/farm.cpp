@@ -93,6 +93,9 @@ rcss::Isolation isolation(rcss::Isolation requested) {
     throw std::runtime_error(
         "--isolation required: the ranks of an MPI job need the host's network for their messages, so "
         "their servers cannot have a network namespace of their own; use --isolation off");
+  std::fprintf(stderr,
+               "note: the servers of an MPI job listen on the host's network (no network namespace of their "
+               "own): the ranks' messages need it\n");
   return rcss::Isolation::Off;
 }
 
@@ -101,7 +104,8 @@ rcss::Isolation isolation(rcss::Isolation requested) {
 FarmEvaluator::FarmEvaluator(Job& job, const experiment::Experiment& e, int threads)
     : job_(job),
       robocup_(e.environment == brain::Environment::RoboCup),
-      local_(local_evaluator(e, threads)), workers_(static_cast<std::size_t>(job.size())) {
+      local_(local_evaluator(e, threads)),
+      workers_(static_cast<std::size_t>(job.size())) {
   static std::uint64_t setups = 0;
   setup_ = ++setups;
   workers_[0].threads = local_.threads;
@@ -160,7 +164,8 @@ void FarmEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga:
   std::exception_ptr local_error;
   std::jthread local([&] {
     try {
-      for (auto [first, size] = cursor.take(local_.threads); size > 0; std::tie(first, size) = cursor.take(local_.threads)) {
+      for (auto [first, size] = cursor.take(local_.threads); size > 0;
+           std::tie(first, size) = cursor.take(local_.threads)) {
         local_.evaluator->evaluate(batch.subspan(first, size), out.subspan(first, size));
         if (const auto* kept = distributed::episodes(*local_.evaluator))
           std::copy(kept->begin(), kept->end(), episodes_.begin() + static_cast<std::ptrdiff_t>(first));
@@ -181,8 +186,9 @@ void FarmEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga:
   while (remote_done + local_done < batch.size()) {
     if (local_error) std::rethrow_exception(local_error);
     if (rcss::stop_requested())
-      throw robocup::Interrupted("interrupted: the MPI job is being stopped (by a signal, or because a rank ended: "
-                                 "mpirun names it)");
+      throw robocup::Interrupted(
+          "interrupted: the MPI job is being stopped (by a signal, or because a rank ended: "
+          "mpirun names it)");
     const auto poll = Clock::now();
     bool busy = false;
     for (int r = 1; r < job_.size(); ++r) {
@@ -216,7 +222,8 @@ std::string FarmEvaluator::report() const {
   std::string s = "evaluations/s by rank:";
   char part[64];
   for (std::size_t r = 0; r < workers_.size(); ++r) {
-    std::snprintf(part, sizeof part, " %zu:%.0f", r, seconds_ > 0 ? static_cast<double>(workers_[r].evaluated) / seconds_ : 0.0);
+    std::snprintf(part, sizeof part, " %zu:%.0f", r,
+                  seconds_ > 0 ? static_cast<double>(workers_[r].evaluated) / seconds_ : 0.0);
     s += part;
   }
   std::snprintf(part, sizeof part, "  messaging %.1f ms, %.0f kB", 1000 * messaging_seconds_,

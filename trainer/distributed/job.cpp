@@ -43,7 +43,8 @@ void check(int code, const char* what) {
   char text[MPI_MAX_ERROR_STRING];
   int length = 0;
   MPI_Error_string(code, text, &length);
-  throw std::runtime_error(std::string("MPI: ") + what + ": " + std::string(text, static_cast<std::size_t>(length)));
+  throw std::runtime_error(std::string("MPI: ") + what + ": " +
+                           std::string(text, static_cast<std::size_t>(length)));
 }
 #endif
 
@@ -80,7 +81,8 @@ Job::Job(int& argc, char**& argv) {
   long pid = ranks_[0].pid;
   check(MPI_Allgather(mine, sizeof mine, MPI_CHAR, hosts.data(), sizeof mine, MPI_CHAR, MPI_COMM_WORLD),
         "gathering the ranks' hosts");
-  check(MPI_Allgather(&pid, 1, MPI_LONG, pids.data(), 1, MPI_LONG, MPI_COMM_WORLD), "gathering the ranks' pids");
+  check(MPI_Allgather(&pid, 1, MPI_LONG, pids.data(), 1, MPI_LONG, MPI_COMM_WORLD),
+        "gathering the ranks' pids");
   ranks_.clear();
   for (int r = 0; r < size; ++r)
     ranks_.push_back({std::string(hosts.data() + static_cast<std::size_t>(r) * sizeof mine),
@@ -125,8 +127,8 @@ void post(int destination, Tag tag, std::vector<std::uint8_t> bytes) {
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) throw std::length_error("MPI: message too long");
   Pending& p = g_pending.emplace_back();
   p.bytes = std::move(bytes);
-  check(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination, static_cast<int>(tag),
-                  MPI_COMM_WORLD, &p.request),
+  check(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination,
+                  static_cast<int>(tag), MPI_COMM_WORLD, &p.request),
         "sending");
 }
 

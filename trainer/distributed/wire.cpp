@@ -22,6 +22,7 @@ constexpr std::uint64_t kMaxText = 64u << 20;
 
 class Writer {
  public:
+  explicit Writer(std::size_t expected = 64) { bytes_.reserve(expected); }
   void u8(std::uint8_t v) { bytes_.push_back(v); }
   void u64(std::uint64_t v) {
     for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
@@ -86,7 +87,7 @@ class Reader {
   const char* what_;
 };
 
-// A gene in four bytes: kind, then object, negation, term, connector (a premise) or action,
+// A gene in five bytes: its kind, then object, negation, term, connector (a premise) or action,
 // direction and power, each +1 so that 0 says none (a consequent).
 void put(Writer& w, const ga::Gene& g) {
   if (const auto* p = std::get_if<brain::Premise>(&g)) {
@@ -195,8 +196,12 @@ class PrivateFolder {
 }  // namespace
 
 Setup setup_of(const experiment::Experiment& e, std::uint64_t id, int threads) {
-  return {id, threads, experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml", "server.options"),
-          e.membership_text, e.simulator_text, e.robocup.options_text};
+  return {id,
+          threads,
+          experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml", "server.options"),
+          e.membership_text,
+          e.simulator_text,
+          e.robocup.options_text};
 }
 
 experiment::Experiment experiment_of(const Setup& s) {
@@ -226,7 +231,9 @@ Setup decode_setup(std::span<const std::uint8_t> bytes) {
 }
 
 Bytes encode_chunk(std::uint64_t setup, std::uint64_t first, std::span<const ga::Candidate> candidates) {
-  Writer w;
+  std::size_t genes = 0;
+  for (const ga::Candidate& c : candidates) genes += c.chromosome->size();
+  Writer w(24 + 16 * candidates.size() + 5 * genes);
   w.u64(setup);
   w.u64(first);
   w.u64(candidates.size());
@@ -257,7 +264,7 @@ Chunk decode_chunk(std::span<const std::uint8_t> bytes) {
 }
 
 Bytes encode(const Records& records) {
-  Writer w;
+  Writer w(24 + 49 * records.evaluations.size());
   w.u64(records.first);
   w.u64(records.evaluations.size());
   for (const ga::Evaluation& e : records.evaluations) put(w, e);

@@ -61,7 +61,8 @@ void write_random(const std::vector<Entry>& entries, const CorrelateOptions& o) 
 }  // namespace
 
 Correlation correlate(const CorrelateOptions& o) {
-  robocup::isolate_servers(distributed::isolation(o.isolation));  // before any thread, SimpleSoccer's included
+  robocup::isolate_servers(
+      distributed::isolation(o.isolation));  // before any thread, SimpleSoccer's included
   using experiment::Experiment;
   const Experiment e =
       o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);

@@ -47,8 +47,8 @@ class Progress {
     const int left = trials_ * generations_ - (((trial - 1) * generations_) + s.generation + 1);
     char line[400];
     std::snprintf(line, sizeof line,
-                  "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s%s%s", trial,
-                  trials_, s.generation + 1, generations_, s.best_fitness, s.average_fitness, rate,
+                  "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s%s%s",
+                  trial, trials_, s.generation + 1, generations_, s.best_fitness, s.average_fitness, rate,
                   eta(per_generation * left).c_str(), report.empty() ? "" : "  ", report.c_str());
     if (tty_)
       std::fprintf(stderr, "\r%-110s", line);
@@ -290,8 +290,7 @@ int evolve(const EvolveOptions& o) {
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
   // RoboCup runs stop their servers on a signal; MPI runs stop with a resume hint when mpirun ends them.
-  if (e.environment == brain::Environment::RoboCup || distributed::job_size() > 1)
-    rcss::catch_interrupts();
+  if (e.environment == brain::Environment::RoboCup || distributed::job_size() > 1) rcss::catch_interrupts();
   Run run(e, dir, o.threads, o.stop_after,
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
                                       e.seed_copies));

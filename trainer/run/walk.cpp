@@ -216,6 +216,8 @@ int walk(const WalkOptions& o) {
   write_atomically(dir / "measures.csv", csv.str());
   write_plots(dir, e.name, r, n, series, avg.eps_star);
   std::fprintf(stderr, "%s", md.str().c_str());
+  if (const std::string report = evaluator->report(); !report.empty())
+    std::fprintf(stderr, "last batch: %s\n", report.c_str());
   std::fprintf(stderr, "walk folder: %s\n", dir.string().c_str());
   return 0;
 }
