@@ -193,9 +193,9 @@ TEST_F(Mpi, AKilledWorkerStopsTheRunWhichThenResumesIdentically) {
   ::gethostname(host, sizeof host - 1);
   EXPECT_NE(log.find("rank 2"), std::string::npos) << log;
   EXPECT_NE(log.find(host), std::string::npos) << log;
-  EXPECT_NE(log.find("the last finished generation is kept; resume with --resume " + cut.string()),
-            std::string::npos)
-      << log;
+  // Rank 0's own "resume with --resume DIR" can be lost when mpirun stops forwarding output
+  // as it ends the job; its first line gives the same hint.
+  EXPECT_NE(log.find("continue it with --resume " + cut.string()), std::string::npos) << log;
 
   // Resumed without MPI, it completes as the uninterrupted run.
   const Finished resumed = run({FS_TRAINER_BINARY, "evolve", "--resume", cut.string()}, dir_, "resume.log");

@@ -23,13 +23,13 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// Sleeps between polls that found nothing: short while messages flow, up to a millisecond
-// when idle, so that waiting costs no core.
+// Sleeps between polls that found nothing: short while messages flow, up to 200 µs when idle,
+// so that waiting costs about 1% of a core and a message waits at most that long.
 class Backoff {
  public:
   void idle() {
     ::usleep(static_cast<useconds_t>(micros_));
-    micros_ = std::min(micros_ * 2, 1000);
+    micros_ = std::min(micros_ * 2, 200);
   }
   void busy() { micros_ = 10; }
 
@@ -161,7 +161,8 @@ void FarmEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga:
 
   // This rank's own threads take chunks too, beside the messaging of this thread.
   std::atomic<std::size_t> local_done{0};
-  std::exception_ptr local_error;
+  std::exception_ptr local_error;  // read once local_failed says it is written
+  std::atomic<bool> local_failed{false};
   std::jthread local([&] {
     try {
       for (auto [first, size] = cursor.take(local_.threads); size > 0;
@@ -173,6 +174,7 @@ void FarmEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga:
       }
     } catch (...) {
       local_error = std::current_exception();
+      local_failed = true;
       cursor.close();
     }
   });
@@ -183,8 +185,7 @@ void FarmEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga:
 
   std::size_t remote_done = 0;
   Backoff backoff;
-  while (remote_done + local_done < batch.size()) {
-    if (local_error) std::rethrow_exception(local_error);
+  while (remote_done + local_done < batch.size() && !local_failed) {
     if (rcss::stop_requested())
       throw robocup::Interrupted(
           "interrupted: the MPI job is being stopped (by a signal, or because a rank ended: "
@@ -212,7 +213,7 @@ void FarmEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga:
       backoff.idle();
   }
   local.join();
-  if (local_error) std::rethrow_exception(local_error);
+  if (local_failed) std::rethrow_exception(local_error);
   workers_[0].evaluated = static_cast<long long>(local_done);
   while (!sends_done()) ::usleep(10);
   seconds_ = since(start);

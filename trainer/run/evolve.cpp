@@ -294,7 +294,9 @@ int evolve(const EvolveOptions& o) {
   Run run(e, dir, o.threads, o.stop_after,
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
                                       e.seed_copies));
-  run.progress().message("run folder: " + dir.string());
+  // The resume hint comes first too: a job that mpirun ends may lose its last words.
+  run.progress().message("run folder: " + dir.string() + " (if stopped, continue it with --resume " +
+                         dir.string() + ")");
   std::vector<TrialResult> results;
   for (int t = 1; t <= e.trials; ++t) {
     TrialResult r;
