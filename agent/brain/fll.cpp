@@ -80,11 +80,11 @@ std::string toward_term(const std::string& name, const std::string& input, doubl
 
 }  // namespace
 
-std::vector<std::string> fll_outputs(const RuleSet& rules, Mode mode) {
+std::vector<std::string> fll_outputs(const RuleSet& rules, Mode mode, FllForm form) {
   std::vector<std::string> names;
   for (const Slot& s : slots(rules, mode)) {
     const std::string a(word(s.action));
-    names.push_back(a + "_support");
+    if (form == FllForm::Supports) names.push_back(a + "_support");
     if (s.direction) names.push_back(a + "_direction");
     if (s.power) names.push_back(a + "_power");
   }
@@ -92,10 +92,12 @@ std::vector<std::string> fll_outputs(const RuleSet& rules, Mode mode) {
 }
 
 std::string to_fll(const RuleSet& rules, const Membership& m, const EngineOptions& options,
-                   const std::string& name) {
+                   const std::string& name, FllForm form) {
+  const bool supports = form == FllForm::Supports;
   std::ostringstream out;
   out << "Engine: " << name << "\n";
-  out << "description: fuzzy soccer rule set; support of each action = its strongest rule\n";
+  out << (supports ? "description: fuzzy soccer rule set; support of each action = its strongest rule\n"
+                   : "description: fuzzy soccer rule set as a plain Mamdani engine (no supports)\n");
   auto term_name = [](int offset) {
     return [offset](std::size_t i) { return word(static_cast<Term>(static_cast<int>(i) + offset)); };
   };
@@ -116,9 +118,10 @@ std::string to_fll(const RuleSet& rules, const Membership& m, const EngineOption
                                   "\n  default: nan\n  lock-previous: false\n";
   for (const Slot& s : slots(rules, options.mode)) {
     const std::string a(word(s.action));
-    out << "OutputVariable: " << a << "_support\n  enabled: true\n  range: 0 1\n"
-        << "  lock-range: false\n  aggregation: none\n  defuzzifier: WeightedAverage Automatic\n"
-        << "  default: 0\n  lock-previous: false\n  term: fired Ramp 0 1\n";
+    if (supports)
+      out << "OutputVariable: " << a << "_support\n  enabled: true\n  range: 0 1\n"
+          << "  lock-range: false\n  aggregation: none\n  defuzzifier: WeightedAverage Automatic\n"
+          << "  default: 0\n  lock-previous: false\n  term: fired Ramp 0 1\n";
     if (s.direction) {
       out << variable("OutputVariable", a + "_direction", m.direction, m.direction_sets, direction_name,
                       value_extra);
@@ -141,7 +144,7 @@ std::string to_fll(const RuleSet& rules, const Membership& m, const EngineOption
       then += (then.empty() ? "" : " and ") + a + "_power is " + std::string(word(*r.consequent.power));
     if (!then.empty()) out << "  rule: if " << antecedent(r, options.unseen) << " then " << then << "\n";
   }
-  for (const Slot& s : slots(rules, options.mode)) {
+  for (const Slot& s : supports ? slots(rules, options.mode) : std::vector<Slot>{}) {
     const std::string a(word(s.action));
     out << "RuleBlock: " << a << "_support\n" << block_head << "  activation: Highest 1\n";
     for (const Rule& r : rules.rules)

@@ -20,15 +20,20 @@
 
 namespace brain {
 
+// Supports: the export above, which fuzzylite evaluates exactly as our engine decides. Plain: a
+// plain Mamdani engine of the same rules for speed comparisons: the "values" block alone, no
+// support outputs or blocks, so fuzzylite does no more rule work than the rules themselves.
+enum class FllForm { Supports, Plain };
+
 std::string to_fll(const RuleSet& rules, const Membership& membership, const EngineOptions& options,
-                   const std::string& name = "rule_set");
+                   const std::string& name = "rule_set", FllForm form = FllForm::Supports);
 
 // One FLD line of input values, in the order of the FLL inputs.
 std::string fld_inputs(const Percept& p);
 std::string fld_input_header();
 
 // The FLL output variable names, in export order: for each action of the rule set in order of
-// first appearance, A_support then (if any) A_direction and A_power.
-std::vector<std::string> fll_outputs(const RuleSet& rules, Mode mode);
+// first appearance, A_support (not in the plain form) then (if any) A_direction and A_power.
+std::vector<std::string> fll_outputs(const RuleSet& rules, Mode mode, FllForm form = FllForm::Supports);
 
 }  // namespace brain

@@ -185,26 +185,34 @@ void compare_with_fuzzylite() {
   std::printf(
       "\nSide by side, ns per evaluation of one percept (%d percepts, fuzzylite: mean of 20 passes):\n",
       kPercepts);
-  std::printf("%-22s %5s %12s %14s %14s %9s\n", "rule set", "rules", "fuzzylite", "ours decide",
-              "ours all acts", "speed-up");
-  double sum_ratio = 0;
+  std::printf("%-22s %5s %12s %12s %14s %14s %9s %9s\n", "rule set", "rules", "fuzzylite", "fl plain",
+              "ours decide", "ours all acts", "speed-up", "vs plain");
+  double sum_ratio = 0, sum_plain = 0;
   for (const auto& [name, rs] : cases) {
     EngineOptions options;
     options.defuzzifier = Defuzzifier::FuzzyliteMeanOfMaximum;  // the same sampled work as fuzzylite
     const Engine compatible(rs, default_membership(Environment::SimpleSoccer), options);
     const Engine analytic(rs, default_membership(Environment::SimpleSoccer));
-    const double theirs = fuzzylite_ns_per_row(
-        command, dir, to_fll(rs, default_membership(Environment::SimpleSoccer), options), ps, 20);
+    const Membership& m = default_membership(Environment::SimpleSoccer);
+    const double theirs = fuzzylite_ns_per_row(command, dir, to_fll(rs, m, options), ps, 20);
+    const double plain =
+        fuzzylite_ns_per_row(command, dir, to_fll(rs, m, options, name, FllForm::Plain), ps, 20);
     const double decide = ours_ns_per_row([&](const Percept& p) { return analytic.decide(p); }, ps, 2000);
     const double all =
         ours_ns_per_row([&](const Percept& p) { return compatible.evaluate(p).size(); }, ps, 200);
-    std::printf("%-22s %5zu %12.0f %14.1f %14.1f %8.0fx\n", name.c_str(), rs.rules.size(), theirs, decide,
-                all, theirs / decide);
+    std::printf("%-22s %5zu %12.0f %12.0f %14.1f %14.1f %8.0fx %8.0fx\n", name.c_str(), rs.rules.size(),
+                theirs, plain, decide, all, theirs / decide, plain / decide);
     sum_ratio += theirs / decide;
+    sum_plain += plain / decide;
   }
-  std::printf("mean speed-up of decide() over fuzzylite: %.0fx\n",
-              sum_ratio / static_cast<double>(cases.size()));
-  std::printf("(\"ours all acts\" computes every action's sampled mean of maximum, as fuzzylite does)\n");
+  std::printf("mean speed-up of decide() over fuzzylite: %.0fx (the exact export), %.0fx (plain Mamdani)\n",
+              sum_ratio / static_cast<double>(cases.size()), sum_plain / static_cast<double>(cases.size()));
+  std::printf(
+      "(\"fuzzylite\": the exact export, whose support blocks repeat every rule once more; \"fl plain\": the "
+      "same\n"
+      "rules as a plain Mamdani engine, one rule block and fuzzylite's own mean of maximum; \"ours all "
+      "acts\"\n"
+      "computes every action's sampled mean of maximum, as fuzzylite does)\n");
   std::filesystem::remove_all(dir);
 }
 

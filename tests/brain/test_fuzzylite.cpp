@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -153,6 +154,51 @@ TEST(Fuzzylite, AgreesOnRandomRuleSetsInCompatibleMode) {
   EXPECT_GT(counts.fired_supports, 2000);
   EXPECT_GT(counts.values, 2000);
   std::printf("compared %d fired supports and %d values\n", counts.fired_supports, counts.values);
+}
+
+// The plain Mamdani export (for speed comparisons) computes the same values as the exact one:
+// it leaves out the support blocks, nothing else.
+TEST(Fuzzylite, ThePlainExportComputesTheSameValues) {
+  const std::string command = fuzzylite_command();
+  if (command.empty()) GTEST_SKIP() << "fuzzylite is not installed";
+  const fsys::path dir =
+      fsys::temp_directory_path() / ("brain-fuzzylite-plain-" + std::to_string(::getpid()));
+  fsys::create_directories(dir);
+  ga::Rng rng(77);
+  int compared = 0;
+  for (Mode mode : {Mode::Emulation, Mode::Native}) {
+    const ga::Alphabet alphabet(SkillSet::full(mode));
+    for (int k = 0; k < 10; ++k) {
+      const RuleSet rules = ga::decode(ga::random_chromosome(rng, alphabet, 64));
+      if (rules.rules.empty()) continue;
+      EngineOptions options;
+      options.mode = mode;
+      options.defuzzifier = Defuzzifier::FuzzyliteMeanOfMaximum;
+      const Membership& m = default_membership(Environment::SimpleSoccer);
+      std::vector<Percept> percepts;
+      for (int i = 0; i < 25; ++i) percepts.push_back(random_percept(rng));
+      const std::string plain = to_fll(rules, m, options, "plain", FllForm::Plain);
+      EXPECT_EQ(plain.find("_support"), std::string::npos);
+      const auto exact = run_fuzzylite(command, to_fll(rules, m, options), percepts, dir);
+      const auto values = run_fuzzylite(command, plain, percepts, dir);
+      const auto exact_names = fll_outputs(rules, mode);
+      const auto plain_names = fll_outputs(rules, mode, FllForm::Plain);
+      ASSERT_EQ(values.size(), exact.size());
+      for (std::size_t row = 0; row < values.size(); ++row) {
+        ASSERT_EQ(values[row].size(), plain_names.size()) << plain;
+        for (std::size_t c = 0; c < plain_names.size(); ++c) {
+          const auto at =
+              std::find(exact_names.begin(), exact_names.end(), plain_names[c]) - exact_names.begin();
+          const double a = exact[row][static_cast<std::size_t>(at)], b = values[row][c];
+          EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b)
+              << plain_names[c] << ": " << a << " vs " << b;
+          ++compared;
+        }
+      }
+    }
+  }
+  fsys::remove_all(dir);
+  EXPECT_GT(compared, 1000);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ std::string host_name() {
   return name;
 }
 
+#ifdef FS_HAVE_MPI
 // Started by mpirun (Open MPI) or by srun (PMIx / PMI)?
 bool under_launcher() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
@@ -31,7 +32,6 @@ bool under_launcher() {
   return false;
 }
 
-#ifdef FS_HAVE_MPI
 struct Pending {
   MPI_Request request;
   std::vector<std::uint8_t> bytes;
@@ -90,6 +90,12 @@ Job::Job(int& argc, char**& argv) {
 #else
   (void)argc;
   (void)argv;
+  // Several copies of a trainer without MPI would each run the whole command.
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* n = std::getenv(v); n && std::atoi(n) > 1)
+      throw std::runtime_error("started as one of " + std::string(n) +
+                               " MPI ranks, but this trainer was built without MPI: install Open MPI "
+                               "(tools/setup) and build again");
 #endif
 }
 
