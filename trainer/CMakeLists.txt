@@ -58,6 +58,9 @@ target_link_libraries(distributed PUBLIC experiment)
 if(MPI_CXX_FOUND)
   target_link_libraries(distributed PRIVATE MPI::MPI_CXX)
   target_compile_definitions(distributed PRIVATE FS_HAVE_MPI=1)
+  # The one-process job (a build without MPI) is compiled too, so that its path cannot rot.
+  add_library(distributed_without_mpi OBJECT distributed/job.cpp)
+  target_link_libraries(distributed_without_mpi PRIVATE experiment)
 endif()
 
 # run: the trainer's commands.
