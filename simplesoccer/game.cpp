@@ -127,6 +127,12 @@ bool Game::kickable(int p) const {
   return distance(players_[p].cell, ball_.cell) <= cfg_.kickable_distance + 1e-9;
 }
 
+bool Game::at_rest() const {
+  for (int p = 0; p < count_; ++p)
+    if (players_[p].motion.active()) return false;
+  return !ball_.motion.active();
+}
+
 void Game::command(int player, const Command& cmd) { players_[player].pending = cmd; }
 
 void Game::tick() {

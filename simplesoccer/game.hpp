@@ -130,6 +130,12 @@ class Game {
   const View& view(int p) const { return views_[p]; }
   Side kick_off_team() const { return kick_off_; }
   bool ball_touched() const { return ball_touched_; }
+  // Nothing part-way through a dash or kick: the ball and every player stand still.
+  bool at_rest() const;
+  // Whether the last tick saw a player move, turn or kick (what the inactivity end counts), and
+  // the ticks since one did.
+  bool acted_last_tick() const { return acted_this_tick_; }
+  int idle_ticks() const { return idle_ticks_; }
 
   // Scenario set-up (tests, tools): moves an object, without rule checks, and cancels its motion;
   // views are refreshed.

@@ -19,10 +19,12 @@ void Player::reset(std::uint64_t seed) {
   size_ = next_ = 0;
   going_to_ball_ = false;
   hunting_ = 0;
+  draws_ = 0;
   last_ = {};
 }
 
 double Player::random_direction() {
+  ++draws_;
   const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // portable uniform [0, 1)
   return 360.0 * u - 180.0;
 }
@@ -158,6 +160,7 @@ void Player::hunt(DefaultAction which, const Senses& s, Body& body) {
       if (!p.ball_visible) run_random(body);
       break;
     case DefaultAction::Hunt3:  // Random Turn
+      ++draws_;
       push({Primitive::Kind::Turn, (rng_() >> 63) ? 90.0 : -90.0, 0});
       break;
   }

@@ -45,6 +45,11 @@ class Player {
   void reset(std::uint64_t seed);  // a new game: forget queued commands, reseed hunts
   void act(const Senses& senses, Body& body);
   const Act& last() const { return last_; }
+  // Between cycles with nothing queued, no GoToBall run and no hunt run: the next act depends
+  // on the senses and the random engine alone.
+  bool settled() const { return next_ >= size_ && !going_to_ball_ && hunting_ == 0; }
+  // Random numbers drawn since the last reset (hunt directions and turns).
+  std::uint64_t draws() const { return draws_; }
 
  private:
   struct Primitive {
@@ -70,6 +75,7 @@ class Player {
   int hunting_ = 0;  // cycles left of a random hunt run
   Primitive hunt_run_{};
   double go_power_ = 0;
+  std::uint64_t draws_ = 0;
   Act last_;
 };
 

@@ -41,21 +41,29 @@ skills::Senses senses(const simplesoccer::View& v) {
 }  // namespace
 
 GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uint64_t seed,
-                      simplesoccer::Replay* replay) {
+                      simplesoccer::Replay* replay, EarlyEnd* early) {
   game.reset(seed);
   player.reset(ga::mix_seed(seed, 0x706c6179));
   Body body(game, 0);
   std::optional<simplesoccer::Recorder> recorder;
   if (replay) recorder.emplace(game);
+  if (replay) early = nullptr;  // a replay shows every tick
+  if (early) early->start();
+  int ticks = -1;  // the final tick count, when the game ended early
   while (!game.over()) {
+    if (early && early->repeats(game, player)) {
+      ticks = early->final_ticks();
+      break;
+    }
     player.act(senses(game.view(0)), body);
     game.tick();
     if (recorder) recorder->capture();
+    if (early) early->after_tick(game);
   }
   if (recorder) *replay = recorder->finish();
   const simplesoccer::Stats& st = game.stats();
   const int team = simplesoccer::index(game.team(0));
-  return {st.goals[static_cast<std::size_t>(team)], st.players[0].kicks, st.ticks,
+  return {st.goals[static_cast<std::size_t>(team)], st.players[0].kicks, ticks >= 0 ? ticks : st.ticks,
           st.min_ball_goal_distance[static_cast<std::size_t>(team)]};
 }
 
@@ -66,25 +74,27 @@ SimpleSoccerEvaluator::SimpleSoccerEvaluator(SimpleSoccerSetup setup, int thread
 }
 
 ga::Evaluation SimpleSoccerEvaluator::evaluate_one(const ga::Chromosome& chromosome, std::uint64_t seed,
-                                                   simplesoccer::Game& game) const {
+                                                   Field& field) const {
   const brain::RuleSet rules = ga::decode(chromosome);
   if (rules.rules.empty()) return {};  // invalid: no valid rule, fitness 1 (thesis 4.5)
   const brain::Engine engine(rules, setup_.player.membership, setup_.player.engine);
   skills::Player player(engine, setup_.player.default_action, seed);
+  EarlyEnd* early = setup_.early_end ? &field.early : nullptr;
   GameMean mean;
   for (int k = 0; k < setup_.games; ++k) {
-    const GameOutcome g = play_game(game, player, game_seed(seed, k));
+    const GameOutcome g = play_game(field.game, player, game_seed(seed, k), nullptr, early);
     mean.add(fitness(setup_.fitness, g, setup_.simulator.distance_normaliser()), g);
   }
   return mean.mean();
 }
 
 void SimpleSoccerEvaluator::evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) {
-  std::vector<std::optional<simplesoccer::Game>> games(static_cast<std::size_t>(threads_));  // one per worker
+  fields_.resize(static_cast<std::size_t>(threads_));
   parallel::parallel_for(batch.size(), threads_, [&](int worker, std::size_t i) {
-    auto& game = games[static_cast<std::size_t>(worker)];
-    if (!game) game.emplace(setup_.simulator, 1, 0, 0);
-    out[i] = evaluate_one(*batch[i].chromosome, batch[i].seed, *game);
+    auto& field = fields_[static_cast<std::size_t>(worker)];
+    if (!field)
+      field.reset(new Field{simplesoccer::Game(setup_.simulator, 1, 0, 0), EarlyEnd(setup_.simulator)});
+    out[i] = evaluate_one(*batch[i].chromosome, batch[i].seed, *field);
   });
 }
 

@@ -3,7 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
+#include "evaluation/early_end.hpp"
 #include "evaluation/fitness.hpp"
 #include "evaluation/player.hpp"
 #include "ga/evaluation.hpp"
@@ -18,26 +21,35 @@ struct SimpleSoccerSetup {
   PlayerSetup player;
   FitnessFunction fitness = FitnessFunction::SimpleSoccer;
   int games = 1;  // fitness is the mean over this many games, each from its own random start
+  // Games end as soon as their outcome is fixed (early_end.hpp), with the outcome of playing
+  // them out; off only to check exactly that.
+  bool early_end = true;
 };
 
 // Plays one game with `player` as West player 0 and returns what the fitness needs; when
-// `replay` is given, every tick is recorded into it.
+// `replay` is given, every tick is recorded into it. With `early`, a game whose outcome is
+// fixed ends there, with the same outcome.
 GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uint64_t seed,
-                      simplesoccer::Replay* replay = nullptr);
+                      simplesoccer::Replay* replay = nullptr, EarlyEnd* early = nullptr);
 
 class SimpleSoccerEvaluator : public ga::Evaluator {
  public:
   SimpleSoccerEvaluator(SimpleSoccerSetup setup, int threads);
   void evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) override;
-  // One candidate, on the calling thread.
-  ga::Evaluation evaluate_one(const ga::Chromosome& chromosome, std::uint64_t seed,
-                              simplesoccer::Game& game) const;
   const SimpleSoccerSetup& setup() const { return setup_; }
   int threads() const { return threads_; }
 
  private:
+  // A worker thread's own simulator and early-end bookkeeping, kept from batch to batch.
+  struct Field {
+    simplesoccer::Game game;
+    EarlyEnd early;
+  };
+  ga::Evaluation evaluate_one(const ga::Chromosome& chromosome, std::uint64_t seed, Field& field) const;
+
   SimpleSoccerSetup setup_;
   int threads_;
+  std::vector<std::unique_ptr<Field>> fields_;  // by worker, made on first use
 };
 
 }  // namespace evaluation
