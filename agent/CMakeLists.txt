@@ -1,6 +1,7 @@
 # brain: the fuzzy rule language, membership functions and Mamdani inference (pure, no I/O on the hot path).
 add_library(brain
   brain/vocabulary.cpp
+  brain/decision_memo.cpp
   brain/rule_text.cpp
   brain/membership.cpp
   brain/skillset.cpp

@@ -23,6 +23,11 @@ void Player::reset(std::uint64_t seed) {
   last_ = {};
 }
 
+void Player::use_memo(brain::DecisionMemo* memo) {
+  memo_ = memo;
+  if (memo_) memo_->use(*engine_);
+}
+
 double Player::random_direction() {
   ++draws_;
   const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // portable uniform [0, 1)
@@ -71,7 +76,7 @@ void Player::act(const Senses& s, Body& body) {
   }
   hunting_ = 0;
   size_ = next_ = 0;
-  last_.decision = engine_->decide(p);
+  last_.decision = memo_ ? memo_->decide(p) : engine_->decide(p);
   if (last_.decision.fired) {
     last_.source = Act::Source::Rule;
     perform(last_.decision.output, s, body);

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <random>
 
+#include "brain/decision_memo.hpp"
 #include "brain/engine.hpp"
 #include "brain/word_table.hpp"
 #include "skills/body.hpp"
@@ -43,6 +44,8 @@ class Player {
   Player(const brain::Engine& engine, DefaultAction default_action, std::uint64_t seed);
 
   void reset(std::uint64_t seed);  // a new game: forget queued commands, reseed hunts
+  // Decides through `memo` (bound to this player's engine here), or directly with nullptr.
+  void use_memo(brain::DecisionMemo* memo);
   void act(const Senses& senses, Body& body);
   const Act& last() const { return last_; }
   // Between cycles with nothing queued, no GoToBall run and no hunt run: the next act depends
@@ -67,6 +70,7 @@ class Player {
   double random_direction();
 
   const brain::Engine* engine_;
+  brain::DecisionMemo* memo_ = nullptr;
   DefaultAction default_;
   std::mt19937_64 rng_;
   std::array<Primitive, 4> queue_{};

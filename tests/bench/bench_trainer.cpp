@@ -66,6 +66,48 @@ void BM_Walk100000Steps(benchmark::State& state) {
 }
 BENCHMARK(BM_Walk100000Steps)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
+// Early ends (evaluation/early_end.hpp) on and off: one 20,000-point walk of thesis Table 19
+// experiments 1, 3 and 7 and 20 generations of one Table 16 experiment, on one core.
+void early_end_walk(benchmark::State& state, const char* config, bool early_end) {
+  experiment::Experiment e = experiment::load_experiment(test_support::source_path(config));
+  e.setup.early_end = e.setup.decision_memo = early_end;
+  for (auto _ : state) {
+    evaluation::SimpleSoccerEvaluator evaluator(e.setup, 1);
+    benchmark::DoNotOptimize(landscape::random_walks(e.ga, e.skills, evaluator, {1, 20000, e.seed}, 1));
+  }
+  state.counters["games/s"] =
+      benchmark::Counter(20000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+void early_end_evolution(benchmark::State& state, const char* config, bool early_end) {
+  experiment::Experiment e = experiment::load_experiment(test_support::source_path(config));
+  e.setup.early_end = e.setup.decision_memo = early_end;
+  e.ga.generations = 20;
+  long long games = 0;
+  for (auto _ : state) {
+    evaluation::SimpleSoccerEvaluator evaluator(e.setup, 1);
+    ga::Evolution evo(e.ga, e.skills, e.seed);
+    for (evo.evaluate(evaluator); !evo.finished(); evo.evaluate(evaluator)) evo.breed();
+    games += static_cast<long long>(evo.history().size()) * e.ga.population;
+  }
+  state.counters["games/s"] = benchmark::Counter(static_cast<double>(games), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(early_end_walk, exp01_on, "trainer/configs/chapter7/exp01.yaml", true)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(early_end_walk, exp01_off, "trainer/configs/chapter7/exp01.yaml", false)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(early_end_walk, exp03_on, "trainer/configs/chapter7/exp03.yaml", true)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(early_end_walk, exp03_off, "trainer/configs/chapter7/exp03.yaml", false)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(early_end_walk, exp07_on, "trainer/configs/chapter7/exp07.yaml", true)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(early_end_walk, exp07_off, "trainer/configs/chapter7/exp07.yaml", false)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(early_end_evolution, ha1_exp14_on, "trainer/configs/chapter6/ha1/exp14.yaml", true)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(early_end_evolution, ha1_exp14_off, "trainer/configs/chapter6/ha1/exp14.yaml", false)
+    ->Unit(benchmark::kSecond);
+
 // A stand-in for evaluation that costs nothing: fitness drawn from the candidate's seed.
 class FreeEvaluator : public ga::Evaluator {
  public:

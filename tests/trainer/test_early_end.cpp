@@ -1,6 +1,7 @@
-// Exact early ends (evaluation/early_end.hpp): every game ended early has the outcome of playing
-// it out, tick count included, for random and evolved rule sets, every default action, every
-// skill set and simulator of chapters 4, 6 and 7, and so every fitness function.
+// Exact early ends (evaluation/early_end.hpp) and the decision memo (brain/decision_memo.hpp):
+// every game played with them has the outcome of playing it out without, tick count included,
+// for random and evolved rule sets, every default action, every skill set and simulator of
+// chapters 4, 6 and 7, and so every fitness function.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,7 +56,7 @@ std::vector<ga::Chromosome> rule_sets(const experiment::Experiment& e, std::uint
 }
 
 TEST(EarlyEnd, GamesEndedEarlyHaveTheOutcomeOfPlayingThemOut) {
-  long long games = 0, ended = 0;
+  long long games = 0, ended = 0, hits = 0, misses = 0;
   std::map<std::string, long long> by_default;
   const auto all = experiments();
   ASSERT_GE(all.size(), 20u);  // the chapters' distinct players and simulators
@@ -69,6 +70,7 @@ TEST(EarlyEnd, GamesEndedEarlyHaveTheOutcomeOfPlayingThemOut) {
     const auto chromosomes = rule_sets(e, 100 + x);
     simplesoccer::Game a(e.setup.simulator, 1, 0, 0), b(e.setup.simulator, 1, 0, 0);
     evaluation::EarlyEnd early(e.setup.simulator);
+    brain::DecisionMemo memo;
     for (const skills::DefaultAction d : {skills::DefaultAction::None, skills::DefaultAction::Hunt1,
                                           skills::DefaultAction::Hunt2, skills::DefaultAction::Hunt3}) {
       const long long before = early.ended();
@@ -77,6 +79,7 @@ TEST(EarlyEnd, GamesEndedEarlyHaveTheOutcomeOfPlayingThemOut) {
         if (rules.rules.empty()) continue;
         const brain::Engine engine(rules, e.setup.player.membership, e.setup.player.engine);
         skills::Player played(engine, d, 1), cut(engine, d, 1);
+        cut.use_memo(&memo);
         for (std::uint64_t k = 0; k < 2; ++k) {
           const std::uint64_t seed = x * 1000003 + r * 101 + k;
           const auto whole = evaluation::play_game(a, played, seed);
@@ -94,15 +97,22 @@ TEST(EarlyEnd, GamesEndedEarlyHaveTheOutcomeOfPlayingThemOut) {
       by_default[std::string(skills::kDefaultActionWords.word(d))] += early.ended() - before;
     }
     ended = early.ended() + ended;
+    hits += memo.hits();
+    misses += memo.misses();
   }
   // The check must have met early ends, and under every default action.
   EXPECT_GT(ended, games / 10) << games << " games";
   for (const auto& [d, n] : by_default) EXPECT_GT(n, 0) << d;
-  std::printf("%zu players and simulators, %lld games, %lld ended early (none %lld, hunt1 %lld, hunt2 %lld, hunt3 %lld)\n", all.size(), games, ended,
-              by_default["none"], by_default["hunt1"], by_default["hunt2"], by_default["hunt3"]);
+  EXPECT_GT(hits, misses);  // and the memo answered most decisions
+  std::printf("memo: %lld hits, %lld misses\n", hits, misses);
+  std::printf(
+      "%zu players and simulators, %lld games, %lld ended early (none %lld, hunt1 %lld, hunt2 %lld, hunt3 "
+      "%lld)\n",
+      all.size(), games, ended, by_default["none"], by_default["hunt1"], by_default["hunt2"],
+      by_default["hunt3"]);
 }
 
-// The evaluator's records, early ends on and off: the same to the last bit.
+// The evaluator's records, early ends and memo on and off: the same to the last bit.
 TEST(EarlyEnd, TheEvaluatorsRecordsAreUnchanged) {
   experiment::Experiment e =
       experiment::load_experiment(test_support::source_path("trainer/configs/chapter6/ha1/exp01.yaml"));
@@ -112,7 +122,7 @@ TEST(EarlyEnd, TheEvaluatorsRecordsAreUnchanged) {
   for (std::size_t i = 0; i < chromosomes.size(); ++i) batch.push_back({&chromosomes[i], 50 + i});
   std::vector<ga::Evaluation> on(batch.size()), off(batch.size());
   evaluation::SimpleSoccerEvaluator(e.setup, 2).evaluate(batch, on);
-  e.setup.early_end = false;
+  e.setup.early_end = e.setup.decision_memo = false;
   evaluation::SimpleSoccerEvaluator(e.setup, 2).evaluate(batch, off);
   for (std::size_t i = 0; i < batch.size(); ++i) {
     EXPECT_EQ(on[i].fitness, off[i].fitness) << i;

@@ -35,9 +35,10 @@ bool EarlyEnd::repeats(const simplesoccer::Game& game, const skills::Player& pla
   if (game.player_count() != 1 || !game.at_rest() || !player.settled() || used_ * 2 >= kSlots) return false;
   const std::uint64_t facing = std::bit_cast<std::uint64_t>(game.facing(0));
   const simplesoccer::Cell cell = game.player_cell(0);
-  const std::uint64_t hash = (facing ^ (facing >> 29) ^ static_cast<std::uint64_t>(cell.x) * 0x9E3779B97F4A7C15ull ^
-                              static_cast<std::uint64_t>(cell.y) * 0xC2B2AE3D27D4EB4Full) *
-                             0xFF51AFD7ED558CCDull;
+  const std::uint64_t hash =
+      (facing ^ (facing >> 29) ^ static_cast<std::uint64_t>(cell.x) * 0x9E3779B97F4A7C15ull ^
+       static_cast<std::uint64_t>(cell.y) * 0xC2B2AE3D27D4EB4Full) *
+      0xFF51AFD7ED558CCDull;
   for (std::size_t i = (hash >> 40) % kSlots;; i = (i + 1) % kSlots) {
     Slot& s = slots_[i];
     if (s.epoch != epoch_) {  // empty: remember this point

@@ -79,6 +79,7 @@ ga::Evaluation SimpleSoccerEvaluator::evaluate_one(const ga::Chromosome& chromos
   if (rules.rules.empty()) return {};  // invalid: no valid rule, fitness 1 (thesis 4.5)
   const brain::Engine engine(rules, setup_.player.membership, setup_.player.engine);
   skills::Player player(engine, setup_.player.default_action, seed);
+  if (setup_.decision_memo) player.use_memo(&field.memo);
   EarlyEnd* early = setup_.early_end ? &field.early : nullptr;
   GameMean mean;
   for (int k = 0; k < setup_.games; ++k) {
@@ -93,7 +94,8 @@ void SimpleSoccerEvaluator::evaluate(std::span<const ga::Candidate> batch, std::
   parallel::parallel_for(batch.size(), threads_, [&](int worker, std::size_t i) {
     auto& field = fields_[static_cast<std::size_t>(worker)];
     if (!field)
-      field.reset(new Field{simplesoccer::Game(setup_.simulator, 1, 0, 0), EarlyEnd(setup_.simulator)});
+      field.reset(new Field{simplesoccer::Game(setup_.simulator, 1, 0, 0), EarlyEnd(setup_.simulator),
+                            brain::DecisionMemo()});
     out[i] = evaluate_one(*batch[i].chromosome, batch[i].seed, *field);
   });
 }

@@ -21,9 +21,11 @@ struct SimpleSoccerSetup {
   PlayerSetup player;
   FitnessFunction fitness = FitnessFunction::SimpleSoccer;
   int games = 1;  // fitness is the mean over this many games, each from its own random start
-  // Games end as soon as their outcome is fixed (early_end.hpp), with the outcome of playing
-  // them out; off only to check exactly that.
+  // Games end as soon as their outcome is fixed (early_end.hpp), and decisions are memoised by
+  // percept (brain/decision_memo.hpp), both with the results of doing without; off only to check
+  // exactly that, and to measure what they save.
   bool early_end = true;
+  bool decision_memo = true;
 };
 
 // Plays one game with `player` as West player 0 and returns what the fitness needs; when
@@ -44,6 +46,7 @@ class SimpleSoccerEvaluator : public ga::Evaluator {
   struct Field {
     simplesoccer::Game game;
     EarlyEnd early;
+    brain::DecisionMemo memo;
   };
   ga::Evaluation evaluate_one(const ga::Chromosome& chromosome, std::uint64_t seed, Field& field) const;
 
