@@ -14,7 +14,8 @@ bool same(const Percept& a, const Percept& b) {
 }
 
 std::uint64_t hash(const Percept& p) {
-  std::uint64_t h = (p.ball_visible ? 0x9E3779B97F4A7C15ull : 0) ^ (p.goal_visible ? 0xC2B2AE3D27D4EB4Full : 0);
+  std::uint64_t h =
+      (p.ball_visible ? 0x9E3779B97F4A7C15ull : 0) ^ (p.goal_visible ? 0xC2B2AE3D27D4EB4Full : 0);
   for (const double v : {p.ball_distance, p.ball_direction, p.goal_distance, p.goal_direction}) {
     h ^= std::bit_cast<std::uint64_t>(v);
     h *= 0xFF51AFD7ED558CCDull;
