@@ -4,12 +4,13 @@
 // has nothing queued, no GoToBall run and no hunt run. The game's whole future from a settled
 // point is fixed by the player's cell and facing, the ball's cell and the random numbers drawn
 // so far: the simulator and the skills are deterministic, the rule set is a pure function of
-// the percept, and the views follow from the positions. So when the game comes back to a
-// settled point with the same cell and facing, no kick, goal or random draw having happened
-// since, it repeats that stretch, tick for tick, until it ends: no goal or kick can come, the
-// ball never moves again, and the ticks it still lasts follow from the stretch's pattern of
-// active and idle ticks under the inactivity and tick limits. Such a game is ended there with
-// exactly the outcome of playing it out. (A player standing still is a stretch of one tick.)
+// the percept, and the views follow from the positions (an unseen object's last distance and
+// direction, which a view keeps, are read neither by the rules nor by the skills). So when the game comes
+// back to a settled point with the same cell and facing, no kick, goal or random draw having happened since,
+// it repeats that stretch, tick for tick, until it ends: no goal or kick can come, the ball never moves
+// again, and the ticks it still lasts follow from the stretch's pattern of active and idle ticks under the
+// inactivity and tick limits. Such a game is ended there with exactly the outcome of playing it out. (A
+// player standing still is a stretch of one tick.)
 #pragma once
 
 #include <array>
