@@ -38,8 +38,13 @@ add_library(rcss_server rcss/server.cpp rcss/isolation.cpp)
 target_include_directories(rcss_server PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(rcss_server PUBLIC Boost::headers)
 
+# team: the formation and the roles of a team player beside its rule set.
+add_library(team team/formation.cpp team/tactics.cpp)
+target_link_libraries(team PUBLIC rcss)
+fs_embed_text(team formation_442 ${PROJECT_SOURCE_DIR}/server-configs/formation-442.yaml)
+
 add_executable(agent agent_main.cpp)
-target_link_libraries(agent PRIVATE rcss profile CLI11::CLI11)
+target_link_libraries(agent PRIVATE rcss team profile CLI11::CLI11)
 
 # libFuzzer targets (FS_FUZZ, clang only): the server message reader and the rule file reader.
 fs_fuzz_target(fuzz_rcss rcss/fuzz/fuzz_decode.cpp rcss_protocol)

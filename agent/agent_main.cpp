@@ -1,9 +1,15 @@
-// The `agent` command: one fuzzy rule-based player on an rcssserver.
+// The `agent` command: one fuzzy rule-based player on an rcssserver, or a team of them
+// (--players / --unums) with a formation, a goalkeeper and set plays.
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "brain/engine.hpp"
 #include "brain/membership.hpp"
@@ -12,6 +18,8 @@
 #include "rcss/client.hpp"
 #include "rcss/commands.hpp"
 #include "rcss/interrupt.hpp"
+#include "team/formation.hpp"
+#include "team/tactics.hpp"
 
 namespace {
 
@@ -49,10 +57,104 @@ std::string membership_origin(const profile::Profile& p) {
   return p.membership ? p.membership_source : "default (rulesets/membership/robocup.yaml)";
 }
 
+// "1-11" or "1,3,5-7": uniform numbers in joining order, each once.
+std::vector<int> parse_unums(const std::string& text) {
+  std::vector<int> out;
+  const auto number = [&](std::string_view w) {
+    int n = 0;
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), n);
+    if (ec != std::errc{} || end != w.data() + w.size() || n < 1 || n > team::kTeamSize)
+      throw std::invalid_argument("--unums: '" + std::string(w) + "' is not a uniform number 1-11");
+    return n;
+  };
+  std::string_view rest = text;
+  while (!rest.empty()) {
+    const std::string_view item = rest.substr(0, rest.find(','));
+    rest.remove_prefix(std::min(rest.size(), item.size() + 1));
+    const std::size_t dash = item.find('-');
+    const int lo = number(item.substr(0, dash)),
+              hi = dash == std::string_view::npos ? lo : number(item.substr(dash + 1));
+    if (hi < lo) throw std::invalid_argument("--unums: range '" + std::string(item) + "' runs backwards");
+    for (int u = lo; u <= hi; ++u) {
+      if (std::find(out.begin(), out.end(), u) != out.end())
+        throw std::invalid_argument("--unums: " + std::to_string(u) + " is named twice");
+      out.push_back(u);
+    }
+  }
+  if (out.empty()) throw std::invalid_argument("--unums: no uniform number given");
+  return out;
+}
+
+struct Team {
+  std::vector<int> unums;
+  std::string formation, goalie_ruleset;
+};
+
+// Several players in this process, one session each on one thread (rcss::run_team).
+int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::ClientOptions& client,
+              const profile::RuleFile& file, const std::string& ruleset) {
+  const team::Formation formation =
+      t.formation.empty() ? team::default_formation() : team::load_formation(t.formation);
+  const profile::Profile& p = file.profile;
+  const brain::Engine engine(file.rules, p.membership_in(brain::Environment::RoboCup), p.engine());
+  std::optional<profile::RuleFile> keeper_file;
+  if (t.goalie_ruleset != "none" && !t.goalie_ruleset.empty())
+    keeper_file = profile::load_rule_file(t.goalie_ruleset);
+  const profile::RuleFile& kf = keeper_file ? *keeper_file : file;
+  const brain::Engine keeper_engine(kf.rules, kf.profile.membership_in(brain::Environment::RoboCup),
+                                    kf.profile.engine());
+  const bool keeper_rules = t.goalie_ruleset != "none";
+  std::vector<std::unique_ptr<team::Tactics>> tactics;
+  std::vector<std::unique_ptr<rcss::Session>> sessions;
+  std::vector<rcss::Session*> players;
+  for (int u : t.unums) {
+    rcss::SessionConfig c = base;
+    c.goalie = u == formation.goalkeeper;
+    c.seed = base.seed + static_cast<std::uint64_t>(u);
+    c.default_action = skills::DefaultAction::None;  // an idle rule set leaves the cycle to the team
+    tactics.push_back(std::make_unique<team::Tactics>(formation, c.goalie && keeper_rules));
+    sessions.push_back(
+        std::make_unique<rcss::Session>(c.goalie ? keeper_engine : engine, c, tactics.back().get()));
+    players.push_back(sessions.back().get());
+  }
+  spdlog::info("team {}: {} players ({}), formation {}, rule set {}, goalkeeper {}", base.team,
+               t.unums.size(),
+               t.unums.front() == t.unums.back()
+                   ? std::to_string(t.unums.front())
+                   : std::to_string(t.unums.front()) + "..." + std::to_string(t.unums.back()),
+               formation.name, ruleset,
+               formation.goalkeeper == 0 ? "none"
+               : keeper_rules            ? "plays " + (keeper_file ? t.goalie_ruleset : ruleset)
+                                         : "hand-coded");
+  rcss::catch_interrupts();
+  const std::vector<rcss::ClientResult> results = rcss::run_team(players, client, rcss::stop_requested());
+  int code = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const rcss::Session& s = *sessions[i];
+    const team::TacticsStats& st = tactics[i]->stats();
+    const int expected = t.unums[i];
+    if (s.connected() && s.world().unum() != expected)
+      spdlog::warn("player {} joined as number {}: the server numbers players in the order they join",
+                   expected, s.world().unum());
+    if (rcss::exit_code(results[i].outcome) != 0) {
+      std::cerr << "agent: error: player " << expected << ": " << brain::printable(results[i].message, 2000)
+                << "\n";
+      code = 1;
+      continue;
+    }
+    spdlog::info(
+        "player {}: {} ({} cycles, {} commands; chaser {}, support {}, keeper {}, set-play taker {}, "
+        "keeping away {}, searching {}, catch tries {})",
+        expected, results[i].message, s.stats().cycles, s.stats().body_commands, st.chaser, st.support,
+        st.keeper, st.taker, st.keep_away, st.search, st.catch_tries);
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Play a fuzzy rule set as one player on an rcssserver"};
+  CLI::App app{"Play a fuzzy rule set as one player on an rcssserver, or as a team of them"};
   rcss::ClientOptions client;
   rcss::SessionConfig session;
   std::string ruleset, level = "info";
@@ -88,7 +190,37 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "seconds without an answer before giving up")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
+  int players = 0;
+  std::string unums;
+  Team team_options;
+  CLI::Option* count = app.add_option("--players", players, "play a team of N players (uniform numbers 1..N)")
+                           ->check(CLI::Range(1, team::kTeamSize));
+  CLI::Option* numbers =
+      app.add_option("--unums", unums, "play a team of these uniform numbers, e.g. 2-11 (join after 1)")
+          ->excludes(count);
+  app.add_option("--formation", team_options.formation,
+                 "team: formation YAML (default: server-configs/formation-442.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option(
+      "--goalie-ruleset", team_options.goalie_ruleset,
+      "team: the goalkeeper's rule set file, or none for the hand-coded keeper (default: --ruleset)");
   CLI11_PARSE(app, argc, argv);
+  const bool as_team = count->count() > 0 || numbers->count() > 0;
+  if (as_team && (session.goalie || session.reconnect_unum > 0)) {
+    std::cerr << "agent: error: --goalie and --reconnect are for one player; a team's goalkeeper is its "
+                 "formation's\n";
+    return 2;
+  }
+  if (!as_team && (!team_options.formation.empty() || !team_options.goalie_ruleset.empty())) {
+    std::cerr << "agent: error: --formation and --goalie-ruleset need --players or --unums\n";
+    return 2;
+  }
+  if (team_options.goalie_ruleset != "none" && !team_options.goalie_ruleset.empty() &&
+      !std::filesystem::is_regular_file(team_options.goalie_ruleset)) {
+    std::cerr << "agent: error: --goalie-ruleset: no file " << team_options.goalie_ruleset
+              << " (or say none)\n";
+    return 2;
+  }
   if (directional || straight) overrides.directional = directional;
 
   spdlog::set_level(spdlog::level::from_str(level));
@@ -105,9 +237,14 @@ int main(int argc, char** argv) {
                  profile::value_of(p, "default_action"), profile::value_of(p, "mode"), membership_origin(p),
                  profile::value_of(p, "directional"),
                  file.has_profile ? "the file's profile" : "defaults: the file has no profile", overridden);
-    const brain::Engine engine(file.rules, p.membership_in(brain::Environment::RoboCup), p.engine());
     session.default_action = p.default_action;
     session.directional = p.directional;
+    if (as_team) {
+      team_options.unums =
+          count->count() > 0 ? parse_unums("1-" + std::to_string(players)) : parse_unums(unums);
+      return play_team(team_options, session, client, file, ruleset);
+    }
+    const brain::Engine engine(file.rules, p.membership_in(brain::Environment::RoboCup), p.engine());
     rcss::Session player(engine, session);
     rcss::catch_interrupts();
     const rcss::ClientResult r = rcss::run_client(player, client, rcss::stop_requested());

@@ -47,7 +47,7 @@ target_include_directories(plot PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(plot PUBLIC brain)
 
 # view: rcssserver game logs (.rcg) and the page that plays them back in a browser.
-add_library(view view/rcg.cpp view/page.cpp)
+add_library(view view/rcg.cpp view/page.cpp view/match.cpp)
 target_link_libraries(view PUBLIC run_folder rcss_protocol simplesoccer)
 fs_fuzz_target(fuzz_rcg view/fuzz/fuzz_rcg.cpp view)
 

@@ -210,7 +210,12 @@ int run_command(int argc, char** argv) {
   view_cmd->add_option("game", view.game, "game log (rcg versions 4-6)")->required();
   view_cmd->add_option("--cycles", view.cycles,
                        "our player's per-cycle log (default: cycles.csv beside the game log)");
-  view_cmd->add_option("--out", view.out, "the page to write")->required();
+  CLI::Option* page = view_cmd->add_option("--out", view.out, "the page to write");
+  view_cmd->add_flag("--summary", view.summary, "print the score, shots, catches, ball halves and set plays");
+  view_cmd->callback([&] {
+    if (page->count() == 0 && !view.summary)
+      throw CLI::ValidationError("view", "give --out PAGE, --summary or both");
+  });
 
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);  // the player session reports every referee call at info

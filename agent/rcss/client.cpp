@@ -2,6 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <poll.h>
+
+#include <memory>
 #include <vector>
 
 #include "rcss/connection.hpp"
@@ -35,6 +38,28 @@ bool join(Connection& c, Session& s, const ClientOptions& o, const std::atomic<b
   return false;
 }
 
+// After (bye) the server may still be sending this cycle's messages: keep the socket open
+// until it has been quiet for a moment, so that it never writes to a closed port.
+void drain(Connection& c) {
+  const auto deadline = Clock::now() + 2s;
+  while (Clock::now() < deadline && c.receive(200ms)) {
+  }
+}
+
+ClientResult refused(const Session& s) {
+  return {Outcome::Refused, "rcssserver refused the player: " + *s.refused()};
+}
+
+ClientResult unreachable(const ClientOptions& o) {
+  return {Outcome::Unreachable, "no answer from rcssserver at " + where(o) + " within " +
+                                    std::to_string(o.init_timeout.count()) + " ms"};
+}
+
+ClientResult silent(const ClientOptions& o) {
+  return {Outcome::Silent, "rcssserver at " + where(o) + " went silent for " +
+                               std::to_string(o.silence_timeout.count()) + " ms"};
+}
+
 }  // namespace
 
 int exit_code(Outcome outcome) {
@@ -46,31 +71,101 @@ ClientResult run_client(Session& session, const ClientOptions& o, const std::ato
   std::vector<std::string> out;
   if (!join(c, session, o, stop, out)) {
     if (stop) return {Outcome::Interrupted, "interrupted before the server answered"};
-    return {Outcome::Unreachable, "no answer from rcssserver at " + where(o) + " within " +
-                                      std::to_string(o.init_timeout.count()) + " ms"};
+    return unreachable(o);
   }
-  if (session.refused()) return {Outcome::Refused, "rcssserver refused the player: " + *session.refused()};
+  if (session.refused()) return refused(session);
   spdlog::debug("server answered from port {}", c.peer_port());
   auto last = Clock::now();
   while (!session.finished()) {
     if (stop) {
       c.send(session.goodbye());
+      drain(c);
       return {Outcome::Interrupted, "interrupted: said bye"};
     }
     const auto msg = c.receive(100ms);
     if (!msg) {
-      if (Clock::now() - last > o.silence_timeout)
-        return {Outcome::Silent, "rcssserver at " + where(o) + " went silent for " +
-                                     std::to_string(o.silence_timeout.count()) + " ms"};
+      if (Clock::now() - last > o.silence_timeout) return silent(o);
       continue;
     }
     last = Clock::now();
     session.handle(*msg, out);
     if (o.observer) o.observer(*msg, session);
     send_all(c, out);
-    if (session.refused()) return {Outcome::Refused, "rcssserver refused the player: " + *session.refused()};
+    if (session.refused()) return refused(session);
   }
+  drain(c);
   return {Outcome::GameOver, "game over"};
+}
+
+std::vector<ClientResult> run_team(const std::vector<Session*>& team, const ClientOptions& o,
+                                   const std::atomic<bool>& stop) {
+  struct Link {
+    Session* session;
+    std::unique_ptr<Connection> c;
+    Clock::time_point last;
+    std::optional<ClientResult> result;  // set when this player is out of the game
+  };
+  std::vector<Link> links;
+  std::vector<std::string> out;
+  for (Session* s : team) {  // one at a time: the server numbers players in the order they join
+    Link& l = links.emplace_back(Link{s, std::make_unique<Connection>(o.host, o.port), Clock::now(), {}});
+    if (stop)
+      l.result = {Outcome::Interrupted, "interrupted before joining"};
+    else if (!join(*l.c, *s, o, stop, out))
+      l.result = unreachable(o);
+    else if (s->refused())
+      l.result = refused(*s);
+    l.last = Clock::now();
+  }
+  std::vector<pollfd> fds;
+  std::vector<Link*> polled;
+  for (;;) {
+    fds.clear();
+    polled.clear();
+    for (Link& l : links)
+      if (!l.result) {
+        fds.push_back({l.c->native_handle(), POLLIN, 0});
+        polled.push_back(&l);
+      }
+    if (polled.empty()) break;
+    if (stop) {
+      for (Link* l : polled) {
+        l->c->send(l->session->goodbye());
+        l->result = {Outcome::Interrupted, "interrupted: said bye"};
+      }
+      break;
+    }
+    if (::poll(fds.data(), fds.size(), 100) < 0 && errno != EINTR) throw std::runtime_error("poll failed");
+    const auto now = Clock::now();
+    for (std::size_t i = 0; i < polled.size(); ++i) {
+      Link& l = *polled[i];
+      if (fds[i].revents & POLLIN) l.last = now;
+      while (!l.result) {  // everything that has arrived for this player
+        const auto msg = l.c->receive(0ms);
+        if (!msg) break;
+        l.session->handle(*msg, out);
+        if (o.observer) o.observer(*msg, *l.session);
+        send_all(*l.c, out);
+        if (l.session->refused())
+          l.result = refused(*l.session);
+        else if (l.session->finished())
+          l.result = {Outcome::GameOver, "game over"};
+      }
+      if (!l.result && now - l.last > o.silence_timeout) l.result = silent(o);
+    }
+  }
+  // The clean end (see drain) of every link at once.
+  fds.clear();
+  for (Link& l : links) fds.push_back({l.c->native_handle(), POLLIN, 0});
+  for (const auto deadline = Clock::now() + 2s; Clock::now() < deadline;) {
+    if (::poll(fds.data(), fds.size(), 200) <= 0) break;  // quiet for 200 ms (or a signal)
+    for (Link& l : links)
+      while (l.c->receive(0ms)) {
+      }
+  }
+  std::vector<ClientResult> results;
+  for (Link& l : links) results.push_back(*l.result);
+  return results;
 }
 
 }  // namespace rcss

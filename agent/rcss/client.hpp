@@ -1,5 +1,5 @@
 // The player's network loop: join the game, answer the server until the game ends, SIGINT
-// (the stop flag) or silence, then say goodbye.
+// (the stop flag) or silence, then say goodbye and wait until the server has stopped sending.
 #pragma once
 
 #include <atomic>
@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rcss/session.hpp"
 
@@ -30,6 +31,11 @@ struct ClientResult {
 };
 
 ClientResult run_client(Session& session, const ClientOptions& options, const std::atomic<bool>& stop);
+// Players of one team on this thread: they join one after another, so that the server gives
+// them uniform numbers in this order, then one poll serves them all until every one is out of
+// the game. A result per player, in order.
+std::vector<ClientResult> run_team(const std::vector<Session*>& team, const ClientOptions& options,
+                                   const std::atomic<bool>& stop);
 int exit_code(Outcome outcome);  // 0 for GameOver and Interrupted, 1 otherwise
 
 }  // namespace rcss

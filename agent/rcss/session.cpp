@@ -10,40 +10,32 @@
 
 namespace rcss {
 
-// The skills' body on rcssserver: records the one primitive of this cycle as a command.
-class Session::Body : public skills::Body {
- public:
-  Body(bool directional, double inertia, double speed)
-      : directional_(directional), inertia_(inertia), speed_(speed) {}
-  bool directional() const override { return directional_; }
-  void turn(double d) override {
-    // The server turns by moment / (1 + inertia * speed): ask for what makes `d` happen.
-    moment_ = std::clamp(d * (1 + inertia_ * speed_), -180.0, 180.0);
-    set(turn_command(moment_));
-  }
-  void dash(double d, double p) override {
-    p = std::clamp(p, -100.0, 100.0);
-    set(directional_ && d != 0 ? dash_command(p, d) : dash_command(p));
-  }
-  void kick(double d, double p) override {
-    set(kick_command(std::clamp(p, 0.0, 100.0), directional_ ? d : 0.0));
-  }
-  const std::optional<std::string>& command() const { return command_; }
-  double moment() const { return moment_; }
+void Commands::turn(double d) {
+  // The server turns by moment / (1 + inertia * speed): ask for what makes `d` happen.
+  moment_ = std::clamp(d * (1 + inertia_ * speed_), -180.0, 180.0);
+  set(turn_command(moment_));
+}
 
- private:
-  void set(std::string c) {
-    if (!command_) command_ = std::move(c);  // one body command per cycle
-  }
-  bool directional_;
-  double inertia_, speed_, moment_ = 0;
-  std::optional<std::string> command_;
-};
+void Commands::dash(double d, double p) {
+  p = std::clamp(p, -100.0, 100.0);
+  set(directional_ && d != 0 ? dash_command(p, d) : dash_command(p));
+}
 
-Session::Session(const brain::Engine& engine, SessionConfig config)
+void Commands::kick(double d, double p) {
+  set(kick_command(std::clamp(p, 0.0, 100.0), directional_ ? d : 0.0));
+}
+
+void Commands::kick_at(double d, double p) { set(kick_command(std::clamp(p, 0.0, 100.0), d)); }
+
+void Commands::catch_ball(double d) { set(catch_command(d)); }
+
+Session::Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics)
     : config_(std::move(config)),
+      tactics_(tactics),
       player_(engine, config_.default_action, config_.seed),
-      world_(config_.world) {}
+      world_(config_.world) {
+  world_.set_team(config_.team);
+}
 
 void Session::play(const brain::Engine& engine, std::uint64_t seed) {
   player_ = skills::Player(engine, config_.default_action, seed);
@@ -140,24 +132,26 @@ void Session::decide(std::vector<std::string>& out) {
     moved_in_mode_ = false;
   }
   if (mode.mode == PlayMode::TimeOver) return;
+  Commands c(config_.directional, world_.physics().inertia_moment, world_.speed());
   if (mode.mode == PlayMode::BeforeKickOff || mode.mode == PlayMode::Goal) {
     if (!moved_in_mode_) {  // the referee allows moves only now
-      out.push_back(move_command(config_.start_x, config_.start_y));
-      world_.sent_move(config_.start_x, config_.start_y);
+      const Spot at = tactics_ ? tactics_->kick_off_spot(world_) : Spot{config_.start_x, config_.start_y};
+      out.push_back(move_command(at.x, at.y));
+      world_.sent_move(at.x, at.y);
       moved_in_mode_ = true;
       ++stats_.body_commands;
+    } else if (tactics_ && tactics_->take(world_, c)) {
+      send(c, out);  // e.g. face the ball
     }
     return;
   }
   const skills::Senses senses = world_.senses();
-  Body body(config_.directional, world_.physics().inertia_moment, world_.speed());
-  player_.act(senses, body);
-  ++stats_.decisions;
-  if (body.command()) {
-    out.push_back(*body.command());
-    if (body.command()->starts_with("(turn")) world_.sent_turn(body.moment());
-    ++stats_.body_commands;
+  if (!tactics_ || !tactics_->take(world_, c)) {
+    player_.act(senses, c);
+    ++stats_.decisions;
+    if (tactics_ && !c.command()) tactics_->idle(world_, c);
   }
+  send(c, out);
   if (spdlog::should_log(spdlog::level::debug)) {
     const brain::Percept& p = senses.percept;
     const Estimate& e = world_.pose();
@@ -166,8 +160,15 @@ void Session::decide(std::vector<std::string>& out) {
         world_.time(), e.x, e.y, e.body, p.ball_visible ? "seen" : "unseen", p.ball_distance,
         p.ball_direction, p.goal_visible ? "known" : "unknown", p.goal_distance, p.goal_direction,
         player_.last().decision.fired ? brain::word(player_.last().decision.output.action) : "default",
-        body.command().value_or("nothing"));
+        c.command().value_or("nothing"));
   }
+}
+
+void Session::send(Commands& c, std::vector<std::string>& out) {
+  if (!c.command()) return;
+  out.push_back(*c.command());
+  if (c.command()->starts_with("(turn")) world_.sent_turn(c.moment());
+  ++stats_.body_commands;
 }
 
 }  // namespace rcss

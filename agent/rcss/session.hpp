@@ -32,13 +32,53 @@ struct SessionConfig {
   WorldConfig world;
 };
 
+// The skills' body on rcssserver: records the one body command of this cycle (the first
+// asked for wins), turning moments corrected for the player's speed.
+class Commands : public skills::Body {
+ public:
+  Commands(bool directional, double inertia, double speed)
+      : directional_(directional), inertia_(inertia), speed_(speed) {}
+  bool directional() const override { return directional_; }
+  void turn(double direction) override;
+  void dash(double direction, double power) override;
+  void kick(double direction, double power) override;
+  void kick_at(double direction, double power);  // in `direction` even when not directional
+  void catch_ball(double direction);             // goalkeepers only
+  const std::optional<std::string>& command() const { return command_; }
+  double moment() const { return moment_; }
+
+ private:
+  void set(std::string c) {
+    if (!command_) command_ = std::move(c);
+  }
+  bool directional_;
+  double inertia_, speed_, moment_ = 0;
+  std::optional<std::string> command_;
+};
+
+// What a team player does besides its rule set (agent/team): where it stands before kick-offs
+// and after goals, and the cycles it plays otherwise. Without tactics a session plays alone:
+// it stands at SessionConfig's start and its rule set plays every cycle.
+class Tactics {
+ public:
+  virtual ~Tactics() = default;
+  // Where to (move ...) when the referee allows it, in own-half coordinates.
+  virtual Spot kick_off_spot(const WorldModel& world) = 0;
+  // Before the rule set: give this cycle's command and return true to take the cycle (set
+  // plays, positioning, the goalkeeper), or false to let the rule set play it.
+  virtual bool take(const WorldModel& world, Commands& out) = 0;
+  // The rule set played and sent nothing this cycle (no rule fired, or its skill cannot act).
+  virtual void idle(const WorldModel& world, Commands& out) = 0;
+};
+
 struct SessionStats {
   int cycles = 0, decisions = 0, body_commands = 0, errors = 0, ignored = 0;
 };
 
 class Session {
  public:
-  Session(const brain::Engine& engine, SessionConfig config);
+  // `tactics`, when given, must outlive the session.
+  Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics = nullptr);
 
   std::string hello() const;  // init or reconnect
   // Handles one datagram; `out` is cleared and receives the commands to send, in order.
@@ -58,13 +98,15 @@ class Session {
   bool synch() const { return synch_ == 1; }
 
  private:
-  class Body;
   void on_message(const Message& m, std::vector<std::string>& out);
   void on_sense_body(std::vector<std::string>& out);
   void decide(std::vector<std::string>& out);
   void note_once(std::string_view what, std::string_view detail);
 
+  void send(Commands& c, std::vector<std::string>& out);
+
   SessionConfig config_;
+  Tactics* tactics_;
   skills::Player player_;
   Decoder decoder_;
   WorldModel world_;

@@ -67,6 +67,11 @@ void WorldModel::on_params(const Message& m) {
   if (m.kind == Message::Kind::ServerParam) {
     ball_size_ = checked(m, "ball_size", ball_size_, 0.01, 10);
     ball_decay_ = checked(m, "ball_decay", ball_decay_, 0, 1);
+    catchable_length_ = checked(m, "catchable_area_l", catchable_length_, 0, 10);
+    // half_time is sent in seconds; the referee counts it in steps of simulator_step ms
+    const double half = m.param("half_time", 300), step = checked(m, "simulator_step", 100, 1, 1000);
+    half_time_ =
+        std::isfinite(half) && half > 0 && half < 1e6 ? static_cast<int>(half * 1000 / step + 0.5) : -1;
     noise_.land_qstep = checked(m, "quantize_step_l", noise_.land_qstep, 0, 1);
     read_physics(m, physics_);
     types_[0] = physics_;
@@ -132,11 +137,28 @@ void WorldModel::on_see(const Message& m) {
     pose_.valid = true;
     pose_.last_fix = step_;
   }
-  for (const SeenObject& o : m.objects)
-    if ((o.type == SeenObject::Type::Ball || o.type == SeenObject::Type::CloseBall) && o.has_distance) {
+  for (const SeenObject& o : m.objects) {
+    if ((o.type == SeenObject::Type::Ball || o.type == SeenObject::Type::CloseBall) && o.has_distance)
       see_ball(o);
-      break;
-    }
+    if (o.type == SeenObject::Type::Player && o.has_distance && o.unum > 0 && o.unum <= 11 &&
+        !team_.empty() && o.team == team_)
+      see_mate(o);
+  }
+}
+
+void WorldModel::see_mate(const SeenObject& o) {
+  if (!pose_.valid) return;
+  const double a = (pose_.head() + o.direction) * kDeg;
+  Mate& m = mates_[static_cast<std::size_t>(o.unum)];
+  m.seen_step = step_;
+  m.at = {pose_.x + o.distance * std::cos(a), pose_.y + o.distance * std::sin(a)};
+}
+
+std::optional<Spot> WorldModel::ball_now() const {
+  if (!ball_.known || !ball_.global) return std::nullopt;
+  const int age = step_ - ball_.seen_step;
+  const double roll = age <= 0 ? 0 : (1 - std::pow(ball_decay_, age)) / (1 - ball_decay_);
+  return Spot{ball_.x + ball_.vx * roll, ball_.y + ball_.vy * roll};
 }
 
 void WorldModel::see_ball(const SeenObject& o) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "rcss/localise.hpp"
@@ -39,12 +40,23 @@ struct BallMemory {
   bool global = false;
 };
 
+struct Spot {
+  double x = 0, y = 0;  // global, metres
+};
+
+// A teammate as last seen, by uniform number.
+struct Mate {
+  int seen_step = -1;  // never seen
+  Spot at;
+};
+
 class WorldModel {
  public:
   explicit WorldModel(WorldConfig config = {});
 
   void apply(const Message& m);  // any decoded server message
   void set_noise(SeeNoise kind) { noise_.kind = kind; }
+  void set_team(std::string_view team) { team_.assign(team); }  // to know teammates in sees
   // Commands sent this cycle, for the prediction.
   void sent_turn(double moment) { pending_turn_ = moment; }
   void sent_move(double x, double y);
@@ -70,6 +82,18 @@ class WorldModel {
   const PlayerPhysics& physics() const { return physics_; }
   double kickable_area() const { return physics_.size + physics_.kickable_margin + ball_size_; }
   double goal_x() const { return side_ == Side::Right ? -kPitchHalfLength : kPitchHalfLength; }
+  // Steps since the ball was last seen, or -1 if never.
+  int ball_age() const { return ball_.known ? step_ - ball_.seen_step : -1; }
+  // Where the ball is believed to be now (global, rolled on with the server's decay), if it was
+  // ever seen with a known pose.
+  std::optional<Spot> ball_now() const;
+  // The teammate with uniform number `unum` (1-11) as last seen with a known pose.
+  const Mate& mate(int unum) const {
+    return mates_[static_cast<std::size_t>(unum < 0 || unum > 11 ? 0 : unum)];
+  }
+  int half_time_cycles() const { return half_time_; }  // <= 0: no halves
+  double catchable_length() const { return catchable_length_; }
+  double stamina() const { return last_body_.stamina; }
 
  private:
   void on_params(const Message& m);
@@ -77,6 +101,7 @@ class WorldModel {
   void on_see(const Message& m);
   void see_ball(const SeenObject& o);
   void ball_relative(double& distance, double& direction) const;
+  void see_mate(const SeenObject& o);
 
   WorldConfig config_;
   NoiseModel noise_;
@@ -84,6 +109,10 @@ class WorldModel {
   std::array<PlayerPhysics, 32> types_{};
   int type_ = 0;
   double ball_size_ = 0.085, ball_decay_ = 0.94;
+  int half_time_ = 3000;
+  double catchable_length_ = 1.2;
+  std::string team_;
+  std::array<Mate, 12> mates_{};
   Side side_ = Side::None;
   int unum_ = 0;
   void set_mode(const RefereeCall& call);

@@ -1,6 +1,6 @@
 // `trainer view GAME.rcg [--cycles cycles.csv] --out PAGE.html`: a self-contained page that plays
 // back an rcssserver game log in the browser (view/page.hpp), with our player's per-cycle log
-// when one is given or lies beside the game log.
+// when one is given or lies beside the game log. `--summary` prints what happened in the match.
 #pragma once
 
 #include <string>
@@ -8,9 +8,10 @@
 namespace run {
 
 struct ViewOptions {
-  std::string game;    // .rcg
-  std::string cycles;  // cycles.csv; empty: the one beside the game log, if any
-  std::string out;     // the page
+  std::string game;      // .rcg
+  std::string cycles;    // cycles.csv; empty: the one beside the game log, if any
+  std::string out;       // the page; empty: none
+  bool summary = false;  // print the match summary (view/match.hpp)
 };
 
 int view_game(const ViewOptions& options);

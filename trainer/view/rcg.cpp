@@ -72,6 +72,9 @@ class Reader {
       const rcss::Node mode = tag.next().next();
       if (!mode.is_atom()) fail("a playmode record without a mode");
       mode_ = mode_index(std::string(mode.text()));
+      if (log_.mode_changes.size() >= kMaxShows)
+        fail("more than " + std::to_string(kMaxShows) + " playmode records");
+      log_.mode_changes.push_back({integer(tag.next(), "the playmode's time"), mode_});
       return;
     }
     if (tag.is_atom("team")) {
@@ -110,6 +113,11 @@ class Reader {
       if (kind.is_atom("b")) {
         s.ball_x = number(id.next(), "the ball's x");
         s.ball_y = number(id.next().next(), "the ball's y");
+        const rcss::Node vx = id.next().next().next();
+        if (vx.valid()) {  // versions 4-6 give the velocity; take it when it is there
+          s.ball_vx = number(vx, "the ball's x velocity");
+          s.ball_vy = number(vx.next(), "the ball's y velocity");
+        }
         ball = true;
       } else if (kind.is_atom("l") || kind.is_atom("r")) {
         player(kind, id, s);

@@ -20,7 +20,7 @@ struct LoggedPlayer {
 
 struct Show {
   int time = 0;
-  double ball_x = 0, ball_y = 0;
+  double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;
   int mode = 0;                       // index into GameLog::modes
   int score_l = 0, score_r = 0;       // as of this show
   std::vector<LoggedPlayer> players;  // those on the field
@@ -31,6 +31,11 @@ struct GameLog {
   std::string team_l, team_r;
   std::vector<std::string> modes;  // distinct play mode names, in order of first appearance
   std::vector<Show> shows;
+  // Every (playmode TIME MODE) record: a set play taken in the cycle it was called has no show.
+  struct ModeChange {
+    int time = 0, mode = 0;
+  };
+  std::vector<ModeChange> mode_changes;
 };
 
 inline constexpr std::size_t kMaxShows = 200000;  // a full match with extra time is about 6,000

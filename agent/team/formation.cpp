@@ -1,0 +1,72 @@
+#include "team/formation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "brain/config_reader.hpp"
+#include "rcss/landmarks.hpp"
+
+namespace embedded {
+extern const std::string_view formation_442;
+}
+
+namespace team {
+
+rcss::Spot Formation::spot(int unum, rcss::Spot ball) const {
+  const rcss::Spot& h = home[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))];
+  const double x = h.x + follow_x * ball.x, y = h.y + follow_y * ball.y;
+  return {std::clamp(x, -rcss::kPitchHalfLength + 2, rcss::kPitchHalfLength - 2),
+          std::clamp(y, -rcss::kPitchHalfWidth + 2, rcss::kPitchHalfWidth - 2)};
+}
+
+int Formation::kick_off_taker() const {
+  int best = 0;
+  double nearest = 1e9;
+  for (int u = 1; u <= kTeamSize; ++u) {
+    const double d = std::hypot(home[static_cast<std::size_t>(u)].x, home[static_cast<std::size_t>(u)].y);
+    if (u != goalkeeper && d < nearest) {
+      nearest = d;
+      best = u;
+    }
+  }
+  return best;
+}
+
+Formation parse_formation(std::string_view text, const std::string& source) {
+  const brain::ConfigNode root = brain::ConfigNode::parse(text, source);
+  root.only_keys({"name", "goalkeeper", "follow", "spots"});
+  Formation f;
+  f.name = root.has("name") ? root["name"].text() : "unnamed";
+  if (root.has("goalkeeper")) f.goalkeeper = static_cast<int>(root["goalkeeper"].integer_in(0, kTeamSize));
+  if (root.has("follow")) {
+    const brain::ConfigNode follow = root["follow"];
+    follow.only_keys({"x", "y"});
+    if (follow.has("x")) f.follow_x = follow["x"].number_in(0, 1);
+    if (follow.has("y")) f.follow_y = follow["y"].number_in(0, 1);
+  }
+  const brain::ConfigNode spots = root["spots"];
+  std::vector<std::string> numbers;
+  for (int u = 1; u <= kTeamSize; ++u) numbers.push_back(std::to_string(u));
+  spots.only_keys(numbers);
+  for (int u = 1; u <= kTeamSize; ++u) {
+    const std::string key = std::to_string(u);
+    if (!spots.has(key)) spots.fail("uniform number " + key + " has no spot (a formation places all 11)");
+    const brain::ConfigNode at = spots[key];
+    if (!at.is_sequence() || at.size() != 2) at.fail("expected [x, y] in metres");
+    // the referee wants every player inside its own half before kick-off
+    f.home[static_cast<std::size_t>(u)] = {at.at(0).number_in(-rcss::kPitchHalfLength, -0.5),
+                                           at.at(1).number_in(-rcss::kPitchHalfWidth, rcss::kPitchHalfWidth)};
+  }
+  return f;
+}
+
+Formation load_formation(const std::string& path) {
+  return parse_formation(brain::read_config_text(path, "formation"), path);
+}
+
+const Formation& default_formation() {
+  static const Formation f = parse_formation(embedded::formation_442, "server-configs/formation-442.yaml");
+  return f;
+}
+
+}  // namespace team

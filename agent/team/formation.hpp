@@ -1,0 +1,33 @@
+// A team's formation (server-configs/formation-442.yaml): each uniform number's home spot,
+// which number is the goalkeeper, and how far players follow the ball while it is in play.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "rcss/world.hpp"
+
+namespace team {
+
+inline constexpr int kTeamSize = 11;
+
+struct Formation {
+  std::string name;
+  int goalkeeper = 1;                        // uniform number, 0 for none
+  std::array<rcss::Spot, kTeamSize + 1> home{};  // by uniform number; our goal at x = -52.5
+  double follow_x = 0.6, follow_y = 0.4;
+
+  // Where `unum` holds its place with the ball at `ball` (both in our coordinates).
+  rcss::Spot spot(int unum, rcss::Spot ball) const;
+  // The field player whose home is nearest the centre spot (the lowest number on a tie).
+  int kick_off_taker() const;
+};
+
+// Reads a formation; errors name `source`, the key, its line and column.
+Formation parse_formation(std::string_view text, const std::string& source);
+Formation load_formation(const std::string& path);
+// server-configs/formation-442.yaml, built in.
+const Formation& default_formation();
+
+}  // namespace team

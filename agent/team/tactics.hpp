@@ -1,0 +1,55 @@
+// The roles of a team player (issue: eleven players in a real match), kept simple:
+// - the field player that believes it is its team's nearest to the ball plays the evolved rule
+//   set; when the rule set sends nothing, it goes to the ball (or kicks it toward the goal);
+// - the other field players hold their formation spots, shifted toward the ball, facing it;
+// - the goalkeeper stands between the ball and the goal, catches a catchable ball in its
+//   penalty area and clears it by the free kick that follows;
+// - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
+//   taker, goal kicks by the goalkeeper), who passes forward or shoots; on theirs every player
+//   keeps 10 m from the ball.
+// The belief "nearest" comes from the player's own world model: teammates it saw in the last
+// 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
+#pragma once
+
+#include "rcss/session.hpp"
+#include "team/formation.hpp"
+
+namespace team {
+
+enum class Role : std::uint8_t { Setup, Search, Chaser, Support, Keeper, Taker, KeepAway };
+
+struct TacticsStats {
+  int chaser = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0;
+};
+
+class Tactics : public rcss::Tactics {
+ public:
+  // `formation` must outlive the tactics.
+  // `keeper_plays_rules`: the goalkeeper plays its rule set when it is nearest the ball in its
+  // penalty area and cannot catch it (else it goes to the ball and clears it).
+  Tactics(const Formation& formation, bool keeper_plays_rules) : f_(&formation), keeper_rules_(keeper_plays_rules) {}
+
+  rcss::Spot kick_off_spot(const rcss::WorldModel& w) override;
+  bool take(const rcss::WorldModel& w, rcss::Commands& out) override;
+  void idle(const rcss::WorldModel& w, rcss::Commands& out) override;
+
+  Role role() const { return role_; }
+  const TacticsStats& stats() const { return stats_; }
+
+ private:
+  struct View;  // this cycle's facts in our coordinates
+  bool set_play(const View& v, rcss::Commands& out);
+  bool keeper(const View& v, rcss::Commands& out);
+  void take_kick(const View& v, rcss::Commands& out);
+  bool nearest(const View& v, bool with_keeper) const;
+  void hold(const View& v, rcss::Spot spot, rcss::Commands& out) const;
+  Role count(Role r);
+
+  const Formation* f_;
+  bool keeper_rules_;
+  Role role_ = Role::Setup;
+  int catch_ban_ = 0;  // cycles until the goalkeeper may try to catch again
+  TacticsStats stats_;
+};
+
+}  // namespace team

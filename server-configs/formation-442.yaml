@@ -1,0 +1,21 @@
+# A 4-4-2 formation for `agent --players 11` (the default; another file: --formation FILE).
+# Spots are in metres in our own coordinates: our goal at x = -52.5, theirs at +52.5, y from
+# -34 to 34 (the server mirrors them for the team on the right). Each player stands at its
+# spot before kick-off and after goals (inside our half, as the referee requires), and while
+# the ball is in play it holds its spot shifted toward the ball: x + follow.x * ball x,
+# y + follow.y * ball y.
+name: 4-4-2
+goalkeeper: 1        # the uniform number that joins as goalie (0: none)
+follow: {x: 0.6, y: 0.4}
+spots:
+  1: [-50, 0]        # goalkeeper
+  2: [-36, -22]      # defenders
+  3: [-38, -7]
+  4: [-38, 7]
+  5: [-36, 22]
+  6: [-22, -22]      # midfielders
+  7: [-23, -7]
+  8: [-23, 7]
+  9: [-22, 22]
+  10: [-1, -10.5]    # forwards; the field player nearest the centre spot takes our kick-offs
+  11: [-12, 8]

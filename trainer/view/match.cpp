@@ -1,0 +1,150 @@
+#include "view/match.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <limits>
+#include <sstream>
+
+namespace view {
+namespace {
+
+constexpr double kBallDecay = 0.94;     // rcssserver's default ball_decay
+constexpr double kKickJump = 0.3;       // m/cycle: a velocity change no decay explains
+constexpr double kKickerReach = 2.0;    // metres: a kicker stands this near the ball
+constexpr double kGoalHalfWidth = 7.01;
+constexpr double kPitchHalfLength = 52.5;
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+// The side that takes the set play the referee called with `mode`, or 0 when it is none.
+char set_play_taker(const std::string& mode) {
+  if (mode.size() < 3 || mode[mode.size() - 2] != '_') return 0;
+  const char side = mode.back();
+  if (side != 'l' && side != 'r') return 0;
+  for (const char* kind : {"kick_off", "kick_in", "free_kick", "indirect_free_kick", "corner_kick", "goal_kick"})
+    if (mode == std::string(kind) + "_" + side) return side;
+  // after an offence the named side is the offender and the other side kicks
+  for (const char* kind : {"offside", "foul_charge", "foul_push", "back_pass", "free_kick_fault", "catch_fault"})
+    if (mode == std::string(kind) + "_" + side) return side == 'l' ? 'r' : 'l';
+  return 0;
+}
+
+// Does a ball at (x, y) with velocity (vx, vy) roll over the goal line of the side attacked by
+// `kicker` between the posts (with a metre to spare)?
+bool on_goal(char kicker, double x, double y, double vx, double vy) {
+  const double line = kicker == 'l' ? kPitchHalfLength : -kPitchHalfLength;
+  if ((line - x) * vx <= 0) return false;
+  const double t = (line - x) / vx;  // in units of the velocity
+  const double reach = std::hypot(vx, vy) / (1 - kBallDecay);
+  if (std::hypot(line - x, t * vy) > reach) return false;
+  return std::abs(y + t * vy) < kGoalHalfWidth + 1;
+}
+
+// The player nearest the ball in `s`, if within kKickerReach: its side, else 0.
+char kicker_side(const Show& s) {
+  double best = kKickerReach;
+  char side = 0;
+  for (const LoggedPlayer& p : s.players) {
+    const double d = std::hypot(p.x - s.ball_x, p.y - s.ball_y);
+    if (d < best) {
+      best = d;
+      side = p.side;
+    }
+  }
+  return side;
+}
+
+}  // namespace
+
+std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::string& source) {
+  std::vector<RefereeRecord> calls;
+  int line = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view l = text.substr(at, end - at);
+    at = end + 1;
+    ++line;
+    const std::size_t ref = l.find("\t(referee ");
+    if (ref == std::string_view::npos) continue;
+    int time = 0;
+    const auto [p, ec] = std::from_chars(l.data(), l.data() + l.size(), time);
+    const std::string_view mode = l.substr(ref + 10, l.size() >= ref + 11 ? l.size() - ref - 11 : 0);
+    if (ec != std::errc{} || *p != ',' || l.back() != ')' || mode.empty() || mode.size() > 40)
+      throw std::runtime_error(source + ":" + std::to_string(line) + ": a referee line that is not TIME,STEP\t(referee MODE)");
+    if (calls.size() >= kMaxShows) throw std::runtime_error(source + ": more than " + std::to_string(kMaxShows) + " referee calls");
+    calls.push_back({time, std::string(mode)});
+  }
+  return calls;
+}
+
+MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* given) {
+  MatchSummary m;
+  m.team_l = log.team_l;
+  m.team_r = log.team_r;
+  if (log.shows.empty()) return m;
+  const Show& last = log.shows.back();
+  m.cycles = last.time;
+  m.side[0].goals = last.score_l;
+  m.side[1].goals = last.score_r;
+  std::vector<RefereeRecord> from_log;
+  if (!given)
+    for (const GameLog::ModeChange& c : log.mode_changes)
+      from_log.push_back({c.time, log.modes[static_cast<std::size_t>(c.mode)]});
+  const std::vector<RefereeRecord>& calls = given ? *given : from_log;
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    const std::string& name = calls[i].mode;
+    if (starts_with(name, "goalie_catch_ball_")) ++m.side[name.back() == 'l' ? 0 : 1].catches;
+    const char taker = set_play_taker(name);
+    if (!taker) continue;
+    const bool next = i + 1 < calls.size();
+    const int end = next ? calls[i + 1].time : m.cycles;
+    m.set_plays.push_back({name, taker, calls[i].time, end - calls[i].time, next && calls[i + 1].mode == "drop_ball"});
+  }
+  for (std::size_t i = 0; i < log.shows.size(); ++i) {
+    const Show& s = log.shows[i];
+    const std::string& name = log.modes[static_cast<std::size_t>(s.mode)];
+    if (name == "play_on") (s.ball_x < 0 ? m.ball_left_half : m.ball_right_half) += 1;
+    if (i == 0 || log.shows[i - 1].time == s.time) continue;
+    const Show& before = log.shows[i - 1];
+    const double dvx = s.ball_vx - kBallDecay * before.ball_vx, dvy = s.ball_vy - kBallDecay * before.ball_vy;
+    if (std::hypot(dvx, dvy) < kKickJump) continue;
+    const char side = kicker_side(before);
+    if (side == 0) continue;
+    SidePlay& p = m.side[side == 'l' ? 0 : 1];
+    ++p.kicks;
+    if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) ++p.shots;
+  }
+  return m;
+}
+
+std::string summary_text(const MatchSummary& m) {
+  std::ostringstream out;
+  const auto name = [](const std::string& t, const char* fallback) { return t.empty() ? std::string(fallback) : t; };
+  out << name(m.team_l, "left") << " " << m.side[0].goals << " - " << m.side[1].goals << " " << name(m.team_r, "right")
+      << " after " << m.cycles << " cycles\n";
+  const int in_play = m.ball_left_half + m.ball_right_half;
+  const auto share = [&](int n) { return in_play > 0 ? 100.0 * n / in_play : 0.0; };
+  out.setf(std::ios::fixed);
+  out.precision(0);
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    const int half = k == 0 ? m.ball_left_half : m.ball_right_half;
+    out << (k == 0 ? "left " : "right") << "  kicks " << p.kicks << ", shots " << p.shots << ", goalie catches "
+        << p.catches << "; ball in this side's half " << half << " play-on cycles (" << share(half) << "%)\n";
+  }
+  int taken = 0, dropped = 0, longest = 0;
+  for (const SetPlay& s : m.set_plays) {
+    (s.dropped ? dropped : taken) += 1;
+    if (s.cycles > longest) longest = s.cycles;
+  }
+  out << "set plays: " << m.set_plays.size() << " (" << taken << " taken, " << dropped
+      << " dropped by the referee), the longest " << longest << " cycles\n";
+  for (const SetPlay& s : m.set_plays)
+    out << "  " << s.start << " " << s.mode << " (" << s.taker << ") " << s.cycles << " cycles"
+        << (s.dropped ? ", dropped" : "") << "\n";
+  return out.str();
+}
+
+}  // namespace view

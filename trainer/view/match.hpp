@@ -1,0 +1,51 @@
+// What happened in a match, from its game log (.rcg): the score, each side's shots and goalie
+// catches, how long the ball was in each half, and every set play with the cycles it took to
+// be taken (`trainer view GAME.rcg --summary`, which also reads the .rcl text log beside it).
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "view/rcg.hpp"
+
+namespace view {
+
+struct SidePlay {
+  int goals = 0;
+  int kicks = 0;    // the ball's velocity changed beside one of this side's players
+  int shots = 0;    // kicks that send the ball toward the opponents' goal mouth and reach its line
+  int catches = 0;  // goalie_catch_ball calls
+};
+
+struct SetPlay {
+  std::string mode;  // the referee's call, e.g. "kick_in_l"
+  char taker = 'l';  // the side that takes it
+  int start = 0, cycles = 0;
+  bool dropped = false;  // not taken in time: the referee dropped the ball
+};
+
+struct MatchSummary {
+  std::string team_l, team_r;
+  int cycles = 0;
+  std::array<SidePlay, 2> side;  // left, right
+  int ball_left_half = 0, ball_right_half = 0;  // play_on cycles with the ball on each side of x = 0
+  std::vector<SetPlay> set_plays;
+};
+
+// A referee call as the server's text log (.rcl) has it: "TIME,STEP\t(referee MODE)".
+struct RefereeRecord {
+  int time = 0;
+  std::string mode;
+};
+// The referee calls of an .rcl; other lines are skipped. Throws "SOURCE:LINE: ..." for a
+// referee line it cannot read.
+std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::string& source);
+
+// Set plays and catches come from `calls` when given (the .rcl has every call; the .rcg only
+// the modes that last into a new cycle), else from the game log's playmode records.
+MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* calls = nullptr);
+std::string summary_text(const MatchSummary& m);
+
+}  // namespace view
