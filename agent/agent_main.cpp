@@ -143,10 +143,11 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
       continue;
     }
     spdlog::info(
-        "player {}: {} ({} cycles, {} commands; chaser {}, support {}, keeper {}, set-play taker {}, "
+        "player {}: {} ({} cycles, {} commands; chaser {}, cover {}, support {}, keeper {}, set-play taker "
+        "{}, "
         "keeping away {}, searching {}, catch tries {})",
-        expected, results[i].message, s.stats().cycles, s.stats().body_commands, st.chaser, st.support,
-        st.keeper, st.taker, st.keep_away, st.search, st.catch_tries);
+        expected, results[i].message, s.stats().cycles, s.stats().body_commands, st.chaser, st.cover,
+        st.support, st.keeper, st.taker, st.keep_away, st.search, st.catch_tries);
   }
   return code;
 }

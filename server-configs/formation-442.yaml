@@ -3,10 +3,11 @@
 # -34 to 34 (the server mirrors them for the team on the right). Each player stands at its
 # spot before kick-off and after goals (inside our half, as the referee requires), and while
 # the ball is in play it holds its spot shifted toward the ball: x + follow.x * ball x,
-# y + follow.y * ball y.
+# y + follow.y * ball y, never behind back_line.
 name: 4-4-2
 goalkeeper: 1        # the uniform number that joins as goalie (0: none)
 follow: {x: 0.6, y: 0.4}
+back_line: -42       # with the ball near our goal the back four stand here, in front of the keeper
 spots:
   1: [-50, 0]        # goalkeeper
   2: [-36, -22]      # defenders

@@ -173,7 +173,15 @@ void WorldModel::see_ball(const SeenObject& o) {
     b.x = pose_.x + o.distance * std::cos(a);
     b.y = pose_.y + o.distance * std::sin(a);
     const int dt = step_ - ball_.seen_step;
-    if (ball_.known && ball_.global && dt > 0 && dt <= 3) {
+    if (o.has_change) {
+      // the server's distance and direction changes: the ball's velocity relative to ours
+      const double tangential = o.dir_change * kDeg * o.distance;
+      const double mine = (last_body_.has_speed_direction ? last_body_.speed_direction : 0) + pose_.head();
+      b.vx =
+          o.dist_change * std::cos(a) - tangential * std::sin(a) + last_body_.speed * std::cos(mine * kDeg);
+      b.vy =
+          o.dist_change * std::sin(a) + tangential * std::cos(a) + last_body_.speed * std::sin(mine * kDeg);
+    } else if (ball_.known && ball_.global && dt > 0 && dt <= 3) {
       b.vx = (b.x - ball_.x) / dt;
       b.vy = (b.y - ball_.y) / dt;
     }

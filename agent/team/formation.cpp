@@ -15,7 +15,7 @@ namespace team {
 rcss::Spot Formation::spot(int unum, rcss::Spot ball) const {
   const rcss::Spot& h = home[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))];
   const double x = h.x + follow_x * ball.x, y = h.y + follow_y * ball.y;
-  return {std::clamp(x, -rcss::kPitchHalfLength + 2, rcss::kPitchHalfLength - 2),
+  return {std::clamp(x, back_line, rcss::kPitchHalfLength - 5),
           std::clamp(y, -rcss::kPitchHalfWidth + 2, rcss::kPitchHalfWidth - 2)};
 }
 
@@ -34,7 +34,7 @@ int Formation::kick_off_taker() const {
 
 Formation parse_formation(std::string_view text, const std::string& source) {
   const brain::ConfigNode root = brain::ConfigNode::parse(text, source);
-  root.only_keys({"name", "goalkeeper", "follow", "spots"});
+  root.only_keys({"name", "goalkeeper", "follow", "back_line", "spots"});
   Formation f;
   f.name = root.has("name") ? root["name"].text() : "unnamed";
   if (root.has("goalkeeper")) f.goalkeeper = static_cast<int>(root["goalkeeper"].integer_in(0, kTeamSize));
@@ -44,6 +44,7 @@ Formation parse_formation(std::string_view text, const std::string& source) {
     if (follow.has("x")) f.follow_x = follow["x"].number_in(0, 1);
     if (follow.has("y")) f.follow_y = follow["y"].number_in(0, 1);
   }
+  if (root.has("back_line")) f.back_line = root["back_line"].number_in(-rcss::kPitchHalfLength, 0);
   const brain::ConfigNode spots = root["spots"];
   std::vector<std::string> numbers;
   for (int u = 1; u <= kTeamSize; ++u) numbers.push_back(std::to_string(u));

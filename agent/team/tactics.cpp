@@ -15,7 +15,11 @@ constexpr int kBallForget = 30;    // cycles after which an unseen ball's place 
 constexpr int kMateMemory = 20;    // cycles a teammate is believed where it was seen
 constexpr double kMargin = 1.0;    // metres: nearer than a teammate by less still chases
 constexpr double kKeepAway = 10;   // metres from the ball on their set plays (the rules say 9.15)
-constexpr double kShotRange = 30;  // metres from their goal: shoot rather than pass
+constexpr double kKeeperRush = 6;  // metres: a ball in the area this near is the keeper's
+constexpr double kPressLine = -25, kPressRange = 12;  // metres
+constexpr double kCover = 1.5;                        // metres goal-side of the ball for the second nearest
+constexpr double kShotRange = 30;                     // metres from their goal: shoot rather than pass
+constexpr double kBallDecay = 0.94;                   // rcssserver's ball_decay
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
 
 double distance(Spot a, Spot b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -32,7 +36,7 @@ struct Tactics::View {
   Spot me;
   double body;  // global body direction
   bool ball_known;
-  Spot ball;
+  Spot ball, ball_v;                     // the ball's velocity as estimated from its last sightings
   double ball_distance, ball_direction;  // direction relative to the body
   bool kickable;
 
@@ -44,6 +48,7 @@ struct Tactics::View {
     const auto b = w.ball_now();
     ball_known = e.valid && b && w.ball_age() <= kBallForget;
     ball = b ? Spot{s * b->x, s * b->y} : Spot{};
+    ball_v = {s * w.ball().vx, s * w.ball().vy};
     const skills::Senses senses = w.senses();
     kickable = senses.ball_kickable;
     ball_distance = distance(me, ball);
@@ -58,6 +63,19 @@ struct Tactics::View {
     return rcss::normalize_deg(std::atan2(s * (p.y - me.y), s * (p.x - me.x)) / kDeg - body);
   }
   bool our(rcss::Side side) const { return side == w.side(); }
+  // The first place on the rolling ball's way that this player can run to in time (dashing
+  // about a metre a cycle) to come within `reach` of it; the ball's resting place otherwise.
+  Spot intercept(double reach) const {
+    Spot p = ball;
+    double roll = 0, step = 1;
+    for (int k = 0; k <= 40; ++k) {
+      p = {ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
+      if (distance(me, p) - reach <= 0.9 * k) break;
+      roll += step;
+      step *= kBallDecay;
+    }
+    return p;
+  }
 };
 
 Role Tactics::count(Role r) {
@@ -69,6 +87,7 @@ Role Tactics::count(Role r) {
     case Role::Taker: ++stats_.taker; break;
     case Role::KeepAway: ++stats_.keep_away; break;
     case Role::Search: ++stats_.search; break;
+    case Role::Cover: ++stats_.cover; break;
     case Role::Setup: break;
   }
   return r;
@@ -106,12 +125,35 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   }
   if (m != PlayMode::PlayOn) return set_play(v, out);
   if (v.unum == f_->goalkeeper) return keeper(v, out);
-  if (nearest(v, false)) {
+  if (rank(v, false, false) == 0) {
     count(Role::Chaser);
     return false;  // the rule set plays
   }
+  // in our half the nearest of those between the ball and our goal closes it down from there,
+  // and near our goal so does everyone near the ball
+  if ((v.ball.x < 0 && v.me.x < v.ball.x - 1 && rank(v, false, true) == 0) ||
+      (v.ball.x < kPressLine && v.ball_distance < kPressRange)) {
+    count(Role::Cover);
+    if (v.kickable) {
+      take_kick(v, out);
+      return true;
+    }
+    const Spot goal{-rcss::kPitchHalfLength, 0};
+    const double d = std::max(distance(v.ball, goal), 0.1);
+    const double by = std::min(kCover, d / 2);
+    const Spot spot{v.ball.x + by * (goal.x - v.ball.x) / d, v.ball.y + by * (goal.y - v.ball.y) / d};
+    if (distance(v.me, spot) < 0.8) {  // in the ball's way: go at it
+      if (std::abs(v.ball_direction) > 15)
+        out.turn(v.ball_direction);
+      else
+        out.dash(0, 100);
+    } else {
+      hold(v, spot, out, 0.8);
+    }
+    return true;
+  }
   count(Role::Support);
-  hold(v, f_->spot(v.unum, v.ball), out);
+  hold(v, f_->spot(v.unum, v.ball), out, 1.5);
   return true;
 }
 
@@ -128,23 +170,31 @@ void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {
   }
 }
 
-// Is this player its team's nearest to the ball, as far as it knows?
-bool Tactics::nearest(const View& v, bool with_keeper) const {
+// How many teammates are nearer the ball than this player, as far as it knows (0: it is the
+// nearest); with `goal_side`, counting only those between the ball and our goal line.
+int Tactics::rank(const View& v, bool with_keeper, bool goal_side) const {
+  int nearer = 0;
   for (int u = 1; u <= kTeamSize; ++u) {
     if (u == v.unum || (u == f_->goalkeeper && !with_keeper)) continue;
-    const rcss::Mate& mate = v.w.mate(u);
-    const Spot at = mate.seen_step >= 0 && v.w.step() - mate.seen_step <= kMateMemory
-                        ? Spot{v.s * mate.at.x, v.s * mate.at.y}
-                        : f_->spot(u, v.ball);
-    if (distance(at, v.ball) + kMargin < v.ball_distance) return false;
+    const Spot at = believed(v, u);
+    if (goal_side && at.x > v.ball.x - 1) continue;
+    if (distance(at, v.ball) + kMargin < v.ball_distance) ++nearer;
   }
-  return true;
+  return nearer;
 }
 
-// Go to `spot` and, once there, face the ball.
-void Tactics::hold(const View& v, Spot spot, rcss::Commands& out) const {
+// Where teammate `u` is: where it was seen lately, else at its formation spot.
+Spot Tactics::believed(const View& v, int u) const {
+  const rcss::Mate& mate = v.w.mate(u);
+  if (mate.seen_step >= 0 && v.w.step() - mate.seen_step <= kMateMemory)
+    return {v.s * mate.at.x, v.s * mate.at.y};
+  return f_->spot(u, v.ball);
+}
+
+// Go to `spot` and, once within `close` of it, face the ball.
+void Tactics::hold(const View& v, Spot spot, rcss::Commands& out, double close) const {
   const double d = distance(v.me, spot);
-  if (d < 1.5) {
+  if (d < close) {
     if (std::abs(v.ball_direction) > 20) out.turn(v.ball_direction);
     return;
   }
@@ -153,8 +203,8 @@ void Tactics::hold(const View& v, Spot spot, rcss::Commands& out) const {
     out.turn(dir);
     return;
   }
-  // a walk to save stamina unless the spot is far
-  const double power = v.w.stamina() < 3500 ? 30 : d > 10 ? 80 : 50;
+  // a walk to save stamina unless the spot is far (or it is the ball's way to our goal)
+  const double power = v.w.stamina() < 3500 ? 30 : d > 10 || close < 1 ? 100 : 50;
   out.dash(0, power);
 }
 
@@ -162,9 +212,9 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   const rcss::RefereeCall call = v.w.play_mode();
   const PlayMode m = call.mode;
   // after offside and fouls the side named is the offender: the other side takes the kick
-  const rcss::Side taker_side =
-      m == PlayMode::Offside || m == PlayMode::Foul ? static_cast<rcss::Side>(-static_cast<int>(call.side))
-                                                    : call.side;
+  const rcss::Side taker_side = m == PlayMode::Offside || m == PlayMode::Foul
+                                    ? static_cast<rcss::Side>(-static_cast<int>(call.side))
+                                    : call.side;
   const bool kick = m == PlayMode::KickOff || m == PlayMode::KickIn || m == PlayMode::FreeKick ||
                     m == PlayMode::CornerKick || m == PlayMode::GoalKick || m == PlayMode::GoalieCatch ||
                     m == PlayMode::Offside || m == PlayMode::Foul;
@@ -177,7 +227,7 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   if (v.our(taker_side)) {
     const bool mine = m == PlayMode::KickOff ? v.unum == f_->kick_off_taker()
                       : keeper_kicks         ? v.unum == f_->goalkeeper
-                                             : v.unum != f_->goalkeeper && nearest(v, false);
+                                             : v.unum != f_->goalkeeper && rank(v, false, false) == 0;
     if (mine) {
       count(Role::Taker);
       if (v.kickable) {
@@ -190,7 +240,8 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
       return true;
     }
   }
-  Spot spot = v.unum == f_->goalkeeper ? f_->home[static_cast<std::size_t>(v.unum)] : f_->spot(v.unum, v.ball);
+  Spot spot =
+      v.unum == f_->goalkeeper ? f_->home[static_cast<std::size_t>(v.unum)] : f_->spot(v.unum, v.ball);
   if (!v.our(taker_side)) {  // keep away from their kick
     count(Role::KeepAway);
     const double d = distance(spot, v.ball);
@@ -201,7 +252,7 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   } else {
     count(Role::Support);
   }
-  hold(v, spot, out);
+  hold(v, spot, out, 1.5);
   return true;
 }
 
@@ -215,10 +266,7 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
     double best = v.ball.x + 3;
     for (int u = 1; u <= kTeamSize; ++u) {
       if (u == v.unum || u == f_->goalkeeper) continue;
-      const rcss::Mate& mate = v.w.mate(u);
-      const Spot at = mate.seen_step >= 0 && v.w.step() - mate.seen_step <= kMateMemory
-                          ? Spot{v.s * mate.at.x, v.s * mate.at.y}
-                          : f_->spot(u, v.ball);
+      const Spot at = believed(v, u);
       const double d = distance(at, v.ball);
       if (d > 5 && d < 30 && at.x > best) {
         best = at.x;
@@ -232,30 +280,35 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
 
 bool Tactics::keeper(const View& v, rcss::Commands& out) {
   count(Role::Keeper);
-  if (in_our_area(v.ball)) {
-    if (v.ball_distance < v.w.catchable_length() - 0.1 && catch_ban_ == 0) {
-      out.catch_ball(v.ball_direction);
-      catch_ban_ = 6;  // the server bans catches for catch_ban_cycle (5) after any try
-      ++stats_.catch_tries;
-      return true;
-    }
-    if (nearest(v, true)) {
-      if (keeper_rules_) return false;
-      if (v.kickable) {
-        take_kick(v, out);
-      } else if (std::abs(v.ball_direction) > 10) {
-        out.turn(v.ball_direction);
-      } else {
-        out.dash(0, 100);
-      }
-      return true;
-    }
+  const bool in_area = in_our_area(v.ball);
+  if (in_area && v.ball_distance < v.w.catchable_length() - 0.1 && catch_ban_ == 0) {
+    out.catch_ball(v.ball_direction);
+    catch_ban_ = 6;  // the server bans catches for catch_ban_cycle (5) after any try
+    ++stats_.catch_tries;
+    return true;
   }
-  // between the ball and the middle of the goal, further out as the ball comes nearer
+  if (in_area && v.kickable) {
+    if (keeper_rules_) return false;
+    take_kick(v, out);
+    return true;
+  }
+  // a ball in the area that it is nearest to, near it, or rolling its way, is the keeper's
+  const Spot to = v.intercept(v.w.catchable_length() - 0.2);
+  const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
+  if ((in_area && (rank(v, true, false) == 0 || v.ball_distance < kKeeperRush)) || rolling_in) {
+    if (keeper_rules_ && !rolling_in) return false;
+    const double dir = v.direction_to(to);
+    if (std::abs(dir) > 15 && distance(v.me, to) > 1)
+      out.turn(dir);
+    else
+      out.dash(0, 100);
+    return true;
+  }
+  // between the ball and the middle of the goal, a little out as the ball comes nearer
   const Spot goal{-rcss::kPitchHalfLength, 0};
   const double d = std::max(distance(v.ball, goal), 0.1);
-  const double out_by = std::clamp(d * 0.15, 1.5, 6.0);
-  hold(v, {goal.x + out_by * (v.ball.x - goal.x) / d, goal.y + out_by * (v.ball.y - goal.y) / d}, out);
+  const double out_by = std::clamp(d * 0.35, 1.0, 7.0);  // nearer the ball, the goal's angle is smaller
+  hold(v, {goal.x + out_by * (v.ball.x - goal.x) / d, goal.y + out_by * (v.ball.y - goal.y) / d}, out, 0.7);
   return true;
 }
 

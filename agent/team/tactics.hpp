@@ -1,9 +1,12 @@
 // The roles of a team player (issue: eleven players in a real match), kept simple:
 // - the field player that believes it is its team's nearest to the ball plays the evolved rule
 //   set; when the rule set sends nothing, it goes to the ball (or kicks it toward the goal);
+// - in our half the nearest of those between the ball and our goal closes the ball down, and
+//   clears it;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
-// - the goalkeeper stands between the ball and the goal, catches a catchable ball in its
-//   penalty area and clears it by the free kick that follows;
+// - the goalkeeper stands between the ball and the goal, goes for a ball in its penalty area
+//   that it is nearest to (or that rolls its way), catches it and clears it by the free kick
+//   that follows;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
 //   taker, goal kicks by the goalkeeper), who passes forward or shoots; on theirs every player
 //   keeps 10 m from the ball.
@@ -16,10 +19,10 @@
 
 namespace team {
 
-enum class Role : std::uint8_t { Setup, Search, Chaser, Support, Keeper, Taker, KeepAway };
+enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Support, Keeper, Taker, KeepAway };
 
 struct TacticsStats {
-  int chaser = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0;
+  int chaser = 0, cover = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0;
 };
 
 class Tactics : public rcss::Tactics {
@@ -27,7 +30,8 @@ class Tactics : public rcss::Tactics {
   // `formation` must outlive the tactics.
   // `keeper_plays_rules`: the goalkeeper plays its rule set when it is nearest the ball in its
   // penalty area and cannot catch it (else it goes to the ball and clears it).
-  Tactics(const Formation& formation, bool keeper_plays_rules) : f_(&formation), keeper_rules_(keeper_plays_rules) {}
+  Tactics(const Formation& formation, bool keeper_plays_rules)
+      : f_(&formation), keeper_rules_(keeper_plays_rules) {}
 
   rcss::Spot kick_off_spot(const rcss::WorldModel& w) override;
   bool take(const rcss::WorldModel& w, rcss::Commands& out) override;
@@ -41,8 +45,9 @@ class Tactics : public rcss::Tactics {
   bool set_play(const View& v, rcss::Commands& out);
   bool keeper(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
-  bool nearest(const View& v, bool with_keeper) const;
-  void hold(const View& v, rcss::Spot spot, rcss::Commands& out) const;
+  int rank(const View& v, bool with_keeper, bool goal_side) const;
+  rcss::Spot believed(const View& v, int unum) const;
+  void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;
   Role count(Role r);
 
   const Formation* f_;

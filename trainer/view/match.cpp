@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <stdexcept>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace view {
 namespace {
 
-constexpr double kBallDecay = 0.94;     // rcssserver's default ball_decay
-constexpr double kKickJump = 0.3;       // m/cycle: a velocity change no decay explains
-constexpr double kKickerReach = 2.0;    // metres: a kicker stands this near the ball
+constexpr double kBallDecay = 0.94;   // rcssserver's default ball_decay
+constexpr double kKickJump = 0.3;     // m/cycle: a velocity change no decay explains
+constexpr double kKickerReach = 2.0;  // metres: a kicker stands this near the ball
 constexpr double kGoalHalfWidth = 7.01;
 constexpr double kPitchHalfLength = 52.5;
 
@@ -23,10 +23,12 @@ char set_play_taker(const std::string& mode) {
   if (mode.size() < 3 || mode[mode.size() - 2] != '_') return 0;
   const char side = mode.back();
   if (side != 'l' && side != 'r') return 0;
-  for (const char* kind : {"kick_off", "kick_in", "free_kick", "indirect_free_kick", "corner_kick", "goal_kick"})
+  for (const char* kind :
+       {"kick_off", "kick_in", "free_kick", "indirect_free_kick", "corner_kick", "goal_kick"})
     if (mode == std::string(kind) + "_" + side) return side;
   // after an offence the named side is the offender and the other side kicks
-  for (const char* kind : {"offside", "foul_charge", "foul_push", "back_pass", "free_kick_fault", "catch_fault"})
+  for (const char* kind :
+       {"offside", "foul_charge", "foul_push", "back_pass", "free_kick_fault", "catch_fault"})
     if (mode == std::string(kind) + "_" + side) return side == 'l' ? 'r' : 'l';
   return 0;
 }
@@ -72,8 +74,10 @@ std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::s
     const auto [p, ec] = std::from_chars(l.data(), l.data() + l.size(), time);
     const std::string_view mode = l.substr(ref + 10, l.size() >= ref + 11 ? l.size() - ref - 11 : 0);
     if (ec != std::errc{} || *p != ',' || l.back() != ')' || mode.empty() || mode.size() > 40)
-      throw std::runtime_error(source + ":" + std::to_string(line) + ": a referee line that is not TIME,STEP\t(referee MODE)");
-    if (calls.size() >= kMaxShows) throw std::runtime_error(source + ": more than " + std::to_string(kMaxShows) + " referee calls");
+      throw std::runtime_error(source + ":" + std::to_string(line) +
+                               ": a referee line that is not TIME,STEP\t(referee MODE)");
+    if (calls.size() >= kMaxShows)
+      throw std::runtime_error(source + ": more than " + std::to_string(kMaxShows) + " referee calls");
     calls.push_back({time, std::string(mode)});
   }
   return calls;
@@ -100,7 +104,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     if (!taker) continue;
     const bool next = i + 1 < calls.size();
     const int end = next ? calls[i + 1].time : m.cycles;
-    m.set_plays.push_back({name, taker, calls[i].time, end - calls[i].time, next && calls[i + 1].mode == "drop_ball"});
+    m.set_plays.push_back(
+        {name, taker, calls[i].time, end - calls[i].time, next && calls[i + 1].mode == "drop_ball"});
   }
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
@@ -121,9 +126,11 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
 
 std::string summary_text(const MatchSummary& m) {
   std::ostringstream out;
-  const auto name = [](const std::string& t, const char* fallback) { return t.empty() ? std::string(fallback) : t; };
-  out << name(m.team_l, "left") << " " << m.side[0].goals << " - " << m.side[1].goals << " " << name(m.team_r, "right")
-      << " after " << m.cycles << " cycles\n";
+  const auto name = [](const std::string& t, const char* fallback) {
+    return t.empty() ? std::string(fallback) : t;
+  };
+  out << name(m.team_l, "left") << " " << m.side[0].goals << " - " << m.side[1].goals << " "
+      << name(m.team_r, "right") << " after " << m.cycles << " cycles\n";
   const int in_play = m.ball_left_half + m.ball_right_half;
   const auto share = [&](int n) { return in_play > 0 ? 100.0 * n / in_play : 0.0; };
   out.setf(std::ios::fixed);
@@ -131,8 +138,9 @@ std::string summary_text(const MatchSummary& m) {
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
     const int half = k == 0 ? m.ball_left_half : m.ball_right_half;
-    out << (k == 0 ? "left " : "right") << "  kicks " << p.kicks << ", shots " << p.shots << ", goalie catches "
-        << p.catches << "; ball in this side's half " << half << " play-on cycles (" << share(half) << "%)\n";
+    out << (k == 0 ? "left " : "right") << "  kicks " << p.kicks << ", shots " << p.shots
+        << ", goalie catches " << p.catches << "; ball in this side's half " << half << " play-on cycles ("
+        << share(half) << "%)\n";
   }
   int taken = 0, dropped = 0, longest = 0;
   for (const SetPlay& s : m.set_plays) {

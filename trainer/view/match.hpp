@@ -29,7 +29,7 @@ struct SetPlay {
 struct MatchSummary {
   std::string team_l, team_r;
   int cycles = 0;
-  std::array<SidePlay, 2> side;  // left, right
+  std::array<SidePlay, 2> side;                 // left, right
   int ball_left_half = 0, ball_right_half = 0;  // play_on cycles with the ball on each side of x = 0
   std::vector<SetPlay> set_plays;
 };
