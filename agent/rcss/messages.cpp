@@ -137,6 +137,7 @@ void Decoder::clear() {
   msg_.head = msg_.reason = msg_.text = {};
   msg_.side = Side::None;
   msg_.unum = msg_.time = 0;
+  msg_.player_type = -1;
   msg_.mode = {};
   msg_.params.clear();
   msg_.body = {};
@@ -476,6 +477,11 @@ bool Decoder::decode_words(Node m) {
     const auto unum = a.integer();
     if (!unum) return false;
     msg_.unum = *unum;
+    if (a.next().valid()) {  // a teammate's change carries the type; an opponent's does not
+      const auto type = a.next().integer();
+      if (!type) return false;
+      msg_.player_type = *type;
+    }
     return true;
   }
   if (!a.is_atom()) return false;

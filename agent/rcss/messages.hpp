@@ -129,6 +129,7 @@ struct Message {
   // Ok / Error / Warning: the words after the head ("synch_see", "illegal_command_form")
   std::string_view text;
   int score_left = 0, score_right = 0;
+  int player_type = -1;  // ChangePlayerType: the new type of a teammate (unum), -1 if not given
 
   // The named parameter, or `fallback`.
   double param(std::string_view name, double fallback) const;

@@ -27,6 +27,11 @@ void Commands::kick(double d, double p) {
 
 void Commands::kick_at(double d, double p) { set(kick_command(std::clamp(p, 0.0, 100.0), d)); }
 
+void Commands::dash_at(double d, double p) {
+  p = std::clamp(p, -100.0, 100.0);
+  set(d != 0 ? dash_command(p, d) : dash_command(p));
+}
+
 void Commands::catch_ball(double d) { set(catch_command(d)); }
 
 Session::Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics)

@@ -43,6 +43,7 @@ class Commands : public skills::Body {
   void dash(double direction, double power) override;
   void kick(double direction, double power) override;
   void kick_at(double direction, double power);  // in `direction` even when not directional
+  void dash_at(double direction, double power);  // likewise (sideways and back dashes are slower)
   void catch_ball(double direction);             // goalkeepers only
   const std::optional<std::string>& command() const { return command_; }
   double moment() const { return moment_; }

@@ -27,7 +27,12 @@ void WorldModel::apply(const Message& m) {
       break;
     case K::ServerParam:
     case K::PlayerType: on_params(m); break;
-    case K::ChangePlayerType: break;  // heterogeneous types are the coach's business; the agent keeps type 0
+    case K::ChangePlayerType:  // a coach's choice, or the server's own at the first kick-off
+      if (m.unum == unum_ && m.player_type >= 0 && m.player_type < static_cast<int>(types_.size())) {
+        type_ = m.player_type;
+        physics_ = types_[static_cast<std::size_t>(type_)];
+      }
+      break;
     case K::SenseBody: on_sense_body(m.body); break;
     case K::See: on_see(m); break;
     case K::Hear:

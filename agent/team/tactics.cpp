@@ -16,6 +16,7 @@ constexpr int kMateMemory = 20;    // cycles a teammate is believed where it was
 constexpr double kMargin = 1.0;    // metres: nearer than a teammate by less still chases
 constexpr double kKeepAway = 10;   // metres from the ball on their set plays (the rules say 9.15)
 constexpr double kKeeperRush = 6;  // metres: a ball in the area this near is the keeper's
+constexpr double kSideStep = 5;    // metres: nearer spots are reached facing the ball
 constexpr double kPressLine = -25, kPressRange = 12;  // metres
 constexpr double kCover = 1.5;                        // metres goal-side of the ball for the second nearest
 constexpr double kShotRange = 30;                     // metres from their goal: shoot rather than pass
@@ -127,6 +128,10 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   if (v.unum == f_->goalkeeper) return keeper(v, out);
   if (rank(v, false, false) == 0) {
     count(Role::Chaser);
+    if (v.kickable && v.ball.x < kPressLine) {  // near our goal a ball at the feet is cleared
+      take_kick(v, out);
+      return true;
+    }
     return false;  // the rule set plays
   }
   // in our half the nearest of those between the ball and our goal closes it down from there,
@@ -143,10 +148,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     const double by = std::min(kCover, d / 2);
     const Spot spot{v.ball.x + by * (goal.x - v.ball.x) / d, v.ball.y + by * (goal.y - v.ball.y) / d};
     if (distance(v.me, spot) < 0.8) {  // in the ball's way: go at it
-      if (std::abs(v.ball_direction) > 15)
-        out.turn(v.ball_direction);
-      else
-        out.dash(0, 100);
+      go_to_ball(v, out, 100);
     } else {
       hold(v, spot, out, 0.8);
     }
@@ -163,10 +165,8 @@ void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {
     out.turn(60);
   } else if (v.kickable) {
     take_kick(v, out);
-  } else if (std::abs(v.ball_direction) > 10) {
-    out.turn(v.ball_direction);
   } else {
-    out.dash(0, 100);
+    go_to_ball(v, out, 100);
   }
 }
 
@@ -191,20 +191,35 @@ Spot Tactics::believed(const View& v, int u) const {
   return f_->spot(u, v.ball);
 }
 
-// Go to `spot` and, once within `close` of it, face the ball.
+// Run to where the rolling ball can first be reached.
+void Tactics::go_to_ball(const View& v, rcss::Commands& out, double power) const {
+  const Spot to = v.intercept(v.w.kickable_area() - 0.2);
+  const double dir = distance(v.me, to) < 1 ? v.ball_direction : v.direction_to(to);
+  if (std::abs(dir) > 10)
+    out.turn(dir);
+  else
+    out.dash(0, power);
+}
+
+// Go to `spot` and, once within `close` of it, face the ball. A near spot is reached by
+// dashing sideways or back while facing the ball, so that the ball stays in view.
 void Tactics::hold(const View& v, Spot spot, rcss::Commands& out, double close) const {
   const double d = distance(v.me, spot);
-  if (d < close) {
-    if (std::abs(v.ball_direction) > 20) out.turn(v.ball_direction);
-    return;
-  }
   const double dir = v.direction_to(spot);
-  if (std::abs(dir) > std::max(10.0, std::atan2(1.0, d) / kDeg)) {
-    out.turn(dir);
+  if (d < close || (d < kSideStep && std::abs(v.ball_direction) > 30)) {
+    if (std::abs(v.ball_direction) > 20) out.turn(v.ball_direction);
     return;
   }
   // a walk to save stamina unless the spot is far (or it is the ball's way to our goal)
   const double power = v.w.stamina() < 3500 ? 30 : d > 10 || close < 1 ? 100 : 50;
+  if (d < kSideStep) {
+    out.dash_at(dir, 100);
+    return;
+  }
+  if (std::abs(dir) > std::max(10.0, std::atan2(1.0, d) / kDeg)) {
+    out.turn(dir);
+    return;
+  }
   out.dash(0, power);
 }
 
@@ -230,13 +245,10 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
                                              : v.unum != f_->goalkeeper && rank(v, false, false) == 0;
     if (mine) {
       count(Role::Taker);
-      if (v.kickable) {
+      if (v.kickable)
         take_kick(v, out);
-      } else if (std::abs(v.ball_direction) > 10) {
-        out.turn(v.ball_direction);
-      } else {
-        out.dash(0, v.ball_distance > 3 ? 100 : 40);
-      }
+      else
+        go_to_ball(v, out, v.ball_distance > 3 ? 100 : 40);
       return true;
     }
   }

@@ -45,6 +45,7 @@ class Tactics : public rcss::Tactics {
   bool set_play(const View& v, rcss::Commands& out);
   bool keeper(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
+  void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   int rank(const View& v, bool with_keeper, bool goal_side) const;
   rcss::Spot believed(const View& v, int unum) const;
   void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;

@@ -1,0 +1,179 @@
+// A team player's formation and roles, offline: the session is fed server messages as
+// rcssserver 19 sends them and the commands it answers with are checked.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "brain/config_reader.hpp"
+#include "brain/rule_text.hpp"
+#include "rcss/session.hpp"
+#include "support/source_path.hpp"
+#include "team/formation.hpp"
+#include "team/tactics.hpp"
+
+namespace {
+
+const brain::Engine& engine() {
+  static const brain::RuleSet rules =
+      brain::load_rules(test_support::source_path("rulesets/table5-champion.rules"));
+  static const brain::Engine e(rules, brain::default_membership(brain::Environment::RoboCup));
+  return e;
+}
+
+std::string sense_body(int time, int moves) {
+  return "(sense_body " + std::to_string(time) +
+         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) "
+         "(turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
+         std::to_string(moves) + ") (change_view 0))";
+}
+
+// One team player on side `side` with uniform number `unum`, driven message by message.
+struct Player {
+  team::Tactics tactics{team::default_formation(), false};
+  rcss::Session session;
+  std::vector<std::string> out;
+  int time = 0, moves = 0;
+
+  Player(char side, int unum, const std::string& mode = "before_kick_off")
+      : session(engine(), config(unum), &tactics) {
+    session.handle("(init " + std::string(1, side) + " " + std::to_string(unum) + " " + mode + ")", out);
+    session.handle("(server_param (half_time 300) (simulator_step 100) (catchable_area_l 1.2))", out);
+  }
+  static rcss::SessionConfig config(int unum) {
+    rcss::SessionConfig c;
+    c.goalie = unum == 1;
+    c.default_action = skills::DefaultAction::None;
+    return c;
+  }
+  // A cycle: sense_body, the extra messages, think; the body command sent, or "".
+  std::string cycle(const std::vector<std::string>& messages = {}) {
+    std::string body;
+    const auto take = [&] {
+      for (const std::string& c : out)
+        if (c != "(done)") body = c;
+      if (body.rfind("(move", 0) == 0) ++moves;
+    };
+    session.handle(sense_body(time, moves), out);
+    for (const std::string& m : messages) {
+      session.handle(m, out);
+      take();
+    }
+    session.handle("(think)", out);
+    take();
+    return body;
+  }
+};
+
+TEST(Formation, TheDefault442PlacesElevenInOurHalf) {
+  const team::Formation& f = team::default_formation();
+  EXPECT_EQ(f.name, "4-4-2");
+  EXPECT_EQ(f.goalkeeper, 1);
+  for (int u = 1; u <= team::kTeamSize; ++u) {
+    EXPECT_LT(f.home[static_cast<std::size_t>(u)].x, 0) << u;
+    EXPECT_LE(std::abs(f.home[static_cast<std::size_t>(u)].y), 34) << u;
+  }
+  EXPECT_EQ(f.kick_off_taker(), 10);
+  // shifted toward the ball, but never behind the back line
+  const rcss::Spot forward = f.spot(7, {30, 10}), back = f.spot(3, {-50, 0});
+  EXPECT_GT(forward.x, f.home[7].x);
+  EXPECT_GT(forward.y, f.home[7].y);
+  EXPECT_DOUBLE_EQ(back.x, f.back_line);
+}
+
+TEST(Formation, ErrorsNameTheFileLineAndKey) {
+  const auto error = [](const std::string& text) {
+    try {
+      team::parse_formation(text, "my.yaml");
+    } catch (const brain::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string ten;
+  for (int u = 1; u <= 10; ++u) ten += "  " + std::to_string(u) + ": [-10, " + std::to_string(u) + "]\n";
+  EXPECT_NE(error("spots:\n" + ten).find("uniform number 11 has no spot"), std::string::npos) << error("spots:\n" + ten);
+  EXPECT_NE(error("spots:\n" + ten + "  11: [5, 0]\n").find("my.yaml:12"), std::string::npos)
+      << "a spot in their half: " << error("spots:\n" + ten + "  11: [5, 0]\n");
+  EXPECT_NE(error("spots:\n" + ten + "  11: [-5]\n").find("expected [x, y]"), std::string::npos);
+  EXPECT_NE(error("folow: {x: 1}\nspots:\n" + ten).find("unknown key"), std::string::npos);
+  EXPECT_NE(error("spots:\n" + ten + "  12: [-5, 0]\n").find("unknown key"), std::string::npos);
+  EXPECT_EQ(error("spots:\n" + ten + "  11: [-5, 0]\n"), "no error");
+}
+
+// Before kick-off and after goals each player moves to its own spot; the kick-off taker to the
+// centre when the kick-off is its team's (left in the first half, right in the second, and the
+// team that conceded after a goal).
+TEST(Tactics, KickOffSpots) {
+  EXPECT_EQ(Player('l', 10).cycle(), "(move -0.7 0)");
+  EXPECT_EQ(Player('l', 9).cycle(), "(move -22 22)");
+  EXPECT_EQ(Player('l', 1).cycle(), "(move -50 0)");
+  Player right('r', 10);
+  EXPECT_EQ(right.cycle(), "(move -1 -10.5)");
+  right.time = 100;
+  EXPECT_EQ(right.cycle({"(hear 100 referee goal_l_1)"}), "(move -0.7 0)");
+  Player second('r', 10);
+  second.cycle();
+  second.time = 3000;
+  second.cycle({"(hear 3000 referee half_time)"});
+  EXPECT_EQ(second.cycle({"(hear 3000 referee before_kick_off)"}), "(move -0.7 0)");
+}
+
+// The goalkeeper, placed at (-50, 0) facing their goal.
+Player keeper() {
+  Player k('l', 1);
+  k.cycle();
+  k.time = 1;
+  return k;
+}
+
+TEST(Tactics, TheGoalkeeperCatchesACatchableBallInItsArea) {
+  Player k = keeper();
+  EXPECT_EQ(k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.8 10))"}), "(catch 10)");
+  // and does not try again within the server's catch ban
+  k.time = 2;
+  EXPECT_EQ(k.cycle({"(see 2 ((b) 0.7 10))"}).rfind("(catch", 0), std::string::npos);
+  EXPECT_EQ(k.tactics.stats().catch_tries, 1);
+}
+
+TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
+  Player k = keeper();
+  // ball 20 m ahead at (-30, 0): the keeper's place is 7 m out, straight ahead
+  EXPECT_EQ(k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 20 0))"}), "(dash 100)");
+  EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
+}
+
+TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
+  Player taker('l', 10);  // at (-0.7, 0) for the kick-off
+  taker.cycle();
+  taker.time = 1;
+  taker.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.7 0))"});
+  EXPECT_EQ(taker.tactics.role(), team::Role::Chaser);
+  EXPECT_EQ(taker.session.stats().decisions, 1);
+
+  Player back('l', 2);  // at (-36, -22), the ball 40 m ahead: player 10's spot is nearer
+  back.cycle();
+  back.time = 1;
+  const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 40 0))"});
+  EXPECT_EQ(back.tactics.role(), team::Role::Support);
+  EXPECT_EQ(back.session.stats().decisions, 0);
+  EXPECT_EQ(c.rfind("(turn -", 0), 0u) << c;  // toward its spot, shifted up and out: (-33.6, -30.8)
+}
+
+TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
+  Player ours('l', 7);  // at (-23, -7), the ball 5 m ahead
+  ours.cycle();
+  ours.time = 1;
+  EXPECT_EQ(ours.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 5 0))"}), "(dash 100)");
+  EXPECT_EQ(ours.tactics.role(), team::Role::Taker);
+
+  Player theirs('l', 7);
+  theirs.cycle();
+  theirs.time = 1;
+  const std::string c = theirs.cycle({"(hear 1 referee kick_in_r)", "(see 1 ((b) 5 0))"});
+  EXPECT_EQ(theirs.tactics.role(), team::Role::KeepAway);
+  EXPECT_EQ(c.rfind("(turn ", 0), 0u) << c;  // away from the ball, to its spot behind
+  EXPECT_GT(std::abs(std::stod(c.substr(6))), 90) << c;
+}
+
+}  // namespace
