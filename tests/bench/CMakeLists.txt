@@ -14,7 +14,7 @@ endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_rcss.cpp)
   add_executable(bench_rcss bench_rcss.cpp)
-  target_link_libraries(bench_rcss PRIVATE rcss benchmark::benchmark)
+  target_link_libraries(bench_rcss PRIVATE rcss team benchmark::benchmark)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_robocup.cpp)

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "rcss/localise.hpp"
 #include "rcss/session.hpp"
 #include "support/source_path.hpp"
+#include "team/formation.hpp"
+#include "team/tactics.hpp"
 
 namespace {
 
@@ -46,6 +49,37 @@ void BM_Cycle(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Cycle)->Unit(benchmark::kMicrosecond);
+
+// The same cycle for a whole team in one process (agent --players 11): eleven sessions with
+// their roles, on a see that also shows ten players, as a match's sees do. Target: <= 200 us.
+void BM_TeamCycle(benchmark::State& state) {
+  std::vector<std::string> msgs = cycle_messages();
+  std::string players;
+  for (int u = 2; u <= 11; ++u)
+    players += " ((p \"" + std::string(u % 2 ? "FuzzySoccer" : "HELIOS_base") + "\" " + std::to_string(u) +
+               ") " + std::to_string(5 + 2 * u) + " " + std::to_string(-40 + 7 * u) + " 0 0 " +
+               std::to_string(10 * u) + " 0)";
+  msgs[1].insert(msgs[1].size() - 1, players);
+  std::vector<std::unique_ptr<team::Tactics>> tactics;
+  std::vector<std::unique_ptr<rcss::Session>> team;
+  std::vector<std::string> out;
+  for (int u = 1; u <= team::kTeamSize; ++u) {
+    rcss::SessionConfig c;
+    c.goalie = u == 1;
+    c.default_action = skills::DefaultAction::None;
+    tactics.push_back(std::make_unique<team::Tactics>(team::default_formation(), true));
+    team.push_back(std::make_unique<rcss::Session>(engine(), c, tactics.back().get()));
+    team.back()->handle("(init l " + std::to_string(u) + " before_kick_off)", out);
+    team.back()->handle("(hear 0 referee play_on)", out);
+  }
+  for (auto _ : state) {
+    for (auto& s : team)
+      for (const std::string& m : msgs) s->handle(m, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TeamCycle)->Unit(benchmark::kMicrosecond);
 
 void BM_DecodeSee(benchmark::State& state) {
   const auto msgs = cycle_messages();

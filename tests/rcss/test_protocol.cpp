@@ -11,6 +11,7 @@
 #include "rcss/commands.hpp"
 #include "rcss/messages.hpp"
 #include "rcss/sexp.hpp"
+#include "rcss/world.hpp"
 
 namespace {
 
@@ -244,6 +245,30 @@ TEST(Decoder, ErrorsWarningsAndOk) {
   EXPECT_EQ(d.decode("(see x)").kind, K::Malformed);
   EXPECT_EQ(d.decode("(fullstate 3)").kind, K::Unknown);
   EXPECT_EQ(d.decode("hello").kind, K::Malformed);
+}
+
+// At the first kick-off rcssserver 19 gives every player a random heterogeneous type, and says so
+// with the type to teammates, without it to opponents; the world model plays with its own.
+TEST(Decoder, PlayerTypeChanges) {
+  rcss::Decoder d;
+  const Message& ally = d.decode("(change_player_type 3 7)");
+  EXPECT_EQ(ally.kind, K::ChangePlayerType);
+  EXPECT_EQ(ally.unum, 3);
+  EXPECT_EQ(ally.player_type, 7);
+  EXPECT_EQ(d.decode("(change_player_type 4)").player_type, -1);
+  EXPECT_EQ(d.decode("(change_player_type 4 x)").kind, K::Malformed);
+
+  rcss::WorldModel w;
+  w.apply(d.decode("(init l 3 before_kick_off)"));
+  w.apply(
+      d.decode("(player_type (id 7) (player_decay 0.5) (inertia_moment 7.5) (player_size 0.3) "
+               "(kickable_margin 0.9))"));
+  EXPECT_DOUBLE_EQ(w.physics().kickable_margin, 0.7);
+  w.apply(d.decode("(change_player_type 2 7)"));  // a teammate's
+  EXPECT_DOUBLE_EQ(w.physics().kickable_margin, 0.7);
+  w.apply(d.decode("(change_player_type 3 7)"));
+  EXPECT_DOUBLE_EQ(w.physics().kickable_margin, 0.9);
+  EXPECT_DOUBLE_EQ(w.physics().inertia_moment, 7.5);
 }
 
 // Our encoders write exactly what the capture clients sent.

@@ -92,7 +92,8 @@ TEST(Formation, ErrorsNameTheFileLineAndKey) {
   };
   std::string ten;
   for (int u = 1; u <= 10; ++u) ten += "  " + std::to_string(u) + ": [-10, " + std::to_string(u) + "]\n";
-  EXPECT_NE(error("spots:\n" + ten).find("uniform number 11 has no spot"), std::string::npos) << error("spots:\n" + ten);
+  EXPECT_NE(error("spots:\n" + ten).find("uniform number 11 has no spot"), std::string::npos)
+      << error("spots:\n" + ten);
   EXPECT_NE(error("spots:\n" + ten + "  11: [5, 0]\n").find("my.yaml:12"), std::string::npos)
       << "a spot in their half: " << error("spots:\n" + ten + "  11: [5, 0]\n");
   EXPECT_NE(error("spots:\n" + ten + "  11: [-5]\n").find("expected [x, y]"), std::string::npos);

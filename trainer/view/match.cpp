@@ -111,7 +111,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     const Show& s = log.shows[i];
     const std::string& name = log.modes[static_cast<std::size_t>(s.mode)];
     if (name == "play_on") (s.ball_x < 0 ? m.ball_left_half : m.ball_right_half) += 1;
-    if (i == 0 || log.shows[i - 1].time == s.time) continue;
+    if (i == 0 || log.shows[i - 1].time + 1 != s.time) continue;  // one step apart
     const Show& before = log.shows[i - 1];
     const double dvx = s.ball_vx - kBallDecay * before.ball_vx, dvy = s.ball_vy - kBallDecay * before.ball_vy;
     if (std::hypot(dvx, dvy) < kKickJump) continue;

@@ -1,0 +1,69 @@
+// The match summary of `trainer view --summary`, on a small game log written here: kicks and
+// shots from the ball's velocity, set plays and catches from the referee's calls.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support/error_of.hpp"
+#include "view/match.hpp"
+
+namespace {
+
+std::string show(int time, double bx, double by, double vx, double vy, double lx, double ly) {
+  const auto n = [](double v) { return std::to_string(v); };
+  return "(show " + std::to_string(time) + " ((b) " + n(bx) + " " + n(by) + " " + n(vx) + " " + n(vy) +
+         ") ((l 10) 0 0x1 " + n(lx) + " " + n(ly) + " 0 0 0 0) ((r 1) 0 0x9 50 0 0 0 180 0))\n";
+}
+
+// The kick-off kick (not toward the goal), play in the right half, a shot from 12 m, then a
+// kick-in for the right that is not taken, a drop ball, and a catch by the right goalkeeper.
+const std::string kLog = "ULG6\n(playmode 0 kick_off_l)\n(team 0 A B 0 0)\n(playmode 1 play_on)\n" +
+                         show(1, 0, 0, 0, 0, -0.5, 0) + show(2, 1, 0, 2.5, 0, -0.5, 0) +
+                         show(10, 40, 2, 0, 0, 39.5, 2) + show(11, 42.7, 2, 2.7, 0, 39.5, 2) +
+                         "(playmode 20 kick_in_r)\n(playmode 120 drop_ball)\n(playmode 121 play_on)\n" +
+                         show(121, -3, 0, 0, 0, -10, 0) + "(playmode 130 goalie_catch_ball_r)\n" +
+                         "(playmode 130 free_kick_r)\n(playmode 133 play_on)\n" + show(140, 5, 0, 0, 0, -10, 0);
+
+TEST(Match, KicksShotsHalvesAndSetPlays) {
+  const view::MatchSummary m = view::summarise(view::parse_rcg(kLog, "m.rcg"));
+  EXPECT_EQ(m.team_l, "A");
+  EXPECT_EQ(m.cycles, 140);
+  EXPECT_EQ(m.side[0].kicks, 2);
+  EXPECT_EQ(m.side[0].shots, 1);
+  EXPECT_EQ(m.side[1].kicks, 0);
+  EXPECT_EQ(m.side[1].catches, 1);
+  EXPECT_EQ(m.ball_left_half, 1);   // show 121
+  EXPECT_EQ(m.ball_right_half, 5);  // shows 1 (ball on the line counts right), 2, 10, 11, 140
+  ASSERT_EQ(m.set_plays.size(), 3u);
+  EXPECT_EQ(m.set_plays[0].mode, "kick_off_l");
+  EXPECT_EQ(m.set_plays[0].cycles, 1);
+  EXPECT_EQ(m.set_plays[1].mode, "kick_in_r");
+  EXPECT_EQ(m.set_plays[1].taker, 'r');
+  EXPECT_EQ(m.set_plays[1].cycles, 100);
+  EXPECT_TRUE(m.set_plays[1].dropped);
+  EXPECT_EQ(m.set_plays[2].mode, "free_kick_r");
+  EXPECT_FALSE(m.set_plays[2].dropped);
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("A 0 - 0 B after 140 cycles"), std::string::npos) << text;
+  EXPECT_NE(text.find("3 (2 taken, 1 dropped by the referee)"), std::string::npos) << text;
+}
+
+TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
+  // an offside of the left team is a free kick for the right; the .rcg has no record of it
+  const std::string rcl = "0,0\t(referee kick_off_l)\n0,0\tRecv A_10: (kick 100 0)\n0,0\t(referee play_on)\n"
+                          "50,0\t(referee offside_l)\n52,0\t(referee play_on)\n";
+  const std::vector<view::RefereeRecord> calls = view::parse_rcl_referee(rcl, "m.rcl");
+  ASSERT_EQ(calls.size(), 4u);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(kLog, "m.rcg"), &calls);
+  ASSERT_EQ(m.set_plays.size(), 2u);
+  EXPECT_EQ(m.set_plays[0].cycles, 0);
+  EXPECT_EQ(m.set_plays[1].mode, "offside_l");
+  EXPECT_EQ(m.set_plays[1].taker, 'r');
+  EXPECT_EQ(m.set_plays[1].cycles, 2);
+  EXPECT_EQ(m.side[1].catches, 0);
+  EXPECT_NE(test_support::error_of([] { view::parse_rcl_referee("1,0\tRecv\n7\t(referee play_on\n", "x.rcl"); })
+                .find("x.rcl:2:"),
+            std::string::npos);
+}
+
+}  // namespace
