@@ -128,7 +128,8 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   if (v.unum == f_->goalkeeper) return keeper(v, out);
   if (rank(v, false, false) == 0) {
     count(Role::Chaser);
-    if (v.kickable && v.ball.x < kPressLine) {  // near our goal a ball at the feet is cleared
+    // near our goal a ball at the feet is cleared, near theirs it is shot
+    if (v.kickable && (v.ball.x < kPressLine || distance(v.ball, {rcss::kPitchHalfLength, 0}) < kShotRange)) {
       take_kick(v, out);
       return true;
     }
