@@ -52,7 +52,8 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
         std::vector<std::string>{FS_AGENT_BINARY, "--team", name, "--players", "11", "--ruleset",
                                  test_support::source_path("rulesets/table5-champion.rules"), "--port",
                                  std::to_string(server.port()), "--log-level", "warn"},
-        rcss::environment_with("RCSS_CONF_DIR", server.dir().string()), server.dir(), std::string(name) + ".log");
+        rcss::environment_with("RCSS_CONF_DIR", server.dir().string()), server.dir(),
+        std::string(name) + ".log");
   };
   const auto a = team("Ours");
   // all of the left team joins first (an init sent before the server listens is repeated after 1 s)

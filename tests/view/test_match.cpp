@@ -17,12 +17,12 @@ std::string show(int time, double bx, double by, double vx, double vy, double lx
 
 // The kick-off kick (not toward the goal), play in the right half, a shot from 12 m, then a
 // kick-in for the right that is not taken, a drop ball, and a catch by the right goalkeeper.
-const std::string kLog = "ULG6\n(playmode 0 kick_off_l)\n(team 0 A B 0 0)\n(playmode 1 play_on)\n" +
-                         show(1, 0, 0, 0, 0, -0.5, 0) + show(2, 1, 0, 2.5, 0, -0.5, 0) +
-                         show(10, 40, 2, 0, 0, 39.5, 2) + show(11, 42.7, 2, 2.7, 0, 39.5, 2) +
-                         "(playmode 20 kick_in_r)\n(playmode 120 drop_ball)\n(playmode 121 play_on)\n" +
-                         show(121, -3, 0, 0, 0, -10, 0) + "(playmode 130 goalie_catch_ball_r)\n" +
-                         "(playmode 130 free_kick_r)\n(playmode 133 play_on)\n" + show(140, 5, 0, 0, 0, -10, 0);
+const std::string kLog =
+    "ULG6\n(playmode 0 kick_off_l)\n(team 0 A B 0 0)\n(playmode 1 play_on)\n" + show(1, 0, 0, 0, 0, -0.5, 0) +
+    show(2, 1, 0, 2.5, 0, -0.5, 0) + show(10, 40, 2, 0, 0, 39.5, 2) + show(11, 42.7, 2, 2.7, 0, 39.5, 2) +
+    "(playmode 20 kick_in_r)\n(playmode 120 drop_ball)\n(playmode 121 play_on)\n" +
+    show(121, -3, 0, 0, 0, -10, 0) + "(playmode 130 goalie_catch_ball_r)\n" +
+    "(playmode 130 free_kick_r)\n(playmode 133 play_on)\n" + show(140, 5, 0, 0, 0, -10, 0);
 
 TEST(Match, KicksShotsHalvesAndSetPlays) {
   const view::MatchSummary m = view::summarise(view::parse_rcg(kLog, "m.rcg"));
@@ -50,8 +50,9 @@ TEST(Match, KicksShotsHalvesAndSetPlays) {
 
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
   // an offside of the left team is a free kick for the right; the .rcg has no record of it
-  const std::string rcl = "0,0\t(referee kick_off_l)\n0,0\tRecv A_10: (kick 100 0)\n0,0\t(referee play_on)\n"
-                          "50,0\t(referee offside_l)\n52,0\t(referee play_on)\n";
+  const std::string rcl =
+      "0,0\t(referee kick_off_l)\n0,0\tRecv A_10: (kick 100 0)\n0,0\t(referee play_on)\n"
+      "50,0\t(referee offside_l)\n52,0\t(referee play_on)\n";
   const std::vector<view::RefereeRecord> calls = view::parse_rcl_referee(rcl, "m.rcl");
   ASSERT_EQ(calls.size(), 4u);
   const view::MatchSummary m = view::summarise(view::parse_rcg(kLog, "m.rcg"), &calls);
@@ -61,8 +62,9 @@ TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
   EXPECT_EQ(m.set_plays[1].taker, 'r');
   EXPECT_EQ(m.set_plays[1].cycles, 2);
   EXPECT_EQ(m.side[1].catches, 0);
-  EXPECT_NE(test_support::error_of([] { view::parse_rcl_referee("1,0\tRecv\n7\t(referee play_on\n", "x.rcl"); })
-                .find("x.rcl:2:"),
+  EXPECT_NE(test_support::error_of([] {
+              view::parse_rcl_referee("1,0\tRecv\n7\t(referee play_on\n", "x.rcl");
+            }).find("x.rcl:2:"),
             std::string::npos);
 }
 
