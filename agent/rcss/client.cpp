@@ -38,10 +38,14 @@ bool join(Connection& c, Session& s, const ClientOptions& o, const std::atomic<b
   return false;
 }
 
-// After (bye) the server may still be sending this cycle's messages: keep the socket open
-// until it has been quiet for a moment, so that it never writes to a closed port.
-void drain(Connection& c) {
-  const auto deadline = Clock::now() + 2s;
+// After (bye) the server may still be sending: the rest of the cycle, and in synch mode a
+// (think) every cycle until it exits (100 cycles after time over, a few seconds). Keep the
+// socket open until it has been quiet for a moment, so that it never writes to a closed port;
+// but no longer than `most` (after Ctrl-C, or when a trainer keeps the server going).
+constexpr auto kDrainAfterGame = 10s, kDrainAfterStop = 1s;
+
+void drain(Connection& c, std::chrono::seconds most) {
+  const auto deadline = Clock::now() + most;
   while (Clock::now() < deadline && c.receive(200ms)) {
   }
 }
@@ -79,7 +83,7 @@ ClientResult run_client(Session& session, const ClientOptions& o, const std::ato
   while (!session.finished()) {
     if (stop) {
       c.send(session.goodbye());
-      drain(c);
+      drain(c, kDrainAfterStop);
       return {Outcome::Interrupted, "interrupted: said bye"};
     }
     const auto msg = c.receive(100ms);
@@ -93,7 +97,7 @@ ClientResult run_client(Session& session, const ClientOptions& o, const std::ato
     send_all(c, out);
     if (session.refused()) return refused(session);
   }
-  drain(c);
+  drain(c, kDrainAfterGame);
   return {Outcome::GameOver, "game over"};
 }
 
@@ -157,7 +161,8 @@ std::vector<ClientResult> run_team(const std::vector<Session*>& team, const Clie
   // The clean end (see drain) of every link at once.
   fds.clear();
   for (Link& l : links) fds.push_back({l.c->native_handle(), POLLIN, 0});
-  for (const auto deadline = Clock::now() + 2s; Clock::now() < deadline;) {
+  for (const auto deadline = Clock::now() + (stop ? kDrainAfterStop : kDrainAfterGame);
+       Clock::now() < deadline;) {
     if (::poll(fds.data(), fds.size(), 200) <= 0) break;  // quiet for 200 ms (or a signal)
     for (Link& l : links)
       while (l.c->receive(0ms)) {

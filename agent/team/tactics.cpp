@@ -16,6 +16,7 @@ constexpr int kMateMemory = 20;    // cycles a teammate is believed where it was
 constexpr double kMargin = 1.0;    // metres: nearer than a teammate by less still chases
 constexpr double kKeepAway = 10;   // metres from the ball on their set plays (the rules say 9.15)
 constexpr double kKeeperRush = 6;  // metres: a ball in the area this near is the keeper's
+constexpr double kSureKick = 0.2;  // metres inside the kickable distance, for the see's noise
 constexpr double kSideStep = 5;    // metres: nearer spots are reached facing the ball
 constexpr double kPressLine = -25, kPressRange = 12;  // metres
 constexpr double kCover = 1.5;                        // metres goal-side of the ball for the second nearest
@@ -246,10 +247,11 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
                                              : v.unum != f_->goalkeeper && rank(v, false, false) == 0;
     if (mine) {
       count(Role::Taker);
-      if (v.kickable)
+      // a set play is taken once: step in until the ball is surely within reach
+      if (v.kickable && v.ball_distance < v.w.kickable_area() - kSureKick)
         take_kick(v, out);
       else
-        go_to_ball(v, out, v.ball_distance > 3 ? 100 : 40);
+        go_to_ball(v, out, v.ball_distance > 3 ? 100 : 30);
       return true;
     }
   }

@@ -294,7 +294,7 @@ TEST(Live, AgentCommandPlaysAndExitsAtTimeOver) {
   ASSERT_TRUE(answered) << "rcssserver went silent; log:\n" << live.server->log();
   trainer.link.send(rcss::change_mode_command("time_over"));
   trainer.link.send(rcss::done_command());
-  for (const auto until = Clock::now() + 5s; Clock::now() < until && agent.running();)
+  for (const auto until = Clock::now() + 15s; Clock::now() < until && agent.running();)
     if (const rcss::Message* m = trainer.receive(50ms); m && m->kind == rcss::Message::Kind::Think)
       trainer.link.send(rcss::done_command());
   const std::optional<int> code = agent.wait(100ms);
