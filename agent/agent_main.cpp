@@ -145,9 +145,9 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
     spdlog::info(
         "player {}: {} ({} cycles, {} commands; chaser {}, cover {}, support {}, keeper {}, set-play taker "
         "{}, "
-        "keeping away {}, searching {}, catch tries {})",
+        "keeping away {}, searching {}, catch tries {}, tackles {})",
         expected, results[i].message, s.stats().cycles, s.stats().body_commands, st.chaser, st.cover,
-        st.support, st.keeper, st.taker, st.keep_away, st.search, st.catch_tries);
+        st.support, st.keeper, st.taker, st.keep_away, st.search, st.catch_tries, st.tackles);
   }
   return code;
 }

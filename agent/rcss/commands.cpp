@@ -49,6 +49,7 @@ std::string dash_command(double power, double direction) { return call("dash", {
 std::string kick_command(double power, double direction) { return call("kick", {power, direction}); }
 std::string move_command(double x, double y) { return call("move", {x, y}); }
 std::string catch_command(double direction) { return call("catch", {direction}); }
+std::string tackle_command(double direction) { return call("tackle", {direction}); }
 std::string change_view_command(std::string_view width) { return "(change_view " + std::string(width) + ")"; }
 std::string say_command(std::string_view message) {
   std::string m(message.substr(0, kMaxCommand - 9));

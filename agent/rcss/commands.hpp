@@ -25,6 +25,7 @@ std::string dash_command(double power, double direction);  // v13+ servers
 std::string kick_command(double power, double direction);
 std::string move_command(double x, double y);
 std::string catch_command(double direction);              // goalkeeper, direction relative to the body
+std::string tackle_command(double direction);             // v12+: the ball is pushed toward `direction`
 std::string change_view_command(std::string_view width);  // narrow | normal | wide
 std::string say_command(std::string_view message);
 std::string done_command();

@@ -34,6 +34,8 @@ void Commands::dash_at(double d, double p) {
 
 void Commands::catch_ball(double d) { set(catch_command(d)); }
 
+void Commands::tackle(double d) { set(tackle_command(d)); }
+
 Session::Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics)
     : config_(std::move(config)),
       tactics_(tactics),

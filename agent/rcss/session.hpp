@@ -45,6 +45,7 @@ class Commands : public skills::Body {
   void kick_at(double direction, double power);  // in `direction` even when not directional
   void dash_at(double direction, double power);  // likewise (sideways and back dashes are slower)
   void catch_ball(double direction);             // goalkeepers only
+  void tackle(double direction);                 // push the ball toward `direction` (v12+)
   const std::optional<std::string>& command() const { return command_; }
   double moment() const { return moment_; }
 

@@ -11,17 +11,22 @@ using rcss::PlayMode;
 using rcss::Spot;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr int kBallForget = 30;    // cycles after which an unseen ball's place is not trusted
-constexpr int kMateMemory = 20;    // cycles a teammate is believed where it was seen
-constexpr double kMargin = 1.0;    // metres: nearer than a teammate by less still chases
-constexpr double kKeepAway = 10;   // metres from the ball on their set plays (the rules say 9.15)
-constexpr double kKeeperRush = 6;  // metres: a ball in the area this near is the keeper's
-constexpr double kSureKick = 0.2;  // metres inside the kickable distance, for the see's noise
-constexpr double kSideStep = 5;    // metres: nearer spots are reached facing the ball
-constexpr double kPressLine = -25, kPressRange = 12;  // metres
-constexpr double kCover = 1.5;                        // metres goal-side of the ball for the second nearest
-constexpr double kShotRange = 30;                     // metres from their goal: shoot rather than pass
-constexpr double kBallDecay = 0.94;                   // rcssserver's ball_decay
+constexpr int kBallForget = 30;       // cycles after which an unseen ball's place is not trusted
+constexpr int kMateMemory = 20;       // cycles a teammate is believed where it was seen
+constexpr double kMargin = 1.0;       // metres: nearer than a teammate by less still chases
+constexpr double kKeepAway = 10;      // metres from the ball on their set plays (the rules say 9.15)
+constexpr double kKeeperRush = 6;     // metres: a ball in the area this near is the keeper's
+constexpr double kSureKick = 0.2;     // metres inside the kickable distance, for the see's noise
+constexpr int kSetPlayPatience = 25;  // cycles of our set play before anyone near takes it
+constexpr double kLateTakerRange = 30;
+constexpr double kRunAngle = 35;  // degrees: a target this far aside is run to without turning
+constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
+constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
+constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
+constexpr double kPressLine = -25, kPressRange = 12;    // metres
+constexpr double kCover = 1.5;                          // metres goal-side of the ball for the second nearest
+constexpr double kShotRange = 30;                       // metres from their goal: shoot rather than pass
+constexpr double kBallDecay = 0.94;                     // rcssserver's ball_decay
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
 
 double distance(Spot a, Spot b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -114,6 +119,10 @@ Spot Tactics::kick_off_spot(const rcss::WorldModel& w) {
 bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   const View v(w);
   if (catch_ban_ > 0) --catch_ban_;
+  if (w.play_mode().text != mode_) {
+    mode_.assign(w.play_mode().text);
+    mode_start_ = w.time();
+  }
   const PlayMode m = w.play_mode().mode;
   if (m == PlayMode::BeforeKickOff || m == PlayMode::Goal) {  // placed already: face the centre
     count(Role::Setup);
@@ -127,6 +136,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   }
   if (m != PlayMode::PlayOn) return set_play(v, out);
   if (v.unum == f_->goalkeeper) return keeper(v, out);
+  if (tackle(v, out)) return true;
   if (rank(v, false, false) == 0) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
@@ -193,14 +203,35 @@ Spot Tactics::believed(const View& v, int u) const {
   return f_->spot(u, v.ball);
 }
 
+// In our half a ball out of kicking reach but well within a tackle's is tackled toward their
+// goal (the server's odds of failing: (ahead / tackle_dist)^6 + (aside / tackle_width)^6; a
+// tackle, won or lost, then holds the player for tackle_cycles).
+bool Tactics::tackle(const View& v, rcss::Commands& out) {
+  if (v.kickable || v.ball.x > 0 || v.w.ball_age() > 1) return false;
+  const double a = v.ball_direction * kDeg;
+  const double ahead = v.ball_distance * std::cos(a), aside = v.ball_distance * std::sin(a);
+  if (ahead <= 0) return false;
+  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > kTackleFails)
+    return false;
+  ++stats_.tackles;
+  out.tackle(v.direction_to({rcss::kPitchHalfLength, 0}));
+  return true;
+}
+
 // Run to where the rolling ball can first be reached.
 void Tactics::go_to_ball(const View& v, rcss::Commands& out, double power) const {
   const Spot to = v.intercept(v.w.kickable_area() - 0.2);
-  const double dir = distance(v.me, to) < 1 ? v.ball_direction : v.direction_to(to);
-  if (std::abs(dir) > 10)
+  run(distance(v.me, to) < 1 ? v.ball_direction : v.direction_to(to), power, out);
+}
+
+// Run toward `dir` (relative to the body): a turn costs a cycle without moving, so within
+// kRunAngle it dashes that way at once, slower by the server's dash rate for the angle
+// (0.8 at 30 degrees), and turns only beyond.
+void Tactics::run(double dir, double power, rcss::Commands& out) {
+  if (std::abs(dir) > kRunAngle)
     out.turn(dir);
   else
-    out.dash(0, power);
+    out.dash_at(std::abs(dir) < 3 ? 0 : dir, power);
 }
 
 // Go to `spot` and, once within `close` of it, face the ball. A near spot is reached by
@@ -218,11 +249,7 @@ void Tactics::hold(const View& v, Spot spot, rcss::Commands& out, double close) 
     out.dash_at(dir, 100);
     return;
   }
-  if (std::abs(dir) > std::max(10.0, std::atan2(1.0, d) / kDeg)) {
-    out.turn(dir);
-    return;
-  }
-  out.dash(0, power);
+  run(dir, power, out);
 }
 
 bool Tactics::set_play(const View& v, rcss::Commands& out) {
@@ -242,9 +269,11 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   const bool keeper_kicks = m == PlayMode::GoalKick || m == PlayMode::GoalieCatch ||
                             (m == PlayMode::FreeKick && in_our_area(v.ball) && f_->goalkeeper > 0);
   if (v.our(taker_side)) {
+    // beliefs can disagree so that nobody thinks it is nearest: after a while anyone near goes
+    const bool late = v.w.time() - mode_start_ > kSetPlayPatience && v.ball_distance < kLateTakerRange;
     const bool mine = m == PlayMode::KickOff ? v.unum == f_->kick_off_taker()
                       : keeper_kicks         ? v.unum == f_->goalkeeper
-                                             : v.unum != f_->goalkeeper && rank(v, false, false) == 0;
+                                     : v.unum != f_->goalkeeper && (late || rank(v, false, false) == 0);
     if (mine) {
       count(Role::Taker);
       // a set play is taken once: step in until the ball is surely within reach
@@ -312,11 +341,7 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
   if ((in_area && (rank(v, true, false) == 0 || v.ball_distance < kKeeperRush)) || rolling_in) {
     if (keeper_rules_ && !rolling_in) return false;
-    const double dir = v.direction_to(to);
-    if (std::abs(dir) > 15 && distance(v.me, to) > 1)
-      out.turn(dir);
-    else
-      out.dash(0, 100);
+    run(distance(v.me, to) > 1 ? v.direction_to(to) : v.ball_direction, 100, out);
     return true;
   }
   // between the ball and the middle of the goal, a little out as the ball comes nearer

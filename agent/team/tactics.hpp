@@ -2,7 +2,7 @@
 // - the field player that believes it is its team's nearest to the ball plays the evolved rule
 //   set; when the rule set sends nothing, it goes to the ball (or kicks it toward the goal);
 // - in our half the nearest of those between the ball and our goal closes the ball down, and
-//   clears it;
+//   clears it; a ball just out of kicking reach but well within a tackle's is tackled;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
 // - the goalkeeper stands between the ball and the goal, goes for a ball in its penalty area
 //   that it is nearest to (or that rolls its way), catches it and clears it by the free kick
@@ -14,6 +14,8 @@
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once
 
+#include <string>
+
 #include "rcss/session.hpp"
 #include "team/formation.hpp"
 
@@ -22,7 +24,8 @@ namespace team {
 enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Support, Keeper, Taker, KeepAway };
 
 struct TacticsStats {
-  int chaser = 0, cover = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0;
+  int chaser = 0, cover = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0,
+      tackles = 0;
 };
 
 class Tactics : public rcss::Tactics {
@@ -46,6 +49,8 @@ class Tactics : public rcss::Tactics {
   bool keeper(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
+  static void run(double dir, double power, rcss::Commands& out);
+  bool tackle(const View& v, rcss::Commands& out);
   int rank(const View& v, bool with_keeper, bool goal_side) const;
   rcss::Spot believed(const View& v, int unum) const;
   void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;
@@ -55,6 +60,8 @@ class Tactics : public rcss::Tactics {
   bool keeper_rules_;
   Role role_ = Role::Setup;
   int catch_ban_ = 0;  // cycles until the goalkeeper may try to catch again
+  std::string mode_;   // the referee's last call, and the cycle it came
+  int mode_start_ = 0;
   TacticsStats stats_;
 };
 

@@ -161,6 +161,17 @@ TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
   EXPECT_EQ(c.rfind("(turn -", 0), 0u) << c;  // toward its spot, shifted up and out: (-33.6, -30.8)
 }
 
+// A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time.
+TEST(Tactics, ABallJustOutOfReachInOurHalfIsTackledTowardTheirGoal) {
+  Player back('l', 3);  // at (-38, -7)
+  back.cycle();
+  back.time = 1;
+  EXPECT_EQ(back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0))"}), "(tackle 4.42)");
+  EXPECT_EQ(back.tactics.stats().tackles, 1);
+  back.time = 2;  // 2.5 m ahead: a tackle would fail more often than not
+  EXPECT_EQ(back.cycle({"(see 2 ((b) 2.5 0))"}).rfind("(tackle", 0), std::string::npos);
+}
+
 TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
   Player ours('l', 7);  // at (-23, -7), the ball 5 m ahead
   ours.cycle();
