@@ -11,22 +11,22 @@ using rcss::PlayMode;
 using rcss::Spot;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr int kBallForget = 30;       // cycles after which an unseen ball's place is not trusted
-constexpr int kMateMemory = 20;       // cycles a teammate is believed where it was seen
-constexpr double kMargin = 1.0;       // metres: nearer than a teammate by less still chases
-constexpr double kKeepAway = 10;      // metres from the ball on their set plays (the rules say 9.15)
-constexpr double kKeeperRush = 6;     // metres: a ball in the area this near is the keeper's
-constexpr double kSureKick = 0.2;     // metres inside the kickable distance, for the see's noise
-constexpr int kSetPlayPatience = 25;  // cycles of our set play before anyone near takes it
-constexpr double kLateTakerRange = 30;
-constexpr double kRunAngle = 35;  // degrees: a target this far aside is run to without turning
+constexpr int kBallForget = 30;         // cycles after which an unseen ball's place is not trusted
+constexpr int kMateMemory = 20;         // cycles a teammate is believed where it was seen
+constexpr double kMargin = 1.0;         // metres: nearer than a teammate by less still chases
+constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
+constexpr double kKeeperRush = 6;       // metres: a ball in the area this near is the keeper's
+constexpr double kSureKick = 0.2;       // metres inside the kickable distance, for the see's noise
+constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
+constexpr double kLateTakerRange = 30;  // metres
+constexpr double kRunAngle = 35;        // degrees: a target this far aside is run to without turning
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
 constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
 constexpr double kPressLine = -25, kPressRange = 12;    // metres
-constexpr double kCover = 1.5;                          // metres goal-side of the ball for the second nearest
-constexpr double kShotRange = 30;                       // metres from their goal: shoot rather than pass
-constexpr double kBallDecay = 0.94;                     // rcssserver's ball_decay
+constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
+constexpr double kShotRange = 30;    // metres from their goal: shoot rather than pass
+constexpr double kBallDecay = 0.94;  // rcssserver's ball_decay
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
 
 double distance(Spot a, Spot b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -149,25 +149,28 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   // in our half the nearest of those between the ball and our goal closes it down from there,
   // and near our goal so does everyone near the ball
   if ((v.ball.x < 0 && v.me.x < v.ball.x - 1 && rank(v, false, true) == 0) ||
-      (v.ball.x < kPressLine && v.ball_distance < kPressRange)) {
-    count(Role::Cover);
-    if (v.kickable) {
-      take_kick(v, out);
-      return true;
-    }
-    const Spot goal{-rcss::kPitchHalfLength, 0};
-    const double d = std::max(distance(v.ball, goal), 0.1);
-    const double by = std::min(kCover, d / 2);
-    const Spot spot{v.ball.x + by * (goal.x - v.ball.x) / d, v.ball.y + by * (goal.y - v.ball.y) / d};
-    if (distance(v.me, spot) < 0.8) {  // in the ball's way: go at it
-      go_to_ball(v, out, 100);
-    } else {
-      hold(v, spot, out, 0.8);
-    }
-    return true;
-  }
+      (v.ball.x < kPressLine && v.ball_distance < kPressRange))
+    return cover(v, out);
   count(Role::Support);
   hold(v, f_->spot(v.unum, v.ball), out, 1.5);
+  return true;
+}
+
+// Close the ball down from goal side, and clear it once at the feet.
+bool Tactics::cover(const View& v, rcss::Commands& out) {
+  count(Role::Cover);
+  if (v.kickable) {
+    take_kick(v, out);
+    return true;
+  }
+  const Spot goal{-rcss::kPitchHalfLength, 0};
+  const double d = std::max(distance(v.ball, goal), 0.1);
+  const double by = std::min(kCover, d / 2);
+  const Spot spot{v.ball.x + by * (goal.x - v.ball.x) / d, v.ball.y + by * (goal.y - v.ball.y) / d};
+  if (distance(v.me, spot) < 0.8)  // in the ball's way: go at it
+    go_to_ball(v, out, 100);
+  else
+    hold(v, spot, out, 0.8);
   return true;
 }
 

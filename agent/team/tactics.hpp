@@ -1,15 +1,18 @@
-// The roles of a team player (issue: eleven players in a real match), kept simple:
+// The roles of a team player (`agent --players`), kept simple; the README's `agent` section
+// describes them for users:
 // - the field player that believes it is its team's nearest to the ball plays the evolved rule
-//   set; when the rule set sends nothing, it goes to the ball (or kicks it toward the goal);
-// - in our half the nearest of those between the ball and our goal closes the ball down, and
-//   clears it; a ball just out of kicking reach but well within a tackle's is tackled;
+//   set; when the rule set sends nothing, it goes to the ball (or kicks it on); a ball at its
+//   feet near our goal is cleared, one within shooting range of theirs is shot;
+// - in our half the nearest of those between the ball and our goal closes the ball down and
+//   clears it (near our goal, everyone near the ball does); a ball just out of kicking reach
+//   but well within a tackle's is tackled;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
 // - the goalkeeper stands between the ball and the goal, goes for a ball in its penalty area
-//   that it is nearest to (or that rolls its way), catches it and clears it by the free kick
-//   that follows;
+//   that it is nearest to, that is near it or that rolls its way, catches it and clears it by
+//   the free kick that follows;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
-//   taker, goal kicks by the goalkeeper), who passes forward or shoots; on theirs every player
-//   keeps 10 m from the ball.
+//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), who passes forward
+//   or shoots; on theirs every player keeps 10 m from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once
@@ -47,6 +50,7 @@ class Tactics : public rcss::Tactics {
   struct View;  // this cycle's facts in our coordinates
   bool set_play(const View& v, rcss::Commands& out);
   bool keeper(const View& v, rcss::Commands& out);
+  bool cover(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
