@@ -111,13 +111,15 @@ std::vector<ClientResult> run_team(const std::vector<Session*>& team, const Clie
   };
   std::vector<Link> links;
   std::vector<std::string> out;
+  bool unanswered = false;   // a server that did not answer one player is not tried again
   for (Session* s : team) {  // one at a time: the server numbers players in the order they join
     Link& l = links.emplace_back(Link{s, std::make_unique<Connection>(o.host, o.port), Clock::now(), {}});
     if (stop)
       l.result = {Outcome::Interrupted, "interrupted before joining"};
-    else if (!join(*l.c, *s, o, stop, out))
+    else if (unanswered || !join(*l.c, *s, o, stop, out)) {
       l.result = unreachable(o);
-    else if (s->refused())
+      unanswered = true;
+    } else if (s->refused())
       l.result = refused(*s);
     l.last = Clock::now();
   }

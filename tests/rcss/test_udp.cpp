@@ -7,6 +7,7 @@
 #include <atomic>
 #include <boost/asio/ip/udp.hpp>
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "fixture.hpp"
@@ -112,6 +113,30 @@ TEST(Udp, UnreachableServerFailsQuickly) {
   EXPECT_NE(r.message.find("no answer"), std::string::npos);
   EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
   EXPECT_EQ(rcss::exit_code(r.outcome), 1);
+}
+
+// A team waits for the server's answer once, not once per player.
+TEST(Udp, UnreachableServerFailsATeamQuickly) {
+  std::uint16_t port;
+  {
+    Peer closed;
+    port = closed.port();
+  }
+  std::vector<std::unique_ptr<rcss::Session>> players;
+  std::vector<rcss::Session*> team;
+  for (int u = 1; u <= 11; ++u) {
+    players.push_back(std::make_unique<rcss::Session>(rcss_test::thesis_engine(), rcss::SessionConfig{}));
+    team.push_back(players.back().get());
+  }
+  rcss::ClientOptions o;
+  o.port = port;
+  o.init_timeout = 300ms;
+  std::atomic<bool> stop{false};
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<rcss::ClientResult> r = rcss::run_team(team, o, stop);
+  ASSERT_EQ(r.size(), 11u);
+  for (const rcss::ClientResult& x : r) EXPECT_EQ(x.outcome, rcss::Outcome::Unreachable);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
 }
 
 TEST(Udp, SilentServerAndRefusal) {
