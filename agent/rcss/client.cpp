@@ -145,9 +145,9 @@ std::vector<ClientResult> run_team(const std::vector<Session*>& team, const Clie
     const auto now = Clock::now();
     for (std::size_t i = 0; i < polled.size(); ++i) {
       Link& l = *polled[i];
-      if (fds[i].revents & POLLIN) l.last = now;
-      while (!l.result) {  // everything that has arrived for this player
-        const auto msg = l.c->receive(0ms);
+      if (fds[i].revents & (POLLIN | POLLERR)) l.last = now;
+      while (fds[i].revents && !l.result) {  // everything that has arrived for this player
+        const auto msg = l.c->try_receive();
         if (!msg) break;
         l.session->handle(*msg, out);
         if (o.observer) o.observer(*msg, *l.session);
@@ -167,7 +167,7 @@ std::vector<ClientResult> run_team(const std::vector<Session*>& team, const Clie
        Clock::now() < deadline;) {
     if (::poll(fds.data(), fds.size(), 200) <= 0) break;  // quiet for 200 ms (or a signal)
     for (Link& l : links)
-      while (l.c->receive(0ms)) {
+      while (l.c->try_receive()) {
       }
   }
   std::vector<ClientResult> results;

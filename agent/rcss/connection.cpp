@@ -2,7 +2,11 @@
 
 #include <poll.h>
 
+#include <sys/socket.h>
+
 #include <boost/asio/ip/address.hpp>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include "rcss/commands.hpp"
@@ -35,27 +39,37 @@ void Connection::send(std::string_view command) {
 std::optional<std::string_view> Connection::receive(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
+    if (const auto text = try_receive()) return text;
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() < 0) return std::nullopt;
+    if (left.count() <= 0) return std::nullopt;
     pollfd fd{socket_.native_handle(), POLLIN, 0};
     const int r = ::poll(&fd, 1, static_cast<int>(left.count()));
-    if (r <= 0) {
-      if (r < 0 && errno == EINTR) return std::nullopt;  // a signal: let the caller look
-      if (r == 0) return std::nullopt;
-      throw std::runtime_error("poll failed");
-    }
+    if (r < 0 && errno == EINTR) return std::nullopt;  // a signal: let the caller look
+    if (r < 0) throw std::runtime_error("poll failed");
+  }
+}
+
+std::optional<std::string_view> Connection::try_receive() {
+  for (;;) {
+    // recvfrom itself: Asio's receive on a blocking socket would wait where this must not
     udp::endpoint from;
-    boost::system::error_code ec;
-    const std::size_t n = socket_.receive_from(asio::buffer(buffer_), from, 0, ec);
-    if (ec) continue;  // e.g. ECONNREFUSED from an earlier send: wait on
+    socklen_t size = static_cast<socklen_t>(from.capacity());
+    const ssize_t n =
+        ::recvfrom(socket_.native_handle(), buffer_.data(), buffer_.size(), MSG_DONTWAIT, from.data(), &size);
+    if (n < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK) return std::nullopt;
+      if (errno == EINTR || errno == ECONNREFUSED) continue;  // a refused earlier send: consumed
+      throw std::runtime_error(std::string("receive from rcssserver failed: ") + std::strerror(errno));
+    }
+    from.resize(size);
     if (from.address() != server_.address()) continue;
     if (switched_ && from != peer_) continue;
     if (!switched_) {
       peer_ = from;
       switched_ = true;
     }
-    std::string_view text(buffer_.data(), n);
+    std::string_view text(buffer_.data(), static_cast<std::size_t>(n));
     while (!text.empty() && text.back() == '\0') text.remove_suffix(1);
     return text;
   }

@@ -25,6 +25,9 @@ class Connection {
   // Waits up to `timeout` for a datagram from the server's address (others are dropped); the
   // first one sets the per-client port. The view is valid until the next receive().
   std::optional<std::string_view> receive(std::chrono::milliseconds timeout);
+  // A datagram that has already arrived, if any: receive() without waiting (and without the
+  // poll that waiting needs).
+  std::optional<std::string_view> try_receive();
 
   std::uint16_t peer_port() const { return peer_.port(); }
   int native_handle() { return socket_.native_handle(); }  // to poll several links at once
