@@ -37,17 +37,24 @@ TEST(ParallelFor, NoItemsNoCalls) {
 }
 
 TEST(ParallelFor, TheFirstFailureStopsTheClaimingAndIsRethrown) {
-  std::atomic<int> done{0};
-  try {
-    parallel::parallel_for(100000, 2, [&](int, std::size_t i) {
-      if (i == 10) throw std::runtime_error("item 10 failed");
-      ++done;
-    });
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "item 10 failed");
+  // With one worker the stop is exact: items 0-9 ran, 10 threw, nothing after it was claimed.
+  // With two, how many the other worker finishes before it sees the stop depends on the
+  // scheduler (under load, all of them), so only the rethrow is checked there.
+  for (const int workers : {1, 2}) {
+    std::atomic<int> done{0};
+    try {
+      parallel::parallel_for(100000, workers, [&](int, std::size_t i) {
+        if (i == 10) throw std::runtime_error("item 10 failed");
+        ++done;
+      });
+      ADD_FAILURE() << "no exception with " << workers << " workers";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "item 10 failed");
+    }
+    if (workers == 1) {
+      EXPECT_EQ(done.load(), 10);
+    }
   }
-  EXPECT_LT(done.load(), 100000 - 1);
 }
 
 TEST(ParallelFor, WorkerCountDefaultsToTheCores) {
