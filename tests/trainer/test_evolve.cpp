@@ -1,18 +1,22 @@
 // End to end: `trainer evolve` run folders, resume, thread-count independence, bad input.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 #include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
 #include "experiment/experiment.hpp"
+#include "rcss/server.hpp"
 #include "run/evolve.hpp"
 #include "run/series.hpp"
 #include "run_folder/run_folder.hpp"
@@ -97,6 +101,46 @@ TEST_F(Evolve, AResumedRunEqualsAnUninterruptedOne) {
   for (const char* f : {"trial-01/generations.csv", "trial-02/generations.csv", "trial-02/checkpoint.txt",
                         "best.rules", "trials.csv"})
     EXPECT_EQ(read(whole / f), read(cut / f)) << f;
+}
+
+// Checkpoints are written every few seconds, but Ctrl-C saves the generation that just ended.
+TEST_F(Evolve, CtrlCKeepsTheLastFinishedGenerationAndTheRunResumesIdentically) {
+  std::ofstream(dir_ / "long.yaml")
+      << "name: long\ntrials: 1\nseed: 3\nsnapshots: []\n"
+         "ga:\n  population: 30\n  generations: 600\n  target_fitness: 0\n"
+         "player:\n  mode: emulation\n  actions: [Turn, Dash, Kick, GoToBall]\n";
+  const fsys::path cut = dir_ / "cut";
+  rcss::ChildProcess job({FS_TRAINER_BINARY, "evolve", "--config", (dir_ / "long.yaml").string(), "--out",
+                          cut.string(), "--threads", "2"},
+                         {}, dir_, "cut.log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fsys::exists(cut / "trial-01/checkpoint.txt") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // some generations past the first checkpoint
+  ASSERT_EQ(::kill(job.pid(), SIGINT), 0);
+  EXPECT_EQ(job.wait(std::chrono::seconds(30)), std::optional<int>(130)) << job.log();
+  const std::string log = job.log();
+  ASSERT_NE(log.find("interrupted; the last finished generation is kept; resume with --resume"),
+            std::string::npos)
+      << log;
+  ASSERT_FALSE(fsys::exists(cut / "best.rules")) << "the run ended before Ctrl-C";
+  // The last progress line names the generation the checkpoint holds.
+  const auto at = log.rfind("  generation ");  // as in "trial 1/1  generation 37/600"
+  ASSERT_NE(at, std::string::npos) << log;
+  const int last = std::stoi(log.substr(at + 13));
+  const std::string csv = read(cut / "trial-01/generations.csv");
+  EXPECT_GT(last, 1);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), last + 1) << log;  // a header and a row each
+
+  run::EvolveOptions o;
+  o.resume = cut.string();
+  EXPECT_EQ(run::evolve(o), 0);
+  o = {};
+  o.config = (dir_ / "long.yaml").string();
+  o.out = (dir_ / "whole").string();
+  EXPECT_EQ(run::evolve(o), 0);
+  for (const char* f : {"trial-01/generations.csv", "trial-01/checkpoint.txt", "best.rules", "trials.csv"})
+    EXPECT_EQ(read(dir_ / "whole" / f), read(cut / f)) << f;
 }
 
 TEST_F(Evolve, SeedsFromAnEarlierRunStartThePopulation) {

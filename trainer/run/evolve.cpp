@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,6 +27,13 @@ namespace {
 
 namespace fsys = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// How often a trial's checkpoint is written, besides after its first and last generations and when
+// stopping. A 500-rule-set SimpleSoccer generation takes milliseconds, and writing its half-megabyte
+// checkpoint (formatted, synced and renamed, while the other threads wait) took about a third of a
+// thesis-scale run's wall time; a killed run now loses at most this much work. RoboCup runs, whose
+// episodes.csv grows every generation, still save every generation.
+constexpr auto kCheckpointInterval = std::chrono::seconds(10);
 
 using brain::format_number;
 using experiment::Experiment;
@@ -102,20 +110,36 @@ class Run {
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
     if (distributed::episodes(*evaluator_))  // before any episode is played
       run_folder::check_episodes(tdir / "episodes.csv");
+    std::optional<Clock::time_point> saved;  // this process's last checkpoint of the trial
+    std::optional<ga::Evolution> unsaved;    // the last finished generation, when not saved yet
     while (!evo.finished()) {
       const auto start = Clock::now();
-      evo.evaluate(*evaluator_);
+      try {
+        evo.evaluate(*evaluator_);
+      } catch (const robocup::Interrupted&) {  // a signal during play: keep the last finished generation
+        if (unsaved) save(tdir, t, *unsaved);
+        throw;
+      }
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
       if (const auto* episodes = distributed::episodes(*evaluator_))
         run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), *episodes);
-      std::ostringstream cp;
-      evo.save(cp, run_folder::checkpoint_provenance(t, settings_));
-      write_atomically(checkpoint, cp.str());
-      write_atomically(tdir / "generations.csv", run_folder::generations_csv(evo.history()));
-      progress_.generation(t, evo.history().back(), e_.ga.population, seconds, ++generations_run_,
+      ++generations_run_;
+      const bool stopping = (stop_after_ > 0 && generations_run_ >= stop_after_) || rcss::stop_requested();
+      // episodes.csv has this generation's rows already: its checkpoint must not lag behind
+      const bool due = !saved || evo.finished() || stopping || distributed::episodes(*evaluator_) ||
+                       Clock::now() - *saved >= kCheckpointInterval;
+      if (due) {
+        save(tdir, t, evo);
+        saved = Clock::now();
+        unsaved.reset();
+      } else {
+        unsaved = evo;
+      }
+      progress_.generation(t, evo.history().back(), e_.ga.population, seconds, generations_run_,
                            evaluator_->report());
       snapshot(tdir, t, evo);
-      if (stop_after_ > 0 && generations_run_ >= stop_after_ && !evo.finished()) return false;
+      if (rcss::stop_requested() && !evo.finished()) throw robocup::Interrupted("interrupted");
+      if (stopping && !evo.finished()) return false;
       if (!evo.finished()) evo.breed();
     }
     result.best = evo.best();
@@ -127,6 +151,14 @@ class Run {
                                                 ", seed " + std::to_string(e_.seed),
                                             experiment::player_profile(e_)));
     return true;
+  }
+
+  // The resume point: the GA state and its history, as of the generation just evaluated.
+  void save(const fsys::path& tdir, int t, const ga::Evolution& evo) const {
+    std::ostringstream cp;
+    evo.save(cp, run_folder::checkpoint_provenance(t, settings_));
+    write_atomically(tdir / "checkpoint.txt", cp.str());
+    write_atomically(tdir / "generations.csv", run_folder::generations_csv(evo.history()));
   }
 
   // The population's fitness ring graph (thesis 7.6.1) at the generations asked for.
@@ -289,8 +321,9 @@ int evolve(const EvolveOptions& o) {
     }
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
-  // RoboCup runs stop their servers on a signal; MPI runs stop with a resume hint when mpirun ends them.
-  if (e.environment == brain::Environment::RoboCup || distributed::job_size() > 1) rcss::catch_interrupts();
+  // Ctrl-C or SIGTERM ends the generation under way, saves it and stops with a resume hint: RoboCup
+  // runs stop their servers, and MPI runs are ended so by mpirun.
+  rcss::catch_interrupts();
   Run run(e, dir, o.threads, o.stop_after,
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
                                       e.seed_copies));

@@ -162,7 +162,7 @@ int series(const SeriesOptions& o) {
           eo.trials = o.trials;
           eo.generations = o.generations;
         }
-        evolve(eo);
+        if (const int status = evolve(eo); status != 0) return status;  // interrupted: resume later
       }
       row.results.push_back(summarise(dir, e.name));
     }
