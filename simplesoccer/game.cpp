@@ -37,14 +37,17 @@ Cell Game::Motion::next() const {
 }
 
 // Steps of one cell along the major axis, so every step lands on one of the 8 neighbours.
-Game::Motion Game::make_motion(Cell origin, double abs_dir, int cells) {
+Game::Motion Game::make_motion(Cell origin, double abs_dir, int cells, Heading& heading) {
+  if (!(heading.dir == abs_dir)) {  // NaN at first: never equal
+    const double c = std::cos(abs_dir * kDegToRad);
+    const double s = std::sin(abs_dir * kDegToRad);
+    const double major = std::max(std::abs(c), std::abs(s));
+    heading = {abs_dir, c / major, s / major};
+  }
   Motion m;
-  const double c = std::cos(abs_dir * kDegToRad);
-  const double s = std::sin(abs_dir * kDegToRad);
-  const double major = std::max(std::abs(c), std::abs(s));
   m.origin = origin;
-  m.sx = c / major;
-  m.sy = s / major;
+  m.sx = heading.sx;
+  m.sy = heading.sy;
   m.total = cells;
   return m;
 }
@@ -171,7 +174,8 @@ void Game::apply(int p, const Command& cmd) {
     kick(p, cmd, abs_dir);
     return;
   }
-  pl.motion = make_motion(pl.cell, abs_dir, power_cells(cmd.power, cfg_.dash_cells_at_full_power));
+  pl.motion =
+      make_motion(pl.cell, abs_dir, power_cells(cmd.power, cfg_.dash_cells_at_full_power), pl.heading);
   pl.motion.face = cmd.face;
   pl.motion.face_dir = abs_dir;
   if (!pl.motion.active()) end_dash(p);
@@ -179,7 +183,8 @@ void Game::apply(int p, const Command& cmd) {
 
 void Game::kick(int p, const Command& cmd, double abs_dir) {
   if (events_.kicker >= 0 || !kickable(p)) return;  // first kick of a tick wins; out of reach does nothing
-  ball_.motion = make_motion(ball_.cell, abs_dir, power_cells(cmd.power, cfg_.kick_cells_at_full_power));
+  ball_.motion =
+      make_motion(ball_.cell, abs_dir, power_cells(cmd.power, cfg_.kick_cells_at_full_power), ball_heading_);
   ball_.last_kicker = p;
   ball_touched_ = true;
   events_.kicker = p;
@@ -314,15 +319,19 @@ void Game::see(const Player& pl, double cs, double sn, Cell target, Seen& out) c
 }
 
 void Game::update_view(int p) {
-  const Player& pl = players_[p];
+  Player& pl = players_[p];
   View& v = views_[p];
   v.id = p;
   v.team = pl.team;
   v.self = pl.cell;
   v.facing = pl.facing;
   v.attacking = opponent(pl.team);
-  const double cs = std::cos(pl.facing * kDegToRad);
-  const double sn = std::sin(pl.facing * kDegToRad);
+  if (!(pl.view_facing == pl.facing)) {  // NaN at first: never equal
+    pl.view_facing = pl.facing;
+    pl.view_cos = std::cos(pl.facing * kDegToRad);
+    pl.view_sin = std::sin(pl.facing * kDegToRad);
+  }
+  const double cs = pl.view_cos, sn = pl.view_sin;
   see(pl, cs, sn, ball_.cell, v.ball);
   for (const Side end : {Side::West, Side::East}) see(pl, cs, sn, cfg_.goal_cell(end), v.goals[index(end)]);
   v.ball_kickable = kickable(p);

@@ -3,6 +3,7 @@
 // Rules are documented in simplesoccer/README.md. The hot path (command, tick, view) never allocates.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "simplesoccer/config.hpp"
@@ -157,12 +158,23 @@ class Game {
     bool active() const { return done < total; }
     Cell next() const;
   };
+  // The per-cell step of the last direction a motion took: players and the ball mostly go on in
+  // the direction they went before, and the trigonometry was a tenth of an evaluation's time.
+  struct Heading {
+    double dir = std::numeric_limits<double>::quiet_NaN();
+    double sx = 0.0, sy = 0.0;
+  };
   struct Player {
     Side team = Side::West;
     Cell cell;
     double facing = 0.0;
     Motion motion;
     Command pending;
+    Heading heading;
+    // cos and sin of `facing` as of the last view: a facing changes far less often than views are
+    // refreshed, and the trigonometry was a tenth of an evaluation's time
+    double view_facing = std::numeric_limits<double>::quiet_NaN();
+    double view_cos = 1.0, view_sin = 0.0;
   };
   struct Ball {
     Cell cell;
@@ -170,7 +182,7 @@ class Game {
     int last_kicker = -1;
   };
 
-  static Motion make_motion(Cell origin, double abs_dir, int cells);
+  static Motion make_motion(Cell origin, double abs_dir, int cells, Heading& heading);
   void place_for_kick_off();
   Cell random_player_cell(Side team);
   bool occupied(Cell c, int except) const;
@@ -196,6 +208,7 @@ class Game {
   std::array<Player, kMaxPlayers> players_{};
   std::array<View, kMaxPlayers> views_{};
   Ball ball_;
+  Heading ball_heading_;
   Side kick_off_ = Side::West;
   bool ball_touched_ = false;
   bool acted_this_tick_ = false;

@@ -49,9 +49,10 @@ inline double direction_to(Cell a, Cell b) {
                            kRadToDeg);
 }
 
-// Rounds half away from zero (std::lround semantics) without the long conversion.
+// Rounds half away from zero (std::lround semantics). The sums are positive, where truncation is
+// floor: the same result as floor(|v| + 0.5), without the call that floor is below SSE4.1.
 inline int round_to_int(double v) {
-  return static_cast<int>(v < 0.0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5));
+  return v < 0.0 ? -static_cast<int>(-v + 0.5) : static_cast<int>(v + 0.5);
 }
 
 }  // namespace simplesoccer

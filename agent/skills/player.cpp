@@ -12,10 +12,11 @@ constexpr double kHuntPower = 100.0;
 }  // namespace
 
 Player::Player(const brain::Engine& engine, DefaultAction default_action, std::uint64_t seed)
-    : engine_(&engine), default_(default_action), rng_(seed) {}
+    : engine_(&engine), default_(default_action), seed_(seed) {}
 
 void Player::reset(std::uint64_t seed) {
-  rng_.seed(seed);
+  seed_ = seed;
+  rng_.reset();
   size_ = next_ = 0;
   going_to_ball_ = false;
   hunting_ = 0;
@@ -28,9 +29,14 @@ void Player::use_memo(brain::DecisionMemo* memo) {
   if (memo_) memo_->use(*engine_);
 }
 
+std::mt19937_64& Player::rng() {
+  if (!rng_) rng_.emplace(seed_);
+  return *rng_;
+}
+
 double Player::random_direction() {
   ++draws_;
-  const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // portable uniform [0, 1)
+  const double u = static_cast<double>(rng()() >> 11) * 0x1.0p-53;  // portable uniform [0, 1)
   return 360.0 * u - 180.0;
 }
 
@@ -166,7 +172,7 @@ void Player::hunt(DefaultAction which, const Senses& s, Body& body) {
       break;
     case DefaultAction::Hunt3:  // Random Turn
       ++draws_;
-      push({Primitive::Kind::Turn, (rng_() >> 63) ? 90.0 : -90.0, 0});
+      push({Primitive::Kind::Turn, (rng()() >> 63) ? 90.0 : -90.0, 0});
       break;
   }
 }

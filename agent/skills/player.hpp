@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "brain/decision_memo.hpp"
@@ -72,7 +73,9 @@ class Player {
   const brain::Engine* engine_;
   brain::DecisionMemo* memo_ = nullptr;
   DefaultAction default_;
-  std::mt19937_64 rng_;
+  std::mt19937_64& rng();  // seeded at the first draw: most games of a rule set never draw
+  std::uint64_t seed_;
+  std::optional<std::mt19937_64> rng_;
   std::array<Primitive, 4> queue_{};
   int size_ = 0, next_ = 0;
   bool going_to_ball_ = false;
