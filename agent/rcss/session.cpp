@@ -137,11 +137,17 @@ void Session::decide(std::vector<std::string>& out) {
   if (mode.text != mode_text_) {
     mode_text_ = std::string(mode.text);
     moved_in_mode_ = false;
+    move_retries_ = 0;
   }
   if (mode.mode == PlayMode::TimeOver) return;
   Commands c(config_.directional, world_.physics().inertia_moment, world_.speed());
   if (mode.mode == PlayMode::BeforeKickOff || mode.mode == PlayMode::Goal) {
-    if (!moved_in_mode_) {  // the referee allows moves only now
+    // The referee allows moves only now. One that a tackle's freeze (tackle_cycles, 10 by
+    // default) or a foul's swallowed is sent again, a bounded number of times.
+    constexpr int kMoveRetries = 15;
+    const bool retry = moved_in_mode_ && world_.move_ignored() && move_retries_ < kMoveRetries;
+    if (retry) ++move_retries_;
+    if (!moved_in_mode_ || retry) {
       const Spot at = tactics_ ? tactics_->kick_off_spot(world_) : Spot{config_.start_x, config_.start_y};
       out.push_back(move_command(at.x, at.y));
       world_.sent_move(at.x, at.y);

@@ -119,6 +119,7 @@ class Session {
   bool decided_this_step_ = false;
   std::string mode_text_;
   bool moved_in_mode_ = false;
+  int move_retries_ = 0;  // moves sent again in this play mode
   SessionStats stats_;
   std::set<std::string> noted_;
 };

@@ -123,6 +123,7 @@ void WorldModel::on_sense_body(const SenseBody& b) {
     pose_.sd_position += 0.02 + 0.05 * v;
     pose_.sd_head += 0.2;
   }
+  move_ignored_ = have_body_ && pending_move_ && b.move <= last_body_.move;
   pending_turn_ = 0;
   pending_move_ = false;
   last_body_ = b;

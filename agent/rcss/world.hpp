@@ -60,6 +60,9 @@ class WorldModel {
   // Commands sent this cycle, for the prediction.
   void sent_turn(double moment) { pending_turn_ = moment; }
   void sent_move(double x, double y);
+  // The last sense_body's move count says that the move sent before it was not carried out: a
+  // player frozen by its tackle or a foul ignores every body command, moves included.
+  bool move_ignored() const { return move_ignored_; }
 
   skills::Senses senses() const;
 
@@ -126,7 +129,7 @@ class WorldModel {
   SenseBody last_body_;
   bool have_body_ = false;
   double pending_turn_ = 0;
-  bool pending_move_ = false;
+  bool pending_move_ = false, move_ignored_ = false;
   double move_x_ = 0, move_y_ = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 
@@ -68,8 +69,35 @@ TEST(Session, GoalEpisodeMovesAgainAfterTheGoal) {
   rcss::SessionConfig c;
   c.start_x = -5;
   const Replay r = replay("goal_episode.txt", c);
-  EXPECT_EQ(r.moves, 2);  // before kick-off, and in the goal_l pause
+  // before kick-off and in the goal_l pause. This capture's move count never rises (its client
+  // did not move), so each move is sent again: in the 4 rounds left before play_on, and 15
+  // times (the most) in the pause.
+  EXPECT_EQ(r.moves, 1 + 4 + 1 + 15);
   EXPECT_GT(r.actions, 5);
+}
+
+// A player frozen by its tackle when the half ends ignores its move (seen on rcssserver 19): the
+// sense_body's move count does not rise, and the move is sent again until it does.
+TEST(Session, AMoveTheServerIgnoredIsSentAgain) {
+  rcss::SessionConfig c;
+  c.start_x = -20;
+  rcss::Session s(rcss_test::thesis_engine(), c);
+  std::vector<std::string> out;
+  s.handle("(init l 4 before_kick_off)", out);
+  s.handle("(server_param (synch_mode 1))", out);
+  const auto round = [&](int moves_done) {
+    out.clear();
+    s.handle("(sense_body 300 (speed 0 0) (head_angle 0) (turn 0) (move " + std::to_string(moves_done) + "))",
+             out);
+    s.handle("(think)", out);
+    return std::count_if(out.begin(), out.end(),
+                         [](const std::string& m) { return m.rfind("(move", 0) == 0; });
+  };
+  EXPECT_EQ(round(3), 1);  // the move
+  EXPECT_EQ(round(3), 1);  // not carried out: again
+  EXPECT_EQ(round(3), 1);
+  EXPECT_EQ(round(4), 0);  // carried out
+  EXPECT_EQ(round(4), 0);
 }
 
 TEST(Session, RefusalAndTimeOver) {

@@ -80,13 +80,12 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
   EXPECT_EQ(m.cycles, 600);
   EXPECT_EQ(m.team_l, "Ours");
 
-  // the first show: one step after the kick-off, before anyone has run. (The second half's
-  // kick-off is not checked: under load a few players are sometimes found where the referee
-  // puts a player that stands in the wrong half, an open bug of the half-time move.)
+  // the first show of each half: one step after the kick-off, before anyone has run. (A player
+  // still frozen by a tackle at half time ignores its move: it moves again once it can.)
   int checked = 0;
   for (const view::Show& s : log.shows) {
-    if (s.time != 1) continue;
-    const char kicker = 'l';
+    if (s.time != 1 && s.time != 301) continue;
+    const char kicker = s.time == 1 ? 'l' : 'r';
     EXPECT_EQ(s.players.size(), 22u) << "time " << s.time;
     for (const view::LoggedPlayer& p : s.players) {
       const rcss::Spot want = kick_off_spot(p.side, p.unum, p.side == kicker);
@@ -96,7 +95,7 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 1) << "a show at time 1";
+  EXPECT_EQ(checked, 2) << "shows at times 1 and 301";
   int kick_offs = 0;
   for (const view::SetPlay& p : m.set_plays) {
     if (p.mode.rfind("kick_off_", 0) != 0) continue;
