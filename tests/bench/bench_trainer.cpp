@@ -66,8 +66,10 @@ void BM_Walk100000Steps(benchmark::State& state) {
 }
 BENCHMARK(BM_Walk100000Steps)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-// Early ends (evaluation/early_end.hpp) on and off: one 20,000-point walk of thesis Table 19
-// experiments 1, 3 and 7 and 20 generations of one Table 16 experiment, on one core.
+// Early ends (evaluation/early_end.hpp) and the decision memo on and off, on one core: one
+// 20,000-point walk of thesis Table 19 experiments 1, 3 and 7; 20 generations of one Table 16
+// experiment; and one whole thesis-scale trial (500 generations of 500) of three Table 16
+// experiments, one per kind of default action (Hunt 1, Hunt 2, none).
 void early_end_walk(benchmark::State& state, const char* config, bool early_end) {
   experiment::Experiment e = experiment::load_experiment(test_support::source_path(config));
   e.setup.early_end = e.setup.decision_memo = early_end;
@@ -78,10 +80,10 @@ void early_end_walk(benchmark::State& state, const char* config, bool early_end)
   state.counters["games/s"] =
       benchmark::Counter(20000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-void early_end_evolution(benchmark::State& state, const char* config, bool early_end) {
+void early_end_evolution(benchmark::State& state, const char* config, bool early_end, int generations) {
   experiment::Experiment e = experiment::load_experiment(test_support::source_path(config));
   e.setup.early_end = e.setup.decision_memo = early_end;
-  e.ga.generations = 20;
+  e.ga.generations = generations;
   long long games = 0;
   for (auto _ : state) {
     evaluation::SimpleSoccerEvaluator evaluator(e.setup, 1);
@@ -103,10 +105,20 @@ BENCHMARK_CAPTURE(early_end_walk, exp07_on, "trainer/configs/chapter7/exp07.yaml
     ->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(early_end_walk, exp07_off, "trainer/configs/chapter7/exp07.yaml", false)
     ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(early_end_evolution, ha1_exp14_on, "trainer/configs/chapter6/ha1/exp14.yaml", true)
+BENCHMARK_CAPTURE(early_end_evolution, ha1_exp14_on, "trainer/configs/chapter6/ha1/exp14.yaml", true, 20)
     ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(early_end_evolution, ha1_exp14_off, "trainer/configs/chapter6/ha1/exp14.yaml", false)
+BENCHMARK_CAPTURE(early_end_evolution, ha1_exp14_off, "trainer/configs/chapter6/ha1/exp14.yaml", false, 20)
     ->Unit(benchmark::kSecond);
+#define FS_THESIS_TRIAL(name, config)                                                   \
+  BENCHMARK_CAPTURE(early_end_evolution, thesis_trial_##name##_on, config, true, 500)   \
+      ->Unit(benchmark::kSecond)                                                        \
+      ->Iterations(1);                                                                  \
+  BENCHMARK_CAPTURE(early_end_evolution, thesis_trial_##name##_off, config, false, 500) \
+      ->Unit(benchmark::kSecond)                                                        \
+      ->Iterations(1)
+FS_THESIS_TRIAL(ha1_exp07, "trainer/configs/chapter6/ha1/exp07.yaml");
+FS_THESIS_TRIAL(ha2_exp05, "trainer/configs/chapter6/ha2/exp05.yaml");
+FS_THESIS_TRIAL(none_exp01, "trainer/configs/chapter6/none/exp01.yaml");
 
 // A stand-in for evaluation that costs nothing: fitness drawn from the candidate's seed.
 class FreeEvaluator : public ga::Evaluator {
