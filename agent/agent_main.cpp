@@ -97,13 +97,15 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
       t.formation.empty() ? team::default_formation() : team::load_formation(t.formation);
   const profile::Profile& p = file.profile;
   const brain::Engine engine(file.rules, p.membership_in(brain::Environment::RoboCup), p.engine());
-  std::optional<profile::RuleFile> keeper_file;
-  if (t.goalie_ruleset != "none" && !t.goalie_ruleset.empty())
+  const bool keeper_rules = t.goalie_ruleset != "none";  // else the keeper is hand-coded
+  std::optional<profile::RuleFile> keeper_file;          // a rule file of its own
+  std::optional<brain::Engine> keeper_engine;
+  if (keeper_rules && !t.goalie_ruleset.empty()) {
     keeper_file = profile::load_rule_file(t.goalie_ruleset);
-  const profile::RuleFile& kf = keeper_file ? *keeper_file : file;
-  const brain::Engine keeper_engine(kf.rules, kf.profile.membership_in(brain::Environment::RoboCup),
-                                    kf.profile.engine());
-  const bool keeper_rules = t.goalie_ruleset != "none";
+    keeper_engine.emplace(keeper_file->rules, keeper_file->profile.membership_in(brain::Environment::RoboCup),
+                          keeper_file->profile.engine());
+  }
+  const brain::Engine& keeper = keeper_engine ? *keeper_engine : engine;
   std::vector<std::unique_ptr<team::Tactics>> tactics;
   std::vector<std::unique_ptr<rcss::Session>> sessions;
   std::vector<rcss::Session*> players;
@@ -113,8 +115,7 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
     c.seed = base.seed + static_cast<std::uint64_t>(u);
     c.default_action = skills::DefaultAction::None;  // an idle rule set leaves the cycle to the team
     tactics.push_back(std::make_unique<team::Tactics>(formation, c.goalie && keeper_rules));
-    sessions.push_back(
-        std::make_unique<rcss::Session>(c.goalie ? keeper_engine : engine, c, tactics.back().get()));
+    sessions.push_back(std::make_unique<rcss::Session>(c.goalie ? keeper : engine, c, tactics.back().get()));
     players.push_back(sessions.back().get());
   }
   spdlog::info("team {}: {} players ({}), formation {}, rule set {}, goalkeeper {}", base.team,

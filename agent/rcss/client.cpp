@@ -5,6 +5,7 @@
 #include <poll.h>
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "rcss/connection.hpp"
@@ -44,9 +45,14 @@ bool join(Connection& c, Session& s, const ClientOptions& o, const std::atomic<b
 // but no longer than `most` (after Ctrl-C, or when a trainer keeps the server going).
 constexpr auto kDrainAfterGame = 10s, kDrainAfterStop = 1s;
 
-void drain(Connection& c, std::chrono::seconds most) {
-  const auto deadline = Clock::now() + most;
-  while (Clock::now() < deadline && c.receive(200ms)) {
+void drain(std::span<Connection* const> connections, std::chrono::seconds most) {
+  std::vector<pollfd> fds;
+  for (Connection* c : connections) fds.push_back({c->native_handle(), POLLIN, 0});
+  for (const auto deadline = Clock::now() + most; Clock::now() < deadline;) {
+    if (::poll(fds.data(), fds.size(), 200) <= 0) break;  // quiet for 200 ms (or a signal)
+    for (Connection* c : connections)
+      while (c->try_receive()) {
+      }
   }
 }
 
@@ -80,10 +86,11 @@ ClientResult run_client(Session& session, const ClientOptions& o, const std::ato
   if (session.refused()) return refused(session);
   spdlog::debug("server answered from port {}", c.peer_port());
   auto last = Clock::now();
+  Connection* const connection[] = {&c};
   while (!session.finished()) {
     if (stop) {
       c.send(session.goodbye());
-      drain(c, kDrainAfterStop);
+      drain(connection, kDrainAfterStop);
       return {Outcome::Interrupted, "interrupted: said bye"};
     }
     const auto msg = c.receive(100ms);
@@ -97,7 +104,7 @@ ClientResult run_client(Session& session, const ClientOptions& o, const std::ato
     send_all(c, out);
     if (session.refused()) return refused(session);
   }
-  drain(c, kDrainAfterGame);
+  drain(connection, kDrainAfterGame);
   return {Outcome::GameOver, "game over"};
 }
 
@@ -160,16 +167,9 @@ std::vector<ClientResult> run_team(const std::vector<Session*>& team, const Clie
       if (!l.result && now - l.last > o.silence_timeout) l.result = silent(o);
     }
   }
-  // The clean end (see drain) of every link at once.
-  fds.clear();
-  for (Link& l : links) fds.push_back({l.c->native_handle(), POLLIN, 0});
-  for (const auto deadline = Clock::now() + (stop ? kDrainAfterStop : kDrainAfterGame);
-       Clock::now() < deadline;) {
-    if (::poll(fds.data(), fds.size(), 200) <= 0) break;  // quiet for 200 ms (or a signal)
-    for (Link& l : links)
-      while (l.c->try_receive()) {
-      }
-  }
+  std::vector<Connection*> connections;  // the clean end of every link at once
+  for (Link& l : links) connections.push_back(l.c.get());
+  drain(connections, stop ? kDrainAfterStop : kDrainAfterGame);
   std::vector<ClientResult> results;
   for (Link& l : links) results.push_back(*l.result);
   return results;
