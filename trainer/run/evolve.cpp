@@ -321,8 +321,8 @@ int evolve(const EvolveOptions& o) {
     }
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }
-  // Ctrl-C or SIGTERM ends the generation under way, saves it and stops with a resume hint: RoboCup
-  // runs stop their servers, and MPI runs are ended so by mpirun.
+  // Ctrl-C or SIGTERM stops the run with a resume hint and its last finished generation saved
+  // (RoboCup runs stop their servers too; mpirun ends MPI runs so).
   rcss::catch_interrupts();
   Run run(e, dir, o.threads, o.stop_after,
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
