@@ -171,8 +171,8 @@ class Game {
     Motion motion;
     Command pending;
     Heading heading;
-    // cos and sin of `facing` as of the last view: a facing changes far less often than views are
-    // refreshed, and the trigonometry was a tenth of an evaluation's time
+    // cos and sin of `facing` as of the last view (a facing changes far less often than views are
+    // refreshed; see Heading)
     double view_facing = std::numeric_limits<double>::quiet_NaN();
     double view_cos = 1.0, view_sin = 0.0;
   };

@@ -124,7 +124,8 @@ class Run {
       if (const auto* episodes = distributed::episodes(*evaluator_))
         run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), *episodes);
       ++generations_run_;
-      const bool stopping = (stop_after_ > 0 && generations_run_ >= stop_after_) || rcss::stop_requested();
+      const bool interrupted = rcss::stop_requested();  // read once: a signal may come at any time
+      const bool stopping = (stop_after_ > 0 && generations_run_ >= stop_after_) || interrupted;
       // episodes.csv has this generation's rows already: its checkpoint must not lag behind
       const bool due = !saved || evo.finished() || stopping || distributed::episodes(*evaluator_) ||
                        Clock::now() - *saved >= kCheckpointInterval;
@@ -138,7 +139,7 @@ class Run {
       progress_.generation(t, evo.history().back(), e_.ga.population, seconds, generations_run_,
                            evaluator_->report());
       snapshot(tdir, t, evo);
-      if (rcss::stop_requested() && !evo.finished()) throw robocup::Interrupted("interrupted");
+      if (interrupted && !evo.finished()) throw robocup::Interrupted("interrupted");
       if (stopping && !evo.finished()) return false;
       if (!evo.finished()) evo.breed();
     }
