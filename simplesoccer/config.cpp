@@ -117,9 +117,10 @@ void read_field(const Reader& r, const YAML::Node& n, Config& c) {
 
 void read_vision(const Reader& r, const YAML::Node& n, Config& c) {
   r.require_map(n, "vision");
-  r.only_keys(n, "vision.", {"angle", "length"});
+  r.only_keys(n, "vision.", {"angle", "length", "close_distance"});
   r.read_real(n, "vision.", "angle", 0.0, 180.0, true, true, c.view_angle);
   r.read_real(n, "vision.", "length", 0.0, 10000.0, true, false, c.view_length);
+  r.read_real(n, "vision.", "close_distance", 0.0, 10000.0, false, false, c.close_distance);
 }
 
 void read_actions(const Reader& r, const YAML::Node& n, Config& c) {
@@ -137,7 +138,7 @@ void read_game(const Reader& r, const YAML::Node& n, Config& c) {
   r.require_map(n, "game");
   r.only_keys(n, "game.",
               {"tick_limit", "inactivity_ticks", "goal_target", "kick_off", "ball_start",
-               "reset_players_after_goal"});
+               "reset_players_after_goal", "ball_out_ends"});
   r.read_int(n, "game.", "tick_limit", 1, 1000000000, c.tick_limit);
   r.read_int(n, "game.", "inactivity_ticks", 0, 1000000000, c.inactivity_ticks);
   r.read_int(n, "game.", "goal_target", 0, 1000000, c.goal_target);
@@ -145,7 +146,9 @@ void read_game(const Reader& r, const YAML::Node& n, Config& c) {
     c.kick_off = static_cast<Side>(k);
   if (const int b = r.read_choice(n, "game.", "ball_start", {"random_centre_line", "centre_spot"}); b >= 0)
     c.ball_start = static_cast<BallStart>(b);
-  r.read_bool(n, "game.", "reset_players_after_goal", c.reset_players_after_goal);
+  if (const int a = r.read_choice(n, "game.", "reset_players_after_goal", {"false", "true", "start"}); a >= 0)
+    c.reset_players_after_goal = static_cast<AfterGoal>(a);
+  r.read_bool(n, "game.", "ball_out_ends", c.ball_out_ends);
 }
 
 }  // namespace

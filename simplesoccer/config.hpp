@@ -10,6 +10,10 @@ namespace simplesoccer {
 
 // Where the ball is placed at kick-off (game start and after every goal).
 enum class BallStart : std::uint8_t { RandomCentreLine, CentreSpot };
+// Where players go after a goal: they stay, are placed at random again as at the start (`true`),
+// or go back to the cells they started the game in (`start`, as rcssserver's trainer re-places
+// its player in our RoboCup episodes).
+enum class AfterGoal : std::uint8_t { Stay, Random, StartCell };
 
 struct Config {
   // Field: the playing area is length x width cells; goals lie just outside each end.
@@ -20,6 +24,7 @@ struct Config {
   // Vision diamond.
   double view_angle = 135.0;
   double view_length = 15.0;
+  double close_distance = 0.0;  // objects this close are seen in any direction (0: none)
   // Actions.
   double kickable_distance = 1.5;
   int dash_cells_at_full_power = 5;
@@ -31,7 +36,8 @@ struct Config {
   int goal_target = 10;        // 0 = no target
   Side kick_off = Side::West;
   BallStart ball_start = BallStart::RandomCentreLine;
-  bool reset_players_after_goal = false;
+  AfterGoal reset_players_after_goal = AfterGoal::Stay;
+  bool ball_out_ends = false;  // the ball leaving the field ends the game (rcssserver's Table 8)
 
   int centre_x() const { return (length - 1) / 2; }
   int centre_y() const { return (width - 1) / 2; }

@@ -27,6 +27,7 @@ const char* name(EndReason r) {
     case EndReason::TickLimit: return "tick_limit";
     case EndReason::Inactivity: return "inactivity";
     case EndReason::GoalTarget: return "goal_target";
+    case EndReason::BallOut: return "ball_out";
   }
   return "?";
 }
@@ -77,6 +78,7 @@ void Game::reset(std::uint64_t seed) {
   stats_.min_ball_goal_distance.fill(std::numeric_limits<double>::infinity());
   events_ = TickEvents{};
   end_ = EndReason::None;
+  ball_out_ = false;
   idle_ticks_ = 0;
   for (int p = 0; p < count_; ++p) {
     players_[p] = Player{};
@@ -89,7 +91,8 @@ void Game::reset(std::uint64_t seed) {
     players_[p].cell = kNowhere;
     players_[p].facing = players_[p].team == Side::West ? 0.0 : 180.0;
   }
-  for (int p = 0; p < count_; ++p) players_[p].cell = random_player_cell(players_[p].team);
+  for (int p = 0; p < count_; ++p)
+    players_[p].start = players_[p].cell = random_player_cell(players_[p].team);
   update_views();
 }
 
@@ -216,6 +219,7 @@ void Game::step_ball() {
   }
   if (!on_field(n)) {  // a wall: the ball stops dead, no rebound
     m.total = m.done;
+    ball_out_ = cfg_.ball_out_ends;
     return;
   }
   ball_.cell = n;
@@ -234,11 +238,11 @@ void Game::score(Side end) {
   events_.scorer = k;
   kick_off_ = sizes_[index(end)] > 0 ? end : scoring;  // the conceding team kicks off
   place_for_kick_off();
-  if (!cfg_.reset_players_after_goal) return;
+  if (cfg_.reset_players_after_goal == AfterGoal::Stay) return;
   for (int p = 0; p < count_; ++p) players_[p].cell = kNowhere;
   for (int p = 0; p < count_; ++p) {
     Player& pl = players_[p];
-    pl.cell = random_player_cell(pl.team);
+    pl.cell = cfg_.reset_players_after_goal == AfterGoal::StartCell ? pl.start : random_player_cell(pl.team);
     pl.facing = pl.team == Side::West ? 0.0 : 180.0;
     pl.motion = Motion{};
   }
@@ -275,6 +279,8 @@ void Game::check_end() {
   const int most_goals = std::max(stats_.goals[0], stats_.goals[1]);
   if (cfg_.goal_target > 0 && most_goals >= cfg_.goal_target)
     end_ = EndReason::GoalTarget;
+  else if (ball_out_)
+    end_ = EndReason::BallOut;
   else if (cfg_.inactivity_ticks > 0 && idle_ticks_ >= cfg_.inactivity_ticks)
     end_ = EndReason::Inactivity;
   else if (stats_.ticks >= cfg_.tick_limit)
@@ -282,7 +288,7 @@ void Game::check_end() {
 }
 
 void Game::place_player(int p, Cell cell, double facing) {
-  players_[p].cell = cell;
+  players_[p].cell = players_[p].start = cell;
   players_[p].facing = normalize_degrees(facing);
   players_[p].motion = Motion{};
   update_views();
@@ -311,7 +317,8 @@ bool Game::in_view(const Player& pl, double cs, double sn, Cell target) const {
 }
 
 void Game::see(const Player& pl, double cs, double sn, Cell target, Seen& out) const {
-  out.visible = in_view(pl, cs, sn, target);
+  out.visible = in_view(pl, cs, sn, target) ||
+                (cfg_.close_distance > 0 && distance(pl.cell, target) <= cfg_.close_distance);
   if (!out.visible) return;
   out.cell = target;
   out.direction = target == pl.cell ? 0.0 : normalize_degrees(direction_to(pl.cell, target) - pl.facing);

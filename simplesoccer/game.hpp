@@ -72,7 +72,7 @@ struct View {
   }
 };
 
-enum class EndReason : std::uint8_t { None, TickLimit, Inactivity, GoalTarget };
+enum class EndReason : std::uint8_t { None, TickLimit, Inactivity, GoalTarget, BallOut };
 const char* name(EndReason r);
 
 struct PlayerStats {
@@ -167,6 +167,7 @@ class Game {
   struct Player {
     Side team = Side::West;
     Cell cell;
+    Cell start;  // where the game started it (or place_player put it)
     double facing = 0.0;
     Motion motion;
     Command pending;
@@ -216,6 +217,7 @@ class Game {
   Stats stats_;
   TickEvents events_;
   EndReason end_ = EndReason::None;
+  bool ball_out_ = false;   // the ball hit a wall with ball_out_ends
   double diamond_a_ = 0.0;  // half the diamond's forward diagonal
   double diamond_b_ = 0.0;  // half its lateral diagonal
 };

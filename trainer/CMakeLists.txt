@@ -28,7 +28,7 @@ target_link_libraries(landscape PUBLIC simplesoccer_evaluation)
 
 # robocup: evaluation on rcssserver processes of our own (thesis chapter 5): pitches (trainer
 # and player in one thread) and the evaluator pool. Knows nothing of SimpleSoccer.
-add_library(robocup robocup/pitch.cpp robocup/evaluator.cpp)
+add_library(robocup robocup/pitch.cpp robocup/evaluator.cpp robocup/calibration.cpp)
 target_link_libraries(robocup PUBLIC evaluation rcss rcss_server parallel)
 
 # experiment: experiment files (YAML) resolved into every setting of a run, and back.
@@ -64,7 +64,7 @@ if(MPI_CXX_FOUND)
 endif()
 
 # run: the trainer's commands.
-add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/rules.cpp run/view.cpp)
+add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/calibrate.cpp run/rules.cpp run/view.cpp)
 target_link_libraries(run PUBLIC experiment run_folder plot view distributed)
 
 add_executable(trainer main.cpp)

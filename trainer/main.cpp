@@ -10,6 +10,7 @@
 #include "distributed/farm.hpp"
 #include "distributed/job.hpp"
 #include "robocup/pitch.hpp"
+#include "run/calibrate.hpp"
 #include "run/correlate.hpp"
 #include "run/evolve.hpp"
 #include "run/play.hpp"
@@ -152,6 +153,18 @@ void add_correlate(CLI::App& app, run::CorrelateOptions& o) {
   cmd->add_option("--out", o.out, "write every rule set's scores to this CSV file");
 }
 
+void add_calibrate(CLI::App& app, run::CalibrateOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Measure a live rcssserver and write the SimpleSoccer configuration that copies it");
+  add_isolation(cmd, o.isolation);
+  cmd->add_option("--out", o.out, "the SimpleSoccer configuration to write (YAML)")->required();
+  cmd->add_option("--config", o.config,
+                  "experiment YAML: its robocup section (server, options, episode rules)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--server-options", o.server_options, "server options file instead of the experiment's")
+      ->check(CLI::ExistingFile);
+}
+
 }  // namespace
 
 int run_command(int argc, char** argv);
@@ -187,6 +200,8 @@ int run_command(int argc, char** argv) {
   add_play(app, play);
   run::CorrelateOptions correlate;
   add_correlate(app, correlate);
+  run::CalibrateOptions calibrate;
+  add_calibrate(app, calibrate);
   run::WalkOptions walk;
   std::int64_t walks = 0, steps = 0, walk_seed = -1;
   add_walk(app, walk, walks, steps, walk_seed);
@@ -240,6 +255,10 @@ int run_command(int argc, char** argv) {
       if (steps > 0) walk.steps = static_cast<int>(steps);
       if (walk_seed >= 0) walk.seed = static_cast<std::uint64_t>(walk_seed);
       return run::walk(walk);
+    }
+    if (app.got_subcommand("calibrate")) {
+      run::calibrate(calibrate);
+      return 0;
     }
     if (app.got_subcommand("correlate")) {
       run::correlate(correlate);

@@ -66,6 +66,10 @@ std::string ear_command(bool on) { return on ? "(ear on)" : "(ear off)"; }
 std::string trainer_move_ball(double x, double y) {
   return "(move (ball) " + format_number(x) + " " + format_number(y) + ")";
 }
+std::string trainer_move_ball(double x, double y, double vx, double vy) {
+  return "(move (ball) " + format_number(x) + " " + format_number(y) + " 0 " + format_number(vx) + " " +
+         format_number(vy) + ")";
+}
 std::string trainer_move_player(std::string_view team, int unum, double x, double y, double body) {
   return "(move (player " + std::string(team) + " " + std::to_string(unum) + ") " + format_number(x) + " " +
          format_number(y) + " " + format_number(body) + " 0 0)";

@@ -36,6 +36,7 @@ std::string trainer_init_command(int version);
 std::string eye_command(bool on);
 std::string ear_command(bool on);
 std::string trainer_move_ball(double x, double y);
+std::string trainer_move_ball(double x, double y, double vx, double vy);  // rolling, metres per cycle
 std::string trainer_move_player(std::string_view team, int unum, double x, double y, double body);
 std::string change_mode_command(std::string_view mode);
 std::string recover_command();  // every player's stamina back to full

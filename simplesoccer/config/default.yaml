@@ -8,6 +8,7 @@ field:
 vision:
   angle: 135.0                # degrees at the player's vertex of the view diamond, in (0, 180)
   length: 15.0                # cells from the player to the far vertex of the diamond
+  close_distance: 0.0         # objects this close (cells) are seen in any direction; 0: none
 actions:
   kickable_distance: 1.5      # the ball is kickable within this Euclidean cell distance (1.5 = 3x3 block)
   dash_cells_at_full_power: 5 # cells a 100% dash travels (one per tick); cells = ceil(power% * this)
@@ -22,4 +23,7 @@ game:
   goal_target: 10             # ... or when a team has scored this many goals (0 = no target)
   kick_off: west              # team that kicks off first: west or east (after a goal: the team conceding)
   ball_start: random_centre_line  # random_centre_line (thesis 4.6.1 trials) or centre_spot
-  reset_players_after_goal: false # true: players are re-placed as at the start after each goal
+  reset_players_after_goal: false # true: players are placed at random again, as at the start, after
+                              # each goal; start: back to the cells they started the game in
+  ball_out_ends: false        # true: the ball hitting a wall (leaving the field) ends the game, as on
+                              # rcssserver (thesis Table 8); false: it stops dead there

@@ -206,7 +206,7 @@ TEST(Goals, KickIntoOwnGoalCountsForTheOtherTeam) {
 
 TEST(Goals, ResetPlayersAfterGoalPutsThemBackInTheirHalf) {
   ss::Config cfg = sstest::quiet_config();
-  cfg.reset_players_after_goal = true;
+  cfg.reset_players_after_goal = ss::AfterGoal::Random;
   ss::Game g = sstest::one_player(cfg, {59, 15}, 0.0, {60, 15});
   g.command(0, Command::kick(0.0, 100.0));
   g.tick();

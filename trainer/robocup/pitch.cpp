@@ -199,6 +199,7 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
               view.player_seen = true;
               view.player_x = o.x;
               view.player_y = o.y;
+              view.player_body = o.body_direction;
             }
           }
         } else if (m.kind == Kind::Error) {
@@ -231,6 +232,36 @@ void Pitch::place(const Placement& p) {
   trainer_->send(rcss::trainer_move_player(settings_.player.team, 1, p.x, p.y, 0));
   trainer_->send(rcss::trainer_move_ball(0, 0));
   trainer_->send(rcss::recover_command());
+}
+
+Truth Pitch::step(const std::vector<std::string>& commands) {
+  if (player_think_pending_) {
+    std::vector<std::string> out = commands;
+    out.push_back(rcss::done_command());
+    for (const std::string& c : out) player_link_->send(c);
+    player_think_pending_ = false;
+  } else {
+    for (const std::string& c : commands) player_link_->send(c);
+  }
+  answer();
+  std::vector<std::string> out;
+  View view = last_view_;
+  pump(view, out);
+  last_view_ = view;
+  ++cycles_;
+  Truth t{view.time,
+          view.player_x,
+          view.player_y,
+          view.player_body,
+          view.ball_x,
+          view.ball_y,
+          session_->world().senses(),
+          session_->world().body().kick};
+  for (const rcss::RefereeCall& c : calls_) {
+    t.goal = t.goal || (c.mode == rcss::PlayMode::Goal && c.side == rcss::Side::Left);
+    t.play_stopped = t.play_stopped || stops_play(c);
+  }
+  return t;
 }
 
 EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const CycleObserver& observer) {

@@ -92,6 +92,18 @@ struct CycleRecord {
 };
 using CycleObserver = std::function<void(const CycleRecord&)>;
 
+// One scripted cycle (Pitch::step), as the trainer saw it: true positions, and what the player
+// perceived and what the referee called.
+struct Truth {
+  int time = 0;
+  double x = 0, y = 0, body = 0;  // the player; body in degrees, rcssserver's global frame
+  double ball_x = 0, ball_y = 0;
+  skills::Senses senses;      // the player's percept after this cycle's sensations
+  int kicks = 0;              // the player's kick counter (sense_body)
+  bool goal = false;          // the referee called a goal for our side
+  bool play_stopped = false;  // ... or a stop of play (ball out, an own goal)
+};
+
 class Pitch {
  public:
   // Starts the server on free ports and joins both clients; throws PitchFailure when it cannot.
@@ -104,6 +116,12 @@ class Pitch {
   // the player's hunt actions. Throws PitchFailure or Interrupted.
   EpisodeResult play(const brain::Engine& engine, std::uint64_t seed, const CycleObserver& observer = {});
 
+  // Scripted cycles, for measuring the server (trainer calibrate): `trainer_command` sends the
+  // offline trainer a command at once (move the ball or the player, change the play mode);
+  // `step` plays one cycle in which the player sends `commands` instead of deciding.
+  void trainer_command(const std::string& command) { trainer_->send(command); }
+  Truth step(const std::vector<std::string>& commands);
+
   pid_t server_pid() const { return server_->pid(); }
   std::uint16_t port() const { return server_->port(); }
   const rcss::ServerProcess& server() const { return *server_; }
@@ -113,7 +131,7 @@ class Pitch {
   struct View {  // the trainer's see_global of one cycle
     int time = -1;
     bool player_seen = false;
-    double player_x = 0, player_y = 0, ball_x = 0, ball_y = 0;
+    double player_x = 0, player_y = 0, player_body = 0, ball_x = 0, ball_y = 0;
   };
   void start(const PitchSettings& settings);
   bool pump(View& view, std::vector<std::string>& player_out);  // until the next cycle is complete
