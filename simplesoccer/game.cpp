@@ -166,8 +166,10 @@ void Game::apply(int p, const Command& cmd) {
   Player& pl = players_[p];
   pl.motion = Motion{};  // every new action supersedes the one in progress
   if (cmd.type == CommandType::Turn) {
+    const double limit = pl.ran ? cfg_.turn_limit_running : 180.0;  // a runner's inertia
     pl.motion.face = true;
-    pl.motion.face_dir = normalize_degrees(pl.facing + normalize_degrees(cmd.direction));
+    pl.motion.face_dir =
+        normalize_degrees(pl.facing + std::clamp(normalize_degrees(cmd.direction), -limit, limit));
     end_dash(p);
     return;
   }
@@ -181,6 +183,7 @@ void Game::apply(int p, const Command& cmd) {
       make_motion(pl.cell, abs_dir, power_cells(cmd.power, cfg_.dash_cells_at_full_power), pl.heading);
   pl.motion.face = cmd.face;
   pl.motion.face_dir = abs_dir;
+  if (cfg_.speed_by_power) pl.motion.speed = std::clamp(cmd.power / 100.0, 0.0, 1.0);
   if (!pl.motion.active()) end_dash(p);
 }
 
@@ -188,6 +191,9 @@ void Game::kick(int p, const Command& cmd, double abs_dir) {
   if (events_.kicker >= 0 || !kickable(p)) return;  // first kick of a tick wins; out of reach does nothing
   ball_.motion =
       make_motion(ball_.cell, abs_dir, power_cells(cmd.power, cfg_.kick_cells_at_full_power), ball_heading_);
+  ball_.motion.speed =
+      cfg_.kick_speed_at_full_power * (cfg_.speed_by_power ? std::clamp(cmd.power / 100.0, 0.0, 1.0) : 1.0);
+  ball_.stride = 0.0;
   ball_.last_kicker = p;
   ball_touched_ = true;
   events_.kicker = p;
@@ -203,29 +209,43 @@ void Game::kick(int p, const Command& cmd, double abs_dir) {
 void Game::end_dash(int p) {
   Player& pl = players_[p];
   pl.motion.total = pl.motion.done;
+  pl.stride = 0.0;  // a new dash starts from rest
   if (!pl.motion.face || pl.motion.face_dir == pl.facing) return;
   pl.facing = pl.motion.face_dir;
   ++stats_.players[p].turns;
   acted_this_tick_ = true;
 }
 
+// The ball rolls `speed` cells per tick (a cell at a time, so goals and walls are met on the
+// way), slowing by ball_decay, until it has covered its kick's distance. A ball slower than
+// kMinBallSpeed rolls on at that speed, so that every kick is covered in full.
 void Game::step_ball() {
+  constexpr double kMinBallSpeed = 0.1;
   Motion& m = ball_.motion;
   if (!m.active()) return;
+  ball_.stride += std::max(m.speed, kMinBallSpeed);
+  m.speed *= cfg_.ball_decay;
+  for (; ball_.stride >= 1.0 - 1e-9 && m.active(); ball_.stride -= 1.0)
+    if (!roll_one_cell()) return;
+}
+
+bool Game::roll_one_cell() {
+  Motion& m = ball_.motion;
   const Cell n = m.next();
   if (in_goal(n, Side::West) || in_goal(n, Side::East)) {
     score(in_goal(n, Side::West) ? Side::West : Side::East);
-    return;
+    return false;
   }
   if (!on_field(n)) {  // a wall: the ball stops dead, no rebound
     m.total = m.done;
     ball_out_ = cfg_.ball_out_ends;
-    return;
+    return false;
   }
   ball_.cell = n;
   ++m.done;
   ++stats_.ball_cells_moved;
   note_ball_position();
+  return true;
 }
 
 void Game::score(Side end) {
@@ -255,13 +275,20 @@ bool Game::player_may_enter(int p, Cell c) const {
 
 void Game::step_player(int p) {
   Player& pl = players_[p];
+  pl.ran = false;
   if (!pl.motion.active()) return;
+  if (pl.motion.speed < 1.0) {  // a slow dash: a cell once its strides add up to one
+    pl.stride += pl.motion.speed;
+    if (pl.stride < 1.0 - 1e-9) return;
+    pl.stride -= 1.0;
+  }
   const Cell n = pl.motion.next();
   if (!player_may_enter(p, n)) {  // blocked: the dash ends here
     end_dash(p);
     return;
   }
   pl.cell = n;
+  pl.ran = true;
   ++pl.motion.done;
   ++stats_.players[p].cells_moved;
   acted_this_tick_ = true;

@@ -136,6 +136,8 @@ class Game {
   // Whether the last tick saw a player move, turn or kick (what the inactivity end counts), and
   // the ticks since one did.
   bool acted_last_tick() const { return acted_this_tick_; }
+  // Whether player p moved a cell in the last tick (a turn now is limited by turn_limit_running).
+  bool ran(int p) const { return players_[p].ran; }
   int idle_ticks() const { return idle_ticks_; }
 
   // Scenario set-up (tests, tools): moves an object, without rule checks, and cancels its motion;
@@ -155,6 +157,7 @@ class Game {
     int total = 0, done = 0;
     bool face = false;
     double face_dir = 0.0;
+    double speed = 1.0;  // cells per tick (a dash with dash_speed_by_power)
     bool active() const { return done < total; }
     Cell next() const;
   };
@@ -167,7 +170,9 @@ class Game {
   struct Player {
     Side team = Side::West;
     Cell cell;
-    Cell start;  // where the game started it (or place_player put it)
+    Cell start;           // where the game started it (or place_player put it)
+    bool ran = false;     // moved a cell in the last tick
+    double stride = 0.0;  // progress toward the next cell of a dash slower than a cell per tick
     double facing = 0.0;
     Motion motion;
     Command pending;
@@ -179,8 +184,9 @@ class Game {
   };
   struct Ball {
     Cell cell;
-    Motion motion;
+    Motion motion;  // its speed decays by ball_decay each tick
     int last_kicker = -1;
+    double stride = 0.0;  // progress toward the next cell
   };
 
   static Motion make_motion(Cell origin, double abs_dir, int cells, Heading& heading);
@@ -192,6 +198,7 @@ class Game {
   void kick(int p, const Command& cmd, double abs_dir);
   void end_dash(int p);
   void step_ball();
+  bool roll_one_cell();  // false when the ball stopped: a goal or a wall
   void score(Side end);
   void step_player(int p);
   bool player_may_enter(int p, Cell c) const;

@@ -64,7 +64,7 @@ if(MPI_CXX_FOUND)
 endif()
 
 # run: the trainer's commands.
-add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/calibrate.cpp run/rules.cpp run/view.cpp)
+add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/calibrate.cpp run/compare.cpp run/rules.cpp run/view.cpp)
 target_link_libraries(run PUBLIC experiment run_folder plot view distributed)
 
 add_executable(trainer main.cpp)

@@ -11,6 +11,7 @@
 #include "distributed/job.hpp"
 #include "robocup/pitch.hpp"
 #include "run/calibrate.hpp"
+#include "run/compare.hpp"
 #include "run/correlate.hpp"
 #include "run/evolve.hpp"
 #include "run/play.hpp"
@@ -142,6 +143,10 @@ void add_correlate(CLI::App& app, run::CorrelateOptions& o) {
   cmd->add_option("--config", o.config, "experiment YAML whose player settings to use")
       ->check(CLI::ExistingFile);
   cmd->add_option("--ruleset", o.rulesets, "rule files or run folders (their trials' best rule sets)");
+  cmd->add_option(
+         "--baseline", o.baseline,
+         "another experiment YAML whose SimpleSoccer (simulator, membership, fitness) scores them too")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--random", o.random, "random valid rule sets to add (default 20)")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--games", o.games, "games per rule set in each environment (default 10)")
@@ -163,6 +168,13 @@ void add_calibrate(CLI::App& app, run::CalibrateOptions& o) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--server-options", o.server_options, "server options file instead of the experiment's")
       ->check(CLI::ExistingFile);
+}
+
+void add_compare(CLI::App& app, run::CompareOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Compare run folders generation by generation (e.g. seeded against random, Figures 53-54)");
+  cmd->add_option("runs", o.runs, "run folders")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", o.out, "folder for compare.md, compare.csv, average.svg and best.svg")->required();
 }
 
 }  // namespace
@@ -202,6 +214,8 @@ int run_command(int argc, char** argv) {
   add_correlate(app, correlate);
   run::CalibrateOptions calibrate;
   add_calibrate(app, calibrate);
+  run::CompareOptions compare;
+  add_compare(app, compare);
   run::WalkOptions walk;
   std::int64_t walks = 0, steps = 0, walk_seed = -1;
   add_walk(app, walk, walks, steps, walk_seed);
@@ -255,6 +269,10 @@ int run_command(int argc, char** argv) {
       if (steps > 0) walk.steps = static_cast<int>(steps);
       if (walk_seed >= 0) walk.seed = static_cast<std::uint64_t>(walk_seed);
       return run::walk(walk);
+    }
+    if (app.got_subcommand("compare")) {
+      run::compare(compare);
+      return 0;
     }
     if (app.got_subcommand("calibrate")) {
       run::calibrate(calibrate);

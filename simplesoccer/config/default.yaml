@@ -13,10 +13,16 @@ actions:
   kickable_distance: 1.5      # the ball is kickable within this Euclidean cell distance (1.5 = 3x3 block)
   dash_cells_at_full_power: 5 # cells a 100% dash travels (one per tick); cells = ceil(power% * this)
   kick_cells_at_full_power: 25 # cells a 100% kick sends the ball (one per tick); about rcssserver's 45 m
+  kick_speed_at_full_power: 1.0 # cells per tick a 100% kick starts the ball at (a cell at a time)
+  ball_decay: 1.0             # share of its speed a rolling ball keeps each tick (1: no slowing)
+  speed_by_power: false       # true: a dash runs, and a kick starts the ball, at power% of full
+                              # speed, as on rcssserver; false: at full speed whatever the power
   robocup_emulation: false    # true: the simulator's dash and kick ignore their direction and go
                               # straight ahead, like rcssserver 7's. The fuzzy player's RoboCup
                               # emulation (thesis Table 2: the Dash and Kick actions go straight)
                               # is its skill set's mode, so its hand-coded skills can still aim.
+  turn_limit_running: 180.0   # degrees a player can turn in the tick after it moved a cell
+                              # (rcssserver's inertia turns a runner less); 180: no limit
 game:
   tick_limit: 1000            # the game ends after this many ticks
   inactivity_ticks: 100       # ... or after this many ticks with no player movement, turn or kick (0 = off)

@@ -3,6 +3,7 @@
 
 #include "simplesoccer/game.hpp"
 #include "simplesoccer/scripted.hpp"
+#include "support/source_path.hpp"
 
 namespace ss = simplesoccer;
 
@@ -52,9 +53,21 @@ void BM_NativeNarrowVisionGames(benchmark::State& state) {
   run_games(state, cfg);
 }
 
+// The configuration calibrated to rcssserver (trainer calibrate): a 105 x 69 field of one-metre
+// cells, a 120-degree view over the whole pitch, speeds by power, a rolling ball; whole
+// 1200-tick games.
+void BM_CalibratedGames(benchmark::State& state) {
+  ss::Config cfg = ss::load_config(test_support::source_path("simplesoccer/config/calibrated.yaml"));
+  cfg.goal_target = 0;
+  cfg.inactivity_ticks = 0;
+  cfg.ball_out_ends = false;
+  run_games(state, cfg);
+}
+
 }  // namespace
 
 BENCHMARK(BM_FixedThousandTickGames);
+BENCHMARK(BM_CalibratedGames);
 BENCHMARK(BM_DefaultConfigGames);
 BENCHMARK(BM_NativeNarrowVisionGames);
 BENCHMARK_MAIN();

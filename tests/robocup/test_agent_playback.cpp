@@ -8,6 +8,8 @@
 // Runs when RCSSSERVER names an rcssserver binary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -183,6 +185,31 @@ TEST(Live, CorrelatePlaysEachFileAsItsProfileSays) {
     EXPECT_EQ(r.profile.default_action, skills::DefaultAction::Hunt1);  // the default experiment's player
     EXPECT_EQ(profile::to_text(r), written);
   }
+}
+
+// --baseline scores the same rule sets in a second SimpleSoccer against the same rcssserver scores.
+TEST(Live, CorrelateWithABaselineScoresBothSimpleSoccersAgainstOneRcssserverRun) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  const test_support::ScratchDir dir("correlate-baseline");
+  run::CorrelateOptions o;
+  o.config = test_support::source_path("trainer/configs/chapter5/calibrated-goto-ball.yaml");
+  o.baseline = test_support::source_path("trainer/configs/chapter4/table5.yaml");
+  o.random = 4;
+  o.games = 2;
+  o.threads = 1;
+  o.out = (dir.path() / "scores.csv").string();
+  o.isolation = rcss::Isolation::Off;
+  setenv("RCSSSERVER", binary.c_str(), 1);
+  const run::Correlation c = run::correlate(o);
+  const std::string csv = brain::read_text_file(o.out);
+  std::printf("[   live   ] %s", csv.c_str());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "rule_set,simplesoccer_fitness,simplesoccer_goals,robocup_fitness,robocup_goals,baseline_fitness,"
+            "baseline_goals");
+  EXPECT_EQ(c.rule_sets, 4);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), ','), 6 * 5);
+  EXPECT_GE(c.baseline_fitness_rho, -1.0);
+  EXPECT_LE(c.baseline_fitness_rho, 1.0);
 }
 
 }  // namespace

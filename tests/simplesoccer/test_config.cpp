@@ -46,6 +46,20 @@ TEST(Config, Chapter6IsNativeWithNarrowVision) {
   EXPECT_EQ(c.goal_target, 0);
 }
 
+TEST(Config, TheCalibratedConfigurationCopiesRcssserver) {
+  const ss::Config c = ss::load_config(test_support::source_path("simplesoccer/config/calibrated.yaml"));
+  EXPECT_EQ(c.length, 105);  // one-metre cells
+  EXPECT_EQ(c.width, 69);
+  EXPECT_TRUE(c.robocup_emulation);
+  EXPECT_TRUE(c.speed_by_power);
+  EXPECT_TRUE(c.ball_out_ends);
+  EXPECT_EQ(c.ball_start, ss::BallStart::CentreSpot);
+  EXPECT_EQ(c.reset_players_after_goal, ss::AfterGoal::StartCell);
+  EXPECT_DOUBLE_EQ(c.view_angle, 120.0);  // rcssserver's normal view with synch_see
+  EXPECT_GT(c.view_length, 125.0);        // the whole pitch
+  EXPECT_NEAR(c.tick_limit, 1200, 30);    // a tick is about a cycle
+}
+
 TEST(Config, MissingKeysKeepDefaultsAndEmptyTextIsAllDefaults) {
   EXPECT_EQ(ss::parse_config("", "empty.yaml").length, 61);
   const ss::Config c = ss::parse_config("game:\n  tick_limit: 20\n  kick_off: east\n", "t.yaml");
@@ -86,6 +100,13 @@ TEST(Config, OutOfRangeValuesAreNamed) {
   EXPECT_NE(error_of("field:\n  length: 60\n").find("field.length: must be odd"), std::string::npos);
   EXPECT_NE(error_of("field:\n  goal_width: 33\n").find("field.goal_width"), std::string::npos);
   EXPECT_NE(error_of("field:\n  centre_circle_radius: 40\n").find("field.centre_circle_radius"),
+            std::string::npos);
+  EXPECT_NE(error_of("actions:\n  ball_decay: 1.5\n").find("actions.ball_decay: must be in (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of("actions:\n  turn_limit_running: 200\n").find("actions.turn_limit_running"),
+            std::string::npos);
+  EXPECT_NE(error_of("game:\n  reset_players_after_goal: maybe\n")
+                .find("game.reset_players_after_goal: must be one of false, true, start, got 'maybe'"),
             std::string::npos);
   const std::string e = error_of("game:\n  kick_off: north\n");
   EXPECT_NE(e.find("game.kick_off: must be one of west, east, got 'north'"), std::string::npos) << e;

@@ -243,3 +243,102 @@ TEST(Stats, IdlePlayerHasNotActed) {
 }
 
 }  // namespace
+
+// The rcssserver-like keys of the calibrated configuration (simplesoccer/config/calibrated.yaml).
+namespace rcss_like {
+
+TEST(Calibrated, TheBallLeavingTheFieldEndsTheGameWhenAsked) {
+  ss::Config cfg = native();
+  cfg.ball_out_ends = true;
+  ss::Game g = sstest::one_player(cfg, {5, 3}, -90.0, {5, 2});
+  g.command(0, Command::kick(0.0, 100.0));
+  sstest::run(g, 5);
+  EXPECT_TRUE(g.over());
+  EXPECT_EQ(g.end_reason(), ss::EndReason::BallOut);
+  EXPECT_STREQ(ss::name(g.end_reason()), "ball_out");
+}
+
+// A player that dashed from (50, 15) to the ball and scored: where it stands after the goal.
+Cell after_goal(ss::AfterGoal mode) {
+  ss::Config cfg = sstest::quiet_config();
+  cfg.reset_players_after_goal = mode;
+  ss::Game g = sstest::one_player(cfg, {50, 15}, 0.0, {56, 15});
+  g.command(0, Command::dash(0.0, 100.0));
+  sstest::run(g, 5);
+  EXPECT_EQ(g.player_cell(0), (Cell{55, 15}));
+  g.command(0, Command::kick(0.0, 100.0));
+  sstest::run(g, 5);
+  EXPECT_EQ(g.stats().goals[0], 1);
+  return g.player_cell(0);
+}
+
+TEST(Calibrated, AfterAGoalPlayersStayOrGoBackToTheCellsTheyStartedIn) {
+  EXPECT_EQ(after_goal(ss::AfterGoal::Stay), (Cell{55, 15}));
+  EXPECT_EQ(after_goal(ss::AfterGoal::StartCell), (Cell{50, 15}));
+  EXPECT_LT(after_goal(ss::AfterGoal::Random).x, 30);
+}
+
+TEST(Calibrated, ACloseBallIsSeenBehindThePlayer) {
+  ss::Config cfg = sstest::quiet_config();
+  ss::Game g = sstest::one_player(cfg, {20, 15}, 0.0, {18, 15});
+  EXPECT_FALSE(g.view(0).ball.visible);
+  cfg.close_distance = 3.0;
+  ss::Game h = sstest::one_player(cfg, {20, 15}, 0.0, {18, 15});
+  EXPECT_TRUE(h.view(0).ball.visible);
+  EXPECT_DOUBLE_EQ(h.view(0).ball.distance, 2.0);
+  EXPECT_DOUBLE_EQ(std::abs(h.view(0).ball.direction), 180.0);
+  h.place_ball({16, 15});
+  EXPECT_FALSE(h.view(0).ball.visible);
+}
+
+TEST(Calibrated, ARunnerTurnsNoFartherThanTheLimitInTheNextTick) {
+  ss::Config cfg = sstest::quiet_config();
+  cfg.turn_limit_running = 60.0;
+  ss::Game g = sstest::one_player(cfg, {20, 15}, 0.0, {50, 15});
+  g.command(0, Command::turn(90.0));  // standing: in full
+  g.tick();
+  EXPECT_DOUBLE_EQ(g.facing(0), 90.0);
+  g.command(0, Command::dash(0.0, 100.0));
+  g.tick();
+  EXPECT_TRUE(g.ran(0));
+  g.command(0, Command::turn(-90.0));  // right after a cell of running: 60 degrees
+  g.tick();
+  EXPECT_DOUBLE_EQ(g.facing(0), 30.0);
+  g.command(0, Command::turn(-30.0));  // it stood still that tick: in full again
+  g.tick();
+  EXPECT_DOUBLE_EQ(g.facing(0), 0.0);
+}
+
+TEST(Calibrated, SpeedByPowerRunsAndKicksSlowerAtLowPower) {
+  ss::Config cfg = native();
+  cfg.speed_by_power = true;
+  cfg.dash_cells_at_full_power = 1;
+  ss::Game g = sstest::one_player(cfg, {20, 15}, 0.0, {50, 15});
+  for (int t = 0; t < 8; ++t) {  // a dash at 25% every tick: a cell every fourth tick
+    g.command(0, Command::dash(0.0, 25.0));
+    g.tick();
+  }
+  EXPECT_EQ(g.player_cell(0), (Cell{22, 15}));
+  ss::Game h = sstest::one_player(cfg, {20, 15}, 0.0, {21, 15});
+  h.command(0, Command::kick(0.0, 50.0));  // 13 cells at half a cell per tick
+  sstest::run(h, 10);
+  EXPECT_EQ(h.ball(), (Cell{26, 15}));
+}
+
+TEST(Calibrated, AFastBallRollsSeveralCellsPerTickAndSlowsDown) {
+  ss::Config cfg = native();
+  cfg.kick_speed_at_full_power = 3.0;
+  cfg.ball_decay = 0.5;
+  ss::Game g = sstest::one_player(cfg, {20, 15}, 0.0, {21, 15});
+  g.command(0, Command::kick(0.0, 100.0));  // 25 cells; 3, 1.5, 0.75, ... cells per tick
+  g.tick();
+  EXPECT_EQ(g.ball(), (Cell{24, 15}));
+  g.tick();  // 1.5: one cell, half a stride left
+  EXPECT_EQ(g.ball(), (Cell{25, 15}));
+  g.tick();  // 0.5 + 0.75: one more
+  EXPECT_EQ(g.ball(), (Cell{26, 15}));
+  sstest::run(g, 200);  // at the 0.1-cell floor it still covers its 25 cells
+  EXPECT_EQ(g.ball(), (Cell{46, 15}));
+}
+
+}  // namespace rcss_like

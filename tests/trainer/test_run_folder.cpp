@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "brain/text_io.hpp"
+#include "run/compare.hpp"
 #include "run_folder/run_folder.hpp"
 #include "support/error_of.hpp"
 #include "support/scratch_dir.hpp"
@@ -135,6 +136,43 @@ TEST(FormatNumber, GeneralAndFixed) {
   EXPECT_EQ(brain::format_number(0.123456789, 4), "0.1235");
   EXPECT_EQ(brain::format_number(2.0 / 3, 3, brain::Notation::Fixed), "0.667");
   EXPECT_EQ(brain::format_number(1e300, 0, brain::Notation::Fixed).size(), 301u);  // no fixed-size buffer
+}
+
+// trainer compare: two runs' trials side by side, generation by generation.
+TEST_F(RunFolder, CompareGivesEachRunsMeanSpreadAndRangeOverItsTrials) {
+  const auto trial = [&](const std::string& run, int t, std::vector<double> averages, double best) {
+    std::vector<ga::GenerationStats> h;
+    for (std::size_t g = 0; g < averages.size(); ++g) {
+      h.push_back(stats(static_cast<int>(g)));
+      h.back().average_fitness = averages[g];
+      h.back().best_fitness = best;
+    }
+    fsys::create_directories(dir_ / run / run_folder::trial_dir(t));
+    write(run + "/" + run_folder::trial_dir(t) + "/generations.csv", run_folder::generations_csv(h));
+  };
+  trial("random", 1, {1.0, 0.9}, 0.8);
+  trial("random", 2, {0.8, 0.7}, 0.6);
+  trial("seeded", 1, {0.4, 0.3, 0.2}, 0.1);
+  run::CompareOptions o{{(dir_ / "random").string(), (dir_ / "seeded").string()}, (dir_ / "out").string()};
+  const auto arms = run::compare(o);
+  ASSERT_EQ(arms.size(), 2u);
+  ASSERT_EQ(arms[0].size(), 2u);
+  EXPECT_EQ(arms[0][0].trials, 2);
+  EXPECT_DOUBLE_EQ(arms[0][0].average_mean, 0.9);
+  EXPECT_NEAR(arms[0][0].average_sd, 0.141421356, 1e-6);
+  EXPECT_DOUBLE_EQ(arms[0][1].average_min, 0.7);
+  EXPECT_DOUBLE_EQ(arms[0][1].best_max, 0.8);
+  EXPECT_EQ(arms[1].size(), 3u);
+  EXPECT_DOUBLE_EQ(arms[1][2].average_mean, 0.2);
+  const std::string md = brain::read_text_file(dir_ / "out" / "compare.md");
+  EXPECT_NE(md.find("| 0 | 0.9000 ± 0.1414 [0.8000, 1.0000] | 0.7000 ± 0.1414"), std::string::npos) << md;
+  EXPECT_NE(md.find("seeded 0.4444"), std::string::npos) << md;  // 0.4 / 0.9
+  for (const char* f : {"compare.csv", "average.svg", "best.svg"})
+    EXPECT_TRUE(fsys::exists(dir_ / "out" / f)) << f;
+  EXPECT_NE(error_of([&] {
+              run::compare({{(dir_ / "random").string(), dir_.string()}, (dir_ / "x").string()});
+            }).find("not a run folder"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -33,6 +33,8 @@ bool EarlyEnd::repeats(const simplesoccer::Game& game, const skills::Player& pla
     draws_ = player.draws();
   }
   if (game.player_count() != 1 || !game.at_rest() || !player.settled() || used_ * 2 >= kSlots) return false;
+  // A player that has just run turns less (turn_limit_running): not the same point as standing.
+  if (game.config().turn_limit_running < 180.0 && game.ran(0)) return false;
   const std::uint64_t facing = std::bit_cast<std::uint64_t>(game.facing(0));
   const simplesoccer::Cell cell = game.player_cell(0);
   const std::uint64_t hash =

@@ -151,7 +151,7 @@ void measure_turn(Rig& rig, Calibration& c) {
     rig.settle(3);
     for (int d = 0; d < 20; ++d) rig.step({rcss::dash_command(100)});
     const double body1 = rig.last().body;
-    c.turn_running += (rig.step({rcss::turn_command(90)}).body - body1) / kTurns;
+    c.turn_running += (rig.step({rcss::turn_command(180)}).body - body1) / kTurns;
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "brain/rule_text.hpp"
 #include "distributed/farm.hpp"
@@ -25,22 +26,33 @@ struct Entry {
   ga::Chromosome chromosome;
   profile::Profile player;  // the rule file's profile, or the experiment's player
   std::uint64_t seed = 0;   // of its games: by its place in the list
-  ga::Evaluation simplesoccer, robocup;
+  ga::Evaluation simplesoccer, robocup, baseline;
 };
 
-// Scores the entries with one player profile, in both environments.
-void score(const experiment::Experiment& e, const CorrelateOptions& o, std::vector<Entry*> entries) {
+// Scores the entries with one player profile, in both environments, and in the baseline's
+// SimpleSoccer when there is one.
+void score(const experiment::Experiment& e, const experiment::Experiment* baseline, const CorrelateOptions& o,
+           std::vector<Entry*> entries) {
   std::vector<ga::Candidate> batch;
   for (const Entry* en : entries) batch.push_back({&en->chromosome, en->seed});
   std::vector<ga::Evaluation> out(batch.size());
-  experiment::Experiment soccer = e, robo = e;
-  experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
-  experiment::set_environment(robo, brain::Environment::RoboCup);
-  soccer.setup.games = robo.setup.games = o.games;
-  distributed::evaluator(soccer, o.threads)->evaluate(batch, out);
-  for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->simplesoccer = out[i];
-  distributed::evaluator(robo, o.threads)->evaluate(batch, out);
-  for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->robocup = out[i];
+  const auto run = [&](experiment::Experiment x, brain::Environment env, ga::Evaluation Entry::*into) {
+    experiment::set_environment(x, env);
+    x.setup.games = o.games;
+    distributed::evaluator(x, o.threads)->evaluate(batch, out);
+    for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->*into = out[i];
+  };
+  run(e, brain::Environment::SimpleSoccer, &Entry::simplesoccer);
+  run(e, brain::Environment::RoboCup, &Entry::robocup);
+  if (!baseline) return;
+  // The baseline plays the profile but keeps its own membership functions: they are the units
+  // of its world (cells of its field).
+  experiment::Experiment b = *baseline;
+  profile::Profile p = entries.front()->player;
+  p.membership =
+      baseline->default_membership ? std::nullopt : std::optional(baseline->setup.player.membership);
+  experiment::apply_profile(b, p, entries.front()->name);
+  run(b, brain::Environment::SimpleSoccer, &Entry::baseline);
 }
 
 // Writes the random rule sets beside the CSV (NAME-rules/random-N.rules), so that each row of
@@ -77,7 +89,7 @@ Correlation correlate(const CorrelateOptions& o) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     }
     entries.push_back(
-        {file.string(), ga::encode(f.rules), f.profile, ga::mix_seed(o.seed, entries.size()), {}, {}});
+        {file.string(), ga::encode(f.rules), f.profile, ga::mix_seed(o.seed, entries.size()), {}, {}, {}});
   }
   ga::Rng rng(ga::mix_seed(o.seed, 0x72616e64));  // "rand"
   const ga::Alphabet alphabet(e.skills);
@@ -90,6 +102,7 @@ Correlation correlate(const CorrelateOptions& o) {
                        player,
                        ga::mix_seed(o.seed, entries.size()),
                        {},
+                       {},
                        {}});
   }
   if (entries.size() < 2)
@@ -99,28 +112,45 @@ Correlation correlate(const CorrelateOptions& o) {
   rcss::catch_interrupts();
   std::map<std::string, std::vector<Entry*>> by_player;
   for (Entry& en : entries) by_player[profile::to_yaml(en.player)].push_back(&en);
+  std::optional<Experiment> baseline;
+  if (!o.baseline.empty()) baseline = experiment::load_experiment(o.baseline);
   for (const auto& [yaml, group] : by_player) {
     Experiment g = e;
     experiment::apply_profile(g, group.front()->player, group.front()->name);
-    score(g, o, group);
+    score(g, baseline ? &*baseline : nullptr, o, group);
   }
 
-  std::vector<double> fs, fr, gs, gr;
-  std::string csv = "rule_set,simplesoccer_fitness,simplesoccer_goals,robocup_fitness,robocup_goals\n";
-  std::printf("%-48s %12s %8s %12s %8s\n", "rule set", "SimpleSoccer", "goals", "RoboCup", "goals");
+  std::vector<double> fs, fr, gs, gr, fb, gb;
+  std::string csv = "rule_set,simplesoccer_fitness,simplesoccer_goals,robocup_fitness,robocup_goals";
+  csv += baseline ? ",baseline_fitness,baseline_goals\n" : "\n";
+  std::printf("%-48s %12s %8s %12s %8s%s\n", "rule set", "SimpleSoccer", "goals", "RoboCup", "goals",
+              baseline ? "     baseline    goals" : "");
   for (const Entry& en : entries) {
     fs.push_back(en.simplesoccer.fitness);
     fr.push_back(en.robocup.fitness);
     gs.push_back(en.simplesoccer.goals);
     gr.push_back(en.robocup.goals);
-    std::printf("%-48.48s %12.4f %8.2f %12.4f %8.2f\n", en.name.c_str(), en.simplesoccer.fitness,
+    fb.push_back(en.baseline.fitness);
+    gb.push_back(en.baseline.goals);
+    std::printf("%-48.48s %12.4f %8.2f %12.4f %8.2f", en.name.c_str(), en.simplesoccer.fitness,
                 en.simplesoccer.goals, en.robocup.fitness, en.robocup.goals);
-    char row[160];
-    std::snprintf(row, sizeof row, ",%.6f,%.4f,%.6f,%.4f\n", en.simplesoccer.fitness, en.simplesoccer.goals,
+    char row[200];
+    std::snprintf(row, sizeof row, ",%.6f,%.4f,%.6f,%.4f", en.simplesoccer.fitness, en.simplesoccer.goals,
                   en.robocup.fitness, en.robocup.goals);
     csv += en.name + row;
+    if (baseline) {
+      std::printf(" %12.4f %8.2f", en.baseline.fitness, en.baseline.goals);
+      std::snprintf(row, sizeof row, ",%.6f,%.4f", en.baseline.fitness, en.baseline.goals);
+      csv += row;
+    }
+    std::printf("\n");
+    csv += "\n";
   }
   Correlation c{static_cast<int>(entries.size()), landscape::spearman(fs, fr), landscape::spearman(gs, gr)};
+  if (baseline) {
+    c.baseline_fitness_rho = landscape::spearman(fb, fr);
+    c.baseline_goals_rho = landscape::spearman(gb, gr);
+  }
   Experiment soccer = e, robo = e;  // for the names of their fitness functions
   experiment::set_environment(soccer, brain::Environment::SimpleSoccer);
   experiment::set_environment(robo, brain::Environment::RoboCup);
@@ -129,6 +159,11 @@ Correlation correlate(const CorrelateOptions& o) {
       "Spearman rank correlation of fitness %.3f, of goals per game %.3f\n",
       c.rule_sets, o.games, std::string(evaluation::word(soccer.setup.fitness)).c_str(),
       std::string(evaluation::word(robo.setup.fitness)).c_str(), c.fitness_rho, c.goals_rho);
+  if (baseline)
+    std::printf(
+        "baseline %s (%s fitness): Spearman rank correlation of fitness %.3f, of goals per game %.3f\n",
+        o.baseline.c_str(), std::string(evaluation::word(baseline->setup.fitness)).c_str(),
+        c.baseline_fitness_rho, c.baseline_goals_rho);
   if (!o.out.empty()) {
     run_folder::write_atomically(o.out, csv);
     write_random(entries, o);

@@ -13,6 +13,7 @@ namespace run {
 
 struct CorrelateOptions {
   std::string config;                 // experiment YAML (player settings); empty: defaults
+  std::string baseline;               // another experiment whose SimpleSoccer scores them too
   std::vector<std::string> rulesets;  // rule files or run folders (their trials' best)
   int random = 20;                    // random rule sets added, of the experiment's skill set
   int games = 10;                     // games per rule set in each environment
@@ -26,6 +27,8 @@ struct Correlation {
   int rule_sets = 0;
   double fitness_rho = 0;  // Spearman rank correlation of mean fitness
   double goals_rho = 0;    // of mean goals per game
+  // The baseline's SimpleSoccer against the same RoboCup scores (0 without a baseline).
+  double baseline_fitness_rho = 0, baseline_goals_rho = 0;
 };
 
 Correlation correlate(const CorrelateOptions& options);

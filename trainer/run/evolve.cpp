@@ -315,7 +315,7 @@ int evolve(const EvolveOptions& o) {
       const auto files = run_folder::seed_files(o.seed_from);
       const profile::Profile player = experiment::player_profile(e);
       std::vector<std::string> warnings;
-      const auto seeds = run_folder::unique_seeds(files, player, o.seed_count, warnings);
+      const auto seeds = run_folder::unique_seeds(files, player, e.environment, o.seed_count, warnings);
       for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       run_folder::record_seeds(dir, files, seeds, player);
       e.seed_copies = o.copies;

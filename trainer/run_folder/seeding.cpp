@@ -52,13 +52,16 @@ profile::RuleFile read_seed(const fsys::path& f, const profile::Profile& run) {
 }  // namespace
 
 std::vector<brain::RuleSet> unique_seeds(const std::vector<fsys::path>& files, const profile::Profile& run,
-                                         int count, std::vector<std::string>& warnings) {
+                                         brain::Environment env, int count,
+                                         std::vector<std::string>& warnings) {
   std::vector<brain::RuleSet> out;
   for (const fsys::path& f : files) {
     if (static_cast<int>(out.size()) == count) break;
     profile::RuleFile file = read_seed(f, run);
     if (std::find(out.begin(), out.end(), file.rules) != out.end()) continue;
     out.push_back(std::move(file.rules));
+    if (file.profile.membership && *file.profile.membership == brain::default_membership(env))
+      file.profile.membership.reset();
     std::string keys;
     for (const std::string& k : profile::differences(file.profile, run))
       keys += (keys.empty() ? "" : ", ") + k + " " + profile::value_of(file.profile, k) +

@@ -19,8 +19,10 @@ std::vector<std::filesystem::path> seed_files(const std::vector<std::string>& pa
 // profile (or, without one, as the run's player), and must fit the run's skill set too: a rule
 // that does not is an error naming its file, line and column. A seed whose profile differs
 // from the run's player is played as the run's: `warnings` gets a line naming the keys.
+// Membership functions equal to the shipped ones of `env`, the run's environment, are its
+// `default` (seeds from the calibrated SimpleSoccer carry rcssserver's functions inline).
 std::vector<brain::RuleSet> unique_seeds(const std::vector<std::filesystem::path>& files,
-                                         const profile::Profile& run, int count,
+                                         const profile::Profile& run, brain::Environment env, int count,
                                          std::vector<std::string>& warnings);
 
 // Each seed `copies` times, seed by seed.
