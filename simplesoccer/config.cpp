@@ -128,14 +128,14 @@ void read_actions(const Reader& r, const YAML::Node& n, Config& c) {
   r.only_keys(
       n, "actions.",
       {"kickable_distance", "dash_cells_at_full_power", "kick_cells_at_full_power", "robocup_emulation",
-       "turn_limit_running", "kick_speed_at_full_power", "ball_decay", "speed_by_power"});
+       "turn_limit_running", "kick_speed_at_full_power", "ball_decay", "dash_speed_by_power"});
   r.read_real(n, "actions.", "kickable_distance", 0.0, 100.0, false, false, c.kickable_distance);
   r.read_int(n, "actions.", "dash_cells_at_full_power", 0, 1000, c.dash_cells_at_full_power);
   r.read_int(n, "actions.", "kick_cells_at_full_power", 0, 1000, c.kick_cells_at_full_power);
   r.read_bool(n, "actions.", "robocup_emulation", c.robocup_emulation);
   r.read_real(n, "actions.", "kick_speed_at_full_power", 0.0, 100.0, true, false, c.kick_speed_at_full_power);
   r.read_real(n, "actions.", "ball_decay", 0.0, 1.0, true, false, c.ball_decay);
-  r.read_bool(n, "actions.", "speed_by_power", c.speed_by_power);
+  r.read_bool(n, "actions.", "dash_speed_by_power", c.dash_speed_by_power);
   r.read_real(n, "actions.", "turn_limit_running", 0.0, 180.0, false, false, c.turn_limit_running);
 }
 

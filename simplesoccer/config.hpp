@@ -31,7 +31,7 @@ struct Config {
   int kick_cells_at_full_power = 25;
   double kick_speed_at_full_power = 1.0;  // cells per tick a full kick starts the ball at
   double ball_decay = 1.0;                // share of its speed a rolling ball keeps each tick
-  bool speed_by_power = false;            // a dash runs, a kick sends the ball, at power% of full speed
+  bool dash_speed_by_power = false;       // a dash runs at power% of a cell per tick
   bool robocup_emulation = false;
   double turn_limit_running = 180.0;  // degrees a player can turn in the tick after moving a cell
   // Game.

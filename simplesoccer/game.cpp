@@ -183,7 +183,7 @@ void Game::apply(int p, const Command& cmd) {
       make_motion(pl.cell, abs_dir, power_cells(cmd.power, cfg_.dash_cells_at_full_power), pl.heading);
   pl.motion.face = cmd.face;
   pl.motion.face_dir = abs_dir;
-  if (cfg_.speed_by_power) pl.motion.speed = std::clamp(cmd.power / 100.0, 0.0, 1.0);
+  if (cfg_.dash_speed_by_power) pl.motion.speed = std::clamp(cmd.power / 100.0, 0.0, 1.0);
   if (!pl.motion.active()) end_dash(p);
 }
 
@@ -191,8 +191,9 @@ void Game::kick(int p, const Command& cmd, double abs_dir) {
   if (events_.kicker >= 0 || !kickable(p)) return;  // first kick of a tick wins; out of reach does nothing
   ball_.motion =
       make_motion(ball_.cell, abs_dir, power_cells(cmd.power, cfg_.kick_cells_at_full_power), ball_heading_);
-  ball_.motion.speed =
-      cfg_.kick_speed_at_full_power * (cfg_.speed_by_power ? std::clamp(cmd.power / 100.0, 0.0, 1.0) : 1.0);
+  // Whatever the power: a slow ball would be overrun by its kicker, which rcssserver's
+  // collisions keep behind it and the grid's do not (README, "SimpleSoccer calibrated").
+  ball_.motion.speed = cfg_.kick_speed_at_full_power;
   ball_.stride = 0.0;
   ball_.last_kicker = p;
   ball_touched_ = true;
@@ -209,7 +210,6 @@ void Game::kick(int p, const Command& cmd, double abs_dir) {
 void Game::end_dash(int p) {
   Player& pl = players_[p];
   pl.motion.total = pl.motion.done;
-  pl.stride = 0.0;  // a new dash starts from rest
   if (!pl.motion.face || pl.motion.face_dir == pl.facing) return;
   pl.facing = pl.motion.face_dir;
   ++stats_.players[p].turns;
@@ -263,6 +263,7 @@ void Game::score(Side end) {
   for (int p = 0; p < count_; ++p) {
     Player& pl = players_[p];
     pl.cell = cfg_.reset_players_after_goal == AfterGoal::StartCell ? pl.start : random_player_cell(pl.team);
+    pl.stride = 0.0;
     pl.facing = pl.team == Side::West ? 0.0 : 180.0;
     pl.motion = Motion{};
   }
@@ -316,6 +317,7 @@ void Game::check_end() {
 
 void Game::place_player(int p, Cell cell, double facing) {
   players_[p].cell = players_[p].start = cell;
+  players_[p].stride = 0.0;
   players_[p].facing = normalize_degrees(facing);
   players_[p].motion = Motion{};
   update_views();

@@ -138,6 +138,7 @@ class Game {
   bool acted_last_tick() const { return acted_this_tick_; }
   // Whether player p moved a cell in the last tick (a turn now is limited by turn_limit_running).
   bool ran(int p) const { return players_[p].ran; }
+  double stride(int p) const { return players_[p].stride; }
   int idle_ticks() const { return idle_ticks_; }
 
   // Scenario set-up (tests, tools): moves an object, without rule checks, and cancels its motion;
@@ -170,9 +171,11 @@ class Game {
   struct Player {
     Side team = Side::West;
     Cell cell;
-    Cell start;           // where the game started it (or place_player put it)
-    bool ran = false;     // moved a cell in the last tick
-    double stride = 0.0;  // progress toward the next cell of a dash slower than a cell per tick
+    Cell start;        // where the game started it (or place_player put it)
+    bool ran = false;  // moved a cell in the last tick
+    // Progress toward the next cell of dashes slower than a cell per tick: kept between them, as
+    // an rcssserver player keeps what a dash gave it when it turns next.
+    double stride = 0.0;
     double facing = 0.0;
     Motion motion;
     Command pending;

@@ -90,7 +90,9 @@ void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std:
       ->excludes(resume);
   cmd->add_option("--seed-count", o.seed_count, "distinct seeds to take (default 20)")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--copies", o.copies, "copies of each seed in the first population (default 1)")
+  cmd->add_option("--copies", o.copies,
+                  "copies of each seed in the first population (default: the experiment's seeding.copies, 1 "
+                  "unless set)")
       ->check(CLI::Range(1, 1000000));
 }
 

@@ -15,8 +15,8 @@ actions:
   kick_cells_at_full_power: 25 # cells a 100% kick sends the ball (one per tick); about rcssserver's 45 m
   kick_speed_at_full_power: 1.0 # cells per tick a 100% kick starts the ball at (a cell at a time)
   ball_decay: 1.0             # share of its speed a rolling ball keeps each tick (1: no slowing)
-  speed_by_power: false       # true: a dash runs, and a kick starts the ball, at power% of full
-                              # speed, as on rcssserver; false: at full speed whatever the power
+  dash_speed_by_power: false  # true: a dash runs at power% of a cell per tick, as rcssserver's
+                              # speed follows dash power; false: a cell per tick at any power
   robocup_emulation: false    # true: the simulator's dash and kick ignore their direction and go
                               # straight ahead, like rcssserver 7's. The fuzzy player's RoboCup
                               # emulation (thesis Table 2: the Dash and Kick actions go straight)

@@ -43,7 +43,7 @@ TEST(Calibrate, TheConfigurationCopiesTheMeasurementsInCellsOfAMetre) {
   EXPECT_EQ(c.kick_cells_at_full_power, 40);
   EXPECT_NEAR(c.kick_speed_at_full_power, 2.5 / 1.25, 1e-3);  // metres per cycle into cells per tick
   EXPECT_DOUBLE_EQ(c.turn_limit_running, 60);
-  EXPECT_TRUE(c.speed_by_power);
+  EXPECT_TRUE(c.dash_speed_by_power);
   EXPECT_TRUE(c.robocup_emulation);
   EXPECT_EQ(c.tick_limit, 1500);  // 1200 cycles of 1.25 ticks
   EXPECT_EQ(c.inactivity_ticks, 125);
@@ -57,8 +57,7 @@ TEST(Calibrate, ALimitedViewGivesADiamondToItsRange) {
   c.view_unlimited = false;
   c.view_range = 40;
   c.view_half_angle = 45;
-  const simplesoccer::Config s =
-      simplesoccer::parse_config(run::calibrated_config(c, {}, "x"), "calibrated");
+  const simplesoccer::Config s = simplesoccer::parse_config(run::calibrated_config(c, {}, "x"), "calibrated");
   EXPECT_DOUBLE_EQ(s.view_angle, 90);
   EXPECT_DOUBLE_EQ(s.view_length, 57);  // 40 * sqrt(2), rounded up
 }

@@ -51,7 +51,7 @@ TEST(Config, TheCalibratedConfigurationCopiesRcssserver) {
   EXPECT_EQ(c.length, 105);  // one-metre cells
   EXPECT_EQ(c.width, 69);
   EXPECT_TRUE(c.robocup_emulation);
-  EXPECT_TRUE(c.speed_by_power);
+  EXPECT_TRUE(c.dash_speed_by_power);
   EXPECT_TRUE(c.ball_out_ends);
   EXPECT_EQ(c.ball_start, ss::BallStart::CentreSpot);
   EXPECT_EQ(c.reset_players_after_goal, ss::AfterGoal::StartCell);

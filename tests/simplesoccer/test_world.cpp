@@ -309,9 +309,9 @@ TEST(Calibrated, ARunnerTurnsNoFartherThanTheLimitInTheNextTick) {
   EXPECT_DOUBLE_EQ(g.facing(0), 0.0);
 }
 
-TEST(Calibrated, SpeedByPowerRunsAndKicksSlowerAtLowPower) {
+TEST(Calibrated, DashSpeedByPowerRunsSlowerAtLowPowerAndKeepsItsProgressOverTurns) {
   ss::Config cfg = native();
-  cfg.speed_by_power = true;
+  cfg.dash_speed_by_power = true;
   cfg.dash_cells_at_full_power = 1;
   ss::Game g = sstest::one_player(cfg, {20, 15}, 0.0, {50, 15});
   for (int t = 0; t < 8; ++t) {  // a dash at 25% every tick: a cell every fourth tick
@@ -319,10 +319,11 @@ TEST(Calibrated, SpeedByPowerRunsAndKicksSlowerAtLowPower) {
     g.tick();
   }
   EXPECT_EQ(g.player_cell(0), (Cell{22, 15}));
-  ss::Game h = sstest::one_player(cfg, {20, 15}, 0.0, {21, 15});
-  h.command(0, Command::kick(0.0, 50.0));  // 13 cells at half a cell per tick
-  sstest::run(h, 10);
-  EXPECT_EQ(h.ball(), (Cell{26, 15}));
+  for (int t = 0; t < 4; ++t) {  // at 50%, a turn between dashes: half a cell per dash
+    g.command(0, t % 2 ? Command::turn(0.0) : Command::dash(0.0, 50.0));
+    g.tick();
+  }
+  EXPECT_EQ(g.player_cell(0), (Cell{23, 15}));
 }
 
 TEST(Calibrated, AFastBallRollsSeveralCellsPerTickAndSlowsDown) {

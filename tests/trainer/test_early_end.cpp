@@ -18,12 +18,13 @@ namespace {
 
 namespace fsys = std::filesystem;
 
-// Every shipped SimpleSoccer experiment of chapters 4, 6 and 7, one per distinct player and
-// simulator (the default action is varied anyway).
+// Every shipped SimpleSoccer experiment of chapters 4-7 (chapter 5: the calibrated ones), one per distinct
+// player and simulator (the default action is varied anyway).
 std::vector<experiment::Experiment> experiments() {
   std::vector<experiment::Experiment> out;
   std::set<std::string> seen;
-  for (const char* dir : {"trainer/configs/chapter4", "trainer/configs/chapter6", "trainer/configs/chapter7"})
+  for (const char* dir : {"trainer/configs/chapter4", "trainer/configs/chapter5", "trainer/configs/chapter6",
+                          "trainer/configs/chapter7"})
     for (const auto& f : fsys::recursive_directory_iterator(test_support::source_path(dir))) {
       if (f.path().extension() != ".yaml" || f.path().parent_path().filename() == "series") continue;
       experiment::Experiment e = experiment::load_experiment(f.path().string());

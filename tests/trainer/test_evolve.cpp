@@ -176,6 +176,18 @@ TEST_F(Evolve, SeedsFromAnEarlierRunStartThePopulation) {
   EXPECT_EQ(read(whole / "trial-02/generations.csv"), read(cut / "trial-02/generations.csv"));
 }
 
+// Without --copies the experiment's seeding.copies holds (thesis Table 9's configs set it).
+TEST_F(Evolve, TheExperimentsSeedCopiesHoldWithoutTheOption) {
+  const fsys::path source = evolve("source", 2);
+  std::ofstream(dir_ / "copies.yaml") << "base: " << config_ << "\nname: copies\nseeding:\n  copies: 2\n";
+  run::EvolveOptions o;
+  o.config = (dir_ / "copies.yaml").string();
+  o.seed_from = {source.string()};
+  o.out = (dir_ / "seeded").string();
+  EXPECT_EQ(run::evolve(o), 0);
+  EXPECT_EQ(experiment::load_experiment((dir_ / "seeded/config.yaml").string()).seed_copies, 2);
+}
+
 TEST_F(Evolve, ACorruptCheckpointIsAClearError) {
   const fsys::path cut = evolve("cut", 2, 2);
   const fsys::path cp = cut / "trial-01/checkpoint.txt";

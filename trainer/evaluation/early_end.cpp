@@ -36,19 +36,20 @@ bool EarlyEnd::repeats(const simplesoccer::Game& game, const skills::Player& pla
   // A player that has just run turns less (turn_limit_running): not the same point as standing.
   if (game.config().turn_limit_running < 180.0 && game.ran(0)) return false;
   const std::uint64_t facing = std::bit_cast<std::uint64_t>(game.facing(0));
+  const std::uint64_t stride = std::bit_cast<std::uint64_t>(game.stride(0));
   const simplesoccer::Cell cell = game.player_cell(0);
   const std::uint64_t hash =
-      (facing ^ (facing >> 29) ^ static_cast<std::uint64_t>(cell.x) * 0x9E3779B97F4A7C15ull ^
+      (facing ^ (facing >> 29) ^ stride ^ static_cast<std::uint64_t>(cell.x) * 0x9E3779B97F4A7C15ull ^
        static_cast<std::uint64_t>(cell.y) * 0xC2B2AE3D27D4EB4Full) *
       0xFF51AFD7ED558CCDull;
   for (std::size_t i = (hash >> 40) % kSlots;; i = (i + 1) % kSlots) {
     Slot& s = slots_[i];
     if (s.epoch != epoch_) {  // empty: remember this point
-      s = {facing, cell, epoch_, static_cast<int>(active_.size())};
+      s = {facing, stride, cell, epoch_, static_cast<int>(active_.size())};
       ++used_;
       return false;
     }
-    if (s.facing == facing && s.cell == cell) {
+    if (s.facing == facing && s.stride == stride && s.cell == cell) {
       final_ticks_ = ticks_to_end(game, static_cast<std::size_t>(s.tick));
       ++ended_;
       return true;

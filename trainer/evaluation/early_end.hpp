@@ -2,7 +2,8 @@
 //
 // Call a point between ticks settled when the ball and the player stand still and the player
 // has nothing queued, no GoToBall run and no hunt run. The game's whole future from a settled
-// point is fixed by the player's cell and facing, the ball's cell and the random numbers drawn
+// point is fixed by the player's cell, facing and stride (the progress of slow dashes toward the
+// next cell, when speeds follow power), the ball's cell and the random numbers drawn
 // so far: the simulator and the skills are deterministic, the rule set is a pure function of
 // the percept, and the views follow from the positions (an unseen object's last distance and
 // direction, which a view keeps, are read neither by the rules nor by the skills). So when the game comes
@@ -38,6 +39,7 @@ class EarlyEnd {
   static constexpr std::size_t kSlots = 4096;  // settled points remembered, at most half full
   struct Slot {
     std::uint64_t facing = 0;  // its bits: only the same number is the same point
+    std::uint64_t stride = 0;  // the player's progress toward its next cell, its bits
     simplesoccer::Cell cell;
     std::uint32_t epoch = 0;
     int tick = 0;  // index into active_

@@ -102,7 +102,7 @@ std::string calibrated_config(const robocup::Calibration& c, const EpisodeShape&
                 " m per cycle");
   y += line("ball_decay", fixed(decay, 3),
             "measured: the rolling ball keeps " + fixed(c.ball_decay, 3) + " of its speed each cycle");
-  y += line("speed_by_power", "true",
+  y += line("dash_speed_by_power", "true",
             "measured: dashing every cycle at power 50 runs " +
                 fixed(c.dash.size() > 2 ? c.dash[2].speed : 0, 3) + " m per cycle, at 100 " +
                 fixed(c.run_speed, 3) + "; kicks as listed below");

@@ -23,7 +23,8 @@ std::vector<std::vector<ga::GenerationStats>> trials_of(const fsys::path& run) {
     if (!fsys::exists(file)) break;
     trials.push_back(run_folder::read_generations(file));
   }
-  if (trials.empty()) throw std::runtime_error(run.string() + ": no trial-01/generations.csv: not a run folder");
+  if (trials.empty())
+    throw std::runtime_error(run.string() + ": no trial-01/generations.csv: not a run folder");
   return trials;
 }
 
@@ -64,7 +65,7 @@ std::string number(double v) {
 // Each run's trials as thin lines and their mean as a thick one, in the run's colour.
 plot::Chart chart(const std::string& what, const std::vector<std::string>& names,
                   const std::vector<std::vector<std::vector<ga::GenerationStats>>>& runs, bool best) {
-  plot::Chart c{what + " per generation", "generation", what, 0, 1, {}};
+  plot::Chart c{what + " (thin: each trial; thick: their mean)", "generation", what, 0, 1, {}};
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const std::vector<ArmGeneration> a = arm(runs[r]);
     for (const auto& t : runs[r]) {
@@ -73,7 +74,7 @@ plot::Chart chart(const std::string& what, const std::vector<std::string>& names
         s.points.emplace_back(static_cast<double>(g), best ? t[g].best_fitness : t[g].average_fitness);
       c.series.push_back(std::move(s));
     }
-    plot::Series mean{names[r] + ", mean of " + std::to_string(runs[r].size()) + " trials", {}, plot::colour(r), 2.5};
+    plot::Series mean{names[r] + ", " + std::to_string(runs[r].size()) + " trials", {}, plot::colour(r), 2.5};
     for (std::size_t g = 0; g < a.size(); ++g)
       mean.points.emplace_back(static_cast<double>(g), best ? a[g].best_mean : a[g].average_mean);
     c.series.push_back(std::move(mean));
@@ -91,13 +92,16 @@ std::vector<std::vector<ArmGeneration>> compare(const CompareOptions& o) {
   for (const std::string& r : o.runs) {
     runs.push_back(trials_of(r));
     names.push_back(fsys::path(r).lexically_normal().filename().string());
-    if (names.back().empty()) names.back() = fsys::path(r).lexically_normal().parent_path().filename().string();
+    if (names.back().empty())
+      names.back() = fsys::path(r).lexically_normal().parent_path().filename().string();
     arms.push_back(arm(runs.back()));
   }
-  std::string csv = "run,generation,trials,average_mean,average_sd,average_min,average_max,best_mean,best_sd,"
-                    "best_min,best_max\n";
-  std::string md = "# Runs compared, generation by generation\n\nPopulation average and best fitness over each "
-                   "run's trials: mean ± standard deviation [range].\n\n| generation |";
+  std::string csv =
+      "run,generation,trials,average_mean,average_sd,average_min,average_max,best_mean,best_sd,"
+      "best_min,best_max\n";
+  std::string md =
+      "# Runs compared, generation by generation\n\nPopulation average and best fitness over each "
+      "run's trials: mean ± standard deviation [range].\n\n| generation |";
   for (const std::string& n : names) md += " " + n + " average | " + n + " best |";
   md += "\n|---|";
   for (std::size_t r = 0; r < names.size(); ++r) md += "---|---|";
@@ -112,13 +116,13 @@ std::vector<std::vector<ArmGeneration>> compare(const CompareOptions& o) {
         continue;
       }
       const ArmGeneration& a = arms[r][g];
-      md += " " + number(a.average_mean) + " ± " + number(a.average_sd) + " [" + number(a.average_min) + ", " +
-            number(a.average_max) + "] | " + number(a.best_mean) + " ± " + number(a.best_sd) + " [" +
+      md += " " + number(a.average_mean) + " ± " + number(a.average_sd) + " [" + number(a.average_min) +
+            ", " + number(a.average_max) + "] | " + number(a.best_mean) + " ± " + number(a.best_sd) + " [" +
             number(a.best_min) + ", " + number(a.best_max) + "] |";
-      csv += names[r] + "," + std::to_string(g) + "," + std::to_string(a.trials) + "," + number(a.average_mean) +
-             "," + number(a.average_sd) + "," + number(a.average_min) + "," + number(a.average_max) + "," +
-             number(a.best_mean) + "," + number(a.best_sd) + "," + number(a.best_min) + "," + number(a.best_max) +
-             "\n";
+      csv += names[r] + "," + std::to_string(g) + "," + std::to_string(a.trials) + "," +
+             number(a.average_mean) + "," + number(a.average_sd) + "," + number(a.average_min) + "," +
+             number(a.average_max) + "," + number(a.best_mean) + "," + number(a.best_sd) + "," +
+             number(a.best_min) + "," + number(a.best_max) + "\n";
     }
     md += "\n";
   }
@@ -130,7 +134,8 @@ std::vector<std::vector<ArmGeneration>> compare(const CompareOptions& o) {
   fsys::create_directories(out);
   run_folder::write_atomically(out / "compare.md", md);
   run_folder::write_atomically(out / "compare.csv", csv);
-  run_folder::write_atomically(out / "average.svg", plot::to_svg(chart("population average fitness", names, runs, false)));
+  run_folder::write_atomically(out / "average.svg",
+                               plot::to_svg(chart("population average fitness", names, runs, false)));
   run_folder::write_atomically(out / "best.svg", plot::to_svg(chart("best fitness", names, runs, true)));
   std::printf("%s", md.c_str());
   return arms;

@@ -318,7 +318,7 @@ int evolve(const EvolveOptions& o) {
       const auto seeds = run_folder::unique_seeds(files, player, e.environment, o.seed_count, warnings);
       for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       run_folder::record_seeds(dir, files, seeds, player);
-      e.seed_copies = o.copies;
+      if (o.copies > 0) e.seed_copies = o.copies;  // else the experiment's seeding.copies
     }
     write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
   }

@@ -36,7 +36,7 @@ struct EvolveOptions {
   int stop_after = 0;                  // testing aid: stop after this many generations (0: never)
   std::vector<std::string> seed_from;  // run folders or rule files whose rule sets seed the population
   int seed_count = 20;                 // distinct seeds taken from them (thesis Table 9: 20)
-  int copies = 1;                      // copies of each seed (thesis Table 9: 1, 3, 5 or 10)
+  int copies = 0;                      // copies of each seed (Table 9: 1, 3, 5 or 10); 0: the experiment's
   rcss::Isolation isolation = rcss::Isolation::Preferred;  // RoboCup: the servers\' network namespace
 };
 
