@@ -139,7 +139,9 @@ const char* const kPageTail = R"JS(</script>
 <script>
 "use strict";
 const R = JSON.parse(document.getElementById("replay").textContent);
-const C = 14, canvas = document.getElementById("field"), g = canvas.getContext("2d");
+// 14 pixels a cell, fewer for big fields (the calibrated 105 x 69) so the pitch fits a screen.
+const C = Math.max(4, Math.min(14, Math.floor(1200 / (R.length + 2))));
+const canvas = document.getElementById("field"), g = canvas.getContext("2d");
 canvas.width = (R.length + 2) * C; canvas.height = (R.width + 2) * C;
 const slider = document.getElementById("slider"), button = document.getElementById("play");
 slider.max = R.frames.length - 1;
