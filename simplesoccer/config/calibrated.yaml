@@ -17,7 +17,7 @@ actions:
   kick_cells_at_full_power: 37 # measured: a kick 100 rolls the ball 37.1 m (mean over the kickable range)
   kick_speed_at_full_power: 2.279 # measured: a kick 100's first step, 2.298 m per cycle
   ball_decay: 0.941           # measured: the rolling ball keeps 0.940 of its speed each cycle
-  dash_speed_by_power: true   # measured: dashing every cycle at power 50 runs 0.501 m per cycle, at 100 1.009; kicks as listed below
+  dash_speed_by_power: true   # measured: dashing every cycle at power 50 runs 0.501 m per cycle, at 100 1.009
   robocup_emulation: true     # the player's dash and kick go straight ahead, as on rcssserver
   turn_limit_running: 57.5    # measured: (turn 180) turns a player this far right after dashing ((turn 90) at rest: 88.4)
 game:
@@ -27,7 +27,8 @@ game:
   ball_start: centre_spot     # our RoboCup episodes place the ball on the centre spot
   reset_players_after_goal: start # ... and the player back on its start spot after a goal
   ball_out_ends: true         # the ball leaving the field ends the episode (Table 8)
-# Measured, by power (SimpleSoccer scales speeds and distances with power in proportion):
+# Measured, by power (SimpleSoccer scales dash speed and kick distance with power in proportion;
+# a kick's ball starts at the full kick's first step whatever the power):
 # one dash from rest (distance until the player stops; speed when dashing every cycle):
 #   power 20: 0.20 m, speed 0.198 m/cycle
 #   power 35: 0.36 m, speed 0.350 m/cycle

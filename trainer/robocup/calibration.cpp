@@ -1,6 +1,7 @@
 #include "robocup/calibration.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 #include "rcss/commands.hpp"
@@ -28,9 +29,7 @@ class Rig {
                      double ball_vy = 0) {
     pitch_.trainer_command(rcss::change_mode_command("play_on"));
     pitch_.trainer_command(rcss::trainer_move_player(team_, 1, x, y, body));
-    pitch_.trainer_command(ball_vx == 0 && ball_vy == 0
-                               ? rcss::trainer_move_ball(ball_x, ball_y)
-                               : rcss::trainer_move_ball(ball_x, ball_y, ball_vx, ball_vy));
+    pitch_.trainer_command(rcss::trainer_move_ball(ball_x, ball_y, ball_vx, ball_vy));
     pitch_.trainer_command(rcss::recover_command());
     return step();
   }
@@ -121,8 +120,8 @@ void measure_kick(Rig& rig, Calibration& c) {
     for (int r = 0; r < kRepeats; ++r)
       for (const double gap : gaps) {
         const PowerReading k = kick_once(rig, power, gap, decay_sum, decay_n);
-        mean.metres += k.metres / (3 * kRepeats);
-        mean.speed += k.speed / (3 * kRepeats);
+        mean.metres += k.metres / (std::size(gaps) * kRepeats);
+        mean.speed += k.speed / (std::size(gaps) * kRepeats);
       }
     c.kick.push_back(mean);
   }

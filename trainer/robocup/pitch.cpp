@@ -235,28 +235,17 @@ void Pitch::place(const Placement& p) {
 }
 
 Truth Pitch::step(const std::vector<std::string>& commands) {
-  if (player_think_pending_) {
-    std::vector<std::string> out = commands;
-    out.push_back(rcss::done_command());
-    for (const std::string& c : out) player_link_->send(c);
-    player_think_pending_ = false;
-  } else {
-    for (const std::string& c : commands) player_link_->send(c);
-  }
+  for (const std::string& c : commands) player_link_->send(c);
+  if (player_think_pending_) player_link_->send(rcss::done_command());
+  player_think_pending_ = false;
   answer();
   std::vector<std::string> out;
   View view = last_view_;
   pump(view, out);
   last_view_ = view;
   ++cycles_;
-  Truth t{view.time,
-          view.player_x,
-          view.player_y,
-          view.player_body,
-          view.ball_x,
-          view.ball_y,
-          session_->world().senses(),
-          session_->world().body().kick};
+  Truth t{view.player_x, view.player_y, view.player_body,
+          view.ball_x,   view.ball_y,   session_->world().senses()};
   for (const rcss::RefereeCall& c : calls_) {
     t.goal = t.goal || (c.mode == rcss::PlayMode::Goal && c.side == rcss::Side::Left);
     t.play_stopped = t.play_stopped || stops_play(c);

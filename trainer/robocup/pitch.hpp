@@ -95,11 +95,9 @@ using CycleObserver = std::function<void(const CycleRecord&)>;
 // One scripted cycle (Pitch::step), as the trainer saw it: true positions, and what the player
 // perceived and what the referee called.
 struct Truth {
-  int time = 0;
   double x = 0, y = 0, body = 0;  // the player; body in degrees, rcssserver's global frame
   double ball_x = 0, ball_y = 0;
   skills::Senses senses;      // the player's percept after this cycle's sensations
-  int kicks = 0;              // the player's kick counter (sense_body)
   bool goal = false;          // the referee called a goal for our side
   bool play_stopped = false;  // ... or a stop of play (ball out, an own goal)
 };

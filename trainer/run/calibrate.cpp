@@ -56,8 +56,8 @@ std::string calibrated_config(const robocup::Calibration& c, const EpisodeShape&
   const double h = c.view_half_angle * std::numbers::pi / 180;
   // The view diamond holds the whole cone out to `seen_to`: its far sides pass the cone's corners.
   const double view_length = std::ceil(seen_to * (std::cos(h) + std::sin(h)));
-  const double dash100 = c.dash.empty() ? 1 : c.dash.back().metres;
-  const double kick100 = c.kick.empty() ? 0 : c.kick.back().metres;
+  // The readings are at kCalibrationPowers: 50 third, 100 last.
+  const double dash100 = c.dash.back().metres, kick100 = c.kick.back().metres;
   std::string y;
   y += "# SimpleSoccer calibrated to rcssserver, written by `trainer calibrate` from " +
        std::to_string(c.cycles) + " cycles of scripted play\n# on " + source +
@@ -95,17 +95,15 @@ std::string calibrated_config(const robocup::Calibration& c, const EpisodeShape&
   y += line("kick_cells_at_full_power", std::to_string(static_cast<int>(std::lround(kick100))),
             "measured: a kick 100 rolls the ball " + fixed(kick100, 1) + " m (mean over the kickable range)");
   // Per tick, where a tick is 1 / run_speed cycles.
-  const double kick_speed = (c.kick.empty() ? 1 : c.kick.back().speed) / ticks_per_cycle;
+  const double kick_speed = c.kick.back().speed / ticks_per_cycle;
   const double decay = std::pow(c.ball_decay, 1 / ticks_per_cycle);
   y += line("kick_speed_at_full_power", fixed(kick_speed, 3),
-            "measured: a kick 100's first step, " + fixed(c.kick.empty() ? 0 : c.kick.back().speed, 3) +
-                " m per cycle");
+            "measured: a kick 100's first step, " + fixed(c.kick.back().speed, 3) + " m per cycle");
   y += line("ball_decay", fixed(decay, 3),
             "measured: the rolling ball keeps " + fixed(c.ball_decay, 3) + " of its speed each cycle");
   y += line("dash_speed_by_power", "true",
-            "measured: dashing every cycle at power 50 runs " +
-                fixed(c.dash.size() > 2 ? c.dash[2].speed : 0, 3) + " m per cycle, at 100 " +
-                fixed(c.run_speed, 3) + "; kicks as listed below");
+            "measured: dashing every cycle at power 50 runs " + fixed(c.dash[2].speed, 3) +
+                " m per cycle, at 100 " + fixed(c.run_speed, 3));
   y += line("robocup_emulation", shape.directional ? "false" : "true",
             shape.directional ? "the player dashes and kicks in a skill's direction (directional: true)"
                               : "the player's dash and kick go straight ahead, as on rcssserver");
@@ -123,7 +121,8 @@ std::string calibrated_config(const robocup::Calibration& c, const EpisodeShape&
   y += line("ball_out_ends", shape.ball_out_ends ? "true" : "false",
             shape.ball_out_ends ? "the ball leaving the field ends the episode (Table 8)"
                                 : "play goes on when the ball leaves the field");
-  y += "# Measured, by power (SimpleSoccer scales speeds and distances with power in proportion):\n";
+  y += "# Measured, by power (SimpleSoccer scales dash speed and kick distance with power in proportion;\n"
+       "# a kick's ball starts at the full kick's first step whatever the power):\n";
   y += "# one dash from rest (distance until the player stops; speed when dashing every cycle):\n";
   y += readings(c.dash, "speed");
   y += "# one kick (distance the ball rolls, first step), the ball straight ahead:\n";
@@ -154,9 +153,8 @@ robocup::Calibration calibrate(const CalibrateOptions& o) {
   run_folder::write_atomically(o.out, calibrated_config(c, shape, source));
   std::printf(
       "run %.3f m/cycle; one dash 100 %.2f m; kick 100 %.1f m; ball decay %.3f; kickable %.3f m\n"
-      "view %.1f degrees either side, %s; ball behind perceived to %.2f m; turn 90 at rest %.1f, turn 180 "
-      "running %.1f"
-      "\n"
+      "view %.1f degrees either side, %s; ball behind perceived to %.2f m\n"
+      "turn 90 at rest %.1f, turn 180 running %.1f\n"
       "goal %.2f m wide; %lld cycles\nwrote %s\n",
       c.run_speed, c.dash.back().metres, c.kick.back().metres, c.ball_decay, c.kickable_distance,
       c.view_half_angle, c.view_unlimited ? "unlimited range" : (std::to_string(c.view_range) + " m").c_str(),

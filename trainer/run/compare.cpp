@@ -64,10 +64,11 @@ std::string number(double v) {
 
 // Each run's trials as thin lines and their mean as a thick one, in the run's colour.
 plot::Chart chart(const std::string& what, const std::vector<std::string>& names,
-                  const std::vector<std::vector<std::vector<ga::GenerationStats>>>& runs, bool best) {
+                  const std::vector<std::vector<std::vector<ga::GenerationStats>>>& runs,
+                  const std::vector<std::vector<ArmGeneration>>& arms, bool best) {
   plot::Chart c{what + " (thin: each trial; thick: their mean)", "generation", what, 0, 1, {}};
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    const std::vector<ArmGeneration> a = arm(runs[r]);
+    const std::vector<ArmGeneration>& a = arms[r];
     for (const auto& t : runs[r]) {
       plot::Series s{"", {}, plot::colour(r), 0.6};
       for (std::size_t g = 0; g < a.size(); ++g)
@@ -135,8 +136,9 @@ std::vector<std::vector<ArmGeneration>> compare(const CompareOptions& o) {
   run_folder::write_atomically(out / "compare.md", md);
   run_folder::write_atomically(out / "compare.csv", csv);
   run_folder::write_atomically(out / "average.svg",
-                               plot::to_svg(chart("population average fitness", names, runs, false)));
-  run_folder::write_atomically(out / "best.svg", plot::to_svg(chart("best fitness", names, runs, true)));
+                               plot::to_svg(chart("population average fitness", names, runs, arms, false)));
+  run_folder::write_atomically(out / "best.svg",
+                               plot::to_svg(chart("best fitness", names, runs, arms, true)));
   std::printf("%s", md.c_str());
   return arms;
 }
