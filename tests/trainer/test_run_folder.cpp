@@ -7,6 +7,7 @@
 
 #include "brain/text_io.hpp"
 #include "run/compare.hpp"
+#include "run_folder/files.hpp"
 #include "run_folder/run_folder.hpp"
 #include "support/error_of.hpp"
 #include "support/scratch_dir.hpp"
@@ -39,6 +40,18 @@ ga::GenerationStats stats(int g) {
   s.consequent_pool = 30;
   s.invalid = g;
   return s;
+}
+
+// An output file in a folder that does not exist yet (trainer calibrate --out runs/x.yaml in a
+// fresh clone) is written, its folder made, rather than lost after the work that produced it.
+TEST_F(RunFolder, AnOutputFilesMissingFolderIsMade) {
+  run_folder::write_atomically(dir_ / "new" / "deeper" / "out.txt", "text\n");
+  EXPECT_EQ(brain::read_text_file(dir_ / "new" / "deeper" / "out.txt"), "text\n");
+  std::ofstream(dir_ / "plain") << "a file";
+  EXPECT_NE(error_of([&] {
+              run_folder::write_atomically(dir_ / "plain" / "out.txt", "x");
+            }).find("plain/out.txt: cannot create"),
+            std::string::npos);
 }
 
 TEST_F(RunFolder, GenerationsReadBackAsWritten) {

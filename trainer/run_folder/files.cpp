@@ -15,6 +15,8 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
   const auto fail = [&](const char* what) {
     throw std::runtime_error(path.string() + ": cannot " + what + ": " + std::strerror(errno));
   };
+  std::error_code ec;  // a missing folder is made, so that nothing measured is lost for want of it
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) fail("create");
   std::size_t done = 0;

@@ -7,7 +7,7 @@
 namespace run_folder {
 
 // Writes `text` to a temporary file beside `path`, flushes it to disk and renames it over
-// `path`. Throws std::runtime_error naming the path on failure.
+// `path`, making its folder first if need be. Throws std::runtime_error naming the path on failure.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
 // runs/<name>-<YYYYmmdd>-<HHMMSS>, the default place of a run's output.
