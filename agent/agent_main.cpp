@@ -97,10 +97,11 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
       t.formation.empty() ? team::default_formation() : team::load_formation(t.formation);
   const profile::Profile& p = file.profile;
   const brain::Engine engine(file.rules, p.membership_in(brain::Environment::RoboCup), p.engine());
-  const bool keeper_rules = t.goalie_ruleset != "none";  // else the keeper is hand-coded
-  std::optional<profile::RuleFile> keeper_file;          // a rule file of its own
+  // the keeper is hand-coded unless it is given a rule file of its own
+  const bool keeper_rules = !t.goalie_ruleset.empty() && t.goalie_ruleset != "none";
+  std::optional<profile::RuleFile> keeper_file;
   std::optional<brain::Engine> keeper_engine;
-  if (keeper_rules && !t.goalie_ruleset.empty()) {
+  if (keeper_rules) {
     keeper_file = profile::load_rule_file(t.goalie_ruleset);
     keeper_engine.emplace(keeper_file->rules, keeper_file->profile.membership_in(brain::Environment::RoboCup),
                           keeper_file->profile.engine());
@@ -125,7 +126,7 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
                    : std::to_string(t.unums.front()) + "..." + std::to_string(t.unums.back()),
                formation.name, ruleset,
                formation.goalkeeper == 0 ? "none"
-               : keeper_rules            ? "plays " + (keeper_file ? t.goalie_ruleset : ruleset)
+               : keeper_rules            ? "plays " + t.goalie_ruleset
                                          : "hand-coded");
   rcss::catch_interrupts();
   const std::vector<rcss::ClientResult> results = rcss::run_team(players, client, rcss::stop_requested());
@@ -144,11 +145,11 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
       continue;
     }
     spdlog::info(
-        "player {}: {} ({} cycles, {} commands; chaser {}, cover {}, support {}, keeper {}, set-play taker "
-        "{}, "
-        "keeping away {}, searching {}, catch tries {}, tackles {})",
-        expected, results[i].message, s.stats().cycles, s.stats().body_commands, st.chaser, st.cover,
-        st.support, st.keeper, st.taker, st.keep_away, st.search, st.catch_tries, st.tackles);
+        "player {}: {} ({} cycles, {} commands, {} neck turns; chaser {}, cover {}, marking {}, support {}, "
+        "keeper {}, set-play taker {}, keeping away {}, searching {}, catch tries {}, tackles {})",
+        expected, results[i].message, s.stats().cycles, s.stats().body_commands, s.stats().neck_commands,
+        st.chaser, st.cover, st.mark, st.support, st.keeper, st.taker, st.keep_away, st.search, st.catch_tries,
+        st.tackles);
   }
   return code;
 }
@@ -205,7 +206,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option(
       "--goalie-ruleset", team_options.goalie_ruleset,
-      "team: the goalkeeper's rule set file, or none for the hand-coded keeper (default: --ruleset)");
+      "team: a rule set file for the goalkeeper (default: none, the hand-coded keeper)");
   CLI11_PARSE(app, argc, argv);
   const bool as_team = count->count() > 0 || numbers->count() > 0;
   if (as_team && (session.goalie || session.reconnect_unum > 0)) {

@@ -44,6 +44,7 @@ std::string reconnect_command(std::string_view team, int unum) {
 }
 std::string bye_command() { return "(bye)"; }
 std::string turn_command(double moment) { return call("turn", {moment}); }
+std::string turn_neck_command(double moment) { return call("turn_neck", {moment}); }
 std::string dash_command(double power) { return call("dash", {power}); }
 std::string dash_command(double power, double direction) { return call("dash", {power, direction}); }
 std::string kick_command(double power, double direction) { return call("kick", {power, direction}); }

@@ -20,6 +20,7 @@ std::string init_command(std::string_view team, int version, bool goalie);
 std::string reconnect_command(std::string_view team, int unum);
 std::string bye_command();
 std::string turn_command(double moment);
+std::string turn_neck_command(double moment);  // may go with a body command in the same cycle
 std::string dash_command(double power);
 std::string dash_command(double power, double direction);  // v13+ servers
 std::string kick_command(double power, double direction);

@@ -36,6 +36,10 @@ void Commands::catch_ball(double d) { set(catch_command(d)); }
 
 void Commands::tackle(double d) { set(tackle_command(d)); }
 
+void Commands::turn_neck(double m) {
+  if (!neck_) neck_ = turn_neck_command(std::clamp(m, -180.0, 180.0));
+}
+
 Session::Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics)
     : config_(std::move(config)),
       tactics_(tactics),
@@ -164,6 +168,7 @@ void Session::decide(std::vector<std::string>& out) {
     ++stats_.decisions;
     if (tactics_ && !c.command()) tactics_->idle(world_, c);
   }
+  if (tactics_) tactics_->look(world_, c);
   send(c, out);
   if (spdlog::should_log(spdlog::level::debug)) {
     const brain::Percept& p = senses.percept;
@@ -178,10 +183,15 @@ void Session::decide(std::vector<std::string>& out) {
 }
 
 void Session::send(Commands& c, std::vector<std::string>& out) {
-  if (!c.command()) return;
-  out.push_back(*c.command());
-  if (c.command()->starts_with("(turn")) world_.sent_turn(c.moment());
-  ++stats_.body_commands;
+  if (c.command()) {
+    out.push_back(*c.command());
+    if (c.command()->starts_with("(turn ")) world_.sent_turn(c.moment());
+    ++stats_.body_commands;
+  }
+  if (c.neck()) {
+    out.push_back(*c.neck());
+    ++stats_.neck_commands;
+  }
 }
 
 }  // namespace rcss

@@ -46,8 +46,12 @@ class Commands : public skills::Body {
   void dash_at(double direction, double power);  // likewise (sideways and back dashes are slower)
   void catch_ball(double direction);             // goalkeepers only
   void tackle(double direction);                 // push the ball toward `direction` (v12+)
+  void turn_neck(double moment);                 // besides the body command
   const std::optional<std::string>& command() const { return command_; }
+  const std::optional<std::string>& neck() const { return neck_; }
   double moment() const { return moment_; }
+  // How far this cycle's command turns the body (degrees; 0 unless it is a turn).
+  double body_turn() const { return moment_ / (1 + inertia_ * speed_); }
 
  private:
   void set(std::string c) {
@@ -55,7 +59,7 @@ class Commands : public skills::Body {
   }
   bool directional_;
   double inertia_, speed_, moment_ = 0;
-  std::optional<std::string> command_;
+  std::optional<std::string> command_, neck_;
 };
 
 // What a team player does besides its rule set (agent/team): where it stands before kick-offs
@@ -71,10 +75,12 @@ class Tactics {
   virtual bool take(const WorldModel& world, Commands& out) = 0;
   // The rule set played and sent nothing this cycle (no rule fired, or its skill cannot act).
   virtual void idle(const WorldModel& world, Commands& out) = 0;
+  // After the body command: where to turn the neck.
+  virtual void look(const WorldModel& world, Commands& out) = 0;
 };
 
 struct SessionStats {
-  int cycles = 0, decisions = 0, body_commands = 0, errors = 0, ignored = 0;
+  int cycles = 0, decisions = 0, body_commands = 0, neck_commands = 0, errors = 0, ignored = 0;
 };
 
 class Session {

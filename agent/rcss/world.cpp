@@ -147,15 +147,14 @@ void WorldModel::on_see(const Message& m) {
     if ((o.type == SeenObject::Type::Ball || o.type == SeenObject::Type::CloseBall) && o.has_distance)
       see_ball(o);
     if (o.type == SeenObject::Type::Player && o.has_distance && o.unum > 0 && o.unum <= 11 &&
-        !team_.empty() && o.team == team_)
-      see_mate(o);
+        !team_.empty() && !o.team.empty())
+      see_player(o, (o.team == team_ ? mates_ : opponents_)[static_cast<std::size_t>(o.unum)]);
   }
 }
 
-void WorldModel::see_mate(const SeenObject& o) {
+void WorldModel::see_player(const SeenObject& o, Mate& m) const {
   if (!pose_.valid) return;
   const double a = (pose_.head() + o.direction) * kDeg;
-  Mate& m = mates_[static_cast<std::size_t>(o.unum)];
   m.seen_step = step_;
   m.at = {pose_.x + o.distance * std::cos(a), pose_.y + o.distance * std::sin(a)};
 }

@@ -44,7 +44,7 @@ struct Spot {
   double x = 0, y = 0;  // global, metres
 };
 
-// A teammate as last seen, by uniform number.
+// A teammate (or an opponent) as last seen, by uniform number.
 struct Mate {
   int seen_step = -1;  // never seen
   Spot at;
@@ -94,6 +94,11 @@ class WorldModel {
   const Mate& mate(int unum) const {
     return mates_[static_cast<std::size_t>(unum < 0 || unum > 11 ? 0 : unum)];
   }
+  // The opponent with uniform number `unum` (1-11) as last seen with a known pose: the server
+  // names players within unum_far_length (20 m by default).
+  const Mate& opponent(int unum) const {
+    return opponents_[static_cast<std::size_t>(unum < 0 || unum > 11 ? 0 : unum)];
+  }
   int half_time_cycles() const { return half_time_; }  // <= 0: no halves
   double catchable_length() const { return catchable_length_; }
   double stamina() const { return last_body_.stamina; }
@@ -104,7 +109,7 @@ class WorldModel {
   void on_see(const Message& m);
   void see_ball(const SeenObject& o);
   void ball_relative(double& distance, double& direction) const;
-  void see_mate(const SeenObject& o);
+  void see_player(const SeenObject& o, Mate& m) const;
 
   WorldConfig config_;
   NoiseModel noise_;
@@ -115,7 +120,7 @@ class WorldModel {
   int half_time_ = 3000;
   double catchable_length_ = 1.2;
   std::string team_;
-  std::array<Mate, 12> mates_{};
+  std::array<Mate, 12> mates_{}, opponents_{};
   Side side_ = Side::None;
   int unum_ = 0;
   void set_mode(const RefereeCall& call);

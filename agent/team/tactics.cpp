@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace team {
 namespace {
@@ -16,6 +17,7 @@ constexpr int kMateMemory = 20;         // cycles a teammate is believed where i
 constexpr double kMargin = 1.0;         // metres: nearer than a teammate by less still chases
 constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
 constexpr double kKeeperRush = 6;       // metres: a ball in the area this near is the keeper's
+constexpr double kKeeperStep = 4;       // metres: nearer intercepts the keeper reaches without turning
 constexpr double kSureKick = 0.2;       // metres inside the kickable distance, for the see's noise
 constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;  // metres
@@ -23,10 +25,17 @@ constexpr double kRunAngle = 35;        // degrees: a target this far aside is r
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
 constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
-constexpr double kPressLine = -25, kPressRange = 12;    // metres
+constexpr double kPressLine = -25;                      // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
 constexpr double kShotRange = 30;    // metres from their goal: shoot rather than pass
 constexpr double kBallDecay = 0.94;  // rcssserver's ball_decay
+constexpr int kOpponentMemory = 10;  // cycles an opponent is believed where it was seen
+constexpr double kMarkZone = 15;     // metres from a player's spot: opponents it may mark
+constexpr double kMarkLine = -15;    // spots behind this line mark (defenders, midfielders)
+constexpr double kMarkGap = 1.5;     // metres goal-side of the opponent marked
+constexpr double kOpen = 4;          // metres: an opponent this near a pass's way closes it
+constexpr double kShotAim = 5.5;     // metres from the middle of the goal, inside a post (7.01)
+constexpr double kMaxNeck = 90;      // rcssserver's maxneckang (and -minneckang)
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
 
 double distance(Spot a, Spot b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -95,6 +104,7 @@ Role Tactics::count(Role r) {
     case Role::KeepAway: ++stats_.keep_away; break;
     case Role::Search: ++stats_.search; break;
     case Role::Cover: ++stats_.cover; break;
+    case Role::Mark: ++stats_.mark; break;
     case Role::Setup: break;
   }
   return r;
@@ -146,11 +156,9 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     }
     return false;  // the rule set plays
   }
-  // in our half the nearest of those between the ball and our goal closes it down from there,
-  // and near our goal so does everyone near the ball
-  if ((v.ball.x < 0 && v.me.x < v.ball.x - 1 && rank(v, false, true) == 0) ||
-      (v.ball.x < kPressLine && v.ball_distance < kPressRange))
-    return cover(v, out);
+  // in our half the nearest of those between the ball and our goal closes it down from there
+  if (v.ball.x < 0 && v.me.x < v.ball.x - 1 && rank(v, false, true) == 0) return cover(v, out);
+  if (mark(v, out)) return true;
   count(Role::Support);
   hold(v, f_->spot(v.unum, v.ball), out, 1.5);
   return true;
@@ -172,6 +180,47 @@ bool Tactics::cover(const View& v, rcss::Commands& out) {
   else
     hold(v, spot, out, 0.8);
   return true;
+}
+
+// Defenders and midfielders mark: of the opponents in our half whose nearest formation spot
+// (shifted toward the ball) is this player's, the one nearest that spot, standing between it
+// and our goal. The opponent at the ball is left to the chaser and the cover.
+bool Tactics::mark(const View& v, rcss::Commands& out) {
+  if (f_->home[static_cast<std::size_t>(v.unum)].x > kMarkLine) return false;
+  const Spot mine = f_->spot(v.unum, v.ball);
+  std::optional<Spot> marked;
+  double nearest = kMarkZone;
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const rcss::Mate& seen = v.w.opponent(o);
+    if (seen.seen_step < 0 || v.w.step() - seen.seen_step > kOpponentMemory) continue;
+    const Spot at{v.s * seen.at.x, v.s * seen.at.y};
+    const double d = distance(mine, at);
+    if (at.x > 0 || distance(at, v.ball) < 3 || d >= nearest) continue;
+    bool others = false;  // another defender's or midfielder's spot is nearer
+    for (int u = 1; u <= kTeamSize && !others; ++u)
+      others = u != v.unum && u != f_->goalkeeper && f_->home[static_cast<std::size_t>(u)].x <= kMarkLine &&
+               distance(f_->spot(u, v.ball), at) < d;
+    if (others) continue;
+    nearest = d;
+    marked = at;
+  }
+  if (!marked) return false;
+  count(Role::Mark);
+  const Spot goal{-rcss::kPitchHalfLength, 0};
+  const double d = std::max(distance(*marked, goal), 0.1);
+  hold(v, {marked->x + kMarkGap * (goal.x - marked->x) / d, marked->y + kMarkGap * (goal.y - marked->y) / d},
+       out, 0.7);
+  return true;
+}
+
+// Keep the ball in view: the head turns toward it (where this cycle's turn leaves the body),
+// within the neck's range; a player that has lost it sweeps its head from side to side.
+void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
+  const View v(w);
+  if (!w.pose().valid) return;
+  const double target = v.ball_known ? v.ball_direction - out.body_turn() : (w.time() / 3 % 2 == 0 ? kMaxNeck : -kMaxNeck);
+  const double moment = std::clamp(target, -kMaxNeck, kMaxNeck) - w.pose().neck;
+  if (std::abs(moment) > 1) out.turn_neck(moment);
 }
 
 void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {
@@ -303,26 +352,48 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   return true;
 }
 
-// Shoot when near their goal, else pass to the teammate furthest forward within reach, else
-// kick long toward their goal.
+// Shoot when near their goal, at the side of the goal their goalkeeper leaves; else pass to
+// the open teammate furthest forward within reach (at a kick-off, backward too); else clear
+// toward the nearer wing, upfield.
 void Tactics::take_kick(const View& v, rcss::Commands& out) {
-  const Spot goal{rcss::kPitchHalfLength, 0};
-  Spot target = goal;
-  double power = 100;
-  if (distance(v.ball, goal) > kShotRange) {
-    double best = v.ball.x + 3;
-    for (int u = 1; u <= kTeamSize; ++u) {
-      if (u == v.unum || u == f_->goalkeeper) continue;
-      const Spot at = believed(v, u);
-      const double d = distance(at, v.ball);
-      if (d > 5 && d < 30 && at.x > best) {
-        best = at.x;
-        target = at;
-        power = std::min(100.0, 2.6 * d + 15);  // ~ the speed that rolls the ball there
-      }
+  if (distance(v.ball, {rcss::kPitchHalfLength, 0}) < kShotRange) {
+    const rcss::Mate& keeper = v.w.opponent(1);  // base teams' goalkeepers wear 1
+    const bool seen = keeper.seen_step >= 0 && v.w.step() - keeper.seen_step <= kOpponentMemory;
+    const double keeper_y = seen ? v.s * keeper.at.y : v.me.y;
+    out.kick_at(v.direction_to({rcss::kPitchHalfLength, keeper_y > 0 ? -kShotAim : kShotAim}), 100);
+    return;
+  }
+  const bool kick_off = v.w.play_mode().mode == PlayMode::KickOff;
+  std::optional<Spot> target;
+  double best = kick_off ? -rcss::kPitchHalfLength : v.ball.x + 3, power = 100;
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == v.unum || u == f_->goalkeeper) continue;
+    const Spot at = believed(v, u);
+    const double d = distance(at, v.ball);
+    if (d > 5 && d < 30 && at.x > best && open(v, at)) {
+      best = at.x;
+      target = at;
+      power = std::min(100.0, 2.6 * d + 15);  // ~ the speed that rolls the ball there
     }
   }
-  out.kick_at(v.direction_to(target), power);
+  const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
+  out.kick_at(v.direction_to(target.value_or(wing)), power);
+}
+
+// Whether the way from the ball to a teammate at `to` is clear of the opponents seen lately:
+// none within kOpen of the receiver, or of the line to it short of the receiver.
+bool Tactics::open(const View& v, Spot to) const {
+  const double len = std::max(distance(v.ball, to), 0.1);
+  const double ux = (to.x - v.ball.x) / len, uy = (to.y - v.ball.y) / len;
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const rcss::Mate& seen = v.w.opponent(o);
+    if (seen.seen_step < 0 || v.w.step() - seen.seen_step > kOpponentMemory) continue;
+    const Spot at{v.s * seen.at.x, v.s * seen.at.y};
+    const double along = (at.x - v.ball.x) * ux + (at.y - v.ball.y) * uy;
+    const double aside = std::abs(-(at.x - v.ball.x) * uy + (at.y - v.ball.y) * ux);
+    if (distance(at, to) < kOpen || (along > 0 && along < len && aside < kOpen * along / len)) return false;
+  }
+  return true;
 }
 
 bool Tactics::keeper(const View& v, rcss::Commands& out) {
@@ -344,13 +415,17 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
   if ((in_area && (rank(v, true, false) == 0 || v.ball_distance < kKeeperRush)) || rolling_in) {
     if (keeper_rules_ && !rolling_in) return false;
-    run(distance(v.me, to) > 1 ? v.direction_to(to) : v.ball_direction, 100, out);
+    const double dist = distance(v.me, to), dir = dist > 1 ? v.direction_to(to) : v.ball_direction;
+    if (dist < kKeeperStep)  // a turn would cost the cycle a shot gives: step aside facing the ball
+      out.dash_at(dir, 100);
+    else
+      run(dir, 100, out);
     return true;
   }
   // between the ball and the middle of the goal, a little out as the ball comes nearer
   const Spot goal{-rcss::kPitchHalfLength, 0};
   const double d = std::max(distance(v.ball, goal), 0.1);
-  const double out_by = std::clamp(d * 0.35, 1.0, 7.0);  // nearer the ball, the goal's angle is smaller
+  const double out_by = std::clamp(d * 0.2, 1.0, 4.0);  // nearer the ball, the goal's angle is smaller
   hold(v, {goal.x + out_by * (v.ball.x - goal.x) / d, goal.y + out_by * (v.ball.y - goal.y) / d}, out, 0.7);
   return true;
 }

@@ -24,10 +24,10 @@
 
 namespace team {
 
-enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Support, Keeper, Taker, KeepAway };
+enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Mark, Support, Keeper, Taker, KeepAway };
 
 struct TacticsStats {
-  int chaser = 0, cover = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0,
+  int chaser = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0,
       tackles = 0;
 };
 
@@ -42,6 +42,7 @@ class Tactics : public rcss::Tactics {
   rcss::Spot kick_off_spot(const rcss::WorldModel& w) override;
   bool take(const rcss::WorldModel& w, rcss::Commands& out) override;
   void idle(const rcss::WorldModel& w, rcss::Commands& out) override;
+  void look(const rcss::WorldModel& w, rcss::Commands& out) override;
 
   Role role() const { return role_; }
   const TacticsStats& stats() const { return stats_; }
@@ -51,7 +52,9 @@ class Tactics : public rcss::Tactics {
   bool set_play(const View& v, rcss::Commands& out);
   bool keeper(const View& v, rcss::Commands& out);
   bool cover(const View& v, rcss::Commands& out);
+  bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
+  bool open(const View& v, rcss::Spot to) const;
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
   bool tackle(const View& v, rcss::Commands& out);
