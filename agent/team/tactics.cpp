@@ -17,6 +17,7 @@ constexpr int kMateMemory = 20;         // cycles a teammate is believed where i
 constexpr double kMargin = 1.0;         // metres: nearer than a teammate by less still chases
 constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
 constexpr double kKeeperRush = 6;       // metres: a ball in the area this near is the keeper's
+constexpr bool kKeeperRushesArea = true;
 constexpr double kKeeperStep = 4;       // metres: nearer intercepts the keeper reaches without turning
 constexpr double kSureKick = 0.2;       // metres inside the kickable distance, for the see's noise
 constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
@@ -24,6 +25,7 @@ constexpr double kLateTakerRange = 30;  // metres
 constexpr double kRunAngle = 35;        // degrees: a target this far aside is run to without turning
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
+constexpr double kDangerLine = -32, kDangerTackleFails = 0.3;  // nearer our goal, a worse chance is better than a shot
 constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
 constexpr double kPressLine = -25;                      // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
@@ -34,6 +36,7 @@ constexpr double kMarkZone = 15;     // metres from a player's spot: opponents i
 constexpr double kMarkLine = -15;    // spots behind this line mark (defenders, midfielders)
 constexpr double kMarkGap = 1.5;     // metres goal-side of the opponent marked
 constexpr double kOpen = 4;          // metres: an opponent this near a pass's way closes it
+constexpr double kPost = 6.5;         // metres from the middle of the goal: just inside a post
 constexpr double kShotAim = 5.5;     // metres from the middle of the goal, inside a post (7.01)
 constexpr double kMaxNeck = 90;      // rcssserver's maxneckang (and -minneckang)
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
@@ -157,25 +160,30 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     return false;  // the rule set plays
   }
   // in our half the nearest of those between the ball and our goal closes it down from there
-  if (v.ball.x < 0 && v.me.x < v.ball.x - 1 && rank(v, false, true) == 0) return cover(v, out);
+  // (the next of them blocks the way to the post nearer the ball, a little further back)
+  if (v.ball.x < 0 && v.me.x < v.ball.x - 1) {
+    const int r = rank(v, false, true);
+    if (r <= 1) return cover(v, out, r);
+  }
   if (mark(v, out)) return true;
   count(Role::Support);
   hold(v, f_->spot(v.unum, v.ball), out, 1.5);
   return true;
 }
 
-// Close the ball down from goal side, and clear it once at the feet.
-bool Tactics::cover(const View& v, rcss::Commands& out) {
+// Close the ball down from goal side, and clear it once at the feet: the first (`lane` 0) on
+// the ball's way to the middle of our goal, the second on its way to the nearer post.
+bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
   count(Role::Cover);
   if (v.kickable) {
     take_kick(v, out);
     return true;
   }
-  const Spot goal{-rcss::kPitchHalfLength, 0};
+  const Spot goal{-rcss::kPitchHalfLength, lane == 0 ? 0.0 : (v.ball.y < 0 ? -kPost : kPost)};
   const double d = std::max(distance(v.ball, goal), 0.1);
-  const double by = std::min(kCover, d / 2);
+  const double by = std::min(lane == 0 ? kCover : 2 * kCover, d / 2);
   const Spot spot{v.ball.x + by * (goal.x - v.ball.x) / d, v.ball.y + by * (goal.y - v.ball.y) / d};
-  if (distance(v.me, spot) < 0.8)  // in the ball's way: go at it
+  if (lane == 0 && distance(v.me, spot) < 0.8)  // in the ball's way: go at it
     go_to_ball(v, out, 100);
   else
     hold(v, spot, out, 0.8);
@@ -263,7 +271,8 @@ bool Tactics::tackle(const View& v, rcss::Commands& out) {
   const double a = v.ball_direction * kDeg;
   const double ahead = v.ball_distance * std::cos(a), aside = v.ball_distance * std::sin(a);
   if (ahead <= 0) return false;
-  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > kTackleFails)
+  const double fails = v.ball.x < kDangerLine ? kDangerTackleFails : kTackleFails;
+  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > fails)
     return false;
   ++stats_.tackles;
   out.tackle(v.direction_to({rcss::kPitchHalfLength, 0}));
@@ -413,7 +422,7 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   // a ball in the area that it is nearest to, near it, or rolling its way, is the keeper's
   const Spot to = v.intercept(v.w.catchable_length() - 0.2);
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
-  if ((in_area && (rank(v, true, false) == 0 || v.ball_distance < kKeeperRush)) || rolling_in) {
+  if ((in_area && (kKeeperRushesArea || rank(v, true, false) == 0 || v.ball_distance < kKeeperRush)) || rolling_in) {
     if (keeper_rules_ && !rolling_in) return false;
     const double dist = distance(v.me, to), dir = dist > 1 ? v.direction_to(to) : v.ball_direction;
     if (dist < kKeeperStep)  // a turn would cost the cycle a shot gives: step aside facing the ball

@@ -51,7 +51,7 @@ class Tactics : public rcss::Tactics {
   struct View;  // this cycle's facts in our coordinates
   bool set_play(const View& v, rcss::Commands& out);
   bool keeper(const View& v, rcss::Commands& out);
-  bool cover(const View& v, rcss::Commands& out);
+  bool cover(const View& v, rcss::Commands& out, int lane);
   bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
   bool open(const View& v, rcss::Spot to) const;
