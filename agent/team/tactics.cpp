@@ -18,7 +18,6 @@ constexpr double kMargin = 1.0;         // metres: nearer than a teammate by les
 constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
 constexpr double kKeeperRush = 6;       // metres: a ball in the area this near is the keeper's
 constexpr bool kKeeperRushesArea = true;
-constexpr double kKeeperStep = 4;       // metres: nearer intercepts the keeper reaches without turning
 constexpr double kSureKick = 0.2;       // metres inside the kickable distance, for the see's noise
 constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;  // metres
@@ -44,6 +43,8 @@ constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // ou
 double distance(Spot a, Spot b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 bool in_our_area(Spot p) { return p.x < kAreaX && std::abs(p.y) < kAreaY; }
+double dash_rate(double dir);
+double dashed(int cycles, double rate);
 
 }  // namespace
 
@@ -82,20 +83,55 @@ struct Tactics::View {
     return rcss::normalize_deg(std::atan2(s * (p.y - me.y), s * (p.x - me.x)) / kDeg - body);
   }
   bool our(rcss::Side side) const { return side == w.side(); }
-  // The first place on the rolling ball's way that this player can run to in time (dashing
-  // about a metre a cycle) to come within `reach` of it; the ball's resting place otherwise.
-  Spot intercept(double reach) const {
-    Spot p = ball;
+  // The first place on the rolling ball's way that this player can reach in time to come
+  // within `reach` of it, and whether it gets there sooner dashing that way at once (at the
+  // server's reduced rate for the angle) than turning first; the ball's resting place otherwise.
+  struct Interception {
+    Spot at;
+    bool without_turning = false;
+  };
+  Interception intercept(double reach) const {
+    Interception best{ball, false};
     double roll = 0, step = 1;
     for (int k = 0; k <= 40; ++k) {
-      p = {ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
-      if (distance(me, p) - reach <= 0.9 * k) break;
+      const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
+      best.at = p;
+      const double need = distance(me, p) - reach;
+      const double at_once = dashed(k, dash_rate(direction_to(p)));
+      if (need <= at_once || need <= dashed(k - 1, 1)) {
+        best.without_turning = need <= at_once;
+        break;
+      }
       roll += step;
       step *= kBallDecay;
     }
-    return p;
+    return best;
   }
 };
+
+namespace {
+
+// rcssserver 19's dash rate for a dash `dir` degrees off the body (side_dash_rate 0.4,
+// back_dash_rate 0.7).
+double dash_rate(double dir) {
+  constexpr double side = 0.4, back = 0.7;
+  const double a = std::abs(dir);
+  return a > 90 ? back - (back - side) * (1 - (a - 90) / 90) : side + (1 - side) * (1 - a / 90);
+}
+
+// Metres covered in `cycles` dashes of full power from rest at `rate` (dash_power_rate 0.006,
+// player_decay 0.4, speed at most 1.05).
+double dashed(int cycles, double rate) {
+  double v = 0, x = 0;
+  for (int i = 0; i < cycles; ++i) {
+    v = std::min(v + 0.6 * rate, 1.05);
+    x += v;
+    v *= 0.4;
+  }
+  return x;
+}
+
+}  // namespace
 
 Role Tactics::count(Role r) {
   role_ = r;
@@ -222,11 +258,12 @@ bool Tactics::mark(const View& v, rcss::Commands& out) {
 }
 
 // Keep the ball in view: the head turns toward it (where this cycle's turn leaves the body),
-// within the neck's range; a player that has lost it sweeps its head from side to side.
+// within the neck's range. A player that has lost it looks straight ahead while its body
+// turns round to find it (a sweeping head could keep step with the turns and never face it).
 void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
   const View v(w);
   if (!w.pose().valid) return;
-  const double target = v.ball_known ? v.ball_direction - out.body_turn() : (w.time() / 3 % 2 == 0 ? kMaxNeck : -kMaxNeck);
+  const double target = v.ball_known ? v.ball_direction - out.body_turn() : 0;
   const double moment = std::clamp(target, -kMaxNeck, kMaxNeck) - w.pose().neck;
   if (std::abs(moment) > 1) out.turn_neck(moment);
 }
@@ -279,10 +316,14 @@ bool Tactics::tackle(const View& v, rcss::Commands& out) {
   return true;
 }
 
-// Run to where the rolling ball can first be reached.
+// Run to where the rolling ball can first be reached: without turning if that is sooner.
 void Tactics::go_to_ball(const View& v, rcss::Commands& out, double power) const {
-  const Spot to = v.intercept(v.w.kickable_area() - 0.2);
-  run(distance(v.me, to) < 1 ? v.ball_direction : v.direction_to(to), power, out);
+  const View::Interception to = v.intercept(v.w.kickable_area() - 0.2);
+  const double dir = distance(v.me, to.at) < 1 ? v.ball_direction : v.direction_to(to.at);
+  if (to.without_turning)
+    out.dash_at(dir, power);
+  else
+    run(dir, power, out);
 }
 
 // Run toward `dir` (relative to the body): a turn costs a cycle without moving, so within
@@ -420,12 +461,13 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
     return true;
   }
   // a ball in the area that it is nearest to, near it, or rolling its way, is the keeper's
-  const Spot to = v.intercept(v.w.catchable_length() - 0.2);
+  const View::Interception catching = v.intercept(v.w.catchable_length() - 0.2);
+  const Spot to = catching.at;
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
   if ((in_area && (kKeeperRushesArea || rank(v, true, false) == 0 || v.ball_distance < kKeeperRush)) || rolling_in) {
     if (keeper_rules_ && !rolling_in) return false;
     const double dist = distance(v.me, to), dir = dist > 1 ? v.direction_to(to) : v.ball_direction;
-    if (dist < kKeeperStep)  // a turn would cost the cycle a shot gives: step aside facing the ball
+    if (catching.without_turning)
       out.dash_at(dir, 100);
     else
       run(dir, 100, out);
