@@ -46,12 +46,17 @@ struct Player {
     c.default_action = skills::DefaultAction::None;
     return c;
   }
+  std::string neck;  // the last cycle's turn_neck, or ""
   // A cycle: sense_body, the extra messages, think; the body command sent, or "".
   std::string cycle(const std::vector<std::string>& messages = {}) {
     std::string body;
+    neck.clear();
     const auto take = [&] {
       for (const std::string& c : out)
-        if (c != "(done)") body = c;
+        if (c.rfind("(turn_neck", 0) == 0)
+          neck = c;
+        else if (c != "(done)")
+          body = c;
       if (body.rfind("(move", 0) == 0) ++moves;
     };
     session.handle(sense_body(time, moves), out);
@@ -139,9 +144,54 @@ TEST(Tactics, TheGoalkeeperCatchesACatchableBallInItsArea) {
 
 TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
   Player k = keeper();
-  // ball 20 m ahead at (-30, 0): the keeper's place is 7 m out, straight ahead
+  // ball 20 m ahead at (-30, 0): the keeper's place is 4 m out, straight ahead
   EXPECT_EQ(k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 20 0))"}), "(dash 100)");
   EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
+}
+
+TEST(Tactics, TheGoalkeeperGoesForABallInItsAreaThatATeammateIsNearer) {
+  Player k = keeper();
+  // the ball 10 m ahead at (-40, 0), in the area; player 3 stands 3 m from it
+  k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 0) ((p \"FuzzySoccer\" 3) 7.6 -23))"});
+  EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
+  k.time = 2;
+  EXPECT_EQ(k.cycle({"(see 2 ((b) 10 0) ((p \"FuzzySoccer\" 3) 7.6 -23))"}), "(dash 100)");
+}
+
+// Every team player keeps the ball in view: its head turns toward it, within the neck's range,
+// from where this cycle's turn leaves the body.
+TEST(Tactics, TheHeadTurnsTowardTheBall) {
+  Player back('l', 2);  // at (-36, -22) facing their goal, on its spot: the body faces the ball
+  back.cycle();
+  back.time = 1;
+  EXPECT_EQ(back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 50))"}), "(turn 50)");
+  EXPECT_EQ(back.neck, "");
+  Player away('l', 7);  // their kick-in 5 m ahead: the body turns away, the head stays on the ball
+  away.cycle();
+  away.time = 1;
+  const std::string c = away.cycle({"(hear 1 referee kick_in_r)", "(see 1 ((b) 5 0))"});
+  ASSERT_EQ(c.rfind("(turn ", 0), 0u) << c;
+  const double turn = std::stod(c.substr(6));
+  EXPECT_EQ(away.neck, turn > 0 ? "(turn_neck -90)" : "(turn_neck 90)") << c;
+}
+
+// A defender marks the opponent nearest its spot: it goes to stand between it and our goal.
+TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
+  Player back('l', 3);  // at (-38, -7) facing their goal; the ball 30 m ahead at (-8, -7)
+  back.cycle();
+  back.time = 1;
+  // the opponent 5 m ahead at (-33, -7): the marking spot is 1.5 m from it toward our goal,
+  // (-34.4, -6.5), a little to the left of straight ahead
+  const std::string c =
+      back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 5 0))"});
+  EXPECT_EQ(back.tactics.role(), team::Role::Mark);
+  EXPECT_EQ(c.rfind("(dash 100 ", 0), 0u) << c;
+  EXPECT_NEAR(std::stod(c.substr(10)), 8, 2) << c;
+  Player alone('l', 3);  // nobody to mark: it holds its spot
+  alone.cycle();
+  alone.time = 1;
+  alone.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0))"});
+  EXPECT_EQ(alone.tactics.role(), team::Role::Support);
 }
 
 TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
