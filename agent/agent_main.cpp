@@ -148,8 +148,8 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
         "player {}: {} ({} cycles, {} commands, {} neck turns; chaser {}, cover {}, marking {}, support {}, "
         "keeper {}, set-play taker {}, keeping away {}, searching {}, catch tries {}, tackles {})",
         expected, results[i].message, s.stats().cycles, s.stats().body_commands, s.stats().neck_commands,
-        st.chaser, st.cover, st.mark, st.support, st.keeper, st.taker, st.keep_away, st.search, st.catch_tries,
-        st.tackles);
+        st.chaser, st.cover, st.mark, st.support, st.keeper, st.taker, st.keep_away, st.search,
+        st.catch_tries, st.tackles);
   }
   return code;
 }
@@ -204,9 +204,8 @@ int main(int argc, char** argv) {
   app.add_option("--formation", team_options.formation,
                  "team: formation YAML (default: server-configs/formation-442.yaml)")
       ->check(CLI::ExistingFile);
-  app.add_option(
-      "--goalie-ruleset", team_options.goalie_ruleset,
-      "team: a rule set file for the goalkeeper (default: none, the hand-coded keeper)");
+  app.add_option("--goalie-ruleset", team_options.goalie_ruleset,
+                 "team: a rule set file for the goalkeeper (default: none, the hand-coded keeper)");
   CLI11_PARSE(app, argc, argv);
   const bool as_team = count->count() > 0 || numbers->count() > 0;
   if (as_team && (session.goalie || session.reconnect_unum > 0)) {

@@ -7,7 +7,7 @@
 name: 4-4-2
 goalkeeper: 1        # the uniform number that joins as goalie (0: none)
 follow: {x: 0.6, y: 0.4}
-back_line: -35       # with the ball near our goal the back four stand here, in front of the keeper
+back_line: -35       # with the ball near our goal the back four stand here, at the penalty area's edge
 spots:
   1: [-50, 0]        # goalkeeper
   2: [-36, -22]      # defenders

@@ -16,15 +16,12 @@ constexpr int kBallForget = 30;         // cycles after which an unseen ball's p
 constexpr int kMateMemory = 20;         // cycles a teammate is believed where it was seen
 constexpr double kMargin = 1.0;         // metres: nearer than a teammate by less still chases
 constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
-constexpr double kKeeperRush = 6;       // metres: a ball in the area this near is the keeper's
-constexpr bool kKeeperRushesArea = true;
 constexpr double kSureKick = 0.2;       // metres inside the kickable distance, for the see's noise
 constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;  // metres
 constexpr double kRunAngle = 35;        // degrees: a target this far aside is run to without turning
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
-constexpr double kDangerLine = -32, kDangerTackleFails = 0.3;  // nearer our goal, a worse chance is better than a shot
 constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
 constexpr double kPressLine = -25;                      // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
@@ -35,7 +32,7 @@ constexpr double kMarkZone = 15;     // metres from a player's spot: opponents i
 constexpr double kMarkLine = -15;    // spots behind this line mark (defenders, midfielders)
 constexpr double kMarkGap = 1.5;     // metres goal-side of the opponent marked
 constexpr double kOpen = 4;          // metres: an opponent this near a pass's way closes it
-constexpr double kPost = 6.5;         // metres from the middle of the goal: just inside a post
+constexpr double kPost = 6.5;        // metres from the middle of the goal: just inside a post
 constexpr double kShotAim = 5.5;     // metres from the middle of the goal, inside a post (7.01)
 constexpr double kMaxNeck = 90;      // rcssserver's maxneckang (and -minneckang)
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
@@ -186,7 +183,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   if (m != PlayMode::PlayOn) return set_play(v, out);
   if (v.unum == f_->goalkeeper) return keeper(v, out);
   if (tackle(v, out)) return true;
-  if (rank(v, false, false) == 0) {
+  if (rank(v, false) == 0) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
     if (v.kickable && (v.ball.x < kPressLine || distance(v.ball, {rcss::kPitchHalfLength, 0}) < kShotRange)) {
@@ -198,7 +195,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   // in our half the nearest of those between the ball and our goal closes it down from there
   // (the next of them blocks the way to the post nearer the ball, a little further back)
   if (v.ball.x < 0 && v.me.x < v.ball.x - 1) {
-    const int r = rank(v, false, true);
+    const int r = rank(v, true);
     if (r <= 1) return cover(v, out, r);
   }
   if (mark(v, out)) return true;
@@ -279,12 +276,12 @@ void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {
   }
 }
 
-// How many teammates are nearer the ball than this player, as far as it knows (0: it is the
+// How many field players are nearer the ball than this player, as far as it knows (0: it is the
 // nearest); with `goal_side`, counting only those between the ball and our goal line.
-int Tactics::rank(const View& v, bool with_keeper, bool goal_side) const {
+int Tactics::rank(const View& v, bool goal_side) const {
   int nearer = 0;
   for (int u = 1; u <= kTeamSize; ++u) {
-    if (u == v.unum || (u == f_->goalkeeper && !with_keeper)) continue;
+    if (u == v.unum || u == f_->goalkeeper) continue;
     const Spot at = believed(v, u);
     if (goal_side && at.x > v.ball.x - 1) continue;
     if (distance(at, v.ball) + kMargin < v.ball_distance) ++nearer;
@@ -308,8 +305,7 @@ bool Tactics::tackle(const View& v, rcss::Commands& out) {
   const double a = v.ball_direction * kDeg;
   const double ahead = v.ball_distance * std::cos(a), aside = v.ball_distance * std::sin(a);
   if (ahead <= 0) return false;
-  const double fails = v.ball.x < kDangerLine ? kDangerTackleFails : kTackleFails;
-  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > fails)
+  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > kTackleFails)
     return false;
   ++stats_.tackles;
   out.tackle(v.direction_to({rcss::kPitchHalfLength, 0}));
@@ -375,7 +371,7 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
     const bool late = v.w.time() - mode_start_ > kSetPlayPatience && v.ball_distance < kLateTakerRange;
     const bool mine = m == PlayMode::KickOff ? v.unum == f_->kick_off_taker()
                       : keeper_kicks         ? v.unum == f_->goalkeeper
-                                     : v.unum != f_->goalkeeper && (late || rank(v, false, false) == 0);
+                                             : v.unum != f_->goalkeeper && (late || rank(v, false) == 0);
     if (mine) {
       count(Role::Taker);
       // a set play is taken once: step in until the ball is surely within reach
@@ -460,11 +456,11 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
     take_kick(v, out);
     return true;
   }
-  // a ball in the area that it is nearest to, near it, or rolling its way, is the keeper's
+  // every ball in the area, and one rolling into it, is the keeper's
   const View::Interception catching = v.intercept(v.w.catchable_length() - 0.2);
   const Spot to = catching.at;
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
-  if ((in_area && (kKeeperRushesArea || rank(v, true, false) == 0 || v.ball_distance < kKeeperRush)) || rolling_in) {
+  if (in_area || rolling_in) {
     if (keeper_rules_ && !rolling_in) return false;
     const double dist = distance(v.me, to), dir = dist > 1 ? v.direction_to(to) : v.ball_direction;
     if (catching.without_turning)

@@ -1,18 +1,19 @@
 // The roles of a team player (`agent --players`), kept simple; the README's `agent` section
 // describes them for users:
+// - every player turns its head to keep the ball in view;
 // - the field player that believes it is its team's nearest to the ball plays the evolved rule
 //   set; when the rule set sends nothing, it goes to the ball (or kicks it on); a ball at its
 //   feet near our goal is cleared, one within shooting range of theirs is shot;
 // - in our half the nearest of those between the ball and our goal closes the ball down and
-//   clears it (near our goal, everyone near the ball does); a ball just out of kicking reach
-//   but well within a tackle's is tackled;
+//   clears it, the next blocks its way to the nearer post; a ball just out of kicking reach but
+//   well within a tackle's is tackled;
+// - defenders and midfielders mark the opponent in our half nearest their spot, goal side;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
-// - the goalkeeper stands between the ball and the goal, goes for a ball in its penalty area
-//   that it is nearest to, that is near it or that rolls its way, catches it and clears it by
-//   the free kick that follows;
+// - the goalkeeper stands between the ball and the goal, goes for every ball in its penalty
+//   area or rolling into it, catches it and clears it by the free kick that follows;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
-//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), who passes forward
-//   or shoots; on theirs every player keeps 10 m from the ball.
+//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), who passes to an
+//   open teammate or shoots; on theirs every player keeps 10 m from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once
@@ -27,15 +28,15 @@ namespace team {
 enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Mark, Support, Keeper, Taker, KeepAway };
 
 struct TacticsStats {
-  int chaser = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0, catch_tries = 0,
-      tackles = 0;
+  int chaser = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0,
+      catch_tries = 0, tackles = 0;
 };
 
 class Tactics : public rcss::Tactics {
  public:
   // `formation` must outlive the tactics.
-  // `keeper_plays_rules`: the goalkeeper plays its rule set when it is nearest the ball in its
-  // penalty area and cannot catch it (else it goes to the ball and clears it).
+  // `keeper_plays_rules`: the goalkeeper plays its rule set for a ball in its penalty area that
+  // it cannot catch (else it goes to the ball and clears it).
   Tactics(const Formation& formation, bool keeper_plays_rules)
       : f_(&formation), keeper_rules_(keeper_plays_rules) {}
 
@@ -58,7 +59,7 @@ class Tactics : public rcss::Tactics {
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
   bool tackle(const View& v, rcss::Commands& out);
-  int rank(const View& v, bool with_keeper, bool goal_side) const;
+  int rank(const View& v, bool goal_side) const;
   rcss::Spot believed(const View& v, int unum) const;
   void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;
   Role count(Role r);

@@ -182,8 +182,7 @@ TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
   back.time = 1;
   // the opponent 5 m ahead at (-33, -7): the marking spot is 1.5 m from it toward our goal,
   // (-34.4, -6.5), a little to the left of straight ahead
-  const std::string c =
-      back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 5 0))"});
+  const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 5 0))"});
   EXPECT_EQ(back.tactics.role(), team::Role::Mark);
   EXPECT_EQ(c.rfind("(dash 100 ", 0), 0u) << c;
   EXPECT_NEAR(std::stod(c.substr(10)), 8, 2) << c;
