@@ -10,10 +10,10 @@ follow: {x: 0.6, y: 0.4}
 back_line: -35       # with the ball near our goal the back four stand here, at the penalty area's edge
 spots:
   1: [-50, 0]        # goalkeeper
-  2: [-36, -22]      # defenders
-  3: [-38, -7]
-  4: [-38, 7]
-  5: [-36, 22]
+  2: [-35, -22]      # defenders, on the back line
+  3: [-35, -7]
+  4: [-35, 7]
+  5: [-35, 22]
   6: [-22, -22]      # midfielders
   7: [-23, -7]
   8: [-23, 7]

@@ -161,7 +161,7 @@ TEST(Tactics, TheGoalkeeperGoesForABallInItsAreaThatATeammateIsNearer) {
 // Every team player keeps the ball in view: its head turns toward it, within the neck's range,
 // from where this cycle's turn leaves the body.
 TEST(Tactics, TheHeadTurnsTowardTheBall) {
-  Player back('l', 2);  // at (-36, -22) facing their goal, on its spot: the body faces the ball
+  Player back('l', 2);  // at (-35, -22) facing their goal, on its spot: the body faces the ball
   back.cycle();
   back.time = 1;
   EXPECT_EQ(back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 50))"}), "(turn 50)");
@@ -177,15 +177,15 @@ TEST(Tactics, TheHeadTurnsTowardTheBall) {
 
 // A defender marks the opponent nearest its spot: it goes to stand between it and our goal.
 TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
-  Player back('l', 3);  // at (-38, -7) facing their goal; the ball 30 m ahead at (-8, -7)
+  Player back('l', 3);  // at (-35, -7) facing their goal; the ball 30 m ahead at (-5, -7)
   back.cycle();
   back.time = 1;
-  // the opponent 5 m ahead at (-33, -7): the marking spot is 1.5 m from it toward our goal,
-  // (-34.4, -6.5), a little to the left of straight ahead
-  const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 5 0))"});
+  // the opponent 3 m ahead at (-32, -7): the marking spot is 1.5 m from it toward our goal,
+  // (-33.4, -6.5), 17 degrees to the left
+  const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0))"});
   EXPECT_EQ(back.tactics.role(), team::Role::Mark);
   EXPECT_EQ(c.rfind("(dash 100 ", 0), 0u) << c;
-  EXPECT_NEAR(std::stod(c.substr(10)), 8, 2) << c;
+  EXPECT_NEAR(std::stod(c.substr(10)), 17, 3) << c;
   Player alone('l', 3);  // nobody to mark: it holds its spot
   alone.cycle();
   alone.time = 1;
@@ -201,21 +201,21 @@ TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
   EXPECT_EQ(taker.tactics.role(), team::Role::Chaser);
   EXPECT_EQ(taker.session.stats().decisions, 1);
 
-  Player back('l', 2);  // at (-36, -22), the ball 40 m ahead: player 10's spot is nearer
+  Player back('l', 2);  // at (-35, -22), the ball 40 m ahead: player 10's spot is nearer
   back.cycle();
   back.time = 1;
   const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 40 0))"});
   EXPECT_EQ(back.tactics.role(), team::Role::Support);
   EXPECT_EQ(back.session.stats().decisions, 0);
-  EXPECT_EQ(c.rfind("(turn -", 0), 0u) << c;  // toward its spot, shifted up and out: (-33.6, -30.8)
+  EXPECT_EQ(c.rfind("(turn -", 0), 0u) << c;  // toward its spot, shifted up and out: (-32, -30.8)
 }
 
 // A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time.
 TEST(Tactics, ABallJustOutOfReachInOurHalfIsTackledTowardTheirGoal) {
-  Player back('l', 3);  // at (-38, -7)
+  Player back('l', 3);  // at (-35, -7)
   back.cycle();
   back.time = 1;
-  EXPECT_EQ(back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0))"}), "(tackle 4.42)");
+  EXPECT_EQ(back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0))"}), "(tackle 4.57)");
   EXPECT_EQ(back.tactics.stats().tackles, 1);
   back.time = 2;  // 2.5 m ahead: a tackle would fail more often than not
   EXPECT_EQ(back.cycle({"(see 2 ((b) 2.5 0))"}).rfind("(tackle", 0), std::string::npos);
