@@ -150,6 +150,26 @@ void WorldModel::on_see(const Message& m) {
         !team_.empty() && !o.team.empty())
       see_player(o, (o.team == team_ ? mates_ : opponents_)[static_cast<std::size_t>(o.unum)]);
   }
+  see_touch(m);
+}
+
+// The side of the other player seen nearest the ball, if within kicking reach of it: the last
+// to have been able to play it.
+void WorldModel::see_touch(const Message& m) {
+  if (ball_.seen_step != step_ || !pose_.valid) return;
+  constexpr double kReach = 1.2;  // metres: about any player type's kickable distance
+  const double a = (pose_.head() + ball_.direction) * kDeg;
+  const double bx = ball_.distance * std::cos(a), by = ball_.distance * std::sin(a);  // relative
+  double nearest = kReach;
+  for (const SeenObject& o : m.objects) {
+    if (o.type != SeenObject::Type::Player || !o.has_distance || o.team.empty()) continue;
+    const double p = (pose_.head() + o.direction) * kDeg;
+    const double d = std::hypot(o.distance * std::cos(p) - bx, o.distance * std::sin(p) - by);
+    if (d < nearest) {
+      nearest = d;
+      last_touch_ = o.team == team_ ? Touch::Mate : Touch::Opponent;
+    }
+  }
 }
 
 void WorldModel::see_player(const SeenObject& o, Mate& m) const {

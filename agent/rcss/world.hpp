@@ -99,6 +99,10 @@ class WorldModel {
   const Mate& opponent(int unum) const {
     return opponents_[static_cast<std::size_t>(unum < 0 || unum > 11 ? 0 : unum)];
   }
+  // Which side was last seen with the ball within kicking reach (the referee's back-pass rule
+  // forbids a goalkeeper to catch a teammate's pass).
+  enum class Touch : std::uint8_t { Unknown, Mate, Opponent };
+  Touch last_touch() const { return last_touch_; }
   int half_time_cycles() const { return half_time_; }  // <= 0: no halves
   double catchable_length() const { return catchable_length_; }
   double stamina() const { return last_body_.stamina; }
@@ -110,6 +114,7 @@ class WorldModel {
   void see_ball(const SeenObject& o);
   void ball_relative(double& distance, double& direction) const;
   void see_player(const SeenObject& o, Mate& m) const;
+  void see_touch(const Message& m);
 
   WorldConfig config_;
   NoiseModel noise_;
@@ -121,6 +126,7 @@ class WorldModel {
   double catchable_length_ = 1.2;
   std::string team_;
   std::array<Mate, 12> mates_{}, opponents_{};
+  Touch last_touch_ = Touch::Unknown;
   Side side_ = Side::None;
   int unum_ = 0;
   void set_mode(const RefereeCall& call);

@@ -12,20 +12,27 @@ using rcss::PlayMode;
 using rcss::Spot;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr int kBallForget = 30;         // cycles after which an unseen ball's place is not trusted
-constexpr int kMateMemory = 20;         // cycles a teammate is believed where it was seen
-constexpr double kMargin = 1.0;         // metres: nearer than a teammate by less still chases
-constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
-constexpr double kSureKick = 0.2;       // metres inside the kickable distance, for the see's noise
-constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
-constexpr double kLateTakerRange = 30;  // metres
-constexpr double kRunAngle = 35;        // degrees: a target this far aside is run to without turning
+constexpr int kBallForget = 30;          // cycles after which an unseen ball's place is not trusted
+constexpr int kMateMemory = 20;          // cycles a teammate is believed where it was seen
+constexpr double kMargin = 1.0;          // metres: nearer than a teammate by less still chases
+constexpr double kKeepAway = 10;         // metres from the ball on their set plays (the rules say 9.15)
+constexpr double kKeeperRush = 4;        // metres: a held ball this near is still the keeper's
+constexpr double kHeld = 2;              // metres: an opponent this near the ball holds it
+constexpr double kMaxCatchAngle = 85;    // degrees: rcssserver 19 clamps catches to +-90 of the body
+constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
+constexpr double kKeeperWait = 0.5;      // metres: a keeper this near where it catches the ball waits
+constexpr double kSureKick = 0.2;        // metres inside the kickable distance, for the see's noise
+constexpr int kSetPlayPatience = 25;     // cycles of our set play before anyone near takes it
+constexpr double kLateTakerRange = 30;   // metres
+constexpr double kRunAngle = 35;         // degrees: a target this far aside is run to without turning
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
+constexpr double kKeeperTackleFails = 0.5;              // a shot that would pass the keeper is worth more
 constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
 constexpr double kPressLine = -25;                      // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
-constexpr double kShotRange = 30;    // metres from their goal: shoot rather than pass
+constexpr double kShotRange = 16;    // metres from their goal: shoot (further out a keeper gets to a post)
+constexpr double kLongShot = 30;     // metres from their goal: shoot if the keeper cannot get there
 constexpr double kBallDecay = 0.94;  // rcssserver's ball_decay
 constexpr int kOpponentMemory = 10;  // cycles an opponent is believed where it was seen
 constexpr double kMarkZone = 15;     // metres from a player's spot: opponents it may mark
@@ -33,7 +40,9 @@ constexpr double kMarkLine = -15;    // spots behind this line mark (defenders, 
 constexpr double kMarkGap = 1.5;     // metres goal-side of the opponent marked
 constexpr double kOpen = 4;          // metres: an opponent this near a pass's way closes it
 constexpr double kPost = 6.5;        // metres from the middle of the goal: just inside a post
-constexpr double kShotAim = 5.5;     // metres from the middle of the goal, inside a post (7.01)
+constexpr double kShotAim = 5.6;     // metres from the middle of the goal: the widest aim (a post is at 7.01)
+constexpr double kShotSpeed = 2.5;   // metres a cycle: a full-power kick's usual first speed
+constexpr double kCatchReach = 1.3;  // metres: a keeper's catch (catchable_area_l 1.2, and the ball)
 constexpr double kMaxNeck = 90;      // rcssserver's maxneckang (and -minneckang)
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
 
@@ -182,11 +191,11 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   }
   if (m != PlayMode::PlayOn) return set_play(v, out);
   if (v.unum == f_->goalkeeper) return keeper(v, out);
-  if (tackle(v, out)) return true;
+  if (tackle(v, out, kTackleFails)) return true;
   if (rank(v, false) == 0) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
-    if (v.kickable && (v.ball.x < kPressLine || distance(v.ball, {rcss::kPitchHalfLength, 0}) < kShotRange)) {
+    if (v.kickable && (v.ball.x < kPressLine || shot(v))) {
       take_kick(v, out);
       return true;
     }
@@ -300,13 +309,12 @@ Spot Tactics::believed(const View& v, int u) const {
 // In our half a ball out of kicking reach but well within a tackle's is tackled toward their
 // goal (the server's odds of failing: (ahead / tackle_dist)^6 + (aside / tackle_width)^6; a
 // tackle, won or lost, then holds the player for tackle_cycles).
-bool Tactics::tackle(const View& v, rcss::Commands& out) {
+bool Tactics::tackle(const View& v, rcss::Commands& out, double fails) {
   if (v.kickable || v.ball.x > 0 || v.w.ball_age() > 1) return false;
   const double a = v.ball_direction * kDeg;
   const double ahead = v.ball_distance * std::cos(a), aside = v.ball_distance * std::sin(a);
   if (ahead <= 0) return false;
-  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > kTackleFails)
-    return false;
+  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > fails) return false;
   ++stats_.tackles;
   out.tackle(v.direction_to({rcss::kPitchHalfLength, 0}));
   return true;
@@ -402,11 +410,8 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
 // the open teammate furthest forward within reach (at a kick-off, backward too); else clear
 // toward the nearer wing, upfield.
 void Tactics::take_kick(const View& v, rcss::Commands& out) {
-  if (distance(v.ball, {rcss::kPitchHalfLength, 0}) < kShotRange) {
-    const rcss::Mate& keeper = v.w.opponent(1);  // base teams' goalkeepers wear 1
-    const bool seen = keeper.seen_step >= 0 && v.w.step() - keeper.seen_step <= kOpponentMemory;
-    const double keeper_y = seen ? v.s * keeper.at.y : v.me.y;
-    out.kick_at(v.direction_to({rcss::kPitchHalfLength, keeper_y > 0 ? -kShotAim : kShotAim}), 100);
+  if (shot(v)) {
+    out.kick_at(v.direction_to(shot_target(v).at), 100);
     return;
   }
   const bool kick_off = v.w.play_mode().mode == PlayMode::KickOff;
@@ -424,6 +429,38 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
   }
   const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
   out.kick_at(v.direction_to(target.value_or(wing)), power);
+}
+
+// The point of their goal line (and by how many metres) that their goalkeeper (base teams' wear 1; where it
+// was seen lately, else in the middle of the goal) is furthest from reaching in time: the ball is taken to
+// leave at kShotSpeed, and the keeper to run at it from rest, catching within kCatchReach.
+Tactics::Shot Tactics::shot_target(const View& v) const {
+  const rcss::Mate& seen = v.w.opponent(1);
+  const Spot keeper = seen.seen_step >= 0 && v.w.step() - seen.seen_step <= kOpponentMemory
+                          ? Spot{v.s * seen.at.x, v.s * seen.at.y}
+                          : Spot{rcss::kPitchHalfLength - 1, 0};
+  Shot best{{rcss::kPitchHalfLength, 0}, -1e9};
+  for (double y = -kShotAim; y <= kShotAim + 1e-9; y += kShotAim / 4) {
+    const Spot aim{rcss::kPitchHalfLength, y};
+    const double len = std::max(distance(v.ball, aim), 0.1);
+    const double ux = (aim.x - v.ball.x) / len, uy = (aim.y - v.ball.y) / len;
+    const double along = std::clamp((keeper.x - v.ball.x) * ux + (keeper.y - v.ball.y) * uy, 0.0, len);
+    const double aside = distance(keeper, {v.ball.x + along * ux, v.ball.y + along * uy});
+    int cycles = 0;  // until the ball passes the keeper's nearest point of its way
+    for (double rolled = 0, speed = kShotSpeed; rolled < along && cycles < 50; ++cycles) {
+      rolled += speed;
+      speed *= kBallDecay;
+    }
+    const double margin = aside - kCatchReach - dashed(cycles, 1);
+    if (margin > best.margin) best = {aim, margin};
+  }
+  return best;
+}
+
+// Whether to shoot: near their goal always, from further out when the keeper cannot get there.
+bool Tactics::shot(const View& v) const {
+  const double d = distance(v.ball, {rcss::kPitchHalfLength, 0});
+  return d < kShotRange || (d < kLongShot && shot_target(v).margin > 0);
 }
 
 // Whether the way from the ball to a teammate at `to` is clear of the opponents seen lately:
@@ -445,7 +482,13 @@ bool Tactics::open(const View& v, Spot to) const {
 bool Tactics::keeper(const View& v, rcss::Commands& out) {
   count(Role::Keeper);
   const bool in_area = in_our_area(v.ball);
-  if (in_area && v.ball_distance < v.w.catchable_length() - 0.1 && catch_ban_ == 0) {
+  // the back-pass rule: a ball a teammate played last is kicked, not caught
+  const bool may_catch = v.w.last_touch() != rcss::WorldModel::Touch::Mate;
+  if (in_area && may_catch && v.ball_distance < v.w.catchable_length() - 0.1 && catch_ban_ == 0) {
+    if (std::abs(v.ball_direction) > kMaxCatchAngle) {  // the server clamps the catch to the front
+      out.turn(v.ball_direction);
+      return true;
+    }
     out.catch_ball(v.ball_direction);
     catch_ban_ = 6;  // the server bans catches for catch_ban_cycle (5) after any try
     ++stats_.catch_tries;
@@ -456,25 +499,60 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
     take_kick(v, out);
     return true;
   }
-  // every ball in the area, and one rolling into it, is the keeper's
+  // a shot out of catching reach now and past it by the next cycle is tackled away if the odds
+  // are fair: a tackle reaches further ahead than a catch
+  const Spot next{v.ball.x + v.ball_v.x, v.ball.y + v.ball_v.y};
+  if (in_area && v.ball_v.x < -1 && distance(v.me, next) > v.w.catchable_length() &&
+      tackle(v, out, kKeeperTackleFails))
+    return true;
+  // a loose ball in the area, one rolling into it, and one at an opponent's feet close by in
+  // the goal area are the keeper's; a ball an opponent holds elsewhere is left to the defence,
+  // since running at it would open the goal to a shot
   const View::Interception catching = v.intercept(v.w.catchable_length() - 0.2);
   const Spot to = catching.at;
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
-  if (in_area || rolling_in) {
+  const bool loose = !opponent_near(v, v.ball, kHeld);
+  const bool in_goal_area = v.ball.x < -rcss::kPitchHalfLength + 5.5 && std::abs(v.ball.y) < 9.16;
+  if ((in_area && loose) || (in_goal_area && v.ball_distance < kKeeperRush) || rolling_in) {
     if (keeper_rules_ && !rolling_in) return false;
-    const double dist = distance(v.me, to), dir = dist > 1 ? v.direction_to(to) : v.ball_direction;
+    const double dist = distance(v.me, to);
+    if (dist < kKeeperWait) {  // on the ball's way already: running at it would let it pass
+      if (std::abs(v.ball_direction) > 60) out.turn(v.ball_direction);
+      return true;
+    }
+    const double dir = v.direction_to(to);
     if (catching.without_turning)
       out.dash_at(dir, 100);
     else
       run(dir, 100, out);
     return true;
   }
-  // between the ball and the middle of the goal, a little out as the ball comes nearer
-  const Spot goal{-rcss::kPitchHalfLength, 0};
-  const double d = std::max(distance(v.ball, goal), 0.1);
-  const double out_by = std::clamp(d * 0.2, 1.0, 4.0);  // nearer the ball, the goal's angle is smaller
-  hold(v, {goal.x + out_by * (v.ball.x - goal.x) / d, goal.y + out_by * (v.ball.y - goal.y) / d}, out, 0.7);
+  // on the line that halves the angle the goal makes at the ball, a little out as the ball
+  // comes nearer (nearer the ball, the goal's angle is smaller)
+  const Spot post_a{-rcss::kPitchHalfLength, -kGoalHalfWidth},
+      post_b{-rcss::kPitchHalfLength, kGoalHalfWidth};
+  const double da = std::max(distance(v.ball, post_a), 0.1), db = std::max(distance(v.ball, post_b), 0.1);
+  const double bx = (post_a.x - v.ball.x) / da + (post_b.x - v.ball.x) / db;
+  const double by = (post_a.y - v.ball.y) / da + (post_b.y - v.ball.y) / db;
+  // where the halving line meets the goal line
+  const double gy =
+      std::abs(bx) < 1e-6 ? v.ball.y : v.ball.y + by * (-rcss::kPitchHalfLength - v.ball.x) / bx;
+  const Spot line{-rcss::kPitchHalfLength, std::clamp(gy, -kGoalHalfWidth, kGoalHalfWidth)};
+  const double d = std::max(distance(v.ball, line), 0.1);
+  const double out_by = std::clamp(d * 0.2, 1.0, 4.0);
+  hold(v, {line.x + out_by * (v.ball.x - line.x) / d, line.y + out_by * (v.ball.y - line.y) / d}, out, 0.7);
   return true;
+}
+
+// Whether an opponent seen in the last two cycles is within `radius` of `p`.
+bool Tactics::opponent_near(const View& v, Spot p, double radius) const {
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const rcss::Mate& seen = v.w.opponent(o);
+    if (seen.seen_step >= 0 && v.w.step() - seen.seen_step <= 2 &&
+        distance({v.s * seen.at.x, v.s * seen.at.y}, p) < radius)
+      return true;
+  }
+  return false;
 }
 
 }  // namespace team

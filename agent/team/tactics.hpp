@@ -9,11 +9,13 @@
 //   well within a tackle's is tackled;
 // - defenders and midfielders mark the opponent in our half nearest their spot, goal side;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
-// - the goalkeeper stands between the ball and the goal, goes for every ball in its penalty
-//   area or rolling into it, catches it and clears it by the free kick that follows;
+// - the goalkeeper stands on the line halving the goal's angle at the ball, goes for a loose
+//   ball in its penalty area or one rolling into it, catches it (never a teammate's pass) and
+//   clears it by the free kick that follows, and tackles away a shot about to pass it;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
-//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), who passes to an
-//   open teammate or shoots; on theirs every player keeps 10 m from the ball.
+//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), who shoots where
+//   their keeper cannot reach or passes to an open teammate; on theirs every player keeps 10 m
+//   from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once
@@ -56,9 +58,16 @@ class Tactics : public rcss::Tactics {
   bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
   bool open(const View& v, rcss::Spot to) const;
+  struct Shot {
+    rcss::Spot at;
+    double margin;  // metres the keeper would be short of reaching it
+  };
+  Shot shot_target(const View& v) const;
+  bool shot(const View& v) const;
+  bool opponent_near(const View& v, rcss::Spot p, double radius) const;
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
-  bool tackle(const View& v, rcss::Commands& out);
+  bool tackle(const View& v, rcss::Commands& out, double fails);
   int rank(const View& v, bool goal_side) const;
   rcss::Spot believed(const View& v, int unum) const;
   void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;

@@ -142,6 +142,28 @@ TEST(Tactics, TheGoalkeeperCatchesACatchableBallInItsArea) {
   EXPECT_EQ(k.tactics.stats().catch_tries, 1);
 }
 
+// rcssserver 19 clamps a catch to 90 degrees either side of the body: a catchable ball behind
+// is turned to first.
+TEST(Tactics, TheGoalkeeperTurnsToACatchableBallBehindIt) {
+  Player k = keeper();
+  EXPECT_EQ(k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.8 150))"}), "(turn 150)");
+  EXPECT_EQ(k.tactics.stats().catch_tries, 0);
+}
+
+// The back-pass rule: a ball a teammate played last is not caught (the referee would give the
+// opponents an indirect free kick in our area); the keeper kicks it clear.
+TEST(Tactics, TheGoalkeeperDoesNotCatchATeammatesPass) {
+  Player k = keeper();
+  const std::string c =
+      k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.8 10) ((p \"FuzzySoccer\" 3) 1.6 12))"});
+  EXPECT_EQ(c.rfind("(kick ", 0), 0u) << c;
+  EXPECT_EQ(k.tactics.stats().catch_tries, 0);
+  k.time = 2;  // an opponent then plays it: the keeper may catch again
+  k.cycle({"(see 2 ((b) 3 10) ((p \"HELIOS\" 9) 3.5 12))"});
+  k.time = 3;
+  EXPECT_EQ(k.cycle({"(see 3 ((b) 0.8 10))"}), "(catch 10)");
+}
+
 TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
   Player k = keeper();
   // ball 20 m ahead at (-30, 0): the keeper's place is 4 m out, straight ahead
