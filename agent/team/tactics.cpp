@@ -406,8 +406,8 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   return true;
 }
 
-// Shoot when near their goal, at the side of the goal their goalkeeper leaves; else pass to
-// the open teammate furthest forward within reach (at a kick-off, backward too); else clear
+// Shoot where their goalkeeper is furthest from reaching when a shot is on (`shot`); else pass
+// to the open teammate furthest forward within reach (at a kick-off, backward too); else clear
 // toward the nearer wing, upfield.
 void Tactics::take_kick(const View& v, rcss::Commands& out) {
   if (shot(v)) {
@@ -440,8 +440,8 @@ Tactics::Shot Tactics::shot_target(const View& v) const {
                           ? Spot{v.s * seen.at.x, v.s * seen.at.y}
                           : Spot{rcss::kPitchHalfLength - 1, 0};
   Shot best{{rcss::kPitchHalfLength, 0}, -1e9};
-  for (double y = -kShotAim; y <= kShotAim + 1e-9; y += kShotAim / 4) {
-    const Spot aim{rcss::kPitchHalfLength, y};
+  for (int i = -4; i <= 4; ++i) {
+    const Spot aim{rcss::kPitchHalfLength, kShotAim * i / 4};
     const double len = std::max(distance(v.ball, aim), 0.1);
     const double ux = (aim.x - v.ball.x) / len, uy = (aim.y - v.ball.y) / len;
     const double along = std::clamp((keeper.x - v.ball.x) * ux + (keeper.y - v.ball.y) * uy, 0.0, len);
