@@ -17,7 +17,7 @@ void Commands::turn(double d) {
 }
 
 void Commands::dash(double d, double p) {
-  p = std::clamp(p, -100.0, 100.0);
+  p = std::clamp(p, -dash_limit_, dash_limit_);
   set(directional_ && d != 0 ? dash_command(p, d) : dash_command(p));
 }
 
@@ -28,7 +28,7 @@ void Commands::kick(double d, double p) {
 void Commands::kick_at(double d, double p) { set(kick_command(std::clamp(p, 0.0, 100.0), d)); }
 
 void Commands::dash_at(double d, double p) {
-  p = std::clamp(p, -100.0, 100.0);
+  p = std::clamp(p, -dash_limit_, dash_limit_);
   set(d != 0 ? dash_command(p, d) : dash_command(p));
 }
 

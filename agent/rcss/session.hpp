@@ -4,6 +4,7 @@
 // one body command (turn, dash, kick, move) per cycle and ends each synch cycle with (done).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <set>
@@ -47,6 +48,8 @@ class Commands : public skills::Body {
   void catch_ball(double direction);             // goalkeepers only
   void tackle(double direction);                 // push the ball toward `direction` (v12+)
   void turn_neck(double moment);                 // besides the body command
+  // From now on this cycle's dashes are at most `power` strong (a team player saving stamina).
+  void limit_dash(double power) { dash_limit_ = std::clamp(power, 0.0, 100.0); }
   const std::optional<std::string>& command() const { return command_; }
   const std::optional<std::string>& neck() const { return neck_; }
   double moment() const { return moment_; }
@@ -58,7 +61,7 @@ class Commands : public skills::Body {
     if (!command_) command_ = std::move(c);
   }
   bool directional_;
-  double inertia_, speed_, moment_ = 0;
+  double inertia_, speed_, moment_ = 0, dash_limit_ = 100;
   std::optional<std::string> command_, neck_;
 };
 

@@ -43,7 +43,10 @@ constexpr double kPost = 6.5;        // metres from the middle of the goal: just
 constexpr double kShotAim = 5.6;     // metres from the middle of the goal: the widest aim (a post is at 7.01)
 constexpr double kShotSpeed = 2.5;   // metres a cycle: a full-power kick's usual first speed
 constexpr double kCatchReach = 1.3;  // metres: a keeper's catch (catchable_area_l 1.2, and the ball)
-constexpr double kMaxNeck = 90;      // rcssserver's maxneckang (and -minneckang)
+constexpr double kStaminaReserve = 3000;  // above effort_dec_thr * stamina_max (2400)
+constexpr double kRecoveryDash = 40;      // about stamina_inc_max (45): a dash that costs no more
+constexpr double kNearBall = 15;          // metres
+constexpr double kMaxNeck = 90;           // rcssserver's maxneckang (and -minneckang)
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
 
 double distance(Spot a, Spot b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -173,6 +176,7 @@ Spot Tactics::kick_off_spot(const rcss::WorldModel& w) {
 
 bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   const View v(w);
+  out.limit_dash(dash_limit(v));
   if (catch_ban_ > 0) --catch_ban_;
   if (w.play_mode().text != mode_) {
     mode_.assign(w.play_mode().text);
@@ -320,6 +324,23 @@ bool Tactics::tackle(const View& v, rcss::Commands& out, double fails) {
   return true;
 }
 
+// How hard this cycle's dashes may be, the rule set's included. rcssserver cuts a player's
+// effort (what a dash achieves) once its stamina falls below effort_dec_thr (30% of 8000), and
+// stops its recovery once the half's stamina capacity is spent, which a player dashing at full
+// power every cycle does in a third of a half. So a player below a reserve above that threshold
+// walks at the pace its stamina recovers; one near the ball or our goal runs at full power; the
+// others dash no harder than what is left of the half's capacity allows on average.
+double Tactics::dash_limit(const View& v) const {
+  const double stamina = v.w.stamina();
+  if (stamina < kStaminaReserve) return kRecoveryDash;
+  if (v.ball_distance < kNearBall || v.ball.x < kPressLine) return 100;
+  const int half = v.w.half_time_cycles();
+  const double capacity = v.w.body().capacity;
+  if (half <= 0 || capacity < 0) return 100;  // no halves, or a server without capacity
+  const int left = std::max(half - v.w.time() % half, 1);
+  return std::clamp((capacity + stamina - kStaminaReserve) / left, kRecoveryDash, 100.0);
+}
+
 // Run to where the rolling ball can first be reached: without turning if that is sooner.
 void Tactics::go_to_ball(const View& v, rcss::Commands& out, double power) const {
   const View::Interception to = v.intercept(v.w.kickable_area() - 0.2);
@@ -350,7 +371,7 @@ void Tactics::hold(const View& v, Spot spot, rcss::Commands& out, double close) 
     return;
   }
   // a walk to save stamina unless the spot is far (or it is the ball's way to our goal)
-  const double power = v.w.stamina() < 3500 ? 30 : d > 10 || close < 1 ? 100 : 50;
+  const double power = d > 10 || close < 1 ? 100 : 50;
   if (d < kSideStep) {
     out.dash_at(dir, 100);
     return;

@@ -68,6 +68,7 @@ class Tactics : public rcss::Tactics {
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
   bool tackle(const View& v, rcss::Commands& out, double fails);
+  double dash_limit(const View& v) const;
   int rank(const View& v, bool goal_side) const;
   rcss::Spot believed(const View& v, int unum) const;
   void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;

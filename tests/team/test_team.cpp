@@ -21,10 +21,10 @@ const brain::Engine& engine() {
   return e;
 }
 
-std::string sense_body(int time, int moves) {
-  return "(sense_body " + std::to_string(time) +
-         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) "
-         "(turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
+std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 130600) {
+  return "(sense_body " + std::to_string(time) + " (view_mode high normal) (stamina " +
+         std::to_string(stamina) + " 1 " + std::to_string(capacity) +
+         ") (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
          std::to_string(moves) + ") (change_view 0))";
 }
 
@@ -33,7 +33,7 @@ struct Player {
   team::Tactics tactics{team::default_formation(), false};
   rcss::Session session;
   std::vector<std::string> out;
-  int time = 0, moves = 0;
+  int time = 0, moves = 0, stamina = 8000, capacity = 130600;
 
   Player(char side, int unum, const std::string& mode = "before_kick_off")
       : session(engine(), config(unum), &tactics) {
@@ -59,7 +59,7 @@ struct Player {
           body = c;
       if (body.rfind("(move", 0) == 0) ++moves;
     };
-    session.handle(sense_body(time, moves), out);
+    session.handle(sense_body(time, moves, stamina, capacity), out);
     for (const std::string& m : messages) {
       session.handle(m, out);
       take();
@@ -197,6 +197,24 @@ TEST(Tactics, TheHeadTurnsTowardTheBall) {
   EXPECT_EQ(away.neck, turn > 0 ? "(turn_neck -90)" : "(turn_neck 90)") << c;
 }
 
+// Stamina: a player low on stamina walks at the pace it recovers, and one away from the ball
+// dashes no harder than the half's remaining stamina capacity allows on average.
+TEST(Tactics, PlayersAwayFromTheBallSaveStamina) {
+  const auto keeper_dash = [](int stamina, int capacity) {
+    Player k = keeper();  // the ball 30 m ahead: its place is 4 m out, straight ahead
+    k.stamina = stamina;
+    k.capacity = capacity;
+    return k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0))"});
+  };
+  EXPECT_EQ(keeper_dash(8000, 130600), "(dash 45.22)");  // (130,600 + 8,000 - 3,000) / 2,999 cycles left
+  EXPECT_EQ(keeper_dash(2500, 130600), "(dash 40)");     // below the 3,000 reserve
+  EXPECT_EQ(keeper_dash(8000, 2000), "(dash 40)");       // less than a walk
+  EXPECT_EQ(keeper_dash(8000, 300000), "(dash 100)");    // more than enough
+  Player near = keeper();  // the ball 10 m ahead: full power whatever the capacity
+  near.capacity = 2000;
+  EXPECT_EQ(near.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 0))"}), "(dash 100)");
+}
+
 // A defender marks the opponent nearest its spot: it goes to stand between it and our goal.
 TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
   Player back('l', 3);  // at (-35, -7) facing their goal; the ball 30 m ahead at (-5, -7)
@@ -206,8 +224,8 @@ TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
   // (-33.4, -6.5), 17 degrees to the left
   const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0))"});
   EXPECT_EQ(back.tactics.role(), team::Role::Mark);
-  EXPECT_EQ(c.rfind("(dash 100 ", 0), 0u) << c;
-  EXPECT_NEAR(std::stod(c.substr(10)), 17, 3) << c;
+  ASSERT_EQ(c.rfind("(dash ", 0), 0u) << c;
+  EXPECT_NEAR(std::stod(c.substr(c.rfind(' '))), 17, 3) << c;
   Player alone('l', 3);  // nobody to mark: it holds its spot
   alone.cycle();
   alone.time = 1;
