@@ -33,6 +33,7 @@ constexpr double kPressLine = -25;                      // metres: a ball behind
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
 constexpr double kShotRange = 16;    // metres from their goal: shoot (further out a keeper gets to a post)
 constexpr double kLongShot = 30;     // metres from their goal: shoot if the keeper cannot get there
+constexpr double kKeeperLag = 1;     // metres: a keeper sees a shot a cycle after the kick
 constexpr double kBallDecay = 0.94;  // rcssserver's ball_decay
 constexpr int kOpponentMemory = 10;  // cycles an opponent is believed where it was seen
 constexpr double kMarkZone = 15;     // metres from a player's spot: opponents it may mark
@@ -478,10 +479,11 @@ Tactics::Shot Tactics::shot_target(const View& v) const {
   return best;
 }
 
-// Whether to shoot: near their goal always, from further out when the keeper cannot get there.
+// Whether to shoot: near their goal always, from further out when the keeper cannot get there
+// (it starts a cycle late, having to see the kick first).
 bool Tactics::shot(const View& v) const {
   const double d = distance(v.ball, {rcss::kPitchHalfLength, 0});
-  return d < kShotRange || (d < kLongShot && shot_target(v).margin > 0);
+  return d < kShotRange || (d < kLongShot && shot_target(v).margin > -kKeeperLag);
 }
 
 // Whether the way from the ball to a teammate at `to` is clear of the opponents seen lately:
