@@ -233,6 +233,27 @@ TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
   EXPECT_EQ(alone.tactics.role(), team::Role::Support);
 }
 
+// Near their goal the ball at the feet is shot where their keeper is furthest from reaching:
+// the player at (40, 0) facing their goal (placed by the flags it sees), the ball at its feet,
+// their keeper at (51, 4): the shot goes to the other side of the goal, and the other way round.
+TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
+  Player p('l', 7);
+  p.cycle();
+  p.time = 1;
+  const std::string flags =
+      "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
+      "((f r t 20) 26.6 -49) ((f r b 20) 26.6 49)";
+  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 5 0))"});  // localised there
+  p.time = 2;
+  const std::string c = p.cycle({"(see 2 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 11.7 20))"});
+  ASSERT_EQ(c.rfind("(kick 100 ", 0), 0u) << c;
+  EXPECT_LT(std::stod(c.substr(10)), -15) << c;  // toward y < 0: (52.5, -5.6) is 25 degrees left
+  p.time = 3;                                    // the keeper at (51, -4) instead: the other way
+  const std::string d = p.cycle({"(see 3 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 11.7 -20))"});
+  ASSERT_EQ(d.rfind("(kick 100 ", 0), 0u) << d;
+  EXPECT_GT(std::stod(d.substr(10)), 15) << d;
+}
+
 TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
   Player taker('l', 10);  // at (-0.7, 0) for the kick-off
   taker.cycle();
