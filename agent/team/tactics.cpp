@@ -48,13 +48,37 @@ constexpr double kStaminaReserve = 3000;  // above effort_dec_thr * stamina_max 
 constexpr double kRecoveryDash = 40;      // about stamina_inc_max (45): a dash that costs no more
 constexpr double kNearBall = 15;          // metres
 constexpr double kMaxNeck = 90;           // rcssserver's maxneckang (and -minneckang)
-constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area
+constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;        // our penalty area
+constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 
 double distance(Spot a, Spot b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 bool in_our_area(Spot p) { return p.x < kAreaX && std::abs(p.y) < kAreaY; }
-double dash_rate(double dir);
-double dashed(int cycles, double rate);
+
+// The point `by` metres from `from` toward `to`.
+Spot toward(Spot from, Spot to, double by) {
+  const double d = std::max(distance(from, to), 0.1);
+  return {from.x + by * (to.x - from.x) / d, from.y + by * (to.y - from.y) / d};
+}
+
+// rcssserver 19's dash rate for a dash `dir` degrees off the body (side_dash_rate 0.4,
+// back_dash_rate 0.7).
+double dash_rate(double dir) {
+  constexpr double side = 0.4, back = 0.7;
+  const double a = std::abs(dir);
+  return a > 90 ? back - (back - side) * (1 - (a - 90) / 90) : side + (1 - side) * (1 - a / 90);
+}
+
+// The speed after one more full-power dash (dash_power_rate 0.006, player_decay 0.4; it stays
+// below every player type's speed_max, and a dash at rate r goes r times as far).
+double next_speed(double speed) { return speed * 0.4 + 0.6; }
+
+// Metres covered in `cycles` full-power dashes from rest.
+double dashed(int cycles) {
+  double speed = 0, x = 0;
+  for (int i = 0; i < cycles; ++i) x += speed = next_speed(speed);
+  return x;
+}
 
 }  // namespace
 
@@ -103,45 +127,30 @@ struct Tactics::View {
   Interception intercept(double reach) const {
     Interception best{ball, false};
     double roll = 0, step = 1;
+    double speed = 0, run = 0, run_before = 0;  // full-power dashes: metres in k and k - 1 cycles
     for (int k = 0; k <= 40; ++k) {
       const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
       best.at = p;
       const double need = distance(me, p) - reach;
-      const double at_once = dashed(k, dash_rate(direction_to(p)));
-      if (need <= at_once || need <= dashed(k - 1, 1)) {
+      const double at_once = dash_rate(direction_to(p)) * run;
+      if (need <= at_once || need <= run_before) {
         best.without_turning = need <= at_once;
         break;
       }
       roll += step;
       step *= kBallDecay;
+      run_before = run;
+      run += speed = next_speed(speed);
     }
     return best;
   }
-};
-
-namespace {
-
-// rcssserver 19's dash rate for a dash `dir` degrees off the body (side_dash_rate 0.4,
-// back_dash_rate 0.7).
-double dash_rate(double dir) {
-  constexpr double side = 0.4, back = 0.7;
-  const double a = std::abs(dir);
-  return a > 90 ? back - (back - side) * (1 - (a - 90) / 90) : side + (1 - side) * (1 - a / 90);
-}
-
-// Metres covered in `cycles` dashes of full power from rest at `rate` (dash_power_rate 0.006,
-// player_decay 0.4, speed at most 1.05).
-double dashed(int cycles, double rate) {
-  double v = 0, x = 0;
-  for (int i = 0; i < cycles; ++i) {
-    v = std::min(v + 0.6 * rate, 1.05);
-    x += v;
-    v *= 0.4;
+  // Opponent `o` where it was seen in the last `memory` cycles, if it was.
+  std::optional<Spot> opponent(int o, int memory) const {
+    const rcss::Mate& seen = w.opponent(o);
+    if (seen.seen_step < 0 || w.step() - seen.seen_step > memory) return std::nullopt;
+    return Spot{s * seen.at.x, s * seen.at.y};
   }
-  return x;
-}
-
-}  // namespace
+};
 
 Role Tactics::count(Role r) {
   role_ = r;
@@ -227,9 +236,8 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
     return true;
   }
   const Spot goal{-rcss::kPitchHalfLength, lane == 0 ? 0.0 : (v.ball.y < 0 ? -kPost : kPost)};
-  const double d = std::max(distance(v.ball, goal), 0.1);
-  const double by = std::min(lane == 0 ? kCover : 2 * kCover, d / 2);
-  const Spot spot{v.ball.x + by * (goal.x - v.ball.x) / d, v.ball.y + by * (goal.y - v.ball.y) / d};
+  const Spot spot =
+      toward(v.ball, goal, std::min(lane == 0 ? kCover : 2 * kCover, distance(v.ball, goal) / 2));
   if (lane == 0 && distance(v.me, spot) < 0.8)  // in the ball's way: go at it
     go_to_ball(v, out, 100);
   else
@@ -246,9 +254,9 @@ bool Tactics::mark(const View& v, rcss::Commands& out) {
   std::optional<Spot> marked;
   double nearest = kMarkZone;
   for (int o = 1; o <= kTeamSize; ++o) {
-    const rcss::Mate& seen = v.w.opponent(o);
-    if (seen.seen_step < 0 || v.w.step() - seen.seen_step > kOpponentMemory) continue;
-    const Spot at{v.s * seen.at.x, v.s * seen.at.y};
+    const std::optional<Spot> seen = v.opponent(o, kOpponentMemory);
+    if (!seen) continue;
+    const Spot at = *seen;
     const double d = distance(mine, at);
     if (at.x > 0 || distance(at, v.ball) < 3 || d >= nearest) continue;
     bool others = false;  // another defender's or midfielder's spot is nearer
@@ -261,10 +269,7 @@ bool Tactics::mark(const View& v, rcss::Commands& out) {
   }
   if (!marked) return false;
   count(Role::Mark);
-  const Spot goal{-rcss::kPitchHalfLength, 0};
-  const double d = std::max(distance(*marked, goal), 0.1);
-  hold(v, {marked->x + kMarkGap * (goal.x - marked->x) / d, marked->y + kMarkGap * (goal.y - marked->y) / d},
-       out, 0.7);
+  hold(v, toward(*marked, {-rcss::kPitchHalfLength, 0}, kMarkGap), out, 0.7);
   return true;
 }
 
@@ -457,10 +462,7 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
 // was seen lately, else in the middle of the goal) is furthest from reaching in time: the ball is taken to
 // leave at kShotSpeed, and the keeper to run at it from rest, catching within kCatchReach.
 Tactics::Shot Tactics::shot_target(const View& v) const {
-  const rcss::Mate& seen = v.w.opponent(1);
-  const Spot keeper = seen.seen_step >= 0 && v.w.step() - seen.seen_step <= kOpponentMemory
-                          ? Spot{v.s * seen.at.x, v.s * seen.at.y}
-                          : Spot{rcss::kPitchHalfLength - 1, 0};
+  const Spot keeper = v.opponent(1, kOpponentMemory).value_or(Spot{rcss::kPitchHalfLength - 1, 0});
   Shot best{{rcss::kPitchHalfLength, 0}, -1e9};
   for (int i = -4; i <= 4; ++i) {
     const Spot aim{rcss::kPitchHalfLength, kShotAim * i / 4};
@@ -473,7 +475,7 @@ Tactics::Shot Tactics::shot_target(const View& v) const {
       rolled += speed;
       speed *= kBallDecay;
     }
-    const double margin = aside - kCatchReach - dashed(cycles, 1);
+    const double margin = aside - kCatchReach - dashed(cycles);
     if (margin > best.margin) best = {aim, margin};
   }
   return best;
@@ -492,9 +494,9 @@ bool Tactics::open(const View& v, Spot to) const {
   const double len = std::max(distance(v.ball, to), 0.1);
   const double ux = (to.x - v.ball.x) / len, uy = (to.y - v.ball.y) / len;
   for (int o = 1; o <= kTeamSize; ++o) {
-    const rcss::Mate& seen = v.w.opponent(o);
-    if (seen.seen_step < 0 || v.w.step() - seen.seen_step > kOpponentMemory) continue;
-    const Spot at{v.s * seen.at.x, v.s * seen.at.y};
+    const std::optional<Spot> seen = v.opponent(o, kOpponentMemory);
+    if (!seen) continue;
+    const Spot at = *seen;
     const double along = (at.x - v.ball.x) * ux + (at.y - v.ball.y) * uy;
     const double aside = std::abs(-(at.x - v.ball.x) * uy + (at.y - v.ball.y) * ux);
     if (distance(at, to) < kOpen || (along > 0 && along < len && aside < kOpen * along / len)) return false;
@@ -535,7 +537,7 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const Spot to = catching.at;
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
   const bool loose = !opponent_near(v, v.ball, kHeld);
-  const bool in_goal_area = v.ball.x < -rcss::kPitchHalfLength + 5.5 && std::abs(v.ball.y) < 9.16;
+  const bool in_goal_area = v.ball.x < kGoalAreaX && std::abs(v.ball.y) < kGoalAreaY;
   if ((in_area && loose) || (in_goal_area && v.ball_distance < kKeeperRush) || rolling_in) {
     if (keeper_rules_ && !rolling_in) return false;
     const double dist = distance(v.me, to);
@@ -561,19 +563,15 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const double gy =
       std::abs(bx) < 1e-6 ? v.ball.y : v.ball.y + by * (-rcss::kPitchHalfLength - v.ball.x) / bx;
   const Spot line{-rcss::kPitchHalfLength, std::clamp(gy, -kGoalHalfWidth, kGoalHalfWidth)};
-  const double d = std::max(distance(v.ball, line), 0.1);
-  const double out_by = std::clamp(d * 0.2, 1.0, 4.0);
-  hold(v, {line.x + out_by * (v.ball.x - line.x) / d, line.y + out_by * (v.ball.y - line.y) / d}, out, 0.7);
+  hold(v, toward(line, v.ball, std::clamp(distance(v.ball, line) * 0.2, 1.0, 4.0)), out, 0.7);
   return true;
 }
 
 // Whether an opponent seen in the last two cycles is within `radius` of `p`.
 bool Tactics::opponent_near(const View& v, Spot p, double radius) const {
   for (int o = 1; o <= kTeamSize; ++o) {
-    const rcss::Mate& seen = v.w.opponent(o);
-    if (seen.seen_step >= 0 && v.w.step() - seen.seen_step <= 2 &&
-        distance({v.s * seen.at.x, v.s * seen.at.y}, p) < radius)
-      return true;
+    const std::optional<Spot> seen = v.opponent(o, 2);
+    if (seen && distance(*seen, p) < radius) return true;
   }
   return false;
 }
