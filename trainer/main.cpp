@@ -179,6 +179,14 @@ void add_compare(CLI::App& app, run::CompareOptions& o) {
   cmd->add_option("--out", o.out, "folder for compare.md, compare.csv, average.svg and best.svg")->required();
 }
 
+// One write for the whole line: under mpirun, rank 0's stderr is forwarded in the pieces it was
+// written in, and the abort notice that follows an error could land between them.
+void report_error(const std::exception& e) {
+  const std::string line = "trainer: error: " + brain::printable(e.what(), 2000) + "\n";
+  std::cerr.write(line.data(), static_cast<std::streamsize>(line.size()));
+  std::cerr.flush();
+}
+
 }  // namespace
 
 int run_command(int argc, char** argv);
@@ -195,7 +203,7 @@ int main(int argc, char** argv) {
     if (status != 0 && status != 130 && job.size() > 1) job.abort(status);  // workers may wait on us
     return status;
   } catch (const std::exception& e) {
-    std::cerr << "trainer: error: " << brain::printable(e.what(), 2000) << "\n";
+    report_error(e);
     return 1;
   }
 }
@@ -294,7 +302,7 @@ int run_command(int argc, char** argv) {
     std::cerr << "trainer: interrupted; servers stopped\n";
     return 130;
   } catch (const std::exception& e) {
-    std::cerr << "trainer: error: " << brain::printable(e.what(), 2000) << "\n";
+    report_error(e);
     return 1;
   }
   return 0;
