@@ -30,7 +30,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(rcss_protocol rcss/sexp.cpp rcss/landmarks.cpp rcss/messages.cpp rcss/commands.cpp)
 target_include_directories(rcss_protocol PUBLIC ${PROJECT_SOURCE_DIR}/agent)
-add_library(rcss rcss/localise.cpp rcss/world.cpp rcss/session.cpp rcss/connection.cpp rcss/client.cpp rcss/interrupt.cpp)
+add_library(rcss rcss/localise.cpp rcss/world.cpp rcss/session.cpp rcss/connection.cpp rcss/client.cpp rcss/coach.cpp rcss/interrupt.cpp)
 target_link_libraries(rcss PUBLIC rcss_protocol skills Boost::headers Eigen3::Eigen spdlog::spdlog Threads::Threads)
 
 # rcss_server: rcssserver processes of our own (the trainer's pitches, the live tests).

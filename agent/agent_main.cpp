@@ -16,6 +16,7 @@
 #include "brain/text_io.hpp"
 #include "profile/rule_file.hpp"
 #include "rcss/client.hpp"
+#include "rcss/coach.hpp"
 #include "rcss/commands.hpp"
 #include "rcss/interrupt.hpp"
 #include "team/formation.hpp"
@@ -88,7 +89,25 @@ std::vector<int> parse_unums(const std::string& text) {
 struct Team {
   std::vector<int> unums;
   std::string formation, goalie_ruleset;
+  int coach_port = -1;  // -1: the player port + 2; 0: no coach
 };
+
+// Before the first kick-off the online coach puts our players on the fastest player types
+// (team::choose_types); without it they play the types rcssserver hands out by joining order.
+void coach(const Team& t, const team::Formation& formation, const std::string& name,
+           const rcss::ClientOptions& client) {
+  rcss::CoachOptions o;
+  o.host = client.host;
+  o.port = static_cast<std::uint16_t>(t.coach_port > 0 ? t.coach_port : client.port + 2);
+  o.team = name;
+  const rcss::CoachResult r = rcss::run_coach(o, [&](const std::vector<rcss::PlayerPhysics>& types) {
+    return team::choose_types(formation, t.unums, types);
+  });
+  if (r.ok)
+    spdlog::info("coach: player types (number type) {}", r.message);
+  else
+    spdlog::warn("coach: {}; the players keep the types rcssserver gave them", r.message);
+}
 
 // Several players in this process, one session each on one thread (rcss::run_team).
 int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::ClientOptions& client,
@@ -129,7 +148,9 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
                : keeper_rules            ? "plays " + t.goalie_ruleset
                                          : "hand-coded");
   rcss::catch_interrupts();
-  const std::vector<rcss::ClientResult> results = rcss::run_team(players, client, rcss::stop_requested());
+  rcss::ClientOptions options = client;
+  if (t.coach_port != 0) options.joined = [&] { coach(t, formation, base.team, client); };
+  const std::vector<rcss::ClientResult> results = rcss::run_team(players, options, rcss::stop_requested());
   int code = 0;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const rcss::Session& s = *sessions[i];
@@ -206,6 +227,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--goalie-ruleset", team_options.goalie_ruleset,
                  "team: a rule set file for the goalkeeper (default: none, the hand-coded keeper)");
+  app.add_option("--coach-port", team_options.coach_port,
+                 "team: the server's online-coach port, whose coach picks our player types (default: "
+                 "--port + 2; 0: no coach)")
+      ->check(CLI::Range(0, 65535));
   CLI11_PARSE(app, argc, argv);
   const bool as_team = count->count() > 0 || numbers->count() > 0;
   if (as_team && (session.goalie || session.reconnect_unum > 0)) {
@@ -213,8 +238,9 @@ int main(int argc, char** argv) {
                  "formation's\n";
     return 2;
   }
-  if (!as_team && (!team_options.formation.empty() || !team_options.goalie_ruleset.empty())) {
-    std::cerr << "agent: error: --formation and --goalie-ruleset need --players or --unums\n";
+  if (!as_team && (!team_options.formation.empty() || !team_options.goalie_ruleset.empty() ||
+                   team_options.coach_port >= 0)) {
+    std::cerr << "agent: error: --formation, --goalie-ruleset and --coach-port need --players or --unums\n";
     return 2;
   }
   if (team_options.goalie_ruleset != "none" && !team_options.goalie_ruleset.empty() &&

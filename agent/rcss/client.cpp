@@ -130,6 +130,10 @@ std::vector<ClientResult> run_team(const std::vector<Session*>& team, const Clie
       l.result = refused(*s);
     l.last = Clock::now();
   }
+  if (o.joined && !stop) {
+    o.joined();
+    for (Link& l : links) l.last = Clock::now();
+  }
   std::vector<pollfd> fds;
   std::vector<Link*> polled;
   for (;;) {

@@ -21,6 +21,8 @@ struct ClientOptions {
   std::chrono::milliseconds silence_timeout{3000};  // no datagram within this: the server is gone
   // Called after the session has handled each datagram (tests watch the world model with it).
   std::function<void(std::string_view datagram, const Session& session)> observer;
+  // run_team: called once every player has joined, before the game is served (a coach's turn).
+  std::function<void()> joined;
 };
 
 enum class Outcome { GameOver, Interrupted, Unreachable, Refused, Silent };

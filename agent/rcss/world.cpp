@@ -59,14 +59,19 @@ double checked(const Message& m, std::string_view name, double fallback, double 
   return fallback;
 }
 
-void read_physics(const Message& m, PlayerPhysics& p) {
-  p.decay = checked(m, "player_decay", p.decay, 0, 1);
+}  // namespace
+
+PlayerPhysics read_physics(const Message& m, PlayerPhysics p) {
+  p.decay = checked(m, "player_decay", p.decay, 0, 0.99);
   p.inertia_moment = checked(m, "inertia_moment", p.inertia_moment, 0, 100);
   p.size = checked(m, "player_size", p.size, 0.01, 10);
   p.kickable_margin = checked(m, "kickable_margin", p.kickable_margin, 0.01, 10);
+  p.dash_power_rate = checked(m, "dash_power_rate", p.dash_power_rate, 0, 1);
+  p.effort_max = checked(m, "effort_max", p.effort_max, 0, 10);
+  p.speed_max = checked(m, "player_speed_max", p.speed_max, 0, 100);
+  p.stamina_inc_max = checked(m, "stamina_inc_max", p.stamina_inc_max, 0, 10000);
+  return p;
 }
-
-}  // namespace
 
 void WorldModel::on_params(const Message& m) {
   if (m.kind == Message::Kind::ServerParam) {
@@ -78,13 +83,13 @@ void WorldModel::on_params(const Message& m) {
     half_time_ =
         std::isfinite(half) && half > 0 && half < 1e6 ? static_cast<int>(half * 1000 / step + 0.5) : -1;
     noise_.land_qstep = checked(m, "quantize_step_l", noise_.land_qstep, 0, 1);
-    read_physics(m, physics_);
+    physics_ = read_physics(m, physics_);
     types_[0] = physics_;
     return;
   }
   if (m.unum < 0 || m.unum >= static_cast<int>(types_.size())) return;
   PlayerPhysics& t = types_[static_cast<std::size_t>(m.unum)];
-  read_physics(m, t);
+  t = read_physics(m, t);
   if (m.unum == type_) {
     physics_ = t;
     noise_.land_dist_rate = checked(m, "land_dist_noise_rate", noise_.land_dist_rate, 0, 1);

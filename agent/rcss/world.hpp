@@ -3,6 +3,8 @@
 // mode, and the percept the fuzzy engine decides on (thesis 4.3.1).
 #pragma once
 
+#include <algorithm>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -18,9 +20,16 @@ struct WorldConfig {
   double max_goal_sd = 10;  // metres: a vaguer position estimate makes the goal "unseen"
 };
 
+// A player type's parameters (rcssserver's default type 0 unless told).
 struct PlayerPhysics {
   double decay = 0.4, inertia_moment = 5, size = 0.3, kickable_margin = 0.7;
+  double dash_power_rate = 0.006, effort_max = 1, speed_max = 1.05, stamina_inc_max = 45;
+  // The speed that full-power dashes settle at, in metres a cycle.
+  double top_speed() const { return std::min(speed_max, 100 * dash_power_rate * effort_max / (1 - decay)); }
 };
+
+// The type parameters in a server_param or player_type message, over `fallback`'s.
+PlayerPhysics read_physics(const Message& m, PlayerPhysics fallback = {});
 
 struct Estimate {
   bool valid = false;  // localised at least once since the last teleport

@@ -32,6 +32,33 @@ int Formation::kick_off_taker() const {
   return best;
 }
 
+std::vector<std::pair<int, int>> choose_types(const Formation& f, const std::vector<int>& unums,
+                                              const std::vector<rcss::PlayerPhysics>& types) {
+  std::vector<int> fastest(types.size());
+  for (std::size_t t = 0; t < types.size(); ++t) fastest[t] = static_cast<int>(t);
+  std::stable_sort(fastest.begin(), fastest.end(), [&](int a, int b) {
+    return types[static_cast<std::size_t>(a)].top_speed() > types[static_cast<std::size_t>(b)].top_speed();
+  });
+  std::vector<int> field;
+  bool keeper = false;
+  for (int u : unums) {
+    if (u == f.goalkeeper)
+      keeper = true;
+    else
+      field.push_back(u);
+  }
+  std::stable_sort(field.begin(), field.end(), [&](int a, int b) {
+    const rcss::Spot& ha = f.home[static_cast<std::size_t>(a)];
+    const rcss::Spot& hb = f.home[static_cast<std::size_t>(b)];
+    return ha.x != hb.x ? ha.x < hb.x : std::abs(ha.y) < std::abs(hb.y);
+  });
+  std::vector<std::pair<int, int>> choice;
+  const std::size_t n = std::min(field.size(), fastest.size());
+  for (std::size_t i = 0; i < n; ++i) choice.emplace_back(field[i], fastest[i]);
+  if (keeper && n < fastest.size()) choice.emplace_back(f.goalkeeper, fastest[n]);
+  return choice;
+}
+
 Formation parse_formation(std::string_view text, const std::string& source) {
   const brain::ConfigNode root = brain::ConfigNode::parse(text, source);
   root.only_keys({"name", "goalkeeper", "follow", "back_line", "spots"});

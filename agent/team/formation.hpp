@@ -5,6 +5,8 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "rcss/world.hpp"
 
@@ -24,6 +26,13 @@ struct Formation {
   // The field player whose home is nearest the centre spot (the lowest number on a tie).
   int kick_off_taker() const;
 };
+
+// The player types a coach asks for (uniform number, type id): of the `types` on offer (each
+// may be used once, rcssserver's pt_max), the fastest go to the field players among `unums`
+// whose home spots are nearest our goal, since they chase the other team's forwards; the
+// goalkeeper, which runs least, takes the slowest of those picked.
+std::vector<std::pair<int, int>> choose_types(const Formation& f, const std::vector<int>& unums,
+                                              const std::vector<rcss::PlayerPhysics>& types);
 
 // Reads a formation; errors name `source`, the key, its line and column.
 Formation parse_formation(std::string_view text, const std::string& source);

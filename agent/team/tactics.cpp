@@ -48,6 +48,9 @@ constexpr double kStaminaReserve = 3000;  // above effort_dec_thr * stamina_max 
 constexpr double kRecoveryDash = 40;      // about stamina_inc_max (45): a dash that costs no more
 constexpr double kNearBall = 15;          // metres
 constexpr double kMaxNeck = 90;           // rcssserver's maxneckang (and -minneckang)
+constexpr double kKickPowerRate = 0.027;  // rcssserver 19's kick_power_rate (every player type's)
+constexpr double kBallAccelMax = 2.7, kBallSpeedMax = 3.0;  // ball_accel_max, ball_speed_max
+constexpr double kArrival = 0.8;  // metres a cycle: a pass's speed as it reaches the receiver
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;        // our penalty area
 constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 
@@ -69,14 +72,16 @@ double dash_rate(double dir) {
   return a > 90 ? back - (back - side) * (1 - (a - 90) / 90) : side + (1 - side) * (1 - a / 90);
 }
 
-// The speed after one more full-power dash (dash_power_rate 0.006, player_decay 0.4; it stays
-// below every player type's speed_max, and a dash at rate r goes r times as far).
-double next_speed(double speed) { return speed * 0.4 + 0.6; }
+// The speed after one more full-power dash for a player of type `p` (a dash at rate r goes r
+// times as far).
+double next_speed(double speed, const rcss::PlayerPhysics& p) {
+  return std::min(speed * p.decay + 100 * p.dash_power_rate * p.effort_max, p.speed_max);
+}
 
-// Metres covered in `cycles` full-power dashes from rest.
+// Metres covered in `cycles` full-power dashes from rest, by a player of the default type.
 double dashed(int cycles) {
   double speed = 0, x = 0;
-  for (int i = 0; i < cycles; ++i) x += speed = next_speed(speed);
+  for (int i = 0; i < cycles; ++i) x += speed = next_speed(speed, rcss::PlayerPhysics{});
   return x;
 }
 
@@ -140,7 +145,7 @@ struct Tactics::View {
       roll += step;
       step *= kBallDecay;
       run_before = run;
-      run += speed = next_speed(speed);
+      run += speed = next_speed(speed, w.physics());
     }
     return best;
   }
@@ -433,17 +438,43 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   return true;
 }
 
+// Kick so that the ball leaves toward `dir` (degrees off the body) at `speed` metres a cycle, or
+// as fast as one kick can send it that way. A kick adds to the ball's velocity, and rcssserver
+// weakens it the further the ball lies from the body's front and centre (power * kick_power_rate *
+// (1 - 0.25 dir_diff / 180 - 0.25 gap / kickable_margin)): a kick aimed straight at where it should
+// go sends a rolling ball elsewhere.
+void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& out) const {
+  const rcss::PlayerPhysics& body = v.w.physics();
+  const double ball_size = v.w.kickable_area() - body.size - body.kickable_margin;
+  const double gap = std::max(v.ball_distance - body.size - ball_size, 0.0);
+  const double weakening = 0.25 * std::abs(v.ball_direction) / 180 + 0.25 * gap / body.kickable_margin;
+  const double rate = kKickPowerRate * std::max(1 - weakening, 0.1);
+  const double max_accel = std::min(100 * rate, kBallAccelMax);
+  // the ball's velocity now, in the body's frame (x ahead, y to the right)
+  const double decay = std::pow(kBallDecay, std::max(v.w.ball_age(), 0));
+  const double gx = v.s * v.ball_v.x * decay, gy = v.s * v.ball_v.y * decay, b = v.body * kDeg;
+  const double bx = gx * std::cos(b) + gy * std::sin(b), by = -gx * std::sin(b) + gy * std::cos(b);
+  const double ux = std::cos(dir * kDeg), uy = std::sin(dir * kDeg);
+  // the fastest departure this way: |S u - ball velocity| = max_accel
+  const double along = ux * bx + uy * by, across2 = bx * bx + by * by - along * along;
+  double s = std::min(speed, kBallSpeedMax);
+  if (const double room = max_accel * max_accel - across2; room >= 0)
+    s = std::clamp(along + std::sqrt(room), 0.0, s);  // 0: it can only be stopped
+  const double ax = s * ux - bx, ay = s * uy - by, accel = std::hypot(ax, ay);
+  out.kick_at(std::atan2(ay, ax) / kDeg, std::min(accel, max_accel) / rate);
+}
+
 // Shoot where their goalkeeper is furthest from reaching when a shot is on (`shot`); else pass
 // to the open teammate furthest forward within reach (at a kick-off, backward too); else clear
 // toward the nearer wing, upfield.
 void Tactics::take_kick(const View& v, rcss::Commands& out) {
   if (shot(v)) {
-    out.kick_at(v.direction_to(shot_target(v).at), 100);
+    kick_to(v, v.direction_to(shot_target(v).at), kBallSpeedMax, out);
     return;
   }
   const bool kick_off = v.w.play_mode().mode == PlayMode::KickOff;
   std::optional<Spot> target;
-  double best = kick_off ? -rcss::kPitchHalfLength : v.ball.x + 3, power = 100;
+  double best = kick_off ? -rcss::kPitchHalfLength : v.ball.x + 3, speed = kBallSpeedMax;
   for (int u = 1; u <= kTeamSize; ++u) {
     if (u == v.unum || u == f_->goalkeeper) continue;
     const Spot at = believed(v, u);
@@ -451,11 +482,11 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
     if (d > 5 && d < 30 && at.x > best && open(v, at)) {
       best = at.x;
       target = at;
-      power = std::min(100.0, 2.6 * d + 15);  // ~ the speed that rolls the ball there
+      speed = kArrival + (1 - kBallDecay) * d;  // it rolls d metres, slowing to kArrival
     }
   }
   const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
-  out.kick_at(v.direction_to(target.value_or(wing)), power);
+  kick_to(v, v.direction_to(target.value_or(wing)), speed, out);
 }
 
 // The point of their goal line (and by how many metres) that their goalkeeper (base teams' wear 1; where it

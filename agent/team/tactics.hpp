@@ -57,6 +57,7 @@ class Tactics : public rcss::Tactics {
   bool cover(const View& v, rcss::Commands& out, int lane);
   bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
+  void kick_to(const View& v, double dir, double speed, rcss::Commands& out) const;
   bool open(const View& v, rcss::Spot to) const;
   struct Shot {
     rcss::Spot at;

@@ -2,6 +2,10 @@
 // rcssserver 19 sends them and the commands it answers with are checked.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -84,6 +88,42 @@ TEST(Formation, TheDefault442PlacesElevenInOurHalf) {
   EXPECT_GT(forward.x, f.home[7].x);
   EXPECT_GT(forward.y, f.home[7].y);
   EXPECT_DOUBLE_EQ(back.x, f.back_line);
+}
+
+// The coach's choice: the back four get the four fastest types, centre backs first, then the
+// midfield and the forwards; the goalkeeper the slowest of the eleven picked; each type once.
+TEST(Formation, TheFastestPlayerTypesGoToTheBackLine) {
+  std::vector<rcss::PlayerPhysics> types(18);
+  for (std::size_t t = 0; t < types.size(); ++t)
+    types[t].dash_power_rate = 0.004 + 0.0001 * static_cast<double>((t * 7) % 18);
+  std::vector<int> by_speed;  // type ids, fastest first
+  for (int t = 0; t < 18; ++t) by_speed.push_back(t);
+  std::stable_sort(by_speed.begin(), by_speed.end(), [&](int a, int b) {
+    return types[static_cast<std::size_t>(a)].top_speed() > types[static_cast<std::size_t>(b)].top_speed();
+  });
+  ASSERT_GT(types[static_cast<std::size_t>(by_speed[0])].top_speed(),
+            types[static_cast<std::size_t>(by_speed[1])].top_speed());
+  const std::vector<int> all{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  std::map<int, int> chosen;
+  for (const auto& [unum, type] : team::choose_types(team::default_formation(), all, types)) {
+    EXPECT_TRUE(chosen.emplace(unum, type).second) << "number " << unum << " twice";
+  }
+  ASSERT_EQ(chosen.size(), 11u);
+  std::set<int> distinct;
+  for (const auto& [unum, type] : chosen) distinct.insert(type);
+  EXPECT_EQ(distinct.size(), 11u) << "a type used twice";
+  // the centre backs (3, 4 at y = -7, 7), then the full backs (2, 5) at x = -35
+  EXPECT_EQ(chosen[3], by_speed[0]);
+  EXPECT_EQ(chosen[4], by_speed[1]);
+  EXPECT_EQ((std::set<int>{chosen[2], chosen[5]}), (std::set<int>{by_speed[2], by_speed[3]}));
+  EXPECT_EQ(chosen[1], by_speed[10]);  // the keeper
+  for (int u = 2; u <= 11; ++u)
+    EXPECT_GE(types[static_cast<std::size_t>(chosen[u])].top_speed(),
+              types[static_cast<std::size_t>(chosen[1])].top_speed());
+  // a partial team is given types for its own numbers only
+  const auto part = team::choose_types(team::default_formation(), {10, 11}, types);
+  ASSERT_EQ(part.size(), 2u);
+  EXPECT_EQ(part[0].second, by_speed[0]);
 }
 
 TEST(Formation, ErrorsNameTheFileLineAndKey) {
@@ -243,7 +283,7 @@ TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
   const std::string flags =
       "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
       "((f r t 20) 26.6 -49) ((f r b 20) 26.6 49)";
-  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 5 0))"});  // localised there
+  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});  // localised there
   p.time = 2;
   const std::string c = p.cycle({"(see 2 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 11.7 20))"});
   ASSERT_EQ(c.rfind("(kick 100 ", 0), 0u) << c;
@@ -252,6 +292,31 @@ TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
   const std::string d = p.cycle({"(see 3 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 11.7 -20))"});
   ASSERT_EQ(d.rfind("(kick 100 ", 0), 0u) << d;
   EXPECT_GT(std::stod(d.substr(10)), 15) << d;
+}
+
+// A kick adds to the ball's velocity: to send a ball rolling across the player's front where a
+// still ball would go, the kick aims against the roll, and harder.
+TEST(Tactics, AKickAllowsForTheBallsRoll) {
+  const std::string flags =
+      "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
+      "((f r t 20) 26.6 -49) ((f r b 20) 26.6 49)";
+  const auto shoot = [&](const std::string& ball) {
+    Player p('l', 7);
+    p.cycle();
+    p.time = 1;
+    p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});
+    p.time = 2;
+    return p.cycle({"(see 2 " + flags + " " + ball + " ((p \"HELIOS\" 1 goalie) 11.7 20))"});
+  };
+  const std::string still = shoot("((b) 0.5 0 0 0)");
+  const std::string rolling = shoot("((b) 0.5 0 0 114.6)");  // 1 m a cycle to the right
+  ASSERT_EQ(still.rfind("(kick ", 0), 0u) << still;
+  ASSERT_EQ(rolling.rfind("(kick ", 0), 0u) << rolling;
+  double still_power = 0, still_dir = 0, rolling_power = 0, rolling_dir = 0;
+  ASSERT_EQ(std::sscanf(still.c_str(), "(kick %lf %lf)", &still_power, &still_dir), 2) << still;
+  ASSERT_EQ(std::sscanf(rolling.c_str(), "(kick %lf %lf)", &rolling_power, &rolling_dir), 2) << rolling;
+  EXPECT_LT(rolling_dir, still_dir - 10) << still << " " << rolling;
+  EXPECT_GE(rolling_power, still_power) << still << " " << rolling;
 }
 
 TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {

@@ -1,16 +1,20 @@
 // Two teams of our agents (`agent --players 11`) play 600 synch-mode cycles on a real rcssserver
 // with the match options: every player stands at its formation spot at the kick-off, the
-// kick-offs of both halves are taken at once, no player is answered with an (error ...), and both exit 0.
+// kick-offs of both halves are taken at once, no player is answered with an (error ...), both exit 0,
+// and each team's coach has put its players on the player types it chose.
 // Live: runs when RCSSSERVER names an rcssserver binary.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "brain/text_io.hpp"
+#include "rcss/messages.hpp"
 #include "rcss/server.hpp"
+#include "rcss/world.hpp"
 #include "support/live_server.hpp"
 #include "support/source_path.hpp"
 #include "team/formation.hpp"
@@ -104,6 +108,35 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
     EXPECT_LE(p.cycles, 5) << p.mode << " at " << p.start << " took " << p.cycles << " cycles";
   }
   EXPECT_GE(kick_offs, 2);
+
+  // each team's coach put its players on the types team::choose_types picks from those offered
+  const std::string text = brain::read_text_file(rcg, "game log");
+  std::vector<rcss::PlayerPhysics> types;
+  rcss::Decoder decoder;
+  std::string first_show;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("(player_type ", 0) == 0) {
+      const rcss::Message& m = decoder.decode(line);
+      ASSERT_EQ(m.kind, rcss::Message::Kind::PlayerType) << line;
+      types.resize(std::max(types.size(), static_cast<std::size_t>(m.unum) + 1));
+      types[static_cast<std::size_t>(m.unum)] = rcss::read_physics(m);
+    } else if (line.rfind("(show 1 ", 0) == 0) {
+      first_show = line;
+    }
+  }
+  ASSERT_EQ(types.size(), 18u);
+  const auto choice =
+      team::choose_types(team::default_formation(), {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}, types);
+  ASSERT_EQ(choice.size(), 11u);
+  for (const char side : {'l', 'r'})
+    for (const auto& [unum, type] : choice) {
+      const std::string player = "((" + std::string(1, side) + " " + std::to_string(unum) + ") ";
+      const std::size_t at = first_show.find(player);
+      ASSERT_NE(at, std::string::npos) << player;
+      EXPECT_EQ(std::stoi(first_show.substr(at + player.size())), type) << side << " " << unum;
+    }
+  for (const auto* t : {a.get(), b.get()}) EXPECT_EQ(t->log().find("coach:"), std::string::npos) << t->log();
 }
 
 }  // namespace
