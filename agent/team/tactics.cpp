@@ -28,9 +28,12 @@ constexpr double kRunAngle = 35;         // degrees: a target this far aside is 
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
 constexpr double kKeeperTackleFails = 0.5;              // a shot that would pass the keeper is worth more
+constexpr double kTacklePush = 2.7;  // metres a cycle: tackle_power_rate * max_tackle_power
+constexpr double kTackleGain = 0.8;  // metres a cycle upfield: a weaker push leaves them the ball
 constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
 constexpr double kPressLine = -25;                      // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
+constexpr double kMaxLead = 5;       // cycles of the ball's roll to run ahead of
 constexpr double kShotRange = 16;    // metres from their goal: shoot (further out a keeper gets to a post)
 constexpr double kLongShot = 30;     // metres from their goal: shoot if the keeper cannot get there
 constexpr double kKeeperLag = 1;     // metres: a keeper sees a shot a cycle after the kick
@@ -218,6 +221,9 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
       take_kick(v, out);
       return true;
     }
+    // an opponent dribbling in our half is met goal side, not chased: running at a dribbled ball
+    // ends level with it, where it can be neither kicked nor tackled
+    if (!v.kickable && v.ball.x < 0 && opponent_near(v, v.ball, kHeld)) return cover(v, out, 0);
     return false;  // the rule set plays
   }
   // in our half the nearest of those between the ball and our goal closes it down from there
@@ -241,8 +247,10 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
     return true;
   }
   const Spot goal{-rcss::kPitchHalfLength, lane == 0 ? 0.0 : (v.ball.y < 0 ? -kPost : kPost)};
-  const Spot spot =
-      toward(v.ball, goal, std::min(lane == 0 ? kCover : 2 * kCover, distance(v.ball, goal) / 2));
+  // ahead of the ball by what it rolls while this player runs there (at about a metre a cycle)
+  const double lead = std::min(distance(v.me, v.ball), kMaxLead);
+  const Spot ahead{v.ball.x + v.ball_v.x * lead, v.ball.y + v.ball_v.y * lead};
+  const Spot spot = toward(ahead, goal, std::min(lane == 0 ? kCover : 2 * kCover, distance(ahead, goal) / 2));
   if (lane == 0 && distance(v.me, spot) < 0.8)  // in the ball's way: go at it
     go_to_ball(v, out, 100);
   else
@@ -321,17 +329,32 @@ Spot Tactics::believed(const View& v, int u) const {
   return f_->spot(u, v.ball);
 }
 
-// In our half a ball out of kicking reach but well within a tackle's is tackled toward their
-// goal (the server's odds of failing: (ahead / tackle_dist)^6 + (aside / tackle_width)^6; a
-// tackle, won or lost, then holds the player for tackle_cycles).
-bool Tactics::tackle(const View& v, rcss::Commands& out, double fails) {
+// In our half a ball out of kicking reach but well within a tackle's is tackled away from our
+// goal, when an opponent is at it and the tackle pushes it hard enough upfield to matter
+// (`contested`; a loose ball is better kicked a cycle later). The server's odds of failing: (ahead /
+// tackle_dist)^6 + (aside / tackle_width)^6; a tackle, won or lost, then holds the player for
+// tackle_cycles (10). Its push is tackle_power_rate * max_tackle_power * (1 - |dir| / 180) *
+// (1 - 0.5 |ball's direction| / 180), nothing backward (max_back_tackle_power 0), and adds to
+// the ball's velocity: of the directions in front, the one that sends the ball furthest upfield.
+bool Tactics::tackle(const View& v, rcss::Commands& out, double fails, bool contested) {
   if (v.kickable || v.ball.x > 0 || v.w.ball_age() > 1) return false;
+  if (contested && !opponent_near(v, v.ball, kHeld)) return false;
   const double a = v.ball_direction * kDeg;
   const double ahead = v.ball_distance * std::cos(a), aside = v.ball_distance * std::sin(a);
   if (ahead <= 0) return false;
   if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > fails) return false;
+  double best_dir = 0, best_x = -1e9;
+  for (double dir = -90; dir <= 90; dir += 5) {
+    const double push = kTacklePush * (1 - std::abs(dir) / 180) * (1 - 0.5 * std::abs(v.ball_direction) / 180);
+    const double x = v.ball_v.x + push * v.s * std::cos((v.body + dir) * kDeg);  // our x after the push
+    if (x > best_x) {
+      best_x = x;
+      best_dir = dir;
+    }
+  }
+  if (contested && best_x < kTackleGain) return false;
   ++stats_.tackles;
-  out.tackle(v.direction_to({rcss::kPitchHalfLength, 0}));
+  out.tackle(best_dir);
   return true;
 }
 
@@ -559,7 +582,7 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   // are fair: a tackle reaches further ahead than a catch
   const Spot next{v.ball.x + v.ball_v.x, v.ball.y + v.ball_v.y};
   if (in_area && v.ball_v.x < -1 && distance(v.me, next) > v.w.catchable_length() &&
-      tackle(v, out, kKeeperTackleFails))
+      tackle(v, out, kKeeperTackleFails, false))
     return true;
   // a loose ball in the area, one rolling into it, and one at an opponent's feet close by in
   // the goal area are the keeper's; a ball an opponent holds elsewhere is left to the defence,

@@ -5,8 +5,8 @@
 //   set; when the rule set sends nothing, it goes to the ball (or kicks it on); a ball at its
 //   feet near our goal is cleared, one within shooting range of theirs is shot;
 // - in our half the nearest of those between the ball and our goal closes the ball down and
-//   clears it, the next blocks its way to the nearer post; a ball just out of kicking reach but
-//   well within a tackle's is tackled;
+//   clears it, the next blocks its way to the nearer post; a ball at an opponent's feet, out of
+//   kicking reach but well within a tackle's, is tackled upfield when the push is worth it;
 // - defenders and midfielders mark the opponent in our half nearest their spot, goal side;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
 // - the goalkeeper stands on the line halving the goal's angle at the ball, goes for a loose
@@ -68,7 +68,7 @@ class Tactics : public rcss::Tactics {
   bool opponent_near(const View& v, rcss::Spot p, double radius) const;
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
-  bool tackle(const View& v, rcss::Commands& out, double fails);
+  bool tackle(const View& v, rcss::Commands& out, double fails, bool contested = true);
   double dash_limit(const View& v) const;
   int rank(const View& v, bool goal_side) const;
   rcss::Spot believed(const View& v, int unum) const;

@@ -336,15 +336,25 @@ TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
   EXPECT_EQ(c.rfind("(turn -", 0), 0u) << c;  // toward its spot, shifted up and out: (-32, -30.8)
 }
 
-// A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time.
-TEST(Tactics, ABallJustOutOfReachInOurHalfIsTackledTowardTheirGoal) {
+// A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time:
+// tackled when an opponent is at it, straight ahead (the body faces their goal: the strongest
+// push upfield); a loose ball is not (a tackle holds the tackler 10 cycles).
+TEST(Tactics, ABallAtAnOpponentsFeetInOurHalfIsTackledUpfield) {
   Player back('l', 3);  // at (-35, -7)
   back.cycle();
   back.time = 1;
-  EXPECT_EQ(back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0))"}), "(tackle 4.57)");
+  EXPECT_EQ(back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0) ((p \"HELIOS\" 9) 2.2 0))"}),
+            "(tackle 0)");
   EXPECT_EQ(back.tactics.stats().tackles, 1);
   back.time = 2;  // 2.5 m ahead: a tackle would fail more often than not
-  EXPECT_EQ(back.cycle({"(see 2 ((b) 2.5 0))"}).rfind("(tackle", 0), std::string::npos);
+  EXPECT_EQ(back.cycle({"(see 2 ((b) 2.5 0) ((p \"HELIOS\" 9) 3.2 0))"}).rfind("(tackle", 0), std::string::npos);
+
+  Player loose('l', 3);
+  loose.cycle();
+  loose.time = 1;
+  const std::string c = loose.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0))"});
+  EXPECT_EQ(c.rfind("(tackle", 0), std::string::npos) << c;
+  EXPECT_EQ(loose.tactics.stats().tackles, 0);
 }
 
 TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
