@@ -34,6 +34,7 @@ constexpr double kSideStep = 5;                         // metres: nearer spots 
 constexpr double kPressLine = -25;                      // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
 constexpr double kMaxLead = 5;       // cycles of the ball's roll to run ahead of
+constexpr double kOnSpot = 0.8;      // metres: a cover this near its spot is on it
 constexpr double kShotRange = 16;    // metres from their goal: shoot (further out a keeper gets to a post)
 constexpr double kLongShot = 30;     // metres from their goal: shoot if the keeper cannot get there
 constexpr double kKeeperLag = 1;     // metres: a keeper sees a shot a cycle after the kick
@@ -251,10 +252,13 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
   const double lead = std::min(distance(v.me, v.ball), kMaxLead);
   const Spot ahead{v.ball.x + v.ball_v.x * lead, v.ball.y + v.ball_v.y * lead};
   const Spot spot = toward(ahead, goal, std::min(lane == 0 ? kCover : 2 * kCover, distance(ahead, goal) / 2));
-  if (lane == 0 && distance(v.me, spot) < 0.8)  // in the ball's way: go at it
+  const double d = distance(v.me, spot);
+  if (lane == 0 && d < kOnSpot)  // in the ball's way: go at it
     go_to_ball(v, out, 100);
-  else
-    hold(v, spot, out, 0.8);
+  else if (d < kOnSpot)
+    hold(v, spot, out, kOnSpot);
+  else  // at full speed: sidesteps (at 40% of a dash) fall behind a dribbler
+    run(v.direction_to(spot), 100, out);
   return true;
 }
 

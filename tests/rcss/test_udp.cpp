@@ -12,6 +12,7 @@
 
 #include "fixture.hpp"
 #include "rcss/client.hpp"
+#include "rcss/coach.hpp"
 #include "rcss/connection.hpp"
 #include "support.hpp"
 
@@ -186,3 +187,65 @@ TEST(Udp, RefusesToSendOversizedDatagrams) {
 }
 
 }  // namespace
+
+// The online coach joins, reads the player types offered, asks for the chosen ones and reports
+// each answer, the server's warnings included; then it says bye.
+TEST(Udp, TheCoachAsksForTheChosenPlayerTypes) {
+  Peer peer;
+  std::vector<std::string> commands;
+  std::thread server([&] {
+    const auto init = peer.receive(peer.init_port, 3000ms);
+    if (!init) return;
+    commands.push_back(*init);
+    peer.send("(init l ok)");
+    peer.send("(server_param (player_speed_max 1.05))");
+    peer.send("(player_param (player_types 3)(pt_max 1))");
+    const std::array<const char*, 3> rates{"0.006", "0.005", "0.007"};
+    for (std::size_t id = 0; id < rates.size(); ++id)
+      peer.send("(player_type (id " + std::to_string(id) + ")(dash_power_rate " + rates[id] +
+                ")(player_decay 0.4)(effort_max 1)(player_speed_max 1.05))");
+    while (const auto c = peer.receive(peer.player_port, 1000ms)) {
+      commands.push_back(*c);
+      if (c->rfind("(change_player_type 3 ", 0) == 0) peer.send("(warning no_such_player)");
+      else if (c->rfind("(change_player_type ", 0) == 0)
+        peer.send("(ok change_player_type " + c->substr(20, c->size() - 21) + ")");
+      if (*c == "(bye)") break;
+    }
+  });
+  rcss::CoachOptions o;
+  o.port = peer.port();
+  o.team = "Ours";
+  std::vector<double> fastest_first;
+  const rcss::CoachResult r = rcss::run_coach(o, [&](const std::vector<rcss::PlayerPhysics>& types) {
+    for (const rcss::PlayerPhysics& t : types) fastest_first.push_back(t.top_speed());
+    return std::vector<std::pair<int, int>>{{2, 2}, {1, 0}, {3, 1}};
+  });
+  server.join();
+  EXPECT_EQ(commands.front(), "(init Ours (version 19))");
+  ASSERT_EQ(fastest_first.size(), 3u);
+  EXPECT_NEAR(fastest_first[2], 1.05, 1e-9);  // 0.7 a cycle, capped at player_speed_max
+  EXPECT_NEAR(fastest_first[1], 0.5 / 0.6, 1e-9);
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.message, "2 2, 1 0, (warning no_such_player)");
+  ASSERT_EQ(commands.size(), 5u);
+  EXPECT_EQ(commands[1], "(change_player_type 2 2)");
+  EXPECT_EQ(commands.back(), "(bye)");
+}
+
+TEST(Udp, ACoachNobodyAnswersSaysSo) {
+  Peer peer;  // listening, never answering
+  rcss::CoachOptions o;
+  o.port = peer.port();
+  o.team = "Ours";
+  o.timeout = 300ms;
+  bool asked = false;
+  const rcss::CoachResult r = rcss::run_coach(o, [&](const std::vector<rcss::PlayerPhysics>&) {
+    asked = true;
+    return std::vector<std::pair<int, int>>{};
+  });
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(asked);
+  EXPECT_NE(r.message.find("no answer from the online-coach port 127.0.0.1:" + std::to_string(o.port)),
+            std::string::npos)
+      << r.message;
+}
