@@ -28,9 +28,7 @@ CoachResult run_coach(const CoachOptions& o, const TypeChoice& choose) {
   int offered = -1;  // player_param's player_types
   std::vector<PlayerPhysics> types;
   std::vector<bool> seen;
-  const auto complete = [&] {
-    return offered > 0 && std::count(seen.begin(), seen.end(), true) == offered;
-  };
+  const auto complete = [&] { return offered > 0 && std::count(seen.begin(), seen.end(), true) == offered; };
   // join, then read the types on offer
   for (const auto deadline = Clock::now() + o.timeout; Clock::now() < deadline && !complete();) {
     if (!joined) c.send("(init " + o.team + " (version 19))");

@@ -30,8 +30,8 @@ constexpr double kTackleFails = 0.3;                    // tackle only when it f
 constexpr double kKeeperTackleFails = 0.5;              // a shot that would pass the keeper is worth more
 constexpr double kTacklePush = 2.7;  // metres a cycle: tackle_power_rate * max_tackle_power
 constexpr double kTackleGain = 0.8;  // metres a cycle upfield: a weaker push leaves them the ball
-constexpr double kSideStep = 5;                         // metres: nearer spots are reached facing the ball
-constexpr double kPressLine = -25;                      // metres: a ball behind is cleared
+constexpr double kSideStep = 5;      // metres: nearer spots are reached facing the ball
+constexpr double kPressLine = -25;   // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
 constexpr double kMaxLead = 5;       // cycles of the ball's roll to run ahead of
 constexpr double kOnSpot = 0.8;      // metres: a cover this near its spot is on it
@@ -349,7 +349,8 @@ bool Tactics::tackle(const View& v, rcss::Commands& out, double fails, bool cont
   if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > fails) return false;
   double best_dir = 0, best_x = -1e9;
   for (double dir = -90; dir <= 90; dir += 5) {
-    const double push = kTacklePush * (1 - std::abs(dir) / 180) * (1 - 0.5 * std::abs(v.ball_direction) / 180);
+    const double push =
+        kTacklePush * (1 - std::abs(dir) / 180) * (1 - 0.5 * std::abs(v.ball_direction) / 180);
     const double x = v.ball_v.x + push * v.s * std::cos((v.body + dir) * kDeg);  // our x after the push
     if (x > best_x) {
       best_x = x;

@@ -206,7 +206,8 @@ TEST(Udp, TheCoachAsksForTheChosenPlayerTypes) {
                 ")(player_decay 0.4)(effort_max 1)(player_speed_max 1.05))");
     while (const auto c = peer.receive(peer.player_port, 1000ms)) {
       commands.push_back(*c);
-      if (c->rfind("(change_player_type 3 ", 0) == 0) peer.send("(warning no_such_player)");
+      if (c->rfind("(change_player_type 3 ", 0) == 0)
+        peer.send("(warning no_such_player)");
       else if (c->rfind("(change_player_type ", 0) == 0)
         peer.send("(ok change_player_type " + c->substr(20, c->size() - 21) + ")");
       if (*c == "(bye)") break;

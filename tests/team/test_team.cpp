@@ -347,7 +347,8 @@ TEST(Tactics, ABallAtAnOpponentsFeetInOurHalfIsTackledUpfield) {
             "(tackle 0)");
   EXPECT_EQ(back.tactics.stats().tackles, 1);
   back.time = 2;  // 2.5 m ahead: a tackle would fail more often than not
-  EXPECT_EQ(back.cycle({"(see 2 ((b) 2.5 0) ((p \"HELIOS\" 9) 3.2 0))"}).rfind("(tackle", 0), std::string::npos);
+  EXPECT_EQ(back.cycle({"(see 2 ((b) 2.5 0) ((p \"HELIOS\" 9) 3.2 0))"}).rfind("(tackle", 0),
+            std::string::npos);
 
   Player loose('l', 3);
   loose.cycle();

@@ -29,6 +29,7 @@ TEST(Match, KicksShotsHalvesAndSetPlays) {
   EXPECT_EQ(m.team_l, "A");
   EXPECT_EQ(m.cycles, 140);
   EXPECT_EQ(m.side[0].kicks, 2);
+  EXPECT_EQ(m.side[0].possessions, 1);  // the kick-off and the shot, with no kick of theirs between
   EXPECT_EQ(m.side[0].shots, 1);
   EXPECT_EQ(m.side[1].kicks, 0);
   EXPECT_EQ(m.side[1].catches, 1);
@@ -45,7 +46,26 @@ TEST(Match, KicksShotsHalvesAndSetPlays) {
   EXPECT_FALSE(m.set_plays[2].dropped);
   const std::string text = view::summary_text(m);
   EXPECT_NE(text.find("A 0 - 0 B after 140 cycles"), std::string::npos) << text;
+  EXPECT_NE(text.find("left   kicks 2 in 1 possessions (2.0 a possession), shots 1"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("3 (2 taken, 1 dropped by the referee)"), std::string::npos) << text;
+}
+
+// A possession is a run of one side's kicks: left, right, left again makes two for the left.
+TEST(Match, PossessionsChangeWithTheKickingSide) {
+  const auto at = [](int time, double bx, double vx, double lx, double rx) {
+    const auto n = [](double v) { return std::to_string(v); };
+    return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 10) 0 0x1 " + n(lx) +
+           " 0 0 0 0 0) ((r 10) 0 0x1 " + n(rx) + " 0 0 0 180 0))\n";
+  };
+  const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + at(1, 0, 0, -0.5, 20) +
+                          at(2, 1, 1, -0.5, 20) + at(10, 19.5, 0, 5, 20) + at(11, 18.5, -1, 5, 20) +
+                          at(20, 5.5, 0, 5, 20) + at(21, 6.5, 1, 5, 20);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "p.rcg"));
+  EXPECT_EQ(m.side[0].kicks, 2);
+  EXPECT_EQ(m.side[0].possessions, 2);
+  EXPECT_EQ(m.side[1].kicks, 1);
+  EXPECT_EQ(m.side[1].possessions, 1);
 }
 
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -107,6 +108,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     m.set_plays.push_back(
         {name, taker, calls[i].time, end - calls[i].time, next && calls[i + 1].mode == "drop_ball"});
   }
+  char last_kicker = 0;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
     const std::string& name = log.modes[static_cast<std::size_t>(s.mode)];
@@ -119,6 +121,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     if (side == 0) continue;
     SidePlay& p = m.side[side == 'l' ? 0 : 1];
     ++p.kicks;
+    if (side != last_kicker) ++p.possessions;
+    last_kicker = side;
     if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) ++p.shots;
   }
   return m;
@@ -138,9 +142,11 @@ std::string summary_text(const MatchSummary& m) {
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
     const int half = k == 0 ? m.ball_left_half : m.ball_right_half;
-    out << (k == 0 ? "left " : "right") << "  kicks " << p.kicks << ", shots " << p.shots
-        << ", goalie catches " << p.catches << "; ball in this side's half " << half << " play-on cycles ("
-        << share(half) << "%)\n";
+    out << (k == 0 ? "left " : "right") << "  kicks " << p.kicks << " in " << p.possessions
+        << " possessions (" << std::setprecision(1)
+        << (p.possessions > 0 ? static_cast<double>(p.kicks) / p.possessions : 0.0) << std::setprecision(0)
+        << " a possession), shots " << p.shots << ", goalie catches " << p.catches
+        << "; ball in this side's half " << half << " play-on cycles (" << share(half) << "%)\n";
   }
   int taken = 0, dropped = 0, longest = 0;
   for (const SetPlay& s : m.set_plays) {

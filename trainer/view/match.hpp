@@ -1,5 +1,5 @@
-// What happened in a match, from its game log (.rcg): the score, each side's shots and goalie
-// catches, how long the ball was in each half, and every set play with the cycles it took to
+// What happened in a match, from its game log (.rcg): the score, each side's kicks, possessions,
+// shots and goalie catches, how long the ball was in each half, and every set play with the cycles it took to
 // be taken (`trainer view GAME.rcg --summary`, which also reads the .rcl text log beside it).
 #pragma once
 
@@ -14,9 +14,10 @@ namespace view {
 
 struct SidePlay {
   int goals = 0;
-  int kicks = 0;    // the ball's velocity changed beside one of this side's players
-  int shots = 0;    // kicks that send the ball toward the opponents' goal mouth and reach its line
-  int catches = 0;  // goalie_catch_ball calls
+  int kicks = 0;        // the ball's velocity changed beside one of this side's players
+  int possessions = 0;  // runs of this side's kicks that the other side's kicks end
+  int shots = 0;        // kicks that send the ball toward the opponents' goal mouth and reach its line
+  int catches = 0;      // goalie_catch_ball calls
 };
 
 struct SetPlay {
