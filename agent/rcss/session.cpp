@@ -40,6 +40,10 @@ void Commands::turn_neck(double m) {
   if (!neck_) neck_ = turn_neck_command(std::clamp(m, -180.0, 180.0));
 }
 
+void Commands::change_view(std::string_view width) {
+  if (!view_) view_ = change_view_command(width);
+}
+
 Session::Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics)
     : config_(std::move(config)),
       tactics_(tactics),
@@ -192,6 +196,7 @@ void Session::send(Commands& c, std::vector<std::string>& out) {
     out.push_back(*c.neck());
     ++stats_.neck_commands;
   }
+  if (c.view()) out.push_back(*c.view());
 }
 
 }  // namespace rcss

@@ -48,10 +48,12 @@ class Commands : public skills::Body {
   void catch_ball(double direction);             // goalkeepers only
   void tackle(double direction);                 // push the ball toward `direction` (v12+)
   void turn_neck(double moment);                 // besides the body command
+  void change_view(std::string_view width);      // likewise: narrow | normal | wide
   // From now on this cycle's dashes are at most `power` strong (a team player saving stamina).
   void limit_dash(double power) { dash_limit_ = std::clamp(power, 0.0, 100.0); }
   const std::optional<std::string>& command() const { return command_; }
   const std::optional<std::string>& neck() const { return neck_; }
+  const std::optional<std::string>& view() const { return view_; }
   double moment() const { return moment_; }
   // How far this cycle's command turns the body (degrees; 0 unless it is a turn).
   double body_turn() const { return moment_ / (1 + inertia_ * speed_); }
@@ -62,7 +64,7 @@ class Commands : public skills::Body {
   }
   bool directional_;
   double inertia_, speed_, moment_ = 0, dash_limit_ = 100;
-  std::optional<std::string> command_, neck_;
+  std::optional<std::string> command_, neck_, view_;
 };
 
 // What a team player does besides its rule set (agent/team): where it stands before kick-offs

@@ -107,6 +107,7 @@ void WorldModel::sent_move(double x, double y) {
 void WorldModel::on_sense_body(const SenseBody& b) {
   ++step_;
   time_ = b.time;
+  if (!b.view_width.empty()) view_width_.assign(b.view_width);
   pose_.neck = b.head_angle;
   if (have_body_) {
     if (b.turn > last_body_.turn && pending_turn_ != 0) {
@@ -155,6 +156,13 @@ void WorldModel::on_see(const Message& m) {
         !team_.empty() && !o.team.empty())
       see_player(o, (o.team == team_ ? mates_ : opponents_)[static_cast<std::size_t>(o.unum)]);
   }
+  // beyond unum_far_length (20 m) the server names the team but not the number: such a player
+  // is taken for the one of that team, not seen this step, that could have got there since it
+  // was last seen (about a metre a cycle), the nearest such
+  for (const SeenObject& o : m.objects)
+    if (o.type == SeenObject::Type::Player && o.has_distance && o.unum == 0 && !team_.empty() &&
+        !o.team.empty())
+      see_unnamed(o, o.team == team_ ? mates_ : opponents_);
   see_touch(m);
 }
 
@@ -182,6 +190,26 @@ void WorldModel::see_player(const SeenObject& o, Mate& m) const {
   const double a = (pose_.head() + o.direction) * kDeg;
   m.seen_step = step_;
   m.at = {pose_.x + o.distance * std::cos(a), pose_.y + o.distance * std::sin(a)};
+}
+
+void WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const {
+  if (!pose_.valid) return;
+  Mate seen;
+  see_player(o, seen);
+  Mate* best = nullptr;
+  double nearest = 1e9;
+  for (std::size_t u = 1; u < team.size(); ++u) {
+    Mate& m = team[u];
+    if (m.seen_step < 0 || m.seen_step == step_ || (&team == &mates_ && static_cast<int>(u) == unum_))
+      continue;
+    const double d = std::hypot(m.at.x - seen.at.x, m.at.y - seen.at.y);
+    const double reach = 2 + 1.1 * (step_ - m.seen_step);  // metres: the see's noise and a fast run
+    if (d < reach && d < nearest) {
+      nearest = d;
+      best = &m;
+    }
+  }
+  if (best) *best = seen;
 }
 
 std::optional<Spot> WorldModel::ball_now() const {

@@ -115,6 +115,7 @@ class WorldModel {
   int half_time_cycles() const { return half_time_; }  // <= 0: no halves
   double catchable_length() const { return catchable_length_; }
   double stamina() const { return last_body_.stamina; }
+  const std::string& view_width() const { return view_width_; }  // the last sense_body's
 
  private:
   void on_params(const Message& m);
@@ -123,6 +124,7 @@ class WorldModel {
   void see_ball(const SeenObject& o);
   void ball_relative(double& distance, double& direction) const;
   void see_player(const SeenObject& o, Mate& m) const;
+  void see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const;
   void see_touch(const Message& m);
 
   WorldConfig config_;
@@ -133,7 +135,7 @@ class WorldModel {
   double ball_size_ = 0.085, ball_decay_ = 0.94;
   int half_time_ = 3000;
   double catchable_length_ = 1.2;
-  std::string team_;
+  std::string team_, view_width_ = "normal";
   std::array<Mate, 12> mates_{}, opponents_{};
   Touch last_touch_ = Touch::Unknown;
   Side side_ = Side::None;

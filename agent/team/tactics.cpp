@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace team {
 namespace {
@@ -18,6 +20,7 @@ constexpr double kMargin = 1.0;          // metres: nearer than a teammate by le
 constexpr double kKeepAway = 10;         // metres from the ball on their set plays (the rules say 9.15)
 constexpr double kKeeperRush = 4;        // metres: a held ball this near is still the keeper's
 constexpr double kHeld = 2;              // metres: an opponent this near the ball holds it
+constexpr double kPressed = 5;           // metres: an opponent this near the ball presses its holder
 constexpr double kMaxCatchAngle = 85;    // degrees: rcssserver 19 clamps catches to +-90 of the body
 constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
 constexpr double kKeeperWait = 0.5;      // metres: a keeper this near where it catches the ball waits
@@ -40,7 +43,7 @@ constexpr double kLongShot = 30;     // metres from their goal: shoot if the kee
 constexpr double kKeeperLag = 1;     // metres: a keeper sees a shot a cycle after the kick
 constexpr double kBallDecay = 0.94;  // rcssserver's ball_decay
 constexpr int kOpponentMemory = 10;  // cycles an opponent is believed where it was seen
-constexpr double kMarkZone = 15;     // metres from a player's spot: opponents it may mark
+constexpr double kMarkZone = 25;     // metres from a player's spot: opponents it may mark
 constexpr double kMarkLine = -15;    // spots behind this line mark (defenders, midfielders)
 constexpr double kMarkGap = 1.5;     // metres goal-side of the opponent marked
 constexpr double kOpen = 4;          // metres: an opponent this near a pass's way closes it
@@ -52,6 +55,7 @@ constexpr double kStaminaReserve = 3000;  // above effort_dec_thr * stamina_max 
 constexpr double kRecoveryDash = 40;      // about stamina_inc_max (45): a dash that costs no more
 constexpr double kNearBall = 15;          // metres
 constexpr double kMaxNeck = 90;           // rcssserver's maxneckang (and -minneckang)
+constexpr double kWideView = 25;          // metres from the ball: a wider view beyond
 constexpr double kKickPowerRate = 0.027;  // rcssserver 19's kick_power_rate (every player type's)
 constexpr double kBallAccelMax = 2.7, kBallSpeedMax = 3.0;  // ball_accel_max, ball_speed_max
 constexpr double kArrival = 0.8;  // metres a cycle: a pass's speed as it reaches the receiver
@@ -218,7 +222,9 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   if (rank(v, false) == 0) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
-    if (v.kickable && (v.ball.x < kPressLine || shot(v))) {
+    // a pressed player passes when a teammate is open (the rule set would dribble into them)
+    const bool pressed = opponent_near(v, v.ball, kPressed);
+    if (v.kickable && (v.ball.x < kPressLine || shot(v) || (pressed && pass_target(v)))) {
       take_kick(v, out);
       return true;
     }
@@ -262,27 +268,40 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
   return true;
 }
 
-// Defenders and midfielders mark: of the opponents in our half whose nearest formation spot
-// (shifted toward the ball) is this player's, the one nearest that spot, standing between it
-// and our goal. The opponent at the ball is left to the chaser and the cover.
+// Defenders and midfielders mark, standing between their opponent and our goal. Who marks whom
+// is a matching every player computes alike, from the formation spots (shifted toward the
+// ball) and the opponents it has seen lately in our half: the nearest spot and opponent first,
+// then the nearest of the rest, each once, within kMarkZone. (Taking for each spot the nearest
+// opponent whose nearest spot it is left every second opponent of a crowded zone free.) The
+// opponent at the ball is left to the chaser and the cover.
 bool Tactics::mark(const View& v, rcss::Commands& out) {
-  if (f_->home[static_cast<std::size_t>(v.unum)].x > kMarkLine) return false;
-  const Spot mine = f_->spot(v.unum, v.ball);
-  std::optional<Spot> marked;
-  double nearest = kMarkZone;
+  const auto marks = [&](int u) {
+    return u != f_->goalkeeper && f_->home[static_cast<std::size_t>(u)].x <= kMarkLine;
+  };
+  if (!marks(v.unum)) return false;
+  std::vector<Spot> them;
   for (int o = 1; o <= kTeamSize; ++o) {
     const std::optional<Spot> seen = v.opponent(o, kOpponentMemory);
-    if (!seen) continue;
-    const Spot at = *seen;
-    const double d = distance(mine, at);
-    if (at.x > 0 || distance(at, v.ball) < 3 || d >= nearest) continue;
-    bool others = false;  // another defender's or midfielder's spot is nearer
-    for (int u = 1; u <= kTeamSize && !others; ++u)
-      others = u != v.unum && u != f_->goalkeeper && f_->home[static_cast<std::size_t>(u)].x <= kMarkLine &&
-               distance(f_->spot(u, v.ball), at) < d;
-    if (others) continue;
-    nearest = d;
-    marked = at;
+    if (seen && seen->x <= 0 && distance(*seen, v.ball) >= 3) them.push_back(*seen);
+  }
+  std::vector<std::pair<int, Spot>> us;  // markers and their spots
+  for (int u = 1; u <= kTeamSize; ++u)
+    if (marks(u)) us.emplace_back(u, f_->spot(u, v.ball));
+  std::optional<Spot> marked;
+  while (!marked) {
+    std::size_t bi = 0, bj = 0;
+    double nearest = kMarkZone;
+    for (std::size_t i = 0; i < us.size(); ++i)
+      for (std::size_t j = 0; j < them.size(); ++j)
+        if (const double d = distance(us[i].second, them[j]); d < nearest) {
+          nearest = d;
+          bi = i;
+          bj = j;
+        }
+    if (nearest >= kMarkZone) break;
+    if (us[bi].first == v.unum) marked = them[bj];
+    us.erase(us.begin() + static_cast<std::ptrdiff_t>(bi));
+    them.erase(them.begin() + static_cast<std::ptrdiff_t>(bj));
   }
   if (!marked) return false;
   count(Role::Mark);
@@ -299,6 +318,13 @@ void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
   const double target = v.ball_known ? v.ball_direction - out.body_turn() : 0;
   const double moment = std::clamp(target, -kMaxNeck, kMaxNeck) - w.pose().neck;
   if (std::abs(moment) > 1) out.turn_neck(moment);
+  // Far from the ball a wide view (180 degrees, a see every third cycle in synch see) shows the
+  // players to mark and pass to; near it the normal one (120 degrees, every second) follows the
+  // ball closer. Between the two distances the view stays as it is.
+  if (v.ball_known && v.ball_distance > kWideView && w.view_width() != "wide")
+    out.change_view("wide");
+  else if ((!v.ball_known || v.ball_distance < kWideView - 5) && w.view_width() == "wide")
+    out.change_view("normal");
 }
 
 void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {
@@ -500,9 +526,21 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
     kick_to(v, v.direction_to(shot_target(v).at), kBallSpeedMax, out);
     return;
   }
+  if (const std::optional<Spot> to = pass_target(v)) {
+    kick_to(v, v.direction_to(*to), kArrival + (1 - kBallDecay) * distance(*to, v.ball),
+            out);  // slowing to kArrival
+    return;
+  }
+  const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
+  kick_to(v, v.direction_to(wing), kBallSpeedMax, out);
+}
+
+// The open teammate furthest forward within 5-30 m of the ball and ahead of it (at a kick-off,
+// behind it too), if any.
+std::optional<Spot> Tactics::pass_target(const View& v) const {
   const bool kick_off = v.w.play_mode().mode == PlayMode::KickOff;
   std::optional<Spot> target;
-  double best = kick_off ? -rcss::kPitchHalfLength : v.ball.x + 3, speed = kBallSpeedMax;
+  double best = kick_off ? -rcss::kPitchHalfLength : v.ball.x + 3;
   for (int u = 1; u <= kTeamSize; ++u) {
     if (u == v.unum || u == f_->goalkeeper) continue;
     const Spot at = believed(v, u);
@@ -510,11 +548,9 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
     if (d > 5 && d < 30 && at.x > best && open(v, at)) {
       best = at.x;
       target = at;
-      speed = kArrival + (1 - kBallDecay) * d;  // it rolls d metres, slowing to kArrival
     }
   }
-  const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
-  kick_to(v, v.direction_to(target.value_or(wing)), speed, out);
+  return target;
 }
 
 // The point of their goal line (and by how many metres) that their goalkeeper (base teams' wear 1; where it

@@ -20,6 +20,7 @@
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "rcss/session.hpp"
@@ -57,6 +58,7 @@ class Tactics : public rcss::Tactics {
   bool cover(const View& v, rcss::Commands& out, int lane);
   bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
+  std::optional<rcss::Spot> pass_target(const View& v) const;
   void kick_to(const View& v, double dir, double speed, rcss::Commands& out) const;
   bool open(const View& v, rcss::Spot to) const;
   struct Shot {

@@ -25,8 +25,9 @@ const brain::Engine& engine() {
   return e;
 }
 
-std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 130600) {
-  return "(sense_body " + std::to_string(time) + " (view_mode high normal) (stamina " +
+std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 130600,
+                       const std::string& width = "normal") {
+  return "(sense_body " + std::to_string(time) + " (view_mode high " + width + ") (stamina " +
          std::to_string(stamina) + " 1 " + std::to_string(capacity) +
          ") (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
          std::to_string(moves) + ") (change_view 0))";
@@ -38,6 +39,7 @@ struct Player {
   rcss::Session session;
   std::vector<std::string> out;
   int time = 0, moves = 0, stamina = 8000, capacity = 130600;
+  std::string width = "normal";  // the view width the sense_body reports
 
   Player(char side, int unum, const std::string& mode = "before_kick_off")
       : session(engine(), config(unum), &tactics) {
@@ -50,20 +52,23 @@ struct Player {
     c.default_action = skills::DefaultAction::None;
     return c;
   }
-  std::string neck;  // the last cycle's turn_neck, or ""
+  std::string neck, view;  // the last cycle's turn_neck and change_view, or ""
   // A cycle: sense_body, the extra messages, think; the body command sent, or "".
   std::string cycle(const std::vector<std::string>& messages = {}) {
     std::string body;
     neck.clear();
+    view.clear();
     const auto take = [&] {
       for (const std::string& c : out)
         if (c.rfind("(turn_neck", 0) == 0)
           neck = c;
+        else if (c.rfind("(change_view", 0) == 0)
+          view = c;
         else if (c != "(done)")
           body = c;
       if (body.rfind("(move", 0) == 0) ++moves;
     };
-    session.handle(sense_body(time, moves, stamina, capacity), out);
+    session.handle(sense_body(time, moves, stamina, capacity, width), out);
     for (const std::string& m : messages) {
       session.handle(m, out);
       take();
@@ -239,6 +244,22 @@ TEST(Tactics, TheHeadTurnsTowardTheBall) {
 
 // Stamina: a player low on stamina walks at the pace it recovers, and one away from the ball
 // dashes no harder than the half's remaining stamina capacity allows on average.
+// Far from the ball the view is wide (the players to mark and pass to), near it normal.
+TEST(Tactics, TheViewWidensFarFromTheBall) {
+  Player p('l', 3);  // at (-35, -7)
+  p.cycle();
+  p.time = 1;
+  p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 40 0))"});
+  EXPECT_EQ(p.view, "(change_view wide)");
+  p.width = "wide";
+  p.time = 2;  // 22 m: between the two distances it stays wide
+  p.cycle({"(see 2 ((b) 22 0))"});
+  EXPECT_EQ(p.view, "");
+  p.time = 3;
+  p.cycle({"(see 3 ((b) 10 0))"});
+  EXPECT_EQ(p.view, "(change_view normal)");
+}
+
 TEST(Tactics, PlayersAwayFromTheBallSaveStamina) {
   const auto keeper_dash = [](int stamina, int capacity) {
     Player k = keeper();  // the ball 30 m ahead: its place is 4 m out, straight ahead
@@ -356,6 +377,25 @@ TEST(Tactics, ABallAtAnOpponentsFeetInOurHalfIsTackledUpfield) {
   const std::string c = loose.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0))"});
   EXPECT_EQ(c.rfind("(tackle", 0), std::string::npos) << c;
   EXPECT_EQ(loose.tactics.stats().tackles, 0);
+}
+
+// Beyond 20 m the server names a player's team but not its number: the player is tracked as
+// the one of that team that could have got there since it was last seen.
+TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
+  Player back('l', 3);  // at (-35, -7), facing their goal
+  back.cycle();
+  back.time = 1;
+  back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 19 0))"});
+  const rcss::Mate& nine = back.session.world().opponent(9);
+  ASSERT_EQ(nine.seen_step, back.session.world().step());
+  EXPECT_NEAR(nine.at.x, -16, 0.2);
+  back.time = 2;  // a cycle on, 2 m further: it; 30 m away at 40 degrees: nobody known
+  back.cycle({"(see 2 ((b) 30 0) ((p \"HELIOS\") 21 0) ((p \"HELIOS\") 30 40))"});
+  EXPECT_EQ(nine.seen_step, back.session.world().step());
+  EXPECT_NEAR(nine.at.x, -14, 0.2);
+  EXPECT_NEAR(nine.at.y, -7, 0.2);
+  for (int o = 1; o <= 11; ++o)
+    if (o != 9) EXPECT_LT(back.session.world().opponent(o).seen_step, 0) << o;
 }
 
 TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
