@@ -1,13 +1,15 @@
 // The roles of a team player (`agent --players`), kept simple; the README's `agent` section
 // describes them for users:
-// - every player turns its head to keep the ball in view;
+// - every player turns its head to keep the ball in view, and widens its view far from it;
 // - the field player that believes it is its team's nearest to the ball plays the evolved rule
 //   set; when the rule set sends nothing, it goes to the ball (or kicks it on); a ball at its
-//   feet near our goal is cleared, one within shooting range of theirs is shot;
+//   feet near our goal is cleared, one within shooting range of theirs is shot, and a pressed
+//   one passed to an open teammate; a ball an opponent dribbles in our half is met goal side;
 // - in our half the nearest of those between the ball and our goal closes the ball down and
 //   clears it, the next blocks its way to the nearer post; a ball at an opponent's feet, out of
 //   kicking reach but well within a tackle's, is tackled upfield when the push is worth it;
-// - defenders and midfielders mark the opponent in our half nearest their spot, goal side;
+// - defenders and midfielders mark opponents in our half, goal side, by a matching of spots
+//   and opponents that every player computes alike;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
 // - the goalkeeper stands on the line halving the goal's angle at the ball, goes for a loose
 //   ball in its penalty area or one rolling into it, catches it (never a teammate's pass) and
