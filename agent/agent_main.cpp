@@ -94,14 +94,18 @@ struct Team {
 
 // Before the first kick-off the online coach puts our players on the fastest player types
 // (team::choose_types); without it they play the types rcssserver hands out by joining order.
+// It asks for all eleven numbers, so that the process of a split team that joins last can
+// choose for the whole team (a number not in the game is refused with a warning).
 void coach(const Team& t, const team::Formation& formation, const std::string& name,
            const rcss::ClientOptions& client) {
+  std::vector<int> all(team::kTeamSize);
+  for (int u = 1; u <= team::kTeamSize; ++u) all[static_cast<std::size_t>(u - 1)] = u;
   rcss::CoachOptions o;
   o.host = client.host;
   o.port = static_cast<std::uint16_t>(t.coach_port > 0 ? t.coach_port : client.port + 2);
   o.team = name;
   const rcss::CoachResult r = rcss::run_coach(o, [&](const std::vector<rcss::PlayerPhysics>& types) {
-    return team::choose_types(formation, t.unums, types);
+    return team::choose_types(formation, all, types);
   });
   if (r.ok)
     spdlog::info("coach: player types (number type) {}", r.message);

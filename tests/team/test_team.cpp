@@ -394,8 +394,11 @@ TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
   EXPECT_EQ(nine.seen_step, back.session.world().step());
   EXPECT_NEAR(nine.at.x, -14, 0.2);
   EXPECT_NEAR(nine.at.y, -7, 0.2);
-  for (int o = 1; o <= 11; ++o)
-    if (o != 9) EXPECT_LT(back.session.world().opponent(o).seen_step, 0) << o;
+  for (int o = 1; o <= 11; ++o) {
+    if (o != 9) {
+      EXPECT_LT(back.session.world().opponent(o).seen_step, 0) << o;
+    }
+  }
 }
 
 TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {

@@ -117,10 +117,10 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("(player_type ", 0) == 0) {
-      const rcss::Message& m = decoder.decode(line);
-      ASSERT_EQ(m.kind, rcss::Message::Kind::PlayerType) << line;
-      types.resize(std::max(types.size(), static_cast<std::size_t>(m.unum) + 1));
-      types[static_cast<std::size_t>(m.unum)] = rcss::read_physics(m);
+      const rcss::Message& type = decoder.decode(line);
+      ASSERT_EQ(type.kind, rcss::Message::Kind::PlayerType) << line;
+      types.resize(std::max(types.size(), static_cast<std::size_t>(type.unum) + 1));
+      types[static_cast<std::size_t>(type.unum)] = rcss::read_physics(type);
     } else if (line.rfind("(show 1 ", 0) == 0) {
       first_show = line;
     }
