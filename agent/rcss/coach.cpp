@@ -12,6 +12,8 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
+constexpr std::string_view kChanged = "(ok change_player_type ";  // then "UNUM TYPE)"
+
 bool starts(std::string_view text, std::string_view head) { return text.substr(0, head.size()) == head; }
 
 std::chrono::milliseconds left(Clock::time_point deadline) {
@@ -66,10 +68,11 @@ CoachResult run_coach(const CoachOptions& o, const TypeChoice& choose) {
          answered < static_cast<int>(choice.size()) && Clock::now() < deadline;) {
       const auto msg = c.receive(left(deadline));
       if (!msg) continue;
-      if (starts(*msg, "(ok change_player_type")) {
+      if (starts(*msg, kChanged)) {
         ++answered;
         ++changed;
-        said += (said.empty() ? "" : ", ") + std::string(msg->substr(23, msg->find(')') - 23));  // "U T"
+        said += (said.empty() ? "" : ", ") +
+                std::string(msg->substr(kChanged.size(), msg->find(')') - kChanged.size()));
       } else if (starts(*msg, "(warning") || starts(*msg, "(error")) {
         ++answered;
         said += (said.empty() ? "" : ", ") + brain::printable(*msg, 100);

@@ -69,7 +69,6 @@ PlayerPhysics read_physics(const Message& m, PlayerPhysics p) {
   p.dash_power_rate = checked(m, "dash_power_rate", p.dash_power_rate, 0, 1);
   p.effort_max = checked(m, "effort_max", p.effort_max, 0, 10);
   p.speed_max = checked(m, "player_speed_max", p.speed_max, 0, 100);
-  p.stamina_inc_max = checked(m, "stamina_inc_max", p.stamina_inc_max, 0, 10000);
   return p;
 }
 
@@ -200,8 +199,7 @@ void WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) co
   double nearest = 1e9;
   for (std::size_t u = 1; u < team.size(); ++u) {
     Mate& m = team[u];
-    if (m.seen_step < 0 || m.seen_step == step_ || (&team == &mates_ && static_cast<int>(u) == unum_))
-      continue;
+    if (m.seen_step < 0 || m.seen_step == step_) continue;  // never seen (this player itself), or seen now
     const double d = std::hypot(m.at.x - seen.at.x, m.at.y - seen.at.y);
     const double reach = 2 + 1.1 * (step_ - m.seen_step);  // metres: the see's noise and a fast run
     if (d < reach && d < nearest) {

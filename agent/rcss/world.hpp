@@ -23,7 +23,7 @@ struct WorldConfig {
 // A player type's parameters (rcssserver's default type 0 unless told).
 struct PlayerPhysics {
   double decay = 0.4, inertia_moment = 5, size = 0.3, kickable_margin = 0.7;
-  double dash_power_rate = 0.006, effort_max = 1, speed_max = 1.05, stamina_inc_max = 45;
+  double dash_power_rate = 0.006, effort_max = 1, speed_max = 1.05;
   // The speed that full-power dashes settle at, in metres a cycle.
   double top_speed() const { return std::min(speed_max, 100 * dash_power_rate * effort_max / (1 - decay)); }
 };

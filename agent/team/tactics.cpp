@@ -223,8 +223,8 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
     // a pressed player passes when a teammate is open (the rule set would dribble into them)
-    const bool pressed = opponent_near(v, v.ball, kPressed);
-    if (v.kickable && (v.ball.x < kPressLine || shot(v) || (pressed && pass_target(v)))) {
+    if (v.kickable &&
+        (v.ball.x < kPressLine || shot(v) || (opponent_near(v, v.ball, kPressed) && pass_target(v)))) {
       take_kick(v, out);
       return true;
     }
