@@ -21,11 +21,14 @@ void Commands::dash(double d, double p) {
   set(directional_ && d != 0 ? dash_command(p, d) : dash_command(p));
 }
 
-void Commands::kick(double d, double p) {
-  set(kick_command(std::clamp(p, 0.0, 100.0), directional_ ? d : 0.0));
-}
+void Commands::kick(double d, double p) { kick_at(directional_ ? d : 0.0, p); }
 
-void Commands::kick_at(double d, double p) { set(kick_command(std::clamp(p, 0.0, 100.0), d)); }
+void Commands::kick_at(double d, double p) {
+  if (command_) return;
+  p = std::clamp(p, 0.0, 100.0);
+  kick_ = {p, d};
+  set(kick_command(p, d));
+}
 
 void Commands::dash_at(double d, double p) {
   p = std::clamp(p, -dash_limit_, dash_limit_);
@@ -190,6 +193,7 @@ void Session::send(Commands& c, std::vector<std::string>& out) {
   if (c.command()) {
     out.push_back(*c.command());
     if (c.command()->starts_with("(turn ")) world_.sent_turn(c.moment());
+    if (c.kick()) world_.sent_kick(c.kick()->first, c.kick()->second);
     ++stats_.body_commands;
   }
   if (c.neck()) {

@@ -55,6 +55,8 @@ class Commands : public skills::Body {
   const std::optional<std::string>& neck() const { return neck_; }
   const std::optional<std::string>& view() const { return view_; }
   double moment() const { return moment_; }
+  // This cycle's kick, if the body command is one: power and direction off the body.
+  const std::optional<std::pair<double, double>>& kick() const { return kick_; }
   // How far this cycle's command turns the body (degrees; 0 unless it is a turn).
   double body_turn() const { return moment_ / (1 + inertia_ * speed_); }
 
@@ -65,6 +67,7 @@ class Commands : public skills::Body {
   bool directional_;
   double inertia_, speed_, moment_ = 0, dash_limit_ = 100;
   std::optional<std::string> command_, neck_, view_;
+  std::optional<std::pair<double, double>> kick_;
 };
 
 // What a team player does besides its rule set (agent/team): where it stands before kick-offs

@@ -43,6 +43,16 @@ void WorldModel::apply(const Message& m) {
 }
 
 void WorldModel::set_mode(const RefereeCall& call) {
+  // the referee stops the ball for a set play (and places it): its old roll would send a player
+  // that cannot see it after a ball that lies still
+  if (call.mode != PlayMode::PlayOn && call.mode != mode_.mode) {
+    if (const std::optional<Spot> now = ball_now(); now && step_ > ball_.seen_step) {
+      ball_.x = now->x;  // where it stopped
+      ball_.y = now->y;
+    }
+    ball_.vx = 0;
+    ball_.vy = 0;
+  }
   mode_ = call;
   mode_text_.assign(call.text);
 }
@@ -76,6 +86,9 @@ void WorldModel::on_params(const Message& m) {
   if (m.kind == Message::Kind::ServerParam) {
     ball_size_ = checked(m, "ball_size", ball_size_, 0.01, 10);
     ball_decay_ = checked(m, "ball_decay", ball_decay_, 0, 1);
+    kick_power_rate_ = checked(m, "kick_power_rate", kick_power_rate_, 0, 1);
+    ball_accel_max_ = checked(m, "ball_accel_max", ball_accel_max_, 0, 100);
+    ball_speed_max_ = checked(m, "ball_speed_max", ball_speed_max_, 0, 100);
     catchable_length_ = checked(m, "catchable_area_l", catchable_length_, 0, 10);
     // half_time is sent in seconds; the referee counts it in steps of simulator_step ms
     const double half = m.param("half_time", 300), step = checked(m, "simulator_step", 100, 1, 1000);
@@ -210,6 +223,39 @@ void WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) co
   if (best) *best = seen;
 }
 
+double WorldModel::kick_rate() const {
+  double distance = 0, direction = 0;
+  ball_relative(distance, direction);
+  const double gap = std::max(distance - physics_.size - ball_size_, 0.0);
+  const double weakening = 0.25 * std::abs(direction) / 180 + 0.25 * gap / physics_.kickable_margin;
+  return kick_power_rate_ * std::max(1 - weakening, 0.1);
+}
+
+void WorldModel::sent_kick(double power, double direction) {
+  const std::optional<Spot> at = ball_now();
+  if (!at || !pose_.valid || step_ - ball_.seen_step > config_.ball_memory) return;
+  double distance = 0, relative = 0;
+  ball_relative(distance, relative);
+  if (distance > kickable_area()) return;  // the server ignores it
+  const double accel = std::min(power * kick_rate(), ball_accel_max_);
+  const double a = (pose_.body + direction) * kDeg;
+  const double decay = std::pow(ball_decay_, step_ - ball_.seen_step);
+  double vx = ball_.vx * decay + accel * std::cos(a), vy = ball_.vy * decay + accel * std::sin(a);
+  if (const double speed = std::hypot(vx, vy); speed > ball_speed_max_) {
+    vx *= ball_speed_max_ / speed;
+    vy *= ball_speed_max_ / speed;
+  }
+  // believed as if seen now, where it is, with the velocity it leaves with
+  ball_.x = at->x;
+  ball_.y = at->y;
+  ball_.vx = vx;
+  ball_.vy = vy;
+  ball_.distance = distance;
+  ball_.direction = normalize_deg(relative - pose_.neck);
+  ball_.seen_step = step_;
+  kicked_step_ = step_;
+}
+
 std::optional<Spot> WorldModel::ball_now() const {
   if (!ball_.known || !ball_.global) return std::nullopt;
   const int age = step_ - ball_.seen_step;
@@ -241,6 +287,11 @@ void WorldModel::see_ball(const SeenObject& o) {
       b.vx = (b.x - ball_.x) / dt;
       b.vy = (b.y - ball_.y) / dt;
     }
+  }
+  // a see after this step's kick shows the ball before the kick acts on it
+  if (kicked_step_ == step_) {
+    b.vx = ball_.vx;
+    b.vy = ball_.vy;
   }
   ball_ = b;
 }

@@ -69,6 +69,10 @@ class WorldModel {
   // Commands sent this cycle, for the prediction.
   void sent_turn(double moment) { pending_turn_ = moment; }
   void sent_move(double x, double y);
+  // A kick (power, direction off the body) of the ball within reach: the ball is believed to
+  // roll as the kick sends it, so that a player that loses sight of it after kicking it does
+  // not follow its old roll.
+  void sent_kick(double power, double direction);
   // The last sense_body's move count says that the move sent before it was not carried out: a
   // player frozen by its tackle or a foul ignores every body command, moves included.
   bool move_ignored() const { return move_ignored_; }
@@ -93,6 +97,12 @@ class WorldModel {
   const NoiseModel& noise() const { return noise_; }
   const PlayerPhysics& physics() const { return physics_; }
   double kickable_area() const { return physics_.size + physics_.kickable_margin + ball_size_; }
+  // Metres a cycle of ball acceleration per unit of kick power for the ball where it is now:
+  // rcssserver weakens kick_power_rate the further the ball lies from the body's front and
+  // centre (1 - 0.25 dir_diff / 180 - 0.25 gap / kickable_margin).
+  double kick_rate() const;
+  double ball_accel_max() const { return ball_accel_max_; }
+  double ball_speed_max() const { return ball_speed_max_; }
   double goal_x() const { return side_ == Side::Right ? -kPitchHalfLength : kPitchHalfLength; }
   // Steps since the ball was last seen, or -1 if never.
   int ball_age() const { return ball_.known ? step_ - ball_.seen_step : -1; }
@@ -133,6 +143,7 @@ class WorldModel {
   std::array<PlayerPhysics, 32> types_{};
   int type_ = 0;
   double ball_size_ = 0.085, ball_decay_ = 0.94;
+  double kick_power_rate_ = 0.027, ball_accel_max_ = 2.7, ball_speed_max_ = 3;
   int half_time_ = 3000;
   double catchable_length_ = 1.2;
   std::string team_, view_width_ = "normal";
@@ -144,7 +155,7 @@ class WorldModel {
 
   RefereeCall mode_;
   std::string mode_text_;
-  int time_ = 0, step_ = -1;
+  int time_ = 0, step_ = -1, kicked_step_ = -1;
   Estimate pose_;
   BallMemory ball_;
   Fix fix_;

@@ -222,4 +222,63 @@ TEST(WorldModel, PredictsBetweenSeesAndRemembersTheBall) {
   EXPECT_EQ(world.play_mode().mode, rcss::PlayMode::KickOff);
 }
 
+std::string sense_body(int time, int kicks, int moves) {
+  return "(sense_body " + std::to_string(time) +
+         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick " +
+         std::to_string(kicks) + ") (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
+         std::to_string(moves) + ") (change_view 0))";
+}
+
+// A player moved to (-10, 0), facing their goal, that sees the ball as the server words it (`see`).
+rcss::WorldModel placed_with_ball(rcss::Decoder& d, const std::string& see) {
+  rcss::WorldModel world;
+  world.apply(d.decode("(init l 2 play_on)"));
+  world.apply(d.decode(sense_body(0, 0, 0)));
+  world.sent_move(-10, 0);
+  world.apply(d.decode(sense_body(0, 0, 1)));
+  world.apply(d.decode(see));
+  return world;
+}
+
+void next_step(rcss::Decoder& d, rcss::WorldModel& world, int time) {
+  world.apply(d.decode(sense_body(time, 1, 1)));
+}
+
+// A player that kicks the ball and loses sight of it believes it rolls the kick's way: 100 of
+// power at a ball 0.7 m straight ahead sends it 0.027 * (1 - 0.25 * 0.315 / 0.7) * 100 = 2.4 m
+// in the next cycle. A see later in the kick's cycle shows the ball before the kick acts.
+TEST(WorldModel, AKickedBallIsBelievedToRollTheKicksWay) {
+  rcss::Decoder d;
+  rcss::WorldModel world = placed_with_ball(d, "(see 0 ((b) 0.7 0 0 0))");
+  ASSERT_TRUE(world.pose().valid);
+  EXPECT_NEAR(world.kick_rate(), 0.02396, 1e-4);
+  world.sent_kick(100, 0);
+  world.apply(d.decode("(see 0 ((b) 0.7 0 0 0))"));
+  next_step(d, world, 1);
+  ASSERT_TRUE(world.ball_now());
+  EXPECT_NEAR(world.ball_now()->x, -9.3 + 2.396, 0.05);
+  EXPECT_NEAR(world.ball_now()->y, 0, 0.05);
+  // a kick out of reach is ignored by the server, and so here
+  rcss::WorldModel far = placed_with_ball(d, "(see 0 ((b) 3 0 0 0))");
+  far.sent_kick(100, 0);
+  next_step(d, far, 1);
+  ASSERT_TRUE(far.ball_now());
+  EXPECT_NEAR(far.ball_now()->x, -7, 0.05);
+}
+
+// The referee stops the ball for a set play: a ball seen rolling stays where it was at the call.
+TEST(WorldModel, TheBallLiesStillForASetPlay) {
+  rcss::Decoder d;
+  rcss::WorldModel world = placed_with_ball(d, "(see 0 ((b) 5 0 1 0))");  // rolling away at 1 m a cycle
+  next_step(d, world, 1);
+  ASSERT_TRUE(world.ball_now());
+  EXPECT_NEAR(world.ball_now()->x, -4, 0.05);
+  world.apply(d.decode("(hear 1 referee kick_in_r)"));
+  next_step(d, world, 2);
+  next_step(d, world, 3);
+  ASSERT_TRUE(world.ball_now());
+  EXPECT_NEAR(world.ball_now()->x, -4, 0.05);
+  EXPECT_NEAR(world.ball().vx, 0, 1e-9);
+}
+
 }  // namespace
