@@ -12,10 +12,24 @@ extern const std::string_view formation_442;
 
 namespace team {
 
+namespace {
+constexpr double kGoalSide = 4;   // metres: a line the ball has passed drops this far goal side of it
+constexpr double kDeepest = -47;  // the line never drops behind the goal area's edge
+constexpr double kOnLine = 2;     // metres: a home this near the back line is on it
+}  // namespace
+
 rcss::Spot Formation::spot(int unum, rcss::Spot ball) const {
   const rcss::Spot& h = home[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))];
-  const double x = h.x + follow_x * ball.x, y = h.y + follow_y * ball.y;
-  return {std::clamp(x, back_line, rcss::kPitchHalfLength - 5),
+  // A ball past the back line would leave the line standing upfield of the attack: the line
+  // drops goal side of it, and narrows toward the goal by up to a half as it does.
+  // Only the back four drop (those at home on the line): the others hold the line and meet
+  // the ball played back out of the penalty area.
+  const bool drops = h.x <= back_line + kOnLine;
+  const double line =
+      drops ? std::clamp(ball.x - kGoalSide, std::min(kDeepest, back_line), back_line) : back_line;
+  const double narrow = back_line > kDeepest ? 1 - 0.5 * (back_line - line) / (back_line - kDeepest) : 1;
+  const double x = h.x + follow_x * ball.x, y = h.y * narrow + follow_y * ball.y;
+  return {std::clamp(x, line, rcss::kPitchHalfLength - 5),
           std::clamp(y, -rcss::kPitchHalfWidth + 2, rcss::kPitchHalfWidth - 2)};
 }
 

@@ -42,12 +42,15 @@ constexpr double kShotRange = 16;    // metres from their goal: shoot (further o
 constexpr double kLongShot = 30;     // metres from their goal: shoot if the keeper cannot get there
 constexpr double kKeeperLag = 1;     // metres: a keeper sees a shot a cycle after the kick
 constexpr double kBallDecay = 0.94;  // rcssserver's ball_decay
-constexpr int kOpponentMemory = 10;  // cycles an opponent is believed where it was seen
-constexpr double kMarkZone = 25;     // metres from a player's spot: opponents it may mark
-constexpr double kMarkLine = -15;    // spots behind this line mark (defenders, midfielders)
-constexpr double kMarkGap = 1.5;     // metres goal-side of the opponent marked
-constexpr double kOpen = 4;          // metres: an opponent this near a pass's way closes it
-constexpr double kPost = 6.5;        // metres from the middle of the goal: just inside a post
+constexpr double kOpponentSpeed = 1.05;  // metres a cycle: a fast player type's top speed
+constexpr double kOpponentReach = 1;     // metres: about a kickable distance
+constexpr int kOpponentMemory = 10;      // cycles an opponent is believed where it was seen
+constexpr double kMarkZone = 25;         // metres from a player's spot: opponents it may mark
+constexpr double kMarkLine = -15;        // spots behind this line mark (defenders, midfielders)
+constexpr double kMarkGap = 1.5;         // metres goal-side of the opponent marked
+constexpr double kMarkAhead = 5;         // metres: opponents further upfield of the ball are not marked
+constexpr double kOpen = 4;              // metres: an opponent this near a pass's way closes it
+constexpr double kPost = 6.5;            // metres from the middle of the goal: just inside a post
 constexpr double kShotAim = 5.6;     // metres from the middle of the goal: the widest aim (a post is at 7.01)
 constexpr double kShotSpeed = 2.5;   // metres a cycle: a full-power kick's usual first speed
 constexpr double kCatchReach = 1.3;  // metres: a keeper's catch (catchable_area_l 1.2, and the ball)
@@ -56,9 +59,7 @@ constexpr double kRecoveryDash = 40;      // about stamina_inc_max (45): a dash 
 constexpr double kNearBall = 15;          // metres
 constexpr double kMaxNeck = 90;           // rcssserver's maxneckang (and -minneckang)
 constexpr double kWideView = 25;          // metres from the ball: a wider view beyond
-constexpr double kKickPowerRate = 0.027;  // rcssserver 19's kick_power_rate (every player type's)
-constexpr double kBallAccelMax = 2.7, kBallSpeedMax = 3.0;  // ball_accel_max, ball_speed_max
-constexpr double kArrival = 0.8;  // metres a cycle: a pass's speed as it reaches the receiver
+constexpr double kArrival = 0.8;          // metres a cycle: a pass's speed as it reaches the receiver
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;        // our penalty area
 constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 
@@ -136,6 +137,7 @@ struct Tactics::View {
   struct Interception {
     Spot at;
     bool without_turning = false;
+    int cycles = 40;  // until this player is there
   };
   Interception intercept(double reach) const {
     Interception best{ball, false};
@@ -148,6 +150,7 @@ struct Tactics::View {
       const double at_once = dash_rate(direction_to(p)) * run;
       if (need <= at_once || need <= run_before) {
         best.without_turning = need <= at_once;
+        best.cycles = k;
         break;
       }
       roll += step;
@@ -282,7 +285,9 @@ bool Tactics::mark(const View& v, rcss::Commands& out) {
   std::vector<Spot> them;
   for (int o = 1; o <= kTeamSize; ++o) {
     const std::optional<Spot> seen = v.opponent(o, kOpponentMemory);
-    if (seen && seen->x <= 0 && distance(*seen, v.ball) >= 3) them.push_back(*seen);
+    // one well upfield of the ball can only take it back: the line holds goal side instead
+    if (seen && seen->x <= 0 && seen->x < v.ball.x + kMarkAhead && distance(*seen, v.ball) >= 3)
+      them.push_back(*seen);
   }
   std::vector<std::pair<int, Spot>> us;  // markers and their spots
   for (int u = 1; u <= kTeamSize; ++u)
@@ -493,17 +498,12 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
 }
 
 // Kick so that the ball leaves toward `dir` (degrees off the body) at `speed` metres a cycle, or
-// as fast as one kick can send it that way. A kick adds to the ball's velocity, and rcssserver
-// weakens it the further the ball lies from the body's front and centre (power * kick_power_rate *
-// (1 - 0.25 dir_diff / 180 - 0.25 gap / kickable_margin)): a kick aimed straight at where it should
-// go sends a rolling ball elsewhere.
+// as fast as one kick can send it that way. A kick adds to the ball's velocity, weakened by where
+// the ball lies (WorldModel::kick_rate): a kick aimed straight at where it should go sends a
+// rolling ball elsewhere.
 void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& out) const {
-  const rcss::PlayerPhysics& body = v.w.physics();
-  const double ball_size = v.w.kickable_area() - body.size - body.kickable_margin;
-  const double gap = std::max(v.ball_distance - body.size - ball_size, 0.0);
-  const double weakening = 0.25 * std::abs(v.ball_direction) / 180 + 0.25 * gap / body.kickable_margin;
-  const double rate = kKickPowerRate * std::max(1 - weakening, 0.1);
-  const double max_accel = std::min(100 * rate, kBallAccelMax);
+  const double rate = v.w.kick_rate();
+  const double max_accel = std::min(100 * rate, v.w.ball_accel_max());
   // the ball's velocity now, in the body's frame (x ahead, y to the right)
   const double decay = std::pow(kBallDecay, std::max(v.w.ball_age(), 0));
   const double gx = v.s * v.ball_v.x * decay, gy = v.s * v.ball_v.y * decay, b = v.body * kDeg;
@@ -511,7 +511,7 @@ void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& o
   const double ux = std::cos(dir * kDeg), uy = std::sin(dir * kDeg);
   // the fastest departure this way: |S u - ball velocity| = max_accel
   const double along = ux * bx + uy * by, across2 = bx * bx + by * by - along * along;
-  double s = std::min(speed, kBallSpeedMax);
+  double s = std::min(speed, v.w.ball_speed_max());
   if (const double room = max_accel * max_accel - across2; room >= 0)
     s = std::clamp(along + std::sqrt(room), 0.0, s);  // 0: it can only be stopped
   const double ax = s * ux - bx, ay = s * uy - by, accel = std::hypot(ax, ay);
@@ -523,7 +523,7 @@ void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& o
 // toward the nearer wing, upfield.
 void Tactics::take_kick(const View& v, rcss::Commands& out) {
   if (shot(v)) {
-    kick_to(v, v.direction_to(shot_target(v).at), kBallSpeedMax, out);
+    kick_to(v, v.direction_to(shot_target(v).at), v.w.ball_speed_max(), out);
     return;
   }
   if (const std::optional<Spot> to = pass_target(v)) {
@@ -532,7 +532,7 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
     return;
   }
   const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
-  kick_to(v, v.direction_to(wing), kBallSpeedMax, out);
+  kick_to(v, v.direction_to(wing), v.w.ball_speed_max(), out);
 }
 
 // The open teammate furthest forward within 5-30 m of the ball and ahead of it (at a kick-off,
@@ -633,7 +633,10 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const bool rolling_in = v.ball_v.x < -1 && in_our_area(to);
   const bool loose = !opponent_near(v, v.ball, kHeld);
   const bool in_goal_area = v.ball.x < kGoalAreaX && std::abs(v.ball.y) < kGoalAreaY;
-  if ((in_area && loose) || (in_goal_area && v.ball_distance < kKeeperRush) || rolling_in) {
+  // a dribbler's ball is loose between its kicks: the keeper that runs at one it cannot reach
+  // first leaves the goal open to the shot that follows
+  const bool first = heading_in(v) || first_there(v, catching.at, catching.cycles);
+  if (first && ((in_area && loose) || (in_goal_area && v.ball_distance < kKeeperRush) || rolling_in)) {
     if (keeper_rules_ && !rolling_in) return false;
     const double dist = distance(v.me, to);
     if (dist < kKeeperWait) {  // on the ball's way already: running at it would let it pass
@@ -660,6 +663,25 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const Spot line{-rcss::kPitchHalfLength, std::clamp(gy, -kGoalHalfWidth, kGoalHalfWidth)};
   hold(v, toward(line, v.ball, std::clamp(distance(v.ball, line) * 0.2, 1.0, 4.0)), out, 0.7);
   return true;
+}
+
+// Whether this player gets to where it meets the ball before every opponent seen lately (at
+// a fast type's top speed, kicking from 1 m).
+bool Tactics::first_there(const View& v, Spot at, int cycles) const {
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const std::optional<Spot> seen = v.opponent(o, 2);
+    if (seen && (distance(*seen, at) - kOpponentReach) / kOpponentSpeed < cycles) return false;
+  }
+  return true;
+}
+
+// Whether the ball rolls into our goal if nobody touches it.
+bool Tactics::heading_in(const View& v) {
+  if (v.ball_v.x >= -0.1) return false;
+  // a rolling ball goes v / (1 - decay) in all
+  if (v.ball.x + v.ball_v.x / (1 - kBallDecay) > -rcss::kPitchHalfLength) return false;
+  const double y = v.ball.y + v.ball_v.y / v.ball_v.x * (-rcss::kPitchHalfLength - v.ball.x);
+  return std::abs(y) < kGoalHalfWidth;
 }
 
 // Whether an opponent seen in the last two cycles is within `radius` of `p`.

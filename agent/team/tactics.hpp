@@ -70,6 +70,8 @@ class Tactics : public rcss::Tactics {
   Shot shot_target(const View& v) const;
   bool shot(const View& v) const;
   bool opponent_near(const View& v, rcss::Spot p, double radius) const;
+  bool first_there(const View& v, rcss::Spot at, int cycles) const;
+  static bool heading_in(const View& v);
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
   bool tackle(const View& v, rcss::Commands& out, double fails, bool contested = true);

@@ -88,11 +88,25 @@ TEST(Formation, TheDefault442PlacesElevenInOurHalf) {
     EXPECT_LE(std::abs(f.home[static_cast<std::size_t>(u)].y), 34) << u;
   }
   EXPECT_EQ(f.kick_off_taker(), 10);
-  // shifted toward the ball, but never behind the back line
-  const rcss::Spot forward = f.spot(7, {30, 10}), back = f.spot(3, {-50, 0});
+  // shifted toward the ball, but never behind the back line while the ball is upfield of it
+  const rcss::Spot forward = f.spot(7, {30, 10}), back = f.spot(3, {-20, 0});
   EXPECT_GT(forward.x, f.home[7].x);
   EXPECT_GT(forward.y, f.home[7].y);
   EXPECT_DOUBLE_EQ(back.x, f.back_line);
+}
+
+// A ball past the back line: the back four drop goal side of it and close in toward the goal
+// (never behind the goal area's edge); the midfield holds the line to meet a ball played back.
+TEST(Formation, TheBackFourDropGoalSideOfABallPastTheirLine) {
+  const team::Formation& f = team::default_formation();
+  const rcss::Spot ball{-42, 0};
+  for (int u : {2, 3, 4, 5}) {
+    const rcss::Spot at = f.spot(u, ball);
+    EXPECT_LT(at.x, ball.x) << u;
+    EXPECT_LT(std::abs(at.y), std::abs(f.home[static_cast<std::size_t>(u)].y)) << u;
+  }
+  EXPECT_DOUBLE_EQ(f.spot(3, {-52, 0}).x, -47);
+  EXPECT_DOUBLE_EQ(f.spot(7, ball).x, f.back_line);
 }
 
 // The coach's choice: the back four get the four fastest types, centre backs first, then the
@@ -223,6 +237,18 @@ TEST(Tactics, TheGoalkeeperGoesForABallInItsAreaThatATeammateIsNearer) {
   EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
   k.time = 2;
   EXPECT_EQ(k.cycle({"(see 2 ((b) 10 0) ((p \"FuzzySoccer\" 3) 7.6 -23))"}), "(dash 100)");
+}
+
+// A dribbler's ball is loose between its kicks: the keeper runs at a loose ball in its area only
+// when it gets there before every opponent, else it keeps to its line.
+TEST(Tactics, TheGoalkeeperLeavesALooseBallAnOpponentReachesFirst) {
+  Player k = keeper();
+  // the ball 10 m ahead at (-40, 0), loose; a forward 2.5 m beyond it, at (-37.5, 0)
+  k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 0) ((p \"HELIOS\" 9) 12.5 0))"});
+  k.time = 2;
+  const std::string c = k.cycle({"(see 2 ((b) 10 0) ((p \"HELIOS\" 9) 12.5 0))"});
+  EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
+  EXPECT_NE(c, "(dash 100)") << c;
 }
 
 // Every team player keeps the ball in view: its head turns toward it, within the neck's range,
