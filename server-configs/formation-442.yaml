@@ -3,11 +3,13 @@
 # -34 to 34 (the server mirrors them for the team on the right). Each player stands at its
 # spot before kick-off and after goals (inside our half, as the referee requires), and while
 # the ball is in play it holds its spot shifted toward the ball: x + follow.x * ball x,
-# y + follow.y * ball y, never behind back_line.
+# y + follow.y * ball y, never behind back_line. Once the ball is past back_line, the players
+# at home on it (within 2 m: the back four) drop to 4 m goal side of the ball, down to x = -47,
+# and narrow toward the goal by up to a half; the others hold back_line.
 name: 4-4-2
 goalkeeper: 1        # the uniform number that joins as goalie (0: none)
 follow: {x: 0.6, y: 0.4}
-back_line: -35       # with the ball near our goal the back four stand here, at the penalty area's edge
+back_line: -35       # the penalty area's edge: the line the back four hold until the ball passes it
 spots:
   1: [-50, 0]        # goalkeeper
   2: [-35, -22]      # defenders, on the back line

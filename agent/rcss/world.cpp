@@ -79,6 +79,8 @@ PlayerPhysics read_physics(const Message& m, PlayerPhysics p) {
   p.dash_power_rate = checked(m, "dash_power_rate", p.dash_power_rate, 0, 1);
   p.effort_max = checked(m, "effort_max", p.effort_max, 0, 10);
   p.speed_max = checked(m, "player_speed_max", p.speed_max, 0, 100);
+  if (m.kind == Message::Kind::PlayerType)
+    p.catch_stretch = checked(m, "catchable_area_l_stretch", p.catch_stretch, 1, 2);
   return p;
 }
 

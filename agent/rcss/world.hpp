@@ -24,6 +24,7 @@ struct WorldConfig {
 struct PlayerPhysics {
   double decay = 0.4, inertia_moment = 5, size = 0.3, kickable_margin = 0.7;
   double dash_power_rate = 0.006, effort_max = 1, speed_max = 1.05;
+  double catch_stretch = 1;  // catchable_area_l_stretch: a goalie's catch reaches this much further
   // The speed that full-power dashes settle at, in metres a cycle.
   double top_speed() const { return std::min(speed_max, 100 * dash_power_rate * effort_max / (1 - decay)); }
 };
@@ -123,7 +124,11 @@ class WorldModel {
   enum class Touch : std::uint8_t { Unknown, Mate, Opponent };
   Touch last_touch() const { return last_touch_; }
   int half_time_cycles() const { return half_time_; }  // <= 0: no halves
-  double catchable_length() const { return catchable_length_; }
+  // A goalie's catch (rcssserver's heterogeneous goalie): certain for a ball within
+  // catchable_area_l * (2 - stretch) ahead, less likely further out, and never beyond
+  // catchable_area_l * stretch, where stretch is its type's catchable_area_l_stretch.
+  double catchable_length() const { return catchable_length_ * (2 - physics_.catch_stretch); }
+  double catchable_length_max() const { return catchable_length_ * physics_.catch_stretch; }
   double stamina() const { return last_body_.stamina; }
   const std::string& view_width() const { return view_width_; }  // the last sense_body's
 

@@ -604,7 +604,14 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const bool in_area = in_our_area(v.ball);
   // the back-pass rule: a ball a teammate played last is kicked, not caught
   const bool may_catch = v.w.last_touch() != rcss::WorldModel::Touch::Mate;
-  if (in_area && may_catch && v.ball_distance < v.w.catchable_length() - 0.1 && catch_ban_ == 0) {
+  // a catch is sure within catchable_length and may fail out to catchable_length_max (a failed
+  // one bans catches for 5 cycles): a ball not surely catchable next cycle is tried now
+  const Spot next{v.ball.x + v.ball_v.x, v.ball.y + v.ball_v.y};
+  const double sure = v.w.catchable_length() - 0.1;
+  const bool now_or_never = distance(v.me, next) > sure;
+  const bool catchable =
+      v.ball_distance < sure || (now_or_never && v.ball_distance < v.w.catchable_length_max() - 0.1);
+  if (in_area && may_catch && catchable && catch_ban_ == 0) {
     if (std::abs(v.ball_direction) > kMaxCatchAngle) {  // the server clamps the catch to the front
       out.turn(v.ball_direction);
       return true;
@@ -621,8 +628,7 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   }
   // a shot out of catching reach now and past it by the next cycle is tackled away if the odds
   // are fair: a tackle reaches further ahead than a catch
-  const Spot next{v.ball.x + v.ball_v.x, v.ball.y + v.ball_v.y};
-  if (in_area && v.ball_v.x < -1 && distance(v.me, next) > v.w.catchable_length() &&
+  if (in_area && v.ball_v.x < -1 && distance(v.me, next) > v.w.catchable_length_max() &&
       tackle(v, out, kKeeperTackleFails, false))
     return true;
   // a loose ball in the area, one rolling into it, and one at an opponent's feet close by in

@@ -271,6 +271,24 @@ TEST(Decoder, PlayerTypeChanges) {
   EXPECT_DOUBLE_EQ(w.physics().inertia_moment, 7.5);
 }
 
+// A goalie's catch reaches as its type says (rcssserver's heterogeneous goalie): certain within
+// catchable_area_l * (2 - stretch), possible out to catchable_area_l * stretch.
+TEST(Decoder, TheGoaliesCatchReachesAsItsTypeSays) {
+  rcss::Decoder d;
+  rcss::WorldModel w;
+  w.apply(d.decode("(init l 1 before_kick_off)"));
+  w.apply(d.decode("(server_param (catchable_area_l 1.2) (catchable_area_w 1))"));
+  EXPECT_DOUBLE_EQ(w.catchable_length(), 1.2);
+  EXPECT_DOUBLE_EQ(w.catchable_length_max(), 1.2);
+  w.apply(d.decode("(player_type (id 4) (catchable_area_l_stretch 1.25))"));
+  w.apply(d.decode("(change_player_type 1 4)"));
+  EXPECT_DOUBLE_EQ(w.catchable_length(), 0.9);
+  EXPECT_DOUBLE_EQ(w.catchable_length_max(), 1.5);
+  w.apply(d.decode("(player_type (id 5) (catchable_area_l_stretch 7))"));  // out of range: kept at 1
+  w.apply(d.decode("(change_player_type 1 5)"));
+  EXPECT_DOUBLE_EQ(w.catchable_length_max(), 1.2);
+}
+
 // Our encoders write exactly what the capture clients sent.
 std::string reencode(const std::string& text) {
   rcss::Sexp s;
