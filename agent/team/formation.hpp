@@ -19,7 +19,7 @@ struct Formation {
   int goalkeeper = 1;                            // uniform number, 0 for none
   std::array<rcss::Spot, kTeamSize + 1> home{};  // by uniform number; our goal at x = -52.5
   double follow_x = 0.6, follow_y = 0.4;
-  double back_line = -47;  // spots hold this x or upfield; the back four drop past it behind the ball
+  double back_line = -47;  // spots hold this x or upfield; the back four drop past it, goal side of the ball
 
   // Where `unum` holds its place with the ball at `ball` (both in our coordinates).
   rcss::Spot spot(int unum, rcss::Spot ball) const;

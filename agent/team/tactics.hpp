@@ -12,8 +12,9 @@
 //   and opponents that every player computes alike;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
 // - the goalkeeper stands on the line halving the goal's angle at the ball, goes for a loose
-//   ball in its penalty area or one rolling into it, catches it (never a teammate's pass) and
-//   clears it by the free kick that follows, and tackles away a shot about to pass it;
+//   ball in its penalty area or one rolling into it when it gets there first, catches it
+//   (never a teammate's pass) and clears it by the free kick that follows, and tackles away a
+//   shot about to pass it;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
 //   taker, goal kicks by the goalkeeper; anyone near when nobody has come), who shoots where
 //   their keeper cannot reach or passes to an open teammate; on theirs every player keeps 10 m
