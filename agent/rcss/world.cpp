@@ -228,6 +228,10 @@ void WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) co
 double WorldModel::kick_rate() const {
   double distance = 0, direction = 0;
   ball_relative(distance, direction);
+  return kick_rate(distance, direction);
+}
+
+double WorldModel::kick_rate(double distance, double direction) const {
   const double gap = std::max(distance - physics_.size - ball_size_, 0.0);
   const double weakening = 0.25 * std::abs(direction) / 180 + 0.25 * gap / physics_.kickable_margin;
   return kick_power_rate_ * std::max(1 - weakening, 0.1);

@@ -102,6 +102,8 @@ class WorldModel {
   // rcssserver weakens kick_power_rate the further the ball lies from the body's front and
   // centre (1 - 0.25 dir_diff / 180 - 0.25 gap / kickable_margin).
   double kick_rate() const;
+  // The same for a ball `distance` metres away, `direction` degrees off the body.
+  double kick_rate(double distance, double direction) const;
   double ball_accel_max() const { return ball_accel_max_; }
   double ball_speed_max() const { return ball_speed_max_; }
   double goal_x() const { return side_ == Side::Right ? -kPitchHalfLength : kPitchHalfLength; }

@@ -1,6 +1,7 @@
 #include "team/tactics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -58,8 +59,11 @@ constexpr double kStaminaReserve = 3000;  // above effort_dec_thr * stamina_max 
 constexpr double kRecoveryDash = 40;      // about stamina_inc_max (45): a dash that costs no more
 constexpr double kNearBall = 15;          // metres
 constexpr double kMaxNeck = 90;           // rcssserver's maxneckang (and -minneckang)
+constexpr double kCloseView = 8;          // metres from the ball: a narrow view nearer
 constexpr double kWideView = 25;          // metres from the ball: a wider view beyond
 constexpr double kArrival = 0.8;          // metres a cycle: a pass's speed as it reaches the receiver
+constexpr double kLayRoom = 3.5;          // metres: with no opponent this near the ball, a kick may take two
+constexpr double kKickShort = 0.4;        // metres a cycle: a kick this far short of its speed takes two
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;        // our penalty area
 constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 
@@ -130,6 +134,10 @@ struct Tactics::View {
   double direction_to(Spot p) const {
     return rcss::normalize_deg(std::atan2(s * (p.y - me.y), s * (p.x - me.x)) / kDeg - body);
   }
+  // The direction from `from` to `to` (ours) relative to the body, degrees.
+  double bearing(Spot from, Spot to) const {
+    return rcss::normalize_deg(std::atan2(s * (to.y - from.y), s * (to.x - from.x)) / kDeg - body);
+  }
   bool our(rcss::Side side) const { return side == w.side(); }
   // The first place on the rolling ball's way that this player can reach in time to come
   // within `reach` of it, and whether it gets there sooner dashing that way at once (at the
@@ -140,25 +148,38 @@ struct Tactics::View {
     int cycles = 40;  // until this player is there
   };
   Interception intercept(double reach) const {
+    constexpr int kHorizon = 40;
     Interception best{ball, false};
-    double roll = 0, step = 1;
-    double speed = 0, run = 0, run_before = 0;  // full-power dashes: metres in k and k - 1 cycles
-    for (int k = 0; k <= 40; ++k) {
+    double roll = 0, step = 1, speed = 0;
+    std::array<double, kHorizon + 1> run{};  // metres covered in k full-power dashes from rest
+    for (int k = 0; k <= kHorizon; ++k) {
+      if (k > 0) run[static_cast<std::size_t>(k)] = run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
       const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
       best.at = p;
       const double need = distance(me, p) - reach;
-      const double at_once = dash_rate(direction_to(p)) * run;
-      if (need <= at_once || need <= run_before) {
-        best.without_turning = need <= at_once;
+      const int turns = turn_cycles(direction_to(p));
+      const bool at_once = need <= dash_rate(direction_to(p)) * run[static_cast<std::size_t>(k)];
+      if (at_once || (k >= turns && need <= run[static_cast<std::size_t>(k - turns)])) {
+        best.without_turning = at_once;
         best.cycles = k;
         break;
       }
       roll += step;
       step *= kBallDecay;
-      run_before = run;
-      run += speed = next_speed(speed, w.physics());
     }
     return best;
+  }
+  // Cycles of turning before the body faces `dir` (degrees off it) to within kRunAngle: the
+  // server divides a turn by 1 + inertia_moment * speed, and the speed decays while it turns,
+  // so a player on the move needs two turns to face about.
+  int turn_cycles(double dir) const {
+    double left = std::abs(dir), speed = w.speed();
+    int n = 0;
+    for (; left > kRunAngle && n < 4; ++n) {
+      left -= 180 / (1 + w.physics().inertia_moment * speed);
+      speed *= w.physics().decay;
+    }
+    return n;
   }
   // Opponent `o` where it was seen in the last `memory` cycles, if it was.
   std::optional<Spot> opponent(int o, int memory) const {
@@ -326,10 +347,12 @@ void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
   // Far from the ball a wide view (180 degrees, a see every third cycle in synch see) shows the
   // players to mark and pass to; near it the normal one (120 degrees, every second) follows the
   // ball closer. Between the two distances the view stays as it is.
-  if (v.ball_known && v.ball_distance > kWideView && w.view_width() != "wide")
-    out.change_view("wide");
-  else if ((!v.ball_known || v.ball_distance < kWideView - 5) && w.view_width() == "wide")
-    out.change_view("normal");
+  const char* want = !v.ball_known                         ? "normal"
+                     : v.ball_distance < kCloseView + (w.view_width() == "narrow" ? 2 : 0) ? "narrow"
+                     : v.ball_distance > kWideView             ? "wide"
+                     : v.ball_distance < kWideView - 5 || w.view_width() == "narrow" ? "normal"
+                                                               : nullptr;
+  if (want && w.view_width() != want) out.change_view(want);
 }
 
 void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {
@@ -497,11 +520,11 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   return true;
 }
 
-// Kick so that the ball leaves toward `dir` (degrees off the body) at `speed` metres a cycle, or
-// as fast as one kick can send it that way. A kick adds to the ball's velocity, weakened by where
-// the ball lies (WorldModel::kick_rate): a kick aimed straight at where it should go sends a
-// rolling ball elsewhere.
-void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& out) const {
+// The kick that makes the ball leave toward `dir` (degrees off the body) at `speed` metres a
+// cycle, or as fast as one kick can send it that way. A kick adds to the ball's velocity,
+// weakened by where the ball lies (WorldModel::kick_rate): a kick aimed straight at where it
+// should go sends a rolling ball elsewhere.
+Tactics::Kick Tactics::plan_kick(const View& v, double dir, double speed) const {
   const double rate = v.w.kick_rate();
   const double max_accel = std::min(100 * rate, v.w.ball_accel_max());
   // the ball's velocity now, in the body's frame (x ahead, y to the right)
@@ -511,11 +534,81 @@ void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& o
   const double ux = std::cos(dir * kDeg), uy = std::sin(dir * kDeg);
   // the fastest departure this way: |S u - ball velocity| = max_accel
   const double along = ux * bx + uy * by, across2 = bx * bx + by * by - along * along;
-  double s = std::min(speed, v.w.ball_speed_max());
+  Kick k{std::min(speed, v.w.ball_speed_max()), 0, 0, true};
   if (const double room = max_accel * max_accel - across2; room >= 0)
-    s = std::clamp(along + std::sqrt(room), 0.0, s);  // 0: it can only be stopped
-  const double ax = s * ux - bx, ay = s * uy - by, accel = std::hypot(ax, ay);
-  out.kick_at(std::atan2(ay, ax) / kDeg, std::min(accel, max_accel) / rate);
+    k.speed = std::clamp(along + std::sqrt(room), 0.0, k.speed);  // 0: it can only be stopped
+  const double ax = k.speed * ux - bx, ay = k.speed * uy - by, accel = std::hypot(ax, ay);
+  k.exact = accel <= max_accel + 1e-9;
+  k.power = std::min(accel, max_accel) / rate;
+  k.direction = std::atan2(ay, ax) / kDeg;
+  return k;
+}
+
+void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& out) const {
+  const Kick k = plan_kick(v, dir, speed);
+  out.kick_at(k.direction, k.power);
+}
+
+// Kick the ball toward `to` at `speed`. A ball lying beside or behind the body leaves at little
+// more than half the speed of one lying just ahead, so when one kick falls well short and no
+// opponent can get at the ball meanwhile, the kick is made in two: the first lays the ball
+// just ahead of where the body will be, the second kicks it from there.
+void Tactics::kick_well(const View& v, Spot to, double speed, rcss::Commands& out) {
+  ++stats_.kicks;
+  const double dir = v.bearing(v.ball, to);
+  const double one = plan_kick(v, dir, speed).speed;
+  const bool laid_last = v.w.step() == laid_step_ + 1;
+  if (!laid_last && v.w.play_mode().mode == PlayMode::PlayOn && !opponent_near(v, v.ball, kLayRoom)) {
+    if (const std::optional<Spot> lay = lay_spot(v, to, speed); lay && lay_speed(v, *lay, to, speed) > one + kKickShort) {
+      const Kick k = plan_kick(v, v.bearing(v.ball, *lay), distance(v.ball, *lay));
+      laid_step_ = v.w.step();
+      ++stats_.kicks_in_two;
+      out.kick_at(k.direction, k.power);
+      return;
+    }
+  }
+  kick_to(v, dir, speed, out);
+}
+
+// Where this player's body is next cycle if it does not dash (it moves by its velocity).
+Spot Tactics::next_place(const View& v) {
+  const double mine = ((v.w.body().has_speed_direction ? v.w.body().speed_direction : 0) + v.w.pose().head()) * kDeg;
+  return {v.me.x + v.s * v.w.speed() * std::cos(mine), v.me.y + v.s * v.w.speed() * std::sin(mine)};
+}
+
+// Of the spots ahead of the body next cycle that one kick can lay the ball on, the one from
+// which a second kick sends it fastest toward `to`, if any.
+std::optional<Spot> Tactics::lay_spot(const View& v, Spot to, double speed) const {
+  const Spot next = next_place(v);
+  std::optional<Spot> best;
+  double fastest = -1;
+  for (const double r : {0.5, 0.7})
+    for (double a = -60; a <= 60; a += 15) {
+      const double heading = v.s * (v.body + a) * kDeg;  // in our coordinates
+      const Spot spot{next.x + r * std::cos(heading), next.y + r * std::sin(heading)};
+      if (!plan_kick(v, v.bearing(v.ball, spot), distance(v.ball, spot)).exact) continue;
+      if (const double sp = lay_speed(v, spot, to, speed); sp > fastest) {
+        fastest = sp;
+        best = spot;
+      }
+    }
+  return best;
+}
+
+// The speed a second kick sends toward `to` a ball laid at `spot` by one kick this cycle: it
+// still rolls the lay's way at kBallDecay of the lay's speed, and the kick rate is that of the
+// spot relative to the body next cycle.
+double Tactics::lay_speed(const View& v, Spot spot, Spot to, double speed) const {
+  const Spot next = next_place(v);
+  const double rate = v.w.kick_rate(distance(next, spot), v.bearing(next, spot));
+  const double max_accel = std::min(100 * rate, v.w.ball_accel_max());
+  const double bx = kBallDecay * (spot.x - v.ball.x), by = kBallDecay * (spot.y - v.ball.y);
+  const double len = std::max(distance(spot, to), 0.1);
+  const double ux = (to.x - spot.x) / len, uy = (to.y - spot.y) / len;
+  const double along = ux * bx + uy * by, across2 = bx * bx + by * by - along * along;
+  const double room = max_accel * max_accel - across2;
+  if (room < 0) return 0;
+  return std::clamp(along + std::sqrt(room), 0.0, std::min(speed, v.w.ball_speed_max()));
 }
 
 // Shoot where their goalkeeper is furthest from reaching when a shot is on (`shot`); else pass
@@ -523,16 +616,15 @@ void Tactics::kick_to(const View& v, double dir, double speed, rcss::Commands& o
 // toward the nearer wing, upfield.
 void Tactics::take_kick(const View& v, rcss::Commands& out) {
   if (shot(v)) {
-    kick_to(v, v.direction_to(shot_target(v).at), v.w.ball_speed_max(), out);
+    kick_well(v, shot_target(v).at, v.w.ball_speed_max(), out);
     return;
   }
   if (const std::optional<Spot> to = pass_target(v)) {
-    kick_to(v, v.direction_to(*to), kArrival + (1 - kBallDecay) * distance(*to, v.ball),
-            out);  // slowing to kArrival
+    kick_well(v, *to, kArrival + (1 - kBallDecay) * distance(*to, v.ball), out);  // slowing to kArrival
     return;
   }
   const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
-  kick_to(v, v.direction_to(wing), v.w.ball_speed_max(), out);
+  kick_well(v, wing, v.w.ball_speed_max(), out);
 }
 
 // The open teammate furthest forward within 5-30 m of the ball and ahead of it (at a kick-off,

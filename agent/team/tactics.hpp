@@ -35,7 +35,7 @@ enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Mark, Support, Ke
 
 struct TacticsStats {
   int chaser = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0,
-      catch_tries = 0, tackles = 0;
+      catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0;  // kicks: the tactics' own
 };
 
 class Tactics : public rcss::Tactics {
@@ -62,7 +62,16 @@ class Tactics : public rcss::Tactics {
   bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
   std::optional<rcss::Spot> pass_target(const View& v) const;
+  struct Kick {
+    double speed, power, direction;  // the ball's departure speed, and the command
+    bool exact;                      // false: the ball cannot be sent that way at that speed
+  };
+  Kick plan_kick(const View& v, double dir, double speed) const;
   void kick_to(const View& v, double dir, double speed, rcss::Commands& out) const;
+  void kick_well(const View& v, rcss::Spot to, double speed, rcss::Commands& out);
+  static rcss::Spot next_place(const View& v);
+  std::optional<rcss::Spot> lay_spot(const View& v, rcss::Spot to, double speed) const;
+  double lay_speed(const View& v, rcss::Spot spot, rcss::Spot to, double speed) const;
   bool open(const View& v, rcss::Spot to) const;
   struct Shot {
     rcss::Spot at;
@@ -86,6 +95,7 @@ class Tactics : public rcss::Tactics {
   bool keeper_rules_;
   Role role_ = Role::Setup;
   int catch_ban_ = 0;  // cycles until the goalkeeper may try to catch again
+  int laid_step_ = -2;  // the step of the last kick that laid the ball for a second
   std::string mode_;   // the referee's last call, and the cycle it came
   int mode_start_ = 0;
   TacticsStats stats_;

@@ -270,7 +270,8 @@ TEST(Tactics, TheHeadTurnsTowardTheBall) {
 
 // Stamina: a player low on stamina walks at the pace it recovers, and one away from the ball
 // dashes no harder than the half's remaining stamina capacity allows on average.
-// Far from the ball the view is wide (the players to mark and pass to), near it normal.
+// Far from the ball the view is wide (the players to mark and pass to), near it normal, and
+// close to it narrow (a see every cycle: the ball at an opponent's feet moves every cycle).
 TEST(Tactics, TheViewWidensFarFromTheBall) {
   Player p('l', 3);  // at (-35, -7)
   p.cycle();
@@ -283,6 +284,17 @@ TEST(Tactics, TheViewWidensFarFromTheBall) {
   EXPECT_EQ(p.view, "");
   p.time = 3;
   p.cycle({"(see 3 ((b) 10 0))"});
+  EXPECT_EQ(p.view, "(change_view normal)");
+  p.width = "normal";
+  p.time = 4;
+  p.cycle({"(see 4 ((b) 5 0))"});
+  EXPECT_EQ(p.view, "(change_view narrow)");
+  p.width = "narrow";
+  p.time = 5;  // a little further out it stays narrow, so that it does not flip every cycle
+  p.cycle({"(see 5 ((b) 9 0))"});
+  EXPECT_EQ(p.view, "");
+  p.time = 6;
+  p.cycle({"(see 6 ((b) 11 0))"});
   EXPECT_EQ(p.view, "(change_view normal)");
 }
 
@@ -342,7 +354,8 @@ TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
 }
 
 // A kick adds to the ball's velocity: to send a ball rolling across the player's front where a
-// still ball would go, the kick aims against the roll, and harder.
+// still ball would go, the kick aims against the roll, and harder (an opponent 2.5 m away
+// leaves no time for two kicks).
 TEST(Tactics, AKickAllowsForTheBallsRoll) {
   const std::string flags =
       "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
@@ -353,7 +366,7 @@ TEST(Tactics, AKickAllowsForTheBallsRoll) {
     p.time = 1;
     p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});
     p.time = 2;
-    return p.cycle({"(see 2 " + flags + " " + ball + " ((p \"HELIOS\" 1 goalie) 11.7 20))"});
+    return p.cycle({"(see 2 " + flags + " " + ball + " ((p \"HELIOS\" 1 goalie) 11.7 20) ((p \"HELIOS\" 4) 2.5 -40))"});
   };
   const std::string still = shoot("((b) 0.5 0 0 0)");
   const std::string rolling = shoot("((b) 0.5 0 0 114.6)");  // 1 m a cycle to the right
@@ -364,6 +377,34 @@ TEST(Tactics, AKickAllowsForTheBallsRoll) {
   ASSERT_EQ(std::sscanf(rolling.c_str(), "(kick %lf %lf)", &rolling_power, &rolling_dir), 2) << rolling;
   EXPECT_LT(rolling_dir, still_dir - 10) << still << " " << rolling;
   EXPECT_GE(rolling_power, still_power) << still << " " << rolling;
+}
+
+// A ball beside the body leaves at about two thirds of the speed of one just ahead: with
+// nobody near, the shot is made in two kicks, the first laying the ball ahead; with an opponent
+// near, in one at once.
+TEST(Tactics, AKickFromBesideTheBodyIsMadeInTwoWhenNobodyIsNear) {
+  const std::string flags =
+      "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
+      "((f r t 20) 26.6 -49) ((f r b 20) 26.6 49)";
+  const std::string keeper = "((p \"HELIOS\" 1 goalie) 11.7 20)";
+  Player p('l', 7);  // 12.5 m from their goal, the ball 0.9 m to its right
+  p.cycle();
+  p.time = 1;
+  const std::string lay = p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.9 90) " + keeper + ")"});
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(lay.c_str(), "(kick %lf %lf)", &power, &dir), 2) << lay;
+  EXPECT_LT(power, 80) << lay;  // the ball moves about a metre, to just ahead
+  EXPECT_LT(dir, 0) << lay;     // from the right side forward and to the left
+  p.time = 2;
+  const std::string shot = p.cycle({"(see 2 " + flags + " ((b) 0.5 0 0 0) " + keeper + ")"});  // laid, still
+  EXPECT_EQ(shot.rfind("(kick 100 ", 0), 0u) << shot;
+
+  Player pressed('l', 7);  // the same with an opponent 2.2 m away
+  pressed.cycle();
+  pressed.time = 1;
+  const std::string at_once = pressed.cycle(
+      {"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.9 90) " + keeper + " ((p \"HELIOS\" 4) 2.2 60))"});
+  EXPECT_EQ(at_once.rfind("(kick 100 ", 0), 0u) << at_once;
 }
 
 TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
