@@ -26,10 +26,10 @@ const brain::Engine& engine() {
 }
 
 std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 130600,
-                       const std::string& width = "normal") {
+                       const std::string& width = "normal", const std::string& speed = "0 0") {
   return "(sense_body " + std::to_string(time) + " (view_mode high " + width + ") (stamina " +
-         std::to_string(stamina) + " 1 " + std::to_string(capacity) +
-         ") (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
+         std::to_string(stamina) + " 1 " + std::to_string(capacity) + ") (speed " + speed +
+         ") (head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
          std::to_string(moves) + ") (change_view 0))";
 }
 
@@ -40,6 +40,7 @@ struct Player {
   std::vector<std::string> out;
   int time = 0, moves = 0, stamina = 8000, capacity = 130600;
   std::string width = "normal";  // the view width the sense_body reports
+  std::string speed = "0 0";      // and the speed: metres a cycle, direction off the head
 
   Player(char side, int unum, const std::string& mode = "before_kick_off")
       : session(engine(), config(unum), &tactics) {
@@ -68,7 +69,7 @@ struct Player {
           body = c;
       if (body.rfind("(move", 0) == 0) ++moves;
     };
-    session.handle(sense_body(time, moves, stamina, capacity, width), out);
+    session.handle(sense_body(time, moves, stamina, capacity, width, speed), out);
     for (const std::string& m : messages) {
       session.handle(m, out);
       take();
@@ -237,6 +238,19 @@ TEST(Tactics, TheGoalkeeperGoesForABallInItsAreaThatATeammateIsNearer) {
   EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
   k.time = 2;
   EXPECT_EQ(k.cycle({"(see 2 ((b) 10 0) ((p \"FuzzySoccer\" 3) 7.6 -23))"}), "(dash 100)");
+}
+
+// A player on the move needs more than one turn to face about (the server divides a turn by
+// 1 + inertia_moment * speed): the keeper, running upfield, goes for a loose ball behind it by
+// dashing back at once, where from rest one turn and a run are sooner.
+TEST(Tactics, AMovingPlayerDashesBackRatherThanTurnAbout) {
+  Player running = keeper();
+  running.speed = "0.4 0";
+  const std::string c = running.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 2.3 110))"});
+  EXPECT_EQ(c.rfind("(dash 100 ", 0), 0u) << c;
+  Player standing = keeper();
+  const std::string d = standing.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 2.3 110))"});
+  EXPECT_EQ(d.rfind("(turn ", 0), 0u) << d;
 }
 
 // A dribbler's ball is loose between its kicks: the keeper runs at a loose ball in its area only
