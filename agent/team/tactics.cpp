@@ -47,7 +47,6 @@ constexpr double kOpponentSpeed = 1.05;  // metres a cycle: a fast player type's
 constexpr double kOpponentReach = 1;     // metres: about a kickable distance
 constexpr int kOpponentMemory = 10;      // cycles an opponent is believed where it was seen
 constexpr double kMarkZone = 25;         // metres from a player's spot: opponents it may mark
-constexpr double kMarkLine = -15;        // spots behind this line mark (defenders, midfielders)
 constexpr double kMarkGap = 1.5;         // metres goal-side of the opponent marked
 constexpr double kMarkAhead = 5;         // metres: opponents further upfield of the ball are not marked
 constexpr double kOpen = 4;              // metres: an opponent this near a pass's way closes it
@@ -292,16 +291,16 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
   return true;
 }
 
-// Defenders and midfielders mark, standing between their opponent and our goal. Who marks whom
-// is a matching every player computes alike, from the formation spots (shifted toward the
-// ball) and the opponents it has seen lately in our half: the nearest spot and opponent first,
-// then the nearest of the rest, each once, within kMarkZone. (Taking for each spot the nearest
-// opponent whose nearest spot it is left every second opponent of a crowded zone free.) The
-// opponent at the ball is left to the chaser and the cover.
+// Every field player marks, standing between its opponent and our goal: the ball is in our half
+// nearly all the time against a base team, and forwards that held their spots there left
+// opponents free (13.5 goals against a match over 8 matches with forwards marking, 15.0 without).
+// Who marks whom is a matching every player computes alike, from the formation spots (shifted
+// toward the ball) and the opponents it has seen lately in our half: the nearest spot and
+// opponent first, then the nearest of the rest, each once, within kMarkZone. (Taking for each
+// spot the nearest opponent whose nearest spot it is left every second opponent of a crowded
+// zone free.) The opponent at the ball is left to the chaser and the cover.
 bool Tactics::mark(const View& v, rcss::Commands& out) {
-  const auto marks = [&](int u) {
-    return u != f_->goalkeeper && f_->home[static_cast<std::size_t>(u)].x <= kMarkLine;
-  };
+  const auto marks = [&](int u) { return u != f_->goalkeeper; };
   if (!marks(v.unum)) return false;
   std::vector<Spot> them;
   for (int o = 1; o <= kTeamSize; ++o) {

@@ -8,7 +8,7 @@
 // - in our half the nearest of those between the ball and our goal closes the ball down and
 //   clears it, the next blocks its way to the nearer post; a ball at an opponent's feet, out of
 //   kicking reach but well within a tackle's, is tackled upfield when the push is worth it;
-// - defenders and midfielders mark opponents in our half, goal side, by a matching of spots
+// - field players (forwards too) mark opponents in our half, goal side, by a matching of spots
 //   and opponents that every player computes alike;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
 // - the goalkeeper stands on the line halving the goal's angle at the ball, goes for a loose

@@ -329,7 +329,7 @@ TEST(Tactics, PlayersAwayFromTheBallSaveStamina) {
 }
 
 // A defender marks the opponent nearest its spot: it goes to stand between it and our goal.
-TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
+TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   Player back('l', 3);  // at (-35, -7) facing their goal; the ball 30 m ahead at (-5, -7)
   back.cycle();
   back.time = 1;
@@ -344,6 +344,11 @@ TEST(Tactics, ADefenderMarksTheOpponentInItsZone) {
   alone.time = 1;
   alone.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0))"});
   EXPECT_EQ(alone.tactics.role(), team::Role::Support);
+  Player forward('l', 11);  // at (-12, 8): forwards mark too, the ball being in our half
+  forward.cycle();
+  forward.time = 1;
+  forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 25 30) ((p \"HELIOS\" 6) 4 10))"});
+  EXPECT_EQ(forward.tactics.role(), team::Role::Mark);
 }
 
 // Near their goal the ball at the feet is shot where their keeper is furthest from reaching:
