@@ -47,6 +47,8 @@ constexpr double kOpponentSpeed = 1.05;  // metres a cycle: a fast player type's
 constexpr double kOpponentReach = 1;     // metres: about a kickable distance
 constexpr int kOpponentMemory = 10;      // cycles an opponent is believed where it was seen
 constexpr double kMarkZone = 25;         // metres from a player's spot: opponents it may mark
+constexpr double kForwardLine = -15;     // metres: spots upfield of this line are the forwards'
+constexpr double kForwardLead = 10;      // metres ahead of a ball in their half that forwards go
 constexpr double kMarkGap = 1.5;         // metres goal-side of the opponent marked
 constexpr double kMarkAhead = 5;         // metres: opponents further upfield of the ball are not marked
 constexpr double kOpen = 4;              // metres: an opponent this near a pass's way closes it
@@ -264,7 +266,11 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   }
   if (mark(v, out)) return true;
   count(Role::Support);
-  hold(v, f_->spot(v.unum, v.ball), out, 1.5);
+  Spot spot = f_->spot(v.unum, v.ball);
+  // in their half a forward goes ahead of the ball, where a pass can find it near their goal
+  if (v.ball.x > 0 && f_->home[static_cast<std::size_t>(v.unum)].x > kForwardLine)
+    spot.x = std::clamp(v.ball.x + kForwardLead, spot.x, rcss::kPitchHalfLength - 12);
+  hold(v, spot, out, 1.5);
   return true;
 }
 

@@ -11,6 +11,7 @@
 // - field players (forwards too) mark opponents in our half, goal side, by a matching of spots
 //   and opponents that every player computes alike;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
+//   with the ball in their half the forwards go ahead of it, where a pass can find them;
 // - the goalkeeper stands on the line halving the goal's angle at the ball, goes for a loose
 //   ball in its penalty area or one rolling into it when it gets there first, catches it
 //   (never a teammate's pass) and clears it by the free kick that follows, and tackles away a

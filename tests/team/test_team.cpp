@@ -351,6 +351,20 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   EXPECT_EQ(forward.tactics.role(), team::Role::Mark);
 }
 
+// In their half a forward goes 10 m ahead of the ball, where a pass can find it: number 11 at
+// (-12, 8), the ball at (5, -25) with number 10 nearer it; its formation spot (-9, -2) is 73
+// degrees to the left, the spot ahead of the ball (15, -2) 20 degrees.
+TEST(Tactics, AForwardGoesAheadOfTheBallInTheirHalf) {
+  Player forward('l', 11);
+  forward.cycle();
+  forward.time = 1;
+  const std::string c = forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 37.12 -62.7))"});
+  EXPECT_EQ(forward.tactics.role(), team::Role::Support);
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
+  EXPECT_NEAR(dir, -20, 3) << c;
+}
+
 // Near their goal the ball at the feet is shot where their keeper is furthest from reaching:
 // the player at (40, 0) facing their goal (placed by the flags it sees), the ball at its feet,
 // their keeper at (51, 4): the shot goes to the other side of the goal, and the other way round.
