@@ -132,9 +132,7 @@ struct Tactics::View {
     }
   }
   // The direction of `p` (ours) relative to the body, degrees.
-  double direction_to(Spot p) const {
-    return rcss::normalize_deg(std::atan2(s * (p.y - me.y), s * (p.x - me.x)) / kDeg - body);
-  }
+  double direction_to(Spot p) const { return bearing(me, p); }
   // The direction from `from` to `to` (ours) relative to the body, degrees.
   double bearing(Spot from, Spot to) const {
     return rcss::normalize_deg(std::atan2(s * (to.y - from.y), s * (to.x - from.x)) / kDeg - body);
@@ -154,7 +152,9 @@ struct Tactics::View {
     double roll = 0, step = 1, speed = 0;
     std::array<double, kHorizon + 1> run{};  // metres covered in k full-power dashes from rest
     for (int k = 0; k <= kHorizon; ++k) {
-      if (k > 0) run[static_cast<std::size_t>(k)] = run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
+      if (k > 0)
+        run[static_cast<std::size_t>(k)] =
+            run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
       const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
       best.at = p;
       const double need = distance(me, p) - reach;
@@ -306,8 +306,7 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
 // spot the nearest opponent whose nearest spot it is left every second opponent of a crowded
 // zone free.) The opponent at the ball is left to the chaser and the cover.
 bool Tactics::mark(const View& v, rcss::Commands& out) {
-  const auto marks = [&](int u) { return u != f_->goalkeeper; };
-  if (!marks(v.unum)) return false;
+  if (v.unum == f_->goalkeeper) return false;
   std::vector<Spot> them;
   for (int o = 1; o <= kTeamSize; ++o) {
     const std::optional<Spot> seen = v.opponent(o, kOpponentMemory);
@@ -317,7 +316,7 @@ bool Tactics::mark(const View& v, rcss::Commands& out) {
   }
   std::vector<std::pair<int, Spot>> us;  // markers and their spots
   for (int u = 1; u <= kTeamSize; ++u)
-    if (marks(u)) us.emplace_back(u, f_->spot(u, v.ball));
+    if (u != f_->goalkeeper) us.emplace_back(u, f_->spot(u, v.ball));
   std::optional<Spot> marked;
   while (!marked) {
     std::size_t bi = 0, bj = 0;
@@ -350,13 +349,14 @@ void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
   const double moment = std::clamp(target, -kMaxNeck, kMaxNeck) - w.pose().neck;
   if (std::abs(moment) > 1) out.turn_neck(moment);
   // Far from the ball a wide view (180 degrees, a see every third cycle in synch see) shows the
-  // players to mark and pass to; near it the normal one (120 degrees, every second) follows the
-  // ball closer. Between the two distances the view stays as it is.
-  const char* want = !v.ball_known                         ? "normal"
+  // players to mark and pass to; nearer, the normal one (120 degrees, every second) follows the
+  // ball closer; close to it the narrow one (60 degrees, every cycle) sees a dribbled ball every
+  // time it moves. Between the distances the view stays as it is.
+  const char* want = !v.ball_known                                                         ? "normal"
                      : v.ball_distance < kCloseView + (w.view_width() == "narrow" ? 2 : 0) ? "narrow"
-                     : v.ball_distance > kWideView             ? "wide"
-                     : v.ball_distance < kWideView - 5 || w.view_width() == "narrow" ? "normal"
-                                                               : nullptr;
+                     : v.ball_distance > kWideView                                         ? "wide"
+                     : v.ball_distance < kWideView - 5 || w.view_width() == "narrow"       ? "normal"
+                                                                                           : nullptr;
   if (want && w.view_width() != want) out.change_view(want);
 }
 
@@ -564,8 +564,8 @@ void Tactics::kick_well(const View& v, Spot to, double speed, rcss::Commands& ou
   const double one = plan_kick(v, dir, speed).speed;
   const bool laid_last = v.w.step() == laid_step_ + 1;
   if (!laid_last && v.w.play_mode().mode == PlayMode::PlayOn && !opponent_near(v, v.ball, kLayRoom)) {
-    if (const std::optional<Spot> lay = lay_spot(v, to, speed); lay && lay_speed(v, *lay, to, speed) > one + kKickShort) {
-      const Kick k = plan_kick(v, v.bearing(v.ball, *lay), distance(v.ball, *lay));
+    if (const std::optional<Lay> lay = lay_spot(v, to, speed); lay && lay->speed > one + kKickShort) {
+      const Kick k = plan_kick(v, v.bearing(v.ball, lay->at), distance(v.ball, lay->at));
       laid_step_ = v.w.step();
       ++stats_.kicks_in_two;
       out.kick_at(k.direction, k.power);
@@ -577,25 +577,22 @@ void Tactics::kick_well(const View& v, Spot to, double speed, rcss::Commands& ou
 
 // Where this player's body is next cycle if it does not dash (it moves by its velocity).
 Spot Tactics::next_place(const View& v) {
-  const double mine = ((v.w.body().has_speed_direction ? v.w.body().speed_direction : 0) + v.w.pose().head()) * kDeg;
+  const double mine =
+      ((v.w.body().has_speed_direction ? v.w.body().speed_direction : 0) + v.w.pose().head()) * kDeg;
   return {v.me.x + v.s * v.w.speed() * std::cos(mine), v.me.y + v.s * v.w.speed() * std::sin(mine)};
 }
 
 // Of the spots ahead of the body next cycle that one kick can lay the ball on, the one from
 // which a second kick sends it fastest toward `to`, if any.
-std::optional<Spot> Tactics::lay_spot(const View& v, Spot to, double speed) const {
+std::optional<Tactics::Lay> Tactics::lay_spot(const View& v, Spot to, double speed) const {
   const Spot next = next_place(v);
-  std::optional<Spot> best;
-  double fastest = -1;
+  std::optional<Lay> best;
   for (const double r : {0.5, 0.7})
     for (double a = -60; a <= 60; a += 15) {
       const double heading = v.s * (v.body + a) * kDeg;  // in our coordinates
       const Spot spot{next.x + r * std::cos(heading), next.y + r * std::sin(heading)};
       if (!plan_kick(v, v.bearing(v.ball, spot), distance(v.ball, spot)).exact) continue;
-      if (const double sp = lay_speed(v, spot, to, speed); sp > fastest) {
-        fastest = sp;
-        best = spot;
-      }
+      if (const double sp = lay_speed(v, spot, to, speed); !best || sp > best->speed) best = Lay{spot, sp};
     }
   return best;
 }

@@ -71,7 +71,11 @@ class Tactics : public rcss::Tactics {
   void kick_to(const View& v, double dir, double speed, rcss::Commands& out) const;
   void kick_well(const View& v, rcss::Spot to, double speed, rcss::Commands& out);
   static rcss::Spot next_place(const View& v);
-  std::optional<rcss::Spot> lay_spot(const View& v, rcss::Spot to, double speed) const;
+  struct Lay {
+    rcss::Spot at;  // where the first kick lays the ball
+    double speed;   // the speed the second sends it off at
+  };
+  std::optional<Lay> lay_spot(const View& v, rcss::Spot to, double speed) const;
   double lay_speed(const View& v, rcss::Spot spot, rcss::Spot to, double speed) const;
   bool open(const View& v, rcss::Spot to) const;
   struct Shot {
@@ -95,9 +99,9 @@ class Tactics : public rcss::Tactics {
   const Formation* f_;
   bool keeper_rules_;
   Role role_ = Role::Setup;
-  int catch_ban_ = 0;  // cycles until the goalkeeper may try to catch again
+  int catch_ban_ = 0;   // cycles until the goalkeeper may try to catch again
   int laid_step_ = -2;  // the step of the last kick that laid the ball for a second
-  std::string mode_;   // the referee's last call, and the cycle it came
+  std::string mode_;    // the referee's last call, and the cycle it came
   int mode_start_ = 0;
   TacticsStats stats_;
 };

@@ -40,7 +40,7 @@ struct Player {
   std::vector<std::string> out;
   int time = 0, moves = 0, stamina = 8000, capacity = 130600;
   std::string width = "normal";  // the view width the sense_body reports
-  std::string speed = "0 0";      // and the speed: metres a cycle, direction off the head
+  std::string speed = "0 0";     // and the speed: metres a cycle, direction off the head
 
   Player(char side, int unum, const std::string& mode = "before_kick_off")
       : session(engine(), config(unum), &tactics) {
@@ -399,7 +399,8 @@ TEST(Tactics, AKickAllowsForTheBallsRoll) {
     p.time = 1;
     p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});
     p.time = 2;
-    return p.cycle({"(see 2 " + flags + " " + ball + " ((p \"HELIOS\" 1 goalie) 11.7 20) ((p \"HELIOS\" 4) 2.5 -40))"});
+    return p.cycle(
+        {"(see 2 " + flags + " " + ball + " ((p \"HELIOS\" 1 goalie) 11.7 20) ((p \"HELIOS\" 4) 2.5 -40))"});
   };
   const std::string still = shoot("((b) 0.5 0 0 0)");
   const std::string rolling = shoot("((b) 0.5 0 0 114.6)");  // 1 m a cycle to the right
@@ -423,7 +424,8 @@ TEST(Tactics, AKickFromBesideTheBodyIsMadeInTwoWhenNobodyIsNear) {
   Player p('l', 7);  // 12.5 m from their goal, the ball 0.9 m to its right
   p.cycle();
   p.time = 1;
-  const std::string lay = p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.9 90) " + keeper + ")"});
+  const std::string lay =
+      p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.9 90) " + keeper + ")"});
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(lay.c_str(), "(kick %lf %lf)", &power, &dir), 2) << lay;
   EXPECT_LT(power, 80) << lay;  // the ball moves about a metre, to just ahead
@@ -435,8 +437,9 @@ TEST(Tactics, AKickFromBesideTheBodyIsMadeInTwoWhenNobodyIsNear) {
   Player pressed('l', 7);  // the same with an opponent 2.2 m away
   pressed.cycle();
   pressed.time = 1;
-  const std::string at_once = pressed.cycle(
-      {"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.9 90) " + keeper + " ((p \"HELIOS\" 4) 2.2 60))"});
+  const std::string at_once =
+      pressed.cycle({"(hear 1 referee play_on)",
+                     "(see 1 " + flags + " ((b) 0.9 90) " + keeper + " ((p \"HELIOS\" 4) 2.2 60))"});
   EXPECT_EQ(at_once.rfind("(kick 100 ", 0), 0u) << at_once;
 }
 
