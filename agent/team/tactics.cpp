@@ -298,8 +298,8 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
 }
 
 // Every field player marks, standing between its opponent and our goal: the ball is in our half
-// nearly all the time against a base team, and forwards that held their spots there left
-// opponents free (13.5 goals against a match over 8 matches with forwards marking, 15.0 without).
+// nearly all the time against a base team, where forwards that only held their spots did little
+// (13.5 goals against a match over 8 matches with forwards marking, 15.0 without).
 // Who marks whom is a matching every player computes alike, from the formation spots (shifted
 // toward the ball) and the opponents it has seen lately in our half: the nearest spot and
 // opponent first, then the nearest of the rest, each once, within kMarkZone. (Taking for each
