@@ -269,7 +269,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   Spot spot = f_->spot(v.unum, v.ball);
   // in their half a forward goes ahead of the ball, where a pass can find it near their goal
   if (v.ball.x > 0 && f_->home[static_cast<std::size_t>(v.unum)].x > kForwardLine)
-    spot.x = std::clamp(v.ball.x + kForwardLead, spot.x, rcss::kPitchHalfLength - 12);
+    spot.x = std::max(spot.x, std::min(v.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));
   hold(v, spot, out, 1.5);
   return true;
 }
