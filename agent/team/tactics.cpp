@@ -64,7 +64,7 @@ constexpr double kCloseView = 8;          // metres from the ball: a narrow view
 constexpr double kWideView = 25;          // metres from the ball: a wider view beyond
 constexpr double kArrival = 0.8;          // metres a cycle: a pass's speed as it reaches the receiver
 constexpr double kLayRoom = 3.5;          // metres: with no opponent this near the ball, a kick may take two
-constexpr double kKickShort = 0.4;        // metres a cycle: a kick this far short of its speed takes two
+constexpr double kKickShort = 0.4;        // metres a cycle: two kicks must gain this over one
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;        // our penalty area
 constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 
@@ -160,7 +160,8 @@ struct Tactics::View {
       const double need = distance(me, p) - reach;
       const int turns = turn_cycles(direction_to(p));
       const bool at_once = need <= dash_rate(direction_to(p)) * run[static_cast<std::size_t>(k)];
-      if (at_once || (k >= turns && need <= run[static_cast<std::size_t>(k - turns)])) {
+      // within kRunAngle `run` dashes at the angle without turning: that is the at-once case
+      if (at_once || (turns > 0 && k >= turns && need <= run[static_cast<std::size_t>(k - turns)])) {
         best.without_turning = at_once;
         best.cycles = k;
         break;
@@ -264,11 +265,13 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     const int r = rank(v, true);
     if (r <= 1) return cover(v, out, r);
   }
-  if (mark(v, out)) return true;
+  // in their half a forward goes ahead of the ball, where a pass can find it near their goal,
+  // rather than mark an opponent behind
+  const bool forward = f_->home[static_cast<std::size_t>(v.unum)].x > kForwardLine;
+  if (!(forward && v.ball.x > 0) && mark(v, out)) return true;
   count(Role::Support);
   Spot spot = f_->spot(v.unum, v.ball);
-  // in their half a forward goes ahead of the ball, where a pass can find it near their goal
-  if (v.ball.x > 0 && f_->home[static_cast<std::size_t>(v.unum)].x > kForwardLine)
+  if (forward && v.ball.x > 0)
     spot.x = std::max(spot.x, std::min(v.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));
   hold(v, spot, out, 1.5);
   return true;
@@ -589,8 +592,8 @@ std::optional<Tactics::Lay> Tactics::lay_spot(const View& v, Spot to, double spe
   std::optional<Lay> best;
   for (const double r : {0.5, 0.7})
     for (double a = -60; a <= 60; a += 15) {
-      const double heading = v.s * (v.body + a) * kDeg;  // in our coordinates
-      const Spot spot{next.x + r * std::cos(heading), next.y + r * std::sin(heading)};
+      const double heading = (v.body + a) * kDeg;  // global: a step that way is s times it in ours
+      const Spot spot{next.x + v.s * r * std::cos(heading), next.y + v.s * r * std::sin(heading)};
       if (!plan_kick(v, v.bearing(v.ball, spot), distance(v.ball, spot)).exact) continue;
       if (const double sp = lay_speed(v, spot, to, speed); !best || sp > best->speed) best = Lay{spot, sp};
     }

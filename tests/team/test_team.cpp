@@ -328,7 +328,7 @@ TEST(Tactics, PlayersAwayFromTheBallSaveStamina) {
   EXPECT_EQ(near.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 0))"}), "(dash 100)");
 }
 
-// A defender marks the opponent nearest its spot: it goes to stand between it and our goal.
+// A field player marks the opponent nearest its spot: it goes to stand between it and our goal.
 TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   Player back('l', 3);  // at (-35, -7) facing their goal; the ball 30 m ahead at (-5, -7)
   back.cycle();
@@ -344,10 +344,12 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   alone.time = 1;
   alone.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0))"});
   EXPECT_EQ(alone.tactics.role(), team::Role::Support);
-  Player forward('l', 11);  // at (-12, 8): forwards mark too, the ball being in our half
+  // at (-12, 8), the ball at (-14, 30) in our half, an opponent at (-19, 18) nearest its spot:
+  // forwards mark too
+  Player forward('l', 11);
   forward.cycle();
   forward.time = 1;
-  forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 25 30) ((p \"HELIOS\" 6) 4 10))"});
+  forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 22.09 95.2) ((p \"HELIOS\" 6) 12.21 125))"});
   EXPECT_EQ(forward.tactics.role(), team::Role::Mark);
 }
 
@@ -358,7 +360,9 @@ TEST(Tactics, AForwardGoesAheadOfTheBallInTheirHalf) {
   Player forward('l', 11);
   forward.cycle();
   forward.time = 1;
-  const std::string c = forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 37.12 -62.7))"});
+  // an opponent 4 m from it, in our half, is not marked: the forward goes ahead
+  const std::string c =
+      forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 37.12 -62.7) ((p \"HELIOS\" 6) 4 10))"});
   EXPECT_EQ(forward.tactics.role(), team::Role::Support);
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
@@ -430,9 +434,24 @@ TEST(Tactics, AKickFromBesideTheBodyIsMadeInTwoWhenNobodyIsNear) {
   ASSERT_EQ(std::sscanf(lay.c_str(), "(kick %lf %lf)", &power, &dir), 2) << lay;
   EXPECT_LT(power, 80) << lay;  // the ball moves about a metre, to just ahead
   EXPECT_LT(dir, 0) << lay;     // from the right side forward and to the left
+  EXPECT_GT(dir, -90) << lay;
   p.time = 2;
   const std::string shot = p.cycle({"(see 2 " + flags + " ((b) 0.5 0 0 0) " + keeper + ")"});  // laid, still
   EXPECT_EQ(shot.rfind("(kick 100 ", 0), 0u) << shot;
+
+  // the same on the right side, near the left goal facing it: the ball is laid ahead there too
+  const std::string mirrored =
+      "((f g l t) 14.3 29) ((f g l b) 14.3 -29) ((f l 0) 17.5 0) ((f l t 10) 20.2 30) ((f l b 10) 20.2 -30) "
+      "((f l t 20) 26.6 49) ((f l b 20) 26.6 -49)";
+  Player right('r', 7);
+  right.cycle();
+  right.time = 1;
+  const std::string right_lay =
+      right.cycle({"(hear 1 referee play_on)", "(see 1 " + mirrored + " ((b) 0.9 90) " + keeper + ")"});
+  ASSERT_EQ(std::sscanf(right_lay.c_str(), "(kick %lf %lf)", &power, &dir), 2) << right_lay;
+  EXPECT_LT(power, 80) << right_lay;
+  EXPECT_LT(dir, 0) << right_lay;
+  EXPECT_GT(dir, -90) << right_lay;  // forward, not behind the body
 
   Player pressed('l', 7);  // the same with an opponent 2.2 m away
   pressed.cycle();
