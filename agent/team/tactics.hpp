@@ -8,8 +8,8 @@
 // - in our half the nearest of those between the ball and our goal closes the ball down and
 //   clears it, the next blocks its way to the nearer post; a ball at an opponent's feet, out of
 //   kicking reach but well within a tackle's, is tackled upfield when the push is worth it;
-// - field players (forwards too) mark opponents in our half, goal side, by a matching of spots
-//   and opponents that every player computes alike;
+// - field players (forwards while the ball is in our half) mark opponents in our half, goal
+//   side, by a matching of spots and opponents that every player computes alike;
 // - the other field players hold their formation spots, shifted toward the ball, facing it;
 //   with the ball in their half the forwards go ahead of it, where a pass can find them;
 // - the goalkeeper stands on the line halving the goal's angle at the ball, goes for a loose
