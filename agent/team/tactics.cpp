@@ -99,6 +99,16 @@ double dashed(int cycles) {
   return x;
 }
 
+// The fastest a kick of at most `max_accel` sends off along (ux, uy) a ball rolling at (bx, by),
+// capped at `cap`; none if the kick cannot even cancel the roll across that way.
+std::optional<double> fastest_departure(double max_accel, double bx, double by, double ux, double uy,
+                                        double cap) {
+  const double along = ux * bx + uy * by, across2 = bx * bx + by * by - along * along;
+  const double room = max_accel * max_accel - across2;
+  if (room < 0) return std::nullopt;
+  return std::clamp(along + std::sqrt(room), 0.0, cap);  // 0: it can only be stopped
+}
+
 }  // namespace
 
 // This cycle's facts, all in our coordinates (our goal at x = -52.5).
@@ -157,9 +167,9 @@ struct Tactics::View {
             run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
       const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
       best.at = p;
-      const double need = distance(me, p) - reach;
-      const int turns = turn_cycles(direction_to(p));
-      const bool at_once = need <= dash_rate(direction_to(p)) * run[static_cast<std::size_t>(k)];
+      const double need = distance(me, p) - reach, dir = direction_to(p);
+      const int turns = turn_cycles(dir);
+      const bool at_once = need <= dash_rate(dir) * run[static_cast<std::size_t>(k)];
       // within kRunAngle `run` dashes at the angle without turning: that is the at-once case
       if (at_once || (turns > 0 && k >= turns && need <= run[static_cast<std::size_t>(k - turns)])) {
         best.without_turning = at_once;
@@ -267,12 +277,11 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   }
   // in their half a forward goes ahead of the ball, where a pass can find it near their goal,
   // rather than mark an opponent behind
-  const bool forward = f_->home[static_cast<std::size_t>(v.unum)].x > kForwardLine;
-  if (!(forward && v.ball.x > 0) && mark(v, out)) return true;
+  const bool ahead = v.ball.x > 0 && f_->home[static_cast<std::size_t>(v.unum)].x > kForwardLine;
+  if (!ahead && mark(v, out)) return true;
   count(Role::Support);
   Spot spot = f_->spot(v.unum, v.ball);
-  if (forward && v.ball.x > 0)
-    spot.x = std::max(spot.x, std::min(v.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));
+  if (ahead) spot.x = std::max(spot.x, std::min(v.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));
   hold(v, spot, out, 1.5);
   return true;
 }
@@ -540,11 +549,8 @@ Tactics::Kick Tactics::plan_kick(const View& v, double dir, double speed) const 
   const double gx = v.s * v.ball_v.x * decay, gy = v.s * v.ball_v.y * decay, b = v.body * kDeg;
   const double bx = gx * std::cos(b) + gy * std::sin(b), by = -gx * std::sin(b) + gy * std::cos(b);
   const double ux = std::cos(dir * kDeg), uy = std::sin(dir * kDeg);
-  // the fastest departure this way: |S u - ball velocity| = max_accel
-  const double along = ux * bx + uy * by, across2 = bx * bx + by * by - along * along;
-  Kick k{std::min(speed, v.w.ball_speed_max()), 0, 0, true};
-  if (const double room = max_accel * max_accel - across2; room >= 0)
-    k.speed = std::clamp(along + std::sqrt(room), 0.0, k.speed);  // 0: it can only be stopped
+  const double cap = std::min(speed, v.w.ball_speed_max());
+  Kick k{fastest_departure(max_accel, bx, by, ux, uy, cap).value_or(cap), 0, 0, true};
   const double ax = k.speed * ux - bx, ay = k.speed * uy - by, accel = std::hypot(ax, ay);
   k.exact = accel <= max_accel + 1e-9;
   k.power = std::min(accel, max_accel) / rate;
@@ -595,25 +601,22 @@ std::optional<Tactics::Lay> Tactics::lay_spot(const View& v, Spot to, double spe
       const double heading = (v.body + a) * kDeg;  // global: a step that way is s times it in ours
       const Spot spot{next.x + v.s * r * std::cos(heading), next.y + v.s * r * std::sin(heading)};
       if (!plan_kick(v, v.bearing(v.ball, spot), distance(v.ball, spot)).exact) continue;
-      if (const double sp = lay_speed(v, spot, to, speed); !best || sp > best->speed) best = Lay{spot, sp};
+      if (const double sp = lay_speed(v, next, spot, to, speed); !best || sp > best->speed)
+        best = Lay{spot, sp};
     }
   return best;
 }
 
 // The speed a second kick sends toward `to` a ball laid at `spot` by one kick this cycle: it
 // still rolls the lay's way at kBallDecay of the lay's speed, and the kick rate is that of the
-// spot relative to the body next cycle.
-double Tactics::lay_speed(const View& v, Spot spot, Spot to, double speed) const {
-  const Spot next = next_place(v);
+// spot relative to the body at `next`, where it is next cycle.
+double Tactics::lay_speed(const View& v, Spot next, Spot spot, Spot to, double speed) const {
   const double rate = v.w.kick_rate(distance(next, spot), v.bearing(next, spot));
   const double max_accel = std::min(100 * rate, v.w.ball_accel_max());
   const double bx = kBallDecay * (spot.x - v.ball.x), by = kBallDecay * (spot.y - v.ball.y);
   const double len = std::max(distance(spot, to), 0.1);
   const double ux = (to.x - spot.x) / len, uy = (to.y - spot.y) / len;
-  const double along = ux * bx + uy * by, across2 = bx * bx + by * by - along * along;
-  const double room = max_accel * max_accel - across2;
-  if (room < 0) return 0;
-  return std::clamp(along + std::sqrt(room), 0.0, std::min(speed, v.w.ball_speed_max()));
+  return fastest_departure(max_accel, bx, by, ux, uy, std::min(speed, v.w.ball_speed_max())).value_or(0);
 }
 
 // Shoot where their goalkeeper is furthest from reaching when a shot is on (`shot`); else pass

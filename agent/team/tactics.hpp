@@ -76,7 +76,7 @@ class Tactics : public rcss::Tactics {
     double speed;   // the speed the second sends it off at
   };
   std::optional<Lay> lay_spot(const View& v, rcss::Spot to, double speed) const;
-  double lay_speed(const View& v, rcss::Spot spot, rcss::Spot to, double speed) const;
+  double lay_speed(const View& v, rcss::Spot next, rcss::Spot spot, rcss::Spot to, double speed) const;
   bool open(const View& v, rcss::Spot to) const;
   struct Shot {
     rcss::Spot at;
