@@ -22,9 +22,10 @@ constexpr double kKeepAway = 10;         // metres from the ball on their set pl
 constexpr double kKeeperRush = 4;        // metres: a held ball this near is still the keeper's
 constexpr double kHeld = 2;              // metres: an opponent this near the ball holds it
 constexpr double kPressed = 5;           // metres: an opponent this near the ball presses its holder
-constexpr double kMaxCatchAngle = 85;    // degrees: rcssserver 19 clamps catches to +-90 of the body
+constexpr double kMaxCatchAngle = 90;    // degrees: rcssserver 19 clamps catches to +-90 of the body
 constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
 constexpr double kKeeperWait = 0.5;      // metres: a keeper this near where it catches the ball waits
+constexpr double kCatchAside = 0.45;     // metres: half catchable_area_w, less the see's noise
 constexpr double kSureKick = 0.2;        // metres inside the kickable distance, for the see's noise
 constexpr int kSetPlayPatience = 25;     // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;   // metres
@@ -150,15 +151,18 @@ struct Tactics::View {
   bool our(rcss::Side side) const { return side == w.side(); }
   // The first place on the rolling ball's way that this player can reach in time to come
   // within `reach` of it, and whether it gets there sooner dashing that way at once (at the
-  // server's reduced rate for the angle) than turning first; the ball's resting place otherwise.
+  // server's reduced rate for the angle) than turning first. A ball it cannot reach before it
+  // leaves the pitch (a shot into our goal) or comes to rest: the place on its way inside the
+  // pitch that it falls least short of, the same way (`cycles` stays kHorizon).
+  static constexpr int kHorizon = 40;
   struct Interception {
     Spot at;
     bool without_turning = false;
-    int cycles = 40;  // until this player is there
+    int cycles = kHorizon;  // until this player is there
   };
   Interception intercept(double reach) const {
-    constexpr int kHorizon = 40;
     Interception best{ball, false};
+    double least = 1e9;  // metres short of best.at
     double roll = 0, step = 1, speed = 0;
     std::array<double, kHorizon + 1> run{};  // metres covered in k full-power dashes from rest
     for (int k = 0; k <= kHorizon; ++k) {
@@ -166,15 +170,16 @@ struct Tactics::View {
         run[static_cast<std::size_t>(k)] =
             run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
       const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
-      best.at = p;
+      if (std::abs(p.x) > rcss::kPitchHalfLength || std::abs(p.y) > rcss::kPitchHalfWidth) break;
       const double need = distance(me, p) - reach, dir = direction_to(p);
       const int turns = turn_cycles(dir);
-      const bool at_once = need <= dash_rate(dir) * run[static_cast<std::size_t>(k)];
+      const double at_once = need - dash_rate(dir) * run[static_cast<std::size_t>(k)];
       // within kRunAngle `run` dashes at the angle without turning: that is the at-once case
-      if (at_once || (turns > 0 && k >= turns && need <= run[static_cast<std::size_t>(k - turns)])) {
-        best.without_turning = at_once;
-        best.cycles = k;
-        break;
+      const double turning = turns > 0 && k >= turns ? need - run[static_cast<std::size_t>(k - turns)] : 1e9;
+      if (at_once <= 0 || turning <= 0) return {p, at_once <= 0, k};
+      if (std::min(at_once, turning) < least) {
+        least = std::min(at_once, turning);
+        best = {p, at_once <= turning};
       }
       roll += step;
       step *= kBallDecay;
@@ -712,11 +717,14 @@ bool Tactics::keeper(const View& v, rcss::Commands& out) {
   const bool catchable =
       v.ball_distance < sure || (now_or_never && v.ball_distance < v.w.catchable_length_max() - 0.1);
   if (in_area && may_catch && catchable && catch_ban_ == 0) {
-    if (std::abs(v.ball_direction) > kMaxCatchAngle) {  // the server clamps the catch to the front
+    // the server clamps the catch to the body's front half; its area, catchable_area_w (1 m)
+    // wide, still takes a ball a little behind the side
+    const double dir = std::clamp(v.ball_direction, -kMaxCatchAngle, kMaxCatchAngle);
+    if (std::abs(v.ball_distance * std::sin((v.ball_direction - dir) * kDeg)) > kCatchAside) {
       out.turn(v.ball_direction);
       return true;
     }
-    out.catch_ball(v.ball_direction);
+    out.catch_ball(dir);
     catch_ban_ = 6;  // the server bans catches for catch_ban_cycle (5) after any try
     ++stats_.catch_tries;
     return true;

@@ -26,11 +26,11 @@ const brain::Engine& engine() {
 }
 
 std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 130600,
-                       const std::string& width = "normal", const std::string& speed = "0 0") {
+                       const std::string& width = "normal", const std::string& speed = "0 0", int turns = 0) {
   return "(sense_body " + std::to_string(time) + " (view_mode high " + width + ") (stamina " +
          std::to_string(stamina) + " 1 " + std::to_string(capacity) + ") (speed " + speed +
-         ") (head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move " +
-         std::to_string(moves) + ") (change_view 0))";
+         ") (head_angle 0) (kick 0) (dash 0) (turn " + std::to_string(turns) +
+         ") (say 0) (turn_neck 0) (catch 0) (move " + std::to_string(moves) + ") (change_view 0))";
 }
 
 // One team player on side `side` with uniform number `unum`, driven message by message.
@@ -38,7 +38,7 @@ struct Player {
   team::Tactics tactics{team::default_formation(), false};
   rcss::Session session;
   std::vector<std::string> out;
-  int time = 0, moves = 0, stamina = 8000, capacity = 130600;
+  int time = 0, moves = 0, turns = 0, stamina = 8000, capacity = 130600;
   std::string width = "normal";  // the view width the sense_body reports
   std::string speed = "0 0";     // and the speed: metres a cycle, direction off the head
 
@@ -67,15 +67,16 @@ struct Player {
           view = c;
         else if (c != "(done)")
           body = c;
-      if (body.rfind("(move", 0) == 0) ++moves;
     };
-    session.handle(sense_body(time, moves, stamina, capacity, width, speed), out);
+    session.handle(sense_body(time, moves, stamina, capacity, width, speed, turns), out);
     for (const std::string& m : messages) {
       session.handle(m, out);
       take();
     }
     session.handle("(think)", out);
     take();
+    if (body.rfind("(move", 0) == 0) ++moves;  // the server carries out every command sent
+    if (body.rfind("(turn ", 0) == 0) ++turns;
     return body;
   }
 };
@@ -203,11 +204,13 @@ TEST(Tactics, TheGoalkeeperCatchesACatchableBallInItsArea) {
 }
 
 // rcssserver 19 clamps a catch to 90 degrees either side of the body: a catchable ball behind
-// is turned to first.
+// is turned to first; one just behind the side is still within the catch area (1 m wide) there.
 TEST(Tactics, TheGoalkeeperTurnsToACatchableBallBehindIt) {
   Player k = keeper();
   EXPECT_EQ(k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.8 150))"}), "(turn 150)");
   EXPECT_EQ(k.tactics.stats().catch_tries, 0);
+  Player side = keeper();
+  EXPECT_EQ(side.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.8 -100))"}), "(catch -90)");
 }
 
 // The back-pass rule: a ball a teammate played last is not caught (the referee would give the
@@ -251,6 +254,17 @@ TEST(Tactics, AMovingPlayerDashesBackRatherThanTurnAbout) {
   Player standing = keeper();
   const std::string d = standing.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 2.3 110))"});
   EXPECT_EQ(d.rfind("(turn ", 0), 0u) << d;
+}
+
+// A shot the keeper cannot reach before it crosses the goal line is gone by then: the keeper goes
+// for the place on its way, short of the line, that it comes nearest to reaching (the old count
+// ran on past the line, to where the ball would roll to rest inside the goal).
+TEST(Tactics, TheGoalkeeperMeetsAShotShortOfTheGoalLine) {
+  Player k = keeper();  // at (-50, 0); a shot from (-38, 0) at 2.7 m a cycle toward (-52.5, -6)
+  const std::string c = k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 12 0 -2.5 -4.9))"});
+  ASSERT_EQ(c.rfind("(turn ", 0), 0u) << c;  // across the goal mouth, where the ball is 6 cycles on
+  EXPECT_GT(std::stod(c.substr(6)), -108) << c;
+  EXPECT_LT(std::stod(c.substr(6)), -90) << c;
 }
 
 // A dribbler's ball is loose between its kicks: the keeper runs at a loose ball in its area only
