@@ -309,6 +309,8 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
     go_to_ball(v, out, 100);
   else if (d < kOnSpot)
     hold(v, spot, out, kOnSpot);
+  else if (d < kSideStep)  // near, a dash aside beats a turn that the dribble's next kick undoes
+    out.dash_at(v.direction_to(spot), 100);
   else  // at full speed: sidesteps (at 40% of a dash) fall behind a dribbler
     run(v.direction_to(spot), 100, out);
   return true;

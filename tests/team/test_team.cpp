@@ -515,6 +515,21 @@ TEST(Tactics, ABallAtAnOpponentsFeetInOurHalfIsTackledUpfield) {
   EXPECT_EQ(loose.tactics.stats().tackles, 0);
 }
 
+// A cover near the spot goal side of a dribbler dashes there aside at once: a turn would take
+// the cycle, and the dribble's next kick moves the spot again.
+TEST(Tactics, ACoverNearItsSpotDashesAsideRatherThanTurn) {
+  Player back('l', 3);  // at (-35, -7), facing their goal; the ball 4 m away at 60 degrees, dribbled
+  back.cycle();
+  back.time = 1;
+  const std::string c =
+      back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 4 60) ((p \"HELIOS\" 9) 4.8 60))"});
+  EXPECT_EQ(back.tactics.role(), team::Role::Cover);
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
+  EXPECT_EQ(power, 100) << c;
+  EXPECT_NEAR(dir, 82, 5) << c;  // toward (-34.5, -3.3), 1.5 m from the ball toward our goal
+}
+
 // Beyond 20 m the server names a player's team but not its number: the player is tracked as
 // the one of that team that could have got there since it was last seen.
 TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
