@@ -316,9 +316,12 @@ bool Tactics::cover(const View& v, rcss::Commands& out, int lane) {
   return true;
 }
 
-// Every field player marks, standing between its opponent and our goal: the ball is in our half
-// nearly all the time against a base team, where forwards that only held their spots did little
-// (13.5 goals against a match over 8 matches with forwards marking, 15.0 without).
+// Every field player marks, standing between its opponent and the point halfway from our goal
+// to the ball: with the ball near our goal, goal side and in the way of a pass to it; with the
+// ball far upfield, on the ball's side of it (a marker straight goal side conceded 13.5 goals
+// a match over 8 full matches, this one 13.1, with 18% fewer shots from within 20 m). The ball
+// is in our half nearly all the time against a base team, where forwards that only held their
+// spots did little (13.5 with forwards marking, 15.0 without).
 // Who marks whom is a matching every player computes alike, from the formation spots (shifted
 // toward the ball) and the opponents it has seen lately in our half: the nearest spot and
 // opponent first, then the nearest of the rest, each once, within kMarkZone. (Taking for each
@@ -354,7 +357,8 @@ bool Tactics::mark(const View& v, rcss::Commands& out) {
   }
   if (!marked) return false;
   count(Role::Mark);
-  hold(v, toward(*marked, {-rcss::kPitchHalfLength, 0}, kMarkGap), out, 0.7);
+  const Spot between{(v.ball.x - rcss::kPitchHalfLength) / 2, v.ball.y / 2};
+  hold(v, toward(*marked, between, kMarkGap), out, 0.7);
   return true;
 }
 

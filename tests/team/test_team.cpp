@@ -347,12 +347,13 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   Player back('l', 3);  // at (-35, -7) facing their goal; the ball 30 m ahead at (-5, -7)
   back.cycle();
   back.time = 1;
-  // the opponent 3 m ahead at (-32, -7): the marking spot is 1.5 m from it toward our goal,
-  // (-33.4, -6.5), 17 degrees to the left
+  // the opponent 3 m ahead at (-32, -7): the marking spot is 1.5 m from it toward (-28.75, -3.5),
+  // halfway from our goal to the ball: (-31, -5.9), in the way of a pass to it, 15 degrees to
+  // the left (goal side, (-33.4, -6.5), would be 17)
   const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0))"});
   EXPECT_EQ(back.tactics.role(), team::Role::Mark);
   ASSERT_EQ(c.rfind("(dash ", 0), 0u) << c;
-  EXPECT_NEAR(std::stod(c.substr(c.rfind(' '))), 17, 3) << c;
+  EXPECT_NEAR(std::stod(c.substr(c.rfind(' '))), 15.3, 0.7) << c;
   Player alone('l', 3);  // nobody to mark: it holds its spot
   alone.cycle();
   alone.time = 1;
