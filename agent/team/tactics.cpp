@@ -24,6 +24,7 @@ constexpr double kHeld = 2;              // metres: an opponent this near the ba
 constexpr double kPressed = 5;           // metres: an opponent this near the ball presses its holder
 constexpr double kMaxCatchAngle = 90;    // degrees: rcssserver 19 clamps catches to +-90 of the body
 constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
+constexpr int kRestartWait = 30;         // cycles the keeper's restart waits
 constexpr double kKeeperWait = 0.5;      // metres: a keeper this near where it catches the ball waits
 constexpr double kCatchAside = 0.45;     // metres: half catchable_area_w, less the see's noise
 constexpr double kSureKick = 0.2;        // metres inside the kickable distance, for the see's noise
@@ -524,6 +525,11 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
                                              : v.unum != f_->goalkeeper && (late || rank(v, false) == 0);
     if (mine) {
       count(Role::Taker);
+      // the keeper's restart waits for the team to reach its spots
+      if (keeper_kicks && v.w.time() - mode_start_ < kRestartWait) {
+        if (std::abs(v.direction_to({0, 0})) > 10) out.turn(v.direction_to({0, 0}));
+        return true;
+      }
       // a set play is taken once: step in until the ball is surely within reach
       if (v.kickable && v.ball_distance < v.w.kickable_area() - kSureKick)
         take_kick(v, out);

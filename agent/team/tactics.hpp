@@ -17,7 +17,8 @@
 //   (never a teammate's pass) and clears it by the free kick that follows, and tackles away a
 //   shot about to pass it;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
-//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), who shoots where
+//   taker, goal kicks by the goalkeeper, after 30 cycles for the team to reach its spots;
+//   anyone near when nobody has come), who shoots where
 //   their keeper cannot reach or passes to an open teammate; on theirs every player keeps 10 m
 //   from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last

@@ -227,6 +227,19 @@ TEST(Tactics, TheGoalkeeperDoesNotCatchATeammatesPass) {
   EXPECT_EQ(k.cycle({"(see 3 ((b) 0.8 10))"}), "(catch 10)");
 }
 
+// The keeper's restart (the free kick after a catch, a goal kick) waits 30 cycles for the team
+// to reach its spots: taken at once, its pass found defenders still at the edge of our area,
+// among the opponents who had attacked.
+TEST(Tactics, TheGoalkeepersRestartWaitsForTheTeam) {
+  Player k = keeper();
+  const std::string early = k.cycle({"(hear 1 referee free_kick_l)", "(see 1 ((b) 0.5 0))"});
+  EXPECT_EQ(early.rfind("(kick", 0), std::string::npos) << early;
+  EXPECT_EQ(k.tactics.role(), team::Role::Taker);
+  k.time = 31;
+  const std::string late = k.cycle({"(see 31 ((b) 0.5 0))"});
+  EXPECT_EQ(late.rfind("(kick ", 0), 0u) << late;
+}
+
 TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
   Player k = keeper();
   // ball 20 m ahead at (-30, 0): the keeper's place is 4 m out, straight ahead
