@@ -250,7 +250,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   const PlayMode m = w.play_mode().mode;
   if (m == PlayMode::BeforeKickOff || m == PlayMode::Goal) {  // placed already: face the centre
     count(Role::Setup);
-    if (std::abs(v.direction_to({0, 0})) > 10) out.turn(v.direction_to({0, 0}));
+    face_centre(v, out);
     return true;
   }
   if (!v.ball_known) {
@@ -473,6 +473,11 @@ void Tactics::go_to_ball(const View& v, rcss::Commands& out, double power) const
     run(dir, power, out);
 }
 
+// Turn to face the centre spot, unless within 10 degrees of it already.
+void Tactics::face_centre(const View& v, rcss::Commands& out) {
+  if (const double dir = v.direction_to({0, 0}); std::abs(dir) > 10) out.turn(dir);
+}
+
 // Run toward `dir` (relative to the body): a turn costs a cycle without moving, so within
 // kRunAngle it dashes that way at once, slower by the server's dash rate for the angle
 // (0.8 at 30 degrees), and turns only beyond.
@@ -527,7 +532,7 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
       count(Role::Taker);
       // the keeper's restart waits for the team to reach its spots
       if (keeper_kicks && v.w.time() - mode_start_ < kRestartWait) {
-        if (std::abs(v.direction_to({0, 0})) > 10) out.turn(v.direction_to({0, 0}));
+        face_centre(v, out);
         return true;
       }
       // a set play is taken once: step in until the ball is surely within reach

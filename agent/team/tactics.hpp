@@ -90,6 +90,7 @@ class Tactics : public rcss::Tactics {
   static bool heading_in(const View& v);
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;
   static void run(double dir, double power, rcss::Commands& out);
+  static void face_centre(const View& v, rcss::Commands& out);
   bool tackle(const View& v, rcss::Commands& out, double fails, bool contested = true);
   double dash_limit(const View& v) const;
   int rank(const View& v, bool goal_side) const;
