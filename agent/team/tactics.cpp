@@ -24,12 +24,13 @@ constexpr double kHeld = 2;              // metres: an opponent this near the ba
 constexpr double kPressed = 5;           // metres: an opponent this near the ball presses its holder
 constexpr double kMaxCatchAngle = 90;    // degrees: rcssserver 19 clamps catches to +-90 of the body
 constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
-constexpr int kRestartWait = 30;         // cycles the keeper's restart waits
+constexpr int kRestartWait = 80;         // cycles our set plays wait (the referee drops the ball at 100)
 constexpr double kKeeperWait = 0.5;      // metres: a keeper this near where it catches the ball waits
 constexpr double kCatchAside = 0.45;     // metres: half catchable_area_w, less the see's noise
 constexpr double kSureKick = 0.2;        // metres inside the kickable distance, for the see's noise
 constexpr int kSetPlayPatience = 25;     // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;   // metres
+constexpr double kMateAtBall = 1.5;      // metres: a teammate this near the ball is taking the set play
 constexpr double kRunAngle = 35;         // degrees: a target this far aside is run to without turning
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
@@ -524,22 +525,25 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
                             (m == PlayMode::FreeKick && in_our_area(v.ball) && f_->goalkeeper > 0);
   if (v.our(taker_side)) {
     // beliefs can disagree so that nobody thinks it is nearest: after a while anyone near goes
-    const bool late = v.w.time() - mode_start_ > kSetPlayPatience && v.ball_distance < kLateTakerRange;
+    const int age = v.w.time() - mode_start_;
+    const bool late = age > kSetPlayPatience && v.ball_distance < kLateTakerRange && !mate_at_ball(v);
     const bool mine = m == PlayMode::KickOff ? v.unum == f_->kick_off_taker()
                       : keeper_kicks         ? v.unum == f_->goalkeeper
                                              : v.unum != f_->goalkeeper && (late || rank(v, false) == 0);
     if (mine) {
       count(Role::Taker);
-      // the keeper's restart waits for the team to reach its spots
-      if (keeper_kicks && v.w.time() - mode_start_ < kRestartWait) {
-        face_centre(v, out);
-        return true;
-      }
       // a set play is taken once: step in until the ball is surely within reach
-      if (v.kickable && v.ball_distance < v.w.kickable_area() - kSureKick)
+      const bool sure = v.kickable && v.ball_distance < v.w.kickable_area() - kSureKick;
+      if (sure && age < kRestartWait) {  // the team reaches its spots meanwhile
+        if (keeper_kicks)
+          face_centre(v, out);
+        else if (std::abs(v.ball_direction) > 10)
+          out.turn(v.ball_direction);  // kicks best ahead
+      } else if (sure) {
         take_kick(v, out);
-      else
+      } else {
         go_to_ball(v, out, v.ball_distance > 3 ? 100 : 30);
+      }
       return true;
     }
   }
@@ -813,6 +817,17 @@ bool Tactics::heading_in(const View& v) {
   if (v.ball.x + v.ball_v.x / (1 - kBallDecay) > -rcss::kPitchHalfLength) return false;
   const double y = v.ball.y + v.ball_v.y / v.ball_v.x * (-rcss::kPitchHalfLength - v.ball.x);
   return std::abs(y) < kGoalHalfWidth;
+}
+
+// Whether a teammate was seen lately within kicking reach of the ball (a taker waiting there).
+bool Tactics::mate_at_ball(const View& v) const {
+  for (int u = 1; u <= kTeamSize; ++u) {
+    const rcss::Mate& mate = v.w.mate(u);
+    if (u != v.unum && mate.seen_step >= 0 && v.w.step() - mate.seen_step <= kMateMemory &&
+        distance({v.s * mate.at.x, v.s * mate.at.y}, v.ball) < kMateAtBall)
+      return true;
+  }
+  return false;
 }
 
 // Whether an opponent seen in the last two cycles is within `radius` of `p`.

@@ -17,8 +17,8 @@
 //   (never a teammate's pass) and clears it by the free kick that follows, and tackles away a
 //   shot about to pass it;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
-//   taker, goal kicks by the goalkeeper, after 30 cycles for the team to reach its spots;
-//   anyone near when nobody has come), who shoots where
+//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), after 80 of the
+//   referee's 100 cycles, for the team to reach its spots, who shoots where
 //   their keeper cannot reach or passes to an open teammate; on theirs every player keeps 10 m
 //   from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last
@@ -86,6 +86,7 @@ class Tactics : public rcss::Tactics {
   Shot shot_target(const View& v) const;
   bool shot(const View& v) const;
   bool opponent_near(const View& v, rcss::Spot p, double radius) const;
+  bool mate_at_ball(const View& v) const;
   bool first_there(const View& v, rcss::Spot at, int cycles) const;
   static bool heading_in(const View& v);
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;

@@ -227,17 +227,46 @@ TEST(Tactics, TheGoalkeeperDoesNotCatchATeammatesPass) {
   EXPECT_EQ(k.cycle({"(see 3 ((b) 0.8 10))"}), "(catch 10)");
 }
 
-// The keeper's restart (the free kick after a catch, a goal kick) waits 30 cycles for the team
-// to reach its spots: taken at once, its pass found defenders still at the edge of our area,
-// among the opponents who had attacked.
-TEST(Tactics, TheGoalkeepersRestartWaitsForTheTeam) {
+// Our set plays wait 80 cycles of the referee's 100 for the team to reach its spots: the
+// keeper's restart (taken at once, its pass found defenders still at the edge of our area,
+// among the opponents who had attacked) and a field player's kick-in alike.
+TEST(Tactics, OurSetPlaysWaitForTheTeam) {
   Player k = keeper();
   const std::string early = k.cycle({"(hear 1 referee free_kick_l)", "(see 1 ((b) 0.5 0))"});
   EXPECT_EQ(early.rfind("(kick", 0), std::string::npos) << early;
   EXPECT_EQ(k.tactics.role(), team::Role::Taker);
-  k.time = 31;
-  const std::string late = k.cycle({"(see 31 ((b) 0.5 0))"});
+  k.time = 80;
+  const std::string before = k.cycle({"(see 80 ((b) 0.5 0))"});
+  EXPECT_EQ(before.rfind("(kick", 0), std::string::npos) << before;
+  k.time = 81;
+  const std::string late = k.cycle({"(see 81 ((b) 0.5 0))"});
   EXPECT_EQ(late.rfind("(kick ", 0), 0u) << late;
+
+  Player seven('l', 7);  // at (-23, -7) facing their goal, the ball at its feet, a little aside
+  seven.cycle();
+  seven.time = 1;
+  EXPECT_EQ(seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 0.5 30))"}),
+            "(turn 30)");  // kicks best ahead
+  EXPECT_EQ(seven.tactics.role(), team::Role::Taker);
+  seven.time = 81;
+  const std::string kick = seven.cycle({"(see 81 ((b) 0.5 0))"});
+  EXPECT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
+}
+
+// Beliefs can disagree so that nobody thinks it is nearest; after 25 cycles any field player
+// within 30 m goes to the ball, but not while it sees a teammate waiting there to take it.
+TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
+  const auto at_30 = [](const std::string& mate) {
+    Player seven('l', 7);  // at (-23, -7), the ball 12 m ahead, player 9 nearer to it
+    seven.cycle();
+    seven.time = 1;
+    seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 12 0)" + mate + ")"});
+    seven.time = 30;
+    seven.cycle({"(see 30 ((b) 12 0)" + mate + ")"});
+    return seven.tactics.role();
+  };
+  EXPECT_EQ(at_30(" ((p \"FuzzySoccer\" 9) 4 0)"), team::Role::Taker);     // 8 m short of it
+  EXPECT_NE(at_30(" ((p \"FuzzySoccer\" 9) 12.5 2)"), team::Role::Taker);  // at it
 }
 
 TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
