@@ -30,6 +30,7 @@ constexpr double kCatchAside = 0.45;     // metres: half catchable_area_w, less 
 constexpr double kSureKick = 0.2;        // metres inside the kickable distance, for the see's noise
 constexpr int kSetPlayPatience = 25;     // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;   // metres
+constexpr int kFaultGuard = 10;          // cycles a set play's taker leaves the ball alone after its kick
 constexpr double kMateAtBall = 1.5;      // metres: a teammate this near the ball is taking the set play
 constexpr double kRunAngle = 35;         // degrees: a target this far aside is run to without turning
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
@@ -261,8 +262,11 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   }
   if (m != PlayMode::PlayOn) return set_play(v, out);
   if (v.unum == f_->goalkeeper) return keeper(v, out);
-  if (tackle(v, out, kTackleFails)) return true;
-  if (rank(v, false) == 0) {
+  // the taker of a set play may not play the ball again before another player has (the referee
+  // gives the opponents a free kick): a kick-off passed back rolls past its taker
+  const bool barred = v.w.step() - set_kick_step_ <= kFaultGuard;
+  if (!barred && tackle(v, out, kTackleFails)) return true;
+  if (!barred && rank(v, false) == 0) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
     // a pressed player passes when a teammate is open (the rule set would dribble into them)
@@ -278,7 +282,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   }
   // in our half the nearest of those between the ball and our goal closes it down from there
   // (the next of them blocks the way to the post nearer the ball, a little further back)
-  if (v.ball.x < 0 && v.me.x < v.ball.x - 1) {
+  if (!barred && v.ball.x < 0 && v.me.x < v.ball.x - 1) {
     const int r = rank(v, true);
     if (r <= 1) return cover(v, out, r);
   }
@@ -541,6 +545,7 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
           out.turn(v.ball_direction);  // kicks best ahead
       } else if (sure) {
         take_kick(v, out);
+        set_kick_step_ = v.w.step();
       } else {
         go_to_ball(v, out, v.ball_distance > 3 ? 100 : 30);
       }

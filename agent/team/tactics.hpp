@@ -102,9 +102,10 @@ class Tactics : public rcss::Tactics {
   const Formation* f_;
   bool keeper_rules_;
   Role role_ = Role::Setup;
-  int catch_ban_ = 0;   // cycles until the goalkeeper may try to catch again
-  int laid_step_ = -2;  // the step of the last kick that laid the ball for a second
-  std::string mode_;    // the referee's last call, and the cycle it came
+  int catch_ban_ = 0;          // cycles until the goalkeeper may try to catch again
+  int laid_step_ = -2;         // the step of the last kick that laid the ball for a second
+  int set_kick_step_ = -1000;  // the step of this player's last set-play kick
+  std::string mode_;           // the referee's last call, and the cycle it came
   int mode_start_ = 0;
   TacticsStats stats_;
 };

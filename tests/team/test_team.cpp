@@ -35,15 +35,16 @@ std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 1
 
 // One team player on side `side` with uniform number `unum`, driven message by message.
 struct Player {
-  team::Tactics tactics{team::default_formation(), false};
+  team::Tactics tactics;
   rcss::Session session;
   std::vector<std::string> out;
   int time = 0, moves = 0, turns = 0, stamina = 8000, capacity = 130600;
   std::string width = "normal";  // the view width the sense_body reports
   std::string speed = "0 0";     // and the speed: metres a cycle, direction off the head
 
-  Player(char side, int unum, const std::string& mode = "before_kick_off")
-      : session(engine(), config(unum), &tactics) {
+  Player(char side, int unum, const std::string& mode = "before_kick_off",
+         const team::Formation& formation = team::default_formation())
+      : tactics(formation, false), session(engine(), config(unum), &tactics) {
     session.handle("(init " + std::string(1, side) + " " + std::to_string(unum) + " " + mode + ")", out);
     session.handle("(server_param (half_time 300) (simulator_step 100) (catchable_area_l 1.2))", out);
   }
@@ -267,6 +268,22 @@ TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
   };
   EXPECT_EQ(at_30(" ((p \"FuzzySoccer\" 9) 4 0)"), team::Role::Taker);     // 8 m short of it
   EXPECT_NE(at_30(" ((p \"FuzzySoccer\" 9) 12.5 2)"), team::Role::Taker);  // at it
+}
+
+// The taker of a set play may not play the ball again before another player has: a kick-off
+// passed back rolls past its taker, who played it again and gave the opponents a free kick.
+TEST(Tactics, AKickOffsTakerLeavesItsPassAlone) {
+  Player ten('l', 10);
+  EXPECT_EQ(ten.cycle(), "(move -0.7 0)");
+  ten.time = 1;
+  ten.cycle({"(hear 1 referee kick_off_l)", "(see 1 ((b) 0.7 0))"});
+  ten.time = 81;
+  const std::string kick = ten.cycle({"(see 81 ((b) 0.7 0))"});
+  ASSERT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
+  ten.time = 82;
+  const std::string next = ten.cycle({"(hear 82 referee play_on)", "(see 82 ((b) 0.6 170))"});
+  EXPECT_EQ(next.rfind("(kick", 0), std::string::npos) << next;
+  EXPECT_NE(ten.tactics.role(), team::Role::Chaser);
 }
 
 TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
