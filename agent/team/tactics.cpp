@@ -530,12 +530,16 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
   if (v.our(taker_side)) {
     // beliefs can disagree so that nobody thinks it is nearest: after a while anyone near goes
     const int age = v.w.time() - mode_start_;
-    const bool late = age > kSetPlayPatience && v.ball_distance < kLateTakerRange && !mate_at_ball(v);
+    // (within kLateTakerRange after kSetPlayPatience cycles, twice as far after twice as long)
+    const bool late = age > kSetPlayPatience && v.ball_distance < kLateTakerRange * age / kSetPlayPatience &&
+                      !mate_at_ball(v);
     const bool mine = m == PlayMode::KickOff ? v.unum == f_->kick_off_taker()
                       : keeper_kicks         ? v.unum == f_->goalkeeper
                                              : v.unum != f_->goalkeeper && (late || rank(v, false) == 0);
     if (mine) {
       count(Role::Taker);
+      // a short run, with the wait to get its breath back: not held to the half's stamina budget
+      if (v.w.stamina() >= kStaminaReserve) out.limit_dash(100);
       // a set play is taken once: step in until the ball is surely within reach
       const bool sure = v.kickable && v.ball_distance < v.w.kickable_area() - kSureKick;
       if (sure && age < kRestartWait) {  // the team reaches its spots meanwhile
@@ -667,14 +671,16 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
 }
 
 // The open teammate furthest forward within 5-30 m of the ball and ahead of it (at a kick-off,
-// behind it too), if any.
+// behind it too; at a goal kick, outside our area), if any.
 std::optional<Spot> Tactics::pass_target(const View& v) const {
   const bool kick_off = v.w.play_mode().mode == PlayMode::KickOff;
+  const bool goal_kick = v.w.play_mode().mode == PlayMode::GoalKick;
   std::optional<Spot> target;
   double best = kick_off ? -rcss::kPitchHalfLength : v.ball.x + 3;
   for (int u = 1; u <= kTeamSize; ++u) {
     if (u == v.unum || u == f_->goalkeeper) continue;
     const Spot at = believed(v, u);
+    if (goal_kick && in_our_area(at)) continue;  // a goal kick must leave the area before anyone plays it
     const double d = distance(at, v.ball);
     if (d > 5 && d < 30 && at.x > best && open(v, at)) {
       best = at.x;

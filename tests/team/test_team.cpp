@@ -255,19 +255,36 @@ TEST(Tactics, OurSetPlaysWaitForTheTeam) {
 }
 
 // Beliefs can disagree so that nobody thinks it is nearest; after 25 cycles any field player
-// within 30 m goes to the ball, but not while it sees a teammate waiting there to take it.
+// within 30 m goes to the ball (twice as far after twice as long), but not while it sees a
+// teammate waiting there to take it.
 TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
-  const auto at_30 = [](const std::string& mate) {
-    Player seven('l', 7);  // at (-23, -7), the ball 12 m ahead, player 9 nearer to it
+  const auto at = [](int time, const std::string& ball, const std::string& mate) {
+    Player seven('l', 7);  // at (-23, -7); player 9, or the forwards by their spots, nearer the ball
     seven.cycle();
     seven.time = 1;
-    seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 12 0)" + mate + ")"});
-    seven.time = 30;
-    seven.cycle({"(see 30 ((b) 12 0)" + mate + ")"});
+    seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 " + ball + mate + ")"});
+    seven.time = time;
+    seven.cycle({"(see " + std::to_string(time) + " " + ball + mate + ")"});
     return seven.tactics.role();
   };
-  EXPECT_EQ(at_30(" ((p \"FuzzySoccer\" 9) 4 0)"), team::Role::Taker);     // 8 m short of it
-  EXPECT_NE(at_30(" ((p \"FuzzySoccer\" 9) 12.5 2)"), team::Role::Taker);  // at it
+  const std::string near = "((b) 12 0)", far = "((b) 40 0)";
+  EXPECT_EQ(at(30, near, " ((p \"FuzzySoccer\" 9) 4 0)"), team::Role::Taker);     // 8 m short of it
+  EXPECT_NE(at(30, near, " ((p \"FuzzySoccer\" 9) 12.5 2)"), team::Role::Taker);  // at it
+  EXPECT_NE(at(30, far, ""), team::Role::Taker);                                  // 40 m off: not yet
+  EXPECT_EQ(at(45, far, ""), team::Role::Taker);
+}
+
+// The taker runs to the ball at full power, whatever the half's stamina budget allows the
+// others: it rests in the wait (a taker 30 m off walking there let the referee drop the ball).
+TEST(Tactics, ASetPlaysTakerRunsToTheBall) {
+  Player seven('l', 7);  // at (-23, -7), the ball 20 m ahead, the half's stamina capacity spent
+  seven.capacity = 1000;
+  seven.cycle();
+  seven.time = 1;
+  seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 20 0))"});
+  seven.time = 30;  // nobody has come: it goes
+  EXPECT_EQ(seven.cycle({"(see 30 ((b) 20 0))"}), "(dash 100)");
+  EXPECT_EQ(seven.tactics.role(), team::Role::Taker);
 }
 
 // The taker of a set play may not play the ball again before another player has: a kick-off
@@ -284,6 +301,25 @@ TEST(Tactics, AKickOffsTakerLeavesItsPassAlone) {
   const std::string next = ten.cycle({"(hear 82 referee play_on)", "(see 82 ((b) 0.6 170))"});
   EXPECT_EQ(next.rfind("(kick", 0), std::string::npos) << next;
   EXPECT_NE(ten.tactics.role(), team::Role::Chaser);
+}
+
+// A goal kick must leave our area before anyone plays it: the keeper does not pass to a
+// teammate inside the area (such a pass, rolling slowly across the area, let the referee drop
+// the ball at the 100th cycle), and clears instead when nobody outside is in reach.
+TEST(Tactics, AGoalKickIsNotPassedToATeammateInOurArea) {
+  // player 2 inside our area, 12 m from the keeper; every other teammate beyond a pass's 30 m
+  std::string spots = "spots:\n  1: [-50, 0]\n  2: [-40, -15]\n";
+  for (int u = 3; u <= 11; ++u)
+    spots += "  " + std::to_string(u) + ": [-3, " + std::to_string(3 * u - 3) + "]\n";
+  static const team::Formation f = team::parse_formation("follow: {x: 0, y: 0}\n" + spots, "area.yaml");
+  Player k('l', 1, "before_kick_off", f);
+  k.cycle();
+  k.time = 1;
+  k.cycle({"(hear 1 referee goal_kick_l)", "(see 1 ((b) 0.5 0))"});
+  k.time = 81;
+  const std::string c = k.cycle({"(see 81 ((b) 0.5 0))"});
+  ASSERT_EQ(c.rfind("(kick ", 0), 0u) << c;
+  EXPECT_GT(std::stod(c.substr(c.rfind(' ') + 1)), 0) << c;  // upfield toward the wing, not at player 2 (-58)
 }
 
 TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
