@@ -663,7 +663,11 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
     return;
   }
   if (const std::optional<Spot> to = pass_target(v)) {
-    kick_well(v, *to, kArrival + (1 - kBallDecay) * distance(*to, v.ball), out);  // slowing to kArrival
+    // slowing to kArrival; a goal kick as fast as it goes, to leave the area before the referee
+    // drops the ball (a slow one, taken after the wait, stopped short of the area's edge)
+    const bool goal_kick = v.w.play_mode().mode == PlayMode::GoalKick;
+    kick_well(v, *to, goal_kick ? v.w.ball_speed_max() : kArrival + (1 - kBallDecay) * distance(*to, v.ball),
+              out);
     return;
   }
   const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};

@@ -320,6 +320,15 @@ TEST(Tactics, AGoalKickIsNotPassedToATeammateInOurArea) {
   const std::string c = k.cycle({"(see 81 ((b) 0.5 0))"});
   ASSERT_EQ(c.rfind("(kick ", 0), 0u) << c;
   EXPECT_GT(std::stod(c.substr(c.rfind(' ') + 1)), 0) << c;  // upfield toward the wing, not at player 2 (-58)
+  // and a goal kick passed to a midfielder outside the area goes as fast as a kick can send it
+  Player keeper('l', 1);
+  keeper.cycle();
+  keeper.time = 1;
+  keeper.cycle({"(hear 1 referee goal_kick_l)", "(see 1 ((b) 0.5 0))"});
+  keeper.time = 81;
+  const std::string pass = keeper.cycle({"(see 81 ((b) 0.5 0))"});
+  ASSERT_EQ(pass.rfind("(kick ", 0), 0u) << pass;
+  EXPECT_EQ(std::stod(pass.substr(6)), 100) << pass;  // a pass slowing to 0.8 m a cycle: 94
 }
 
 TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
