@@ -201,9 +201,10 @@ struct Tactics::View {
     }
     return n;
   }
-  // Opponent `o` where it was seen in the last `memory` cycles, if it was.
-  std::optional<Spot> opponent(int o, int memory) const {
-    const rcss::Mate& seen = w.opponent(o);
+  // Opponent `o`, or teammate `u`, where it was seen in the last `memory` cycles, if it was.
+  std::optional<Spot> opponent(int o, int memory) const { return lately(w.opponent(o), memory); }
+  std::optional<Spot> mate(int u, int memory) const { return lately(w.mate(u), memory); }
+  std::optional<Spot> lately(const rcss::Mate& seen, int memory) const {
     if (seen.seen_step < 0 || w.step() - seen.seen_step > memory) return std::nullopt;
     return Spot{s * seen.at.x, s * seen.at.y};
   }
@@ -415,10 +416,7 @@ int Tactics::rank(const View& v, bool goal_side) const {
 
 // Where teammate `u` is: where it was seen lately, else at its formation spot.
 Spot Tactics::believed(const View& v, int u) const {
-  const rcss::Mate& mate = v.w.mate(u);
-  if (mate.seen_step >= 0 && v.w.step() - mate.seen_step <= kMateMemory)
-    return {v.s * mate.at.x, v.s * mate.at.y};
-  return f_->spot(u, v.ball);
+  return v.mate(u, kMateMemory).value_or(f_->spot(u, v.ball));
 }
 
 // In our half a ball out of kicking reach but well within a tackle's is tackled away from our
@@ -837,10 +835,8 @@ bool Tactics::heading_in(const View& v) {
 // Whether a teammate was seen lately within kicking reach of the ball (a taker waiting there).
 bool Tactics::mate_at_ball(const View& v) const {
   for (int u = 1; u <= kTeamSize; ++u) {
-    const rcss::Mate& mate = v.w.mate(u);
-    if (u != v.unum && mate.seen_step >= 0 && v.w.step() - mate.seen_step <= kMateMemory &&
-        distance({v.s * mate.at.x, v.s * mate.at.y}, v.ball) < kMateAtBall)
-      return true;
+    const std::optional<Spot> seen = u == v.unum ? std::nullopt : v.mate(u, kMateMemory);
+    if (seen && distance(*seen, v.ball) < kMateAtBall) return true;
   }
   return false;
 }
