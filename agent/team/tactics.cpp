@@ -416,7 +416,8 @@ int Tactics::rank(const View& v, bool goal_side) const {
 
 // Where teammate `u` is: where it was seen lately, else at its formation spot.
 Spot Tactics::believed(const View& v, int u) const {
-  return v.mate(u, kMateMemory).value_or(f_->spot(u, v.ball));
+  if (const std::optional<Spot> seen = v.mate(u, kMateMemory)) return *seen;
+  return f_->spot(u, v.ball);  // only when unseen: rank() asks this of every teammate
 }
 
 // In our half a ball out of kicking reach but well within a tackle's is tackled away from our
