@@ -1,0 +1,66 @@
+// `tools/matches`, as a user runs it: two small teams of our agents play a series of two short
+// matches on the real rcssserver; each score and the means are printed, and the same command
+// run again resumes from the summaries on disk instead of playing again.
+// Live: runs when RCSSSERVER names an rcssserver binary.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "support/live_server.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/source_path.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs `command` in a shell; its standard output and exit code.
+std::pair<std::string, int> run(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return {"", -1};
+  std::string out;
+  std::array<char, 4096> buffer{};
+  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get())) out.append(buffer.data(), n);
+  const int status = pclose(pipe.release());
+  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+std::string team(const std::string& name) {
+  return std::string(FS_AGENT_BINARY) + " --team " + name + " --players 2 --ruleset " +
+         test_support::source_path("rulesets/table5-champion.rules") + " --port {port} --log-level warn";
+}
+
+TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  const test_support::ScratchDir scratch("fs-matches");
+  const fs::path dir = scratch.path() / "series";
+  const std::string command = "RCSSSERVER='" + binary + "' TRAINER='" + FS_TRAINER_BINARY + "' " +
+                              test_support::source_path("tools/matches") + " 2 '" + dir.string() + "' '" +
+                              team("Ours") + "' '" + team("Theirs") + "' server::half_time=3 2>&1";
+  const auto [out, code] = run(command);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("1: Ours "), std::string::npos) << out;
+  EXPECT_NE(out.find("2: Ours "), std::string::npos) << out;
+  EXPECT_NE(out.find(" Theirs after 60 cycles"), std::string::npos) << out;  // two halves of 30
+  EXPECT_NE(out.find("2 matches\nOurs: "), std::string::npos) << out;
+  EXPECT_NE(out.find("\nTheirs: "), std::string::npos) << out;
+  EXPECT_NE(out.find("set plays dropped by the referee: "), std::string::npos) << out;
+  for (const char* k : {"1", "2"}) EXPECT_TRUE(fs::exists(dir / k / "summary.txt")) << k;
+
+  // again: nothing is played (a server would write a second game log), the same is printed
+  const fs::file_time_type before = fs::last_write_time(dir / "2" / "summary.txt");
+  const auto [again, again_code] = run(command);
+  EXPECT_EQ(again_code, 0) << again;
+  EXPECT_EQ(again, out);
+  EXPECT_EQ(fs::last_write_time(dir / "2" / "summary.txt"), before);
+
+  const auto [bad, bad_code] = run(test_support::source_path("tools/matches") + " two x a b 2>&1");
+  EXPECT_EQ(bad_code, 2);
+  EXPECT_NE(bad.find("N must be a whole number"), std::string::npos) << bad;
+}
+
+}  // namespace
