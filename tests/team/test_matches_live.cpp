@@ -24,7 +24,8 @@ std::pair<std::string, int> run(const std::string& command) {
   if (!pipe) return {"", -1};
   std::string out;
   std::array<char, 4096> buffer{};
-  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get())) out.append(buffer.data(), n);
+  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get()))
+    out.append(buffer.data(), n);
   const int status = pclose(pipe.release());
   return {out, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
 }
