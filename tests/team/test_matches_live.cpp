@@ -50,6 +50,7 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
   EXPECT_NE(out.find("2 matches\nOurs: "), std::string::npos) << out;
   EXPECT_NE(out.find("\nTheirs: "), std::string::npos) << out;
   EXPECT_NE(out.find(" shots and "), std::string::npos) << out;
+  EXPECT_NE(out.find("goals per 1,000 of them: "), std::string::npos) << out;
   EXPECT_NE(out.find("set plays dropped by the referee: "), std::string::npos) << out;
   for (const char* k : {"1", "2"}) EXPECT_TRUE(fs::exists(dir / k / "summary.txt")) << k;
 
