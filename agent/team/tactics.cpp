@@ -836,7 +836,8 @@ bool Tactics::heading_in(const View& v) {
 // Whether a teammate was seen lately within kicking reach of the ball (a taker waiting there).
 bool Tactics::mate_at_ball(const View& v) const {
   for (int u = 1; u <= kTeamSize; ++u) {
-    const std::optional<Spot> seen = u == v.unum ? std::nullopt : v.mate(u, kMateMemory);
+    if (u == v.unum) continue;
+    const std::optional<Spot> seen = v.mate(u, kMateMemory);
     if (seen && distance(*seen, v.ball) < kMateAtBall) return true;
   }
   return false;

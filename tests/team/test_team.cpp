@@ -312,21 +312,20 @@ TEST(Tactics, AGoalKickIsNotPassedToATeammateInOurArea) {
   for (int u = 3; u <= 11; ++u)
     spots += "  " + std::to_string(u) + ": [-3, " + std::to_string(3 * u - 3) + "]\n";
   static const team::Formation f = team::parse_formation("follow: {x: 0, y: 0}\n" + spots, "area.yaml");
-  Player k('l', 1, "before_kick_off", f);
-  k.cycle();
-  k.time = 1;
-  k.cycle({"(hear 1 referee goal_kick_l)", "(see 1 ((b) 0.5 0))"});
-  k.time = 81;
-  const std::string c = k.cycle({"(see 81 ((b) 0.5 0))"});
+  // the keeper's command at the end of the goal kick's 80-cycle wait, the ball at its feet
+  const auto goal_kick = [](const team::Formation& formation) {
+    Player k('l', 1, "before_kick_off", formation);
+    k.cycle();
+    k.time = 1;
+    k.cycle({"(hear 1 referee goal_kick_l)", "(see 1 ((b) 0.5 0))"});
+    k.time = 81;
+    return k.cycle({"(see 81 ((b) 0.5 0))"});
+  };
+  const std::string c = goal_kick(f);
   ASSERT_EQ(c.rfind("(kick ", 0), 0u) << c;
   EXPECT_GT(std::stod(c.substr(c.rfind(' ') + 1)), 0) << c;  // upfield toward the wing, not at player 2 (-58)
   // and a goal kick passed to a midfielder outside the area goes as fast as a kick can send it
-  Player keeper('l', 1);
-  keeper.cycle();
-  keeper.time = 1;
-  keeper.cycle({"(hear 1 referee goal_kick_l)", "(see 1 ((b) 0.5 0))"});
-  keeper.time = 81;
-  const std::string pass = keeper.cycle({"(see 81 ((b) 0.5 0))"});
+  const std::string pass = goal_kick(team::default_formation());
   ASSERT_EQ(pass.rfind("(kick ", 0), 0u) << pass;
   EXPECT_EQ(std::stod(pass.substr(6)), 100) << pass;  // a pass slowing to 0.8 m a cycle: 94
 }
