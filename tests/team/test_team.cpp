@@ -666,8 +666,7 @@ TEST(Tactics, APlayerCloseBehindIsTakenForTheOneThatCouldBeThere) {
   back.cycle({"(hear 1 referee play_on)",
               "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0) ((p \"FuzzySoccer\" 4) 14 90))"});
   const rcss::WorldModel& w = back.session.world();
-  for (back.time = 2; back.time < 4; ++back.time)
-    back.cycle({"(see " + std::to_string(back.time) + " ((b) 30 0))"});
+  for (back.time = 2; back.time < 4; ++back.time) back.cycle({"(see " + std::to_string(back.time) + " ((b) 30 0))"});
   back.cycle({"(see 4 ((b) 30 0) ((P) 2 180))"});  // number 9 ran round to 2 m behind: seen as (P)
   EXPECT_EQ(w.opponent(9).seen_step, w.step());
   EXPECT_NEAR(w.opponent(9).at.x, -37, 0.2);
