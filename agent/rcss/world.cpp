@@ -177,8 +177,6 @@ void WorldModel::on_see(const Message& m) {
     if (o.type == SeenObject::Type::Player && o.has_distance && o.unum == 0 && !team_.empty() &&
         !o.team.empty())
       see_unnamed(o, o.team == team_ ? mates_ : opponents_);
-  for (const SeenObject& o : m.objects)
-    if (o.type == SeenObject::Type::ClosePlayer && o.has_distance && !team_.empty()) see_close(o);
   see_touch(m);
 }
 
@@ -225,35 +223,6 @@ void WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) co
     }
   }
   if (best) *best = seen;
-}
-
-// Within visible_distance (3 m) but outside the view cone the server sends a player without its
-// team or number: it is taken for the teammate or opponent, not seen this step, that could have
-// got there since it was last seen, the nearest such; failing both, for the opponent (not their
-// goalkeeper) seen longest ago, since a player at our back that we cannot place is more likely
-// one about to tackle than a teammate we lost track of.
-void WorldModel::see_close(const SeenObject& o) {
-  if (!pose_.valid) return;
-  Mate seen;
-  see_player(o, seen);
-  Mate* best = nullptr;
-  double nearest = 1e9;
-  for (std::array<Mate, 12>* team : {&mates_, &opponents_})
-    for (std::size_t u = 1; u < team->size(); ++u) {
-      Mate& m = (*team)[u];
-      if (m.seen_step < 0 || m.seen_step == step_) continue;
-      const double d = std::hypot(m.at.x - seen.at.x, m.at.y - seen.at.y);
-      if (d < 2 + 1.1 * (step_ - m.seen_step) && d < nearest) {
-        nearest = d;
-        best = &m;
-      }
-    }
-  if (!best) {
-    for (std::size_t u = 2; u < opponents_.size(); ++u)
-      if (!best || opponents_[u].seen_step < best->seen_step) best = &opponents_[u];
-    if (best->seen_step == step_) return;  // all seen this step: a teammate after all
-  }
-  *best = seen;
 }
 
 double WorldModel::kick_rate() const {

@@ -142,7 +142,6 @@ class WorldModel {
   void ball_relative(double& distance, double& direction) const;
   void see_player(const SeenObject& o, Mate& m) const;
   void see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const;
-  void see_close(const SeenObject& o);
   void see_touch(const Message& m);
 
   WorldConfig config_;

@@ -656,33 +656,6 @@ TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
   }
 }
 
-// Within 3 m but outside the view cone the server names neither team nor number, "(P)": such a
-// player is taken for the one, of either team, that could have got there since it was seen, and
-// one nobody could be is taken for an opponent (pressure from behind is what matters near the ball).
-TEST(Tactics, APlayerCloseBehindIsTakenForTheOneThatCouldBeThere) {
-  Player back('l', 3);  // at (-35, -7), facing their goal
-  back.cycle();
-  back.time = 1;
-  back.cycle({"(hear 1 referee play_on)",
-              "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0) ((p \"FuzzySoccer\" 4) 14 90))"});
-  const rcss::WorldModel& w = back.session.world();
-  for (back.time = 2; back.time < 4; ++back.time) back.cycle({"(see " + std::to_string(back.time) + " ((b) 30 0))"});
-  back.cycle({"(see 4 ((b) 30 0) ((P) 2 180))"});  // number 9 ran round to 2 m behind: seen as (P)
-  EXPECT_EQ(w.opponent(9).seen_step, w.step());
-  EXPECT_NEAR(w.opponent(9).at.x, -37, 0.2);
-  EXPECT_NEAR(w.opponent(9).at.y, -7, 0.2);
-  back.time = 5;  // one at its side, where teammate 4 (at (-35, 7), 15.5 m away) cannot be yet:
-  back.cycle({"(see 5 ((b) 30 0) ((p \"HELIOS\" 9) 2 180) ((P) 1.5 -90))"});  // an opponent
-  int close = 0;
-  for (int o = 2; o <= 11; ++o)
-    if (o != 9 && w.opponent(o).seen_step == w.step()) {
-      ++close;
-      EXPECT_NEAR(w.opponent(o).at.y, -8.5, 0.2) << o;
-    }
-  EXPECT_EQ(close, 1);
-  EXPECT_LT(w.mate(4).seen_step, w.step());
-}
-
 TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
   Player ours('l', 7);  // at (-23, -7), the ball 5 m ahead
   ours.cycle();
