@@ -68,6 +68,35 @@ TEST(Match, PossessionsChangeWithTheKickingSide) {
   EXPECT_EQ(m.side[1].possessions, 1);
 }
 
+// After each set play: who touched the ball after the set play's own kick, and whether a goal
+// came before the next set play. Left's kick-in is passed, right plays the ball and scores; left's
+// kick-off after it is followed by nothing.
+TEST(Match, WhatFollowsASetPlay) {
+  const auto at = [](int time, double bx, double vx, double lx, double rx) {
+    const auto n = [](double v) { return std::to_string(v); };
+    return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 10) 0 0x1 " + n(lx) +
+           " 0 0 0 0 0) ((r 10) 0 0x1 " + n(rx) + " 0 0 0 180 0))\n";
+  };
+  const std::string log = "ULG6\n(playmode 0 kick_in_l)\n(team 0 A B 0 0)\n" + at(1, 0, 0, -0.5, 20) +
+                          "(playmode 2 play_on)\n" + at(2, 1, 1, -0.5, 20) + at(10, 19.5, 0, 5, 20) +
+                          at(11, 18.5, -1, 5, 20) + "(playmode 30 goal_r)\n(team 30 A B 0 1)\n" +
+                          "(playmode 80 kick_off_l)\n" + at(80, 0, 0, -0.5, 20) + "(playmode 81 play_on)\n" +
+                          at(81, 1, 1, -0.5, 20);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "f.rcg"));
+  ASSERT_EQ(m.set_plays.size(), 2u);
+  EXPECT_EQ(m.set_plays[0].next_touch, 'r');
+  EXPECT_EQ(m.set_plays[0].goal, 'r');
+  EXPECT_EQ(m.set_plays[1].next_touch, 0);
+  EXPECT_EQ(m.set_plays[1].goal, 0);
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("left   set plays 2: the other side's touch next after 1, its goal before the next set "
+                      "play after 1"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("right  set plays 0:"), std::string::npos) << text;
+  EXPECT_NE(text.find("0 kick_in_l (l) 2 cycles, next touch r, then a goal by r"), std::string::npos) << text;
+}
+
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
   // an offside of the left team is a free kick for the right; the .rcg has no record of it
   const std::string rcl =

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace view {
 namespace {
@@ -59,6 +60,18 @@ char kicker_side(const Show& s) {
   return side;
 }
 
+// The side of the first kick after each set play's own, before the next set play (kicks in
+// time order).
+void follow_set_plays(MatchSummary& m, const std::vector<std::pair<int, char>>& kicks) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < m.set_plays.size(); ++i) {
+    SetPlay& s = m.set_plays[i];
+    const int until = i + 1 < m.set_plays.size() ? m.set_plays[i + 1].start : std::numeric_limits<int>::max();
+    while (k < kicks.size() && kicks[k].first <= s.start) ++k;
+    if (k + 1 < kicks.size() && kicks[k + 1].first <= until) s.next_touch = kicks[k + 1].second;
+  }
+}
+
 }  // namespace
 
 std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::string& source) {
@@ -101,6 +114,10 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   for (std::size_t i = 0; i < calls.size(); ++i) {
     const std::string& name = calls[i].mode;
     if (starts_with(name, "goalie_catch_ball_")) ++m.side[name.back() == 'l' ? 0 : 1].catches;
+    // a goal follows the set play called last (by order: the clock stops while a goal is called)
+    if ((starts_with(name, "goal_l") || starts_with(name, "goal_r")) && !m.set_plays.empty() &&
+        !m.set_plays.back().goal)
+      m.set_plays.back().goal = name[5];
     const char taker = set_play_taker(name);
     if (!taker) continue;
     const bool next = i + 1 < calls.size();
@@ -109,6 +126,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
         {name, taker, calls[i].time, end - calls[i].time, next && calls[i + 1].mode == "drop_ball"});
   }
   char last_kicker = 0;
+  std::vector<std::pair<int, char>> kicks;  // cycle, kicking side
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
     const std::string& name = log.modes[static_cast<std::size_t>(s.mode)];
@@ -121,10 +139,12 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     if (side == 0) continue;
     SidePlay& p = m.side[side == 'l' ? 0 : 1];
     ++p.kicks;
+    kicks.emplace_back(s.time, side);
     if (side != last_kicker) ++p.possessions;
     last_kicker = side;
     if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) ++p.shots;
   }
+  follow_set_plays(m, kicks);
   return m;
 }
 
@@ -155,9 +175,25 @@ std::string summary_text(const MatchSummary& m) {
   }
   out << "set plays: " << m.set_plays.size() << " (" << taken << " taken, " << dropped
       << " dropped by the referee), the longest " << longest << " cycles\n";
-  for (const SetPlay& s : m.set_plays)
+  for (const char side : {'l', 'r'}) {
+    const char other = side == 'l' ? 'r' : 'l';
+    int n = 0, lost = 0, conceded = 0;
+    for (const SetPlay& s : m.set_plays) {
+      if (s.taker != side || s.cycles == 0) continue;  // a call replaced at once (a foul's, by its free kick)
+      ++n;
+      lost += s.next_touch == other;
+      conceded += s.goal == other;
+    }
+    out << (side == 'l' ? "left " : "right") << "  set plays " << n << ": the other side's touch next after "
+        << lost << ", its goal before the next set play after " << conceded << "\n";
+  }
+  for (const SetPlay& s : m.set_plays) {
     out << "  " << s.start << " " << s.mode << " (" << s.taker << ") " << s.cycles << " cycles"
-        << (s.dropped ? ", dropped" : "") << "\n";
+        << (s.dropped ? ", dropped" : "");
+    if (s.next_touch) out << ", next touch " << s.next_touch;
+    if (s.goal) out << ", then a goal by " << s.goal;
+    out << "\n";
+  }
   return out.str();
 }
 

@@ -1,6 +1,7 @@
 // What happened in a match, from its game log (.rcg): the score, each side's kicks, possessions,
 // shots and goalie catches, how long the ball was in each half, and every set play with the cycles it took to
-// be taken (`trainer view GAME.rcg --summary`, which also reads the .rcl text log beside it).
+// be taken, who touched the ball after it and whether a goal followed before the next set play
+// (`trainer view GAME.rcg --summary`, which also reads the .rcl text log beside it).
 #pragma once
 
 #include <array>
@@ -25,6 +26,10 @@ struct SetPlay {
   char taker = 'l';  // the side that takes it
   int start = 0, cycles = 0;
   bool dropped = false;  // not taken in time: the referee dropped the ball
+  // Before the next set play: the side of the first kick after the set play's own (0: none),
+  // and the side that scored (0: no goal).
+  char next_touch = 0;
+  char goal = 0;
 };
 
 struct MatchSummary {
