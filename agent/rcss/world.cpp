@@ -177,6 +177,14 @@ void WorldModel::on_see(const Message& m) {
     if (o.type == SeenObject::Type::Player && o.has_distance && o.unum == 0 && !team_.empty() &&
         !o.team.empty())
       see_unnamed(o, o.team == team_ ? mates_ : opponents_);
+  close_.clear();
+  close_step_ = step_;
+  for (const SeenObject& o : m.objects)
+    if (o.type == SeenObject::Type::ClosePlayer && o.has_distance && pose_.valid && close_.size() < 22) {
+      Mate seen;
+      see_player(o, seen);
+      close_.push_back(seen.at);
+    }
   see_touch(m);
 }
 

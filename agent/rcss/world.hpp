@@ -8,6 +8,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rcss/localise.hpp"
 #include "rcss/messages.hpp"
@@ -121,6 +122,10 @@ class WorldModel {
   const Mate& opponent(int unum) const {
     return opponents_[static_cast<std::size_t>(unum < 0 || unum > 11 ? 0 : unum)];
   }
+  // The players of unknown team seen in the last see within visible_distance (3 m) but outside
+  // the view cone, where the server sends them as (P), and the step of that see (global).
+  const std::vector<Spot>& close_players() const { return close_; }
+  int close_step() const { return close_step_; }
   // Which side was last seen with the ball within kicking reach (the referee's back-pass rule
   // forbids a goalkeeper to catch a teammate's pass).
   enum class Touch : std::uint8_t { Unknown, Mate, Opponent };
@@ -155,6 +160,8 @@ class WorldModel {
   double catchable_length_ = 1.2;
   std::string team_, view_width_ = "normal";
   std::array<Mate, 12> mates_{}, opponents_{};
+  std::vector<Spot> close_;
+  int close_step_ = -1;
   Touch last_touch_ = Touch::Unknown;
   Side side_ = Side::None;
   int unum_ = 0;

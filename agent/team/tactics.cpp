@@ -32,6 +32,8 @@ constexpr int kSetPlayPatience = 25;     // cycles of our set play before anyone
 constexpr double kLateTakerRange = 30;   // metres
 constexpr int kFaultGuard = 10;          // cycles a set play's taker leaves the ball alone after its kick
 constexpr double kMateAtBall = 1.5;      // metres: a teammate this near the ball is taking the set play
+constexpr int kTakerMemory = 5;          // cycles: a teammate seen at the ball this lately is there still
+constexpr double kCloser = 0.1;          // metres: a player nearer the ball by this is surely nearer
 constexpr double kRunAngle = 35;         // degrees: a target this far aside is run to without turning
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTackleFails = 0.3;                    // tackle only when it fails this rarely
@@ -532,9 +534,12 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
     // (within kLateTakerRange after kSetPlayPatience cycles, twice as far after twice as long)
     const bool late = age > kSetPlayPatience && v.ball_distance < kLateTakerRange * age / kSetPlayPatience &&
                       !mate_at_ball(v);
-    const bool mine = m == PlayMode::KickOff ? v.unum == f_->kick_off_taker()
-                      : keeper_kicks         ? v.unum == f_->goalkeeper
-                                             : v.unum != f_->goalkeeper && (late || rank(v, false) == 0);
+    // two takers at the ball kick it at once, and their kicks add up (41 of our 187 free kicks
+    // and kick-ins in 16 full matches): of two there, one leaves it (other_taker_at_ball)
+    const bool mine =
+        m == PlayMode::KickOff ? v.unum == f_->kick_off_taker()
+        : keeper_kicks         ? v.unum == f_->goalkeeper
+                       : v.unum != f_->goalkeeper && (late || rank(v, false) == 0) && !other_taker_at_ball(v);
     if (mine) {
       count(Role::Taker);
       // a short run, with the wait to get its breath back: not held to the half's stamina budget
@@ -664,9 +669,12 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
   if (const std::optional<Spot> to = pass_target(v)) {
     // slowing to kArrival; a goal kick as fast as it goes, to leave the area before the referee
     // drops the ball (a slow one, taken after the wait, stopped short of the area's edge)
-    const bool goal_kick = v.w.play_mode().mode == PlayMode::GoalKick;
-    kick_well(v, *to, goal_kick ? v.w.ball_speed_max() : kArrival + (1 - kBallDecay) * distance(*to, v.ball),
-              out);
+    // a field player's set-play pass too: with one taker, the slower pass conceded 9.5 a match
+    // over 8 full matches, this one 8.25 (perhaps the second taker's kick had sped the ball up)
+    const PlayMode m = v.w.play_mode().mode;
+    const bool fast = m == PlayMode::GoalKick ||
+                      (m != PlayMode::PlayOn && m != PlayMode::KickOff && v.unum != f_->goalkeeper);
+    kick_well(v, *to, fast ? v.w.ball_speed_max() : kArrival + (1 - kBallDecay) * distance(*to, v.ball), out);
     return;
   }
   const Spot wing{std::min(v.ball.x + 30, rcss::kPitchHalfLength), v.ball.y < 0 ? -28.0 : 28.0};
@@ -839,6 +847,23 @@ bool Tactics::mate_at_ball(const View& v) const {
     if (u == v.unum) continue;
     const std::optional<Spot> seen = v.mate(u, kMateMemory);
     if (seen && distance(*seen, v.ball) < kMateAtBall) return true;
+  }
+  return false;
+}
+
+// Whether another taker is at the ball of our set play: a field teammate with a lower number
+// seen in the last few cycles within kicking reach of it, or a player nearer it seen just now
+// without a number (within 3 m outside the view cone; the opponents keep 9.15 m away).
+bool Tactics::other_taker_at_ball(const View& v) const {
+  for (int u = 1; u < v.unum; ++u) {
+    if (u == f_->goalkeeper) continue;
+    const std::optional<Spot> seen = v.mate(u, kTakerMemory);
+    if (seen && distance(*seen, v.ball) < kMateAtBall) return true;
+  }
+  if (v.w.step() - v.w.close_step() > 1) return false;
+  for (const Spot& p : v.w.close_players()) {
+    const Spot at{v.s * p.x, v.s * p.y};
+    if (distance(at, v.ball) < std::min(kMateAtBall, v.ball_distance - kCloser)) return true;
   }
   return false;
 }

@@ -17,7 +17,8 @@
 //   (never a teammate's pass) and clears it by the free kick that follows, and tackles away a
 //   shot about to pass it;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
-//   taker, goal kicks by the goalkeeper; anyone near when nobody has come), after 80 of the
+//   taker, goal kicks by the goalkeeper; anyone near when nobody has come; of two at the ball,
+//   the lower number, or the one a player seen without number finds nearer), after 80 of the
 //   referee's 100 cycles, for the team to reach its spots, who shoots where
 //   their keeper cannot reach or passes to an open teammate; on theirs every player keeps 10 m
 //   from the ball.
@@ -87,6 +88,7 @@ class Tactics : public rcss::Tactics {
   bool shot(const View& v) const;
   bool opponent_near(const View& v, rcss::Spot p, double radius) const;
   bool mate_at_ball(const View& v) const;
+  bool other_taker_at_ball(const View& v) const;
   bool first_there(const View& v, rcss::Spot at, int cycles) const;
   static bool heading_in(const View& v);
   void go_to_ball(const View& v, rcss::Commands& out, double power) const;

@@ -276,6 +276,27 @@ TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
 
 // The taker runs to the ball at full power, whatever the half's stamina budget allows the
 // others: it rests in the wait (a taker 30 m off walking there let the referee drop the ball).
+// Two players at the ball of our set play would both kick it, and the kicks add up: the one
+// that sees a lower number at the ball, or a player without a number nearer it, leaves it.
+TEST(Tactics, OfTwoTakersAtTheBallTheLowerNumberKicks) {
+  const auto kicks = [](int unum, const std::string& mate) {
+    Player p('l', unum);
+    p.cycle();
+    p.time = 1;
+    p.cycle({"(hear 1 referee free_kick_l)", "(see 1 ((b) 0.5 0) " + mate + ")"});
+    p.time = 81;
+    const std::string c = p.cycle({"(see 81 ((b) 0.5 0) " + mate + ")"});
+    return c.rfind("(kick ", 0) == 0;
+  };
+  EXPECT_FALSE(kicks(7, "((p \"FuzzySoccer\" 3) 0.9 40)"));  // 3 is at the ball too
+  EXPECT_TRUE(kicks(3, "((p \"FuzzySoccer\" 7) 0.9 -40)"));
+  EXPECT_TRUE(kicks(7, "((p \"FuzzySoccer\" 8) 0.9 40)"));
+  EXPECT_TRUE(kicks(7, "((p \"FuzzySoccer\" 3) 4 40)"));  // 3 is 3.5 m from the ball
+  // one seen without a number (close, outside the view cone) and nearer the ball takes it
+  EXPECT_FALSE(kicks(7, "((P) 0.7 20)"));  // 0.3 m from the ball, against 0.5
+  EXPECT_TRUE(kicks(7, "((P) 1.2 100)"));  // 1.2 m from the ball
+}
+
 TEST(Tactics, ASetPlaysTakerRunsToTheBall) {
   Player seven('l', 7);  // at (-23, -7), the ball 20 m ahead, the half's stamina capacity spent
   seven.capacity = 1000;
