@@ -274,8 +274,6 @@ TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
   EXPECT_EQ(at(45, far, ""), team::Role::Taker);
 }
 
-// The taker runs to the ball at full power, whatever the half's stamina budget allows the
-// others: it rests in the wait (a taker 30 m off walking there let the referee drop the ball).
 // Two players at the ball of our set play would both kick it, and the kicks add up: the one
 // that sees a lower number at the ball, or a player without a number nearer it, leaves it.
 TEST(Tactics, OfTwoTakersAtTheBallTheLowerNumberKicks) {
@@ -297,6 +295,8 @@ TEST(Tactics, OfTwoTakersAtTheBallTheLowerNumberKicks) {
   EXPECT_TRUE(kicks(7, "((P) 1.2 100)"));  // 1.2 m from the ball
 }
 
+// The taker runs to the ball at full power, whatever the half's stamina budget allows the
+// others: it rests in the wait (a taker 30 m off walking there let the referee drop the ball).
 TEST(Tactics, ASetPlaysTakerRunsToTheBall) {
   Player seven('l', 7);  // at (-23, -7), the ball 20 m ahead, the half's stamina capacity spent
   seven.capacity = 1000;

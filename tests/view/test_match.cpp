@@ -15,6 +15,13 @@ std::string show(int time, double bx, double by, double vx, double vy, double lx
          ") ((l 10) 0 0x1 " + n(lx) + " " + n(ly) + " 0 0 0 0) ((r 1) 0 0x9 50 0 0 0 180 0))\n";
 }
 
+// A show on the x axis: the ball at `bx` rolling at `vx`, left's 10 at `lx` and right's 10 at `rx`.
+std::string at(int time, double bx, double vx, double lx, double rx) {
+  const auto n = [](double v) { return std::to_string(v); };
+  return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 10) 0 0x1 " + n(lx) +
+         " 0 0 0 0 0) ((r 10) 0 0x1 " + n(rx) + " 0 0 0 180 0))\n";
+}
+
 // The kick-off kick (not toward the goal), play in the right half, a shot from 12 m, then a
 // kick-in for the right that is not taken, a drop ball, and a catch by the right goalkeeper.
 const std::string kLog =
@@ -53,11 +60,6 @@ TEST(Match, KicksShotsHalvesAndSetPlays) {
 
 // A possession is a run of one side's kicks: left, right, left again makes two for the left.
 TEST(Match, PossessionsChangeWithTheKickingSide) {
-  const auto at = [](int time, double bx, double vx, double lx, double rx) {
-    const auto n = [](double v) { return std::to_string(v); };
-    return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 10) 0 0x1 " + n(lx) +
-           " 0 0 0 0 0) ((r 10) 0 0x1 " + n(rx) + " 0 0 0 180 0))\n";
-  };
   const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + at(1, 0, 0, -0.5, 20) +
                           at(2, 1, 1, -0.5, 20) + at(10, 19.5, 0, 5, 20) + at(11, 18.5, -1, 5, 20) +
                           at(20, 5.5, 0, 5, 20) + at(21, 6.5, 1, 5, 20);
@@ -72,11 +74,6 @@ TEST(Match, PossessionsChangeWithTheKickingSide) {
 // came before the next set play. Left's kick-in is passed, right plays the ball and scores; left's
 // kick-off after it is followed by nothing.
 TEST(Match, WhatFollowsASetPlay) {
-  const auto at = [](int time, double bx, double vx, double lx, double rx) {
-    const auto n = [](double v) { return std::to_string(v); };
-    return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 10) 0 0x1 " + n(lx) +
-           " 0 0 0 0 0) ((r 10) 0 0x1 " + n(rx) + " 0 0 0 180 0))\n";
-  };
   const std::string log = "ULG6\n(playmode 0 kick_in_l)\n(team 0 A B 0 0)\n" + at(1, 0, 0, -0.5, 20) +
                           "(playmode 2 play_on)\n" + at(2, 1, 1, -0.5, 20) + at(10, 19.5, 0, 5, 20) +
                           at(11, 18.5, -1, 5, 20) + "(playmode 30 goal_r)\n(team 30 A B 0 1)\n" +
