@@ -54,6 +54,8 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
   EXPECT_NE(out.find("set plays dropped by the referee: "), std::string::npos) << out;
   EXPECT_NE(out.find("\nOurs set plays: "), std::string::npos) << out;  // its kick-off at least
   EXPECT_NE(out.find(" a match; Ours had the ball next after "), std::string::npos) << out;
+  EXPECT_NE(out.find("\nOurs shots a match: within 16 m of the goal "), std::string::npos) << out;
+  EXPECT_NE(out.find("\nTheirs shots a match: within 16 m of the goal "), std::string::npos) << out;
   for (const char* k : {"1", "2"}) EXPECT_TRUE(fs::exists(dir / k / "summary.txt")) << k;
 
   // again: nothing is played (a server would write a second game log), the same is printed

@@ -2,6 +2,7 @@
 // shots from the ball's velocity, set plays and catches from the referee's calls.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <string>
 
 #include "support/error_of.hpp"
@@ -92,6 +93,27 @@ TEST(Match, WhatFollowsASetPlay) {
       << text;
   EXPECT_NE(text.find("right  set plays 0:"), std::string::npos) << text;
   EXPECT_NE(text.find("0 kick_in_l (l) 2 cycles, next touch r, then a goal by r"), std::string::npos) << text;
+}
+
+// Shots by their distance from the goal, and which went in: left shoots from 12 m and scores,
+// from 20 m and right's player kicks the ball before left's next goal, and from 30 m.
+TEST(Match, ShotsByDistanceAndWhichWentIn) {
+  const std::string log =
+      "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + at(1, 40.5, 0, 40, -20) + at(2, 43, 2.5, 40, -20) +
+      "(playmode 8 goal_l)\n(team 8 A B 1 0)\n(playmode 9 play_on)\n" + at(20, 32.5, 0, 32, -20) +
+      at(21, 35, 2.5, 32, -20) + at(30, 45, 0, 32, 45.5) + at(31, 44, -1, 32, 45.5) +
+      "(playmode 40 goal_l)\n(team 40 A B 2 0)\n(playmode 41 play_on)\n" + at(50, 22.5, 0, 22, -20) +
+      at(51, 25, 2.7, 22, -20);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "s.rcg"));
+  EXPECT_EQ(m.side[0].shots, 3);
+  EXPECT_EQ(m.side[0].shots_from, (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(m.side[0].scored_from, (std::array<int, 3>{1, 0, 0}));
+  EXPECT_EQ(m.side[1].shots, 0);
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("left   shots within 16 m of the goal 1 (1 scored), 16-25 m 1 (0), beyond 25 m 1 (0)"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("right  shots within 16 m of the goal 0 (0 scored)"), std::string::npos) << text;
 }
 
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {

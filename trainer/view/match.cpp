@@ -72,6 +72,27 @@ void follow_set_plays(MatchSummary& m, const std::vector<std::pair<int, char>>& 
   }
 }
 
+// Which of the shots went in: a goal of the shooting side called before the next kick.
+struct Shot {
+  int time;
+  char side;
+  std::size_t band;  // index into SidePlay::shots_from
+};
+void score_shots(MatchSummary& m, const std::vector<Shot>& shots,
+                 const std::vector<std::pair<int, char>>& kicks, const std::vector<RefereeRecord>& calls) {
+  for (const Shot& s : shots) {
+    const auto next = std::upper_bound(kicks.begin(), kicks.end(), std::make_pair(s.time, '\x7f'));
+    const int until = next == kicks.end() ? std::numeric_limits<int>::max() : next->first;
+    const std::string goal = std::string("goal_") + s.side;  // "goal_l_3" in the .rcl, "goal_l" in the .rcg
+    const bool in = std::any_of(calls.begin(), calls.end(), [&](const RefereeRecord& c) {
+      return starts_with(c.mode, goal.c_str()) && c.time >= s.time && c.time <= until;
+    });
+    SidePlay& p = m.side[s.side == 'l' ? 0 : 1];
+    ++p.shots_from[s.band];
+    if (in) ++p.scored_from[s.band];
+  }
+}
+
 }  // namespace
 
 std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::string& source) {
@@ -127,6 +148,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   }
   char last_kicker = 0;
   std::vector<std::pair<int, char>> kicks;  // cycle, kicking side
+  std::vector<Shot> shots;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
     const std::string& name = log.modes[static_cast<std::size_t>(s.mode)];
@@ -142,9 +164,15 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     kicks.emplace_back(s.time, side);
     if (side != last_kicker) ++p.possessions;
     last_kicker = side;
-    if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) ++p.shots;
+    if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) {
+      ++p.shots;
+      const double goal_x = side == 'l' ? kPitchHalfLength : -kPitchHalfLength;
+      const double d = std::hypot(goal_x - before.ball_x, before.ball_y);
+      shots.push_back({s.time, side, d < kShotRanges[0] ? 0u : d < kShotRanges[1] ? 1u : 2u});
+    }
   }
   follow_set_plays(m, kicks);
+  score_shots(m, shots, kicks, calls);
   return m;
 }
 
@@ -167,6 +195,13 @@ std::string summary_text(const MatchSummary& m) {
         << (p.possessions > 0 ? static_cast<double>(p.kicks) / p.possessions : 0.0) << std::setprecision(0)
         << " a possession), shots " << p.shots << ", goalie catches " << p.catches
         << "; ball in this side's half " << half << " play-on cycles (" << share(half) << "%)\n";
+  }
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    out << (k == 0 ? "left " : "right") << "  shots within " << kShotRanges[0] << " m of the goal "
+        << p.shots_from[0] << " (" << p.scored_from[0] << " scored), " << kShotRanges[0] << "-"
+        << kShotRanges[1] << " m " << p.shots_from[1] << " (" << p.scored_from[1] << "), beyond "
+        << kShotRanges[1] << " m " << p.shots_from[2] << " (" << p.scored_from[2] << ")\n";
   }
   int taken = 0, dropped = 0, longest = 0;
   for (const SetPlay& s : m.set_plays) {

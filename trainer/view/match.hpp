@@ -1,6 +1,7 @@
 // What happened in a match, from its game log (.rcg): the score, each side's kicks, possessions,
-// shots and goalie catches, how long the ball was in each half, and every set play with the cycles it took to
-// be taken, who touched the ball after it and whether a goal followed before the next set play
+// shots (by distance, and how many went in) and goalie catches, how long the ball was in each half, and every
+// set play with the cycles it took to be taken, who touched the ball after it and whether a goal followed
+// before the next set play
 // (`trainer view GAME.rcg --summary`, which also reads the .rcl text log beside it).
 #pragma once
 
@@ -19,7 +20,13 @@ struct SidePlay {
   int possessions = 0;  // runs of this side's kicks that the other side's kicks end
   int shots = 0;        // kicks that send the ball toward the opponents' goal mouth and reach its line
   int catches = 0;      // goalie_catch_ball calls
+  // The shots by the kick's distance from the goal's centre (kShotRanges), and how many of
+  // them this side's next goal followed before anyone kicked the ball again.
+  std::array<int, 3> shots_from{}, scored_from{};
 };
+
+// The upper ends of the first two distance bands of SidePlay::shots_from, metres.
+inline constexpr std::array<double, 2> kShotRanges{16, 25};
 
 struct SetPlay {
   std::string mode;  // the referee's call, e.g. "kick_in_l"
