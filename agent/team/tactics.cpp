@@ -45,10 +45,14 @@ constexpr double kPressLine = -25;   // metres: a ball behind is cleared
 constexpr double kCover = 1.5;       // metres goal-side of the ball for the one closing it down
 constexpr double kMaxLead = 5;       // cycles of the ball's roll to run ahead of
 constexpr double kOnSpot = 0.8;      // metres: a cover this near its spot is on it
-constexpr double kShotRange = 16;    // metres from their goal: shoot (further out a keeper gets to a post)
-constexpr double kLongShot = 30;     // metres from their goal: shoot if the keeper cannot get there
-constexpr double kKeeperLag = 1;     // metres: a keeper sees a shot a cycle after the kick
-constexpr double kBallDecay = 0.94;  // rcssserver's ball_decay
+// metres from their goal: shoot. helios-base scored from 41% of its shots from 16-25 m against us
+// (57% within 16 m, none beyond) over 8 full matches; our team against itself, shooting only
+// within 16 m (or where the keeper cannot get), scored in none of 34 matches, shooting within
+// 25 m it shot 0.9 times a match from 16-25 m and scored once in 8
+constexpr double kShotRange = 25;
+constexpr double kLongShot = 30;         // metres from their goal: shoot if the keeper cannot get there
+constexpr double kKeeperLag = 1;         // metres: a keeper sees a shot a cycle after the kick
+constexpr double kBallDecay = 0.94;      // rcssserver's ball_decay
 constexpr double kOpponentSpeed = 1.05;  // metres a cycle: a fast player type's top speed
 constexpr double kOpponentReach = 1;     // metres: about a kickable distance
 constexpr int kOpponentMemory = 10;      // cycles an opponent is believed where it was seen

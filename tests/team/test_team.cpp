@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -527,6 +528,23 @@ TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
   const std::string d = p.cycle({"(see 3 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 11.7 -20))"});
   ASSERT_EQ(d.rfind("(kick 100 ", 0), 0u) << d;
   EXPECT_GT(std::stod(d.substr(10)), 15) << d;
+}
+
+// From 16-25 m the ball is shot even when their keeper, in the middle of its goal, could get to
+// either post (helios-base scored from 41% of its shots from there against us): at the post
+// the keeper is furthest from.
+TEST(Tactics, ABallAtTheFeet22MetresOutIsShot) {
+  Player p('l', 7);
+  p.cycle();
+  p.time = 1;
+  const std::string flags =  // at (30, 0), facing their goal
+      "((f g r t) 23.6 -17) ((f g r b) 23.6 17) ((f r 0) 27.5 0) ((f r t 10) 29.3 -20) ((f r b 10) 29.3 20) "
+      "((f r t 20) 34 -36) ((f r b 20) 34 36)";
+  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});  // localised there
+  p.time = 2;
+  const std::string c = p.cycle({"(see 2 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 21.5 0))"});
+  ASSERT_EQ(c.rfind("(kick 100 ", 0), 0u) << c;
+  EXPECT_GT(std::abs(std::stod(c.substr(10))), 8) << c;  // a post is 14 degrees aside
 }
 
 // A kick adds to the ball's velocity: to send a ball rolling across the player's front where a
