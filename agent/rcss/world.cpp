@@ -52,9 +52,27 @@ void WorldModel::set_mode(const RefereeCall& call) {
     }
     ball_.vx = 0;
     ball_.vy = 0;
+    place_ball(call);
   }
   mode_ = call;
   mode_text_.assign(call.text);
+}
+
+// Where rcssserver's referee puts the ball for a goal kick or a corner, on the side of the goal
+// where it went out: believed there, a keeper that had last seen the ball go out 25 m aside ran
+// there for 30 cycles, and the referee dropped its goal kick.
+void WorldModel::place_ball(const RefereeCall& call) {
+  constexpr double kGoalAreaLength = 5.5, kGoalAreaHalfWidth = 9.16, kCornerMargin = 1;
+  if (!ball_.known || !ball_.global) return;             // never seen: there is no side to go by
+  const double east = call.side == Side::Left ? 1 : -1;  // +1: the side kicking attacks toward +x
+  const double y = ball_.y > 0 ? 1 : -1;
+  if (call.mode == PlayMode::GoalKick) {
+    ball_.x = -east * (kPitchHalfLength - kGoalAreaLength);
+    ball_.y = y * kGoalAreaHalfWidth;
+  } else if (call.mode == PlayMode::CornerKick) {
+    ball_.x = east * (kPitchHalfLength - kCornerMargin);
+    ball_.y = y * (kPitchHalfWidth - kCornerMargin);
+  }
 }
 
 namespace {

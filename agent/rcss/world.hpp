@@ -166,6 +166,7 @@ class WorldModel {
   Side side_ = Side::None;
   int unum_ = 0;
   void set_mode(const RefereeCall& call);
+  void place_ball(const RefereeCall& call);
 
   RefereeCall mode_;
   std::string mode_text_;

@@ -281,4 +281,22 @@ TEST(WorldModel, TheBallLiesStillForASetPlay) {
   EXPECT_NEAR(world.ball().vx, 0, 1e-9);
 }
 
+// For a goal kick or a corner the referee puts the ball on the side of the goal where it went
+// out, where the server always puts it; it is believed there.
+TEST(WorldModel, TheBallIsBelievedWhereTheRefereePutsItForAGoalKickOrACorner) {
+  rcss::Decoder d;
+  rcss::WorldModel world = placed_with_ball(d, "(see 0 ((b) 5 30 0 0))");  // at y = 2.5
+  next_step(d, world, 1);
+  world.apply(d.decode("(hear 1 referee goal_kick_l)"));  // at our goal area's corner
+  ASSERT_TRUE(world.ball_now());
+  EXPECT_NEAR(world.ball_now()->x, -47, 1e-9);
+  EXPECT_NEAR(world.ball_now()->y, 9.16, 1e-9);
+  rcss::WorldModel corner = placed_with_ball(d, "(see 0 ((b) 5 -30 0 0))");  // at y = -2.5
+  next_step(d, corner, 1);
+  corner.apply(d.decode("(hear 1 referee corner_kick_r)"));  // theirs, at our goal's corner
+  ASSERT_TRUE(corner.ball_now());
+  EXPECT_NEAR(corner.ball_now()->x, -51.5, 1e-9);
+  EXPECT_NEAR(corner.ball_now()->y, -33, 1e-9);
+}
+
 }  // namespace
