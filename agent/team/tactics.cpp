@@ -47,8 +47,8 @@ constexpr double kMaxLead = 5;       // cycles of the ball's roll to run ahead o
 constexpr double kOnSpot = 0.8;      // metres: a cover this near its spot is on it
 // metres from their goal: shoot. helios-base scored from 41% of its shots from 16-25 m against us
 // (57% within 16 m, none beyond) over 8 full matches; our team against itself, shooting only
-// within 16 m (or where the keeper cannot get), scored in none of 34 matches, shooting within
-// 25 m it shot 0.9 times a match from 16-25 m and scored once in 8
+// within 16 m (or where the keeper cannot get), scored in none of 34 matches; shooting within
+// 25 m, the two teams shot 0.6 times a match from 16-25 m and scored once in 16
 constexpr double kShotRange = 25;
 constexpr double kLongShot = 30;         // metres from their goal: shoot if the keeper cannot get there
 constexpr double kKeeperLag = 1;         // metres: a keeper sees a shot a cycle after the kick
@@ -420,6 +420,16 @@ int Tactics::rank(const View& v, bool goal_side) const {
   return nearer;
 }
 
+// Whether a field teammate seen lately is nearer the ball than this player.
+bool Tactics::mate_seen_nearer(const View& v) const {
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == v.unum || u == f_->goalkeeper) continue;
+    const std::optional<Spot> seen = v.mate(u, kMateMemory);
+    if (seen && distance(*seen, v.ball) + kMargin < v.ball_distance) return true;
+  }
+  return false;
+}
+
 // Where teammate `u` is: where it was seen lately, else at its formation spot.
 Spot Tactics::believed(const View& v, int u) const {
   if (const std::optional<Spot> seen = v.mate(u, kMateMemory)) return *seen;
@@ -534,9 +544,12 @@ bool Tactics::set_play(const View& v, rcss::Commands& out) {
                             (m == PlayMode::FreeKick && in_our_area(v.ball) && f_->goalkeeper > 0);
   if (v.our(taker_side)) {
     // beliefs can disagree so that nobody thinks it is nearest: after a while anyone near goes
+    // (within kLateTakerRange after kSetPlayPatience cycles, twice as far after twice as long),
+    // as does one that has seen no teammate nearer (teammates unseen are believed at their
+    // spots, which a team caught upfield has left: a kick-in 56 m from the nearest was dropped)
     const int age = v.w.time() - mode_start_;
-    // (within kLateTakerRange after kSetPlayPatience cycles, twice as far after twice as long)
-    const bool late = age > kSetPlayPatience && v.ball_distance < kLateTakerRange * age / kSetPlayPatience &&
+    const bool late = age > kSetPlayPatience &&
+                      (v.ball_distance < kLateTakerRange * age / kSetPlayPatience || !mate_seen_nearer(v)) &&
                       !mate_at_ball(v);
     // two takers at the ball kick it at once, and their kicks add up (41 of our 187 free kicks
     // and kick-ins in 16 full matches): of two there, one leaves it (other_taker_at_ball)

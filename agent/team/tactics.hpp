@@ -17,7 +17,8 @@
 //   (never a teammate's pass) and clears it by the free kick that follows, and tackles away a
 //   shot about to pass it;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
-//   taker, goal kicks by the goalkeeper; anyone near when nobody has come; of two at the ball,
+//   taker, goal kicks by the goalkeeper; anyone near, or one that has seen no teammate nearer,
+//   when nobody has come; of two at the ball,
 //   the lower number, or the one a player seen without number finds nearer), after 80 of the
 //   referee's 100 cycles, for the team to reach its spots, who shoots where
 //   their keeper cannot reach or passes to an open teammate; on theirs every player keeps 10 m
@@ -97,6 +98,7 @@ class Tactics : public rcss::Tactics {
   bool tackle(const View& v, rcss::Commands& out, double fails, bool contested = true);
   double dash_limit(const View& v) const;
   int rank(const View& v, bool goal_side) const;
+  bool mate_seen_nearer(const View& v) const;
   rcss::Spot believed(const View& v, int unum) const;
   void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;
   Role count(Role r);

@@ -256,8 +256,8 @@ TEST(Tactics, OurSetPlaysWaitForTheTeam) {
 }
 
 // Beliefs can disagree so that nobody thinks it is nearest; after 25 cycles any field player
-// within 30 m goes to the ball (twice as far after twice as long), but not while it sees a
-// teammate waiting there to take it.
+// within 30 m goes to the ball (twice as far after twice as long), and so does one further off
+// that has seen no teammate nearer, but not while it sees a teammate waiting there to take it.
 TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
   const auto at = [](int time, const std::string& ball, const std::string& mate) {
     Player seven('l', 7);  // at (-23, -7); player 9, or the forwards by their spots, nearer the ball
@@ -271,8 +271,11 @@ TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
   const std::string near = "((b) 12 0)", far = "((b) 40 0)";
   EXPECT_EQ(at(30, near, " ((p \"FuzzySoccer\" 9) 4 0)"), team::Role::Taker);     // 8 m short of it
   EXPECT_NE(at(30, near, " ((p \"FuzzySoccer\" 9) 12.5 2)"), team::Role::Taker);  // at it
-  EXPECT_NE(at(30, far, ""), team::Role::Taker);                                  // 40 m off: not yet
-  EXPECT_EQ(at(45, far, ""), team::Role::Taker);
+  const std::string nearer = " ((p \"FuzzySoccer\" 9) 30 0)";                     // 10 m from the ball
+  EXPECT_NE(at(30, far, nearer), team::Role::Taker);                              // 40 m off: not yet
+  EXPECT_EQ(at(45, far, nearer), team::Role::Taker);
+  EXPECT_EQ(at(30, far, ""), team::Role::Taker);  // no teammate seen nearer
+  EXPECT_NE(at(20, far, ""), team::Role::Taker);  // before 25 cycles
 }
 
 // Two players at the ball of our set play would both kick it, and the kicks add up: the one
