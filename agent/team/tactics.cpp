@@ -48,7 +48,7 @@ constexpr double kOnSpot = 0.8;      // metres: a cover this near its spot is on
 // metres from their goal: shoot. helios-base scored from 41% of its shots from 16-25 m against us
 // (57% within 16 m, none beyond) over 8 full matches; our team against itself, shooting only
 // within 16 m (or where the keeper cannot get), scored in none of 34 matches; shooting within
-// 25 m, the two teams shot 0.6 times a match from 16-25 m and scored once in 16
+// 25 m, the two teams shot 0.5-0.6 times a match from 16-25 m and scored once in 24
 constexpr double kShotRange = 25;
 constexpr double kLongShot = 30;         // metres from their goal: shoot if the keeper cannot get there
 constexpr double kKeeperLag = 1;         // metres: a keeper sees a shot a cycle after the kick
