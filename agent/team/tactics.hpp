@@ -18,11 +18,10 @@
 //   shot about to pass it;
 // - set plays: ours are taken by the nearest player (kick-offs by the formation's kick-off
 //   taker, goal kicks by the goalkeeper; anyone near, or one that has seen no teammate nearer,
-//   when nobody has come; of two at the ball,
-//   the lower number, or the one a player seen without number finds nearer), after 80 of the
-//   referee's 100 cycles, for the team to reach its spots, who shoots where
-//   their keeper cannot reach or passes to an open teammate; on theirs every player keeps 10 m
-//   from the ball.
+//   when nobody has come; of two at the ball, the lower number, or the one a player seen without
+//   number finds nearer), after 80 of the referee's 100 cycles, for the team to reach its spots,
+//   who shoots where their keeper cannot reach or passes to an open teammate; on theirs every
+//   player keeps 10 m from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once

@@ -512,23 +512,35 @@ TEST(Tactics, AForwardGoesAheadOfTheBallInTheirHalf) {
   EXPECT_NEAR(dir, -20, 3) << c;
 }
 
+// Player 7 in play on, placed by `flags` with the ball at its feet: the command it sends on
+// seeing their keeper at each of `keepers` ("DISTANCE DIRECTION") in turn, a cycle each.
+std::vector<std::string> kicks_seeing(const std::string& flags, const std::vector<std::string>& keepers) {
+  Player p('l', 7);
+  p.cycle();
+  p.time = 1;
+  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});  // localised there
+  std::vector<std::string> sent;
+  for (const std::string& k : keepers) {
+    ++p.time;
+    sent.push_back(p.cycle({"(see " + std::to_string(p.time) + " " + flags +
+                            " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) " + k + "))"}));
+  }
+  return sent;
+}
+
 // Near their goal the ball at the feet is shot where their keeper is furthest from reaching:
 // the player at (40, 0) facing their goal (placed by the flags it sees), the ball at its feet,
 // their keeper at (51, 4): the shot goes to the other side of the goal, and the other way round.
 TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
-  Player p('l', 7);
-  p.cycle();
-  p.time = 1;
   const std::string flags =
       "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
       "((f r t 20) 26.6 -49) ((f r b 20) 26.6 49)";
-  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});  // localised there
-  p.time = 2;
-  const std::string c = p.cycle({"(see 2 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 11.7 20))"});
+  // the keeper at (51, 4), then at (51, -4) instead: the other way
+  const std::vector<std::string> sent = kicks_seeing(flags, {"11.7 20", "11.7 -20"});
+  const std::string& c = sent[0];
   ASSERT_EQ(c.rfind("(kick 100 ", 0), 0u) << c;
   EXPECT_LT(std::stod(c.substr(10)), -15) << c;  // toward y < 0: (52.5, -5.6) is 25 degrees left
-  p.time = 3;                                    // the keeper at (51, -4) instead: the other way
-  const std::string d = p.cycle({"(see 3 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 11.7 -20))"});
+  const std::string& d = sent[1];
   ASSERT_EQ(d.rfind("(kick 100 ", 0), 0u) << d;
   EXPECT_GT(std::stod(d.substr(10)), 15) << d;
 }
@@ -537,15 +549,10 @@ TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
 // either post (helios-base scored from 41% of its shots from there against us): at the post
 // the keeper is furthest from.
 TEST(Tactics, ABallAtTheFeet22MetresOutIsShot) {
-  Player p('l', 7);
-  p.cycle();
-  p.time = 1;
   const std::string flags =  // at (30, 0), facing their goal
       "((f g r t) 23.6 -17) ((f g r b) 23.6 17) ((f r 0) 27.5 0) ((f r t 10) 29.3 -20) ((f r b 10) 29.3 20) "
       "((f r t 20) 34 -36) ((f r b 20) 34 36)";
-  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});  // localised there
-  p.time = 2;
-  const std::string c = p.cycle({"(see 2 " + flags + " ((b) 0.5 0) ((p \"HELIOS\" 1 goalie) 21.5 0))"});
+  const std::string c = kicks_seeing(flags, {"21.5 0"})[0];
   ASSERT_EQ(c.rfind("(kick 100 ", 0), 0u) << c;
   EXPECT_GT(std::abs(std::stod(c.substr(10))), 8) << c;  // a post is 14 degrees aside
 }

@@ -35,6 +35,11 @@ char set_play_taker(const std::string& mode) {
   return 0;
 }
 
+// The side that scored, for a goal call ("goal_l" in the .rcg, "goal_l_3" in the .rcl), else 0.
+char scorer(const std::string& mode) {
+  return starts_with(mode, "goal_l") || starts_with(mode, "goal_r") ? mode[5] : 0;
+}
+
 // Does a ball at (x, y) with velocity (vx, vy) roll over the goal line of the side attacked by
 // `kicker` between the posts (with a metre to spare)?
 bool on_goal(char kicker, double x, double y, double vx, double vy) {
@@ -83,9 +88,8 @@ void score_shots(MatchSummary& m, const std::vector<Shot>& shots,
   for (const Shot& s : shots) {
     const auto next = std::upper_bound(kicks.begin(), kicks.end(), std::make_pair(s.time, '\x7f'));
     const int until = next == kicks.end() ? std::numeric_limits<int>::max() : next->first;
-    const std::string goal = std::string("goal_") + s.side;  // "goal_l_3" in the .rcl, "goal_l" in the .rcg
     const bool in = std::any_of(calls.begin(), calls.end(), [&](const RefereeRecord& c) {
-      return starts_with(c.mode, goal.c_str()) && c.time >= s.time && c.time <= until;
+      return scorer(c.mode) == s.side && c.time >= s.time && c.time <= until;
     });
     SidePlay& p = m.side[s.side == 'l' ? 0 : 1];
     ++p.shots_from[s.band];
@@ -136,9 +140,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     const std::string& name = calls[i].mode;
     if (starts_with(name, "goalie_catch_ball_")) ++m.side[name.back() == 'l' ? 0 : 1].catches;
     // a goal follows the set play called last (by order: the clock stops while a goal is called)
-    if ((starts_with(name, "goal_l") || starts_with(name, "goal_r")) && !m.set_plays.empty() &&
-        !m.set_plays.back().goal)
-      m.set_plays.back().goal = name[5];
+    if (scorer(name) && !m.set_plays.empty() && !m.set_plays.back().goal)
+      m.set_plays.back().goal = scorer(name);
     const char taker = set_play_taker(name);
     if (!taker) continue;
     const bool next = i + 1 < calls.size();
