@@ -116,6 +116,30 @@ TEST(Match, ShotsByDistanceAndWhichWentIn) {
   EXPECT_NE(text.find("right  shots within 16 m of the goal 0 (0 scored)"), std::string::npos) << text;
 }
 
+// Who touches the ball next after a side's kicks in play in its own half: left kicks at -20 and
+// again at -11 (kept), then right plays it (lost); right's kick at -5 is in left's half; left's
+// kick at -30 is followed by a kick-in call before the next kick, and right's at 10 by no kick.
+TEST(Match, WhoTouchesTheBallAfterAKickInItsOwnHalf) {
+  const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + at(1, -20, 0, -20.5, 20) +
+                          at(2, -19, 1, -20.5, 20) + at(10, -11, 0, -11.5, 20) + at(11, -10, 1, -11.5, 20) +
+                          at(20, -5, 0, -30, -4.5) + at(21, -6, -1, -30, -4.5) + at(40, -30, 0, -30.5, 20) +
+                          at(41, -29, 1, -30.5, 20) + "(playmode 45 kick_in_r)\n(playmode 50 play_on)\n" +
+                          at(60, 10, 0, -30, 10.5) + at(61, 9, -1, -30, 10.5);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "h.rcg"));
+  ASSERT_EQ(m.side[0].kicks, 3);
+  ASSERT_EQ(m.side[1].kicks, 2);
+  EXPECT_EQ(m.side[0].own_half_kicks, 2);
+  EXPECT_EQ(m.side[0].own_half_kept, 1);
+  EXPECT_EQ(m.side[1].own_half_kicks, 0);
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("left   kicks in play in its own half 2: its own touch next after 1 (50%)"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("right  kicks in play in its own half 0: its own touch next after 0 (0%)"),
+            std::string::npos)
+      << text;
+}
+
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
   // an offside of the left team is a free kick for the right; the .rcg has no record of it
   const std::string rcl =

@@ -97,6 +97,24 @@ void score_shots(MatchSummary& m, const std::vector<Shot>& shots,
   }
 }
 
+// Of each kick in play in its side's own half (`own_half[k]`), whether the next kick, before any
+// referee call, was its side's too.
+void follow_own_half_kicks(MatchSummary& m, const std::vector<std::pair<int, char>>& kicks,
+                           const std::vector<bool>& own_half, const std::vector<RefereeRecord>& calls) {
+  std::size_t c = 0;
+  for (std::size_t k = 0; k + 1 < kicks.size(); ++k) {
+    const int from = kicks[k].first, to = kicks[k + 1].first;
+    while (c < calls.size() && calls[c].time <= from) ++c;
+    bool stopped = false;  // the ball went out, a foul, a goal, ... before the next kick
+    for (std::size_t i = c; i < calls.size() && calls[i].time <= to && !stopped; ++i)
+      stopped = calls[i].mode != "play_on";
+    if (!own_half[k] || stopped) continue;
+    SidePlay& p = m.side[kicks[k].second == 'l' ? 0 : 1];
+    ++p.own_half_kicks;
+    if (kicks[k + 1].second == kicks[k].second) ++p.own_half_kept;
+  }
+}
+
 }  // namespace
 
 std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::string& source) {
@@ -151,6 +169,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   }
   char last_kicker = 0;
   std::vector<std::pair<int, char>> kicks;  // cycle, kicking side
+  std::vector<bool> own_half;               // of each kick: made in play on in its side's own half
   std::vector<Shot> shots;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
@@ -165,6 +184,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     SidePlay& p = m.side[side == 'l' ? 0 : 1];
     ++p.kicks;
     kicks.emplace_back(s.time, side);
+    own_half.push_back(log.modes[static_cast<std::size_t>(before.mode)] == "play_on" &&
+                       (side == 'l' ? before.ball_x < 0 : before.ball_x > 0));
     if (side != last_kicker) ++p.possessions;
     last_kicker = side;
     if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) {
@@ -176,6 +197,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   }
   follow_set_plays(m, kicks);
   score_shots(m, shots, kicks, calls);
+  follow_own_half_kicks(m, kicks, own_half, calls);
   return m;
 }
 
@@ -205,6 +227,12 @@ std::string summary_text(const MatchSummary& m) {
         << p.shots_from[0] << " (" << p.scored_from[0] << " scored), " << kShotRanges[0] << "-"
         << kShotRanges[1] << " m " << p.shots_from[1] << " (" << p.scored_from[1] << "), beyond "
         << kShotRanges[1] << " m " << p.shots_from[2] << " (" << p.scored_from[2] << ")\n";
+  }
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    out << (k == 0 ? "left " : "right") << "  kicks in play in its own half " << p.own_half_kicks
+        << ": its own touch next after " << p.own_half_kept << " ("
+        << (p.own_half_kicks > 0 ? 100.0 * p.own_half_kept / p.own_half_kicks : 0.0) << "%)\n";
   }
   int taken = 0, dropped = 0, longest = 0;
   for (const SetPlay& s : m.set_plays) {

@@ -1,5 +1,6 @@
 // What happened in a match, from its game log (.rcg): the score, each side's kicks, possessions,
-// shots (by distance, and how many went in) and goalie catches, how long the ball was in each half, and every
+// shots (by distance, and how many went in) and goalie catches, who touched the ball after its kicks
+// in its own half, how long the ball was in each half, and every
 // set play with the cycles it took to be taken, who touched the ball after it and whether a goal followed
 // before the next set play
 // (`trainer view GAME.rcg --summary`, which also reads the .rcl text log beside it).
@@ -23,6 +24,9 @@ struct SidePlay {
   // The shots by the kick's distance from the goal's centre (kShotRanges), and how many of
   // them this side's next goal followed before anyone kicked the ball again.
   std::array<int, 3> shots_from{}, scored_from{};
+  // Kicks in play on with the ball in this side's own half that another kick followed before any
+  // referee call, and how many of those next kicks were this side's: how well it keeps the ball.
+  int own_half_kicks = 0, own_half_kept = 0;
 };
 
 // The upper ends of the first two distance bands of SidePlay::shots_from, metres.
