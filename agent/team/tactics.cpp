@@ -18,6 +18,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kBallForget = 30;          // cycles after which an unseen ball's place is not trusted
 constexpr int kMateMemory = 20;          // cycles a teammate is believed where it was seen
 constexpr double kMargin = 1.0;          // metres: nearer than a teammate by less still chases
+constexpr double kRolling = 0.5;         // metres a cycle: a loose ball this fast goes to who meets it first
 constexpr double kKeepAway = 10;         // metres from the ball on their set plays (the rules say 9.15)
 constexpr double kKeeperRush = 4;        // metres: a held ball this near is still the keeper's
 constexpr double kHeld = 2;              // metres: an opponent this near the ball holds it
@@ -408,16 +409,41 @@ void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {
 }
 
 // How many field players are nearer the ball than this player, as far as it knows (0: it is the
-// nearest); with `goal_side`, counting only those between the ball and our goal line.
+// nearest); with `goal_side`, counting only those between the ball and our goal line. A loose
+// ball on the move (a pass, a clearance) is anyone's who gets to its way sooner: the player it
+// rolls toward meets it rather than wait until it is the nearest.
 int Tactics::rank(const View& v, bool goal_side) const {
+  const bool rolling = !goal_side && std::hypot(v.ball_v.x, v.ball_v.y) > kRolling &&
+                       !opponent_near(v, v.ball, kHeld) && !v.kickable;
+  const int mine = rolling ? reach_cycles(v, v.me) : 0;
   int nearer = 0;
   for (int u = 1; u <= kTeamSize; ++u) {
     if (u == v.unum || u == f_->goalkeeper) continue;
     const Spot at = believed(v, u);
     if (goal_side && at.x > v.ball.x - 1) continue;
-    if (distance(at, v.ball) + kMargin < v.ball_distance) ++nearer;
+    if (rolling ? reach_cycles(v, at) + 1 < mine : distance(at, v.ball) + kMargin < v.ball_distance) ++nearer;
   }
   return nearer;
+}
+
+// The cycles a field player at `from` takes to come within reach of the rolling ball's way,
+// dashing straight there from rest (View::kHorizon + 1 if it cannot before the ball stops or
+// leaves the pitch).
+int Tactics::reach_cycles(const View& v, Spot from) {
+  static const std::array<double, View::kHorizon + 1> run = [] {
+    std::array<double, View::kHorizon + 1> r{};
+    for (int k = 0; k <= View::kHorizon; ++k) r[static_cast<std::size_t>(k)] = dashed(k);
+    return r;
+  }();
+  double roll = 0, step = 1;
+  for (int k = 0; k <= View::kHorizon; ++k) {
+    const Spot p{v.ball.x + v.ball_v.x * roll, v.ball.y + v.ball_v.y * roll};
+    if (std::abs(p.x) > rcss::kPitchHalfLength || std::abs(p.y) > rcss::kPitchHalfWidth) break;
+    if (distance(from, p) - kOpponentReach <= run[static_cast<std::size_t>(k)]) return k;
+    roll += step;
+    step *= kBallDecay;
+  }
+  return View::kHorizon + 1;
 }
 
 // Whether a field teammate seen lately is nearer the ball than this player.

@@ -1,10 +1,11 @@
 // The roles of a team player (`agent --players`), kept simple; the README's `agent` section
 // describes them for users:
 // - every player turns its head to keep the ball in view, and widens its view far from it;
-// - the field player that believes it is its team's nearest to the ball plays the evolved rule
-//   set; when the rule set sends nothing, it goes to the ball (or kicks it on); a ball at its
-//   feet near our goal is cleared, one within shooting range of theirs is shot, and a pressed
-//   one passed to an open teammate; a ball an opponent dribbles in our half is met goal side;
+// - the field player that believes it is its team's nearest to the ball (of a loose ball on the
+//   move, the one that gets to its way first) plays the evolved rule set; when the rule set
+//   sends nothing, it goes to the ball (or kicks it on); a ball at its feet near our goal is
+//   cleared, one within shooting range of theirs is shot, and a pressed one passed to an open
+//   teammate; a ball an opponent dribbles in our half is met goal side;
 // - in our half the nearest of those between the ball and our goal closes the ball down and
 //   clears it, the next blocks its way to the nearer post; a ball at an opponent's feet, out of
 //   kicking reach but well within a tackle's, is tackled upfield when the push is worth it;
@@ -97,6 +98,7 @@ class Tactics : public rcss::Tactics {
   bool tackle(const View& v, rcss::Commands& out, double fails, bool contested = true);
   double dash_limit(const View& v) const;
   int rank(const View& v, bool goal_side) const;
+  static int reach_cycles(const View& v, rcss::Spot from);
   bool mate_seen_nearer(const View& v) const;
   rcss::Spot believed(const View& v, int unum) const;
   void hold(const View& v, rcss::Spot spot, rcss::Commands& out, double close) const;

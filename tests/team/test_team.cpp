@@ -646,6 +646,21 @@ TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
   EXPECT_EQ(c.rfind("(turn -", 0), 0u) << c;  // toward its spot, shifted up and out: (-32, -30.8)
 }
 
+// A loose ball rolling toward a player is its to meet, though a teammate it has left behind is
+// nearer it now: number 9 at (-22, 22), the ball 12 m ahead rolling at it at 1.5 m a cycle,
+// number 7 2.5 m beyond the ball. A still ball is the nearest's.
+TEST(Tactics, APassIsMetByThePlayerItRollsToward) {
+  const auto role = [](const std::string& ball) {
+    Player p('l', 9);
+    p.cycle();
+    p.time = 1;
+    p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) " + ball + ") ((p \"FuzzySoccer\" 7) 14.5 0))"});
+    return p.tactics.role();
+  };
+  EXPECT_EQ(role("12 0 -1.5 0"), team::Role::Chaser);
+  EXPECT_NE(role("12 0"), team::Role::Chaser);
+}
+
 // A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time:
 // tackled when an opponent is at it, straight ahead (the body faces their goal: the strongest
 // push upfield); a loose ball is not (a tackle holds the tackler 10 cycles).
