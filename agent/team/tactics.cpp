@@ -76,6 +76,9 @@ constexpr double kWideView = 25;          // metres from the ball: a wider view 
 constexpr double kArrival = 0.8;          // metres a cycle: a pass's speed as it reaches the receiver
 constexpr double kLayRoom = 3.5;          // metres: with no opponent this near the ball, a kick may take two
 constexpr double kKickShort = 0.4;        // metres a cycle: two kicks must gain this over one
+constexpr int kDribbleCycles = 6;         // cycles of roll: a dribble meets its ball within these
+constexpr double kDribbleWide = 90;       // degrees off upfield: the widest way a dribble goes
+constexpr double kDribbleBack = 1;        // metres: a dribble may lose this much ground
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;        // our penalty area
 constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 
@@ -278,9 +281,24 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
     // a pressed player passes when a teammate is open (the rule set would dribble into them)
-    if (v.kickable &&
-        (v.ball.x < kPressLine || shot(v) || (opponent_near(v, v.ball, kPressed) && pass_target(v)))) {
-      take_kick(v, out);
+    if (v.kickable) {
+      const bool pressed = opponent_near(v, v.ball, kPressed);
+      if (v.ball.x < kPressLine || shot(v) || (pressed && pass_target(v))) {
+        take_kick(v, out);
+        return true;
+      }
+      // in our half, or pressed, the ball is dribbled where no opponent gets to it first
+      if (pressed || v.ball.x < 0) {
+        if (const std::optional<Dribble> d = dribble_way(v)) {
+          ++stats_.kicks;
+          ++stats_.dribbles;
+          dribble_until_ = v.w.step() + d->cycles;
+          kick_to(v, d->direction, d->speed, out);
+          return true;
+        }
+      }
+    } else if (v.w.step() <= dribble_until_) {  // after its dribbled ball
+      go_to_ball(v, out, 100);
       return true;
     }
     // an opponent dribbling in our half is met goal side, not chased: running at a dribbled ball
@@ -742,6 +760,64 @@ std::optional<Spot> Tactics::pass_target(const View& v) const {
     }
   }
   return target;
+}
+
+// A dribble: the ball kicked a few metres ahead for this player to meet again, the way that
+// gains most ground upfield of those where no opponent seen lately could get within a tackle
+// of the ball on its way first. The kick is this cycle, so this player has one dash less than
+// the ball has cycles of roll.
+std::optional<Tactics::Dribble> Tactics::dribble_way(const View& v) const {
+  const double reach = v.w.kickable_area() - kSureKick;
+  std::optional<Dribble> best;
+  double best_gain = -kDribbleBack;
+  for (double way = -kDribbleWide; way <= kDribbleWide; way += 15) {
+    const double ux = std::cos(way * kDeg), uy = std::sin(way * kDeg);  // ours
+    const Spot far{v.ball.x + 10 * ux, v.ball.y + 10 * uy};
+    const double dir = v.bearing(v.ball, far);
+    for (const double speed : {0.6, 0.8, 1.0, 1.2}) {
+      const Kick k = plan_kick(v, dir, speed);
+      if (!k.exact) continue;
+      double roll = 0, step = speed;
+      for (int c = 1; c <= kDribbleCycles; ++c) {
+        roll += step;
+        step *= kBallDecay;
+        const Spot p{v.ball.x + roll * ux, v.ball.y + roll * uy};
+        if (std::abs(p.x) > rcss::kPitchHalfLength - 1 || std::abs(p.y) > rcss::kPitchHalfWidth - 1 ||
+            in_our_area(p) || beaten_to(v, p, c))
+          break;
+        const double to = v.direction_to(p);
+        const int turns = v.turn_cycles(to);
+        const double run = turns > 0 ? dashed(c - 1 - turns) : dash_rate(to) * dashed(c - 1);
+        if (c - 1 - turns < 0 || distance(v.me, p) - reach > run) continue;
+        // met at p: safe for one more cycle, to kick it again
+        if (beaten_to(v, p, c + 1)) break;
+        if (p.x - v.ball.x > best_gain) {
+          best_gain = p.x - v.ball.x;
+          best = Dribble{dir, speed, c};
+        }
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+// Whether an opponent seen lately (or a player seen just now without a number, close by) could
+// come within a tackle of `at` within `cycles`, at a fast type's top speed (0.5 m more for each
+// cycle unseen).
+bool Tactics::beaten_to(const View& v, Spot at, int cycles) const {
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const rcss::Mate& seen = v.w.opponent(o);
+    if (seen.seen_step < 0) continue;
+    const int age = v.w.step() - seen.seen_step;
+    if (age > kOpponentMemory) continue;
+    const Spot p{v.s * seen.at.x, v.s * seen.at.y};
+    if (distance(p, at) - kTackleDist - 0.5 * age <= kOpponentSpeed * cycles) return true;
+  }
+  if (v.w.step() - v.w.close_step() <= 1)
+    for (const Spot& c : v.w.close_players())
+      if (distance({v.s * c.x, v.s * c.y}, at) - kTackleDist <= kOpponentSpeed * cycles) return true;
+  return false;
 }
 
 // The point of their goal line (and by how many metres) that their goalkeeper (base teams' wear 1; where it

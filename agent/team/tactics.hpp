@@ -39,7 +39,7 @@ enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Mark, Support, Ke
 
 struct TacticsStats {
   int chaser = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0,
-      catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0;  // kicks: the tactics' own
+      catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0;  // kicks: the tactics' own
 };
 
 class Tactics : public rcss::Tactics {
@@ -66,6 +66,12 @@ class Tactics : public rcss::Tactics {
   bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
   std::optional<rcss::Spot> pass_target(const View& v) const;
+  struct Dribble {
+    double direction, speed;  // the kick's way (degrees off the body) and the ball's speed
+    int cycles;               // until this player meets the ball again
+  };
+  std::optional<Dribble> dribble_way(const View& v) const;
+  bool beaten_to(const View& v, rcss::Spot at, int cycles) const;
   struct Kick {
     double speed, power, direction;  // the ball's departure speed, and the command
     bool exact;                      // false: the ball cannot be sent that way at that speed
@@ -110,6 +116,7 @@ class Tactics : public rcss::Tactics {
   int catch_ban_ = 0;          // cycles until the goalkeeper may try to catch again
   int laid_step_ = -2;         // the step of the last kick that laid the ball for a second
   int set_kick_step_ = -1000;  // the step of this player's last set-play kick
+  int dribble_until_ = -1;     // the step by which this player meets its dribbled ball
   std::string mode_;           // the referee's last call, and the cycle it came
   int mode_start_ = 0;
   TacticsStats stats_;

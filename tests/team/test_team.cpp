@@ -661,6 +661,35 @@ TEST(Tactics, APassIsMetByThePlayerItRollsToward) {
   EXPECT_NE(role("12 0"), team::Role::Chaser);
 }
 
+// With room in our half the ball at the feet is dribbled upfield rather than left to the rule
+// set (whose kicks there went to helios-base 45 times in 45): kicked gently ahead, for the player
+// to run after and meet a few cycles on. An opponent in that way makes it shorter and aside.
+TEST(Tactics, ABallAtTheFeetWithRoomInOurHalfIsDribbledUpfield) {
+  const auto dribble = [](const std::string& opponent, std::string* next = nullptr) {
+    Player p('l', 7);  // at (-23, -7), facing their goal
+    p.cycle();
+    p.time = 1;
+    const std::string kick = p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) " + opponent + ")"});
+    EXPECT_EQ(p.session.stats().decisions, 0);
+    p.time = 2;
+    if (next)
+      *next = p.cycle({"(see 2 ((b) 1.3 0 0.8 0) " + opponent + ")"});  // rolling away at 0.8 m a cycle
+    return kick;
+  };
+  std::string next;
+  const std::string free = dribble("", &next);
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(free.c_str(), "(kick %lf %lf)", &power, &dir), 2) << free;
+  EXPECT_LT(power, 60) << free;                // at most 1.2 m a cycle
+  EXPECT_LT(std::abs(dir + 16.9), 5) << free;  // upfield: the body faces the centre spot, 16.9 degrees aside
+  EXPECT_EQ(next.rfind("(dash ", 0), 0u) << next;
+
+  const std::string aside = dribble("((p \"HELIOS\" 9) 9 -16.9)");  // 9 m upfield
+  double aside_dir = 0;
+  ASSERT_EQ(std::sscanf(aside.c_str(), "(kick %lf %lf)", &power, &aside_dir), 2) << aside;
+  EXPECT_GT(std::abs(aside_dir - dir), 10) << free << " " << aside;  // shorter, and away from it
+}
+
 // A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time:
 // tackled when an opponent is at it, straight ahead (the body faces their goal: the strongest
 // push upfield); a loose ball is not (a tackle holds the tackler 10 cycles).
