@@ -5,7 +5,9 @@
 //   move, the one that gets to its way first) plays the evolved rule set; when the rule set
 //   sends nothing, it goes to the ball (or kicks it on); a ball at its feet near our goal is
 //   cleared, one within shooting range of theirs is shot, and a pressed one passed to an open
-//   teammate; a ball an opponent dribbles in our half is met goal side;
+//   teammate; else one in our half, or pressed, is dribbled where it meets the ball again
+//   before any opponent seen lately could get to it; a ball an opponent dribbles in our half is
+//   met goal side;
 // - in our half the nearest of those between the ball and our goal closes the ball down and
 //   clears it, the next blocks its way to the nearer post; a ball at an opponent's feet, out of
 //   kicking reach but well within a tackle's, is tackled upfield when the push is worth it;

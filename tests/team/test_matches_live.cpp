@@ -58,6 +58,8 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
   EXPECT_NE(out.find("\nTheirs shots a match: within 16 m of the goal "), std::string::npos) << out;
   EXPECT_NE(out.find("\nOurs kicks in play in its own half: "), std::string::npos) << out;
   EXPECT_NE(out.find("\nTheirs kicks in play in its own half: "), std::string::npos) << out;
+  EXPECT_NE(out.find("\nOurs had the ball (its kick last): "), std::string::npos) << out;
+  EXPECT_NE(out.find("\nTheirs had the ball (its kick last): "), std::string::npos) << out;
   for (const char* k : {"1", "2"}) EXPECT_TRUE(fs::exists(dir / k / "summary.txt")) << k;
 
   // again: nothing is played (a server would write a second game log), the same is printed

@@ -140,6 +140,27 @@ TEST(Match, WhoTouchesTheBallAfterAKickInItsOwnHalf) {
       << text;
 }
 
+// How long each side had the ball: from its kick until the other side's, and not across a
+// referee call. Left kicks at 2 and has the ball at 3-5; right kicks at 5; the kick-in at 6
+// ends that, and nobody has kicked since play went on again at 8.
+TEST(Match, HowLongEachSideHadTheBall) {
+  const std::string log =
+      "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + at(1, -20, 0, -20.5, 20) + at(2, -19, 1, -20.5, 20) +
+      at(3, -18.06, 0.94, -20.5, 20) + at(4, -17.18, 0.8836, -20.5, -16.8) + at(5, -17.5, -1, -20.5, -16.8) +
+      "(playmode 6 kick_in_l)\n" + at(6, -18.44, -0.94, -20.5, -16.8) + "(playmode 8 play_on)\n" +
+      at(8, -19.27, -0.8836, -29.5, -16.8) + at(9, -20.1, -0.8306, -29.5, -16.8);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "h.rcg"));
+  ASSERT_EQ(m.side[0].kicks, 1);
+  ASSERT_EQ(m.side[1].kicks, 1);
+  EXPECT_EQ(m.side[0].held, 3);
+  EXPECT_EQ(m.side[1].held, 0);
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("left   had the ball (its kick last) 3 play-on cycles (43%)"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("right  had the ball (its kick last) 0 play-on cycles (0%)"), std::string::npos)
+      << text;
+}
+
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
   // an offside of the left team is a free kick for the right; the .rcg has no record of it
   const std::string rcl =

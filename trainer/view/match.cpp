@@ -168,13 +168,19 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
         {name, taker, calls[i].time, end - calls[i].time, next && calls[i + 1].mode == "drop_ball"});
   }
   char last_kicker = 0;
+  char holder = 0;                          // the side that kicked last in this run of play on
   std::vector<std::pair<int, char>> kicks;  // cycle, kicking side
   std::vector<bool> own_half;               // of each kick: made in play on in its side's own half
   std::vector<Shot> shots;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
     const std::string& name = log.modes[static_cast<std::size_t>(s.mode)];
-    if (name == "play_on") (s.ball_x < 0 ? m.ball_left_half : m.ball_right_half) += 1;
+    if (name == "play_on") {
+      (s.ball_x < 0 ? m.ball_left_half : m.ball_right_half) += 1;
+      if (holder) ++m.side[holder == 'l' ? 0 : 1].held;
+    } else {
+      holder = 0;
+    }
     if (i == 0 || log.shows[i - 1].time + 1 != s.time) continue;  // one step apart
     const Show& before = log.shows[i - 1];
     const double dvx = s.ball_vx - kBallDecay * before.ball_vx, dvy = s.ball_vy - kBallDecay * before.ball_vy;
@@ -187,7 +193,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     own_half.push_back(log.modes[static_cast<std::size_t>(before.mode)] == "play_on" &&
                        (side == 'l' ? before.ball_x < 0 : before.ball_x > 0));
     if (side != last_kicker) ++p.possessions;
-    last_kicker = side;
+    last_kicker = holder = side;
     if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) {
       ++p.shots;
       const double goal_x = side == 'l' ? kPitchHalfLength : -kPitchHalfLength;
@@ -233,6 +239,11 @@ std::string summary_text(const MatchSummary& m) {
     out << (k == 0 ? "left " : "right") << "  kicks in play in its own half " << p.own_half_kicks
         << ": its own touch next after " << p.own_half_kept << " ("
         << (p.own_half_kicks > 0 ? 100.0 * p.own_half_kept / p.own_half_kicks : 0.0) << "%)\n";
+  }
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    out << (k == 0 ? "left " : "right") << "  had the ball (its kick last) " << p.held << " play-on cycles ("
+        << share(p.held) << "%)\n";
   }
   int taken = 0, dropped = 0, longest = 0;
   for (const SetPlay& s : m.set_plays) {
