@@ -76,6 +76,8 @@ constexpr double kWideView = 25;          // metres from the ball: a wider view 
 constexpr double kArrival = 0.8;          // metres a cycle: a pass's speed as it reaches the receiver
 constexpr double kLayRoom = 3.5;          // metres: with no opponent this near the ball, a kick may take two
 constexpr double kKickShort = 0.4;        // metres a cycle: two kicks must gain this over one
+constexpr double kShortPass = 20;         // metres: the longest pass of a free kick in our half
+constexpr double kShortBack = 5;          // metres toward our goal line a short pass may go
 constexpr int kDribbleCycles = 6;         // cycles of roll: a dribble meets its ball within these
 constexpr double kDribbleWide = 90;       // degrees off upfield: the widest way a dribble goes
 constexpr double kDribbleBack = 1;        // metres: a dribble may lose this much ground
@@ -727,6 +729,16 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
     kick_well(v, shot_target(v).at, v.w.ball_speed_max(), out);
     return;
   }
+  // a field player's free kick or kick-in in our half goes short: helios-base, kept 9.15 m off,
+  // reached a long one first (it had the ball next after 37% of our set plays, 14% since)
+  const PlayMode mode = v.w.play_mode().mode;
+  const bool restart = mode != PlayMode::PlayOn && mode != PlayMode::KickOff && mode != PlayMode::GoalKick;
+  if (restart && v.unum != f_->goalkeeper && v.ball.x < 0) {
+    if (const std::optional<Spot> to = short_pass_target(v)) {
+      kick_well(v, *to, kArrival + (1 - kBallDecay) * distance(*to, v.ball), out);
+      return;
+    }
+  }
   if (const std::optional<Spot> to = pass_target(v)) {
     // slowing to kArrival; a goal kick as fast as it goes, to leave the area before the referee
     // drops the ball (a slow one, taken after the wait, stopped short of the area's edge)
@@ -818,6 +830,21 @@ bool Tactics::beaten_to(const View& v, Spot at, int cycles) const {
     for (const Spot& c : v.w.close_players())
       if (distance({v.s * c.x, v.s * c.y}, at) - kTackleDist <= kOpponentSpeed * cycles) return true;
   return false;
+}
+
+// The nearest open teammate 5-20 m from the ball, outside our area and no more than 5 m nearer
+// our goal line, if any.
+std::optional<Spot> Tactics::short_pass_target(const View& v) const {
+  std::optional<Spot> target;
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == v.unum || u == f_->goalkeeper) continue;
+    const Spot at = believed(v, u);
+    const double d = distance(at, v.ball);
+    if (d > 5 && d < kShortPass && at.x > v.ball.x - kShortBack && !in_our_area(at) && open(v, at) &&
+        (!target || d < distance(*target, v.ball)))
+      target = at;
+  }
+  return target;
 }
 
 // The point of their goal line (and by how many metres) that their goalkeeper (base teams' wear 1; where it

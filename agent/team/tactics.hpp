@@ -23,8 +23,9 @@
 //   taker, goal kicks by the goalkeeper; anyone near, or one that has seen no teammate nearer,
 //   when nobody has come; of two at the ball, the lower number, or the one a player seen without
 //   number finds nearer), after 80 of the referee's 100 cycles, for the team to reach its spots,
-//   who shoots where their keeper cannot reach or passes to an open teammate; on theirs every
-//   player keeps 10 m from the ball.
+//   who shoots where their keeper cannot reach or passes to an open teammate (a field player's
+//   free kick or kick-in in our half to the nearest within 20 m); on theirs every player keeps
+//   10 m from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once
@@ -68,6 +69,7 @@ class Tactics : public rcss::Tactics {
   bool mark(const View& v, rcss::Commands& out);
   void take_kick(const View& v, rcss::Commands& out);
   std::optional<rcss::Spot> pass_target(const View& v) const;
+  std::optional<rcss::Spot> short_pass_target(const View& v) const;
   struct Dribble {
     double direction, speed;  // the kick's way (degrees off the body) and the ball's speed
     int cycles;               // until this player meets the ball again

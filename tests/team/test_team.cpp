@@ -255,6 +255,23 @@ TEST(Tactics, OurSetPlaysWaitForTheTeam) {
   EXPECT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
 }
 
+// A free kick or kick-in in our half goes to the nearest open teammate 5-20 m away, slowing to
+// reach it, rather than to the one furthest forward: helios-base, kept 9.15 m off, reaches a
+// long pass first (it had the ball next after 37% of our set plays, 12% with the short pass).
+TEST(Tactics, OurSetPlayInOurHalfIsPassedShortToTheNearestOpenTeammate) {
+  Player seven('l', 7);  // at (-23, -7), the ball at its feet
+  seven.cycle();
+  seven.time = 1;
+  seven.cycle({"(hear 1 referee free_kick_l)", "(see 1 ((b) 0.5 0))"});
+  seven.time = 81;
+  const std::string kick =
+      seven.cycle({"(see 81 ((b) 0.5 0) ((p \"FuzzySoccer\" 8) 8 60) ((p \"FuzzySoccer\" 10) 20 -10))"});
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(kick.c_str(), "(kick %lf %lf)", &power, &dir), 2) << kick;
+  EXPECT_LT(std::abs(dir - 63), 10) << kick;  // toward number 8, from the ball
+  EXPECT_LT(power, 70) << kick;               // arriving at about 0.8 m a cycle
+}
+
 // Beliefs can disagree so that nobody thinks it is nearest; after 25 cycles any field player
 // within 30 m goes to the ball (twice as far after twice as long), and so does one further off
 // that has seen no teammate nearer, but not while it sees a teammate waiting there to take it.
