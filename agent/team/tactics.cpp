@@ -108,11 +108,20 @@ double next_speed(double speed, const rcss::PlayerPhysics& p) {
   return std::min(speed * p.decay + 100 * p.dash_power_rate * p.effort_max, p.speed_max);
 }
 
-// Metres covered in `cycles` full-power dashes from rest, by a player of the default type.
+// Metres covered in `cycles` full-power dashes from rest, by a player of the default type (by
+// then at its top speed: beyond the table, a dash a cycle at it).
 double dashed(int cycles) {
-  double speed = 0, x = 0;
-  for (int i = 0; i < cycles; ++i) x += speed = next_speed(speed, rcss::PlayerPhysics{});
-  return x;
+  constexpr int kTable = 64;
+  static const std::array<double, kTable> run = [] {
+    std::array<double, kTable> r{};
+    double speed = 0;
+    for (std::size_t k = 1; k < r.size(); ++k)
+      r[k] = r[k - 1] + (speed = next_speed(speed, rcss::PlayerPhysics{}));
+    return r;
+  }();
+  const int k = std::max(cycles, 0);
+  if (k < kTable) return run[static_cast<std::size_t>(k)];
+  return run[kTable - 1] + (k - kTable + 1) * (run[kTable - 1] - run[kTable - 2]);
 }
 
 // The fastest a kick of at most `max_accel` sends off along (ux, uy) a ball rolling at (bx, by),
@@ -450,16 +459,11 @@ int Tactics::rank(const View& v, bool goal_side) const {
 // dashing straight there from rest (View::kHorizon + 1 if it cannot before the ball stops or
 // leaves the pitch).
 int Tactics::reach_cycles(const View& v, Spot from) {
-  static const std::array<double, View::kHorizon + 1> run = [] {
-    std::array<double, View::kHorizon + 1> r{};
-    for (int k = 0; k <= View::kHorizon; ++k) r[static_cast<std::size_t>(k)] = dashed(k);
-    return r;
-  }();
   double roll = 0, step = 1;
   for (int k = 0; k <= View::kHorizon; ++k) {
     const Spot p{v.ball.x + v.ball_v.x * roll, v.ball.y + v.ball_v.y * roll};
     if (std::abs(p.x) > rcss::kPitchHalfLength || std::abs(p.y) > rcss::kPitchHalfWidth) break;
-    if (distance(from, p) - kOpponentReach <= run[static_cast<std::size_t>(k)]) return k;
+    if (distance(from, p) - kOpponentReach <= dashed(k)) return k;
     roll += step;
     step *= kBallDecay;
   }
