@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <initializer_list>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -57,6 +59,7 @@ constexpr double kBallDecay = 0.94;      // rcssserver's ball_decay
 constexpr double kOpponentSpeed = 1.05;  // metres a cycle: a fast player type's top speed
 constexpr double kOpponentReach = 1;     // metres: about a kickable distance
 constexpr int kOpponentMemory = 10;      // cycles an opponent is believed where it was seen
+constexpr int kPassMemory = 30;          // the same for a pass, which goes further (see beaten_to)
 constexpr double kMarkZone = 25;         // metres from a player's spot: opponents it may mark
 constexpr double kForwardLine = -15;     // metres: spots upfield of this line are the forwards'
 constexpr double kForwardLead = 10;      // metres ahead of a ball in their half that forwards go
@@ -81,6 +84,8 @@ constexpr double kShortBack = 5;          // metres toward our goal line a short
 constexpr int kDribbleCycles = 6;         // cycles of roll: a dribble meets its ball within these
 constexpr double kDribbleWide = 90;       // degrees off upfield: the widest way a dribble goes
 constexpr double kDribbleBack = 1;        // metres: a dribble may lose this much ground
+constexpr double kPassReach = 1.5;        // metres: an opponent this near a pass's way takes it
+constexpr double kPassMin = 3, kPassMax = 35;  // metres from the ball to a teammate passed to
 constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;        // our penalty area
 constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 
@@ -291,16 +296,16 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
   if (!barred && rank(v, false) == 0) {
     count(Role::Chaser);
     // near our goal a ball at the feet is cleared, near theirs it is shot
-    // a pressed player passes when a teammate is open (the rule set would dribble into them)
+    // a pressed player passes when a pass is on (the rule set would dribble into them)
     if (v.kickable) {
       const bool pressed = opponent_near(v, v.ball, kPressed);
-      if (v.ball.x < kPressLine || shot(v) || (pressed && pass_target(v))) {
+      if (v.ball.x < kPressLine || shot(v) || (pressed && pass_way(v, 0))) {
         take_kick(v, out);
         return true;
       }
       // in our half, or pressed, the ball is dribbled where no opponent gets to it first
       if (pressed || v.ball.x < 0) {
-        if (const std::optional<Dribble> d = dribble_way(v)) {
+        if (const std::optional<Roll> d = dribble_way(v)) {
           ++stats_.kicks;
           ++stats_.dribbles;
           dribble_until_ = v.w.step() + d->cycles;
@@ -743,6 +748,14 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
       return;
     }
   }
+  // in play, a pass that a teammate meets before any opponent seen lately could get to it
+  if (mode == PlayMode::PlayOn)
+    if (const std::optional<Roll> pass = pass_way(v, 0)) {
+      ++stats_.kicks;
+      ++stats_.passes;
+      kick_to(v, pass->direction, pass->speed, out);
+      return;
+    }
   if (const std::optional<Spot> to = pass_target(v)) {
     // slowing to kArrival; a goal kick as fast as it goes, to leave the area before the referee
     // drops the ball (a slow one, taken after the wait, stopped short of the area's edge)
@@ -782,34 +795,71 @@ std::optional<Spot> Tactics::pass_target(const View& v) const {
 // gains most ground upfield of those where no opponent seen lately could get within a tackle
 // of the ball on its way first. The kick is this cycle, so this player has one dash less than
 // the ball has cycles of roll.
-std::optional<Tactics::Dribble> Tactics::dribble_way(const View& v) const {
+std::optional<Tactics::Roll> Tactics::dribble_way(const View& v) const {
   const double reach = v.w.kickable_area() - kSureKick;
-  std::optional<Dribble> best;
-  double best_gain = -kDribbleBack;
-  for (double way = -kDribbleWide; way <= kDribbleWide; way += 15) {
-    const double ux = std::cos(way * kDeg), uy = std::sin(way * kDeg);  // ours
-    const Spot far{v.ball.x + 10 * ux, v.ball.y + 10 * uy};
-    const double dir = v.bearing(v.ball, far);
-    for (const double speed : {0.6, 0.8, 1.0, 1.2}) {
-      const Kick k = plan_kick(v, dir, speed);
-      if (!k.exact) continue;
+  std::vector<double> ways;
+  for (double way = -kDribbleWide; way <= kDribbleWide; way += 15) ways.push_back(way);
+  return best_roll(v, ways, {0.6, 0.8, 1.0, 1.2}, kDribbleCycles, -kDribbleBack, false, [&](Spot p, int c) {
+    const double to = v.direction_to(p);
+    const int turns = v.turn_cycles(to);
+    const double run = turns > 0 ? dashed(c - 1 - turns) : dash_rate(to) * dashed(c - 1);
+    return c - 1 - turns >= 0 && distance(v.me, p) - reach <= run;
+  });
+}
+
+// A pass: of the kicks toward each field teammate 3-35 m away (where it is believed to be) or
+// 5 or 10 degrees aside, at 1.2-2.8 m a cycle, the one that a teammate, turning once and running,
+// meets before any opponent seen lately could get to the ball, the furthest upfield; none met
+// less than `least` metres upfield of the ball. (Checking only that no opponent stood near the
+// way, passes in play in our half were followed by our own touch about half the time.)
+std::optional<Tactics::Roll> Tactics::pass_way(const View& v, double least) const {
+  if (pass_memo_.step == v.w.step() && pass_memo_.least == least) return pass_memo_.pass;  // asked twice
+  const double reach = v.w.kickable_area() - kSureKick;
+  std::optional<Roll> best;
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == v.unum || u == f_->goalkeeper) continue;
+    const Spot at = believed(v, u);
+    const double d = distance(at, v.ball);
+    if (d < kPassMin || d > kPassMax) continue;
+    const double to = std::atan2(at.y - v.ball.y, at.x - v.ball.x) / kDeg;
+    const std::optional<Roll> pass =
+        best_roll(v, {to - 10, to - 5, to, to + 5, to + 10}, {1.2, 1.6, 2.0, 2.4, 2.8}, View::kHorizon,
+                  best ? best->at.x - v.ball.x : least, true,
+                  [&](Spot p, int c) { return distance(at, p) - reach <= dashed(c - 1); });
+    if (pass) best = pass;
+  }
+  pass_memo_ = {v.w.step(), least, best};
+  return best;
+}
+
+// Of the kicks sending the ball along `ways` (degrees off upfield, ours) at `speeds`, the one
+// that `meets` (the ball's place and cycle of roll) says is met within `cycles` furthest
+// upfield, gaining more than `least` metres, where no opponent seen lately gets to the ball on
+// its way first (beaten_to), nor to the meeting a cycle later.
+std::optional<Tactics::Roll> Tactics::best_roll(const View& v, const std::vector<double>& ways,
+                                                std::initializer_list<double> speeds, int cycles,
+                                                double least, bool pass,
+                                                const std::function<bool(Spot, int)>& meets) const {
+  const std::vector<Threat> them = threats(v, pass);
+  std::optional<Roll> best;
+  double best_gain = least;
+  for (const double way : ways) {
+    const double ux = std::cos(way * kDeg), uy = std::sin(way * kDeg);
+    const double dir = v.bearing(v.ball, {v.ball.x + 10 * ux, v.ball.y + 10 * uy});
+    for (const double speed : speeds) {
+      if (!plan_kick(v, dir, speed).exact) continue;
       double roll = 0, step = speed;
-      for (int c = 1; c <= kDribbleCycles; ++c) {
+      for (int c = 1; c <= cycles; ++c) {
         roll += step;
         step *= kBallDecay;
         const Spot p{v.ball.x + roll * ux, v.ball.y + roll * uy};
         if (std::abs(p.x) > rcss::kPitchHalfLength - 1 || std::abs(p.y) > rcss::kPitchHalfWidth - 1 ||
-            in_our_area(p) || beaten_to(v, p, c))
+            in_our_area(p) || beaten_to(them, p, c, pass))
           break;
-        const double to = v.direction_to(p);
-        const int turns = v.turn_cycles(to);
-        const double run = turns > 0 ? dashed(c - 1 - turns) : dash_rate(to) * dashed(c - 1);
-        if (c - 1 - turns < 0 || distance(v.me, p) - reach > run) continue;
-        // met at p: safe for one more cycle, to kick it again
-        if (beaten_to(v, p, c + 1)) break;
-        if (p.x - v.ball.x > best_gain) {
+        if (!meets(p, c)) continue;
+        if (!beaten_to(them, p, c + 1, pass) && p.x - v.ball.x > best_gain) {
           best_gain = p.x - v.ball.x;
-          best = Dribble{dir, speed, c};
+          best = Roll{dir, speed, c, p};
         }
         break;
       }
@@ -818,21 +868,34 @@ std::optional<Tactics::Dribble> Tactics::dribble_way(const View& v) const {
   return best;
 }
 
-// Whether an opponent seen lately (or a player seen just now without a number, close by) could
-// come within a tackle of `at` within `cycles`, at a fast type's top speed (0.5 m more for each
-// cycle unseen).
-bool Tactics::beaten_to(const View& v, Spot at, int cycles) const {
+// The opponents seen lately (and the players seen just now without a number, close by), each
+// with the metres it may have gone unseen (0.5 a cycle): those seen in the last kOpponentMemory
+// cycles, or for a `pass` kPassMemory. A pass goes further than a dribble, and of the passes
+// helios-base took in 8 matches, 60% were taken by a player the passer had not seen in the
+// last 10 cycles.
+std::vector<Tactics::Threat> Tactics::threats(const View& v, bool pass) const {
+  std::vector<Threat> t;
   for (int o = 1; o <= kTeamSize; ++o) {
     const rcss::Mate& seen = v.w.opponent(o);
-    if (seen.seen_step < 0) continue;
     const int age = v.w.step() - seen.seen_step;
-    if (age > kOpponentMemory) continue;
-    const Spot p{v.s * seen.at.x, v.s * seen.at.y};
-    if (distance(p, at) - kTackleDist - 0.5 * age <= kOpponentSpeed * cycles) return true;
+    if (seen.seen_step >= 0 && age <= (pass ? kPassMemory : kOpponentMemory))
+      t.push_back({{v.s * seen.at.x, v.s * seen.at.y}, 0.5 * age});
   }
   if (v.w.step() - v.w.close_step() <= 1)
-    for (const Spot& c : v.w.close_players())
-      if (distance({v.s * c.x, v.s * c.y}, at) - kTackleDist <= kOpponentSpeed * cycles) return true;
+    for (const Spot& c : v.w.close_players()) t.push_back({{v.s * c.x, v.s * c.y}, 0});
+  return t;
+}
+
+// Whether one of `threats` could come within a tackle of `at` within `cycles`, at a fast type's
+// top speed; of a `pass`, which rolls fast, within kicking reach (or a sure tackle's), starting
+// from rest a cycle late, when it sees the kick.
+bool Tactics::beaten_to(const std::vector<Threat>& threats, Spot at, int cycles, bool pass) {
+  const double reach =
+      (pass ? kPassReach : kTackleDist) + kOpponentSpeed * (pass ? dashed(cycles - 1) : cycles);
+  for (const Threat& t : threats) {
+    const double dx = t.at.x - at.x, dy = t.at.y - at.y, r = reach + t.slack;
+    if (dx * dx + dy * dy <= r * r) return true;
+  }
   return false;
 }
 

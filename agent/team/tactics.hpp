@@ -4,8 +4,10 @@
 // - the field player that believes it is its team's nearest to the ball (of a loose ball on the
 //   move, the one that gets to its way first) plays the evolved rule set; when the rule set
 //   sends nothing, it goes to the ball (or kicks it on); a ball at its feet near our goal is
-//   cleared, one within shooting range of theirs is shot, and a pressed one passed to an open
-//   teammate; else one in our half, or pressed, is dribbled where it meets the ball again
+//   cleared, one within shooting range of theirs is shot, and a pressed one passed if it can;
+//   a pass in play goes where a teammate meets it before any opponent seen in the last 30
+//   cycles could get to it (else to an open teammate, else toward a wing); else a ball in our
+//   half, or pressed, is dribbled where this player meets it again
 //   before any opponent seen lately could get to it; a ball an opponent dribbles in our half is
 //   met goal side;
 // - in our half the nearest of those between the ball and our goal closes the ball down and
@@ -30,8 +32,11 @@
 // 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
 #pragma once
 
+#include <functional>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rcss/session.hpp"
 #include "team/formation.hpp"
@@ -42,7 +47,8 @@ enum class Role : std::uint8_t { Setup, Search, Chaser, Cover, Mark, Support, Ke
 
 struct TacticsStats {
   int chaser = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0,
-      catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0;  // kicks: the tactics' own
+      catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0,
+      passes = 0;  // kicks: the tactics' own
 };
 
 class Tactics : public rcss::Tactics {
@@ -70,12 +76,22 @@ class Tactics : public rcss::Tactics {
   void take_kick(const View& v, rcss::Commands& out);
   std::optional<rcss::Spot> pass_target(const View& v) const;
   std::optional<rcss::Spot> short_pass_target(const View& v) const;
-  struct Dribble {
+  struct Roll {               // a kick for a player to meet the ball further on: a dribble or a pass
     double direction, speed;  // the kick's way (degrees off the body) and the ball's speed
-    int cycles;               // until this player meets the ball again
+    int cycles;               // until the ball is met
+    rcss::Spot at;            // where (ours)
   };
-  std::optional<Dribble> dribble_way(const View& v) const;
-  bool beaten_to(const View& v, rcss::Spot at, int cycles) const;
+  std::optional<Roll> dribble_way(const View& v) const;
+  std::optional<Roll> pass_way(const View& v, double least) const;
+  std::optional<Roll> best_roll(const View& v, const std::vector<double>& ways,
+                                std::initializer_list<double> speeds, int cycles, double least, bool pass,
+                                const std::function<bool(rcss::Spot, int)>& meets) const;
+  struct Threat {
+    rcss::Spot at;  // where it was seen (ours)
+    double slack;   // metres it may have gone since
+  };
+  std::vector<Threat> threats(const View& v, bool pass) const;
+  static bool beaten_to(const std::vector<Threat>& threats, rcss::Spot at, int cycles, bool pass);
   struct Kick {
     double speed, power, direction;  // the ball's departure speed, and the command
     bool exact;                      // false: the ball cannot be sent that way at that speed
@@ -121,7 +137,13 @@ class Tactics : public rcss::Tactics {
   int laid_step_ = -2;         // the step of the last kick that laid the ball for a second
   int set_kick_step_ = -1000;  // the step of this player's last set-play kick
   int dribble_until_ = -1;     // the step by which this player meets its dribbled ball
-  std::string mode_;           // the referee's last call, and the cycle it came
+  struct PassMemo {
+    int step = -1;
+    double least = 0;
+    std::optional<Roll> pass;
+  };
+  mutable PassMemo pass_memo_;  // this step's pass_way, asked by take() and again by take_kick()
+  std::string mode_;            // the referee's last call, and the cycle it came
   int mode_start_ = 0;
   TacticsStats stats_;
 };

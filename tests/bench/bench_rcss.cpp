@@ -52,7 +52,9 @@ BENCHMARK(BM_Cycle)->Unit(benchmark::kMicrosecond);
 
 // The same cycle for a whole team in one process (agent --players 11): eleven sessions with
 // their roles, on a see that also shows ten players, as a match's sees do. Target: <= 200 us.
-void BM_TeamCycle(benchmark::State& state) {
+// `at_ball`: the uniform number whose see puts the ball at its feet with an opponent 3 m off,
+// so that it searches its shot, passes and dribbles (0: none).
+void team_cycle(benchmark::State& state, int at_ball) {
   std::vector<std::string> msgs = cycle_messages();
   std::string players;
   for (int u = 2; u <= 11; ++u)
@@ -60,6 +62,11 @@ void BM_TeamCycle(benchmark::State& state) {
                ") " + std::to_string(5 + 2 * u) + " " + std::to_string(-40 + 7 * u) + " 0 0 " +
                std::to_string(10 * u) + " 0)";
   msgs[1].insert(msgs[1].size() - 1, players);
+  std::vector<std::string> pressed = msgs;
+  const std::string ball = "((b) 9 -36 -0.36 -1.2)";
+  const std::size_t at = pressed[1].find(ball);
+  if (at == std::string::npos) throw std::runtime_error("the fixture's ball moved");
+  pressed[1].replace(at, ball.size(), "((b) 0.5 0 0 0) ((p \"HELIOS_base\" 1) 3 100 0 0 0 0)");
   std::vector<std::unique_ptr<team::Tactics>> tactics;
   std::vector<std::unique_ptr<rcss::Session>> team;
   std::vector<std::string> out;
@@ -73,13 +80,19 @@ void BM_TeamCycle(benchmark::State& state) {
     team.back()->handle("(hear 0 referee play_on)", out);
   }
   for (auto _ : state) {
-    for (auto& s : team)
-      for (const std::string& m : msgs) s->handle(m, out);
+    for (std::size_t u = 1; u <= team.size(); ++u)
+      for (const std::string& m : static_cast<int>(u) == at_ball ? pressed : msgs)
+        team[u - 1]->handle(m, out);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(state.iterations());
 }
+void BM_TeamCycle(benchmark::State& state) { team_cycle(state, 0); }
 BENCHMARK(BM_TeamCycle)->Unit(benchmark::kMicrosecond);
+
+// The same with one field player pressed at the ball: its heaviest decision. Target: <= 200 us.
+void BM_TeamCycleAtTheBall(benchmark::State& state) { team_cycle(state, 7); }
+BENCHMARK(BM_TeamCycleAtTheBall)->Unit(benchmark::kMicrosecond);
 
 void BM_DecodeSee(benchmark::State& state) {
   const auto msgs = cycle_messages();

@@ -707,6 +707,31 @@ TEST(Tactics, ABallAtTheFeetWithRoomInOurHalfIsDribbledUpfield) {
   EXPECT_GT(std::abs(aside_dir - dir), 10) << free << " " << aside;  // shorter, and away from it
 }
 
+// A pressed player passes where a teammate meets the ball before any opponent seen in the last
+// 30 cycles could get to it: number 7 passes upfield to number 10, but to number 8, aside, when
+// an opponent seen 15 cycles before stood on the way to 10 (with the dribble's memory of 10
+// cycles, that opponent is forgotten and the pass goes to 10).
+TEST(Tactics, APressedPlayerPassesWhereNoOpponentSeenLatelyGetsThereFirst) {
+  const auto pass = [](bool blocked) {
+    Player seven('l', 7);  // at (-23, -7), facing the centre spot
+    seven.cycle();
+    for (seven.time = 1; seven.time <= 15; ++seven.time) {
+      const std::string t = std::to_string(seven.time);
+      const std::string blocker = blocked && seven.time == 1 ? " ((p \"HELIOS\" 5) 15 0)" : "";
+      seven.cycle({"(see " + t + " ((b) 0.5 0)" + blocker + ")"});
+    }
+    const std::string kick = seven.cycle({"(hear 16 referee play_on)",
+                                          "(see 16 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 20 0) ((p "
+                                          "\"FuzzySoccer\" 8) 10 -70) ((p \"HELIOS\" 9) 3 100))"});
+    double power = 0, dir = 0;
+    EXPECT_EQ(std::sscanf(kick.c_str(), "(kick %lf %lf)", &power, &dir), 2) << kick;
+    EXPECT_EQ(seven.tactics.stats().passes, 1) << kick;
+    return dir;
+  };
+  EXPECT_LT(std::abs(pass(false)), 12);      // toward number 10
+  EXPECT_LT(std::abs(pass(true) + 70), 15);  // toward number 8
+}
+
 // A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time:
 // tackled when an opponent is at it, straight ahead (the body faces their goal: the strongest
 // push upfield); a loose ball is not (a tackle holds the tackler 10 cycles).
