@@ -59,7 +59,7 @@ constexpr double kBallDecay = 0.94;      // rcssserver's ball_decay
 constexpr double kOpponentSpeed = 1.05;  // metres a cycle: a fast player type's top speed
 constexpr double kOpponentReach = 1;     // metres: about a kickable distance
 constexpr int kOpponentMemory = 10;      // cycles an opponent is believed where it was seen
-constexpr int kPassMemory = 30;          // the same for a pass, which goes further (see beaten_to)
+constexpr int kPassMemory = 30;          // the same for a pass, which goes further (see threats)
 constexpr double kMarkZone = 25;         // metres from a player's spot: opponents it may mark
 constexpr double kForwardLine = -15;     // metres: spots upfield of this line are the forwards'
 constexpr double kForwardLead = 10;      // metres ahead of a ball in their half that forwards go
@@ -810,8 +810,7 @@ std::optional<Tactics::Roll> Tactics::dribble_way(const View& v) const {
 // A pass: of the kicks toward each field teammate 3-35 m away (where it is believed to be) or
 // 5 or 10 degrees aside, at 1.2-2.8 m a cycle, the one that a teammate, turning once and running,
 // meets before any opponent seen lately could get to the ball, the furthest upfield; none met
-// less than `least` metres upfield of the ball. (Checking only that no opponent stood near the
-// way, passes in play in our half were followed by our own touch about half the time.)
+// less than `least` metres upfield of the ball.
 std::optional<Tactics::Roll> Tactics::pass_way(const View& v, double least) const {
   if (pass_memo_.step == v.w.step() && pass_memo_.least == least) return pass_memo_.pass;  // asked twice
   const double reach = v.w.kickable_area() - kSureKick;
@@ -870,9 +869,9 @@ std::optional<Tactics::Roll> Tactics::best_roll(const View& v, const std::vector
 
 // The opponents seen lately (and the players seen just now without a number, close by), each
 // with the metres it may have gone unseen (0.5 a cycle): those seen in the last kOpponentMemory
-// cycles, or for a `pass` kPassMemory. A pass goes further than a dribble, and of the passes
-// helios-base took in 8 matches, 60% were taken by a player the passer had not seen in the
-// last 10 cycles.
+// cycles, or for a `pass` kPassMemory, since a pass goes further than a dribble: with 10,
+// helios-base took 44% of our passes in play, with 30 39% (of those, 191 of 440 in 24 matches
+// by a player the passer had not seen in the last 30 cycles).
 std::vector<Tactics::Threat> Tactics::threats(const View& v, bool pass) const {
   std::vector<Threat> t;
   for (int o = 1; o <= kTeamSize; ++o) {
