@@ -299,10 +299,15 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     // a pressed player passes when a pass is on (the rule set would dribble into them)
     if (v.kickable) {
       const bool pressed = opponent_near(v, v.ball, kPressed);
-      if (v.ball.x < kPressLine || shot(v) || (pressed && pass_way(v, 0))) {
+      if (v.ball.x < kPressLine || shot(v)) {
         take_kick(v, out);
         return true;
       }
+      if (pressed)
+        if (const std::optional<Roll> pass = pass_way(v, 0)) {
+          play_pass(*pass, v, out);
+          return true;
+        }
       // in our half, or pressed, the ball is dribbled where no opponent gets to it first
       if (pressed || v.ball.x < 0) {
         if (const std::optional<Roll> d = dribble_way(v)) {
@@ -751,9 +756,7 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
   // in play, a pass that a teammate meets before any opponent seen lately could get to it
   if (mode == PlayMode::PlayOn)
     if (const std::optional<Roll> pass = pass_way(v, 0)) {
-      ++stats_.kicks;
-      ++stats_.passes;
-      kick_to(v, pass->direction, pass->speed, out);
+      play_pass(*pass, v, out);
       return;
     }
   if (const std::optional<Spot> to = pass_target(v)) {
@@ -797,8 +800,11 @@ std::optional<Spot> Tactics::pass_target(const View& v) const {
 // the ball has cycles of roll.
 std::optional<Tactics::Roll> Tactics::dribble_way(const View& v) const {
   const double reach = v.w.kickable_area() - kSureKick;
-  std::vector<double> ways;
-  for (double way = -kDribbleWide; way <= kDribbleWide; way += 15) ways.push_back(way);
+  static const std::vector<double> ways = [] {
+    std::vector<double> w;
+    for (double way = -kDribbleWide; way <= kDribbleWide; way += 15) w.push_back(way);
+    return w;
+  }();
   return best_roll(v, ways, {0.6, 0.8, 1.0, 1.2}, kDribbleCycles, -kDribbleBack, false, [&](Spot p, int c) {
     const double to = v.direction_to(p);
     const int turns = v.turn_cycles(to);
@@ -807,12 +813,17 @@ std::optional<Tactics::Roll> Tactics::dribble_way(const View& v) const {
   });
 }
 
+void Tactics::play_pass(const Roll& pass, const View& v, rcss::Commands& out) {
+  ++stats_.kicks;
+  ++stats_.passes;
+  kick_to(v, pass.direction, pass.speed, out);
+}
+
 // A pass: of the kicks toward each field teammate 3-35 m away (where it is believed to be) or
 // 5 or 10 degrees aside, at 1.2-2.8 m a cycle, the one that a teammate, turning once and running,
 // meets before any opponent seen lately could get to the ball, the furthest upfield; none met
 // less than `least` metres upfield of the ball.
 std::optional<Tactics::Roll> Tactics::pass_way(const View& v, double least) const {
-  if (pass_memo_.step == v.w.step() && pass_memo_.least == least) return pass_memo_.pass;  // asked twice
   const double reach = v.w.kickable_area() - kSureKick;
   std::optional<Roll> best;
   for (int u = 1; u <= kTeamSize; ++u) {
@@ -827,7 +838,6 @@ std::optional<Tactics::Roll> Tactics::pass_way(const View& v, double least) cons
                   [&](Spot p, int c) { return distance(at, p) - reach <= dashed(c - 1); });
     if (pass) best = pass;
   }
-  pass_memo_ = {v.w.step(), least, best};
   return best;
 }
 

@@ -7,9 +7,8 @@
 //   cleared, one within shooting range of theirs is shot, and a pressed one passed if it can;
 //   a pass in play goes where a teammate meets it before any opponent seen in the last 30
 //   cycles could get to it (else to an open teammate, else toward a wing); else a ball in our
-//   half, or pressed, is dribbled where this player meets it again
-//   before any opponent seen lately could get to it; a ball an opponent dribbles in our half is
-//   met goal side;
+//   half, or pressed, is dribbled where this player meets it again before any opponent seen
+//   lately could get to it; a ball an opponent dribbles in our half is met goal side;
 // - in our half the nearest of those between the ball and our goal closes the ball down and
 //   clears it, the next blocks its way to the nearer post; a ball at an opponent's feet, out of
 //   kicking reach but well within a tackle's, is tackled upfield when the push is worth it;
@@ -83,6 +82,7 @@ class Tactics : public rcss::Tactics {
   };
   std::optional<Roll> dribble_way(const View& v) const;
   std::optional<Roll> pass_way(const View& v, double least) const;
+  void play_pass(const Roll& pass, const View& v, rcss::Commands& out);
   std::optional<Roll> best_roll(const View& v, const std::vector<double>& ways,
                                 std::initializer_list<double> speeds, int cycles, double least, bool pass,
                                 const std::function<bool(rcss::Spot, int)>& meets) const;
@@ -137,13 +137,7 @@ class Tactics : public rcss::Tactics {
   int laid_step_ = -2;         // the step of the last kick that laid the ball for a second
   int set_kick_step_ = -1000;  // the step of this player's last set-play kick
   int dribble_until_ = -1;     // the step by which this player meets its dribbled ball
-  struct PassMemo {
-    int step = -1;
-    double least = 0;
-    std::optional<Roll> pass;
-  };
-  mutable PassMemo pass_memo_;  // this step's pass_way, asked by take() and again by take_kick()
-  std::string mode_;            // the referee's last call, and the cycle it came
+  std::string mode_;           // the referee's last call, and the cycle it came
   int mode_start_ = 0;
   TacticsStats stats_;
 };
