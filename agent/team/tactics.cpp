@@ -304,7 +304,7 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
         return true;
       }
       if (pressed)
-        if (const std::optional<Roll> pass = pass_way(v, 0)) {
+        if (const std::optional<Roll> pass = pass_way(v)) {
           play_pass(*pass, v, out);
           return true;
         }
@@ -755,7 +755,7 @@ void Tactics::take_kick(const View& v, rcss::Commands& out) {
   }
   // in play, a pass that a teammate meets before any opponent seen lately could get to it
   if (mode == PlayMode::PlayOn)
-    if (const std::optional<Roll> pass = pass_way(v, 0)) {
+    if (const std::optional<Roll> pass = pass_way(v)) {
       play_pass(*pass, v, out);
       return;
     }
@@ -805,12 +805,14 @@ std::optional<Tactics::Roll> Tactics::dribble_way(const View& v) const {
     for (double way = -kDribbleWide; way <= kDribbleWide; way += 15) w.push_back(way);
     return w;
   }();
-  return best_roll(v, ways, {0.6, 0.8, 1.0, 1.2}, kDribbleCycles, -kDribbleBack, false, [&](Spot p, int c) {
-    const double to = v.direction_to(p);
-    const int turns = v.turn_cycles(to);
-    const double run = turns > 0 ? dashed(c - 1 - turns) : dash_rate(to) * dashed(c - 1);
-    return c - 1 - turns >= 0 && distance(v.me, p) - reach <= run;
-  });
+  const std::vector<Threat> them = threats(v, false);
+  return best_roll(v, them, ways, {0.6, 0.8, 1.0, 1.2}, kDribbleCycles, -kDribbleBack, false,
+                   [&](Spot p, int c) {
+                     const double to = v.direction_to(p);
+                     const int turns = v.turn_cycles(to);
+                     const double run = turns > 0 ? dashed(c - 1 - turns) : dash_rate(to) * dashed(c - 1);
+                     return c - 1 - turns >= 0 && distance(v.me, p) - reach <= run;
+                   });
 }
 
 void Tactics::play_pass(const Roll& pass, const View& v, rcss::Commands& out) {
@@ -821,10 +823,11 @@ void Tactics::play_pass(const Roll& pass, const View& v, rcss::Commands& out) {
 
 // A pass: of the kicks toward each field teammate 3-35 m away (where it is believed to be) or
 // 5 or 10 degrees aside, at 1.2-2.8 m a cycle, the one that a teammate, turning once and running,
-// meets before any opponent seen lately could get to the ball, the furthest upfield; none met
-// less than `least` metres upfield of the ball.
-std::optional<Tactics::Roll> Tactics::pass_way(const View& v, double least) const {
+// meets before any opponent seen lately could get to the ball, the furthest upfield of those
+// met upfield of the ball.
+std::optional<Tactics::Roll> Tactics::pass_way(const View& v) const {
   const double reach = v.w.kickable_area() - kSureKick;
+  const std::vector<Threat> them = threats(v, true);
   std::optional<Roll> best;
   for (int u = 1; u <= kTeamSize; ++u) {
     if (u == v.unum || u == f_->goalkeeper) continue;
@@ -833,8 +836,8 @@ std::optional<Tactics::Roll> Tactics::pass_way(const View& v, double least) cons
     if (d < kPassMin || d > kPassMax) continue;
     const double to = std::atan2(at.y - v.ball.y, at.x - v.ball.x) / kDeg;
     const std::optional<Roll> pass =
-        best_roll(v, {to - 10, to - 5, to, to + 5, to + 10}, {1.2, 1.6, 2.0, 2.4, 2.8}, View::kHorizon,
-                  best ? best->at.x - v.ball.x : least, true,
+        best_roll(v, them, {to - 10, to - 5, to, to + 5, to + 10}, {1.2, 1.6, 2.0, 2.4, 2.8}, View::kHorizon,
+                  best ? best->at.x - v.ball.x : 0, true,
                   [&](Spot p, int c) { return distance(at, p) - reach <= dashed(c - 1); });
     if (pass) best = pass;
   }
@@ -843,13 +846,13 @@ std::optional<Tactics::Roll> Tactics::pass_way(const View& v, double least) cons
 
 // Of the kicks sending the ball along `ways` (degrees off upfield, ours) at `speeds`, the one
 // that `meets` (the ball's place and cycle of roll) says is met within `cycles` furthest
-// upfield, gaining more than `least` metres, where no opponent seen lately gets to the ball on
-// its way first (beaten_to), nor to the meeting a cycle later.
-std::optional<Tactics::Roll> Tactics::best_roll(const View& v, const std::vector<double>& ways,
+// upfield, gaining more than `least` metres, where none of `them` gets to the ball on its way
+// first (beaten_to), nor to the meeting a cycle later.
+std::optional<Tactics::Roll> Tactics::best_roll(const View& v, const std::vector<Threat>& them,
+                                                const std::vector<double>& ways,
                                                 std::initializer_list<double> speeds, int cycles,
                                                 double least, bool pass,
                                                 const std::function<bool(Spot, int)>& meets) const {
-  const std::vector<Threat> them = threats(v, pass);
   std::optional<Roll> best;
   double best_gain = least;
   for (const double way : ways) {

@@ -81,15 +81,16 @@ class Tactics : public rcss::Tactics {
     rcss::Spot at;            // where (ours)
   };
   std::optional<Roll> dribble_way(const View& v) const;
-  std::optional<Roll> pass_way(const View& v, double least) const;
+  std::optional<Roll> pass_way(const View& v) const;
   void play_pass(const Roll& pass, const View& v, rcss::Commands& out);
-  std::optional<Roll> best_roll(const View& v, const std::vector<double>& ways,
-                                std::initializer_list<double> speeds, int cycles, double least, bool pass,
-                                const std::function<bool(rcss::Spot, int)>& meets) const;
   struct Threat {
     rcss::Spot at;  // where it was seen (ours)
     double slack;   // metres it may have gone since
   };
+  std::optional<Roll> best_roll(const View& v, const std::vector<Threat>& them,
+                                const std::vector<double>& ways, std::initializer_list<double> speeds,
+                                int cycles, double least, bool pass,
+                                const std::function<bool(rcss::Spot, int)>& meets) const;
   std::vector<Threat> threats(const View& v, bool pass) const;
   static bool beaten_to(const std::vector<Threat>& threats, rcss::Spot at, int cycles, bool pass);
   struct Kick {
