@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(fuzzy-soccer VERSION 0.1.0 LANGUAGES CXX)
+project(fuzzy-soccer VERSION 1.0.0 LANGUAGES CXX)
 
 # One build for the whole product: each part is a library plus, where it has one, an executable.
 set(CMAKE_CXX_STANDARD 20)
@@ -74,9 +74,13 @@ function(fs_embed_text target name file)
   target_sources(${target} PRIVATE ${out})
 endfunction()
 
+include(GNUInstallDirs)
+set(FS_DATA_DIR ${CMAKE_INSTALL_DATADIR}/fuzzy-soccer)  # installed data, beside bin/ as share/fuzzy-soccer
+add_subdirectory(tools/cli)
 add_subdirectory(agent)
 add_subdirectory(simplesoccer)
 add_subdirectory(trainer)
+include(tools/cmake/release.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -44,7 +44,7 @@ target_link_libraries(team PUBLIC rcss)
 fs_embed_text(team formation_442 ${PROJECT_SOURCE_DIR}/server-configs/formation-442.yaml)
 
 add_executable(agent agent_main.cpp)
-target_link_libraries(agent PRIVATE rcss team profile CLI11::CLI11)
+target_link_libraries(agent PRIVATE rcss team profile cli)
 
 # libFuzzer targets (FS_FUZZ, clang only): the server message reader and the rule file reader.
 fs_fuzz_target(fuzz_rcss rcss/fuzz/fuzz_decode.cpp rcss_protocol)

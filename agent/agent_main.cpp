@@ -14,6 +14,7 @@
 #include "brain/engine.hpp"
 #include "brain/membership.hpp"
 #include "brain/text_io.hpp"
+#include "cli/cli.hpp"
 #include "profile/rule_file.hpp"
 #include "rcss/client.hpp"
 #include "rcss/coach.hpp"
@@ -163,11 +164,12 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
     if (s.connected() && s.world().unum() != expected)
       spdlog::warn("player {} joined as number {}: the server numbers players in the order they join",
                    expected, s.world().unum());
-    if (rcss::exit_code(results[i].outcome) != 0) {
-      std::cerr << "agent: error: player " << expected << ": " << brain::printable(results[i].message, 2000)
-                << "\n";
-      code = 1;
+    if (const int status = rcss::exit_code(results[i].outcome); status == cli::kFailure) {
+      spdlog::error("player {}: {}", expected, brain::printable(results[i].message, 2000));
+      code = status;
       continue;
+    } else if (code == 0) {
+      code = status;  // 130 when interrupted
     }
     spdlog::info(
         "player {}: {} ({} cycles, {} commands, {} neck turns; chaser {}, cover {}, marking {}, support {}, "
@@ -184,6 +186,7 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
 
 int main(int argc, char** argv) {
   CLI::App app{"Play a fuzzy rule set as one player on an rcssserver, or as a team of them"};
+  cli::add_version(app, "agent");
   rcss::ClientOptions client;
   rcss::SessionConfig session;
   std::string ruleset, level = "info";
@@ -191,15 +194,17 @@ int main(int argc, char** argv) {
   app.add_option("--host", client.host, "server host")->capture_default_str();
   app.add_option("--port", client.port, "server player port")->capture_default_str();
   app.add_option("--team", session.team, "team name (1-15 of + - . / 0-9 : A-Z _ a-z ...)")->required();
-  app.add_option("--ruleset", ruleset, "rule set file")->required()->check(CLI::ExistingFile);
-  app.add_option("--version", session.version, "protocol version")
+  app.add_option("--ruleset", ruleset, "rule set file")->required()->transform(cli::data_file());
+  app.add_option("--client-version", session.version, "the rcssserver protocol version to speak")
       ->check(CLI::Range(7, 19))
       ->capture_default_str();
   app.add_flag("--goalie", session.goalie, "join as the team's goalie");
-  app.add_option("--log-level", level, "trace | debug | info | warn | error | off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+  app.add_option("--log-level", level, "what is logged to standard error")
+      ->transform(cli::log_level())
       ->capture_default_str();
-  app.add_option("--seed", session.seed, "seed of the random hunt turns")->capture_default_str();
+  app.add_option("--seed", session.seed, "seed of the random hunt turns")
+      ->check(cli::seed())
+      ->capture_default_str();
   app.add_option("--reconnect", session.reconnect_unum, "rejoin as this uniform number")
       ->check(CLI::Range(1, 11));
   app.add_flag("--gaussian-see", session.gaussian_see, "ask a v19 server for gaussian see noise");
@@ -215,7 +220,7 @@ int main(int argc, char** argv) {
                "instead of the profile's: turn, then dash and kick straight ahead")
       ->excludes(on);
   app.add_option("--membership", overrides.membership, "instead of the profile's: YAML membership functions")
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
   app.add_option("--timeout", timeout, "seconds without an answer before giving up")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
@@ -229,38 +234,41 @@ int main(int argc, char** argv) {
           ->excludes(count);
   app.add_option("--formation", team_options.formation,
                  "team: formation YAML (default: server-configs/formation-442.yaml)")
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
   app.add_option("--goalie-ruleset", team_options.goalie_ruleset,
                  "team: a rule set file for the goalkeeper (default: none, the hand-coded keeper)");
   app.add_option("--coach-port", team_options.coach_port,
                  "team: the server's online-coach port, whose coach picks our player types (default: "
                  "--port + 2; 0: no coach)")
       ->check(CLI::Range(0, 65535));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = cli::parse(app, "agent", argc, argv)) return *status;
   const bool as_team = count->count() > 0 || numbers->count() > 0;
-  if (as_team && (session.goalie || session.reconnect_unum > 0)) {
-    std::cerr << "agent: error: --goalie and --reconnect are for one player; a team's goalkeeper is its "
-                 "formation's\n";
-    return 2;
-  }
+  if (as_team && (session.goalie || session.reconnect_unum > 0))
+    return cli::usage_error("agent",
+                            "--goalie and --reconnect are for one player; a team's goalkeeper is its "
+                            "formation's");
   if (!as_team && (!team_options.formation.empty() || !team_options.goalie_ruleset.empty() ||
-                   team_options.coach_port >= 0)) {
-    std::cerr << "agent: error: --formation, --goalie-ruleset and --coach-port need --players or --unums\n";
-    return 2;
-  }
-  if (team_options.goalie_ruleset != "none" && !team_options.goalie_ruleset.empty() &&
-      !std::filesystem::is_regular_file(team_options.goalie_ruleset)) {
-    std::cerr << "agent: error: --goalie-ruleset: no file " << team_options.goalie_ruleset
-              << " (or say none)\n";
-    return 2;
+                   team_options.coach_port >= 0))
+    return cli::usage_error("agent",
+                            "--formation, --goalie-ruleset and --coach-port need --players or --unums");
+  if (team_options.goalie_ruleset != "none" && !team_options.goalie_ruleset.empty()) {
+    team_options.goalie_ruleset = cli::find_data(team_options.goalie_ruleset);
+    if (!std::filesystem::is_regular_file(team_options.goalie_ruleset))
+      return cli::usage_error("agent",
+                              "--goalie-ruleset: no file " + team_options.goalie_ruleset + " (or say none)");
   }
   if (directional || straight) overrides.directional = directional;
+  if (as_team) try {
+      team_options.unums =
+          count->count() > 0 ? parse_unums("1-" + std::to_string(players)) : parse_unums(unums);
+    } catch (const std::invalid_argument& e) {
+      return cli::usage_error("agent", e.what());
+    }
 
-  spdlog::set_level(spdlog::level::from_str(level));
-  if (!rcss::valid_team_name(session.team)) {
-    std::cerr << "agent: error: team name '" << session.team << "' is not accepted by rcssserver\n";
-    return 2;
-  }
+  cli::set_up_logging("agent", level);
+  if (!rcss::valid_team_name(session.team))
+    return cli::usage_error("agent",
+                            "--team: team name '" + session.team + "' is not accepted by rcssserver");
   client.init_timeout = client.silence_timeout = std::chrono::milliseconds(static_cast<long>(timeout * 1000));
   try {
     profile::RuleFile file = profile::load_rule_file(ruleset);
@@ -272,24 +280,20 @@ int main(int argc, char** argv) {
                  file.has_profile ? "the file's profile" : "defaults: the file has no profile", overridden);
     session.default_action = p.default_action;
     session.directional = p.directional;
-    if (as_team) {
-      team_options.unums =
-          count->count() > 0 ? parse_unums("1-" + std::to_string(players)) : parse_unums(unums);
-      return play_team(team_options, session, client, file, ruleset);
-    }
+    if (as_team) return play_team(team_options, session, client, file, ruleset);
     const brain::Engine engine(file.rules, p.membership_in(brain::Environment::RoboCup), p.engine());
     rcss::Session player(engine, session);
     rcss::catch_interrupts();
     const rcss::ClientResult r = rcss::run_client(player, client, rcss::stop_requested());
     const int code = rcss::exit_code(r.outcome);
-    if (code == 0)
+    if (code != cli::kFailure)
       spdlog::info("{} ({} cycles, {} commands)", r.message, player.stats().cycles,
                    player.stats().body_commands);
     else
-      std::cerr << "agent: error: " << brain::printable(r.message, 2000) << "\n";
+      spdlog::error("{}", brain::printable(r.message, 2000));
     return code;
   } catch (const std::exception& e) {
-    std::cerr << "agent: error: " << brain::printable(e.what(), 2000) << "\n";
-    return 1;
+    spdlog::error("{}", brain::printable(e.what(), 2000));
+    return cli::kFailure;
   }
 }

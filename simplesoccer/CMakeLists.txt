@@ -16,4 +16,4 @@ fs_embed_text(simplesoccer simplesoccer_default_config ${CMAKE_CURRENT_SOURCE_DI
 
 add_executable(simplesoccer_cli main.cpp)
 set_target_properties(simplesoccer_cli PROPERTIES OUTPUT_NAME simplesoccer)
-target_link_libraries(simplesoccer_cli PRIVATE simplesoccer CLI11::CLI11)
+target_link_libraries(simplesoccer_cli PRIVATE simplesoccer cli)

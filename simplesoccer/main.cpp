@@ -8,6 +8,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cli/cli.hpp"
 #include "simplesoccer/render.hpp"
 #include "simplesoccer/replay.hpp"
 
@@ -53,6 +54,7 @@ void demo(const std::string& config_path, std::uint64_t seed, int west, int east
 int main(int argc, char** argv) {
   CLI::App app{"SimpleSoccer: the embedded grid soccer simulator (thesis chapter 3)"};
   app.require_subcommand(1);
+  cli::add_version(app, "simplesoccer");
 
   std::string replay_path, out_path, config_path;
   double fps = 10.0;
@@ -61,29 +63,30 @@ int main(int argc, char** argv) {
 
   auto* w =
       app.add_subcommand("watch", "Animate a replay in the terminal (plain frames when not a terminal)");
-  w->add_option("replay", replay_path, "Replay file")->required()->check(CLI::ExistingFile);
+  w->add_option("replay", replay_path, "Replay file")->required()->transform(cli::data_file());
   w->add_option("--fps", fps, "Ticks per second")->check(CLI::Range(0.1, 1000.0));
 
   auto* h = app.add_subcommand("html", "Write a self-contained HTML player for a replay");
-  h->add_option("replay", replay_path, "Replay file")->required()->check(CLI::ExistingFile);
+  h->add_option("replay", replay_path, "Replay file")->required()->transform(cli::data_file());
   h->add_option("--out", out_path, "Page to write")->required();
 
   auto* d = app.add_subcommand("demo", "Play one game with scripted ball chasers and write its replay");
   d->add_option("--config", config_path, "SimpleSoccer YAML config (default: the shipped default.yaml)")
-      ->check(CLI::ExistingFile);
-  d->add_option("--seed", seed, "Random seed");
+      ->transform(cli::data_file());
+  d->add_option("--seed", seed, "Random seed")->check(cli::seed())->capture_default_str();
   d->add_option("--west", west, "West team size")->check(CLI::Range(0, ss::kMaxTeamSize));
   d->add_option("--east", east, "East team size")->check(CLI::Range(0, ss::kMaxTeamSize));
   d->add_option("--replay", replay_path, "Replay file to write")->required();
 
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = cli::parse(app, "simplesoccer", argc, argv)) return *status;
+  cli::set_up_logging("simplesoccer", "info");
   try {
     if (w->parsed()) watch(replay_path, fps);
     if (h->parsed()) html(replay_path, out_path);
     if (d->parsed()) demo(config_path, seed, west, east, replay_path);
   } catch (const std::exception& e) {
-    std::cerr << "simplesoccer: " << e.what() << '\n';
-    return 1;
+    std::cerr << "simplesoccer: error: " << e.what() << '\n';
+    return cli::kFailure;
   }
   return 0;
 }

@@ -46,9 +46,11 @@ add_library(plot plot/plot.cpp)
 target_include_directories(plot PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(plot PUBLIC brain)
 
-# view: rcssserver game logs (.rcg) and the page that plays them back in a browser.
+# view: rcssserver game logs (.rcg, and .rcg.gz through zlib) and the page that plays them back in a
+# browser.
+find_package(ZLIB REQUIRED)
 add_library(view view/rcg.cpp view/page.cpp view/match.cpp)
-target_link_libraries(view PUBLIC run_folder rcss_protocol simplesoccer)
+target_link_libraries(view PUBLIC run_folder rcss_protocol simplesoccer PRIVATE ZLIB::ZLIB)
 fs_fuzz_target(fuzz_rcg view/fuzz/fuzz_rcg.cpp view)
 
 # distributed: evaluation farmed out over the ranks of an Open MPI job (rank 0 runs the command,
@@ -65,7 +67,7 @@ endif()
 
 # run: the trainer's commands.
 add_library(run run/evolve.cpp run/play.cpp run/walk.cpp run/series.cpp run/correlate.cpp run/calibrate.cpp run/compare.cpp run/rules.cpp run/view.cpp)
-target_link_libraries(run PUBLIC experiment run_folder plot view distributed)
+target_link_libraries(run PUBLIC experiment run_folder plot view distributed cli)
 
 add_executable(trainer main.cpp)
-target_link_libraries(trainer PRIVATE run CLI11::CLI11)
+target_link_libraries(trainer PRIVATE run cli)

@@ -7,6 +7,7 @@
 
 #include "brain/membership.hpp"
 #include "brain/text_io.hpp"
+#include "cli/cli.hpp"
 #include "distributed/farm.hpp"
 #include "distributed/job.hpp"
 #include "robocup/pitch.hpp"
@@ -27,7 +28,7 @@ void add_series(CLI::App& app, run::SeriesOptions& o, std::int64_t& trials, std:
       app.add_subcommand("series", "Run a series of experiments and write the thesis's summary tables");
   cmd->add_option("--config", o.config, "series YAML, e.g. trainer/configs/chapter6/series/table16.yaml")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
   cmd->add_option("--trials", trials, "trials per experiment (overrides the experiments)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--generations", generations, "generations per trial (overrides the experiments)")
@@ -47,36 +48,52 @@ std::map<std::string, E> word_map(const brain::WordTable<E, N>& table) {
 const auto kEnvironments = word_map(brain::kEnvironmentWords);
 const auto kIsolations = word_map(rcss::kIsolationWords);
 
+// The help shows the words ("off | preferred | required"), not CLI11's {off->0,...} mapping.
+template <typename E>
+CLI::Validator words(const std::map<std::string, E>& m) {
+  std::string said;
+  for (const auto& [word, value] : m) said += (said.empty() ? "" : " | ") + word;
+  return CLI::CheckedTransformer(m, CLI::ignore_case).description(said);
+}
+
+// --seed, one type everywhere: any unsigned 64-bit number.
+CLI::Option* add_seed(CLI::App* cmd, std::optional<std::uint64_t>& seed, const std::string& help) {
+  return cmd
+      ->add_option_function<std::uint64_t>(
+          "--seed", [&seed](const std::uint64_t& v) { seed = v; }, help)
+      ->check(cli::seed());
+}
+CLI::Option* add_seed(CLI::App* cmd, std::uint64_t& seed, const std::string& help) {
+  return cmd->add_option("--seed", seed, help)->check(cli::seed())->capture_default_str();
+}
+
 void add_isolation(CLI::App* cmd, rcss::Isolation& isolation) {
   cmd->add_option("--isolation", isolation,
                   "robocup: off | preferred | required: the servers in a network namespace of their own, "
                   "reachable only from here (default preferred: warn when the kernel refuses)")
-      ->transform(CLI::CheckedTransformer(kIsolations));
+      ->transform(words(kIsolations));
 }
 
-void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& seed,
-                std::int64_t& generations) {
+void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std::int64_t& generations) {
   CLI::App* cmd =
       app.add_subcommand("evolve", "Evolve rule sets in SimpleSoccer or on rcssserver (thesis chapters 4-5)");
   add_isolation(cmd, o.isolation);
   auto* config =
       cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter4/table5.yaml")
-          ->check(CLI::ExistingFile);
+          ->transform(cli::data_file());
   auto* resume =
       cmd->add_option("--resume", o.resume, "continue the run in this folder from its last checkpoint")
           ->check(CLI::ExistingDirectory);
   config->excludes(resume);
   cmd->add_option("--env", o.environment,
                   "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
-      ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case))
+      ->transform(words(kEnvironments))
       ->excludes(resume);
   // A resumed run keeps the settings it was started with (its config.yaml).
   cmd->add_option("--trials", trials, "number of independent runs (overrides the config)")
       ->check(CLI::Range(1, 100000))
       ->excludes(resume);
-  cmd->add_option("--seed", seed, "seed of the whole run (overrides the config)")
-      ->check(CLI::NonNegativeNumber)
-      ->excludes(resume);
+  add_seed(cmd, o.seed, "seed of the whole run (overrides the config)")->excludes(resume);
   cmd->add_option("--generations", generations, "generations per trial (overrides the config)")
       ->check(CLI::Range(1, 1000000))
       ->excludes(resume);
@@ -87,6 +104,7 @@ void add_evolve(CLI::App& app, run::EvolveOptions& o, std::int64_t& trials, std:
       ->group("");
   cmd->add_option("--seed-from", o.seed_from,
                   "run folders or rule files whose best rule sets seed the first population")
+      ->transform(cli::data_file_or_folder())
       ->excludes(resume);
   cmd->add_option("--seed-count", o.seed_count, "distinct seeds to take (default 20)")
       ->check(CLI::Range(1, 1000000));
@@ -100,17 +118,17 @@ void add_play(CLI::App& app, run::PlayOptions& o) {
   CLI::App* cmd =
       app.add_subcommand("play", "Play games with a rule set (SimpleSoccer or rcssserver) and count goals");
   add_isolation(cmd, o.isolation);
-  cmd->add_option("--ruleset", o.ruleset, "rule set file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--ruleset", o.ruleset, "rule set file")->required()->transform(cli::data_file());
   cmd->add_option("--config", o.config, "experiment YAML whose player and simulator settings to use")
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
   cmd->add_option("--games", o.games, "games to play, each from a random start")
       ->check(CLI::Range(1, 100000000));
-  cmd->add_option("--seed", o.seed, "seed of the random starts");
+  add_seed(cmd, o.seed, "seed of the random starts");
   cmd->add_option("--replay", o.replay,
                   "write the first game's replay here (watch it with simplesoccer watch|html)");
   cmd->add_option("--env", o.environment,
                   "simplesoccer | robocup (overrides the config; robocup needs RCSSSERVER)")
-      ->transform(CLI::CheckedTransformer(kEnvironments, CLI::ignore_case));
+      ->transform(words(kEnvironments));
   cmd->add_option("--threads", o.threads,
                   "robocup: rcssserver processes (default: every core); SimpleSoccer games run on one")
       ->check(CLI::NonNegativeNumber);
@@ -118,20 +136,19 @@ void add_play(CLI::App& app, run::PlayOptions& o) {
                   "robocup: one folder per game with the .rcg game log, cycles.csv, game.yaml");
   cmd->add_option("--server-options", o.server_options,
                   "robocup: server options file, e.g. server-configs/game.options")
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
 }
 
-void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int64_t& steps,
-              std::int64_t& seed) {
+void add_walk(CLI::App& app, run::WalkOptions& o, std::int64_t& walks, std::int64_t& steps) {
   CLI::App* cmd = app.add_subcommand(
       "walk", "Random walks over the fitness landscape and their measures (thesis chapter 7)");
   cmd->add_option("--config", o.config, "experiment YAML, e.g. trainer/configs/chapter7/exp01.yaml")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
   cmd->add_option("--walks", walks, "number of walks (overrides the config)")->check(CLI::Range(1, 100000));
   cmd->add_option("--steps", steps, "points per walk (overrides the config)")
       ->check(CLI::Range(2, 100000000));
-  cmd->add_option("--seed", seed, "seed (overrides the config)")->check(CLI::NonNegativeNumber);
+  add_seed(cmd, o.seed, "seed (overrides the config)");
   cmd->add_option("--out", o.out, "walk folder (default runs/<experiment>-walk-<date>-<time>)");
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core; per rank under mpirun)")
       ->check(CLI::NonNegativeNumber);
@@ -143,17 +160,18 @@ void add_correlate(CLI::App& app, run::CorrelateOptions& o) {
       "correlate", "Score rule sets in SimpleSoccer and on rcssserver and rank-correlate them");
   add_isolation(cmd, o.isolation);
   cmd->add_option("--config", o.config, "experiment YAML whose player settings to use")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--ruleset", o.rulesets, "rule files or run folders (their trials' best rule sets)");
+      ->transform(cli::data_file());
+  cmd->add_option("--ruleset", o.rulesets, "rule files or run folders (their trials' best rule sets)")
+      ->transform(cli::data_file_or_folder());
   cmd->add_option(
          "--baseline", o.baseline,
          "another experiment YAML whose SimpleSoccer (simulator, membership, fitness) scores them too")
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
   cmd->add_option("--random", o.random, "random valid rule sets to add (default 20)")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--games", o.games, "games per rule set in each environment (default 10)")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", o.seed, "seed of the random rule sets and games");
+  add_seed(cmd, o.seed, "seed of the random rule sets and games");
   cmd->add_option("--threads", o.threads,
                   "SimpleSoccer threads and rcssserver processes (default: every core)")
       ->check(CLI::NonNegativeNumber);
@@ -167,9 +185,9 @@ void add_calibrate(CLI::App& app, run::CalibrateOptions& o) {
   cmd->add_option("--out", o.out, "the SimpleSoccer configuration to write (YAML)")->required();
   cmd->add_option("--config", o.config,
                   "experiment YAML: its robocup section (server, options, episode rules)")
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
   cmd->add_option("--server-options", o.server_options, "server options file instead of the experiment's")
-      ->check(CLI::ExistingFile);
+      ->transform(cli::data_file());
 }
 
 void add_compare(CLI::App& app, run::CompareOptions& o) {
@@ -181,8 +199,8 @@ void add_compare(CLI::App& app, run::CompareOptions& o) {
 
 // One write for the whole line: under mpirun, rank 0's stderr is forwarded in the pieces it was
 // written in, and the abort notice that follows an error could land between them.
-void report_error(const std::exception& e) {
-  const std::string line = "trainer: error: " + brain::printable(e.what(), 2000) + "\n";
+void report_error(const std::string& what) {
+  const std::string line = "trainer: error: " + brain::printable(what, 2000) + "\n";
   std::cerr.write(line.data(), static_cast<std::streamsize>(line.size()));
   std::cerr.flush();
 }
@@ -203,18 +221,24 @@ int main(int argc, char** argv) {
     if (status != 0 && status != 130 && job.size() > 1) job.abort(status);  // workers may wait on us
     return status;
   } catch (const std::exception& e) {
-    report_error(e);
-    return 1;
+    report_error(e.what());
+    return cli::kFailure;
   }
 }
 
 int run_command(int argc, char** argv) {
   CLI::App app{"Evolve, play and study fuzzy rule-based soccer players"};
   app.require_subcommand(1);
+  app.fallthrough();  // --log-level after the command's name too
+  cli::add_version(app, "trainer");
+  std::string level = "info";
+  app.add_option("--log-level", level, "what is logged to standard error")
+      ->transform(cli::log_level())
+      ->capture_default_str();
 
   run::EvolveOptions evolve;
-  std::int64_t trials = 0, seed = -1, generations = 0;
-  add_evolve(app, evolve, trials, seed, generations);
+  std::int64_t trials = 0, generations = 0;
+  add_evolve(app, evolve, trials, generations);
   run::SeriesOptions series;
   std::int64_t series_trials = 0, series_generations = 0;
   add_series(app, series, series_trials, series_generations);
@@ -227,15 +251,15 @@ int run_command(int argc, char** argv) {
   run::CompareOptions compare;
   add_compare(app, compare);
   run::WalkOptions walk;
-  std::int64_t walks = 0, steps = 0, walk_seed = -1;
-  add_walk(app, walk, walks, steps, walk_seed);
+  std::int64_t walks = 0, steps = 0;
+  add_walk(app, walk, walks, steps);
 
   run::RulesOptions rules;
   CLI::App* rules_cmd = app.add_subcommand("rules", "Read a rule set: print it, export it, or try it");
   rules_cmd->add_option("action", rules.action, "print | fll | decide")
       ->required()
       ->check(CLI::IsMember({"print", "fll", "decide"}));
-  rules_cmd->add_option("file", rules.file, "rule set file")->required();
+  rules_cmd->add_option("file", rules.file, "rule set file")->required()->transform(cli::data_file());
   rules_cmd->add_option("--skillset", rules.skillset, "YAML skill set the rules must fit");
   rules_cmd->add_flag("--native", rules.native, "native mode (Dash and Kick take a direction)");
   rules_cmd->add_option("--membership", rules.membership, "YAML membership functions");
@@ -256,16 +280,13 @@ int run_command(int argc, char** argv) {
       throw CLI::ValidationError("view", "give --out PAGE, --summary or both");
   });
 
-  CLI11_PARSE(app, argc, argv);
-  spdlog::set_level(spdlog::level::warn);  // the player session reports every referee call at info
+  if (const auto status = cli::parse(app, "trainer", argc, argv)) return *status;
+  cli::set_up_logging("trainer", level);
   try {
     if (app.got_subcommand("evolve")) {
-      if (evolve.config.empty() && evolve.resume.empty()) {
-        std::cerr << "trainer evolve: give --config FILE or --resume DIR\n";
-        return 2;
-      }
+      if (evolve.config.empty() && evolve.resume.empty())
+        return cli::usage_error("trainer", "evolve: give --config FILE or --resume DIR");
       if (trials > 0) evolve.trials = static_cast<int>(trials);
-      if (seed >= 0) evolve.seed = static_cast<std::uint64_t>(seed);
       if (generations > 0) evolve.generations = static_cast<int>(generations);
       return run::evolve(evolve);
     }
@@ -277,7 +298,6 @@ int run_command(int argc, char** argv) {
     if (app.got_subcommand("walk")) {
       if (walks > 0) walk.walks = static_cast<int>(walks);
       if (steps > 0) walk.steps = static_cast<int>(steps);
-      if (walk_seed >= 0) walk.seed = static_cast<std::uint64_t>(walk_seed);
       return run::walk(walk);
     }
     if (app.got_subcommand("compare")) {
@@ -299,11 +319,11 @@ int run_command(int argc, char** argv) {
     if (rules_cmd->parsed()) return run::run_rules(rules);
     if (view_cmd->parsed()) return run::view_game(view);
   } catch (const robocup::Interrupted&) {  // SIGINT or SIGTERM during play or correlate
-    std::cerr << "trainer: interrupted; servers stopped\n";
-    return 130;
+    spdlog::warn("interrupted; servers stopped");
+    return cli::kInterrupted;
   } catch (const std::exception& e) {
-    report_error(e);
-    return 1;
+    report_error(e.what());
+    return cli::kFailure;
   }
   return 0;
 }

@@ -73,7 +73,8 @@ ClientResult silent(const ClientOptions& o) {
 }  // namespace
 
 int exit_code(Outcome outcome) {
-  return outcome == Outcome::GameOver || outcome == Outcome::Interrupted ? 0 : 1;
+  if (outcome == Outcome::Interrupted) return 130;  // as every command stopped by Ctrl-C or SIGTERM
+  return outcome == Outcome::GameOver ? 0 : 1;
 }
 
 ClientResult run_client(Session& session, const ClientOptions& o, const std::atomic<bool>& stop) {

@@ -38,6 +38,6 @@ ClientResult run_client(Session& session, const ClientOptions& options, const st
 // the game. A result per player, in order.
 std::vector<ClientResult> run_team(const std::vector<Session*>& team, const ClientOptions& options,
                                    const std::atomic<bool>& stop);
-int exit_code(Outcome outcome);  // 0 for GameOver and Interrupted, 1 otherwise
+int exit_code(Outcome outcome);  // 0 for GameOver, 130 for Interrupted, 1 otherwise
 
 }  // namespace rcss

@@ -119,7 +119,7 @@ void Session::on_message(const Message& m, std::vector<std::string>& out) {
       return;
     case K::Hear:
       if (m.hear.sender == Hear::Sender::Referee) {
-        spdlog::info("cycle {}: referee {}", m.hear.time, brain::printable(m.hear.referee.text, 60));
+        spdlog::debug("cycle {}: referee {}", m.hear.time, brain::printable(m.hear.referee.text, 60));
         if (m.hear.referee.mode == PlayMode::TimeOver) {
           finished_ = true;
           out.push_back(goodbye());

@@ -1,5 +1,7 @@
 #include "distributed/farm.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -93,9 +95,9 @@ rcss::Isolation isolation(rcss::Isolation requested) {
     throw std::runtime_error(
         "--isolation required: the ranks of an MPI job need the host's network for their messages, so "
         "their servers cannot have a network namespace of their own; use --isolation off");
-  std::fprintf(stderr,
-               "note: the servers of an MPI job listen on the host's network (no network namespace of their "
-               "own): the ranks' messages need it\n");
+  spdlog::info(
+      "the servers of an MPI job listen on the host's network (no network namespace of their own): the "
+      "ranks' messages need it");
   return rcss::Isolation::Off;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 
@@ -32,6 +33,22 @@ class Evaluator {
   virtual void evaluate(std::span<const Candidate> batch, std::span<Evaluation> out) = 0;
   // What the last batch took, for progress lines (where it ran, how fast); empty by default.
   virtual std::string report() const { return {}; }
+};
+
+// Passes batches to another evaluator and tells `done` how many it finished (progress lines).
+class CountedEvaluator : public Evaluator {
+ public:
+  CountedEvaluator(Evaluator& inner, std::function<void(std::size_t)> done)
+      : inner_(inner), done_(std::move(done)) {}
+  void evaluate(std::span<const Candidate> batch, std::span<Evaluation> out) override {
+    inner_.evaluate(batch, out);
+    done_(batch.size());
+  }
+  std::string report() const override { return inner_.report(); }
+
+ private:
+  Evaluator& inner_;
+  std::function<void(std::size_t)> done_;
 };
 
 }  // namespace ga

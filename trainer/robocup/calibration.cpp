@@ -169,15 +169,20 @@ void measure_goal(Rig& rig, Calibration& c) {
 
 }  // namespace
 
-Calibration calibrate(const PitchSettings& settings, const std::atomic<bool>& stop) {
+Calibration calibrate(const PitchSettings& settings, const std::atomic<bool>& stop,
+                      const std::function<void(std::string_view name)>& measured) {
   Pitch pitch(settings, stop);
   Rig rig(pitch, settings.player.team);
   Calibration c;
-  measure_run(rig, c);
-  measure_kick(rig, c);
-  measure_view(rig, c);
-  measure_turn(rig, c);
-  measure_goal(rig, c);
+  const auto step = [&](void (*measure)(Rig&, Calibration&), std::string_view name) {
+    measure(rig, c);
+    if (measured) measured(name);
+  };
+  step(measure_run, "run");
+  step(measure_kick, "kick");
+  step(measure_view, "view");
+  step(measure_turn, "turn");
+  step(measure_goal, "goal");
   c.cycles = pitch.cycles();
   return c;
 }

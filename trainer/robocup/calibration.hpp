@@ -5,6 +5,8 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
+#include <string_view>
 #include <vector>
 
 #include "robocup/pitch.hpp"
@@ -37,6 +39,8 @@ struct Calibration {
 inline constexpr double kCalibrationPowers[] = {20, 35, 50, 65, 80, 100};
 
 // Runs every measurement on one pitch started from `settings`; throws PitchFailure or Interrupted.
-Calibration calibrate(const PitchSettings& settings, const std::atomic<bool>& stop);
+// `measured` hears each of the five measurements as it ends (for a progress line).
+Calibration calibrate(const PitchSettings& settings, const std::atomic<bool>& stop,
+                      const std::function<void(std::string_view name)>& measured = {});
 
 }  // namespace robocup

@@ -20,11 +20,9 @@ std::string isolate_servers(rcss::Isolation mode) {
   static const rcss::IsolationResult result = [mode] {
     rcss::IsolationResult r = rcss::isolate_network(mode);
     if (!r.isolated && mode == rcss::Isolation::Preferred)
-      std::fprintf(
-          stderr,
-          "warning: cannot isolate the training servers (%s); they listen on every network interface "
-          "of this machine\n",
-          r.detail.c_str());
+      spdlog::warn(
+          "cannot isolate the training servers ({}); they listen on every network interface of this machine",
+          r.detail);
     return r;
   }();
   if (mode == rcss::Isolation::Required && !result.isolated)

@@ -1,11 +1,16 @@
 #include "run/correlate.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
 
+#include "brain/membership.hpp"
 #include "brain/rule_text.hpp"
+#include "cli/progress.hpp"
 #include "distributed/farm.hpp"
 #include "experiment/experiment.hpp"
 #include "ga/random.hpp"
@@ -39,7 +44,18 @@ void score(const experiment::Experiment& e, const experiment::Experiment* baseli
   const auto run = [&](experiment::Experiment x, brain::Environment env, ga::Evaluation Entry::*into) {
     experiment::set_environment(x, env);
     x.setup.games = o.games;
-    distributed::evaluator(x, o.threads)->evaluate(batch, out);
+    const auto evaluator = distributed::evaluator(x, o.threads);
+    // On a terminal in slices of a twentieth, so that the progress line moves (results depend on
+    // seeds only); otherwise in one batch, which keeps every server or rank busy to the end.
+    const std::size_t slice =
+        cli::Progress::on_terminal() ? std::max<std::size_t>(1, batch.size() / 20) : batch.size();
+    cli::Progress progress(std::string(brain::kEnvironmentWords.word(env)) + " rule sets",
+                           static_cast<std::int64_t>(batch.size()));
+    for (std::size_t i = 0; i < batch.size(); i += slice) {
+      const std::size_t n = std::min(slice, batch.size() - i);
+      evaluator->evaluate(std::span(batch).subspan(i, n), std::span(out).subspan(i, n));
+      progress.advance(static_cast<std::int64_t>(n));
+    }
     for (std::size_t i = 0; i < entries.size(); ++i) entries[i]->*into = out[i];
   };
   run(e, brain::Environment::SimpleSoccer, &Entry::simplesoccer);
@@ -86,7 +102,7 @@ Correlation correlate(const CorrelateOptions& o) {
     if (!o.config.empty() && f.has_profile) {
       Experiment copy = e;
       for (const std::string& w : experiment::apply_profile(copy, f.profile, file.string()))
-        std::fprintf(stderr, "warning: %s\n", w.c_str());
+        spdlog::warn("{}", w);
     }
     entries.push_back(
         {file.string(), ga::encode(f.rules), f.profile, ga::mix_seed(o.seed, entries.size()), {}, {}, {}});

@@ -1,5 +1,7 @@
 #include "run/evolve.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,7 +13,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "brain/config_reader.hpp"
 #include "brain/text_io.hpp"
+#include "cli/progress.hpp"
 #include "distributed/farm.hpp"
 #include "experiment/experiment.hpp"
 #include "ga/random.hpp"
@@ -54,27 +58,25 @@ class Progress {
     const double per_generation = done_generations > 0 ? total_seconds_ / done_generations : 0;
     const int left = trials_ * generations_ - (((trial - 1) * generations_) + s.generation + 1);
     char line[400];
-    std::snprintf(line, sizeof line,
-                  "trial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s%s%s",
-                  trial, trials_, s.generation + 1, generations_, s.best_fitness, s.average_fitness, rate,
-                  eta(per_generation * left).c_str(), report.empty() ? "" : "  ", report.c_str());
+    std::snprintf(
+        line, sizeof line,
+        "%s%strial %d/%d  generation %d/%d  best %.4f  average %.4f  %.0f evaluations/s  ETA %s%s%s",
+        label_.c_str(), label_.empty() ? "" : "  ", trial, trials_, s.generation + 1, generations_,
+        s.best_fitness, s.average_fitness, rate, cli::Progress::clock(per_generation * left).c_str(),
+        report.empty() ? "" : "  ", report.c_str());
     if (tty_)
-      std::fprintf(stderr, "\r%-110s", line);
+      std::fprintf(stderr, "\r%-110.110s", line);
     else
       std::fprintf(stderr, "%s\n", line);
   }
+  void set_label(std::string label) { label_ = std::move(label); }
   void message(const std::string& m) {
     if (tty_) std::fprintf(stderr, "\r%-110s\r", "");
-    std::fprintf(stderr, "%s\n", m.c_str());
+    spdlog::info("{}", m);
   }
 
  private:
-  static std::string eta(double seconds) {
-    const long s = static_cast<long>(seconds + 0.5);
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
-    return buf;
-  }
+  std::string label_;
   int trials_, generations_;
   bool tty_;
   double total_evaluations_ = 0, total_seconds_ = 0;
@@ -307,16 +309,18 @@ int evolve(const EvolveOptions& o) {
     if (e.environment == brain::Environment::RoboCup) {
       const std::string binary = rcss::server_binary(e.robocup.server);
       write_atomically(dir / "server.options", e.robocup.options_text);
-      write_atomically(dir / "rcssserver.txt", "binary: " + binary +
-                                                   "\nversion: " + rcss::server_version(binary) +
-                                                   "\nisolation: " + isolation + "\n");
+      YAML::Emitter server;  // quoted where the binary's path needs it
+      server << YAML::BeginMap << YAML::Key << "binary" << YAML::Value << binary << YAML::Key << "version"
+             << YAML::Value << rcss::server_version(binary) << YAML::Key << "isolation" << YAML::Value
+             << isolation << YAML::EndMap;
+      write_atomically(dir / "rcssserver.txt", brain::emitted_text(server));
     }
     if (!o.seed_from.empty()) {
       const auto files = run_folder::seed_files(o.seed_from);
       const profile::Profile player = experiment::player_profile(e);
       std::vector<std::string> warnings;
       const auto seeds = run_folder::unique_seeds(files, player, e.environment, o.seed_count, warnings);
-      for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+      for (const std::string& w : warnings) spdlog::warn("{}", w);
       run_folder::record_seeds(dir, files, seeds, player);
       if (o.copies > 0) e.seed_copies = o.copies;  // else the experiment's seeding.copies
     }
@@ -329,6 +333,7 @@ int evolve(const EvolveOptions& o) {
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
                                       e.seed_copies));
   // The resume hint comes first too: a job that mpirun ends may lose its last words.
+  run.progress().set_label(o.label);
   run.progress().message("run folder: " + dir.string() + " (if stopped, continue it with --resume " +
                          dir.string() + ")");
   std::vector<TrialResult> results;

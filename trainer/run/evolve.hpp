@@ -38,6 +38,7 @@ struct EvolveOptions {
   int seed_count = 20;                 // distinct seeds taken from them (thesis Table 9: 20)
   int copies = 0;                      // copies of each seed (Table 9: 1, 3, 5 or 10); 0: the experiment's
   rcss::Isolation isolation = rcss::Isolation::Preferred;  // RoboCup: the servers\' network namespace
+  std::string label;  // put before the progress line, e.g. a series' "experiment 3/70"
 };
 
 // Returns the process exit status.

@@ -1,8 +1,11 @@
 #include "run/series.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -10,6 +13,7 @@
 
 #include "brain/config_reader.hpp"
 #include "brain/text_io.hpp"
+#include "cli/progress.hpp"
 #include "experiment/experiment.hpp"
 #include "run/evolve.hpp"
 #include "run_folder/files.hpp"
@@ -147,13 +151,27 @@ int series(const SeriesOptions& o) {
     rows.push_back(std::move(row));
   }
   const fsys::path out = o.out.empty() ? fsys::path("runs") / name : fsys::path(o.out);
+  std::size_t total = 0, done = 0, started = 0;
+  for (const Row& row : rows) total += row.experiments.size();
+  const auto start = std::chrono::steady_clock::now();
   for (Row& row : rows)
     for (const std::string& file : row.experiments) {
       const experiment::Experiment e = experiment::load_experiment(file);
       const fsys::path dir = out / slug(row.label) / e.name;
+      ++done;
       if (!fsys::exists(dir / "trials.csv")) {
         EvolveOptions eo;
         eo.threads = o.threads;
+        // the series' ETA from the experiments run so far in this process (finished ones are kept)
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        eo.label = "experiment " + std::to_string(done) + "/" + std::to_string(total) +
+                   (started > 0 ? " (series ETA " +
+                                      cli::Progress::clock(seconds / static_cast<double>(started) *
+                                                           static_cast<double>(total - done + 1)) +
+                                      ")"
+                                : "");
+        ++started;
         if (fsys::exists(dir / "config.yaml")) {
           eo.resume = dir.string();
         } else {
@@ -167,7 +185,7 @@ int series(const SeriesOptions& o) {
       row.results.push_back(summarise(dir, e.name));
     }
   write_tables(out, name, rows);
-  std::fprintf(stderr, "series tables in %s\n", out.string().c_str());
+  spdlog::info("series tables in {}", out.string());
   return 0;
 }
 

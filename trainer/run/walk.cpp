@@ -1,5 +1,7 @@
 #include "run/walk.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <stdexcept>
 
 #include "brain/text_io.hpp"
+#include "cli/progress.hpp"
 #include "distributed/farm.hpp"
 #include "experiment/experiment.hpp"
 #include "landscape/measures.hpp"
@@ -140,7 +143,13 @@ int walk(const WalkOptions& o) {
 
   const auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<ga::Evaluator> evaluator = distributed::evaluator(e, o.threads);
-  const auto records = landscape::random_walks(e.ga, e.skills, *evaluator, e.walk, o.threads);
+  std::vector<landscape::WalkRecord> records;
+  {
+    cli::Progress progress("walk points", static_cast<std::int64_t>(e.walk.walks) * e.walk.steps);
+    ga::CountedEvaluator counted(*evaluator,
+                                 [&](std::size_t n) { progress.advance(static_cast<std::int64_t>(n)); });
+    records = landscape::random_walks(e.ga, e.skills, counted, e.walk, o.threads);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<landscape::Series> series;
@@ -216,9 +225,8 @@ int walk(const WalkOptions& o) {
   write_atomically(dir / "measures.csv", csv.str());
   write_plots(dir, e.name, r, n, series, avg.eps_star);
   std::fprintf(stderr, "%s", md.str().c_str());
-  if (const std::string report = evaluator->report(); !report.empty())
-    std::fprintf(stderr, "last batch: %s\n", report.c_str());
-  std::fprintf(stderr, "walk folder: %s\n", dir.string().c_str());
+  if (const std::string report = evaluator->report(); !report.empty()) spdlog::info("last batch: {}", report);
+  spdlog::info("walk folder: {}", dir.string());
   return 0;
 }
 
