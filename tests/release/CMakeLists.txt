@@ -11,3 +11,7 @@ gtest_discover_tests(test_release TEST_PREFIX release. DISCOVERY_TIMEOUT 30)
 # CPack builds the .deb from this build folder; it is unpacked into a scratch root and run there.
 add_test(NAME release.package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(release.package PROPERTIES TIMEOUT 900)
+
+# Live: the team folder started by its start.sh against helios-base and stopped by its kill.sh.
+add_test(NAME release.team_folder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_team_folder.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(release.team_folder PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -20,7 +20,7 @@ install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
 
 # A standalone team folder with its own copy of the agent (tournament machines copy folders).
 set(team_dir ${CMAKE_BINARY_DIR}/team/fuzzy-soccer)
-add_custom_target(team-folder
+add_custom_target(team-folder ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory ${team_dir}
   COMMAND ${CMAKE_COMMAND} -E copy ${team_files} $<TARGET_FILE:agent> ${team_dir}
   COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/rulesets/table5-champion.rules ${team_dir}/team.rules
