@@ -67,7 +67,7 @@ class Progress {
     if (tty_)
       std::fprintf(stderr, "\r%-110.110s", line);
     else
-      std::fprintf(stderr, "%s\n", line);
+      spdlog::info("{}", line);
   }
   void set_label(std::string label) { label_ = std::move(label); }
   void message(const std::string& m) {

@@ -224,7 +224,8 @@ int walk(const WalkOptions& o) {
   write_atomically(dir / "summary.md", md.str());
   write_atomically(dir / "measures.csv", csv.str());
   write_plots(dir, e.name, r, n, series, avg.eps_star);
-  std::fprintf(stderr, "%s", md.str().c_str());
+  std::printf("%s", md.str().c_str());  // the result, as play and correlate print theirs
+  std::fflush(stdout);
   if (const std::string report = evaluator->report(); !report.empty()) spdlog::info("last batch: {}", report);
   spdlog::info("walk folder: {}", dir.string());
   return 0;
