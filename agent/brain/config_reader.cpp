@@ -1,5 +1,7 @@
 #include "brain/config_reader.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <unordered_set>
@@ -14,6 +16,24 @@ std::string read_config_text(const std::string& path, std::string_view what) {
   } catch (const std::runtime_error& err) {
     throw ConfigError(err.what());
   }
+}
+
+std::string emitted_text(const YAML::Emitter& out, const std::string& indent) {
+  if (!out.good()) throw std::logic_error("YAML emitter: " + out.GetLastError());
+  const std::string_view text(out.c_str(), out.size());
+  std::string s;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    s.append(indent).append(text.substr(at, end - at)).push_back('\n');
+    at = end + 1;
+  }
+  return s;
+}
+
+std::string shortest_number(double value) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, r.ptr);
 }
 
 namespace {

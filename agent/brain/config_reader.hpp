@@ -1,4 +1,6 @@
 // Reading validated YAML: every error names the source, the key path and its line and column.
+// Writing it: every writer builds its document with yaml-cpp's emitter, which quotes what needs
+// quoting (a path with spaces, a colon, a '#', quotes or a leading '-'), never by hand.
 #pragma once
 
 #include <stdexcept>
@@ -19,6 +21,15 @@ class ConfigError : public std::runtime_error {
 
 // The whole of a configuration file; a ConfigError "PATH: cannot open WHAT" when it cannot be read.
 std::string read_config_text(const std::string& path, std::string_view what);
+
+// The emitter's document as text that ends in a newline, each line led by `indent` (for YAML
+// inside another file, e.g. a rule file's profile). Throws std::logic_error when the emitter
+// refused what it was given (an unbalanced map, a key without a value).
+std::string emitted_text(const YAML::Emitter& out, const std::string& indent = "");
+
+// The shortest text that reads back as the same double: how numbers go to the emitter, whose
+// own doubles print 17 digits (0.1 as 0.10000000000000001).
+std::string shortest_number(double value);
 
 // A YAML node with the way it was reached, so that errors can say where.
 class ConfigNode {

@@ -1,7 +1,6 @@
 #include "brain/membership.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <sstream>
 #include <vector>
 
@@ -101,36 +100,41 @@ Membership read_membership(const ConfigNode& root) {
 
 namespace {
 
-// The shortest text that reads back as the same double.
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 template <std::size_t N, typename Name>
-std::string variable_yaml(const char* name, const Universe& u, const std::array<Trapezoid, N>& sets,
-                          Name set_name, const std::string& indent) {
-  std::string y = indent + name + ":\n" + indent + "  range: [" + shortest(u.min) + ", " + shortest(u.max) +
-                  "]\n" + indent + "  sets:\n";
+void emit_variable(YAML::Emitter& out, const char* name, const Universe& u,
+                   const std::array<Trapezoid, N>& sets, Name set_name) {
+  out << YAML::Key << name << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "range" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest_number(u.min)
+      << shortest_number(u.max) << YAML::EndSeq;
+  out << YAML::Key << "sets" << YAML::Value << YAML::BeginMap;
   for (std::size_t i = 0; i < N; ++i) {
     const Trapezoid& t = sets[i];
-    y += indent + "    " + std::string(set_name(i)) + ": [" + shortest(t.a) + ", " + shortest(t.b) + ", " +
-         shortest(t.c) + ", " + shortest(t.d) + "]\n";
+    out << YAML::Key << std::string(set_name(i)) << YAML::Value << YAML::Flow << YAML::BeginSeq
+        << shortest_number(t.a) << shortest_number(t.b) << shortest_number(t.c) << shortest_number(t.d)
+        << YAML::EndSeq;
   }
-  return y;
+  out << YAML::EndMap << YAML::EndMap;
 }
 
 }  // namespace
 
-std::string membership_yaml(const Membership& m, const std::string& indent) {
+void emit_membership(YAML::Emitter& out, const Membership& m) {
   const auto term = [](std::size_t i) { return word(static_cast<Term>(i)); };
   const auto direction = [](std::size_t i) { return word(static_cast<Term>(i + kDistanceCount)); };
   const auto power = [](std::size_t i) { return word(static_cast<Power>(i)); };
-  return variable_yaml("distance", m.distance, m.distance_sets, term, indent) +
-         variable_yaml("direction", m.direction, m.direction_sets, direction, indent) +
-         variable_yaml("power", m.power, m.power_sets, power, indent) + indent + "toward:\n" + indent +
-         "  half_width: " + shortest(m.toward_half_width) + "\n";
+  out << YAML::BeginMap;
+  emit_variable(out, "distance", m.distance, m.distance_sets, term);
+  emit_variable(out, "direction", m.direction, m.direction_sets, direction);
+  emit_variable(out, "power", m.power, m.power_sets, power);
+  out << YAML::Key << "toward" << YAML::Value << YAML::BeginMap << YAML::Key << "half_width" << YAML::Value
+      << shortest_number(m.toward_half_width) << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
+std::string membership_yaml(const Membership& m, const std::string& indent) {
+  YAML::Emitter out;
+  emit_membership(out, m);
+  return emitted_text(out, indent);
 }
 
 Membership load_membership(const std::string& path) {

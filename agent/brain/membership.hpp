@@ -57,6 +57,11 @@ struct Membership {
 };
 
 class ConfigNode;
+}  // namespace brain
+namespace YAML {
+class Emitter;
+}  // namespace YAML
+namespace brain {
 
 // Reads membership functions from YAML; errors name `source`, the key and its line.
 Membership parse_membership(std::string_view yaml, const std::string& source);
@@ -65,6 +70,8 @@ Membership load_membership(const std::string& path);
 Membership read_membership(const ConfigNode& node);
 // The functions as YAML that read_membership takes back unchanged, each line led by `indent`.
 std::string membership_yaml(const Membership& m, const std::string& indent);
+// The same as a mapping into a larger document (an experiment, a profile).
+void emit_membership(YAML::Emitter& out, const Membership& m);
 
 // The shipped defaults (rulesets/membership/*.yaml, compiled in).
 enum class Environment { SimpleSoccer, RoboCup };

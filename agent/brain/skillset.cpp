@@ -49,19 +49,22 @@ SkillSet parse_skillset(std::string_view yaml, const std::string& source) {
   return read_skillset(root);
 }
 
+void emit_skillset(YAML::Emitter& out, const SkillSet& s) {
+  out << YAML::Key << "mode" << YAML::Value << (s.mode == Mode::Native ? "native" : "emulation");
+  out << YAML::Key << "actions" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int a = 0; a < kActionCount; ++a)
+    if (s.allows(static_cast<Action>(a))) out << std::string(word(static_cast<Action>(a)));
+  out << YAML::EndSeq;
+  out << YAML::Key << "visible_premise" << YAML::Value << s.visible_premise;
+  out << YAML::Key << "toward_directions" << YAML::Value << s.toward_directions;
+}
+
 std::string skillset_yaml(const SkillSet& s, const std::string& indent) {
-  std::string out = indent + "mode: " + (s.mode == Mode::Native ? "native" : "emulation") + "\n";
-  out += indent + "actions: [";
-  bool first = true;
-  for (int a = 0; a < kActionCount; ++a) {
-    if (!s.allows(static_cast<Action>(a))) continue;
-    out += (first ? "" : ", ") + std::string(word(static_cast<Action>(a)));
-    first = false;
-  }
-  out += "]\n";
-  out += indent + "visible_premise: " + (s.visible_premise ? "true" : "false") + "\n";
-  out += indent + "toward_directions: " + (s.toward_directions ? "true" : "false") + "\n";
-  return out;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  emit_skillset(out, s);
+  out << YAML::EndMap;
+  return emitted_text(out, indent);
 }
 
 SkillSet read_skillset(const ConfigNode& root) {

@@ -33,6 +33,11 @@ std::string violation(const Rule& rule, const SkillSet& skills);
 std::string violation(const Consequent& consequent, const SkillSet& skills);
 
 class ConfigNode;
+}  // namespace brain
+namespace YAML {
+class Emitter;
+}  // namespace YAML
+namespace brain {
 
 // Reads a skill set from YAML text; errors name `source`, the key and its line.
 SkillSet parse_skillset(std::string_view yaml, const std::string& source);
@@ -41,6 +46,9 @@ SkillSet parse_skillset(std::string_view yaml, const std::string& source);
 SkillSet read_skillset(const ConfigNode& node);
 inline const std::vector<std::string> kSkillSetKeys{"mode", "actions", "visible_premise",
                                                     "toward_directions"};
+// The skill-set keys as YAML that read_skillset takes back, each line led by `indent`; and the
+// same keys as entries of a mapping the emitter has open (a profile, an experiment's player).
 std::string skillset_yaml(const SkillSet& skills, const std::string& indent);
+void emit_skillset(YAML::Emitter& out, const SkillSet& skills);
 
 }  // namespace brain

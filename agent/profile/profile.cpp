@@ -73,12 +73,25 @@ std::string value_of(const Profile& p, const std::string& key) {
   throw std::invalid_argument("no profile key '" + key + "'");
 }
 
+void emit_profile(YAML::Emitter& out, const Profile& p) {
+  // In the order of kKeys.
+  out << YAML::BeginMap << YAML::Key << "profile" << YAML::Value << kVersion;
+  brain::emit_skillset(out, p.skills);
+  for (const char* key : {"default_action", "unseen", "ties"})
+    out << YAML::Key << key << YAML::Value << value_of(p, key);
+  out << YAML::Key << "directional" << YAML::Value << p.directional;
+  out << YAML::Key << "membership" << YAML::Value;
+  if (p.membership)
+    brain::emit_membership(out, *p.membership);
+  else
+    out << "default";
+  out << YAML::EndMap;
+}
+
 std::string to_yaml(const Profile& p) {
-  std::string y;
-  for (const std::string& key : kKeys)
-    if (key != "membership") y += key + ": " + value_of(p, key) + "\n";
-  if (!p.membership) return y + "membership: default\n";
-  return y + "membership:\n" + brain::membership_yaml(*p.membership, "  ");
+  YAML::Emitter out;
+  emit_profile(out, p);
+  return brain::emitted_text(out);
 }
 
 std::vector<std::string> differences(const Profile& a, const Profile& b) {

@@ -31,6 +31,9 @@
 namespace brain {
 class ConfigNode;
 }
+namespace YAML {
+class Emitter;
+}
 
 namespace profile {
 
@@ -67,6 +70,8 @@ Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path&
 
 // The profile as YAML, read_profile's input; custom membership functions are written out.
 std::string to_yaml(const Profile& p);
+// The same as a mapping into a larger document (a game's game.yaml).
+void emit_profile(YAML::Emitter& out, const Profile& p);
 
 // The keys (of kKeys) on which two profiles differ.
 std::vector<std::string> differences(const Profile& a, const Profile& b);

@@ -2,12 +2,15 @@
 // the SimpleSoccer configuration written from them (no server needed).
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <atomic>
 
 #include "robocup/calibration.hpp"
 #include "run/calibrate.hpp"
 #include "simplesoccer/config.hpp"
 #include "support/live_server.hpp"
+#include "support/yaml_strings.hpp"
 
 namespace {
 
@@ -50,6 +53,23 @@ TEST(Calibrate, TheConfigurationCopiesTheMeasurementsInCellsOfAMetre) {
   EXPECT_TRUE(c.ball_out_ends);
   EXPECT_EQ(c.reset_players_after_goal, simplesoccer::AfterGoal::StartCell);
   EXPECT_NE(yaml.find("a test server"), std::string::npos);
+}
+
+// Written by YAML::Emitter, the measurements as comments beside the values they explain and
+// after them: whatever the source holds (YAML syntax, a line break) stays in a comment.
+TEST(Calibrate, TheMeasurementsAreCommentsAndTheSourceStaysInOne) {
+  const std::string plain = run::calibrated_config(typical(), {}, "x");
+  EXPECT_NE(plain.find("  kickable_distance: 1.075  # measured: the farthest ball"), std::string::npos)
+      << plain;
+  EXPECT_NE(plain.find("\n# one kick (distance the ball rolls, first step), the ball straight ahead:\n"
+                       "#   power 20: 8.00 m, first step 0.500 m/cycle\n"),
+            std::string::npos)
+      << plain;
+  EXPECT_TRUE(plain.ends_with("\n#   power 100: 40.00 m, first step 2.500 m/cycle\n")) << plain;
+  for (const std::string& s : test_support::kYamlHostileStrings) {
+    const std::string yaml = run::calibrated_config(typical(), {}, "rcssserver with the options of " + s);
+    EXPECT_EQ(YAML::Dump(YAML::Load(yaml)), YAML::Dump(YAML::Load(plain))) << yaml;
+  }
 }
 
 TEST(Calibrate, ALimitedViewGivesADiamondToItsRange) {

@@ -24,6 +24,7 @@
 #include "support/error_of.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
+#include "support/yaml_strings.hpp"
 
 namespace {
 
@@ -383,6 +384,37 @@ TEST(Experiments, EveryShippedConfigurationLoads) {
     ++n;
   }
   EXPECT_GE(n, 20);
+}
+
+// config.yaml is written by YAML::Emitter: every string key (the server, the files it names) reads
+// back unchanged, whatever YAML syntax it holds, and the written file reads back to itself.
+TEST(Experiments, StringsWithYamlSyntaxReadBackUnchanged) {
+  const test_support::ScratchDir dir("yaml-strings");
+  for (const std::string& s : test_support::kYamlHostileStrings) {
+    experiment::Experiment e = experiment::default_experiment();
+    e.name = "strings";
+    experiment::set_environment(e, brain::Environment::RoboCup);
+    e.robocup.server = "/opt/" + s + "/bin/rcssserver";
+    // The files it names lie beside it, named by the string too (a file name holds no '/' or NUL).
+    const std::string membership = s + " membership.yaml", simulator = s + ".yaml", options = s + ".options";
+    std::ofstream(dir.path() / membership) << e.membership_text;
+    std::ofstream(dir.path() / simulator) << e.simulator_text;
+    std::ofstream(dir.path() / options) << e.robocup.options_text;
+    const std::string text = experiment::to_yaml(e, membership, simulator, options);
+    experiment::Experiment back;
+    ASSERT_NO_THROW(back = experiment::parse_experiment(text, (dir.path() / "config.yaml").string()))
+        << s << "\n"
+        << text;
+    EXPECT_EQ(back.robocup.server, e.robocup.server) << text;
+    EXPECT_EQ(back.robocup.options_text, e.robocup.options_text) << s;
+    EXPECT_EQ(back.setup.player.membership, e.setup.player.membership) << s;
+    EXPECT_EQ(experiment::to_yaml(back, membership, simulator, options), text) << s;
+    back.robocup.server = s;  // the bare string too
+    EXPECT_EQ(experiment::parse_experiment(experiment::to_yaml(back, membership, simulator, options),
+                                           (dir.path() / "config.yaml").string())
+                  .robocup.server,
+              s == "env" ? "" : s);
+  }
 }
 
 TEST_F(Evolve, ASeriesWritesTheThesisTables) {

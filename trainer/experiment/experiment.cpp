@@ -1,7 +1,6 @@
 #include "experiment/experiment.hpp"
 
 #include <filesystem>
-#include <sstream>
 
 #include "brain/config_reader.hpp"
 #include "brain/text_io.hpp"
@@ -290,44 +289,70 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   const ga::GaConfig& g = e.ga;
   const auto& p = e.setup.player;
   const auto num = [](double v) { return brain::format_number(v); };
-  std::ostringstream y;
-  y << "# Resolved experiment '" << e.name << "': every setting of this run.\n";
-  y << "name: " << e.name << "\n";
-  y << "environment: " << brain::kEnvironmentWords.word(e.environment) << "\n";
-  y << "trials: " << e.trials << "\nseed: " << e.seed << "\n";
-  y << "ga:\n  population: " << g.population << "\n  generations: " << g.generations
-    << "\n  max_length: " << g.max_length << "\n  premise_probability: " << num(g.premise_probability)
-    << "\n  selection: " << ga::kSelectionWords.word(g.selection.method)
-    << "\n  tournament_size: " << g.selection.tournament_size
-    << "\n  tournament_selector: " << num(g.selection.tournament_selector)
-    << "\n  elite_retention: " << num(g.selection.elite_retention)
-    << "\n  crossover: " << ga::kCrossoverWords.word(g.crossover)
-    << "\n  crossover_probability: " << num(g.crossover_probability)
-    << "\n  mutation_rate: " << num(g.mutation.rate)
-    << "\n  mutation_probability: " << num(g.mutation.probability)
-    << "\n  target_fitness: " << num(g.target_fitness)
-    << "\n  random_search: " << (g.random_search ? "true" : "false") << "\n";
-  y << "fitness:\n  function: " << evaluation::word(e.setup.fitness) << "\n  games: " << e.setup.games
-    << "\n";
-  y << "player:\n" << brain::skillset_yaml(e.skills, "  ");
-  y << "  default_action: " << skills::kDefaultActionWords.word(p.default_action) << "\n";
-  y << "  membership: " << membership_file << "\n";
-  y << "  unseen: " << brain::kUnseenWords.word(p.engine.unseen) << "\n";
-  y << "  ties: " << brain::kTieWords.word(p.engine.ties) << "\n";
-  y << "  directional: " << (p.directional ? "true" : "false") << "\n";
-  y << "simulator: " << simulator_file << "\n";
-  y << "snapshots: [";
-  for (std::size_t i = 0; i < e.snapshots.size(); ++i) y << (i ? ", " : "") << e.snapshots[i];
-  y << "]\nseeding:\n  copies: " << e.seed_copies << "\nwalk:\n  walks: " << e.walk.walks
-    << "\n  steps: " << e.walk.steps << "\n";
-  if (e.environment != brain::Environment::RoboCup) return y.str();
-  const RoboCupSettings& r = e.robocup;
-  y << "robocup:\n  server: " << (r.server.empty() ? "env" : r.server) << "\n  servers: " << r.servers
-    << "\n  options: " << options_file << "\n  target_goals: " << r.rules.target_goals
-    << "\n  max_cycles: " << r.rules.max_cycles << "\n  idle_cycles: " << r.rules.idle_cycles
-    << "\n  ball_out_ends: " << (r.rules.ball_out_ends ? "true" : "false")
-    << "\n  watchdog_ms: " << r.watchdog_ms << "\n";
-  return y.str();
+  YAML::Emitter y;
+  // A key and its value; numbers go in as their text (format_number reads back as the same double).
+  const auto put = [&y](const char* key, const auto& value) {
+    y << YAML::Key << key << YAML::Value << value;
+  };
+  y << YAML::Comment("Resolved experiment '" + e.name + "': every setting of this run.") << YAML::BeginMap;
+  put("name", e.name);
+  put("environment", std::string(brain::kEnvironmentWords.word(e.environment)));
+  put("trials", e.trials);
+  put("seed", e.seed);
+  y << YAML::Key << "ga" << YAML::Value << YAML::BeginMap;
+  put("population", g.population);
+  put("generations", g.generations);
+  put("max_length", g.max_length);
+  put("premise_probability", num(g.premise_probability));
+  put("selection", std::string(ga::kSelectionWords.word(g.selection.method)));
+  put("tournament_size", g.selection.tournament_size);
+  put("tournament_selector", num(g.selection.tournament_selector));
+  put("elite_retention", num(g.selection.elite_retention));
+  put("crossover", std::string(ga::kCrossoverWords.word(g.crossover)));
+  put("crossover_probability", num(g.crossover_probability));
+  put("mutation_rate", num(g.mutation.rate));
+  put("mutation_probability", num(g.mutation.probability));
+  put("target_fitness", num(g.target_fitness));
+  put("random_search", g.random_search);
+  y << YAML::EndMap;
+  y << YAML::Key << "fitness" << YAML::Value << YAML::BeginMap;
+  put("function", std::string(evaluation::word(e.setup.fitness)));
+  put("games", e.setup.games);
+  y << YAML::EndMap;
+  y << YAML::Key << "player" << YAML::Value << YAML::BeginMap;
+  brain::emit_skillset(y, e.skills);
+  put("default_action", std::string(skills::kDefaultActionWords.word(p.default_action)));
+  put("membership", membership_file);
+  put("unseen", std::string(brain::kUnseenWords.word(p.engine.unseen)));
+  put("ties", std::string(brain::kTieWords.word(p.engine.ties)));
+  put("directional", p.directional);
+  y << YAML::EndMap;
+  put("simulator", simulator_file);
+  y << YAML::Key << "snapshots" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const int s : e.snapshots) y << s;
+  y << YAML::EndSeq;
+  y << YAML::Key << "seeding" << YAML::Value << YAML::BeginMap;
+  put("copies", e.seed_copies);
+  y << YAML::EndMap;
+  y << YAML::Key << "walk" << YAML::Value << YAML::BeginMap;
+  put("walks", e.walk.walks);
+  put("steps", e.walk.steps);
+  y << YAML::EndMap;
+  if (e.environment == brain::Environment::RoboCup) {
+    const RoboCupSettings& r = e.robocup;
+    y << YAML::Key << "robocup" << YAML::Value << YAML::BeginMap;
+    put("server", r.server.empty() ? std::string("env") : r.server);
+    put("servers", r.servers);
+    put("options", options_file);
+    put("target_goals", r.rules.target_goals);
+    put("max_cycles", r.rules.max_cycles);
+    put("idle_cycles", r.rules.idle_cycles);
+    put("ball_out_ends", r.rules.ball_out_ends);
+    put("watchdog_ms", r.watchdog_ms);
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap;
+  return brain::emitted_text(y);
 }
 
 }  // namespace experiment

@@ -64,6 +64,8 @@ Experiment parse_experiment(std::string_view text, const std::string& path);
 
 // The resolved experiment as YAML, with every key explicit; it refers to the membership and
 // simulator files (and for RoboCup the server options file) by the given names, written beside it.
+// Written by YAML::Emitter, so that every string (the server's path, the file names) reads back
+// as it was, whatever YAML syntax it holds.
 std::string to_yaml(const Experiment& e, const std::string& membership_file,
                     const std::string& simulator_file, const std::string& options_file = "server.options");
 

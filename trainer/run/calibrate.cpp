@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "brain/config_reader.hpp"
 #include "brain/text_io.hpp"
 #include "experiment/experiment.hpp"
 #include "rcss/interrupt.hpp"
@@ -22,24 +23,18 @@ constexpr double kPitchLength = 105, kPitchWidth = 68, kCentreCircle = 9.15;
 // The grid's extents are odd, so that the centre line and the goal mouth have a middle cell.
 int odd_at_least(double x) { return std::max(1, 2 * static_cast<int>(std::ceil((x - 1) / 2 - 1e-9)) + 1); }
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return brain::format_number(v, digits, brain::Notation::Fixed); }
 
-// `key: value` padded to the comment column, as the shipped configurations are laid out.
-std::string line(const std::string& key, const std::string& value, const std::string& comment) {
-  std::string s = "  " + key + ": " + value;
-  s.resize(std::max<std::size_t>(s.size() + 1, 30), ' ');
-  return s + "# " + comment + "\n";
+// One `key: value  # comment` of the configuration: the comment says where the value came from.
+void line(YAML::Emitter& y, const char* key, const std::string& value, const std::string& comment) {
+  y << YAML::Key << key << YAML::Value << value << YAML::Comment(comment);
 }
 
 std::string readings(const std::vector<robocup::PowerReading>& rs, const char* speed_name) {
   std::string s;
   for (const robocup::PowerReading& r : rs)
-    s += "#   power " + fixed(r.power, 0) + ": " + fixed(r.metres, 2) + " m, " + speed_name + " " +
-         fixed(r.speed, 3) + " m/cycle\n";
+    s += "\n  power " + fixed(r.power, 0) + ": " + fixed(r.metres, 2) + " m, " + speed_name + " " +
+         fixed(r.speed, 3) + " m/cycle";
   return s;
 }
 
@@ -49,8 +44,10 @@ std::string calibrated_config(const robocup::Calibration& c, const EpisodeShape&
                               const std::string& source) {
   const double ticks_per_cycle = c.run_speed;  // a cell is a metre; a tick, one cell of running
   const auto ticks = [&](int cycles) {
-    return std::max(1, static_cast<int>(std::lround(cycles * ticks_per_cycle)));
+    return std::to_string(std::max(1, static_cast<int>(std::lround(cycles * ticks_per_cycle))));
   };
+  const auto odd = [](double x) { return std::to_string(odd_at_least(x)); };
+  const auto word = [](bool b) { return std::string(b ? "true" : "false"); };
   const double diagonal = std::hypot(kPitchLength, kPitchWidth);
   const double seen_to = c.view_unlimited ? diagonal : c.view_range;
   const double h = c.view_half_angle * std::numbers::pi / 180;
@@ -58,77 +55,82 @@ std::string calibrated_config(const robocup::Calibration& c, const EpisodeShape&
   const double view_length = std::ceil(seen_to * (std::cos(h) + std::sin(h)));
   // The readings are at kCalibrationPowers: 50 third, 100 last.
   const double dash100 = c.dash.back().metres, kick100 = c.kick.back().metres;
-  std::string y;
-  y += "# SimpleSoccer calibrated to rcssserver, written by `trainer calibrate` from " +
-       std::to_string(c.cycles) + " cycles of scripted play\n# on " + source +
-       ". A cell is one metre, so the RoboCup membership functions (metres) serve both\n"
-       "# worlds; a tick is the time a full-power runner takes to cross one cell (" +
-       fixed(c.run_speed, 3) +
-       " m per cycle measured).\n# Run `trainer calibrate --out FILE` again to re-measure, e.g. for another "
-       "server version or options.\n";
-  y += "field:\n";
-  y += line("length", std::to_string(odd_at_least(kPitchLength)),
-            "rcssserver's pitch is 105 x 68 m (fixed in the server)");
-  y += line("width", std::to_string(odd_at_least(kPitchWidth)),
-            "68 m, rounded up to an odd number of one-metre rows");
-  y += line("goal_width", std::to_string(odd_at_least(c.goal_width)),
-            "measured: rolled shots count up to " + fixed(c.goal_width / 2, 3) + " m off the centre (" +
-                fixed(c.goal_width, 2) + " m, rounded up to odd)");
-  y += line("centre_circle_radius", fixed(kCentreCircle, 2), "rcssserver's 9.15 m");
-  y += "vision:\n";
-  y += line(
-      "angle", fixed(2 * c.view_half_angle, 1),
-      "measured: a ball 10 m away is seen up to " + fixed(c.view_half_angle, 1) + " degrees either side");
-  y += line("length", fixed(view_length, 0),
-            c.view_unlimited
-                ? "measured: seen 100 m straight ahead (the farthest tried), so the diamond holds "
-                  "the cone out to the pitch's " +
-                      fixed(diagonal, 1) + " m diagonal"
-                : "measured: seen up to " + fixed(c.view_range, 0) + " m straight ahead");
-  y += line("close_distance", fixed(c.close_distance, 2),
-            "measured: a ball behind the player is still perceived this close");
-  y += "actions:\n";
-  y += line("kickable_distance", fixed(c.kickable_distance, 3),
-            "measured: the farthest ball straight ahead that a kick moves, in metres");
-  y += line("dash_cells_at_full_power", std::to_string(std::max(1, static_cast<int>(std::lround(dash100)))),
-            "measured: one dash 100 from rest carries the player " + fixed(dash100, 2) + " m");
-  y += line("kick_cells_at_full_power", std::to_string(static_cast<int>(std::lround(kick100))),
-            "measured: a kick 100 rolls the ball " + fixed(kick100, 1) + " m (mean over the kickable range)");
+  YAML::Emitter y;
+  y << YAML::Comment(
+      "SimpleSoccer calibrated to rcssserver, written by `trainer calibrate` from " +
+      std::to_string(c.cycles) + " cycles of scripted play\non " + source +
+      ". A cell is one metre, so the RoboCup membership functions (metres) serve both\n"
+      "worlds; a tick is the time a full-power runner takes to cross one cell (" +
+      fixed(c.run_speed, 3) +
+      " m per cycle measured).\nRun `trainer calibrate --out FILE` again to re-measure, e.g. for "
+      "another server version or options.");
+  y << YAML::BeginMap;
+  y << YAML::Key << "field" << YAML::Value << YAML::BeginMap;
+  line(y, "length", odd(kPitchLength), "rcssserver's pitch is 105 x 68 m (fixed in the server)");
+  line(y, "width", odd(kPitchWidth), "68 m, rounded up to an odd number of one-metre rows");
+  line(y, "goal_width", odd(c.goal_width),
+       "measured: rolled shots count up to " + fixed(c.goal_width / 2, 3) + " m off the centre (" +
+           fixed(c.goal_width, 2) + " m, rounded up to odd)");
+  line(y, "centre_circle_radius", fixed(kCentreCircle, 2), "rcssserver's 9.15 m");
+  y << YAML::EndMap;
+  y << YAML::Key << "vision" << YAML::Value << YAML::BeginMap;
+  line(y, "angle", fixed(2 * c.view_half_angle, 1),
+       "measured: a ball 10 m away is seen up to " + fixed(c.view_half_angle, 1) + " degrees either side");
+  line(y, "length", fixed(view_length, 0),
+       c.view_unlimited ? "measured: seen 100 m straight ahead (the farthest tried), so the diamond holds "
+                          "the cone out to the pitch's " +
+                              fixed(diagonal, 1) + " m diagonal"
+                        : "measured: seen up to " + fixed(c.view_range, 0) + " m straight ahead");
+  line(y, "close_distance", fixed(c.close_distance, 2),
+       "measured: a ball behind the player is still perceived this close");
+  y << YAML::EndMap;
+  y << YAML::Key << "actions" << YAML::Value << YAML::BeginMap;
+  line(y, "kickable_distance", fixed(c.kickable_distance, 3),
+       "measured: the farthest ball straight ahead that a kick moves, in metres");
+  line(y, "dash_cells_at_full_power", std::to_string(std::max(1, static_cast<int>(std::lround(dash100)))),
+       "measured: one dash 100 from rest carries the player " + fixed(dash100, 2) + " m");
+  line(y, "kick_cells_at_full_power", std::to_string(static_cast<int>(std::lround(kick100))),
+       "measured: a kick 100 rolls the ball " + fixed(kick100, 1) + " m (mean over the kickable range)");
   // Per tick, where a tick is 1 / run_speed cycles.
   const double kick_speed = c.kick.back().speed / ticks_per_cycle;
   const double decay = std::pow(c.ball_decay, 1 / ticks_per_cycle);
-  y += line("kick_speed_at_full_power", fixed(kick_speed, 3),
-            "measured: a kick 100's first step, " + fixed(c.kick.back().speed, 3) + " m per cycle");
-  y += line("ball_decay", fixed(decay, 3),
-            "measured: the rolling ball keeps " + fixed(c.ball_decay, 3) + " of its speed each cycle");
-  y += line("dash_speed_by_power", "true",
-            "measured: dashing every cycle at power 50 runs " + fixed(c.dash[2].speed, 3) +
-                " m per cycle, at 100 " + fixed(c.run_speed, 3));
-  y += line("robocup_emulation", shape.directional ? "false" : "true",
-            shape.directional ? "the player dashes and kicks in a skill's direction (directional: true)"
-                              : "the player's dash and kick go straight ahead, as on rcssserver");
-  y += line("turn_limit_running", fixed(c.turn_running, 1),
-            "measured: (turn 180) turns a player this far right after dashing ((turn 90) at rest: " +
-                fixed(c.turn_at_rest, 1) + ")");
-  y += "game:\n";
-  y += line("tick_limit", std::to_string(ticks(shape.max_cycles)),
-            "the experiment's " + std::to_string(shape.max_cycles) + " cycles");
-  y += line("inactivity_ticks", std::to_string(ticks(shape.idle_cycles)),
-            "the experiment's " + std::to_string(shape.idle_cycles) + " idle cycles");
-  y += line("goal_target", std::to_string(shape.target_goals), "the experiment's target goals");
-  y += line("ball_start", "centre_spot", "our RoboCup episodes place the ball on the centre spot");
-  y += line("reset_players_after_goal", "start", "... and the player back on its start spot after a goal");
-  y += line("ball_out_ends", shape.ball_out_ends ? "true" : "false",
-            shape.ball_out_ends ? "the ball leaving the field ends the episode (Table 8)"
-                                : "play goes on when the ball leaves the field");
-  y += "# Measured, by power (SimpleSoccer scales dash speed and kick distance with power in proportion;\n"
-       "# a kick's ball starts at the full kick's first step whatever the power):\n";
-  y += "# one dash from rest (distance until the player stops; speed when dashing every cycle):\n";
-  y += readings(c.dash, "speed");
-  y += "# one kick (distance the ball rolls, first step), the ball straight ahead:\n";
-  y += readings(c.kick, "first step");
-  simplesoccer::parse_config(y, "the calibrated configuration");  // what we write must load
-  return y;
+  line(y, "kick_speed_at_full_power", fixed(kick_speed, 3),
+       "measured: a kick 100's first step, " + fixed(c.kick.back().speed, 3) + " m per cycle");
+  line(y, "ball_decay", fixed(decay, 3),
+       "measured: the rolling ball keeps " + fixed(c.ball_decay, 3) + " of its speed each cycle");
+  line(y, "dash_speed_by_power", "true",
+       "measured: dashing every cycle at power 50 runs " + fixed(c.dash[2].speed, 3) +
+           " m per cycle, at 100 " + fixed(c.run_speed, 3));
+  line(y, "robocup_emulation", word(!shape.directional),
+       shape.directional ? "the player dashes and kicks in a skill's direction (directional: true)"
+                         : "the player's dash and kick go straight ahead, as on rcssserver");
+  line(y, "turn_limit_running", fixed(c.turn_running, 1),
+       "measured: (turn 180) turns a player this far right after dashing ((turn 90) at rest: " +
+           fixed(c.turn_at_rest, 1) + ")");
+  y << YAML::EndMap;
+  y << YAML::Key << "game" << YAML::Value << YAML::BeginMap;
+  line(y, "tick_limit", ticks(shape.max_cycles),
+       "the experiment's " + std::to_string(shape.max_cycles) + " cycles");
+  line(y, "inactivity_ticks", ticks(shape.idle_cycles),
+       "the experiment's " + std::to_string(shape.idle_cycles) + " idle cycles");
+  line(y, "goal_target", std::to_string(shape.target_goals), "the experiment's target goals");
+  line(y, "ball_start", "centre_spot", "our RoboCup episodes place the ball on the centre spot");
+  line(y, "reset_players_after_goal", "start", "... and the player back on its start spot after a goal");
+  line(y, "ball_out_ends", word(shape.ball_out_ends),
+       shape.ball_out_ends ? "the ball leaving the field ends the episode (Table 8)"
+                           : "play goes on when the ball leaves the field");
+  y << YAML::EndMap << YAML::EndMap;
+  y << YAML::Newline
+    << YAML::Comment(
+           "Measured, by power (SimpleSoccer scales dash speed and kick distance with power in proportion;\n"
+           "a kick's ball starts at the full kick's first step whatever the power):\n"
+           "one dash from rest (distance until the player stops; speed when dashing every cycle):" +
+           readings(c.dash, "speed") +
+           "\none kick (distance the ball rolls, first step), the ball straight ahead:" +
+           readings(c.kick, "first step"));
+  const std::string text = brain::emitted_text(y);
+  simplesoccer::parse_config(text, "the calibrated configuration");  // what we write must load
+  return text;
 }
 
 robocup::Calibration calibrate(const CalibrateOptions& o) {

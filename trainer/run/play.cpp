@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
-#include <sstream>
 
+#include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
 #include "brain/text_io.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
@@ -23,12 +23,6 @@ namespace {
 namespace fsys = std::filesystem;
 using experiment::Experiment;
 using run_folder::write_atomically;
-
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) q += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-  return q + "\"";
-}
 
 // One row of cycles.csv.
 std::string cycle_row(const robocup::CycleRecord& r) {
@@ -85,8 +79,7 @@ PlaySummary summarise(const std::vector<GameScore>& games, bool print) {
 
 // Game `g` on its own server in `dir`, with the game log on and the per-cycle log beside it.
 robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine& engine, std::uint64_t seed,
-                                const fsys::path& dir, const std::string& provenance,
-                                const std::string& ruleset) {
+                                const fsys::path& dir, const GameProvenance& provenance) {
   fsys::create_directories(dir);
   setup.servers = 1;
   setup.pitch.dir = fsys::absolute(dir);
@@ -103,13 +96,10 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
     });
   }
   write_atomically(dir / "cycles.csv", kCycleHeader + rows);
-  std::ostringstream y;
-  y << provenance << "game_seed: " << seed << "\nstart: [" << l.result.start_x << ", " << l.result.start_y
-    << "]\ngoals: " << l.result.goals << "\nkicks: " << l.result.kicks << "\ncycles: " << l.result.cycles
-    << "\nend: " << robocup::word(l.result.end) << "\nfitness: " << l.fitness << "\n";
-  write_atomically(dir / "game.yaml", y.str());
+  write_atomically(dir / "game.yaml", game_yaml(provenance, seed, l.result, l.fitness));
   try {  // the game's results are kept whatever the page does
-    write_game_page(dir.string(), dir.filename().string() + " of " + fsys::path(ruleset).filename().string());
+    write_game_page(dir.string(),
+                    dir.filename().string() + " of " + fsys::path(provenance.ruleset).filename().string());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: no game.html: %s\n", brain::printable(e.what(), 400).c_str());
   }
@@ -137,22 +127,19 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
     return out;
   };
   if (!o.log_dir.empty()) {
-    std::ostringstream p;
-    p << "ruleset: " << quoted(o.ruleset) << "\nruleset_header:\n";
-    for (const std::string& line : profile::header_text(file)) p << "  - " << quoted(line) << "\n";
-    p << "player:  # "
-      << (file.has_profile ? "the rule file's profile" : "the rule file has none: the experiment's") << "\n";
-    std::istringstream profile_lines(profile::to_yaml(experiment::player_profile(e)));
-    for (std::string line; std::getline(profile_lines, line);) p << "  " << line << "\n";
-    p << "server: " << quoted(setup.pitch.server.binary)
-      << "\nserver_version: " << rcss::server_version(setup.pitch.server.binary)
-      << "\nisolation: " << quoted(isolation) << "\nplay_seed: " << o.seed << "\n";
+    const GameProvenance p{o.ruleset,
+                           profile::header_text(file),
+                           file.has_profile,
+                           experiment::player_profile(e),
+                           setup.pitch.server.binary,
+                           rcss::server_version(setup.pitch.server.binary),
+                           isolation,
+                           o.seed};
     for (int g = 0; g < o.games; ++g) {
       char name[32];
       std::snprintf(name, sizeof name, "game-%03d", g + 1);
       auto& l = games[static_cast<std::size_t>(g)];
-      l = logged_game(setup, engine, evaluation::game_seed(o.seed, g), fsys::path(o.log_dir) / name, p.str(),
-                      o.ruleset);
+      l = logged_game(setup, engine, evaluation::game_seed(o.seed, g), fsys::path(o.log_dir) / name, p);
       if (print)
         std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s; log in %s\n", g + 1, l.result.goals,
                     l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str(),
@@ -185,6 +172,33 @@ profile::RuleFile read_rule_file(const PlayOptions& o, Experiment& e) {
 }
 
 }  // namespace
+
+std::string game_yaml(const GameProvenance& p, std::uint64_t game_seed, const robocup::EpisodeResult& result,
+                      double fitness) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "ruleset" << YAML::Value << p.ruleset;
+  y << YAML::Key << "ruleset_header" << YAML::Value << YAML::BeginSeq;
+  for (const std::string& line : p.ruleset_header) y << line;
+  y << YAML::EndSeq;
+  y << YAML::Key << "player" << YAML::Value
+    << YAML::Comment(p.has_profile ? "the rule file's profile" : "the rule file has none: the experiment's");
+  profile::emit_profile(y, p.player);
+  y << YAML::Key << "server" << YAML::Value << p.server;
+  y << YAML::Key << "server_version" << YAML::Value << p.server_version;
+  y << YAML::Key << "isolation" << YAML::Value << p.isolation;
+  y << YAML::Key << "play_seed" << YAML::Value << p.play_seed;
+  y << YAML::Key << "game_seed" << YAML::Value << game_seed;
+  y << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << brain::shortest_number(result.start_x) << brain::shortest_number(result.start_y) << YAML::EndSeq;
+  y << YAML::Key << "goals" << YAML::Value << result.goals;
+  y << YAML::Key << "kicks" << YAML::Value << result.kicks;
+  y << YAML::Key << "cycles" << YAML::Value << result.cycles;
+  y << YAML::Key << "end" << YAML::Value << std::string(robocup::word(result.end));
+  y << YAML::Key << "fitness" << YAML::Value << brain::shortest_number(fitness);
+  y << YAML::EndMap;
+  return brain::emitted_text(y);
+}
 
 PlaySummary play(const PlayOptions& o, bool print) {
   Experiment e = o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);

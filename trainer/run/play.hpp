@@ -12,9 +12,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "brain/membership.hpp"
+#include "profile/profile.hpp"
 #include "rcss/isolation.hpp"
+#include "robocup/pitch.hpp"
 
 namespace run {
 
@@ -40,5 +43,19 @@ struct PlaySummary {
 };
 
 PlaySummary play(const PlayOptions& options, bool print);
+
+// The provenance each game.yaml of `--log-dir` records, the same for every game of a play.
+struct GameProvenance {
+  std::string ruleset;                      // the rule set file, as given
+  std::vector<std::string> ruleset_header;  // its header lines (profile::header_text)
+  bool has_profile = false;                 // whether `player` is the rule file's or the experiment's
+  profile::Profile player;
+  std::string server, server_version, isolation;
+  std::uint64_t play_seed = 0;
+};
+// game.yaml: the provenance, then the game's seed, start and outcome (YAML::Emitter's, so any
+// path reads back as it was).
+std::string game_yaml(const GameProvenance& p, std::uint64_t game_seed, const robocup::EpisodeResult& result,
+                      double fitness);
 
 }  // namespace run
