@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "support/error_of.hpp"
+#include "support/gzip.hpp"
+#include "support/scratch_dir.hpp"
 #include "view/match.hpp"
 
 namespace {
@@ -179,6 +183,45 @@ TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
               view::parse_rcl_referee("1,0\tRecv\n7\t(referee play_on\n", "x.rcl");
             }).find("x.rcl:2:"),
             std::string::npos);
+}
+
+// With rcssserver's log compression on, GAME.rcg.gz and GAME.rcl.gz: `trainer view --summary`
+// finds the text log beside the game log, plain or compressed, and summarises as from plain files.
+TEST(Match, GzippedLogsSummariseAsPlainOnes) {
+  const std::string rcl =
+      "0,0\t(referee kick_off_l)\n0,0\t(referee play_on)\n50,0\t(referee offside_l)\n52,0\t(referee "
+      "play_on)\n";
+  const test_support::ScratchDir dir("match-gz");
+  const auto write = [&](const char* name, const std::string& bytes) {
+    std::ofstream(dir.path() / name, std::ios::binary) << bytes;
+    return (dir.path() / name).string();
+  };
+  const std::string rcg = write("plain.rcg", kLog), rcg_gz = write("gz.rcg.gz", test_support::gzipped(kLog));
+  write("plain.rcl", rcl);
+  write("gz.rcl.gz", test_support::gzipped(rcl));
+  EXPECT_EQ(view::text_log_beside(rcg), (dir.path() / "plain.rcl").string());
+  EXPECT_EQ(view::text_log_beside(rcg_gz), (dir.path() / "gz.rcl.gz").string());
+  EXPECT_EQ(view::text_log_beside(write("alone.rcg", kLog)), "");
+  const std::vector<view::RefereeRecord> plain_calls = view::load_rcl_referee(view::text_log_beside(rcg));
+  const std::vector<view::RefereeRecord> gz_calls = view::load_rcl_referee(view::text_log_beside(rcg_gz));
+  EXPECT_EQ(gz_calls, plain_calls);
+  ASSERT_EQ(plain_calls.size(), 4u);
+  EXPECT_EQ(view::summary_text(view::summarise(view::load_rcg(rcg_gz), &gz_calls)),
+            view::summary_text(view::summarise(view::load_rcg(rcg), &plain_calls)));
+  // A compressed game log with a plain text log beside it, and the other way round.
+  write("mixed.rcg.gz", test_support::gzipped(kLog));
+  write("mixed.rcl", rcl);
+  EXPECT_EQ(view::text_log_beside((dir.path() / "mixed.rcg.gz").string()),
+            (dir.path() / "mixed.rcl").string());
+  write("other.rcg", kLog);
+  write("other.rcl.gz", test_support::gzipped(rcl));
+  EXPECT_EQ(view::text_log_beside((dir.path() / "other.rcg").string()),
+            (dir.path() / "other.rcl.gz").string());
+  // A damaged compressed text log is an error naming it.
+  const std::string cut = write("cut.rcl.gz", test_support::gzipped(rcl).substr(0, 20));
+  EXPECT_NE(
+      test_support::error_of([&] { view::load_rcl_referee(cut); }).find(cut + ": truncated gzip stream"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -11,8 +11,10 @@
 #include "brain/text_io.hpp"
 #include "support/chromium.hpp"
 #include "support/error_of.hpp"
+#include "support/gzip.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/source_path.hpp"
+#include "view/match.hpp"
 #include "view/page.hpp"
 
 namespace {
@@ -70,7 +72,8 @@ TEST(Rcg, BadLogsAreLocatedErrors) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"", "g.rcg:1: empty file"},
       {"hello world\n", "g.rcg:1: not a text game log"},
-      {std::string("\x1f\x8b\x08\x00", 4), "g.rcg:1: not a text game log"},
+      {std::string("\x1f\x8b\x08\x00", 4), "g.rcg: truncated gzip stream"},  // gzip is read: a cut one
+      {std::string("\x1f\x8d\x08\x00", 4), "g.rcg:1: not a text game log"},
       {"ULG3\n", "g.rcg:1: game log version 'ULG3'"},
       {"ULG6\n(playmode 1 play_on)\n", "g.rcg:2: the log holds no show record"},
       {"ULG6\n(show 1 ((b) 0 x 0 0))\n", "g.rcg:2: expected a number for the ball's y"},
@@ -90,6 +93,68 @@ TEST(Rcg, BadLogsAreLocatedErrors) {
     const std::string err = error_of([&] { view::parse_rcg(input, "g.rcg"); });
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\ngot: " << err;
   }
+}
+
+void write_file(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// rcssserver with server::game_log_compression writes GAME.rcg.gz: it reads as the plain log
+// does, known by gzip's magic bytes whatever the name, and summarises the same.
+TEST(Rcg, AGzippedLogReadsAsThePlainOne) {
+  const test_support::ScratchDir dir("rcg-gz");
+  for (const char* fixture : {"game.rcg", "v4.rcg", "v5.rcg"}) {
+    const std::string path = test_support::source_path(std::string("tests/view/fixtures/") + fixture);
+    const std::string text = brain::read_text_file(path);
+    const view::GameLog plain = view::load_rcg(path);
+    write_file(dir.path() / "game.rcg.gz", test_support::gzipped(text));
+    write_file(dir.path() / "named-plain.rcg", test_support::gzipped(text, Z_BEST_SPEED));
+    // gzip allows members one after another (zcat reads them as one text)
+    const std::size_t half = text.find('\n', text.size() / 2) + 1;
+    write_file(dir.path() / "two-members.rcg.gz",
+               test_support::gzipped(text.substr(0, half)) + test_support::gzipped(text.substr(half)));
+    for (const char* name : {"game.rcg.gz", "named-plain.rcg", "two-members.rcg.gz"}) {
+      const view::GameLog log = view::load_rcg((dir.path() / name).string());
+      EXPECT_TRUE(log == plain) << fixture << " as " << name;
+      EXPECT_EQ(view::summary_text(view::summarise(log)), view::summary_text(view::summarise(plain)));
+    }
+    EXPECT_TRUE(view::parse_rcg(test_support::gzipped(text), "in memory") == plain) << fixture;
+  }
+  EXPECT_EQ(view::load_rcg((dir.path() / "game.rcg.gz").string()).shows.size(), 3u);  // v5.rcg, the last
+}
+
+TEST(Rcg, TruncatedOrCorruptGzipIsAnErrorNamingTheFile) {
+  const test_support::ScratchDir dir("rcg-gz-bad");
+  const std::string gz = test_support::gzipped(brain::read_text_file(kGame));
+  std::string flipped = gz;
+  for (std::size_t i = gz.size() / 2; i < gz.size() / 2 + 16; ++i)
+    flipped[i] = static_cast<char>(~flipped[i]);
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {gz.substr(0, gz.size() / 2), "truncated gzip stream"},
+      {gz.substr(0, gz.size() - 4), "truncated gzip stream"},  // the trailer's length missing
+      {gz.substr(0, 10), "truncated gzip stream"},             // the header alone
+      {flipped, "corrupt gzip stream"},
+      {gz.substr(0, 10) + std::string(100, 'x'), "corrupt gzip stream"},
+      {gz + "trailing bytes", "corrupt gzip stream (bytes after its end)"},
+  };
+  int n = 0;
+  for (const auto& [bytes, expected] : cases) {
+    const fs::path path = dir.path() / ("bad " + std::to_string(++n) + ".rcg.gz");
+    write_file(path, bytes);
+    const std::string err = error_of([&] { view::load_rcg(path.string()); });
+    EXPECT_NE(err.find(path.string() + ": " + expected), std::string::npos) << expected << "\ngot: " << err;
+  }
+}
+
+// A gzip bomb: the text is bounded as a plain file is (brain::kMaxTextFileBytes by default).
+TEST(Rcg, AGzippedLogThatDecompressesPastTheLimitIsRefused) {
+  const test_support::ScratchDir dir("rcg-gz-bomb");
+  const fs::path path = dir.path() / "bomb.rcg.gz";
+  write_file(path, test_support::gzipped(std::string(std::size_t{4} << 20, '0'), Z_BEST_COMPRESSION));
+  EXPECT_LT(fs::file_size(path), 10000u);
+  const std::string err = error_of([&] { view::read_log_text(path.string(), "game log", 1 << 20); });
+  EXPECT_NE(err.find(path.string() + ": decompresses to more than 1048576 bytes"), std::string::npos) << err;
+  EXPECT_EQ(view::read_log_text(path.string(), "game log", 4 << 20).size(), std::size_t{4} << 20);
 }
 
 TEST(Cycles, NonFiniteNumbersAreLocatedErrors) {

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "brain/text_io.hpp"
 #include "run_folder/files.hpp"
 #include "view/match.hpp"
 #include "view/page.hpp"
@@ -15,12 +14,10 @@ namespace fsys = std::filesystem;
 int view_game(const ViewOptions& o) {
   const view::GameLog log = view::load_rcg(o.game);
   if (o.summary) {
-    const fsys::path rcl = fsys::path(o.game).replace_extension(".rcl");
+    const std::string rcl = view::text_log_beside(o.game);  // GAME.rcl, or GAME.rcl.gz
     std::vector<view::RefereeRecord> calls;
-    if (fsys::exists(rcl))
-      calls = view::parse_rcl_referee(brain::read_text_file(rcl.string(), "text log"), rcl.string());
-    std::fputs(view::summary_text(view::summarise(log, fsys::exists(rcl) ? &calls : nullptr)).c_str(),
-               stdout);
+    if (!rcl.empty()) calls = view::load_rcl_referee(rcl);
+    std::fputs(view::summary_text(view::summarise(log, rcl.empty() ? nullptr : &calls)).c_str(), stdout);
   }
   if (o.out.empty()) return 0;
   std::string cycles = o.cycles;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -138,6 +139,22 @@ std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::s
     calls.push_back({time, std::string(mode)});
   }
   return calls;
+}
+
+std::vector<RefereeRecord> load_rcl_referee(const std::string& path) {
+  return parse_rcl_referee(read_log_text(path, "text log"), path);
+}
+
+std::string text_log_beside(const std::string& game) {
+  std::filesystem::path rcl(game);
+  const bool gz = rcl.extension() == ".gz";
+  if (gz) rcl.replace_extension();  // GAME.rcg.gz -> GAME.rcg
+  const std::string plain = rcl.replace_extension(".rcl").string(), compressed = plain + ".gz";
+  for (const std::string& candidate : {gz ? compressed : plain, gz ? plain : compressed}) {
+    std::error_code ec;
+    if (std::filesystem::exists(candidate, ec)) return candidate;
+  }
+  return {};
 }
 
 MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* given) {

@@ -56,10 +56,16 @@ struct MatchSummary {
 struct RefereeRecord {
   int time = 0;
   std::string mode;
+  friend bool operator==(const RefereeRecord&, const RefereeRecord&) = default;
 };
 // The referee calls of an .rcl; other lines are skipped. Throws "SOURCE:LINE: ..." for a
 // referee line it cannot read.
 std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::string& source);
+// The same from the file, plain or gzip-compressed (read_log_text).
+std::vector<RefereeRecord> load_rcl_referee(const std::string& path);
+// The text log beside game log `game`: GAME.rcl or GAME.rcl.gz for GAME.rcg or GAME.rcg.gz (the
+// one compressed as the game log is, first); empty when there is none.
+std::string text_log_beside(const std::string& game);
 
 // Set plays and catches come from `calls` when given (the .rcl has every call; the .rcg only
 // the modes that last into a new cycle), else from the game log's playmode records.

@@ -1,6 +1,10 @@
 #include "view/rcg.hpp"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,8 +22,8 @@ class Reader {
     const std::string_view head = next_line();
     if (head.size() < 4 || head.substr(0, 3) != "ULG")
       fail(head.empty() ? "empty file: not an rcssserver game log"
-                        : "not a text game log (no ULG4, ULG5 or ULG6 header; binary and compressed logs are "
-                          "not read)");
+                        : "not a text game log (no ULG4, ULG5 or ULG6 header; binary logs are not read, "
+                          "gzip-compressed text logs are)");
     log_.version = head[3] - '0';
     if (head.size() != 4 || log_.version < 4 || log_.version > 6)
       fail("game log version '" + brain::printable(head, 20) + "': this reader takes ULG4, ULG5 and ULG6");
@@ -162,8 +166,63 @@ class Reader {
 
 }  // namespace
 
-GameLog parse_rcg(std::string_view text, const std::string& source) { return Reader(text, source).read(); }
+bool is_gzip(std::string_view data) { return data.size() >= 2 && data[0] == '\x1f' && data[1] == '\x8b'; }
 
-GameLog load_rcg(const std::string& path) { return parse_rcg(brain::read_text_file(path, "game log"), path); }
+std::string gunzip(std::string_view data, const std::string& source, std::size_t max_bytes) {
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 16) != Z_OK)  // 15: the largest window; +16: a gzip header and trailer
+    throw std::runtime_error(source + ": zlib cannot start decompressing");
+  struct End {
+    z_stream& z;
+    ~End() { inflateEnd(&z); }
+  } end{z};
+  const auto fail = [&](const std::string& what) -> void { throw std::runtime_error(source + ": " + what); };
+  std::string text;
+  char chunk[1 << 16];
+  std::size_t at = 0;  // of `data`, what zlib has been given
+  for (;;) {
+    if (z.avail_in == 0 && at < data.size()) {
+      const std::size_t n = std::min<std::size_t>(data.size() - at, UINT_MAX);
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data() + at));
+      z.avail_in = static_cast<uInt>(n);
+      at += n;
+    }
+    z.next_out = reinterpret_cast<Bytef*>(chunk);
+    z.avail_out = sizeof chunk;
+    const int r = inflate(&z, Z_NO_FLUSH);
+    if (r == Z_DATA_ERROR || r == Z_NEED_DICT || r == Z_STREAM_ERROR)
+      fail(std::string("corrupt gzip stream (zlib: ") + (z.msg ? z.msg : "invalid data") + ")");
+    if (r == Z_MEM_ERROR) fail("out of memory decompressing the gzip stream");
+    text.append(chunk, sizeof chunk - z.avail_out);
+    if (text.size() > max_bytes)
+      fail("decompresses to more than " + std::to_string(max_bytes) + " bytes (the limit of a log's text)");
+    const std::size_t left = z.avail_in + (data.size() - at);
+    if (r == Z_STREAM_END) {
+      if (left == 0) return text;
+      // gzip allows members one after another; anything else after the end is damage.
+      if (!is_gzip(data.substr(data.size() - left))) fail("corrupt gzip stream (bytes after its end)");
+      inflateReset(&z);
+      continue;
+    }
+    // Without input left, zlib makes no progress (Z_BUF_ERROR) short of the stream's end.
+    if (left == 0 && z.avail_out != 0)
+      fail("truncated gzip stream (the file ends before the compressed data)");
+  }
+}
+
+std::string read_log_text(const std::string& path, std::string_view what, std::size_t max_bytes) {
+  std::string bytes = brain::read_text_file(path, what, max_bytes);
+  return is_gzip(bytes) ? gunzip(bytes, path, max_bytes) : bytes;
+}
+
+GameLog parse_rcg(std::string_view text, const std::string& source) {
+  if (is_gzip(text)) return Reader(gunzip(text, source, brain::kMaxTextFileBytes), source).read();
+  return Reader(text, source).read();
+}
+
+GameLog load_rcg(const std::string& path) {
+  const std::string text = read_log_text(path, "game log");
+  return Reader(text, path).read();
+}
 
 }  // namespace view

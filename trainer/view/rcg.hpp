@@ -2,7 +2,10 @@
 // record. The reader keeps what a viewer draws (every show: ball and players; play modes; team
 // names and score) and skips the parameter records. It is bounded like the message reader: each
 // line goes through the bounded s-expression reader, the file and the number of shows have
-// limits, and a truncated or corrupt log is an error naming the file and line.
+// limits, and a truncated or corrupt log is an error naming the file and line. A gzip-compressed
+// log (.rcg.gz, rcssserver's server::game_log_compression) is read too, known by its magic bytes
+// whatever its name, and bounded as well: its text no longer than a plain file may be, and a
+// truncated or corrupt gzip stream is an error naming the file.
 #pragma once
 
 #include <cstdint>
@@ -10,12 +13,15 @@
 #include <string_view>
 #include <vector>
 
+#include "brain/text_io.hpp"
+
 namespace view {
 
 struct LoggedPlayer {
   char side = 'l';  // 'l' or 'r'
   int unum = 0;
   double x = 0, y = 0, body = 0;  // metres, degrees (rcssserver's frame: y down, angles clockwise)
+  friend bool operator==(const LoggedPlayer&, const LoggedPlayer&) = default;
 };
 
 struct Show {
@@ -24,6 +30,7 @@ struct Show {
   int mode = 0;                       // index into GameLog::modes
   int score_l = 0, score_r = 0;       // as of this show
   std::vector<LoggedPlayer> players;  // those on the field
+  friend bool operator==(const Show&, const Show&) = default;
 };
 
 struct GameLog {
@@ -34,14 +41,28 @@ struct GameLog {
   // Every (playmode TIME MODE) record: a set play taken in the cycle it was called has no show.
   struct ModeChange {
     int time = 0, mode = 0;
+    friend bool operator==(const ModeChange&, const ModeChange&) = default;
   };
   std::vector<ModeChange> mode_changes;
+  friend bool operator==(const GameLog&, const GameLog&) = default;
 };
 
 inline constexpr std::size_t kMaxShows = 200000;  // a full match with extra time is about 6,000
 
-// Throws std::runtime_error "SOURCE:LINE: ..." for anything that is not such a log.
+// Throws std::runtime_error "SOURCE:LINE: ..." for anything that is not such a log. `text` may be
+// the gzip-compressed log (it starts with the bytes 1f 8b), which is then decompressed first.
 GameLog parse_rcg(std::string_view text, const std::string& source);
 GameLog load_rcg(const std::string& path);
+
+// gzip's magic bytes, 1f 8b, at the start of `data`.
+bool is_gzip(std::string_view data);
+// `data` (one or more gzip members) decompressed, at most `max_bytes` of it. Throws
+// std::runtime_error "SOURCE: ..." for a truncated or corrupt stream or one that decompresses to
+// more than `max_bytes` (a gzip bomb).
+std::string gunzip(std::string_view data, const std::string& source, std::size_t max_bytes);
+// A log file's text (a game log, the .rcl text log): its bytes, or gunzipped when they are gzip;
+// the file and its text at most `max_bytes`, as any text file.
+std::string read_log_text(const std::string& path, std::string_view what,
+                          std::size_t max_bytes = brain::kMaxTextFileBytes);
 
 }  // namespace view
