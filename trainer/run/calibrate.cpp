@@ -7,6 +7,7 @@
 
 #include "brain/config_reader.hpp"
 #include "brain/text_io.hpp"
+#include "cli/progress.hpp"
 #include "experiment/experiment.hpp"
 #include "rcss/interrupt.hpp"
 #include "rcss/server.hpp"
@@ -146,7 +147,13 @@ robocup::Calibration calibrate(const CalibrateOptions& o) {
   }
   const robocup::RoboCupSetup setup = experiment::robocup_setup(e, 1);
   rcss::catch_interrupts();
-  const robocup::Calibration c = robocup::calibrate(setup.pitch, rcss::stop_requested());
+  robocup::Calibration c;
+  {
+    cli::Progress progress("measurements", 5);
+    c = robocup::calibrate(setup.pitch, rcss::stop_requested(), [&](std::string_view name) {
+      progress.advance(1, std::string(name) + " measured");
+    });
+  }
   const robocup::EpisodeRules& r = e.robocup.rules;
   const EpisodeShape shape{r.max_cycles, r.idle_cycles, r.target_goals, r.ball_out_ends,
                            e.setup.player.directional};

@@ -1,5 +1,7 @@
 #include "run/play.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +10,7 @@
 #include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
 #include "brain/text_io.hpp"
+#include "cli/progress.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "experiment/experiment.hpp"
 #include "parallel/parallel_for.hpp"
@@ -101,7 +104,7 @@ robocup::EpisodeLog logged_game(robocup::RoboCupSetup setup, const brain::Engine
     write_game_page(dir.string(),
                     dir.filename().string() + " of " + fsys::path(provenance.ruleset).filename().string());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "warning: no game.html: %s\n", brain::printable(e.what(), 400).c_str());
+    spdlog::warn("no game.html: {}", brain::printable(e.what(), 400));
   }
   return l;
 }
@@ -117,7 +120,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
   robocup::RoboCupSetup setup = experiment::robocup_setup(e, o.threads);
   if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P
     setup.pitch.on_start = [](const rcss::ServerProcess& s) {
-      std::fprintf(stderr, "rcssserver (pid %d) on port %d\n", static_cast<int>(s.pid()), s.port());
+      spdlog::info("rcssserver (pid {}) on port {}", static_cast<int>(s.pid()), s.port());
     };
   rcss::catch_interrupts();
   std::vector<robocup::EpisodeLog> games(static_cast<std::size_t>(o.games));
@@ -135,27 +138,37 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
                            rcss::server_version(setup.pitch.server.binary),
                            isolation,
                            o.seed};
+    cli::Progress progress("games", o.games);
     for (int g = 0; g < o.games; ++g) {
       char name[32];
       std::snprintf(name, sizeof name, "game-%03d", g + 1);
       auto& l = games[static_cast<std::size_t>(g)];
       l = logged_game(setup, engine, evaluation::game_seed(o.seed, g), fsys::path(o.log_dir) / name, p);
+      progress.clear();
       if (print)
         std::printf("game %d: %d goals, %d kicks, %d cycles, ended by %s; log in %s\n", g + 1, l.result.goals,
                     l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str(),
                     (fsys::path(o.log_dir) / name).string().c_str());
+      std::fflush(stdout);
+      progress.advance();
     }
     return summarise(scores(), print);
   }
   robocup::RoboCupEvaluator evaluator(setup, rcss::stop_requested());
   std::mutex print_mutex;
+  cli::Progress progress("games", o.games);
   parallel::parallel_for(games.size(), evaluator.servers(), [&](int k, std::size_t g) {
     auto& l = games[g];
     l = evaluator.play_episode(engine, evaluation::game_seed(o.seed, static_cast<int>(g)), k);
-    const std::lock_guard lock(print_mutex);
-    if (print)
-      std::printf("game %zu: %d goals, %d kicks, %d cycles, ended by %s\n", g + 1, l.result.goals,
-                  l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str());
+    {
+      const std::lock_guard lock(print_mutex);
+      progress.clear();
+      if (print)
+        std::printf("game %zu: %d goals, %d kicks, %d cycles, ended by %s\n", g + 1, l.result.goals,
+                    l.result.kicks, l.result.cycles, std::string(robocup::word(l.result.end)).c_str());
+      std::fflush(stdout);
+    }
+    progress.advance();
   });
   return summarise(scores(), print);
 }
@@ -167,7 +180,7 @@ profile::RuleFile read_rule_file(const PlayOptions& o, Experiment& e) {
   const profile::Profile fallback = o.config.empty() ? profile::Profile{} : experiment::player_profile(e);
   profile::RuleFile file = profile::load_rule_file(o.ruleset, fallback);
   for (const std::string& w : experiment::apply_profile(e, file.profile, o.ruleset))
-    if (!o.config.empty() && file.has_profile) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (!o.config.empty() && file.has_profile) spdlog::warn("{}", w);
   return file;
 }
 
