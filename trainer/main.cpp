@@ -268,9 +268,9 @@ int run_command(int argc, char** argv) {
   rules_cmd->add_option("--goal", rules.goal, "decide: goal DISTANCE,DIRECTION or none")->default_str("none");
 
   run::ViewOptions view;
-  CLI::App* view_cmd =
-      app.add_subcommand("view", "Write a page that plays back an rcssserver game log (.rcg) in a browser");
-  view_cmd->add_option("game", view.game, "game log (rcg versions 4-6)")->required();
+  CLI::App* view_cmd = app.add_subcommand(
+      "view", "Write a page that plays back an rcssserver game log (.rcg or .rcg.gz) in a browser");
+  view_cmd->add_option("game", view.game, "game log (rcg versions 4-6, plain or gzipped)")->required();
   view_cmd->add_option("--cycles", view.cycles,
                        "our player's per-cycle log (default: cycles.csv beside the game log)");
   CLI::Option* page = view_cmd->add_option("--out", view.out, "the page to write");

@@ -327,8 +327,8 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
 
 using test_support::gone;
 
-// The servers of a running `trainer play`, pid and port, from its lines "rcssserver (pid N) on
-// port P" (waits until `count` are there, or about 10 s).
+// The servers of a running `trainer play`, pid and port, from its notes "trainer: info: rcssserver
+// (pid N) on port P" (waits until `count` are there, or about 10 s).
 std::vector<std::pair<pid_t, int>> servers_of(const rcss::ChildProcess& play, std::size_t count) {
   std::vector<std::pair<pid_t, int>> servers;
   for (int i = 0; i < 500 && servers.size() < count; ++i) {
@@ -336,8 +336,8 @@ std::vector<std::pair<pid_t, int>> servers_of(const rcss::ChildProcess& play, st
     servers.clear();
     std::istringstream log(play.log());
     for (std::string line; std::getline(log, line);)
-      if (line.rfind("rcssserver (pid ", 0) == 0)
-        servers.emplace_back(std::stoi(line.substr(16)), std::stoi(line.substr(line.rfind(' ') + 1)));
+      if (const std::size_t at = line.find("rcssserver (pid "); at != std::string::npos)
+        servers.emplace_back(std::stoi(line.substr(at + 16)), std::stoi(line.substr(line.rfind(' ') + 1)));
   }
   return servers;
 }
