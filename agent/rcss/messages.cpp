@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <optional>
 
 namespace rcss {
 namespace {
@@ -190,6 +191,17 @@ const Message& Decoder::decode(std::string_view datagram) {
   return msg_;
 }
 
+namespace {
+// rcssserver numbers a team's players 1-11; anything else in a message is a protocol error, not
+// an index to trust.
+constexpr int kMaxUniformNumber = 11;
+std::optional<int> uniform_number(Node n) {
+  const auto u = n.integer();
+  if (!u || *u < 1 || *u > kMaxUniformNumber) return std::nullopt;
+  return *u;
+}
+}  // namespace
+
 bool Decoder::decode_init(Node m) {
   const Node a = m.child(1);
   if (m.first().text() == "init" && a.is_atom("ok")) {  // trainer
@@ -201,8 +213,12 @@ bool Decoder::decode_init(Node m) {
   Node mode = a.next();
   if (m.first().text() == "init") {
     msg_.kind = Message::Kind::Init;
-    const auto unum = mode.integer();
-    if (!unum) return false;
+    const auto unum = uniform_number(mode);
+    if (!unum) {
+      msg_.reason =
+          "uniform number not 1-" + std::to_string(kMaxUniformNumber) + ": " + std::string(mode.text());
+      return false;
+    }
     msg_.unum = *unum;
     mode = mode.next();
   } else {
@@ -331,7 +347,8 @@ bool Decoder::decode_object(Node o, bool global, SeenObject& out) const {
     const Node team = name.child(1);
     out.team = team.text();
     const Node unum = team.next();
-    out.unum = unum.integer().value_or(0);
+    if (unum.valid() && !uniform_number(unum)) return false;  // a number, when seen, is 1-11
+    out.unum = uniform_number(unum).value_or(0);
     out.goalie = unum.next().is_atom("goalie");
   } else if (w == "l" || w == "line") {
     const auto line = find_line(name.child(1).text());
@@ -423,21 +440,21 @@ bool Decoder::decode_hear(Node m) {
   if (s.is_list()) {  // trainer hears a player: (p "Team" N)
     h.sender = S::Player;
     h.team = s.child(1).text();
-    h.unum = s.child(2).integer().value_or(0);
+    h.unum = uniform_number(s.child(2)).value_or(0);
   } else if (s.is_atom("referee")) {
     h.sender = S::Referee;
   } else if (s.is_atom("self")) {
     h.sender = S::Self;
   } else if (s.is_atom("our") || s.is_atom("opp")) {  // short form, no direction
     h.sender = s.is_atom("our") ? S::Ally : S::Opponent;
-    if (h.sender == S::Ally) h.unum = rest.integer().value_or(0);
+    if (h.sender == S::Ally) h.unum = uniform_number(rest).value_or(0);
     return true;
   } else if (const auto dir = s.number()) {
     h.direction = *dir;
     h.sender = S::Player;
     if (rest.is_atom("our")) {
       h.sender = S::Ally;
-      h.unum = rest.next().integer().value_or(0);
+      h.unum = uniform_number(rest.next()).value_or(0);
       rest = rest.next().next();
     } else if (rest.is_atom("opp")) {
       h.sender = S::Opponent;
@@ -474,12 +491,12 @@ bool Decoder::decode_words(Node m) {
     return true;
   }
   if (msg_.kind == K::ChangePlayerType) {
-    const auto unum = a.integer();
+    const auto unum = uniform_number(a);
     if (!unum) return false;
     msg_.unum = *unum;
     if (a.next().valid()) {  // a teammate's change carries the type; an opponent's does not
       const auto type = a.next().integer();
-      if (!type) return false;
+      if (!type || *type < 0) return false;
       msg_.player_type = *type;
     }
     return true;

@@ -808,3 +808,25 @@ TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
 }
 
 }  // namespace
+
+// A hostile server's uniform number never indexes the formation: an init numbered outside 1-11,
+// first or in mid-game, is a malformed message the player skips (it used to crash the team).
+TEST(Tactics, AnOutOfRangeUniformNumberFromTheServerIsSkipped) {
+  for (const std::string n : {"100000000", "2147483647", "0", "-3", "12", "99999999999"}) {
+    Player p('l', 2, "play_on");
+    const int ignored = p.session.stats().ignored;
+    p.session.handle("(init l " + n + " play_on)", p.out);
+    EXPECT_EQ(p.session.stats().ignored, ignored + 1) << n;
+    EXPECT_EQ(p.session.world().unum(), 2) << n;
+    p.cycle({"(see 1 ((b) 10 0) ((p \"FuzzySoccer\" " + n + ") 5 10))"});  // a bad number seen: skipped too
+    EXPECT_EQ(p.session.stats().ignored, ignored + 2) << n;
+
+    team::Tactics tactics(team::default_formation(), false);
+    rcss::Session first(engine(), Player::config(2), &tactics);
+    std::vector<std::string> out;
+    first.handle("(init l " + n + " before_kick_off)", out);
+    EXPECT_FALSE(first.connected()) << n;
+    first.handle(sense_body(0, 0), out);
+    first.handle("(think)", out);
+  }
+}
