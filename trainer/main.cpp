@@ -278,6 +278,8 @@ int run_command(int argc, char** argv) {
   view_cmd->callback([&] {
     if (page->count() == 0 && !view.summary)
       throw CLI::ValidationError("view", "give --out PAGE, --summary or both");
+    if (const std::string why = run::out_overwrites_input(view); !why.empty())
+      throw CLI::ValidationError("view", why);
   });
 
   if (const auto status = cli::parse(app, "trainer", argc, argv)) return *status;

@@ -120,3 +120,30 @@ TEST(Cli, DataPathsAreFoundWhereTheDataLives) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string contents(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// `trainer view` never writes its page over a file it reads: the game log, the per-cycle log
+// beside it, or one given with --cycles (each would be lost to the page).
+TEST(Cli, ViewRefusesAnOutputThatIsAnInput) {
+  const test_support::ScratchDir dir("cli");
+  fs::copy_file(test_support::source_path("tests/view/fixtures/v5.rcg"), dir.path() / "g.rcg");
+  fs::copy_file(test_support::source_path("tests/view/fixtures/cycles.csv"), dir.path() / "cycles.csv");
+  const std::string game = contents(dir.path() / "g.rcg"), cycles = contents(dir.path() / "cycles.csv");
+  for (const std::string out : {"g.rcg", "./g.rcg", "cycles.csv"}) {
+    const Ran r = run({FS_TRAINER_BINARY, "view", "g.rcg", "--out", out}, dir.path());
+    EXPECT_EQ(r.status, 2) << out << ": " << r.log;
+    EXPECT_NE(r.log.find("--out " + out + " is the "), std::string::npos) << r.log;
+  }
+  EXPECT_EQ(contents(dir.path() / "g.rcg"), game);
+  EXPECT_EQ(contents(dir.path() / "cycles.csv"), cycles);
+  const Ran page = run({FS_TRAINER_BINARY, "view", "g.rcg", "--out", "g.html"}, dir.path());
+  EXPECT_EQ(page.status, 0) << page.log;
+}
+
+}  // namespace

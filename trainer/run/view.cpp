@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
+#include <utility>
 
 #include "run_folder/files.hpp"
 #include "view/match.hpp"
@@ -10,6 +12,27 @@
 namespace run {
 
 namespace fsys = std::filesystem;
+
+namespace {
+std::string cycles_of(const ViewOptions& o) {
+  if (!o.cycles.empty()) return o.cycles;
+  const fsys::path beside = fsys::path(o.game).parent_path() / "cycles.csv";
+  return fsys::exists(beside) ? beside.string() : std::string();
+}
+}  // namespace
+
+std::string out_overwrites_input(const ViewOptions& o) {
+  if (o.out.empty() || !fsys::exists(o.out)) return {};
+  const std::pair<std::string, const char*> inputs[] = {{o.game, "the game log"},
+                                                        {cycles_of(o), "the per-cycle log"},
+                                                        {view::text_log_beside(o.game), "the text log"}};
+  for (const auto& [file, what] : inputs) {
+    std::error_code ec;
+    if (!file.empty() && fsys::equivalent(o.out, file, ec))
+      return "--out " + o.out + " is " + what + " this command reads; name another page";
+  }
+  return {};
+}
 
 int view_game(const ViewOptions& o) {
   const view::GameLog log = view::load_rcg(o.game);
@@ -20,9 +43,8 @@ int view_game(const ViewOptions& o) {
     std::fputs(view::summary_text(view::summarise(log, rcl.empty() ? nullptr : &calls)).c_str(), stdout);
   }
   if (o.out.empty()) return 0;
-  std::string cycles = o.cycles;
-  if (cycles.empty() && fsys::exists(fsys::path(o.game).parent_path() / "cycles.csv"))
-    cycles = (fsys::path(o.game).parent_path() / "cycles.csv").string();
+  if (const std::string why = out_overwrites_input(o); !why.empty()) throw std::invalid_argument(why);
+  const std::string cycles = cycles_of(o);
   const std::vector<view::PlayerCycle> rows =
       cycles.empty() ? std::vector<view::PlayerCycle>{} : view::load_cycles(cycles);
   run_folder::write_atomically(o.out, view::game_page(log, rows, fsys::path(o.game).filename().string()));

@@ -16,6 +16,10 @@ struct ViewOptions {
 
 int view_game(const ViewOptions& options);
 
+// Empty, or why `--out` may not be written: it is one of the files the command reads (the game
+// log, the per-cycle log, the text log beside the game log), which the page would overwrite.
+std::string out_overwrites_input(const ViewOptions& options);
+
 // The page of a game folder of `trainer play --log-dir` (game.rcg, cycles.csv), as game.html.
 void write_game_page(const std::string& dir, const std::string& title);
 
