@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "brain/text_io.hpp"
 #include "run/compare.hpp"
@@ -186,6 +189,63 @@ TEST_F(RunFolder, CompareGivesEachRunsMeanSpreadAndRangeOverItsTrials) {
               run::compare({{(dir_ / "random").string(), dir_.string()}, (dir_ / "x").string()});
             }).find("not a run folder"),
             std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// trainer compare reads run folders as the run-folder reader does: a header-only history, a value
+// no run writes (NaN, infinities, negative or above-1 fitness, a generation out of its place) is
+// an error naming the file, line and column; names with a comma or a bar keep both tables whole.
+class CompareInput : public RunFolder {};
+
+TEST_F(CompareInput, BadHistoriesAreLocatedErrorsAndNamesKeepTheTablesWhole) {
+  const std::string good = run_folder::generations_csv({stats(0), stats(1)});
+  const std::string header = good.substr(0, good.find('\n') + 1);
+  const auto run_with = [&](const std::string& run, const std::string& csv) {
+    fsys::create_directories(dir_ / run / run_folder::trial_dir(1));
+    write(run + "/" + run_folder::trial_dir(1) + "/generations.csv", csv);
+    return (dir_ / run).string();
+  };
+  const std::string ok = run_with("ok", good);
+  const auto error = [&](const std::string& csv) {
+    const std::string bad = run_with("bad", csv);
+    return error_of([&] { run::compare({{ok, bad}, (dir_ / "out").string()}); });
+  };
+  EXPECT_NE(error(header).find("generations.csv: no generation"), std::string::npos);
+  const auto with = [&](int column, const std::string& value) {  // row 2 (generation 1), one cell replaced
+    std::vector<std::string> lines;
+    std::istringstream in(good);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::vector<std::string> cells;
+    std::istringstream row(lines[2]);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    cells[static_cast<std::size_t>(column)] = value;
+    std::string joined;
+    for (const std::string& c : cells) joined += (joined.empty() ? "" : ",") + c;
+    return lines[0] + "\n" + lines[1] + "\n" + joined + "\n";
+  };
+  for (const auto& [column, value, name] :
+       std::vector<std::tuple<int, std::string, std::string>>{{1, "nan", "average_fitness"},
+                                                              {1, "-inf", "average_fitness"},
+                                                              {2, "-0.5", "best_fitness"},
+                                                              {2, "1.5", "best_fitness"},
+                                                              {0, "2000000000000", "generation"},
+                                                              {0, "5", "generation"},
+                                                              {3, "-7", "goals_0"}}) {
+    const std::string e = error(with(column, value));
+    EXPECT_NE(e.find("generations.csv:3: column '" + name + "'"), std::string::npos) << value << ": " << e;
+  }
+
+  const std::string comma = run_with("a,b", good), bar = run_with("c|d", good);
+  run::compare({{comma, bar}, (dir_ / "names").string()});
+  const std::string csv = brain::read_text_file(dir_ / "names" / "compare.csv");
+  EXPECT_NE(csv.find("\n\"a,b\",0,"), std::string::npos) << csv;
+  const std::string md = brain::read_text_file(dir_ / "names" / "compare.md");
+  EXPECT_NE(md.find("| generation | a,b average | a,b best | c\\|d average | c\\|d best |"),
+            std::string::npos)
+      << md;
 }
 
 }  // namespace

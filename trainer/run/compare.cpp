@@ -56,6 +56,25 @@ std::vector<ArmGeneration> arm(const std::vector<std::vector<ga::GenerationStats
   return out;
 }
 
+// A run folder's name in a CSV cell (quoted when it holds a comma, quote or line break) and in
+// a Markdown table cell (| escaped, control characters shown as ?), so no name breaks the tables.
+std::string csv_cell(const std::string& name) {
+  if (name.find_first_of(",\"\r\n") == std::string::npos) return name;
+  std::string q = "\"";
+  for (const char c : name) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+std::string md_cell(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    if (c == '|')
+      out += "\\|";
+    else
+      out += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+  }
+  return out;
+}
+
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4f", v);
@@ -103,7 +122,7 @@ std::vector<std::vector<ArmGeneration>> compare(const CompareOptions& o) {
   std::string md =
       "# Runs compared, generation by generation\n\nPopulation average and best fitness over each "
       "run's trials: mean ± standard deviation [range].\n\n| generation |";
-  for (const std::string& n : names) md += " " + n + " average | " + n + " best |";
+  for (const std::string& n : names) md += " " + md_cell(n) + " average | " + md_cell(n) + " best |";
   md += "\n|---|";
   for (std::size_t r = 0; r < names.size(); ++r) md += "---|---|";
   md += "\n";
@@ -120,7 +139,7 @@ std::vector<std::vector<ArmGeneration>> compare(const CompareOptions& o) {
       md += " " + number(a.average_mean) + " ± " + number(a.average_sd) + " [" + number(a.average_min) +
             ", " + number(a.average_max) + "] | " + number(a.best_mean) + " ± " + number(a.best_sd) + " [" +
             number(a.best_min) + ", " + number(a.best_max) + "] |";
-      csv += names[r] + "," + std::to_string(g) + "," + std::to_string(a.trials) + "," +
+      csv += csv_cell(names[r]) + "," + std::to_string(g) + "," + std::to_string(a.trials) + "," +
              number(a.average_mean) + "," + number(a.average_sd) + "," + number(a.average_min) + "," +
              number(a.average_max) + "," + number(a.best_mean) + "," + number(a.best_sd) + "," +
              number(a.best_min) + "," + number(a.best_max) + "\n";
@@ -129,7 +148,8 @@ std::vector<std::vector<ArmGeneration>> compare(const CompareOptions& o) {
   }
   md += "\nGeneration 0's average of each run as a share of the first run's: ";
   for (std::size_t r = 1; r < arms.size(); ++r)
-    md += (r > 1 ? ", " : "") + names[r] + " " + number(arms[r][0].average_mean / arms[0][0].average_mean);
+    md += (r > 1 ? ", " : "") + md_cell(names[r]) + " " +
+          number(arms[r][0].average_mean / arms[0][0].average_mean);
   md += ".\n";
   const fsys::path out(o.out);
   fsys::create_directories(out);

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -110,6 +111,21 @@ long long Table::integer(std::size_t row, const std::string& column) const {
   return v;
 }
 
+double Table::number(std::size_t row, const std::string& column, double lo, double hi) const {
+  const double v = number(row, column);
+  if (!(v >= lo && v <= hi))
+    fail(row, column,
+         text(row, column) + " is outside " + format_number(lo, 6) + " to " + format_number(hi, 6));
+  return v;
+}
+
+long long Table::integer(std::size_t row, const std::string& column, long long lo, long long hi) const {
+  const long long v = integer(row, column);
+  if (v < lo || v > hi)
+    fail(row, column, text(row, column) + " is outside " + std::to_string(lo) + " to " + std::to_string(hi));
+  return v;
+}
+
 std::uint64_t Table::seed(std::size_t row, const std::string& column) const {
   const std::string& s = text(row, column);
   std::uint64_t v = 0;
@@ -128,20 +144,25 @@ std::string generations_csv(const std::vector<ga::GenerationStats>& history) {
 
 std::vector<ga::GenerationStats> read_generations(const fsys::path& file) {
   const Table t = Table::read(file);
+  if (t.rows() == 0) throw std::runtime_error(file.string() + ": no generation (only a header)");
+  // Counts fit an int; fitness is minimised in (0, 1]; generations run 0, 1, 2, ... in order.
+  constexpr long long kCount = std::numeric_limits<int>::max();
+  constexpr double kSize = 1e9, kLeastFitness = std::numeric_limits<double>::min();
   std::vector<ga::GenerationStats> out(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     ga::GenerationStats& s = out[r];
-    s.generation = static_cast<int>(t.integer(r, "generation"));
-    s.average_fitness = t.number(r, "average_fitness");
-    s.best_fitness = t.number(r, "best_fitness");
+    const auto g = static_cast<long long>(r);
+    s.generation = static_cast<int>(t.integer(r, "generation", g, g));
+    s.average_fitness = t.number(r, "average_fitness", kLeastFitness, 1);
+    s.best_fitness = t.number(r, "best_fitness", kLeastFitness, 1);
     for (std::size_t k = 0; k < s.goal_histogram.size(); ++k)
-      s.goal_histogram[k] = static_cast<int>(t.integer(r, goal_column(k)));
-    s.average_length = t.number(r, "average_length");
-    s.average_rules = t.number(r, "average_rules");
-    s.average_valid_rules = t.number(r, "average_valid_rules");
-    s.premise_pool = static_cast<int>(t.integer(r, "premise_pool"));
-    s.consequent_pool = static_cast<int>(t.integer(r, "consequent_pool"));
-    s.invalid = static_cast<int>(t.integer(r, "invalid"));
+      s.goal_histogram[k] = static_cast<int>(t.integer(r, goal_column(k), 0, kCount));
+    s.average_length = t.number(r, "average_length", 0, kSize);
+    s.average_rules = t.number(r, "average_rules", 0, kSize);
+    s.average_valid_rules = t.number(r, "average_valid_rules", 0, kSize);
+    s.premise_pool = static_cast<int>(t.integer(r, "premise_pool", 0, kCount));
+    s.consequent_pool = static_cast<int>(t.integer(r, "consequent_pool", 0, kCount));
+    s.invalid = static_cast<int>(t.integer(r, "invalid", 0, kCount));
   }
   return out;
 }

@@ -26,7 +26,10 @@ class Table {
   const std::string& text(std::size_t row, const std::string& column) const;
   double number(std::size_t row, const std::string& column) const;
   long long integer(std::size_t row, const std::string& column) const;
-  std::uint64_t seed(std::size_t row, const std::string& column) const;   // 0 .. 2^64 - 1
+  std::uint64_t seed(std::size_t row, const std::string& column) const;  // 0 .. 2^64 - 1
+  // As number and integer, failing (file:line: column) outside [lo, hi]; NaN is outside.
+  double number(std::size_t row, const std::string& column, double lo, double hi) const;
+  long long integer(std::size_t row, const std::string& column, long long lo, long long hi) const;
   const std::string& line(std::size_t row) const { return lines_[row]; }  // as it stands in the file
   std::size_t line_number(std::size_t row) const { return numbers_[row]; }
 
