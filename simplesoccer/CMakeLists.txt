@@ -4,6 +4,7 @@ add_library(simplesoccer
   game.cpp
   scripted.cpp
   replay.cpp
+  text_file.cpp
   render.cpp)
 # Users include "simplesoccer/..."; the include root holds only a link to this folder, so no
 # header of another part is reachable from here.

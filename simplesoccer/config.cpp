@@ -3,9 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include "simplesoccer/text_file.hpp"
 
 namespace embedded {
 extern const std::string_view simplesoccer_default_config;
@@ -195,11 +195,9 @@ Config parse_config(std::string_view yaml_text, const std::string& source) {
 }
 
 Config load_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the configuration file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_config(text.str(), path);
+  const TextFile f = read_text_file(path);
+  if (!f.text) throw ConfigError(path + ": the configuration file: " + f.problem);
+  return parse_config(*f.text, path);
 }
 
 Config default_config() {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "simplesoccer/scripted.hpp"
+#include "simplesoccer/text_file.hpp"
 
 namespace simplesoccer {
 
@@ -138,8 +139,9 @@ Replay read_replay(std::istream& in, const std::string& source) {
 }
 
 Replay load_replay(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ReplayError(path + ": cannot open the replay");
+  const TextFile f = read_text_file(path);
+  if (!f.text) throw ReplayError(path + ": the replay: " + f.problem);
+  std::istringstream in(*f.text);
   return read_replay(in, path);
 }
 

@@ -1,30 +1,41 @@
 #include "brain/text_io.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace brain {
 
 std::string read_text_file(const std::filesystem::path& path, std::string_view what, std::size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open " + std::string(what));
-  // A device or a pipe (/dev/zero, /dev/stdin) would be read for ever or block: files only.
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  // Opened without blocking and checked on the descriptor, so that a FIFO or a device
+  // (/dev/zero, /dev/stdin) is refused before a read could block or run for ever.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(path.string() + ": cannot open " + std::string(what));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
     throw std::runtime_error(path.string() + ": " + std::string(what) + " is not a regular file");
   std::string text;
   char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_bytes)
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::runtime_error(path.string() + ": cannot read " + std::string(what));
+    if (n == 0) return text;
+    text.append(chunk, static_cast<std::size_t>(n));
+    if (text.size() > max_bytes)  // a file still growing is bounded too
       throw std::runtime_error(path.string() + ": " + std::string(what) + " larger than " +
                                std::to_string(max_bytes) + " bytes");
   }
-  if (in.bad()) throw std::runtime_error(path.string() + ": cannot read " + std::string(what));
-  return text;
 }
 
 std::string printable(std::string_view text, std::size_t max_bytes) {

@@ -4,7 +4,8 @@ add_executable(test_brain
   test_skillset.cpp
   test_engine.cpp
   test_fuzzylite.cpp
-  test_decision_memo.cpp)
+  test_decision_memo.cpp
+  test_text_files.cpp)
 target_link_libraries(test_brain PRIVATE brain ga GTest::gtest_main)
 gtest_discover_tests(test_brain)
 

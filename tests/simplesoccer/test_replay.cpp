@@ -3,10 +3,13 @@
 
 #include <sstream>
 
+#include "simplesoccer/config.hpp"
 #include "simplesoccer/render.hpp"
 #include "simplesoccer/replay.hpp"
 #include "support.hpp"
 #include "support/error_of.hpp"
+#include "support/fifo.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace ss = simplesoccer;
 
@@ -99,6 +102,26 @@ TEST(Terminal, FrameShowsFieldPlayersAndBall) {
   EXPECT_EQ(rows[1 + 2][1 + 30], ':');
   const std::string colour = ss::render_frame(rec.replay(), 0, true);
   EXPECT_NE(colour.find("\x1b["), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// The simulator's own readers (replays for watch and html, configurations for demo --config)
+// refuse a FIFO or a device at once instead of blocking or reading /dev/zero until memory runs out.
+TEST(Replay, AFifoOrADeviceIsRefusedWithoutBlocking) {
+  const test_support::ScratchDir dir("replay-fifo");
+  const auto fifo = test_support::make_fifo(dir.path());
+  for (const std::string path : {fifo.string(), std::string("/dev/zero")}) {
+    const std::string replay =
+        test_support::error_without_blocking(fifo, [&] { simplesoccer::load_replay(path); });
+    EXPECT_NE(replay.find(path + ": the replay: not a regular file"), std::string::npos) << replay;
+    const std::string config =
+        test_support::error_without_blocking(fifo, [&] { simplesoccer::load_config(path); });
+    EXPECT_NE(config.find(path + ": the configuration file: not a regular file"), std::string::npos)
+        << config;
+  }
 }
 
 }  // namespace
