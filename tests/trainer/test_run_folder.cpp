@@ -249,3 +249,33 @@ TEST_F(CompareInput, BadHistoriesAreLocatedErrorsAndNamesKeepTheTablesWhole) {
 }
 
 }  // namespace
+
+namespace {
+
+// Run-folder writes never follow a planted link: a `.lock` that is a link is refused, a link at
+// the old temporary's name (X.tmp) is never opened, a link in an output's place is refused, and
+// a resume refuses a folder holding a link; the link's target is untouched every time.
+TEST_F(RunFolder, WritesNeverFollowSymbolicLinks) {
+  const fsys::path victim = write("victim", "precious\n");
+  fsys::create_directories(dir_ / "run" / "trial-01");
+  fsys::create_symlink(victim, dir_ / "run" / ".lock");
+  EXPECT_NE(error_of([&] { run_folder::FolderLock lock(dir_ / "run"); }).find("it is a symbolic link"),
+            std::string::npos);
+  fsys::create_symlink(victim, dir_ / "run" / "trials.csv.tmp");
+  run_folder::write_atomically(dir_ / "run" / "trials.csv", "trial\n");
+  EXPECT_EQ(brain::read_text_file(dir_ / "run" / "trials.csv"), "trial\n");
+  fsys::create_symlink(victim, dir_ / "run" / "trial-01" / "checkpoint.txt");
+  EXPECT_NE(error_of([&] {
+              run_folder::write_atomically(dir_ / "run" / "trial-01" / "checkpoint.txt", "x");
+            }).find("checkpoint.txt: is a symbolic link; refused"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { run_folder::refuse_links(dir_ / "run"); }).find("a symbolic link in a run folder"),
+            std::string::npos);
+  EXPECT_EQ(brain::read_text_file(victim), "precious\n");
+  std::vector<std::string> left;  // no temporary is left behind
+  for (const auto& f : fsys::directory_iterator(dir_ / "run"))
+    if (f.path().filename().string().find(".tmp.") != std::string::npos) left.push_back(f.path().string());
+  EXPECT_TRUE(left.empty()) << left.front();
+}
+
+}  // namespace

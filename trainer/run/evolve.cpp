@@ -285,6 +285,7 @@ int evolve(const EvolveOptions& o) {
     if (!fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": not a run folder (no config.yaml)");
     lock.emplace(dir);
+    run_folder::refuse_links(dir);
     e = experiment::load_experiment((dir / "config.yaml").string());
     if (e.environment == brain::Environment::RoboCup)
       robocup::isolate_servers(distributed::isolation(o.isolation));  // before any thread

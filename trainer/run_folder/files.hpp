@@ -6,9 +6,13 @@
 
 namespace run_folder {
 
-// Writes `text` to a temporary file beside `path`, flushes it to disk and renames it over
-// `path`, making its folder first if need be. Throws std::runtime_error naming the path on failure.
+// Writes `text` to a temporary file beside `path` (an unpredictable name, created exclusively),
+// flushes it to disk, renames it over `path` and syncs the folder, making the folder first if
+// need be. A symbolic link at `path` is refused. Throws std::runtime_error naming the path.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
+
+// Throws, naming it, when a file or folder of the run folder `dir` is a symbolic link.
+void refuse_links(const std::filesystem::path& dir);
 
 // runs/<name>-<YYYYmmdd>-<HHMMSS>, the default place of a run's output.
 std::filesystem::path timestamped_folder(const std::string& name);

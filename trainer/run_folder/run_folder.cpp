@@ -273,9 +273,10 @@ void check_provenance(const std::string& recorded, const std::string& current, c
 
 FolderLock::FolderLock(const fsys::path& dir) {
   const fsys::path file = dir / ".lock";
-  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);  // a link is refused
   if (fd_ < 0)
-    throw std::runtime_error(file.string() + ": cannot open the lock file: " + std::strerror(errno));
+    throw std::runtime_error(file.string() + ": cannot open the lock file: " +
+                             (errno == ELOOP ? std::string("it is a symbolic link") : std::strerror(errno)));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     std::string holder(32, '\0');
     const ssize_t n = ::pread(fd_, holder.data(), holder.size(), 0);
