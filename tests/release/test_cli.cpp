@@ -147,3 +147,26 @@ TEST(Cli, ViewRefusesAnOutputThatIsAnInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// trainer calibrate refuses, before any server starts, options it cannot measure with (a
+// real-time server would run its scripted cycles for minutes) and an --out it cannot write.
+TEST(Cli, CalibrateRefusesWhatItCannotMeasureOrWriteBeforeStarting) {
+  const test_support::ScratchDir dir("cli");
+  const std::string game = test_support::source_path("server-configs/game.options");
+  const auto start = std::chrono::steady_clock::now();
+  const Ran realtime =
+      run({FS_TRAINER_BINARY, "calibrate", "--out", "c.yaml", "--server-options", game}, dir.path());
+  EXPECT_EQ(realtime.status, 1) << realtime.log;
+  EXPECT_NE(realtime.log.find("game.options: needs server::synch_mode=true"), std::string::npos)
+      << realtime.log;
+  fs::create_directories(dir.path() / "folder");
+  const Ran folder = run({FS_TRAINER_BINARY, "calibrate", "--out", "folder"}, dir.path());
+  EXPECT_EQ(folder.status, 1) << folder.log;
+  EXPECT_NE(folder.log.find("folder: cannot be written: it is a folder"), std::string::npos) << folder.log;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+  EXPECT_FALSE(fs::exists(dir.path() / "c.yaml"));
+}
+
+}  // namespace

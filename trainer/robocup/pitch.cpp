@@ -48,6 +48,14 @@ void require_referee(const std::vector<std::string>& options, const std::string&
         "the referee is off, and no goal would ever count");
 }
 
+void require_synch_mode(const std::vector<std::string>& options, const std::string& source) {
+  if (!synch_mode(options))
+    throw std::invalid_argument(
+        source +
+        ": needs server::synch_mode=true: the measurements step thousands of scripted "
+        "cycles, which a real-time server would take minutes over");
+}
+
 bool stops_play(const rcss::RefereeCall& c) {
   using rcss::PlayMode;
   switch (c.mode) {

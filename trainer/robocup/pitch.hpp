@@ -56,6 +56,10 @@ Placement start_placement(std::uint64_t seed);
 // `source` when the options do not give server::coach_w_referee=true.
 void require_referee(const std::vector<std::string>& options, const std::string& source);
 
+// Measurements time scripted cycles, which only synch mode steps at once; throws
+// std::invalid_argument naming `source` when the options do not give server::synch_mode=true.
+void require_synch_mode(const std::vector<std::string>& options, const std::string& source);
+
 // A referee call that means the ball left the field or play stopped for a reason a lone player
 // cannot mend (an own goal included): the episode is over, or the ball is placed again.
 bool stops_play(const rcss::RefereeCall& call);

@@ -145,6 +145,9 @@ robocup::Calibration calibrate(const CalibrateOptions& o) {
     robocup::require_referee(rcss::parse_options(e.robocup.options_text, o.server_options), o.server_options);
     options_source = o.server_options;
   }
+  // Refused before any server starts: options it cannot measure with, an --out it cannot write.
+  robocup::require_synch_mode(rcss::parse_options(e.robocup.options_text, options_source), options_source);
+  run_folder::check_writable(o.out);
   const robocup::RoboCupSetup setup = experiment::robocup_setup(e, 1);
   rcss::catch_interrupts();
   robocup::Calibration c;

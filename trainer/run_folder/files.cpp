@@ -63,6 +63,20 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
   }
 }
 
+void check_writable(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  const auto status = std::filesystem::symlink_status(path, ec);
+  if (std::filesystem::is_symlink(status) || std::filesystem::is_directory(status))
+    throw std::runtime_error(path.string() + ": cannot be written: it is a " +
+                             (std::filesystem::is_symlink(status) ? "symbolic link" : "folder"));
+  std::string probe = path.string() + ".tmp.XXXXXX";
+  const int fd = ::mkostemp(probe.data(), O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(path.string() + ": cannot be written: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 void refuse_links(const std::filesystem::path& dir) {
   std::error_code ec;
   for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);

@@ -11,6 +11,10 @@ namespace run_folder {
 // need be. A symbolic link at `path` is refused. Throws std::runtime_error naming the path.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
+// Throws, naming `path`, when write_atomically could not write it (a folder, a link, a folder
+// that cannot be made or written); makes its folder and leaves nothing else behind.
+void check_writable(const std::filesystem::path& path);
+
 // Throws, naming it, when a file or folder of the run folder `dir` is a symbolic link.
 void refuse_links(const std::filesystem::path& dir);
 
