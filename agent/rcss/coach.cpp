@@ -72,7 +72,7 @@ CoachResult run_coach(const CoachOptions& o, const TypeChoice& choose) {
         ++answered;
         ++changed;
         said += (said.empty() ? "" : ", ") +
-                std::string(msg->substr(kChanged.size(), msg->find(')') - kChanged.size()));
+                brain::printable(msg->substr(kChanged.size(), msg->find(')') - kChanged.size()), 40);
       } else if (starts(*msg, "(warning") || starts(*msg, "(error")) {
         ++answered;
         said += (said.empty() ? "" : ", ") + brain::printable(*msg, 100);

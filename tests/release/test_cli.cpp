@@ -170,3 +170,20 @@ TEST(Cli, CalibrateRefusesWhatItCannotMeasureOrWriteBeforeStarting) {
 }
 
 }  // namespace
+
+namespace {
+
+// Everything logged passes one formatter that writes control characters as \xNN: a file name,
+// a server's message or a team name cannot break a log line or drive the terminal.
+TEST(Cli, LoggedTextHasItsControlCharactersEscaped) {
+  const test_support::ScratchDir dir("cli");
+  const std::string name = "odd\x1b[31m\nname.rules";
+  fs::copy_file(test_support::source_path("rulesets/table5-champion.rules"), dir.path() / name);
+  const Ran r =
+      run({FS_AGENT_BINARY, "--team", "T", "--ruleset", name, "--port", "1", "--timeout", "0.2"}, dir.path());
+  EXPECT_EQ(r.status, 1) << r.log;  // no server on port 1
+  EXPECT_NE(r.log.find("agent: info: plays odd\\x1b[31m\\x0aname.rules"), std::string::npos) << r.log;
+  EXPECT_EQ(r.log.find('\x1b'), std::string::npos) << r.log;
+}
+
+}  // namespace

@@ -225,3 +225,19 @@ TEST(Match, GzippedLogsSummariseAsPlainOnes) {
 }
 
 }  // namespace
+
+namespace {
+
+// A game log's team names are untrusted text: the summary shows their control characters
+// escaped, so a name cannot drive the terminal that prints it.
+TEST(Match, TeamNamesReachTheTerminalEscaped) {
+  view::MatchSummary m;
+  m.team_l = "Evil\x1b[2J";
+  m.team_r = "Bell\a";
+  const std::string text = view::summary_text(m);
+  EXPECT_EQ(text.find('\x1b'), std::string::npos) << text;
+  EXPECT_EQ(text.find('\a'), std::string::npos) << text;
+  EXPECT_EQ(text.rfind("Evil\\x1b[2J 0 - 0 Bell\\x07 after", 0), 0u) << text;
+}
+
+}  // namespace

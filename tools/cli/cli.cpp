@@ -1,19 +1,49 @@
 #include "cli/cli.hpp"
 
+#include <spdlog/pattern_formatter.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <charconv>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "cli/release_info.hpp"
 
 namespace fsys = std::filesystem;
 
 namespace cli {
+
+namespace {
+// Control characters written as \xNN: what a server, a file or a team name puts in a message
+// can neither break its line nor drive the terminal.
+template <typename Out>
+void escape(std::string_view text, Out& out) {
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out.append(buf, buf + 4);
+    } else {
+      out.push_back(c);
+    }
+  }
+}
+
+class EscapedMessage : public spdlog::custom_flag_formatter {
+ public:
+  void format(const spdlog::details::log_msg& msg, const std::tm&, spdlog::memory_buf_t& dest) override {
+    escape(std::string_view(msg.payload.data(), msg.payload.size()), dest);
+  }
+  std::unique_ptr<custom_flag_formatter> clone() const override { return std::make_unique<EscapedMessage>(); }
+};
+}  // namespace
 
 std::string version_line(std::string_view program) {
   return std::string(program) + " " + std::string(release::kVersion) + " (git " +
@@ -36,14 +66,18 @@ std::optional<int> parse(CLI::App& app, std::string_view program, int argc, char
 }
 
 int usage_error(std::string_view program, const std::string& message) {
-  std::cerr << program << ": error: " << message << "\n" << program << ": run with --help for usage\n";
+  std::string escaped;
+  escape(message, escaped);
+  std::cerr << program << ": error: " << escaped << "\n" << program << ": run with --help for usage\n";
   return kUsage;
 }
 
 void set_up_logging(std::string_view program, const std::string& level) {
   auto logger = spdlog::get(std::string(program));
   if (!logger) logger = spdlog::stderr_color_mt(std::string(program));
-  logger->set_pattern("%n: %^%l%$: %v");
+  auto formatter = std::make_unique<spdlog::pattern_formatter>();
+  formatter->add_flag<EscapedMessage>('*').set_pattern("%n: %^%l%$: %*");
+  logger->set_formatter(std::move(formatter));
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(level));
 }

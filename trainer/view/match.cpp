@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "brain/text_io.hpp"
+
 namespace view {
 namespace {
 
@@ -226,8 +228,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
 
 std::string summary_text(const MatchSummary& m) {
   std::ostringstream out;
-  const auto name = [](const std::string& t, const char* fallback) {
-    return t.empty() ? std::string(fallback) : t;
+  const auto name = [](const std::string& t, const char* fallback) {  // a log's names are untrusted text
+    return t.empty() ? std::string(fallback) : brain::printable(t, 64);
   };
   out << name(m.team_l, "left") << " " << m.side[0].goals << " - " << m.side[1].goals << " "
       << name(m.team_r, "right") << " after " << m.cycles << " cycles\n";
