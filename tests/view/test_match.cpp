@@ -241,3 +241,27 @@ TEST(Match, TeamNamesReachTheTerminalEscaped) {
 }
 
 }  // namespace
+
+namespace {
+
+// The text log is validated before its calls replace the game log's: times out of order or out
+// of range and lines of another kind are errors naming the text log's file and line.
+TEST(Match, ATextLogIsValidatedAndItsErrorsNameIt) {
+  const auto error = [](const std::string& rcl) {
+    return test_support::error_of([&] { view::parse_rcl_referee(rcl, "m.rcl"); });
+  };
+  EXPECT_NE(error("50,0\t(referee offside_l)\n40,0\t(referee play_on)\n").find("m.rcl:2: time 40 before"),
+            std::string::npos);
+  EXPECT_NE(error("2147483647,0\t(referee play_on)\n").find("m.rcl:1: time 2147483647 out of range"),
+            std::string::npos);
+  EXPECT_NE(error("99999999999,0\t(referee play_on)\n").find("m.rcl:1: not a text-log line"),
+            std::string::npos);
+  EXPECT_NE(error("-5,0\t(referee play_on)\n").find("m.rcl:1: time -5 out of range"), std::string::npos);
+  EXPECT_NE(error(std::string("\x8b\x01 random \xff bytes\n", 18)).find("m.rcl:1: not a text-log line"),
+            std::string::npos);
+  EXPECT_NE(error("1,0\t(referee play\x1b[2J)\n").find("m.rcl:1: a referee line"), std::string::npos);
+  EXPECT_EQ(
+      view::parse_rcl_referee("0,0\t(referee kick_off_l)\n\n3,1\tRecv A_1: (dash 50)\n", "m.rcl").size(), 1u);
+}
+
+}  // namespace

@@ -121,23 +121,39 @@ void follow_own_half_kicks(MatchSummary& m, const std::vector<std::pair<int, cha
 }  // namespace
 
 std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::string& source) {
+  // Every line of an rcssserver text log is TIME,STEP<tab>RECORD, its times in order; anything
+  // else (random bytes, a file of another kind) is refused rather than trusted for set plays.
+  constexpr int kMaxTime = 10'000'000;
   std::vector<RefereeRecord> calls;
-  int line = 0;
+  int line = 0, last = 0;
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error(source + ":" + std::to_string(line) + ": " + what);
+  };
   for (std::size_t at = 0; at < text.size();) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
     const std::string_view l = text.substr(at, end - at);
     at = end + 1;
     ++line;
-    const std::size_t ref = l.find("\t(referee ");
-    if (ref == std::string_view::npos) continue;
-    int time = 0;
+    if (l.empty()) continue;
+    int time = 0, step = 0;
     const auto [p, ec] = std::from_chars(l.data(), l.data() + l.size(), time);
-    const std::string_view mode = l.substr(ref + 10, l.size() >= ref + 11 ? l.size() - ref - 11 : 0);
-    if (ec != std::errc{} || *p != ',' || l.back() != ')' || mode.empty() || mode.size() > 40)
-      throw std::runtime_error(source + ":" + std::to_string(line) +
-                               ": a referee line that is not TIME,STEP\t(referee MODE)");
-    if (calls.size() >= kMaxShows)
-      throw std::runtime_error(source + ": more than " + std::to_string(kMaxShows) + " referee calls");
+    const char* const stop = l.data() + l.size();
+    const auto [q, ec2] = ec == std::errc{} && p < stop && *p == ','
+                              ? std::from_chars(p + 1, stop, step)
+                              : std::from_chars_result{p, std::errc::invalid_argument};
+    if (ec != std::errc{} || ec2 != std::errc{} || q >= stop || *q != '\t')
+      fail("not a text-log line (TIME,STEP<tab>RECORD)");
+    if (time < 0 || time > kMaxTime || step < 0) fail("time " + std::to_string(time) + " out of range");
+    if (time < last)
+      fail("time " + std::to_string(time) + " before the line above's " + std::to_string(last));
+    last = time;
+    const std::string_view record = l.substr(static_cast<std::size_t>(q + 1 - l.data()));
+    if (!record.starts_with("(referee ")) continue;
+    const std::string_view mode = record.substr(9, record.size() >= 10 ? record.size() - 10 : 0);
+    if (record.back() != ')' || mode.empty() || mode.size() > 40 ||
+        mode.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string_view::npos)
+      fail("a referee line that is not TIME,STEP\t(referee MODE)");
+    if (calls.size() >= kMaxShows) fail("more than " + std::to_string(kMaxShows) + " referee calls");
     calls.push_back({time, std::string(mode)});
   }
   return calls;
