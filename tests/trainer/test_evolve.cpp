@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
@@ -481,6 +482,46 @@ TEST_F(Evolve, CyclesOfBaseExperimentsShowTheChain) {
       EXPECT_NE(std::string(e.what()).find(chain), std::string::npos) << e.what();
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A checkpoint signed again after an edit is still checked value by value: no run writes a
+// fitness outside (0, 1], negative kicks, goals beyond any episode or a chromosome longer than the
+// run's maximum, so a resume refuses them, naming the file and line, and publishes nothing.
+TEST_F(Evolve, AForgedCheckpointIsRefusedValueByValue) {
+  const fsys::path cut = evolve("forged", 2, 2);
+  const fsys::path cp = cut / "trial-01/checkpoint.txt";
+  const std::string original = read(cp);
+  const auto forge = [&](std::size_t token, const std::string& value) {  // of the best's "individual" line
+    std::ofstream(cp, std::ios::binary) << original;
+    resign(cp, [&](std::string& text) {
+      const std::size_t at = text.find("\nbest 1\nindividual ") + 8, end = text.find('\n', at);
+      std::istringstream line(text.substr(at, end - at));
+      std::vector<std::string> t;
+      for (std::string w; line >> w;) t.push_back(w);
+      t.at(token) = value;
+      std::string joined;
+      for (const std::string& w : t) joined += (joined.empty() ? "" : " ") + w;
+      text.replace(at, end - at, joined);
+    });
+    return resume_error(cut);
+  };
+  // individual GENES FITNESS VALID GOALS KICKS TICKS DISTANCE
+  EXPECT_NE(forge(2, "-1").find("fitness -1 is outside"), std::string::npos);
+  const std::string huge = forge(4, "1e300");
+  EXPECT_NE(huge.find(": goals 1"), std::string::npos) << huge;
+  EXPECT_NE(huge.find(" is outside 0 to "), std::string::npos) << huge;
+  EXPECT_NE(forge(5, "-7").find("kicks -7 is outside"), std::string::npos);
+  EXPECT_NE(forge(2, "nan").find("expected fitness"), std::string::npos);
+  const std::string long_one = forge(1, "100000");
+  EXPECT_NE(long_one.find("a chromosome of 100000 genes, longer than the run's maximum"), std::string::npos)
+      << long_one;
+  EXPECT_NE(long_one.find("checkpoint.txt: bad checkpoint: "), std::string::npos) << long_one;
+  std::ofstream(cp, std::ios::binary) << original;
+  EXPECT_EQ(resume_error(cut), "");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <istream>
+#include <limits>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -186,20 +187,33 @@ class Reader {
   int number_ = 0;
 };
 
+// What no run writes: a fitness outside (0, 1] (it is minimised there), a count or distance that
+// is negative, not finite or beyond any episode. The checksum finds damage; these find forgery.
+constexpr double kMostPerEpisode = 1e7;
+double in_range(Reader& r, double v, double lo, double hi, const char* what) {
+  if (!(v >= lo && v <= hi))
+    r.fail(r.where() + ": " + what + " " + brain::format_number(v) + " is outside " +
+           brain::format_number(lo) + " to " + brain::format_number(hi));
+  return v;
+}
+
 Evaluation read_evaluation(Reader& r, std::istringstream& s) {
   Evaluation e;
-  e.fitness = r.get<double>(s, "fitness");
+  e.fitness = in_range(r, r.get<double>(s, "fitness"), std::numeric_limits<double>::min(), 1, "fitness");
   e.valid = r.get<int>(s, "valid flag") != 0;
-  e.goals = r.get<double>(s, "goals");
-  e.kicks = r.get<double>(s, "kicks");
-  e.ticks = r.get<double>(s, "ticks");
-  e.min_ball_goal_distance = r.get<double>(s, "distance");
+  e.goals = in_range(r, r.get<double>(s, "goals"), 0, kMostPerEpisode, "goals");
+  e.kicks = in_range(r, r.get<double>(s, "kicks"), 0, kMostPerEpisode, "kicks");
+  e.ticks = in_range(r, r.get<double>(s, "ticks"), 0, kMostPerEpisode, "ticks");
+  e.min_ball_goal_distance = in_range(r, r.get<double>(s, "distance"), 0, kMostPerEpisode, "distance");
   return e;
 }
 
-Individual read_individual(Reader& r) {
+Individual read_individual(Reader& r, int max_length) {
   std::istringstream s = r.line("individual");
   const auto n = r.get<std::size_t>(s, "gene count");
+  if (n > static_cast<std::size_t>(max_length))
+    r.fail(r.where() + ": a chromosome of " + std::to_string(n) + " genes, longer than the run's maximum " +
+           std::to_string(max_length));
   Individual i;
   i.evaluation = read_evaluation(r, s);
   for (std::size_t k = 0; k < n; ++k) {
@@ -264,13 +278,13 @@ Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain:
   if (!(rng >> e.rng_)) r.fail("bad random engine state");
   std::istringstream best = r.line("best");
   e.has_best_ = r.get<int>(best, "best flag") != 0;
-  if (e.has_best_) e.best_ = read_individual(r);
+  if (e.has_best_) e.best_ = read_individual(r, config.max_length);
   std::istringstream pop = r.line("population");
   const auto n = r.get<std::size_t>(pop, "population size");
   if (n != static_cast<std::size_t>(config.population))
     r.fail("population of " + std::to_string(n) + " does not match the configuration's " +
            std::to_string(config.population));
-  for (std::size_t i = 0; i < n; ++i) e.population_.push_back(read_individual(r));
+  for (std::size_t i = 0; i < n; ++i) e.population_.push_back(read_individual(r, config.max_length));
   std::istringstream hist = r.line("history");
   const auto h = r.get<std::size_t>(hist, "history size");
   // One row per evaluated generation: generations before this one, and this one once evaluated.
@@ -285,15 +299,20 @@ Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain:
     g.generation = r.get<int>(s, "generation");
     if (g.generation != static_cast<int>(i))
       r.fail("history row " + std::to_string(i) + " is of generation " + std::to_string(g.generation));
-    g.average_fitness = r.get<double>(s, "average");
-    g.best_fitness = r.get<double>(s, "best");
-    for (int& k : g.goal_histogram) k = r.get<int>(s, "histogram");
-    g.average_length = r.get<double>(s, "length");
-    g.average_rules = r.get<double>(s, "rules");
-    g.average_valid_rules = r.get<double>(s, "valid rules");
-    g.premise_pool = r.get<int>(s, "premise pool");
-    g.consequent_pool = r.get<int>(s, "consequent pool");
-    g.invalid = r.get<int>(s, "invalid");
+    const double least = std::numeric_limits<double>::min(), length = config.max_length,
+                 population = config.population;
+    g.average_fitness = in_range(r, r.get<double>(s, "average"), least, 1, "average fitness");
+    g.best_fitness = in_range(r, r.get<double>(s, "best"), least, 1, "best fitness");
+    for (int& k : g.goal_histogram)
+      k = static_cast<int>(in_range(r, r.get<int>(s, "histogram"), 0, population, "goal histogram count"));
+    g.average_length = in_range(r, r.get<double>(s, "length"), 0, length, "average length");
+    g.average_rules = in_range(r, r.get<double>(s, "rules"), 0, length, "average rules");
+    g.average_valid_rules = in_range(r, r.get<double>(s, "valid rules"), 0, length, "average valid rules");
+    g.premise_pool =
+        static_cast<int>(in_range(r, r.get<int>(s, "premise pool"), 0, length * population, "premise pool"));
+    g.consequent_pool = static_cast<int>(
+        in_range(r, r.get<int>(s, "consequent pool"), 0, length * population, "consequent pool"));
+    g.invalid = static_cast<int>(in_range(r, r.get<int>(s, "invalid"), 0, population, "invalid count"));
     e.history_.push_back(g);
   }
   return e;
