@@ -11,6 +11,7 @@ target_link_libraries(parallel INTERFACE Threads::Threads)
 add_library(ga ga/chromosome.cpp ga/operators.cpp ga/selection.cpp ga/evolution.cpp)
 target_include_directories(ga PUBLIC ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(ga PUBLIC brain)
+fs_fuzz_target(fuzz_checkpoint ga/fuzz/fuzz_checkpoint.cpp ga)
 
 # evaluation: what every evaluator shares: fitness functions, the mean over games, game seeds,
 # the player setup.

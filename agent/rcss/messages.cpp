@@ -215,8 +215,7 @@ bool Decoder::decode_init(Node m) {
     msg_.kind = Message::Kind::Init;
     const auto unum = uniform_number(mode);
     if (!unum) {
-      msg_.reason =
-          "uniform number not 1-" + std::to_string(kMaxUniformNumber) + ": " + std::string(mode.text());
+      msg_.reason = "uniform number not 1-11";  // reason is a view: a literal, never a temporary
       return false;
     }
     msg_.unum = *unum;

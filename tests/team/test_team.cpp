@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
@@ -830,3 +832,57 @@ TEST(Tactics, AnOutOfRangeUniformNumberFromTheServerIsSkipped) {
     first.handle("(think)", out);
   }
 }
+
+namespace {
+
+// The real server's messages with every number replaced, one at a time, by a hostile value: a
+// team player and a lone player handle each and play a cycle after it without undefined
+// behaviour (the sanitized build runs this too). The messages are the first of each kind in the
+// real rcssserver 19 transcripts: init, server_param, player_param, player_type, see, sense_body, hear.
+TEST(Tactics, HostileNumbersInEveryFieldOfTheServersMessagesAreSurvived) {
+  std::map<std::string, std::string> first;  // kind -> message
+  for (const char* f : {"player_init_v19.txt", "goal_episode.txt"}) {
+    std::ifstream in(test_support::source_path(std::string("tests/rcss/fixtures/") + f));
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("S> ", 0) != 0) continue;
+      std::size_t at = 0;
+      for (int field = 0; field < 3 && at != std::string::npos; ++field) at = line.find(' ', at + 1);
+      if (at == std::string::npos) continue;
+      const std::string m = line.substr(at + 1);
+      first.emplace(m.substr(1, m.find_first_of(" )") - 1), m);
+    }
+  }
+  for (const char* kind :
+       {"init", "server_param", "player_param", "player_type", "see", "sense_body", "hear"})
+    ASSERT_TRUE(first.count(kind)) << kind;
+  const std::vector<std::string> hostile = {
+      "2147483647", "-2147483648", "99999999999999999999", "1e308", "-1e308", "nan", "inf", "-0"};
+  int variants = 0;
+  for (const auto& [kind, message] : first) {
+    for (std::size_t at = 0; at < message.size();) {  // each number of the message in turn
+      const std::size_t start = message.find_first_of("-0123456789", at);
+      if (start == std::string::npos) break;
+      std::size_t end = message.find_first_of(" ()", start);
+      if (end == std::string::npos) end = message.size();
+      at = end;
+      if (start > 0 && std::isalpha(static_cast<unsigned char>(message[start - 1]))) continue;  // in a word
+      for (const std::string& v : hostile) {
+        const std::string bad = message.substr(0, start) + v + message.substr(end);
+        Player team('l', 7, "play_on");
+        team.session.handle(bad, team.out);
+        team.cycle({"(see 1 ((b) 10 0) ((p \"FuzzySoccer\" 8) 5 10))"});
+        rcss::Session lone(engine(), Player::config(9));
+        std::vector<std::string> out;
+        lone.handle("(init r 9 play_on)", out);
+        lone.handle(bad, out);
+        lone.handle(sense_body(1, 0), out);
+        lone.handle("(think)", out);
+        ++variants;
+      }
+    }
+  }
+  EXPECT_GT(variants, 1000);
+  std::printf("[ hostile  ] %d messages with a hostile number survived\n", variants);
+}
+
+}  // namespace
