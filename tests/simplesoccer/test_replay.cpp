@@ -113,7 +113,7 @@ namespace {
 TEST(Replay, AFifoOrADeviceIsRefusedWithoutBlocking) {
   const test_support::ScratchDir dir("replay-fifo");
   const auto fifo = test_support::make_fifo(dir.path());
-  for (const std::string path : {fifo.string(), std::string("/dev/zero")}) {
+  for (const std::string& path : {fifo.string(), std::string("/dev/zero")}) {
     const std::string replay =
         test_support::error_without_blocking(fifo, [&] { simplesoccer::load_replay(path); });
     EXPECT_NE(replay.find(path + ": the replay: not a regular file"), std::string::npos) << replay;
