@@ -10,7 +10,8 @@ trap 'rm -rf "$scratch"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 (cd "$build" && cpack -G DEB -B "$scratch/out" >"$scratch/cpack.log" 2>&1) || { cat "$scratch/cpack.log" >&2; fail "cpack"; }
-deb=$(ls "$scratch"/out/fuzzy-soccer_*_*.deb) || fail "no .deb in $scratch/out"
+deb=$(find "$scratch" -path '*out/fuzzy-soccer_*.deb' | head -1)
+[[ -n "$deb" ]] || fail "cpack made no .deb: $(cat "$scratch/cpack.log")"
 echo "package: $(basename "$deb") ($(du -k "$deb" | cut -f1) kB)"
 dpkg-deb --field "$deb" Package Version Depends
 depends=$(dpkg-deb --field "$deb" Depends)
