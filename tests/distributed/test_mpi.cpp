@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -201,6 +202,55 @@ TEST_F(Mpi, AKilledWorkerStopsTheRunWhichThenResumesIdentically) {
   const Finished resumed = run({FS_TRAINER_BINARY, "evolve", "--resume", cut.string()}, dir_, "resume.log");
   ASSERT_EQ(resumed.code, std::optional<int>(0)) << resumed.log;
   expect_same_folders(threaded("whole"), cut, {".lock"});
+}
+
+// The last generation a progress line of `log` reports, or 0.
+int last_logged_generation(const std::string& log) {
+  const std::size_t at = log.rfind(" generation ");
+  return at == std::string::npos ? 0 : std::atoi(log.c_str() + at + 12);
+}
+
+// Ctrl-C to mpirun: Open MPI sends the ranks SIGCONT, SIGTERM a second later and SIGKILL a
+// second after that, and rank 0 is not always alive to save at SIGTERM. It saves from the
+// SIGCONT on, so every generation it finished is kept, and the run resumes from there.
+TEST_F(Mpi, CtrlCToMpirunKeepsEveryFinishedGeneration) {
+  FS_REQUIRE_MPI();
+  std::ofstream(dir_ / "long.yaml")
+      << "base: " << test_support::source_path("trainer/configs/chapter4/table5.yaml")
+      << "\ntrials: 1\nseed: 11\nga:\n  population: 400\n  generations: 5000\n  "
+         "target_fitness: 0\n";
+  const fsys::path cut = dir_ / "ctrl-c";
+  rcss::ChildProcess job(mpirun(2, {"evolve", "--config", (dir_ / "long.yaml").string(), "--out",
+                                    cut.string(), "--threads", "1"}),
+                         mpi_environment(), dir_, "ctrl-c.log");
+  // Well past the first checkpoint, and well within the next one that the interval would make.
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (last_logged_generation(job.log()) < 8 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(10ms);
+  ASSERT_GE(last_logged_generation(job.log()), 8) << job.log();
+  ASSERT_EQ(::kill(job.pid(), SIGINT), 0);
+  const std::optional<int> code = job.wait(60s);
+  const std::string log = job.log();
+  EXPECT_TRUE(code.has_value()) << log;  // mpirun's own status is 1 for a job it ended
+  EXPECT_FALSE(fsys::exists(cut / "best.rules")) << "the run ended before Ctrl-C: " << log;
+  EXPECT_NE(log.find("SIGCONT, which mpirun sends before it ends a job"), std::string::npos) << log;
+
+  // generations.csv: a header, then one row a saved generation.
+  const auto rows = [&] {
+    std::istringstream csv(read(cut / "trial-01/generations.csv"));
+    int n = -1;
+    for (std::string line; std::getline(csv, line);) ++n;
+    return n;
+  };
+  const int kept = rows();
+  EXPECT_GE(kept, last_logged_generation(log)) << log;
+
+  // It resumes from the last generation kept.
+  run::EvolveOptions o;
+  o.resume = cut.string();
+  o.stop_after = 1;
+  ASSERT_EQ(run::evolve(o), 0);
+  EXPECT_EQ(rows(), kept + 1);
 }
 
 }  // namespace

@@ -128,9 +128,17 @@ class Run {
       ++generations_run_;
       const bool interrupted = rcss::stop_requested();  // read once: a signal may come at any time
       const bool stopping = (stop_after_ > 0 && generations_run_ >= stop_after_) || interrupted;
+      if (rcss::take_save_request() && !save_every_generation_) {  // mpirun may be ending the job
+        save_every_generation_ = true;
+        progress_.message(
+            "SIGCONT, which mpirun sends before it ends a job: saving every generation from "
+            "generation " +
+            std::to_string(evo.generation() + 1) + " of " + trial_dir(t) +
+            " on; if the job ends, continue it with --resume " + dir_.string());
+      }
       // episodes.csv has this generation's rows already: its checkpoint must not lag behind
       const bool due = !saved || evo.finished() || stopping || distributed::episodes(*evaluator_) ||
-                       Clock::now() - *saved >= kCheckpointInterval;
+                       save_every_generation_ || Clock::now() - *saved >= kCheckpointInterval;
       if (due) {
         save(tdir, t, evo);
         saved = Clock::now();
@@ -194,6 +202,7 @@ class Run {
   int stop_after_;
   std::vector<ga::Chromosome> seeds_;
   std::string settings_;  // the run's settings files as the run started: every checkpoint records them
+  bool save_every_generation_ = false;  // after a SIGCONT under mpirun
   int generations_run_ = 0;
   Progress progress_;
 };
@@ -330,6 +339,7 @@ int evolve(const EvolveOptions& o) {
   // Ctrl-C or SIGTERM stops the run with a resume hint and its last finished generation saved
   // (RoboCup runs stop their servers too; mpirun ends MPI runs so).
   rcss::catch_interrupts();
+  if (distributed::job_size() > 1) rcss::catch_continue();
   Run run(e, dir, o.threads, o.stop_after,
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
                                       e.seed_copies));
