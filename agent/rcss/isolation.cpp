@@ -8,9 +8,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 namespace rcss {
 namespace {
@@ -60,7 +63,55 @@ IsolationResult try_isolate() {
   return {true, "a user and network namespace of its own (loopback only)"};
 }
 
+// The network namespace of the calling thread (not the process's: threads may differ).
+int thread_namespace() {
+  const std::string path = "/proc/self/task/" + std::to_string(::gettid()) + "/ns/net";
+  return ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+}
+
 }  // namespace
+
+PrivateNetwork::PrivateNetwork() {
+  // A thread of its own makes the namespace, so that no thread of ours has to leave home.
+  std::string failure;
+  std::thread maker([&] {
+    if (::unshare(CLONE_NEWNET) != 0) {
+      failure = error_text("unshare(CLONE_NEWNET)");
+      return;
+    }
+    failure = bring_up_loopback();
+    if (failure.empty() && (fd_ = thread_namespace()) < 0) failure = error_text("opening the namespace");
+  });
+  maker.join();
+  if (!failure.empty()) {
+    if (fd_ >= 0) ::close(fd_);
+    throw std::runtime_error("a private network namespace: " + failure);
+  }
+}
+
+PrivateNetwork::~PrivateNetwork() { ::close(fd_); }
+
+PrivateNetwork::Scope::Scope(const PrivateNetwork* network) {
+  if (!network) return;
+  home_ = thread_namespace();
+  if (home_ < 0) throw std::runtime_error(error_text("network namespace: reading this thread's own"));
+  if (::setns(network->fd_, CLONE_NEWNET) != 0) {
+    const std::string failure = error_text("network namespace: entering the private one");
+    ::close(home_);
+    throw std::runtime_error(failure);
+  }
+}
+
+PrivateNetwork::Scope::~Scope() {
+  if (home_ < 0) return;
+  // Going home cannot fail where leaving it did not; if it did, this thread's later sockets
+  // (MPI's among them) would silently land in the private namespace.
+  if (::setns(home_, CLONE_NEWNET) != 0) {
+    std::fprintf(stderr, "%s\n", error_text("network namespace: going back").c_str());
+    std::abort();
+  }
+  ::close(home_);
+}
 
 IsolationResult isolate_network(Isolation mode) {
   if (mode == Isolation::Off) return {false, "switched off"};

@@ -28,4 +28,33 @@ struct IsolationResult {
 // failure after the process has left its namespaces throws in either mode.
 IsolationResult isolate_network(Isolation mode);
 
+// A network namespace with only a loopback interface, which threads enter for a while: for a
+// process that must keep the host's network (an MPI rank) but start servers nobody else can
+// reach. A socket stays in the namespace it was made in, and a child process starts in the
+// namespace of the thread that starts it. Needs CAP_SYS_ADMIN (root): an unprivileged user
+// namespace would have to take the whole, single-threaded process.
+class PrivateNetwork {
+ public:
+  // Throws std::runtime_error with the kernel's reason when it refuses.
+  PrivateNetwork();
+  ~PrivateNetwork();
+  PrivateNetwork(const PrivateNetwork&) = delete;
+  PrivateNetwork& operator=(const PrivateNetwork&) = delete;
+
+  // While it lives, the calling thread is in the namespace (sockets, servers it starts).
+  class Scope {
+   public:
+    explicit Scope(const PrivateNetwork* network);  // nullptr: stays where it is
+    ~Scope();
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+   private:
+    int home_ = -1;  // the thread's own namespace, to go back to
+  };
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace rcss

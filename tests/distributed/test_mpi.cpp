@@ -2,6 +2,7 @@
 // (the folder lock's pid and the walk's timing aside), and a rank that dies stops the job
 // with a message naming it and a resume hint, after which the run resumes to the same result.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -257,6 +259,46 @@ TEST_F(Mpi, CtrlCToMpirunKeepsEveryFinishedGeneration) {
 
 namespace {
 
+// The rcssserver processes serving a pitch (not a --version probe) that descend from `root`.
+std::vector<pid_t> serving_descendants(pid_t root) {
+  std::vector<pid_t> found;
+  for (const auto& entry : fsys::directory_iterator(test_support::kProc)) {
+    const std::string id = entry.path().filename().string();
+    if (id.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream comm(entry.path() / "comm"), cmdline(entry.path() / "cmdline", std::ios::binary);
+    std::string c;
+    const std::string args{std::istreambuf_iterator<char>(cmdline), std::istreambuf_iterator<char>()};
+    if (!std::getline(comm, c) || c != "rcssserver" || args.find("server::port=") == std::string::npos)
+      continue;
+    pid_t p = std::stoi(id);
+    for (int depth = 0; depth < 16 && p > 1 && p != root; ++depth) {
+      std::ifstream stat(test_support::proc_dir(p) / "stat");
+      std::string pid_field, comm_field, state;
+      if (!(stat >> pid_field >> comm_field >> state >> p)) p = 0;
+    }
+    if (p == root) found.push_back(std::stoi(id));
+  }
+  return found;
+}
+
+std::string net_namespace(pid_t pid) {
+  std::error_code ec;
+  return fsys::read_symlink(test_support::proc_dir(pid) / "ns" / "net", ec).string();
+}
+
+// The network interfaces that `pid` sees.
+std::vector<std::string> interfaces(pid_t pid) {
+  std::vector<std::string> names;
+  std::ifstream dev(test_support::proc_dir(pid) / "net" / "dev");
+  std::string line;
+  for (int skip = 0; skip < 2; ++skip) std::getline(dev, line);
+  while (std::getline(dev, line)) {
+    const std::size_t start = line.find_first_not_of(' ');
+    names.push_back(line.substr(start, line.find(':') - start));
+  }
+  return names;
+}
+
 // The evaluations per second that the last progress line gives rank `rank`.
 double rate_of(const std::string& log, int rank) {
   const std::size_t line = log.rfind("evaluations/s by rank:");
@@ -279,7 +321,21 @@ TEST_F(Mpi, RoboCupRanksPlayOnServersOfTheirOwn) {
   rcss::ChildProcess job(mpirun(2, {"evolve", "--config", (dir_ / "small.yaml").string(), "--out",
                                     out.string(), "--threads", "1"}),
                          mpi_environment("RCSSSERVER", binary), dir_, "robocup.log");
+  // Each rank's server sits in a network namespace of the rank's own, with loopback only.
+  std::map<pid_t, std::pair<std::string, std::vector<std::string>>> servers;  // namespace, interfaces
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (servers.size() < 2 && !job.wait(20ms) && std::chrono::steady_clock::now() < deadline)
+    for (pid_t s : serving_descendants(job.pid()))
+      if (!servers.count(s)) servers[s] = {net_namespace(s), interfaces(s)};
   ASSERT_EQ(job.wait(120s), std::optional<int>(0)) << job.log();
+  ASSERT_EQ(servers.size(), 2u) << job.log();
+  EXPECT_NE(servers.begin()->second.first, std::next(servers.begin())->second.first);
+  for (const auto& [pid, seen] : servers) {
+    EXPECT_NE(seen.first, net_namespace(0)) << "server " << pid << " shares the host's network";
+    EXPECT_EQ(seen.second, std::vector<std::string>{"lo"}) << pid;
+  }
+  EXPECT_NE(read(out / "rcssserver.txt").find("a network namespace of its own for each rank's servers"),
+            std::string::npos);
   EXPECT_GT(rate_of(job.log(), 0), 0) << job.log();
   EXPECT_GT(rate_of(job.log(), 1), 0) << job.log();
   std::istringstream episodes(read(out / "trial-01/episodes.csv"));
@@ -317,6 +373,119 @@ TEST_F(Mpi, AWorkersErrorNamesItsRankAndHost) {
   EXPECT_NE(f.log.find("trainer: error: rank 1 (host " + std::string(host) + ", pid "), std::string::npos)
       << f.log;
   EXPECT_NE(f.log.find("no-server"), std::string::npos) << f.log;
+}
+
+// Two nodes, stood in for by two network namespaces joined by a virtual Ethernet pair: mpirun
+// runs in one and starts the second rank in the other through an rsh agent that enters it
+// (where ssh would log in), and MPI's messages go over TCP between the two. Needs root and
+// iproute2's `ip`.
+class TwoNodes : public Mpi {
+ protected:
+  void SetUp() override {
+    Mpi::SetUp();
+    for (const char* candidate : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
+      if (ip_.empty() && ::access(candidate, X_OK) == 0) ip_ = candidate;
+    if (::geteuid() != 0 || ip_.empty() || std::system((ip_ + " netns list >/dev/null 2>&1").c_str()) != 0) {
+      if (test_support::under_ci()) FAIL() << "CI=true, but this is not root with iproute2's ip";
+      GTEST_SKIP() << "needs root and iproute2's ip to make network namespaces";
+    }
+    const std::string tag = std::to_string(::getpid() % 100000);
+    a_ = "fs-node-a-" + tag;
+    b_ = "fs-node-b-" + tag;
+    subnet_ = "10.231." + std::to_string(::getpid() % 250);
+    const std::string va = "fsva" + tag, vb = "fsvb" + tag;
+    for (const std::string& c :
+         {"netns add " + a_, "netns add " + b_, "link add " + va + " type veth peer name " + vb,
+          "link set " + va + " netns " + a_, "link set " + vb + " netns " + b_,
+          "-n " + a_ + " addr add " + subnet_ + ".1/24 dev " + va,
+          "-n " + b_ + " addr add " + subnet_ + ".2/24 dev " + vb, "-n " + a_ + " link set " + va + " up",
+          "-n " + b_ + " link set " + vb + " up", "-n " + a_ + " link set lo up",
+          "-n " + b_ + " link set lo up"})
+      ASSERT_EQ(std::system((ip_ + " " + c).c_str()), 0) << c;
+    std::ofstream(dir_ / "enter-node")
+        << "#!/bin/sh\n# mpirun's rsh agent: HOST COMMAND... runs COMMAND in namespace HOST\n"
+           "host=\"$1\"; shift\nexec "
+        << ip_ << " netns exec \"$host\" sh -c \"$*\"\n";
+    fsys::permissions(dir_ / "enter-node", fsys::perms::owner_all);
+  }
+  void TearDown() override {
+    for (const std::string& ns : {a_, b_})
+      if (!ns.empty()) std::system((ip_ + " netns del " + ns + " 2>/dev/null").c_str());  // and the veth pair
+  }
+  // mpirun in the first namespace with one rank there and one in the second, over TCP only.
+  std::vector<std::string> two_node_mpirun(const std::vector<std::string>& trainer) const {
+    const std::string subnet = subnet_ + ".0/24";
+    std::vector<std::string> a{ip_,        "netns",
+                               "exec",     a_,
+                               FS_MPIEXEC, "--allow-run-as-root",
+                               "--host",   "localhost:1," + b_ + ":1",
+                               "-n",       "2",
+                               "-x",       "RCSSSERVER"};
+    for (const std::string& mca :
+         {"plm_rsh_agent=" + (dir_ / "enter-node").string(), std::string("btl=tcp,self"),
+          "btl_tcp_if_include=" + subnet, "oob_tcp_if_include=" + subnet}) {
+      const std::size_t eq = mca.find('=');
+      a.insert(a.end(), {"--mca", mca.substr(0, eq), mca.substr(eq + 1)});
+    }
+    a.push_back(FS_TRAINER_BINARY);
+    a.insert(a.end(), trainer.begin(), trainer.end());
+    return a;
+  }
+  // A named namespace as /proc names it (ip keeps it bound at /run/netns/NAME).
+  static std::string node_namespace(const std::string& name) {
+    struct stat st {};
+    return ::stat(("/run/netns/" + name).c_str(), &st) == 0 ? "net:[" + std::to_string(st.st_ino) + "]" : "";
+  }
+  std::string ip_, a_, b_, subnet_;
+};
+
+TEST_F(TwoNodes, ASimpleSoccerRunEqualsTheThreadedRun) {
+  FS_REQUIRE_MPI();
+  const fsys::path mpi = dir_ / "two-nodes";
+  const Finished f =
+      run(two_node_mpirun({"evolve", "--config", config(), "--out", mpi.string(), "--threads", "1"}), dir_,
+          "two-nodes.log");
+  ASSERT_EQ(f.code, std::optional<int>(0)) << f.log;
+  EXPECT_GT(rate_of(f.log, 0), 0) << f.log;
+  EXPECT_GT(rate_of(f.log, 1), 0) << f.log;
+  expect_same_folders(threaded("threads"), mpi, {".lock"});
+}
+
+TEST_F(TwoNodes, ARoboCupRunPlaysOnBothNodes) {
+  FS_REQUIRE_MPI();
+  FS_REQUIRE_LIVE_SERVER(binary);
+  std::ofstream(dir_ / "small.yaml") << "base: "
+                                     << test_support::source_path(
+                                            "trainer/configs/chapter5/compare-random.yaml")
+                                     << "\ntrials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  "
+                                        "max_cycles: 300\n";
+  const fsys::path out = dir_ / "robocup";
+  rcss::ChildProcess job(two_node_mpirun({"evolve", "--config", (dir_ / "small.yaml").string(), "--out",
+                                          out.string(), "--threads", "1"}),
+                         mpi_environment("RCSSSERVER", binary), dir_, "robocup.log");
+  std::map<pid_t, std::string> rank_of_server;  // rcssserver pid: the namespace its rank runs in
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (rank_of_server.size() < 2 && !job.wait(20ms) && std::chrono::steady_clock::now() < deadline)
+    for (pid_t s : serving_descendants(job.pid()))
+      if (!rank_of_server.count(s)) rank_of_server[s] = net_namespace(s);
+  ASSERT_EQ(job.wait(120s), std::optional<int>(0)) << job.log();
+  EXPECT_GT(rate_of(job.log(), 0), 0) << job.log();
+  EXPECT_GT(rate_of(job.log(), 1), 0) << job.log();
+  std::istringstream episodes(read(out / "trial-01/episodes.csv"));
+  int rows[2] = {0, 0};
+  std::string line;
+  std::getline(episodes, line);
+  while (std::getline(episodes, line)) ++rows[line.at(0) - '0'];
+  EXPECT_EQ(rows[0], 6);
+  EXPECT_EQ(rows[1], 6);
+  // Neither node's servers share its network: each sits in a namespace with loopback only.
+  ASSERT_EQ(rank_of_server.size(), 2u) << job.log();
+  for (const auto& [pid, ns] : rank_of_server) {
+    EXPECT_NE(ns, net_namespace(0)) << pid;
+    EXPECT_NE(ns, node_namespace(a_)) << "server " << pid << " listens on the first node's network";
+    EXPECT_NE(ns, node_namespace(b_)) << "server " << pid << " listens on the second node's network";
+  }
+  EXPECT_NE(rank_of_server.begin()->second, std::next(rank_of_server.begin())->second);
 }
 
 }  // namespace

@@ -64,16 +64,25 @@ TEST(Wire, ExperimentsTravelWhole) {
        {"trainer/configs/chapter4/table5.yaml", "trainer/configs/chapter6/skills/exp03.yaml",
         "trainer/configs/chapter5/table7.yaml"}) {
     const experiment::Experiment e = experiment::load_experiment(test_support::source_path(file));
-    const distributed::Setup s =
-        distributed::decode_setup(distributed::encode(distributed::setup_of(e, 5, 3)));
+    const distributed::Setup s = distributed::decode_setup(
+        distributed::encode(distributed::setup_of(e, 5, 3, rcss::Isolation::Required)));
     EXPECT_EQ(s.id, 5u);
     EXPECT_EQ(s.threads, 3);
+    EXPECT_EQ(s.isolation, rcss::Isolation::Required);  // the worker keeps the command's choice
     const experiment::Experiment back = distributed::experiment_of(s);
     EXPECT_EQ(experiment::to_yaml(back, "m", "s"), experiment::to_yaml(e, "m", "s")) << file;
     EXPECT_EQ(back.membership_text, e.membership_text) << file;
     EXPECT_EQ(back.simulator_text, e.simulator_text) << file;
     EXPECT_EQ(back.robocup.options_text, e.robocup.options_text) << file;
   }
+}
+
+// A worker's ready message says where its servers listen, so rank 0 can warn about it.
+TEST(Wire, AReadyMessageCarriesItsIsolation) {
+  const distributed::Ready r =
+      distributed::decode_ready(distributed::encode(distributed::Ready{4, "none (EPERM)"}));
+  EXPECT_EQ(r.threads, 4);
+  EXPECT_EQ(r.isolation, "none (EPERM)");
 }
 
 TEST(Wire, DamagedMessagesAreNamedErrors) {

@@ -65,23 +65,52 @@ class Cursor {
   std::size_t total_;
 };
 
+// This rank's private network, made once: every pitch of the rank shares it, on ports of
+// their own. Null, with the reason, where the kernel refuses (no CAP_SYS_ADMIN).
+struct RankNetwork {
+  std::shared_ptr<const rcss::PrivateNetwork> network;
+  std::string detail;
+};
+const RankNetwork& rank_network(rcss::Isolation mode) {
+  static const RankNetwork made = [] {
+    try {
+      return RankNetwork{std::make_shared<const rcss::PrivateNetwork>(),
+                         "a network namespace of its own for each rank's servers (loopback only); MPI's "
+                         "messages on the host's network"};
+    } catch (const std::exception& e) {
+      return RankNetwork{nullptr, std::string("none (") + e.what() + ")"};
+    }
+  }();
+  if (mode == rcss::Isolation::Required && !made.network)
+    throw std::runtime_error("network isolation of the training servers is required but unavailable: " +
+                             made.detail);
+  return made;
+}
+
 }  // namespace
 
-LocalEvaluator local_evaluator(const experiment::Experiment& e, int threads) {
+LocalEvaluator local_evaluator(const experiment::Experiment& e, int threads, rcss::Isolation isolation) {
   if (e.environment == brain::Environment::RoboCup) {
-    auto r = std::make_unique<robocup::RoboCupEvaluator>(experiment::robocup_setup(e, threads),
-                                                         rcss::stop_requested());
+    robocup::RoboCupSetup setup = experiment::robocup_setup(e, threads);
+    std::string where = "this process's network namespace";
+    if (job_size() > 1 && isolation != rcss::Isolation::Off) {
+      const RankNetwork& own = rank_network(isolation);
+      setup.pitch.network = own.network;
+      where = own.detail;
+    }
+    auto r = std::make_unique<robocup::RoboCupEvaluator>(std::move(setup), rcss::stop_requested());
     const int servers = r->servers();
-    return {std::move(r), servers};
+    return {std::move(r), servers, where};
   }
   auto s = std::make_unique<evaluation::SimpleSoccerEvaluator>(e.setup, threads);
   const int n = s->threads();
-  return {std::move(s), n};
+  return {std::move(s), n, ""};
 }
 
-std::unique_ptr<ga::Evaluator> evaluator(const experiment::Experiment& e, int threads) {
-  if (job_size() == 1) return local_evaluator(e, threads).evaluator;
-  return std::make_unique<FarmEvaluator>(*Job::current(), e, threads);
+std::unique_ptr<ga::Evaluator> evaluator(const experiment::Experiment& e, int threads,
+                                         rcss::Isolation isolation) {
+  if (job_size() == 1) return local_evaluator(e, threads, isolation).evaluator;
+  return std::make_unique<FarmEvaluator>(*Job::current(), e, threads, isolation);
 }
 
 const std::vector<std::vector<robocup::EpisodeLog>>* episodes(const ga::Evaluator& evaluator) {
@@ -89,29 +118,30 @@ const std::vector<std::vector<robocup::EpisodeLog>>* episodes(const ga::Evaluato
   return source ? source->episodes() : nullptr;
 }
 
-rcss::Isolation isolation(rcss::Isolation requested) {
-  if (job_size() == 1 || requested == rcss::Isolation::Off) return requested;
-  if (requested == rcss::Isolation::Required)
-    throw std::runtime_error(
-        "--isolation required: the ranks of an MPI job need the host's network for their messages, so "
-        "their servers cannot have a network namespace of their own; use --isolation off");
-  spdlog::info(
-      "the servers of an MPI job listen on the host's network (no network namespace of their own): the "
-      "ranks' messages need it");
-  return rcss::Isolation::Off;
+std::string isolate_servers(rcss::Isolation requested) {
+  if (job_size() == 1) return robocup::isolate_servers(requested);
+  if (requested == rcss::Isolation::Off) return robocup::isolate_servers(requested);
+  const RankNetwork& own = rank_network(requested);  // rank 0's; the workers report theirs
+  if (!own.network)
+    spdlog::warn(
+        "cannot isolate the training servers of rank 0 {}; they listen on every network interface of "
+        "this machine",
+        own.detail);
+  return own.detail;
 }
 
 // ---- rank 0 ----
 
-FarmEvaluator::FarmEvaluator(Job& job, const experiment::Experiment& e, int threads)
+FarmEvaluator::FarmEvaluator(Job& job, const experiment::Experiment& e, int threads,
+                             rcss::Isolation isolation)
     : job_(job),
       robocup_(e.environment == brain::Environment::RoboCup),
-      local_(local_evaluator(e, threads)),
+      local_(local_evaluator(e, threads, isolation)),
       workers_(static_cast<std::size_t>(job.size())) {
   static std::uint64_t setups = 0;
   setup_ = ++setups;
   workers_[0].threads = local_.threads;
-  const Bytes setup = encode(setup_of(e, setup_, threads));
+  const Bytes setup = encode(setup_of(e, setup_, threads, isolation));
   for (int r = 1; r < job_.size(); ++r) post(r, Tag::Setup, setup);
   Backoff backoff;
   for (int ready = 1; ready < job_.size();) {
@@ -124,7 +154,13 @@ FarmEvaluator::FarmEvaluator(Job& job, const experiment::Experiment& e, int thre
     }
     if (m.tag == Tag::Failure) fail(m.source, decode_text(m.bytes));
     if (m.tag != Tag::Ready) fail(m.source, "sent a message out of turn while setting up");
-    workers_[static_cast<std::size_t>(m.source)].threads = decode_ready(m.bytes);
+    const Ready r = decode_ready(m.bytes);
+    workers_[static_cast<std::size_t>(m.source)].threads = r.threads;
+    if (r.isolation.rfind("none", 0) == 0)
+      spdlog::warn(
+          "cannot isolate the training servers of {} {}; they listen on every network interface of its "
+          "host",
+          job_.describe(m.source), r.isolation);
     ++ready;
   }
   while (!sends_done()) ::usleep(10);
@@ -255,9 +291,9 @@ int serve(Job&) {
       if (m.tag == Tag::Setup) {
         const Setup s = decode_setup(m.bytes);
         local.reset();  // one evaluator at a time: its servers go before new ones start
-        local = local_evaluator(experiment_of(s), s.threads);
+        local = local_evaluator(experiment_of(s), s.threads, s.isolation);
         setup = s.id;
-        post(0, Tag::Ready, encode_ready(local->threads));
+        post(0, Tag::Ready, encode(Ready{local->threads, local->isolation}));
         continue;
       }
       if (m.tag != Tag::Chunk) throw std::runtime_error("unexpected message from rank 0");

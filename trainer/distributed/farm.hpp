@@ -18,26 +18,32 @@ namespace distributed {
 
 // An evaluator of the experiment on this process's cores: threads over SimpleSoccer, or
 // rcssserver pitches of its own. `threads` 0: one per core (or the experiment's servers).
+// In a job of many ranks, RoboCup servers go into the rank's private network (`isolation`).
 struct LocalEvaluator {
   std::unique_ptr<ga::Evaluator> evaluator;
   int threads = 1;
+  std::string isolation;  // where its servers listen (empty in SimpleSoccer)
 };
-LocalEvaluator local_evaluator(const experiment::Experiment& e, int threads);
+LocalEvaluator local_evaluator(const experiment::Experiment& e, int threads, rcss::Isolation isolation);
 
 // The evaluator of a command: local in a job of one, farmed out over the ranks otherwise.
-std::unique_ptr<ga::Evaluator> evaluator(const experiment::Experiment& e, int threads);
+std::unique_ptr<ga::Evaluator> evaluator(const experiment::Experiment& e, int threads,
+                                         rcss::Isolation isolation);
 
 // The RoboCup episodes an evaluator kept of its last batch, or nullptr if it keeps none.
 const std::vector<std::vector<robocup::EpisodeLog>>* episodes(const ga::Evaluator& evaluator);
 
-// The servers' network namespace a command may use: none in a job of many ranks, whose
-// messages between nodes need the host's network; `required` is then an error.
-rcss::Isolation isolation(rcss::Isolation requested);
+// Keeps the RoboCup servers of a command off the host's network, before any thread starts;
+// says how (for rcssserver.txt). Alone, the process moves into a network namespace of its own
+// (robocup::isolate_servers). A rank of a job of many needs the host's network for MPI, so it
+// stays, and starts its servers and their clients in a private namespace of the rank
+// (rcss::PrivateNetwork). `required` that cannot be met throws; `preferred` warns.
+std::string isolate_servers(rcss::Isolation requested);
 
 class FarmEvaluator : public ga::Evaluator, public robocup::EpisodeSource {
  public:
   // Sends the experiment to every worker and waits until each has built its evaluator.
-  FarmEvaluator(Job& job, const experiment::Experiment& e, int threads);
+  FarmEvaluator(Job& job, const experiment::Experiment& e, int threads, rcss::Isolation isolation);
   void evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) override;
   std::string report() const override;
   const std::vector<std::vector<robocup::EpisodeLog>>* episodes() const override {

@@ -195,9 +195,10 @@ class PrivateFolder {
 
 }  // namespace
 
-Setup setup_of(const experiment::Experiment& e, std::uint64_t id, int threads) {
+Setup setup_of(const experiment::Experiment& e, std::uint64_t id, int threads, rcss::Isolation isolation) {
   return {id,
           threads,
+          isolation,
           experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml", "server.options"),
           e.membership_text,
           e.simulator_text,
@@ -216,6 +217,7 @@ Bytes encode(const Setup& s) {
   Writer w;
   w.u64(s.id);
   w.u64(static_cast<std::uint64_t>(s.threads));
+  w.u8(static_cast<std::uint8_t>(s.isolation));
   for (const std::string* t : {&s.config, &s.membership, &s.simulator, &s.options}) w.text(*t);
   return w.take();
 }
@@ -225,6 +227,7 @@ Setup decode_setup(std::span<const std::uint8_t> bytes) {
   Setup s;
   s.id = r.u64();
   s.threads = static_cast<int>(r.count(1u << 20));
+  s.isolation = static_cast<rcss::Isolation>(r.below(rcss::kIsolationWords.words.size()));
   for (std::string* t : {&s.config, &s.membership, &s.simulator, &s.options}) *t = r.text();
   r.end();
   return s;
@@ -291,17 +294,20 @@ Records decode_records(std::span<const std::uint8_t> bytes) {
   return out;
 }
 
-Bytes encode_ready(int threads) {
+Bytes encode(const Ready& ready) {
   Writer w;
-  w.u64(static_cast<std::uint64_t>(threads));
+  w.u64(static_cast<std::uint64_t>(ready.threads));
+  w.text(ready.isolation);
   return w.take();
 }
 
-int decode_ready(std::span<const std::uint8_t> bytes) {
+Ready decode_ready(std::span<const std::uint8_t> bytes) {
   Reader r(bytes, "ready");
-  const auto threads = static_cast<int>(r.count(1u << 20));
+  Ready ready;
+  ready.threads = std::max(1, static_cast<int>(r.count(1u << 20)));
+  ready.isolation = r.text();
   r.end();
-  return std::max(1, threads);
+  return ready;
 }
 
 Bytes encode_text(const std::string& text) {

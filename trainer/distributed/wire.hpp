@@ -10,6 +10,7 @@
 
 #include "experiment/experiment.hpp"
 #include "ga/evaluation.hpp"
+#include "rcss/isolation.hpp"
 #include "robocup/evaluator.hpp"
 
 namespace distributed {
@@ -17,13 +18,15 @@ namespace distributed {
 using Bytes = std::vector<std::uint8_t>;
 
 // The experiment as its four texts (config.yaml as a run folder holds it, membership,
-// simulator and server options); `threads` is the evaluation threads each rank is asked for.
+// simulator and server options); `threads` is the evaluation threads each rank is asked for,
+// `isolation` how each rank keeps its RoboCup servers off the host's network.
 struct Setup {
   std::uint64_t id = 0;
   int threads = 0;
+  rcss::Isolation isolation = rcss::Isolation::Off;
   std::string config, membership, simulator, options;
 };
-Setup setup_of(const experiment::Experiment& e, std::uint64_t id, int threads);
+Setup setup_of(const experiment::Experiment& e, std::uint64_t id, int threads, rcss::Isolation isolation);
 // The experiment again, read the way `--resume` reads a run folder (through a private folder
 // of its own that is removed again).
 experiment::Experiment experiment_of(const Setup& s);
@@ -50,9 +53,14 @@ struct Records {
 Bytes encode(const Records& r);
 Records decode_records(std::span<const std::uint8_t> bytes);
 
-// A worker's answer to a setup: the threads (or servers) it evaluates with.
-Bytes encode_ready(int threads);
-int decode_ready(std::span<const std::uint8_t> bytes);
+// A worker's answer to a setup: the threads (or servers) it evaluates with, and where its
+// servers listen (empty in SimpleSoccer).
+struct Ready {
+  int threads = 1;
+  std::string isolation;
+};
+Bytes encode(const Ready& r);
+Ready decode_ready(std::span<const std::uint8_t> bytes);
 
 // A worker's failure: its error.
 Bytes encode_text(const std::string& text);

@@ -113,10 +113,14 @@ void Pitch::start(const PitchSettings& s) {
   server_.reset();
   trainer_owes_done_ = player_think_pending_ = fresh_view_ = false;
   time_ = -1;
-  server_ = std::make_unique<rcss::ServerProcess>(s.server, rcss::free_base_port(), s.dir);
-  trainer_ = std::make_unique<rcss::Connection>("127.0.0.1", static_cast<std::uint16_t>(server_->port() + 1));
+  {
+    const rcss::PrivateNetwork::Scope inside(s.network.get());  // the server and both sockets
+    server_ = std::make_unique<rcss::ServerProcess>(s.server, rcss::free_base_port(), s.dir);
+    trainer_ =
+        std::make_unique<rcss::Connection>("127.0.0.1", static_cast<std::uint16_t>(server_->port() + 1));
+    player_link_ = std::make_unique<rcss::Connection>("127.0.0.1", server_->port());
+  }
   session_ = std::make_unique<rcss::Session>(*idle_engine_, s.player);
-  player_link_ = std::make_unique<rcss::Connection>("127.0.0.1", server_->port());
   const auto deadline = Clock::now() + s.startup;
   // The trainer first: (init ok), then ear and eye on.
   bool joined = false;

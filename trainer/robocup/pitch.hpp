@@ -21,6 +21,7 @@
 #include "brain/engine.hpp"
 #include "brain/word_table.hpp"
 #include "rcss/connection.hpp"
+#include "rcss/isolation.hpp"
 #include "rcss/server.hpp"
 #include "rcss/session.hpp"
 
@@ -72,6 +73,9 @@ struct PitchSettings {
   std::chrono::milliseconds startup{5000};   // the server must take both clients within this
   std::filesystem::path dir;                 // run the server here (game logs); empty: scratch
   std::function<void(const rcss::ServerProcess&)> on_start;  // told of each server once both clients are in
+  // Where the server and its clients live when this process keeps the host's network (an MPI
+  // rank); null: this process's own namespace.
+  std::shared_ptr<const rcss::PrivateNetwork> network;
 };
 
 // The server died or stopped answering; the pitch is unusable and must be replaced.

@@ -44,7 +44,7 @@ void score(const experiment::Experiment& e, const experiment::Experiment* baseli
   const auto run = [&](experiment::Experiment x, brain::Environment env, ga::Evaluation Entry::*into) {
     experiment::set_environment(x, env);
     x.setup.games = o.games;
-    const auto evaluator = distributed::evaluator(x, o.threads);
+    const auto evaluator = distributed::evaluator(x, o.threads, o.isolation);
     // On a terminal in slices of a twentieth, so that the progress line moves (results depend on
     // seeds only); otherwise in one batch, which keeps every server or rank busy to the end.
     const std::size_t slice =
@@ -89,8 +89,7 @@ void write_random(const std::vector<Entry>& entries, const CorrelateOptions& o) 
 }  // namespace
 
 Correlation correlate(const CorrelateOptions& o) {
-  robocup::isolate_servers(
-      distributed::isolation(o.isolation));  // before any thread, SimpleSoccer's included
+  distributed::isolate_servers(o.isolation);  // before any thread, SimpleSoccer's included
   using experiment::Experiment;
   const Experiment e =
       o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
@@ -127,7 +126,13 @@ Correlation correlate(const CorrelateOptions& o) {
   // Each rule set plays as its profile says: the entries of one profile are scored together.
   rcss::catch_interrupts();
   std::map<std::string, std::vector<Entry*>> by_player;
-  for (Entry& en : entries) by_player[profile::to_yaml(en.player)].push_back(&en);
+  for (Entry& en : entries) {
+    // Grouped by player alone: every rule set is scored in the experiment's SimpleSoccer, the
+    // model under measurement, whatever world its file records.
+    profile::Profile player_only = en.player;
+    player_only.world = profile::World::Unknown;
+    by_player[profile::to_yaml(player_only)].push_back(&en);
+  }
   std::optional<Experiment> baseline;
   if (!o.baseline.empty()) baseline = experiment::load_experiment(o.baseline);
   for (const auto& [yaml, group] : by_player) {

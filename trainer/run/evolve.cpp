@@ -90,14 +90,15 @@ struct TrialResult {
 
 class Run {
  public:
-  Run(const Experiment& e, fsys::path dir, int threads, int stop_after, std::vector<ga::Chromosome> seeds)
+  Run(const Experiment& e, fsys::path dir, int threads, rcss::Isolation isolation, int stop_after,
+      std::vector<ga::Chromosome> seeds)
       : e_(e),
         dir_(std::move(dir)),
         stop_after_(stop_after),
         seeds_(std::move(seeds)),
         settings_(run_folder::settings_record(dir_)),
         progress_(e.trials, e.ga.generations) {
-    evaluator_ = distributed::evaluator(e, threads);
+    evaluator_ = distributed::evaluator(e, threads, isolation);
   }
 
   // False when stopped early by stop_after.
@@ -297,7 +298,7 @@ int evolve(const EvolveOptions& o) {
     run_folder::refuse_links(dir);
     e = experiment::load_experiment((dir / "config.yaml").string());
     if (e.environment == brain::Environment::RoboCup)
-      robocup::isolate_servers(distributed::isolation(o.isolation));  // before any thread
+      distributed::isolate_servers(o.isolation);  // before any thread
   } else {
     e = experiment::load_experiment(o.config);
     if (o.environment) experiment::set_environment(e, *o.environment);
@@ -305,8 +306,7 @@ int evolve(const EvolveOptions& o) {
     if (o.generations) e.ga.generations = *o.generations;
     if (o.seed) e.seed = *o.seed;
     // Before any thread, and before the folder is made (a refusal leaves nothing behind).
-    if (e.environment == brain::Environment::RoboCup)
-      isolation = robocup::isolate_servers(distributed::isolation(o.isolation));
+    if (e.environment == brain::Environment::RoboCup) isolation = distributed::isolate_servers(o.isolation);
     dir = o.out.empty() ? run_folder::timestamped_folder(e.name) : fsys::path(o.out);
     if (fsys::exists(dir / "config.yaml"))
       throw std::runtime_error(dir.string() + ": already holds a run; use --resume to continue it");
@@ -340,7 +340,7 @@ int evolve(const EvolveOptions& o) {
   // (RoboCup runs stop their servers too; mpirun ends MPI runs so).
   rcss::catch_interrupts();
   if (distributed::job_size() > 1) rcss::catch_continue();
-  Run run(e, dir, o.threads, o.stop_after,
+  Run run(e, dir, o.threads, o.isolation, o.stop_after,
           run_folder::seed_population(run_folder::recorded_seeds(dir, experiment::player_profile(e)),
                                       e.seed_copies));
   // The resume hint comes first too: a job that mpirun ends may lose its last words.

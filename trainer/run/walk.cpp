@@ -134,6 +134,8 @@ int walk(const WalkOptions& o) {
   if (o.steps) e.walk.steps = *o.steps;
   if (o.seed) e.seed = *o.seed;
   e.walk.seed = e.seed;
+  if (e.environment == brain::Environment::RoboCup)
+    distributed::isolate_servers(rcss::Isolation::Preferred);  // before any thread
   const fsys::path dir = o.out.empty() ? run_folder::timestamped_folder(e.name + "-walk") : fsys::path(o.out);
   if (fsys::exists(dir / "summary.md")) throw std::runtime_error(dir.string() + ": already holds a walk");
   fsys::create_directories(dir);
@@ -142,7 +144,8 @@ int walk(const WalkOptions& o) {
   write_atomically(dir / "config.yaml", experiment::to_yaml(e, "membership.yaml", "simplesoccer.yaml"));
 
   const auto start = std::chrono::steady_clock::now();
-  const std::unique_ptr<ga::Evaluator> evaluator = distributed::evaluator(e, o.threads);
+  const std::unique_ptr<ga::Evaluator> evaluator =
+      distributed::evaluator(e, o.threads, rcss::Isolation::Preferred);
   std::vector<landscape::WalkRecord> records;
   {
     cli::Progress progress("walk points", static_cast<std::int64_t>(e.walk.walks) * e.walk.steps);
