@@ -498,7 +498,8 @@ TEST_F(Evolve, AForgedCheckpointIsRefusedValueByValue) {
   const auto forge = [&](std::size_t token, const std::string& value) {  // of the best's "individual" line
     std::ofstream(cp, std::ios::binary) << original;
     resign(cp, [&](std::string& text) {
-      const std::size_t at = text.find("\nbest 1\nindividual ") + 8, end = text.find('\n', at);
+      const std::size_t at = text.find("\nindividual ", text.find("\nbest 1 ")) + 1,
+                        end = text.find('\n', at);
       std::istringstream line(text.substr(at, end - at));
       std::vector<std::string> t;
       for (std::string w; line >> w;) t.push_back(w);
@@ -520,6 +521,12 @@ TEST_F(Evolve, AForgedCheckpointIsRefusedValueByValue) {
   EXPECT_NE(long_one.find("a chromosome of 100000 genes, longer than the run's maximum"), std::string::npos)
       << long_one;
   EXPECT_NE(long_one.find("checkpoint.txt: bad checkpoint: "), std::string::npos) << long_one;
+  // Values in range that the rule set does not earn: its evaluation again gives it away.
+  const std::string flattering = forge(4, "9");
+  EXPECT_NE(flattering.find("its best rule set, evaluated again with its seed, scores fitness "),
+            std::string::npos)
+      << flattering;
+  EXPECT_NE(flattering.find(" and 9 goals it claims"), std::string::npos) << flattering;
   std::ofstream(cp, std::ios::binary) << original;
   EXPECT_EQ(resume_error(cut), "");
 }

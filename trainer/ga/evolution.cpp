@@ -42,6 +42,7 @@ void Evolution::evaluate(Evaluator& evaluator) {
     population_[i].evaluation = out[i];
     if (!has_best_ || out[i].fitness < best_.evaluation.fitness) {
       best_ = population_[i];
+      best_seed_ = batch[i].seed;
       has_best_ = true;
     }
   }
@@ -236,7 +237,9 @@ void Evolution::save(std::ostream& out, const std::string& provenance) const {
   body << "seed " << seed_ << '\n';
   body << "generation " << generation_ << ' ' << evaluated_ << '\n';
   body << "rng " << rng_ << '\n';
-  body << "best " << has_best_ << '\n';
+  body << "best " << has_best_;
+  if (has_best_ && best_seed_) body << ' ' << *best_seed_;
+  body << '\n';
   if (has_best_) write_individual(body, best_);
   body << "population " << population_.size() << '\n';
   for (const Individual& i : population_) write_individual(body, i);
@@ -278,6 +281,7 @@ Evolution Evolution::load(std::istream& in, const GaConfig& config, const brain:
   if (!(rng >> e.rng_)) r.fail("bad random engine state");
   std::istringstream best = r.line("best");
   e.has_best_ = r.get<int>(best, "best flag") != 0;
+  if (std::uint64_t s = 0; e.has_best_ && best >> s) e.best_seed_ = s;  // absent from 1.0.0 checkpoints
   if (e.has_best_) e.best_ = read_individual(r, config.max_length);
   std::istringstream pop = r.line("population");
   const auto n = r.get<std::size_t>(pop, "population size");

@@ -5,6 +5,7 @@
 #include <array>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,9 @@ class Evolution {
   const std::vector<Individual>& population() const { return population_; }
   const std::vector<GenerationStats>& history() const { return history_; }
   const Individual& best() const { return best_; }  // best evaluated so far (first found wins ties)
+  // The seed the best was evaluated with, so that it can be evaluated again; none in
+  // checkpoints written before it was recorded.
+  std::optional<std::uint64_t> best_seed() const { return best_seed_; }
   const GaConfig& config() const { return config_; }
 
   // Checkpoints hold everything the run depends on, so a resumed run continues bit for bit.
@@ -88,6 +92,7 @@ class Evolution {
   std::vector<GenerationStats> history_;
   Individual best_;
   bool has_best_ = false;
+  std::optional<std::uint64_t> best_seed_;
 };
 
 }  // namespace ga

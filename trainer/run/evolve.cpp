@@ -110,6 +110,7 @@ class Run {
         fsys::exists(checkpoint)
             ? load(checkpoint, t)
             : ga::Evolution(e_.ga, e_.skills, ga::mix_seed(e_.seed, static_cast<std::uint64_t>(t)), seeds_);
+    if (fsys::exists(checkpoint)) check_best(evo, checkpoint);
     if (fsys::exists(checkpoint) && !evo.finished()) evo.breed();
     if (distributed::episodes(*evaluator_))  // before any episode is played
       run_folder::check_episodes(tdir / "episodes.csv");
@@ -163,6 +164,27 @@ class Run {
                                                 ", seed " + std::to_string(e_.seed),
                                             experiment::player_profile(e_)));
     return true;
+  }
+
+  // A forged checkpoint can pass every range check, so the stored best is evaluated again (one
+  // evaluation) and must score what it claims. rcssserver's noise has no seed: a RoboCup best
+  // cannot be repeated, and is checked on its ranges alone.
+  void check_best(const ga::Evolution& evo, const fsys::path& checkpoint) const {
+    if (!evo.best_seed() || e_.environment != brain::Environment::SimpleSoccer) return;
+    const ga::Candidate candidate{&evo.best().chromosome, *evo.best_seed()};
+    ga::Evaluation again;
+    evaluator_->evaluate({&candidate, 1}, {&again, 1});
+    const ga::Evaluation& claimed = evo.best().evaluation;
+    if (again.fitness != claimed.fitness || again.valid != claimed.valid || again.goals != claimed.goals ||
+        again.kicks != claimed.kicks || again.ticks != claimed.ticks ||
+        again.min_ball_goal_distance != claimed.min_ball_goal_distance)
+      throw std::runtime_error(checkpoint.string() +
+                               ": its best rule set, evaluated again with its seed, scores fitness " +
+                               format_number(again.fitness, 6) + " and " + format_number(again.goals, 3) +
+                               " goals, not the fitness " + format_number(claimed.fitness, 6) + " and " +
+                               format_number(claimed.goals, 3) +
+                               " goals it claims: the checkpoint was edited, or written by a trainer whose "
+                               "SimpleSoccer plays differently");
   }
 
   // The resume point: the GA state and its history, as of the generation just evaluated.
