@@ -38,8 +38,9 @@ add_library(rcss_server rcss/server.cpp rcss/isolation.cpp)
 target_include_directories(rcss_server PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(rcss_server PUBLIC Boost::headers)
 
-# team: the formation and the roles of a team player beside its rule set.
-add_library(team team/formation.cpp team/tactics.cpp)
+# team: the formation, what teammates say (librcsc's format) and the roles of a team player
+# beside its rule set.
+add_library(team team/formation.cpp team/say.cpp team/tactics.cpp)
 target_link_libraries(team PUBLIC rcss)
 fs_embed_text(team formation_442 ${PROJECT_SOURCE_DIR}/server-configs/formation-442.yaml)
 

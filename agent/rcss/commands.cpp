@@ -54,8 +54,9 @@ std::string tackle_command(double direction) { return call("tackle", {direction}
 std::string change_view_command(std::string_view width) { return "(change_view " + std::string(width) + ")"; }
 std::string say_command(std::string_view message) {
   std::string m(message.substr(0, kMaxCommand - 9));
+  // Quoted, rcssserver takes anything but a quote (librcsc's alphabet has ' ', '(' and ')').
   for (char& c : m)
-    if (c == '"' || c == '(' || c == ')') c = '_';
+    if (c == '"' || c == '\0') c = '_';
   return "(say \"" + m + "\")";
 }
 std::string done_command() { return "(done)"; }

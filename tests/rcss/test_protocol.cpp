@@ -327,6 +327,10 @@ TEST(Commands, FormatAndLimits) {
   EXPECT_EQ(rcss::dash_command(80, -45), "(dash 80 -45)");
   EXPECT_EQ(rcss::trainer_move_player("TeamA", 1, 35, 0, 0), "(move (player TeamA 1) 35 0 0 0 0)");
   EXPECT_LT(rcss::say_command(std::string(20000, 'x')).size(), rcss::kMaxCommand);
+  // librcsc's messages say parentheses and spaces, which rcssserver takes within quotes; a quote
+  // would end the string early.
+  EXPECT_EQ(rcss::say_command("bqivX("), "(say \"bqivX(\")");
+  EXPECT_EQ(rcss::say_command("a \"b\" (c)"), "(say \"a _b_ (c)\")");
   EXPECT_TRUE(rcss::valid_team_name("Team.A/1:"));
   EXPECT_FALSE(rcss::valid_team_name("Team$A"));
   EXPECT_FALSE(rcss::valid_team_name("ABCDEFGHIJKLMNOPQ"));
