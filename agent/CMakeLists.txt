@@ -19,10 +19,11 @@ add_library(skills skills/player.cpp)
 target_include_directories(skills PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(skills PUBLIC brain)
 
-# profile: the player a rule set was evolved as, and the rule file that carries it.
+# profile: the player a rule set was evolved as (and the SimpleSoccer it was evolved in), and the
+# rule file that carries it.
 add_library(profile profile/profile.cpp profile/rule_file.cpp)
 target_include_directories(profile PUBLIC ${PROJECT_SOURCE_DIR}/agent)
-target_link_libraries(profile PUBLIC skills)
+target_link_libraries(profile PUBLIC skills simplesoccer)
 
 # rcss: the rcssserver client: s-expression reader, message decoders, command encoders, world
 # model and localisation (Eigen), the player session and the UDP connection (Boost.Asio).

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <initializer_list>
 #include <sstream>
@@ -14,17 +15,28 @@ extern const std::string_view simplesoccer_default_config;
 namespace simplesoccer {
 namespace {
 
-// Carries the source name and builds "source:line:col: key: message" errors.
+// The words of the choice keys, in the order of their enums.
+constexpr std::initializer_list<const char*> kKickOffWords{"west", "east"};
+constexpr std::initializer_list<const char*> kBallStartWords{"random_centre_line", "centre_spot"};
+constexpr std::initializer_list<const char*> kAfterGoalWords{"false", "true", "start"};
+
+const char* word_of(std::initializer_list<const char*> words, std::size_t index) {
+  return index < words.size() ? words.begin()[index] : "?";
+}
+
+// Carries the source name and builds "source:line:col: key: message" errors; keys are led by
+// `key_prefix` where the configuration sits inside another document.
 class Reader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  explicit Reader(std::string source, std::string key_prefix = {})
+      : source_(std::move(source)), prefix_(std::move(key_prefix)) {}
 
   [[noreturn]] void fail(const YAML::Node* node, const std::string& key, const std::string& msg) const {
     std::ostringstream out;
     out << source_;
     if (node != nullptr && node->Mark().line >= 0)
       out << ':' << node->Mark().line + 1 << ':' << node->Mark().column + 1;
-    out << ": " << key << ": " << msg;
+    out << ": " << prefix_ << key << ": " << msg;
     throw ConfigError(out.str());
   }
 
@@ -35,6 +47,9 @@ class Reader {
   void only_keys(const YAML::Node& map, const std::string& prefix,
                  std::initializer_list<const char*> keys) const {
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar())
+        fail(&kv.first, prefix.empty() ? "(top level)" : prefix.substr(0, prefix.size() - 1),
+             "a key that is not a plain word");
       const auto k = kv.first.as<std::string>();
       bool known = false;
       for (const char* allowed : keys) known = known || k == allowed;
@@ -104,6 +119,7 @@ class Reader {
     return "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + got;
   }
   std::string source_;
+  std::string prefix_;
 };
 
 void read_field(const Reader& r, const YAML::Node& n, Config& c) {
@@ -147,13 +163,29 @@ void read_game(const Reader& r, const YAML::Node& n, Config& c) {
   r.read_int(n, "game.", "tick_limit", 1, 1000000000, c.tick_limit);
   r.read_int(n, "game.", "inactivity_ticks", 0, 1000000000, c.inactivity_ticks);
   r.read_int(n, "game.", "goal_target", 0, 1000000, c.goal_target);
-  if (const int k = r.read_choice(n, "game.", "kick_off", {"west", "east"}); k >= 0)
+  if (const int k = r.read_choice(n, "game.", "kick_off", kKickOffWords); k >= 0)
     c.kick_off = static_cast<Side>(k);
-  if (const int b = r.read_choice(n, "game.", "ball_start", {"random_centre_line", "centre_spot"}); b >= 0)
+  if (const int b = r.read_choice(n, "game.", "ball_start", kBallStartWords); b >= 0)
     c.ball_start = static_cast<BallStart>(b);
-  if (const int a = r.read_choice(n, "game.", "reset_players_after_goal", {"false", "true", "start"}); a >= 0)
+  if (const int a = r.read_choice(n, "game.", "reset_players_after_goal", kAfterGoalWords); a >= 0)
     c.reset_players_after_goal = static_cast<AfterGoal>(a);
   r.read_bool(n, "game.", "ball_out_ends", c.ball_out_ends);
+}
+
+void read_root(const Reader& r, const YAML::Node& root, Config& c) {
+  r.require_map(root, "(top level)");
+  r.only_keys(root, "", {"field", "vision", "actions", "game"});
+  if (root["field"]) read_field(r, root["field"], c);
+  if (root["vision"]) read_vision(r, root["vision"], c);
+  if (root["actions"]) read_actions(r, root["actions"], c);
+  if (root["game"]) read_game(r, root["game"], c);
+}
+
+// The shortest text that reads back as the same double.
+std::string number_text(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace
@@ -183,15 +215,69 @@ Config parse_config(std::string_view yaml_text, const std::string& source) {
   }
   Config c;
   if (root.IsNull()) return c;
-  const Reader r(source);
-  r.require_map(root, "(top level)");
-  r.only_keys(root, "", {"field", "vision", "actions", "game"});
-  if (root["field"]) read_field(r, root["field"], c);
-  if (root["vision"]) read_vision(r, root["vision"], c);
-  if (root["actions"]) read_actions(r, root["actions"], c);
-  if (root["game"]) read_game(r, root["game"], c);
+  read_root(Reader(source), root, c);
   validate(c, source);
   return c;
+}
+
+Config read_config(const YAML::Node& node, const std::string& source, const std::string& key_prefix) {
+  Config c;
+  read_root(Reader(source, key_prefix), node, c);
+  // The consistency checks name no key's line: they name the mapping's.
+  std::string where = source;
+  if (node.Mark().line >= 0)
+    where += ":" + std::to_string(node.Mark().line + 1) + ":" + std::to_string(node.Mark().column + 1);
+  if (!key_prefix.empty()) where += ": " + key_prefix.substr(0, key_prefix.size() - 1);
+  validate(c, where);
+  return c;
+}
+
+std::vector<std::pair<std::string, std::string>> config_values(const Config& c) {
+  const auto flag = [](bool b) { return std::string(b ? "true" : "false"); };
+  const auto choice = [](std::initializer_list<const char*> words, auto value) {
+    return std::string(word_of(words, static_cast<std::size_t>(value)));
+  };
+  return {
+      {"field.length", std::to_string(c.length)},
+      {"field.width", std::to_string(c.width)},
+      {"field.goal_width", std::to_string(c.goal_width)},
+      {"field.centre_circle_radius", number_text(c.centre_circle_radius)},
+      {"vision.angle", number_text(c.view_angle)},
+      {"vision.length", number_text(c.view_length)},
+      {"vision.close_distance", number_text(c.close_distance)},
+      {"actions.kickable_distance", number_text(c.kickable_distance)},
+      {"actions.dash_cells_at_full_power", std::to_string(c.dash_cells_at_full_power)},
+      {"actions.kick_cells_at_full_power", std::to_string(c.kick_cells_at_full_power)},
+      {"actions.kick_speed_at_full_power", number_text(c.kick_speed_at_full_power)},
+      {"actions.ball_decay", number_text(c.ball_decay)},
+      {"actions.dash_speed_by_power", flag(c.dash_speed_by_power)},
+      {"actions.robocup_emulation", flag(c.robocup_emulation)},
+      {"actions.turn_limit_running", number_text(c.turn_limit_running)},
+      {"game.tick_limit", std::to_string(c.tick_limit)},
+      {"game.inactivity_ticks", std::to_string(c.inactivity_ticks)},
+      {"game.goal_target", std::to_string(c.goal_target)},
+      {"game.kick_off", choice(kKickOffWords, c.kick_off)},
+      {"game.ball_start", choice(kBallStartWords, c.ball_start)},
+      {"game.reset_players_after_goal", choice(kAfterGoalWords, c.reset_players_after_goal)},
+      {"game.ball_out_ends", flag(c.ball_out_ends)},
+  };
+}
+
+void emit_config(YAML::Emitter& out, const Config& c) {
+  out << YAML::BeginMap;
+  std::string section;
+  for (const auto& [key, value] : config_values(c)) {
+    const std::size_t dot = key.find('.');
+    if (key.substr(0, dot) != section) {
+      if (!section.empty()) out << YAML::EndMap;
+      section = key.substr(0, dot);
+      out << YAML::Key << section << YAML::Value << YAML::BeginMap;
+    }
+    // Values go in as their text: plain scalars that read back as the same numbers and words.
+    out << YAML::Key << key.substr(dot + 1) << YAML::Value << value;
+  }
+  if (!section.empty()) out << YAML::EndMap;
+  out << YAML::EndMap;
 }
 
 Config load_config(const std::string& path) {

@@ -3,8 +3,15 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "simplesoccer/geometry.hpp"
+
+namespace YAML {
+class Emitter;
+class Node;
+}  // namespace YAML
 
 namespace simplesoccer {
 
@@ -53,6 +60,8 @@ struct Config {
   Cell goal_cell(Side end) const { return {end == Side::West ? -1 : length, centre_y()}; }
   // Normaliser of thesis Eq 7: sqrt(16^2 + 62^2) for 31 x 61 (THESIS-RESULTS A1).
   double distance_normaliser() const;
+
+  friend bool operator==(const Config&, const Config&) = default;
 };
 
 // A bad configuration value; what() names the source, the dotted key and, if known, the line.
@@ -64,9 +73,19 @@ class ConfigError : public std::runtime_error {
 // Parses YAML text; `source` names it in errors. Missing keys keep their defaults.
 Config parse_config(std::string_view yaml_text, const std::string& source);
 Config load_config(const std::string& path);
+// The same from a mapping inside another document (a rule file's profile): errors name `source`
+// with the node's line and column, and each key with `key_prefix` ("simulator.vision.angle").
+Config read_config(const YAML::Node& node, const std::string& source, const std::string& key_prefix);
 // The shipped simplesoccer/config/default.yaml (compiled in).
 Config default_config();
 // Throws ConfigError if fields are inconsistent (used by parse_config and Game).
 void validate(const Config& c, const std::string& source);
+
+// Every key with its value as YAML text, in the order of default.yaml ({"vision.angle", "90"}):
+// what emit_config writes, and what says where two configurations differ.
+std::vector<std::pair<std::string, std::string>> config_values(const Config& c);
+// The configuration as a YAML mapping of its sections with every key explicit, so that it reads
+// back (read_config, parse_config) as the same Config whatever the defaults become.
+void emit_config(YAML::Emitter& out, const Config& c);
 
 }  // namespace simplesoccer

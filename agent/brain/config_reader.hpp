@@ -63,6 +63,9 @@ class ConfigNode {
     fail("expected one of " + words.list() + ", got '" + w + "'");
   }
   const std::string& path() const { return path_; }
+  // The node and its source, for a reader of its own (SimpleSoccer's, for a profile's simulator).
+  const YAML::Node& yaml() const { return node_; }
+  const std::string& source() const { return source_; }
 
  private:
   ConfigNode(YAML::Node node, std::string source, std::string path)

@@ -38,15 +38,46 @@ void read_membership(const brain::ConfigNode& node, const std::filesystem::path&
   p.membership_source = file.string();
 }
 
+// The profile's `simulator`: the SimpleSoccer configuration, read as a simplesoccer.yaml is (keys
+// it lacks keep the defaults), its errors at the rule file's lines; or `none`.
+void read_world(const brain::ConfigNode& profile, Profile& p) {
+  const brain::ConfigNode node = profile[kWorldKey];
+  if (node.yaml().IsNull())  // an empty value has no line of its own (YAML gives the next one's)
+    for (const auto& item : profile.yaml())
+      if (item.first.Scalar() == kWorldKey)
+        throw brain::ConfigError(profile.source() + ":" + std::to_string(item.first.Mark().line + 1) + ":" +
+                                 std::to_string(item.first.Mark().column + 1) + ": key '" + kWorldKey +
+                                 "' is empty: give the SimpleSoccer configuration (a mapping), or none");
+  if (!node.is_map()) {
+    if (!node.yaml().IsScalar() || node.text() != "none")
+      node.fail("expected the SimpleSoccer configuration the rule set was evolved in (a mapping), or none");
+    p.world = World::None;
+    return;
+  }
+  try {
+    p.simulator = simplesoccer::read_config(node.yaml(), node.source(), kWorldKey + ".");
+  } catch (const simplesoccer::ConfigError& e) {
+    throw brain::ConfigError(e.what());
+  }
+  p.world = World::SimpleSoccer;
+}
+
 }  // namespace
 
 Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path& dir) {
-  node.only_keys(kKeys);
-  for (const std::string& key : kKeys)
-    if (!node.has(key)) node.fail("the player profile lacks '" + key + "' (every key of it is required)");
-  if (node["profile"].integer_in(1, 1000) != kVersion)
+  std::vector<std::string> keys = kKeys;
+  keys.push_back(kWorldKey);
+  node.only_keys(keys);  // the world's key too: a version 1 profile that has one is told below
+  if (!node.has("profile")) node.fail("the player profile lacks 'profile' (every key of it is required)");
+  const long long version = node["profile"].integer_in(1, 1000);
+  if (version > kVersion)
     node["profile"].fail("this is profile version " + node["profile"].text() +
-                         "; this program reads version " + std::to_string(kVersion));
+                         "; this program reads versions up to " + std::to_string(kVersion));
+  if (version == 1) keys.pop_back();
+  if (version == 1 && node.has(kWorldKey))
+    node[kWorldKey].fail("a version 1 profile records no simulator: write 'profile: 2' to record it");
+  for (const std::string& key : keys)
+    if (!node.has(key)) node.fail("the player profile lacks '" + key + "' (every key of it is required)");
   Profile p;
   p.skills = brain::read_skillset(node);
   p.default_action = node["default_action"].word(skills::kDefaultActionWords);
@@ -54,6 +85,7 @@ Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path&
   p.ties = node["ties"].word(brain::kTieWords);
   p.directional = node["directional"].boolean();
   read_membership(node["membership"], dir, p);
+  if (version >= 2) read_world(node, p);
   return p;
 }
 
@@ -74,8 +106,9 @@ std::string value_of(const Profile& p, const std::string& key) {
 }
 
 void emit_profile(YAML::Emitter& out, const Profile& p) {
-  // In the order of kKeys.
-  out << YAML::BeginMap << YAML::Key << "profile" << YAML::Value << kVersion;
+  // In the order of kKeys, then the world; without one the profile stays version 1, as read.
+  out << YAML::BeginMap << YAML::Key << "profile" << YAML::Value
+      << (p.world == World::Unknown ? 1 : kVersion);
   brain::emit_skillset(out, p.skills);
   for (const char* key : {"default_action", "unseen", "ties"})
     out << YAML::Key << key << YAML::Value << value_of(p, key);
@@ -85,6 +118,13 @@ void emit_profile(YAML::Emitter& out, const Profile& p) {
     brain::emit_membership(out, *p.membership);
   else
     out << "default";
+  if (p.world != World::Unknown) {
+    out << YAML::Key << kWorldKey << YAML::Value;
+    if (p.world == World::SimpleSoccer)
+      simplesoccer::emit_config(out, p.simulator);
+    else
+      out << "none";
+  }
   out << YAML::EndMap;
 }
 

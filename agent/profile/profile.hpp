@@ -2,7 +2,7 @@
 // that a rule set plays the same wherever it goes (trainer, `agent`, seeding, correlate). It
 // travels at the head of its rule file (profile/rule_file.hpp) and reads as YAML:
 //
-//   profile: 1                     # the format's version
+//   profile: 2                     # the format's version (1, without `simulator`, is still read)
 //   mode: emulation                # the skill set (thesis 6.3, Table 13): mode, actions,
 //   actions: [Turn, Dash, Kick]    #   "Ball is Visible" premises, TowardBall/TowardGoal
 //   visible_premise: false
@@ -13,9 +13,12 @@
 //   directional: false             # rcssserver only: dash and kick in the skill's direction (in
 //                                  #   SimpleSoccer the simulator's robocup_emulation decides)
 //   membership: default            # default | a YAML file beside the rule file | the functions
+//   simulator:                     # the SimpleSoccer it was evolved in, every key (or none)
+//     field: {length: 61, ...}
 //
 // `membership: default` means the shipped functions of the environment the rule set plays in
-// (cells in SimpleSoccer, metres on rcssserver), as the trainer evaluates it.
+// (cells in SimpleSoccer, metres on rcssserver), as the trainer evaluates it. `simulator` makes
+// a file copied alone play in the world it was evolved in (`trainer play` without --config).
 #pragma once
 
 #include <filesystem>
@@ -26,6 +29,7 @@
 #include "brain/engine.hpp"
 #include "brain/membership.hpp"
 #include "brain/skillset.hpp"
+#include "simplesoccer/config.hpp"
 #include "skills/player.hpp"
 
 namespace brain {
@@ -37,7 +41,12 @@ class Emitter;
 
 namespace profile {
 
-inline constexpr int kVersion = 1;
+inline constexpr int kVersion = 2;
+
+// The world a rule set was evolved in, as its profile records it (version 2 on): SimpleSoccer
+// with its configuration, or none of SimpleSoccer (rcssserver, a hand-written file). Unknown for
+// a version 1 profile or a file without one, which play in whatever SimpleSoccer they are given.
+enum class World : std::uint8_t { Unknown, None, SimpleSoccer };
 
 struct Profile {
   // The defaults are those of a rule file without a profile (README, "Player profile"): the
@@ -49,26 +58,32 @@ struct Profile {
   bool directional = false;
   std::optional<brain::Membership> membership;  // none: the shipped functions of the environment
   std::string membership_source = "default";    // where they came from (not compared)
+  World world = World::Unknown;
+  simplesoccer::Config simulator;  // the SimpleSoccer it was evolved in, when world is SimpleSoccer
 
   friend bool operator==(const Profile& a, const Profile& b) {
     return a.skills == b.skills && a.default_action == b.default_action && a.unseen == b.unseen &&
-           a.ties == b.ties && a.directional == b.directional && a.membership == b.membership;
+           a.ties == b.ties && a.directional == b.directional && a.membership == b.membership &&
+           a.world == b.world && (a.world != World::SimpleSoccer || a.simulator == b.simulator);
   }
 
   brain::EngineOptions engine() const;
   const brain::Membership& membership_in(brain::Environment env) const;
 };
 
-// The keys of a profile in the order they are written.
+// The player's keys of a profile in the order they are written; version 2 adds kWorldKey
+// after them. The world is not the player: differences() and value_of() leave it out.
 inline const std::vector<std::string> kKeys{
     "profile",        "mode",   "actions", "visible_premise", "toward_directions",
     "default_action", "unseen", "ties",    "directional",     "membership"};
+inline const std::string kWorldKey = "simulator";
 
 // Reads a profile from a YAML mapping; a membership file it names is relative to `dir`. Every
 // key is required, so that a profile says all it means; errors name the source, line and key.
 Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path& dir);
 
-// The profile as YAML, read_profile's input; custom membership functions are written out.
+// The profile as YAML, read_profile's input; custom membership functions and the SimpleSoccer
+// configuration are written out. A profile of unknown world is written as version 1, as read.
 std::string to_yaml(const Profile& p);
 // The same as a mapping into a larger document (a game's game.yaml).
 void emit_profile(YAML::Emitter& out, const Profile& p);

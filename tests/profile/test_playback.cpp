@@ -43,12 +43,13 @@ fs::path evolve_run(const fs::path& dir) {
   return dir / "run";
 }
 
-run::PlaySummary play(const fs::path& rules, const std::string& config = {}) {
+run::PlaySummary play(const fs::path& rules, const std::string& config = {}, int games = 30,
+                      std::uint64_t seed = 5) {
   run::PlayOptions o;
   o.ruleset = rules.string();
   o.config = config;
-  o.games = 30;
-  o.seed = 5;
+  o.games = games;
+  o.seed = seed;
   return run::play(o, false);
 }
 
@@ -84,6 +85,76 @@ TEST(Playback, TrainerWrittenFilesPlayTheSameCopiedAlone) {
     EXPECT_TRUE(bare.mean_fitness != in_run.mean_fitness || bare.kicks_per_game != in_run.kicks_per_game)
         << name;
   }
+}
+
+// Issue 40, item 12: a rule file evolved in a SimpleSoccer other than the default (chapter 6's
+// 90-degree, 5-cell view) and copied alone played in the default one. Its profile records the
+// world it was evolved in, so alone it plays as with its run's config.yaml.
+TEST(Playback, AFileEvolvedInAnotherSimpleSoccerPlaysThereCopiedAlone) {
+  const test_support::ScratchDir dir("world");
+  write(dir.path() / "run.yaml",
+        "base: " + test_support::source_path("trainer/configs/chapter6/ha1/exp05.yaml") +
+            "\ntrials: 2\nga:\n  population: 40\n  generations: 10\n");
+  run::EvolveOptions e;
+  e.config = (dir.path() / "run.yaml").string();
+  e.out = (dir.path() / "run").string();
+  e.threads = 1;
+  ASSERT_EQ(run::evolve(e), 0);
+  const fs::path run = dir.path() / "run";
+  const simplesoccer::Config chapter6 =
+      simplesoccer::load_config(test_support::source_path("simplesoccer/config/chapter6.yaml"));
+  fs::create_directories(dir.path() / "alone");
+  const fs::path alone = dir.path() / "alone" / "best.rules";
+  fs::copy_file(run / "best.rules", alone);
+  const profile::RuleFile f = profile::load_rule_file(alone.string());
+  ASSERT_EQ(f.profile.world, profile::World::SimpleSoccer);
+  EXPECT_EQ(f.profile.simulator, chapter6);
+
+  // 100 games from seed 1, as `trainer play` plays by default.
+  const run::PlaySummary in_run = play(run / "best.rules", (run / "config.yaml").string(), 100, 1);
+  const run::PlaySummary copied = play(alone, {}, 100, 1);
+  // The default SimpleSoccer, where the file alone played before it recorded its own.
+  const run::PlaySummary in_default =
+      play(alone, test_support::source_path("trainer/configs/chapter4/table5.yaml"), 100, 1);
+  std::printf(
+      "goals a game: with its config.yaml %.3f, copied alone %.3f, in the default SimpleSoccer %.3f\n",
+      in_run.goals_per_game, copied.goals_per_game, in_default.goals_per_game);
+  EXPECT_EQ(copied.goals_per_game, in_run.goals_per_game);
+  EXPECT_EQ(copied.kicks_per_game, in_run.kicks_per_game);
+  EXPECT_EQ(copied.mean_fitness, in_run.mean_fitness);
+  EXPECT_NE(in_default.goals_per_game, in_run.goals_per_game);
+
+  // Given an experiment of another world, it plays there and says so in one line naming both.
+  const std::string table5 = test_support::source_path("trainer/configs/chapter4/table5.yaml");
+  rcss::ChildProcess other(
+      {FS_TRAINER_BINARY, "play", "--ruleset", alone.string(), "--games", "3", "--config", table5},
+      rcss::environment_with("FS_UNUSED", ""), dir.path(), "other.log");
+  ASSERT_EQ(other.wait(60s), std::optional<int>(0)) << other.log();
+  EXPECT_NE(
+      other.log().find("warning: " + alone.string() + ": evolved in another SimpleSoccer than " + table5 +
+                       "'s (vision.angle 90, there 135; vision.length 5, there 15; game.goal_target 0, "
+                       "there 10): playing " +
+                       table5 + "'s"),
+      std::string::npos)
+      << other.log();
+  // Alone it says nothing of its world; with a profile from before it recorded one, it warns.
+  rcss::ChildProcess quiet({FS_TRAINER_BINARY, "play", "--ruleset", alone.string(), "--games", "3"},
+                           rcss::environment_with("FS_UNUSED", ""), dir.path(), "quiet.log");
+  ASSERT_EQ(quiet.wait(60s), std::optional<int>(0)) << quiet.log();
+  EXPECT_EQ(quiet.log().find("warning"), std::string::npos) << quiet.log();
+  profile::RuleFile old = f;
+  old.profile.world = profile::World::Unknown;
+  write(alone, profile::to_text(old));
+  ASSERT_NE(brain::read_text_file(alone).find("#| profile: 1\n"), std::string::npos);
+  rcss::ChildProcess unknown({FS_TRAINER_BINARY, "play", "--ruleset", alone.string(), "--games", "3"},
+                             rcss::environment_with("FS_UNUSED", ""), dir.path(), "unknown.log");
+  ASSERT_EQ(unknown.wait(60s), std::optional<int>(0)) << unknown.log();
+  EXPECT_NE(
+      unknown.log().find("warning: " + alone.string() +
+                         ": its profile (version 1) does not record the SimpleSoccer it was evolved in"),
+      std::string::npos)
+      << unknown.log();
+  EXPECT_EQ(play(alone, {}, 100, 1).goals_per_game, in_default.goals_per_game);  // as before: the default one
 }
 
 TEST(Playback, SeedsCarryTheRunsPlayer) {

@@ -128,7 +128,8 @@ TEST(RuleFile, BadProfilesAreLocatedErrors) {
       {7, "#| default_action: hunt9", "t.rules:7:"},
       {9, "#| tie: last_rule", "t.rules:"},            // unknown key (and 'ties' missing)
       {10, "#| directionl: true", "directionl"},       // unknown key
-      {2, "#| profile: 2", "t.rules:2:"},              // a later format
+      {2, "#| profile: 3", "t.rules:2:"},              // a later format
+      {2, "#| profile: 2", "lacks 'simulator'"},       // version 2 records the world
       {4, "#| actions: [Turn, Dash]", "t.rules:13:"},  // the rule's Kick is not in the skill set
       {3, "#| mode: native", "t.rules:13:"},           // Kick High lacks its direction in native mode
   };
@@ -158,6 +159,75 @@ TEST(RuleFile, BadProfilesAreLocatedErrors) {
   const std::string late =
       error_of([&] { parse_rule_file(std::string(kProfile) + "#| ties: first_rule\n", "t.rules"); });
   EXPECT_NE(late.find("t.rules:14:1: a player profile line"), std::string::npos) << late;
+}
+
+// kProfile as version 2, recording `world` (YAML lines after "simulator:") after membership.
+std::string with_world(const std::string& world) {
+  std::string s = with_line(2, "#| profile: 2");
+  const std::string membership = "#| membership: default\n";
+  return s.insert(s.find(membership) + membership.size(), "#| simulator:" + world + "\n");
+}
+
+// A profile records the SimpleSoccer its rule set was evolved in, every key of it, and reads it
+// back the same; an older profile, which records none, prints back as it was.
+TEST(RuleFile, TheWorldItWasEvolvedInReadsBackTheSame) {
+  const simplesoccer::Config chapter6 =
+      simplesoccer::load_config(test_support::source_path("simplesoccer/config/chapter6.yaml"));
+  RuleFile f = parse_rule_file(kProfile, "t.rules");
+  EXPECT_EQ(f.profile.world, profile::World::Unknown);
+  f.profile.world = profile::World::SimpleSoccer;
+  f.profile.simulator = chapter6;
+  const std::string text = profile::to_text(f);
+  EXPECT_NE(text.find("#| profile: 2\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("#| simulator:\n#|   field:\n#|     length: 61\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("#|     angle: 90\n#|     length: 5\n"), std::string::npos) << text;
+  const RuleFile back = parse_rule_file(text, "t.rules");
+  EXPECT_EQ(back.profile.world, profile::World::SimpleSoccer);
+  EXPECT_EQ(back.profile.simulator, chapter6);
+  EXPECT_EQ(back.profile, f.profile);
+  EXPECT_EQ(profile::to_text(back), text);
+  // Another world is another profile, but not another player.
+  RuleFile other = back;
+  other.profile.simulator.view_angle = 135;
+  EXPECT_NE(other.profile, back.profile);
+  EXPECT_TRUE(profile::differences(other.profile, back.profile).empty());
+
+  // Keys a hand-written world leaves out keep SimpleSoccer's defaults.
+  const RuleFile partial = parse_rule_file(with_world("\n#|   vision: {angle: 90}"), "t.rules");
+  simplesoccer::Config expected;
+  expected.view_angle = 90;
+  EXPECT_EQ(partial.profile.simulator, expected);
+  // `none`: evolved in no SimpleSoccer.
+  const RuleFile none = parse_rule_file(with_world(" none"), "t.rules");
+  EXPECT_EQ(none.profile.world, profile::World::None);
+  EXPECT_EQ(profile::to_text(none), with_world(" none"));
+  EXPECT_EQ(profile::to_text(parse_rule_file(kProfile, "t.rules")), kProfile);
+}
+
+// A bad recorded world stops the reader at the rule file's line, naming the key.
+TEST(RuleFile, ABadRecordedWorldIsALocatedError) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"\n#|   vision:\n#|     angle: 200", "t.rules:14:15: simulator.vision.angle: must be in (0, 180)"},
+      {"\n#|   vision:\n#|     colour: red", "t.rules:14:8: simulator.vision.colour: unknown key"},
+      {"\n#|   weather: rain", "t.rules:13:6: simulator.weather: unknown key"},
+      {"\n#|   game: {tick_limit: 2000000000}", "simulator.game.tick_limit: must be an integer in"},
+      {"\n#|   field: {length: 60}", "t.rules:13:6: simulator: field.length: must be odd"},
+      {"\n#|   ? [a]\n#|   : 1", "t.rules:13:"},
+      {" [default]", "t.rules:12:15: key 'simulator': expected the SimpleSoccer configuration"},
+      {" maybe", "t.rules:12:15: key 'simulator': expected the SimpleSoccer configuration"},
+      {"", "t.rules:12:4: key 'simulator' is empty"},
+  };
+  for (const auto& [world, expected] : cases) {
+    const std::string err = error_of([&] { parse_rule_file(with_world(world), "t.rules"); });
+    EXPECT_NE(err.find(expected), std::string::npos) << world << ": " << err;
+  }
+  // Version 1 has no world to record.
+  std::string v1 = with_world(" none");
+  v1.replace(v1.find("profile: 2"), 10, "profile: 1");
+  const std::string err = error_of([&] { parse_rule_file(v1, "t.rules"); });
+  EXPECT_NE(err.find("t.rules:12:15: key 'simulator': a version 1 profile records no simulator"),
+            std::string::npos)
+      << err;
 }
 
 TEST(RuleFile, HeaderLinesLoseTrailingBlanksAndCarriageReturns) {

@@ -1,7 +1,9 @@
 // Loading and validating the YAML configuration.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "support.hpp"
 #include "support/source_path.hpp"
@@ -128,6 +130,61 @@ TEST(Config, GameRejectsAnInvalidConfigBuiltInCode) {
   ss::Config c = ss::default_config();
   c.width = 30;
   EXPECT_THROW(ss::Game(c, 1, 0, 1), ss::ConfigError);
+}
+
+}  // namespace
+
+namespace {
+
+// A rule file's profile records its world with emit_config: every shipped configuration, and
+// one with every key away from its default, reads back as the same Config.
+TEST(Config, EveryKeyIsWrittenOutAndReadsBackTheSame) {
+  std::vector<ss::Config> configs;
+  for (const char* name : {"default", "chapter6", "long-view", "calibrated"})
+    configs.push_back(
+        ss::load_config(test_support::source_path(std::string("simplesoccer/config/") + name + ".yaml")));
+  ss::Config odd;
+  odd.length = 41;
+  odd.width = 21;
+  odd.goal_width = 5;
+  odd.centre_circle_radius = 3.25;
+  odd.view_angle = 0.1;
+  odd.view_length = 7.123456789012345;
+  odd.close_distance = 1e-5;
+  odd.kickable_distance = 1.1;
+  odd.dash_cells_at_full_power = 3;
+  odd.kick_cells_at_full_power = 12;
+  odd.kick_speed_at_full_power = 2.5;
+  odd.ball_decay = 0.94;
+  odd.dash_speed_by_power = true;
+  odd.robocup_emulation = true;
+  odd.turn_limit_running = 45;
+  odd.tick_limit = 1200;
+  odd.inactivity_ticks = 0;
+  odd.goal_target = 0;
+  odd.kick_off = ss::Side::East;
+  odd.ball_start = ss::BallStart::CentreSpot;
+  odd.reset_players_after_goal = ss::AfterGoal::StartCell;
+  odd.ball_out_ends = true;
+  configs.push_back(odd);
+  for (const ss::Config& c : configs) {
+    YAML::Emitter out;
+    ss::emit_config(out, c);
+    ASSERT_TRUE(out.good()) << out.GetLastError();
+    EXPECT_EQ(ss::parse_config(out.c_str(), "emitted.yaml"), c) << out.c_str();
+    EXPECT_EQ(ss::read_config(YAML::Load(out.c_str()), "emitted.yaml", "simulator."), c) << out.c_str();
+    EXPECT_EQ(ss::config_values(c).size(), 22u);
+  }
+  EXPECT_NE(ss::config_values(odd), ss::config_values(ss::Config{}));
+  // Errors inside another document name its keys with the prefix.
+  try {
+    ss::read_config(YAML::Load("vision: {angle: 200}"), "t.rules", "simulator.");
+    ADD_FAILURE() << "no error";
+  } catch (const ss::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.rules:1:17: simulator.vision.angle: must be in"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -146,6 +146,11 @@ profile::Profile player_profile(const Experiment& e) {
     p.membership = s.membership;
     p.membership_source = "inline";
   }
+  // The world its rule sets are evolved in, so that a file copied alone plays there; a RoboCup
+  // run evolves on rcssserver, not in its SimpleSoccer.
+  p.world =
+      e.environment == brain::Environment::SimpleSoccer ? profile::World::SimpleSoccer : profile::World::None;
+  if (p.world == profile::World::SimpleSoccer) p.simulator = e.setup.simulator;
   return p;
 }
 

@@ -48,7 +48,8 @@ Experiment default_experiment();
 // SimpleSoccer fitness (Eq 7) becomes the RoboCup one (Eq 6).
 void set_environment(Experiment& e, brain::Environment env);
 
-// The player profile of the experiment's player section, as rule files the run writes carry it.
+// The player profile of the experiment's player section, as rule files the run writes carry it,
+// with the SimpleSoccer it evolves in (world None for an experiment on rcssserver).
 profile::Profile player_profile(const Experiment& e);
 // Plays `p`, the profile of rule file `source`, instead of the experiment's player section;
 // returns a warning line for each key on which they differed.

@@ -184,6 +184,41 @@ profile::RuleFile read_rule_file(const PlayOptions& o, Experiment& e) {
   return file;
 }
 
+// "vision.angle 90, there 135; ...": the keys on which the recorded world differs from `played`.
+std::string world_differences(const simplesoccer::Config& recorded, const simplesoccer::Config& played) {
+  const auto a = simplesoccer::config_values(recorded), b = simplesoccer::config_values(played);
+  std::string out;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    if (a[i].second != b[i].second)
+      out += (out.empty() ? "" : "; ") + a[i].first + " " + a[i].second + ", there " + b[i].second;
+  return out;
+}
+
+// The SimpleSoccer the rule set plays in: the one its profile records when no experiment is
+// given, as the file alone should play as in its run; a given experiment's world is the one asked
+// for, and a recorded world that differs from it is named.
+void choose_world(const PlayOptions& o, const profile::RuleFile& file, Experiment& e) {
+  const profile::Profile& p = file.profile;
+  if (p.world == profile::World::SimpleSoccer) {
+    if (o.config.empty()) {
+      e.setup.simulator = p.simulator;
+      spdlog::debug("{}: plays in the SimpleSoccer its profile records", o.ruleset);
+    } else if (p.simulator != e.setup.simulator) {
+      spdlog::warn(
+          "{}: evolved in another SimpleSoccer than {}'s ({}): playing {}'s; without --config it plays its "
+          "own",
+          o.ruleset, o.config, world_differences(p.simulator, e.setup.simulator), o.config);
+    }
+  } else if (p.world == profile::World::Unknown && file.has_profile && o.config.empty()) {
+    // A trainer's file from before profiles recorded the world (version 1): it may be from any run.
+    spdlog::warn(
+        "{}: its profile (version 1) does not record the SimpleSoccer it was evolved in: playing the default "
+        "one; "
+        "--config with its run's config.yaml plays that run's",
+        o.ruleset);
+  }
+}
+
 }  // namespace
 
 std::string game_yaml(const GameProvenance& p, std::uint64_t game_seed, const robocup::EpisodeResult& result,
@@ -218,6 +253,7 @@ PlaySummary play(const PlayOptions& o, bool print) {
   const profile::RuleFile file = read_rule_file(o, e);  // in the experiment's own environment
   if (o.environment) experiment::set_environment(e, *o.environment);
   if (e.environment == brain::Environment::RoboCup) return play_robocup(o, std::move(e), file, print);
+  choose_world(o, file, e);
   const brain::Engine engine(file.rules, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, o.seed);
   simplesoccer::Game game(e.setup.simulator, 1, 0, o.seed);

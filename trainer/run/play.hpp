@@ -23,7 +23,9 @@ namespace run {
 
 struct PlayOptions {
   std::string ruleset;
-  std::string config;  // experiment YAML for the player and simulator settings; empty: defaults
+  // Experiment YAML for the player and simulator settings; empty: the defaults, in the SimpleSoccer
+  // the rule file's profile records (where it records one).
+  std::string config;
   int games = 100;
   std::uint64_t seed = 1;
   std::string replay;  // write the first game's replay here
