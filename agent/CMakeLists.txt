@@ -25,11 +25,12 @@ add_library(profile profile/profile.cpp profile/rule_file.cpp)
 target_include_directories(profile PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(profile PUBLIC skills simplesoccer)
 
-# rcss: the rcssserver client: s-expression reader, message decoders, command encoders, world
-# model and localisation (Eigen), the player session and the UDP connection (Boost.Asio).
+# rcss: the rcssserver client: s-expression reader, message decoders, command encoders, what
+# teammates say (librcsc's format), world model and localisation (Eigen), the player session
+# and the UDP connection (Boost.Asio).
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-add_library(rcss_protocol rcss/sexp.cpp rcss/landmarks.cpp rcss/messages.cpp rcss/commands.cpp)
+add_library(rcss_protocol rcss/sexp.cpp rcss/landmarks.cpp rcss/messages.cpp rcss/commands.cpp rcss/say.cpp)
 target_include_directories(rcss_protocol PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 add_library(rcss rcss/localise.cpp rcss/world.cpp rcss/session.cpp rcss/connection.cpp rcss/client.cpp rcss/coach.cpp rcss/interrupt.cpp)
 target_link_libraries(rcss PUBLIC rcss_protocol skills Boost::headers Eigen3::Eigen spdlog::spdlog Threads::Threads)
@@ -39,9 +40,8 @@ add_library(rcss_server rcss/server.cpp rcss/isolation.cpp)
 target_include_directories(rcss_server PUBLIC ${PROJECT_SOURCE_DIR}/agent)
 target_link_libraries(rcss_server PUBLIC Boost::headers)
 
-# team: the formation, what teammates say (librcsc's format) and the roles of a team player
-# beside its rule set.
-add_library(team team/formation.cpp team/say.cpp team/tactics.cpp)
+# team: the formation and the roles of a team player beside its rule set.
+add_library(team team/formation.cpp team/tactics.cpp)
 target_link_libraries(team PUBLIC rcss)
 fs_embed_text(team formation_442 ${PROJECT_SOURCE_DIR}/server-configs/formation-442.yaml)
 

@@ -47,6 +47,10 @@ void Commands::change_view(std::string_view width) {
   if (!view_) view_ = change_view_command(width);
 }
 
+void Commands::say(std::string_view message) {
+  if (!say_) say_ = say_command(message);
+}
+
 Session::Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics)
     : config_(std::move(config)),
       tactics_(tactics),
@@ -201,6 +205,10 @@ void Session::send(Commands& c, std::vector<std::string>& out) {
     ++stats_.neck_commands;
   }
   if (c.view()) out.push_back(*c.view());
+  if (c.said()) {
+    out.push_back(*c.said());
+    ++stats_.says;
+  }
 }
 
 }  // namespace rcss

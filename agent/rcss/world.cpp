@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rcss/say.hpp"
+
 namespace rcss {
 namespace {
 
@@ -37,6 +39,7 @@ void WorldModel::apply(const Message& m) {
     case K::See: on_see(m); break;
     case K::Hear:
       if (m.hear.sender == Hear::Sender::Referee && m.hear.referee.changes_mode) set_mode(m.hear.referee);
+      if (m.hear.sender == Hear::Sender::Ally && m.hear.unum != unum_) hear_mate(m.hear);
       break;
     default: break;
   }
@@ -325,6 +328,23 @@ void WorldModel::see_ball(const SeenObject& o) {
     b.vx = ball_.vx;
     b.vy = ball_.vy;
   }
+  ball_ = b;
+}
+
+// A teammate's say, heard the cycle after it was said (librcsc's format): its ball stands in
+// for ours when we have not seen the ball since.
+void WorldModel::hear_mate(const Hear& h) {
+  const say::Heard heard = say::decode(h.text, ball_speed_max_);
+  if (!heard.ball || (ball_.known && ball_.seen_step >= step_ - 1)) return;
+  const double f = team_frame();
+  BallMemory b;
+  b.known = b.global = true;
+  b.seen_step = step_ - 1;
+  b.heard_from = h.unum;
+  b.x = f * heard.ball->pos.x;
+  b.y = f * heard.ball->pos.y;
+  b.vx = f * heard.ball->vel.x;
+  b.vy = f * heard.ball->vel.y;
   ball_ = b;
 }
 

@@ -45,7 +45,8 @@ struct Estimate {
 
 struct BallMemory {
   bool known = false;
-  int seen_step = -1;                   // step of the last sighting
+  int seen_step = -1;                   // step of the last sighting (or of what a teammate said)
+  int heard_from = 0;                   // the teammate whose say it was, 0 when seen
   double distance = 0, direction = 0;   // as seen then, direction relative to the head
   double x = 0, y = 0, vx = 0, vy = 0;  // global, when the pose was known
   bool global = false;
@@ -110,6 +111,8 @@ class WorldModel {
   double goal_x() const { return side_ == Side::Right ? -kPitchHalfLength : kPitchHalfLength; }
   // Steps since the ball was last seen, or -1 if never.
   int ball_age() const { return ball_.known ? step_ - ball_.seen_step : -1; }
+  // Say parts are in the sayer's team's frame (own goal at negative x); ours is the server's.
+  double team_frame() const { return side_ == Side::Right ? -1 : 1; }
   // Where the ball is believed to be now (global, rolled on with the server's decay), if it was
   // ever seen with a known pose.
   std::optional<Spot> ball_now() const;
@@ -144,6 +147,7 @@ class WorldModel {
   void on_sense_body(const SenseBody& b);
   void on_see(const Message& m);
   void see_ball(const SeenObject& o);
+  void hear_mate(const Hear& h);
   void ball_relative(double& distance, double& direction) const;
   void see_player(const SeenObject& o, Mate& m) const;
   void see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const;

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "rcss/say.hpp"
+
 namespace team {
 namespace {
 
@@ -434,6 +436,11 @@ void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
                      : v.ball_distance < kWideView - 5 || w.view_width() == "narrow"       ? "normal"
                                                                                            : nullptr;
   if (want && w.view_width() != want) out.change_view(want);
+  // The teammate nearest the ball tells the others where it is and how it rolls, when it sees
+  // it this cycle and does not kick it (a kick changes the roll): librcsc's ball part, which
+  // helios-base players understand too.
+  if (w.ball_age() == 0 && w.ball().heard_from == 0 && w.ball().global && !out.kick() && rank(v, false) == 0)
+    out.say(rcss::say::ball_part({{v.ball.x, v.ball.y}, {v.ball_v.x, v.ball_v.y}}, w.ball_speed_max()));
 }
 
 void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {

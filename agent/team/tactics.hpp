@@ -28,7 +28,9 @@
 //   free kick or kick-in in our half to the nearest within 20 m); on theirs every player keeps
 //   10 m from the ball.
 // The belief "nearest" comes from the player's own world model: teammates it saw in the last
-// 20 cycles where it saw them, the others at their formation spots. Nothing is said or heard.
+// 20 cycles where it saw them, the others at their formation spots. The player nearest the
+// ball says where it is (librcsc's ball part, rcss/say.hpp) when it sees it and does not kick
+// it; a player that has not seen the ball since believes what it hears.
 #pragma once
 
 #include <functional>

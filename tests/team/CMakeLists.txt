@@ -1,4 +1,4 @@
-add_executable(test_team test_team.cpp test_say.cpp test_team_live.cpp test_matches_live.cpp)
+add_executable(test_team test_team.cpp test_team_live.cpp test_matches_live.cpp)
 target_link_libraries(test_team PRIVATE team view rcss_server GTest::gtest_main)
 # The live tests start the agent binary (and tools/matches the trainer, for the summaries);
 # they run only when RCSSSERVER is set.

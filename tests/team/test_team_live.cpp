@@ -1,19 +1,22 @@
 // Two teams of our agents (`agent --players 11`) play 600 synch-mode cycles on a real rcssserver
 // with the match options: every player stands at its formation spot at the kick-off, the
 // kick-offs of both halves are taken after the team's 80-cycle wait, well within the referee's
-// 100, no player is answered with an (error ...), both exit 0,
-// and each team's coach has put its players on the player types it chose.
+// 100, no player is answered with an (error ...), both exit 0, both teams' players say where the
+// ball is (librcsc's format), and each team's coach has put its players on the player types it
+// chose.
 // Live: runs when RCSSSERVER names an rcssserver binary.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <thread>
 
 #include "brain/text_io.hpp"
 #include "rcss/messages.hpp"
+#include "rcss/say.hpp"
 #include "rcss/server.hpp"
 #include "rcss/world.hpp"
 #include "support/live_server.hpp"
@@ -110,6 +113,21 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
     EXPECT_LE(p.cycles, 90) << p.mode << " at " << p.start << " took " << p.cycles << " cycles";
   }
   EXPECT_GE(kick_offs, 2);
+
+  // both teams' players say where the ball is, in librcsc's format, whole
+  std::map<std::string, int> says;
+  std::istringstream said(brain::read_text_file(rcl, "text log"));
+  for (std::string line; std::getline(said, line);) {
+    const std::size_t recv = line.find("\tRecv "), say = line.find(": (say \"");
+    if (recv == std::string::npos || say == std::string::npos) continue;
+    const std::string sayer = line.substr(recv + 6, line.find('_', recv) - recv - 6);
+    const std::string message = line.substr(say + 8, line.rfind('"') - say - 8);
+    ++says[sayer];
+    EXPECT_EQ(rcss::say::decode(message, 3.0).understood, message.size()) << line;
+  }
+  EXPECT_GT(says["Ours"], 50);
+  EXPECT_GT(says["Theirs"], 50);
+  std::printf("[   live   ] says in 600 cycles: Ours %d, Theirs %d\n", says["Ours"], says["Theirs"]);
 
   // each team's coach put its players on the types team::choose_types picks from those offered
   const std::string text = brain::read_text_file(rcg, "game log");

@@ -1,4 +1,4 @@
-// Writes the fixture of tests/team/librcsc_say.tsv: say messages that librcsc itself encodes
+// Writes the fixture of tests/rcss/librcsc_say.tsv: say messages that librcsc itself encodes
 // (ball, pass, offside line, defence line) from seeded random values, with what librcsc decodes
 // from them, so that our codec is tested against the real thing offline. Build and run with
 // tools/librcsc-say/make-fixture LIBRCSC_PREFIX (librcsc as tools/build-helios installs it).

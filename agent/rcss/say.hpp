@@ -15,7 +15,7 @@
 #include <string>
 #include <string_view>
 
-namespace team::say {
+namespace rcss::say {
 
 inline constexpr std::size_t kMaxMessage = 10;  // rcssserver's say_msg_size
 
@@ -49,4 +49,4 @@ struct Heard {
 };
 Heard decode(std::string_view message, double ball_speed_max);
 
-}  // namespace team::say
+}  // namespace rcss::say

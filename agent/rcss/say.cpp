@@ -1,11 +1,11 @@
-#include "team/say.hpp"
+#include "rcss/say.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 
-namespace team::say {
+namespace rcss::say {
 namespace {
 
 // librcsc's alphabet, in its order: a character's index is its digit.
@@ -146,4 +146,4 @@ Heard decode(std::string_view m, double ball_speed_max) {
   return h;
 }
 
-}  // namespace team::say
+}  // namespace rcss::say

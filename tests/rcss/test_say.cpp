@@ -2,7 +2,7 @@
 // seeded random values and what librcsc decodes from them (tools/librcsc-say/make-fixture
 // regenerates it). Ours must write the same characters and read back the same numbers, to the
 // last bit, so that helios-base players and ours understand each other.
-#include "team/say.hpp"
+#include "rcss/say.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,15 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "rcss/messages.hpp"
+#include "rcss/world.hpp"
 #include "support/source_path.hpp"
 
 namespace {
 
-using namespace team::say;
+using namespace rcss::say;
 constexpr double kBallSpeedMax = 3.0;  // rcssserver 19's ball_speed_max, as librcsc defaults
 
 std::vector<std::vector<std::string>> fixture() {
-  std::ifstream in(test_support::source_path("tests/team/librcsc_say.tsv"));
+  std::ifstream in(test_support::source_path("tests/rcss/librcsc_say.tsv"));
   std::vector<std::vector<std::string>> rows;
   for (std::string line; std::getline(in, line);) {
     std::vector<std::string> row;
@@ -112,6 +114,49 @@ TEST(Say, PartsComposeAndReadingStopsWhereTheMessageStopsMakingSense) {
   EXPECT_FALSE(pass_part({0, {}, {}}, kBallSpeedMax));
   EXPECT_FALSE(pass_part({12, {}, {}}, kBallSpeedMax));
   EXPECT_EQ(decode("hello", kBallSpeedMax).understood, 0u);  // what the thesis player says
+}
+
+}  // namespace
+
+namespace {
+
+std::string quiet_sense_body(int time) {
+  return "(sense_body " + std::to_string(time) +
+         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) "
+         "(turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))";
+}
+
+// A player of side `side` that has never seen the ball hears teammate 7 say one, in its team's
+// frame (own goal at negative x); the world model keeps it in the server's.
+rcss::WorldModel hearing(const std::string& side, const std::string& heard) {
+  rcss::Decoder d;
+  rcss::WorldModel w;
+  w.apply(d.decode("(init " + side + " 2 play_on)"));
+  w.apply(d.decode(quiet_sense_body(10)));
+  w.apply(d.decode(heard));
+  return w;
+}
+
+TEST(Say, ATeammatesBallStandsInForOneNotSeenSince) {
+  const std::string part = ball_part({{20, -10}, {1.5, 0.5}}, kBallSpeedMax);
+  const Heard said = decode(part, kBallSpeedMax);
+  const rcss::WorldModel left = hearing("l", "(hear 10 30 our 7 \"" + part + "\")");
+  ASSERT_TRUE(left.ball().known);
+  EXPECT_EQ(left.ball().heard_from, 7);
+  EXPECT_EQ(left.ball_age(), 1);  // said the cycle before
+  EXPECT_DOUBLE_EQ(left.ball().x, said.ball->pos.x);
+  EXPECT_DOUBLE_EQ(left.ball().vy, said.ball->vel.y);
+  const auto now = left.ball_now();
+  ASSERT_TRUE(now);
+  EXPECT_DOUBLE_EQ(now->x, said.ball->pos.x + said.ball->vel.x);  // rolled on one cycle
+  const rcss::WorldModel right = hearing("r", "(hear 10 30 our 7 \"" + part + "\")");
+  EXPECT_DOUBLE_EQ(right.ball().x, -said.ball->pos.x);
+  EXPECT_DOUBLE_EQ(right.ball().y, -said.ball->pos.y);
+  EXPECT_DOUBLE_EQ(right.ball().vx, -said.ball->vel.x);
+  // Opponents' says, our own and a thesis player's words are not a teammate's ball.
+  EXPECT_FALSE(hearing("l", "(hear 10 30 opp \"" + part + "\")").ball().known);
+  EXPECT_FALSE(hearing("l", "(hear 10 self \"" + part + "\")").ball().known);
+  EXPECT_FALSE(hearing("l", "(hear 10 30 our 7 \"hello\")").ball().known);
 }
 
 }  // namespace
