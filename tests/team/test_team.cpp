@@ -14,6 +14,7 @@
 
 #include "brain/config_reader.hpp"
 #include "brain/rule_text.hpp"
+#include "rcss/say.hpp"
 #include "rcss/session.hpp"
 #include "support/source_path.hpp"
 #include "team/formation.hpp"
@@ -57,18 +58,21 @@ struct Player {
     c.default_action = skills::DefaultAction::None;
     return c;
   }
-  std::string neck, view;  // the last cycle's turn_neck and change_view, or ""
+  std::string neck, view, said;  // the last cycle's turn_neck, change_view and say, or ""
   // A cycle: sense_body, the extra messages, think; the body command sent, or "".
   std::string cycle(const std::vector<std::string>& messages = {}) {
     std::string body;
     neck.clear();
     view.clear();
+    said.clear();
     const auto take = [&] {
       for (const std::string& c : out)
         if (c.rfind("(turn_neck", 0) == 0)
           neck = c;
         else if (c.rfind("(change_view", 0) == 0)
           view = c;
+        else if (c.rfind("(say ", 0) == 0)
+          said = c;
         else if (c != "(done)")
           body = c;
     };
@@ -424,6 +428,23 @@ TEST(Tactics, TheGoalkeeperLeavesALooseBallAnOpponentReachesFirst) {
   const std::string c = k.cycle({"(see 2 ((b) 10 0) ((p \"HELIOS\" 9) 12.5 0))"});
   EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
   EXPECT_NE(c, "(dash 100)") << c;
+}
+
+// The player nearest the ball says where it sees it, in librcsc's ball part, in its team's frame
+// (own goal at negative x): a right-side player's is turned round.
+TEST(Tactics, TheNearestToTheBallSaysWhereItIs) {
+  for (const char side : {'l', 'r'}) {
+    Player back(side, 2);  // at its spot (-35, -22) of its team's frame, facing their goal
+    back.cycle();
+    back.time = 1;
+    back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 5 0))"});
+    ASSERT_EQ(back.said.rfind("(say \"b", 0), 0u) << back.said;
+    const std::string part = back.said.substr(6, 6);
+    const rcss::say::Heard h = rcss::say::decode(part, 3.0);
+    ASSERT_TRUE(h.ball) << back.said;
+    EXPECT_NEAR(h.ball->pos.x, -30, 0.5) << side;  // 5 m ahead of it, toward their goal
+    EXPECT_NEAR(h.ball->pos.y, -22, 0.5) << side;
+  }
 }
 
 // Every team player keeps the ball in view: its head turns toward it, within the neck's range,
