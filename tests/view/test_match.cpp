@@ -120,6 +120,34 @@ TEST(Match, ShotsByDistanceAndWhichWentIn) {
   EXPECT_NE(text.find("right  shots within 16 m of the goal 0 (0 scored)"), std::string::npos) << text;
 }
 
+// A show with left's players 9 and 10 at x `l9` and `l10` (y 0) and right's 10 at `rx`.
+std::string three(int time, double bx, double vx, double l9, double l10, double rx) {
+  const auto n = [](double v) { return std::to_string(v); };
+  return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 9) 0 0x1 " + n(l9) +
+         " 0 0 0 0 0) ((l 10) 0 0x1 " + n(l10) + " 0 0 0 0 0) ((r 10) 0 0x1 " + n(rx) + " 0 0 0 180 0))\n";
+}
+
+// Passes in play: left 10 kicks to left 9 (completed), 9 dribbles (the same player: no pass),
+// then passes and right 10 plays the ball next (lost); right's kick is followed by a kick-in call.
+TEST(Match, PassesInPlayAndHowManyATeammatePlayedNext) {
+  const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + three(1, 0, 0, 10, -0.5, 40) +
+                          three(2, 1, 2, 10, -0.5, 40) + three(10, 10, 0, 9.5, -0.5, 40) +
+                          three(11, 11, 1, 9.5, -0.5, 40) + three(20, 20, 0, 19.5, -0.5, 40) +
+                          three(21, 21, 2, 19.5, -0.5, 40) + three(30, 40, 0, 19.5, -0.5, 40.5) +
+                          three(31, 39, -2, 19.5, -0.5, 40.5) +
+                          "(playmode 35 kick_in_l)\n(playmode 40 play_on)\n" +
+                          three(50, 0, 0, 19.5, -3, 0.5) + three(51, -1, -2, 19.5, -3, 0.5);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "p.rcg"));
+  ASSERT_EQ(m.side[0].kicks, 3);
+  ASSERT_EQ(m.side[1].kicks, 2);
+  EXPECT_EQ(m.side[0].passes, 2);
+  EXPECT_EQ(m.side[0].passes_completed, 1);
+  EXPECT_EQ(m.side[1].passes, 0);  // its first kick's next touch came after a call, its last has none
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("left   passes in play 2: completed 1 (50%)"), std::string::npos) << text;
+  EXPECT_NE(text.find("right  passes in play 0: completed 0 (0%)"), std::string::npos) << text;
+}
+
 // Who touches the ball next after a side's kicks in play in its own half: left kicks at -20 and
 // again at -11 (kept), then right plays it (lost); right's kick at -5 is in left's half; left's
 // kick at -30 is followed by a kick-in call before the next kick, and right's at 10 by no kick.

@@ -54,18 +54,25 @@ bool on_goal(char kicker, double x, double y, double vx, double vy) {
   return std::abs(y + t * vy) < kGoalHalfWidth + 1;
 }
 
-// The player nearest the ball in `s`, if within kKickerReach: its side, else 0.
-char kicker_side(const Show& s) {
-  double best = kKickerReach;
+struct Kick {
+  int time = 0;
   char side = 0;
+  int unum = 0;
+};
+
+// The player nearest the ball in `s`, if within kKickerReach: its side and number, else side 0.
+Kick kicker_in(const Show& s) {
+  double best = kKickerReach;
+  Kick k{s.time, 0, 0};
   for (const LoggedPlayer& p : s.players) {
     const double d = std::hypot(p.x - s.ball_x, p.y - s.ball_y);
     if (d < best) {
       best = d;
-      side = p.side;
+      k.side = p.side;
+      k.unum = p.unum;
     }
   }
-  return side;
+  return k;
 }
 
 // The side of the first kick after each set play's own, before the next set play (kicks in
@@ -100,21 +107,28 @@ void score_shots(MatchSummary& m, const std::vector<Shot>& shots,
   }
 }
 
-// Of each kick in play in its side's own half (`own_half[k]`), whether the next kick, before any
-// referee call, was its side's too.
-void follow_own_half_kicks(MatchSummary& m, const std::vector<std::pair<int, char>>& kicks,
-                           const std::vector<bool>& own_half, const std::vector<RefereeRecord>& calls) {
+// Of each kick in play (`in_play[k]`) whose next kick came before any referee call: whether that
+// next kick was its side's, for kicks in the side's own half (`own_half[k]`), and for passes,
+// the kicks that the next one was another player's.
+void follow_kicks(MatchSummary& m, const std::vector<Kick>& kicks, const std::vector<bool>& in_play,
+                  const std::vector<bool>& own_half, const std::vector<RefereeRecord>& calls) {
   std::size_t c = 0;
   for (std::size_t k = 0; k + 1 < kicks.size(); ++k) {
-    const int from = kicks[k].first, to = kicks[k + 1].first;
-    while (c < calls.size() && calls[c].time <= from) ++c;
+    const Kick &from = kicks[k], &to = kicks[k + 1];
+    while (c < calls.size() && calls[c].time <= from.time) ++c;
     bool stopped = false;  // the ball went out, a foul, a goal, ... before the next kick
-    for (std::size_t i = c; i < calls.size() && calls[i].time <= to && !stopped; ++i)
+    for (std::size_t i = c; i < calls.size() && calls[i].time <= to.time && !stopped; ++i)
       stopped = calls[i].mode != "play_on";
-    if (!own_half[k] || stopped) continue;
-    SidePlay& p = m.side[kicks[k].second == 'l' ? 0 : 1];
-    ++p.own_half_kicks;
-    if (kicks[k + 1].second == kicks[k].second) ++p.own_half_kept;
+    if (!in_play[k] || stopped) continue;
+    SidePlay& p = m.side[from.side == 'l' ? 0 : 1];
+    if (own_half[k]) {
+      ++p.own_half_kicks;
+      if (to.side == from.side) ++p.own_half_kept;
+    }
+    if (to.side != from.side || to.unum != from.unum) {  // not a dribble
+      ++p.passes;
+      if (to.side == from.side) ++p.passes_completed;
+    }
   }
 }
 
@@ -205,7 +219,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   char last_kicker = 0;
   char holder = 0;                          // the side that kicked last in this run of play on
   std::vector<std::pair<int, char>> kicks;  // cycle, kicking side
-  std::vector<bool> own_half;               // of each kick: made in play on in its side's own half
+  std::vector<Kick> kickers;                // the same with the kicker's number
+  std::vector<bool> in_play, own_half;      // of each kick: made in play on (in its side's own half)
   std::vector<Shot> shots;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
@@ -220,13 +235,15 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     const Show& before = log.shows[i - 1];
     const double dvx = s.ball_vx - kBallDecay * before.ball_vx, dvy = s.ball_vy - kBallDecay * before.ball_vy;
     if (std::hypot(dvx, dvy) < kKickJump) continue;
-    const char side = kicker_side(before);
+    const Kick kicker = kicker_in(before);
+    const char side = kicker.side;
     if (side == 0) continue;
     SidePlay& p = m.side[side == 'l' ? 0 : 1];
     ++p.kicks;
     kicks.emplace_back(s.time, side);
-    own_half.push_back(log.modes[static_cast<std::size_t>(before.mode)] == "play_on" &&
-                       (side == 'l' ? before.ball_x < 0 : before.ball_x > 0));
+    kickers.push_back({s.time, side, kicker.unum});
+    in_play.push_back(log.modes[static_cast<std::size_t>(before.mode)] == "play_on");
+    own_half.push_back(in_play.back() && (side == 'l' ? before.ball_x < 0 : before.ball_x > 0));
     if (side != last_kicker) ++p.possessions;
     last_kicker = holder = side;
     if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) {
@@ -238,7 +255,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   }
   follow_set_plays(m, kicks);
   score_shots(m, shots, kicks, calls);
-  follow_own_half_kicks(m, kicks, own_half, calls);
+  follow_kicks(m, kickers, in_play, own_half, calls);
   return m;
 }
 
@@ -274,6 +291,12 @@ std::string summary_text(const MatchSummary& m) {
     out << (k == 0 ? "left " : "right") << "  kicks in play in its own half " << p.own_half_kicks
         << ": its own touch next after " << p.own_half_kept << " ("
         << (p.own_half_kicks > 0 ? 100.0 * p.own_half_kept / p.own_half_kicks : 0.0) << "%)\n";
+  }
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    out << (k == 0 ? "left " : "right") << "  passes in play " << p.passes << ": completed "
+        << p.passes_completed << " (" << (p.passes > 0 ? 100.0 * p.passes_completed / p.passes : 0.0)
+        << "%)\n";
   }
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];

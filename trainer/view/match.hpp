@@ -1,6 +1,7 @@
 // What happened in a match, from its game log (.rcg): the score, each side's kicks, possessions,
 // shots (by distance, and how many went in) and goalie catches, who touched the ball after its kicks
-// in its own half, how long each side had the ball and how long it was in each half, and every
+// in its own half, its passes in play and how many a teammate played next, how long each side
+// had the ball and how long it was in each half, and every
 // set play with the cycles it took to be taken, who touched the ball after it and whether a goal followed
 // before the next set play
 // (`trainer view GAME.rcg --summary`, which also reads the .rcl text log beside it).
@@ -27,6 +28,9 @@ struct SidePlay {
   // Kicks in play on with the ball in this side's own half that another kick followed before any
   // referee call, and how many of those next kicks were this side's: how well it keeps the ball.
   int own_half_kicks = 0, own_half_kept = 0;
+  // Kicks in play on whose next kick, before any referee call, was another player's: passes, and
+  // those a teammate played next (a dribble, the same player again, is neither).
+  int passes = 0, passes_completed = 0;
   int held = 0;  // play_on cycles after this side's kick, before any other kick or call
 };
 
