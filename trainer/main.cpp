@@ -282,6 +282,19 @@ int run_command(int argc, char** argv) {
       throw CLI::ValidationError("view", why);
   });
 
+  run::MatchesOptions matches;
+  std::string matches_side = "l";
+  CLI::App* matches_cmd = app.add_subcommand(
+      "matches", "The figures of a series of full matches (tools/matches), or two series with Welch's test");
+  matches_cmd->add_option("series", matches.series, "one or two folders of matches (DIR/1, DIR/2, ...)")
+      ->required()
+      ->expected(1, 2)
+      ->check(CLI::ExistingDirectory);
+  matches_cmd->add_option("--side", matches_side, "whose figures: l (tools/matches's left team) or r")
+      ->check(CLI::IsMember({"l", "r"}))
+      ->capture_default_str();
+  matches_cmd->add_option("--out", matches.out, "also write the table to this Markdown file");
+
   if (const auto status = cli::parse(app, "trainer", argc, argv)) return *status;
   cli::set_up_logging("trainer", level);
   try {
@@ -320,6 +333,10 @@ int run_command(int argc, char** argv) {
     }
     if (rules_cmd->parsed()) return run::run_rules(rules);
     if (view_cmd->parsed()) return run::view_game(view);
+    if (matches_cmd->parsed()) {
+      matches.side = matches_side.at(0);
+      return run::matches(matches);
+    }
   } catch (const robocup::Interrupted&) {  // SIGINT or SIGTERM during play or correlate
     spdlog::warn("interrupted; servers stopped");
     return cli::kInterrupted;

@@ -8,6 +8,7 @@
 #include "run_folder/files.hpp"
 #include "view/match.hpp"
 #include "view/page.hpp"
+#include "view/series.hpp"
 
 namespace run {
 
@@ -50,6 +51,26 @@ int view_game(const ViewOptions& o) {
   run_folder::write_atomically(o.out, view::game_page(log, rows, fsys::path(o.game).filename().string()));
   std::printf("%s: %zu shows%s\n", o.out.c_str(), log.shows.size(),
               cycles.empty() ? "" : (", our player's log from " + cycles).c_str());
+  return 0;
+}
+
+int matches(const MatchesOptions& o) {
+  std::vector<std::vector<view::MatchSummary>> series;
+  std::vector<std::string> names;
+  for (const std::string& dir : o.series) {
+    series.push_back(view::load_series(dir));
+    names.push_back(fsys::path(dir).lexically_normal().filename().string());
+    if (names.back().empty()) names.back() = dir;
+  }
+  const std::string table = view::series_table(series, names, o.side);
+  std::fputs(table.c_str(), stdout);
+  if (!o.out.empty()) {
+    std::string page = "# " + std::string(o.side == 'l' ? "The left" : "The right") + " team's figures\n\n";
+    page += "Each figure is the mean a match, ± its standard error, and its range";
+    if (series.size() == 2) page += "; the Welch test is of the second series against the first";
+    page += ".\n\n" + table;
+    run_folder::write_atomically(o.out, page);
+  }
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace run {
 
@@ -19,6 +20,16 @@ int view_game(const ViewOptions& options);
 // Empty, or why `--out` may not be written: it is one of the files the command reads (the game
 // log, the per-cycle log, the text log beside the game log), which the page would overwrite.
 std::string out_overwrites_input(const ViewOptions& options);
+
+// `trainer matches DIR [DIR2] [--side l|r] [--out FILE.md]`: the figures of a series of full
+// matches (tools/matches's folders), or of two series with Welch's test (view/series.hpp),
+// printed and, with --out, written as Markdown.
+struct MatchesOptions {
+  std::vector<std::string> series;  // one or two folders of matches
+  char side = 'l';                  // whose figures: the left team's (tools/matches: ours)
+  std::string out;
+};
+int matches(const MatchesOptions& options);
 
 // The page of a game folder of `trainer play --log-dir` (game.rcg, cycles.csv), as game.html.
 void write_game_page(const std::string& dir, const std::string& title);
