@@ -1,6 +1,6 @@
 // `tools/matches`, as a user runs it: two small teams of our agents play a series of two short
-// matches on the real rcssserver; each score and the means are printed, and the same command
-// run again resumes from the summaries on disk instead of playing again.
+// matches at once (-j 2) on the real rcssserver; each score and the means are printed, and the
+// same command run again resumes from the summaries on disk instead of playing again.
 // Live: runs when RCSSSERVER names an rcssserver binary.
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
   const test_support::ScratchDir scratch("fs-matches");
   const fs::path dir = scratch.path() / "series";
   const std::string command = "RCSSSERVER='" + binary + "' TRAINER='" + FS_TRAINER_BINARY + "' " +
-                              test_support::source_path("tools/matches") + " 2 '" + dir.string() + "' '" +
+                              test_support::source_path("tools/matches") + " -j 2 2 '" + dir.string() + "' '" +
                               team("Ours") + "' '" + team("Theirs") + "' server::half_time=3 2>&1";
   const auto [out, code] = run(command);
   ASSERT_EQ(code, 0) << out;
@@ -72,6 +72,9 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
   const auto [bad, bad_code] = run(test_support::source_path("tools/matches") + " two x a b 2>&1");
   EXPECT_EQ(bad_code, 2);
   EXPECT_NE(bad.find("N must be a whole number"), std::string::npos) << bad;
+  const auto [bad_j, bad_j_code] = run(test_support::source_path("tools/matches") + " -j 0 2 x a b 2>&1");
+  EXPECT_EQ(bad_j_code, 2);
+  EXPECT_NE(bad_j.find("-j takes a whole number"), std::string::npos) << bad_j;
 }
 
 }  // namespace
