@@ -40,8 +40,8 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
   const test_support::ScratchDir scratch("fs-matches");
   const fs::path dir = scratch.path() / "series";
   const std::string command = "RCSSSERVER='" + binary + "' TRAINER='" + FS_TRAINER_BINARY + "' " +
-                              test_support::source_path("tools/matches") + " -j 2 2 '" + dir.string() + "' '" +
-                              team("Ours") + "' '" + team("Theirs") + "' server::half_time=3 2>&1";
+                              test_support::source_path("tools/matches") + " -j 2 2 '" + dir.string() +
+                              "' '" + team("Ours") + "' '" + team("Theirs") + "' server::half_time=3 2>&1";
   const auto [out, code] = run(command);
   ASSERT_EQ(code, 0) << out;
   EXPECT_NE(out.find("1: Ours "), std::string::npos) << out;
