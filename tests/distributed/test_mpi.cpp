@@ -230,8 +230,11 @@ TEST_F(Mpi, CtrlCToMpirunKeepsEveryFinishedGeneration) {
   while (last_logged_generation(job.log()) < 8 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(10ms);
   ASSERT_GE(last_logged_generation(job.log()), 8) << job.log();
+  const pid_t rank0 = rank_pid(job.pid(), 0);
   ASSERT_EQ(::kill(job.pid(), SIGINT), 0);
   const std::optional<int> code = job.wait(60s);
+  // mpirun's SIGKILL may still be tearing rank 0 down (slowly under ASan), lock and all
+  EXPECT_TRUE(rank0 <= 0 || test_support::gone_within(rank0, 20s));
   const std::string log = job.log();
   EXPECT_TRUE(code.has_value()) << log;  // mpirun's own status is 1 for a job it ended
   EXPECT_FALSE(fsys::exists(cut / "best.rules")) << "the run ended before Ctrl-C: " << log;
