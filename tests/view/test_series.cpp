@@ -82,6 +82,10 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
   EXPECT_NE(table.find("| goals for | 0.33 ± 0.33 (0.00-1.00) | 1.50 ± 0.50 (1.00-2.00) | 1.17 |"),
             std::string::npos)
       << table;
+  EXPECT_NE(
+      table.find("| shots for | 0.00 ± 0.00 (0.00-0.00) | 0.00 ± 0.00 (0.00-0.00) | 0.00 | - (no spread) |"),
+      std::string::npos)
+      << table;
   EXPECT_NE(test_support::error_of([&] {
               view::load_series((dir.path() / "nothing").string());
             }).find("not a folder of matches"),

@@ -175,7 +175,8 @@ std::string series_table(const std::vector<std::vector<MatchSummary>>& series,
     if (series.size() == 2) {
       const Welch w = welch(values[1], values[0]);
       out += " " + number(describe(values[1]).mean - describe(values[0]).mean, r.digits) + " | " +
-             number(w.t, 2) + ", " + number(w.df, 1) + ", " + number(w.p, 3) + " |";
+             (w.df > 0 ? number(w.t, 2) + ", " + number(w.df, 1) + ", " + number(w.p, 3) : "- (no spread)") +
+             " |";
     }
     out += "\n";
   }
