@@ -310,16 +310,31 @@ double rate_of(const std::string& log, int rank) {
   return at == std::string::npos ? -1 : std::stod(log.substr(at + 3));
 }
 
+// A RoboCup run of 6 rule sets for 2 generations, episodes of at most 300 cycles.
+void write_small_robocup(const fsys::path& file) {
+  std::ofstream(file) << "base: " << test_support::source_path("trainer/configs/chapter5/compare-random.yaml")
+                      << "\ntrials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  max_cycles: 300\n";
+}
+
+// Both ranks evaluated, and episodes.csv holds the 6 episodes of each generation.
+void expect_both_ranks_played(const std::string& log, const fsys::path& out) {
+  EXPECT_GT(rate_of(log, 0), 0) << log;
+  EXPECT_GT(rate_of(log, 1), 0) << log;
+  std::istringstream episodes(read(out / "trial-01/episodes.csv"));
+  int per_generation[2] = {0, 0};
+  std::string line;
+  std::getline(episodes, line);
+  while (std::getline(episodes, line)) ++per_generation[line.at(0) - '0'];
+  EXPECT_EQ(per_generation[0], 6);
+  EXPECT_EQ(per_generation[1], 6);
+}
+
 // On rcssserver, each rank plays on servers of its own, and the run folder records every
 // episode wherever it was played.
 TEST_F(Mpi, RoboCupRanksPlayOnServersOfTheirOwn) {
   FS_REQUIRE_MPI();
   FS_REQUIRE_LIVE_SERVER(binary);
-  std::ofstream(dir_ / "small.yaml") << "base: "
-                                     << test_support::source_path(
-                                            "trainer/configs/chapter5/compare-random.yaml")
-                                     << "\ntrials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  "
-                                        "max_cycles: 300\n";
+  write_small_robocup(dir_ / "small.yaml");
   const fsys::path out = dir_ / "robocup";
   rcss::ChildProcess job(mpirun(2, {"evolve", "--config", (dir_ / "small.yaml").string(), "--out",
                                     out.string(), "--threads", "1"}),
@@ -339,15 +354,7 @@ TEST_F(Mpi, RoboCupRanksPlayOnServersOfTheirOwn) {
   }
   EXPECT_NE(read(out / "rcssserver.txt").find("a network namespace of its own for each rank's servers"),
             std::string::npos);
-  EXPECT_GT(rate_of(job.log(), 0), 0) << job.log();
-  EXPECT_GT(rate_of(job.log(), 1), 0) << job.log();
-  std::istringstream episodes(read(out / "trial-01/episodes.csv"));
-  int rows[2] = {0, 0};
-  std::string line;
-  std::getline(episodes, line);
-  while (std::getline(episodes, line)) ++rows[line.at(0) - '0'];
-  EXPECT_EQ(rows[0], 6);
-  EXPECT_EQ(rows[1], 6);
+  expect_both_ranks_played(job.log(), out);
   EXPECT_TRUE(fsys::exists(out / "best.rules"));
 }
 
@@ -457,11 +464,7 @@ TEST_F(TwoNodes, ASimpleSoccerRunEqualsTheThreadedRun) {
 TEST_F(TwoNodes, ARoboCupRunPlaysOnBothNodes) {
   FS_REQUIRE_MPI();
   FS_REQUIRE_LIVE_SERVER(binary);
-  std::ofstream(dir_ / "small.yaml") << "base: "
-                                     << test_support::source_path(
-                                            "trainer/configs/chapter5/compare-random.yaml")
-                                     << "\ntrials: 1\nga:\n  population: 6\n  generations: 2\nrobocup:\n  "
-                                        "max_cycles: 300\n";
+  write_small_robocup(dir_ / "small.yaml");
   const fsys::path out = dir_ / "robocup";
   rcss::ChildProcess job(two_node_mpirun({"evolve", "--config", (dir_ / "small.yaml").string(), "--out",
                                           out.string(), "--threads", "1"}),
@@ -472,15 +475,7 @@ TEST_F(TwoNodes, ARoboCupRunPlaysOnBothNodes) {
     for (pid_t s : serving_descendants(job.pid()))
       if (!rank_of_server.count(s)) rank_of_server[s] = net_namespace(s);
   ASSERT_EQ(job.wait(120s), std::optional<int>(0)) << job.log();
-  EXPECT_GT(rate_of(job.log(), 0), 0) << job.log();
-  EXPECT_GT(rate_of(job.log(), 1), 0) << job.log();
-  std::istringstream episodes(read(out / "trial-01/episodes.csv"));
-  int rows[2] = {0, 0};
-  std::string line;
-  std::getline(episodes, line);
-  while (std::getline(episodes, line)) ++rows[line.at(0) - '0'];
-  EXPECT_EQ(rows[0], 6);
-  EXPECT_EQ(rows[1], 6);
+  expect_both_ranks_played(job.log(), out);
   // Neither node's servers share its network: each sits in a namespace with loopback only.
   ASSERT_EQ(rank_of_server.size(), 2u) << job.log();
   for (const auto& [pid, ns] : rank_of_server) {
