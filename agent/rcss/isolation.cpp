@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <thread>
@@ -63,9 +64,10 @@ IsolationResult try_isolate() {
   return {true, "a user and network namespace of its own (loopback only)"};
 }
 
-// The network namespace of the calling thread (not the process's: threads may differ).
+// The network namespace of the calling thread (not the process's: threads may differ), from
+// the kernel's process table.
 int thread_namespace() {
-  const std::string path = "/proc/self/task/" + std::to_string(::gettid()) + "/ns/net";
+  const std::filesystem::path path = std::filesystem::path("/proc") / "thread-self" / "ns" / "net";
   return ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
 }
 

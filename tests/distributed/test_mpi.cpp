@@ -385,6 +385,15 @@ TEST_F(Mpi, AWorkersErrorNamesItsRankAndHost) {
   EXPECT_NE(f.log.find("no-server"), std::string::npos) << f.log;
 }
 
+// The executable `name` in the folders of PATH (root's holds the sbin ones), or "".
+std::string on_path(const std::string& name) {
+  std::istringstream dirs(std::getenv("PATH") ? std::getenv("PATH") : "");
+  for (std::string d; std::getline(dirs, d, ':');)
+    if (!d.empty() && ::access((fsys::path(d) / name).c_str(), X_OK) == 0)
+      return (fsys::path(d) / name).string();
+  return {};
+}
+
 // Two nodes, stood in for by two network namespaces joined by a virtual Ethernet pair: mpirun
 // runs in one and starts the second rank in the other through an rsh agent that enters it
 // (where ssh would log in), and MPI's messages go over TCP between the two. Needs root and
@@ -393,8 +402,7 @@ class TwoNodes : public Mpi {
  protected:
   void SetUp() override {
     Mpi::SetUp();
-    for (const char* candidate : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
-      if (ip_.empty() && ::access(candidate, X_OK) == 0) ip_ = candidate;
+    ip_ = on_path("ip");
     if (::geteuid() != 0 || ip_.empty() || std::system((ip_ + " netns list >/dev/null 2>&1").c_str()) != 0) {
       if (test_support::under_ci()) FAIL() << "CI=true, but this is not root with iproute2's ip";
       GTEST_SKIP() << "needs root and iproute2's ip to make network namespaces";
