@@ -6,6 +6,8 @@
 # y + follow.y * ball y, never behind back_line. Once the ball is past back_line, the players
 # at home on it (within 2 m: the back four) drop to 4 m goal side of the ball, down to x = -47,
 # and narrow toward the goal by up to a half; the others hold back_line.
+# Each field number has a role (agent/team/roles): what it does when it is not the one at the
+# ball.
 name: 4-4-2
 goalkeeper: 1        # the uniform number that joins as goalie (0: none)
 follow: {x: 0.6, y: 0.4}
@@ -22,3 +24,5 @@ spots:
   9: [-22, 22]
   10: [-1, -10.5]    # forwards; the field player nearest the centre spot takes our kick-offs
   11: [-12, 8]
+roles: {2: defender, 3: defender, 4: defender, 5: defender,
+        6: midfielder, 7: midfielder, 8: midfielder, 9: midfielder, 10: forward, 11: forward}

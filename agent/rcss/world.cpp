@@ -125,11 +125,19 @@ void WorldModel::on_params(const Message& m) {
   if (m.unum < 0 || m.unum >= static_cast<int>(types_.size())) return;
   PlayerPhysics& t = types_[static_cast<std::size_t>(m.unum)];
   t = read_physics(m, t);
+  types_sent_ = std::max(types_sent_, m.unum + 1);
   if (m.unum == type_) {
     physics_ = t;
     noise_.land_dist_rate = checked(m, "land_dist_noise_rate", noise_.land_dist_rate, 0, 1);
     noise_.land_focus_rate = checked(m, "land_focus_dist_noise_rate", noise_.land_focus_rate, 0, 1);
   }
+}
+
+const PlayerPhysics& WorldModel::fastest_type() const {
+  const auto end = types_.begin() + types_sent_;
+  return *std::max_element(types_.begin(), end, [](const PlayerPhysics& a, const PlayerPhysics& b) {
+    return a.top_speed() < b.top_speed();
+  });
 }
 
 void WorldModel::sent_move(double x, double y) {

@@ -108,6 +108,11 @@ class WorldModel {
   double kick_rate(double distance, double direction) const;
   double ball_accel_max() const { return ball_accel_max_; }
   double ball_speed_max() const { return ball_speed_max_; }
+  double ball_decay() const { return ball_decay_; }
+  // The default player type (type 0), and of the types the server sent, the fastest: what an
+  // opponent of unknown type may be.
+  const PlayerPhysics& default_type() const { return types_[0]; }
+  const PlayerPhysics& fastest_type() const;
   double goal_x() const { return side_ == Side::Right ? -kPitchHalfLength : kPitchHalfLength; }
   // Steps since the ball was last seen, or -1 if never.
   int ball_age() const { return ball_.known ? step_ - ball_.seen_step : -1; }
@@ -157,7 +162,7 @@ class WorldModel {
   NoiseModel noise_;
   PlayerPhysics physics_;
   std::array<PlayerPhysics, 32> types_{};
-  int type_ = 0;
+  int type_ = 0, types_sent_ = 1;
   double ball_size_ = 0.085, ball_decay_ = 0.94;
   double kick_power_rate_ = 0.027, ball_accel_max_ = 2.7, ball_speed_max_ = 3;
   int half_time_ = 3000;

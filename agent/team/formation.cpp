@@ -18,6 +18,16 @@ constexpr double kDeepest = -47;  // the line never drops behind the goal area's
 constexpr double kOnLine = 2;     // metres: a home this near the back line is on it
 }  // namespace
 
+const char* role_name(Role r) {
+  switch (r) {
+    case Role::Goalkeeper: return "goalkeeper";
+    case Role::Defender: return "defender";
+    case Role::Midfielder: return "midfielder";
+    case Role::Forward: return "forward";
+  }
+  return "?";
+}
+
 rcss::Spot Formation::spot(int unum, rcss::Spot ball) const {
   const rcss::Spot& h = home[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))];
   // A ball past the back line would leave the line standing upfield of the attack: the line
@@ -73,9 +83,41 @@ std::vector<std::pair<int, int>> choose_types(const Formation& f, const std::vec
   return choice;
 }
 
+namespace {
+// Every field number's role; the goalkeeper's number is the goalkeeper, named or not.
+void read_roles(const brain::ConfigNode& root, Formation& f) {
+  if (!root.has("roles"))
+    root.fail("no roles: name each uniform number's role (defender, midfielder or forward)");
+  const brain::ConfigNode roles = root["roles"];
+  std::vector<std::string> numbers;
+  for (int u = 1; u <= kTeamSize; ++u) numbers.push_back(std::to_string(u));
+  roles.only_keys(numbers);
+  for (int u = 1; u <= kTeamSize; ++u) {
+    const std::string key = std::to_string(u);
+    auto& role = f.roles[static_cast<std::size_t>(u)];
+    if (u == f.goalkeeper) {
+      role = Role::Goalkeeper;
+      if (roles.has(key) && roles[key].text() != "goalkeeper")
+        roles[key].fail("uniform number " + key + " is the goalkeeper: its role is goalkeeper");
+      continue;
+    }
+    if (!roles.has(key)) roles.fail("uniform number " + key + " has no role (a formation names all 11)");
+    const std::string name = roles[key].text();
+    if (name == "defender")
+      role = Role::Defender;
+    else if (name == "midfielder")
+      role = Role::Midfielder;
+    else if (name == "forward")
+      role = Role::Forward;
+    else
+      roles[key].fail("expected defender, midfielder or forward, got '" + name + "'");
+  }
+}
+}  // namespace
+
 Formation parse_formation(std::string_view text, const std::string& source) {
   const brain::ConfigNode root = brain::ConfigNode::parse(text, source);
-  root.only_keys({"name", "goalkeeper", "follow", "back_line", "spots"});
+  root.only_keys({"name", "goalkeeper", "follow", "back_line", "spots", "roles"});
   Formation f;
   f.name = root.has("name") ? root["name"].text() : "unnamed";
   if (root.has("goalkeeper")) f.goalkeeper = static_cast<int>(root["goalkeeper"].integer_in(0, kTeamSize));
@@ -99,6 +141,7 @@ Formation parse_formation(std::string_view text, const std::string& source) {
     f.home[static_cast<std::size_t>(u)] = {at.at(0).number_in(-rcss::kPitchHalfLength, -0.5),
                                            at.at(1).number_in(-rcss::kPitchHalfWidth, rcss::kPitchHalfWidth)};
   }
+  read_roles(root, f);
   return f;
 }
 

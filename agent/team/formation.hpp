@@ -1,8 +1,10 @@
-// A team's formation (server-configs/formation-442.yaml): each uniform number's home spot,
-// which number is the goalkeeper, and how far players follow the ball while it is in play.
+// A team's formation (server-configs/formation-442.yaml): each uniform number's home spot and
+// role, which number is the goalkeeper, and how far players follow the ball while it is in play.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -14,15 +16,21 @@ namespace team {
 
 inline constexpr int kTeamSize = 11;
 
+// What the formation file names each uniform number: the role it plays (agent/team/roles).
+enum class Role : std::uint8_t { Goalkeeper, Defender, Midfielder, Forward };
+const char* role_name(Role r);
+
 struct Formation {
   std::string name;
   int goalkeeper = 1;                            // uniform number, 0 for none
   std::array<rcss::Spot, kTeamSize + 1> home{};  // by uniform number; our goal at x = -52.5
+  std::array<Role, kTeamSize + 1> roles{};       // by uniform number
   double follow_x = 0.6, follow_y = 0.4;
   double back_line = -47;  // spots hold this x or upfield; the back four drop past it, goal side of the ball
 
   // Where `unum` holds its place with the ball at `ball` (both in our coordinates).
   rcss::Spot spot(int unum, rcss::Spot ball) const;
+  Role role(int unum) const { return roles[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))]; }
   // The field player whose home is nearest the centre spot (the lowest number on a tie).
   int kick_off_taker() const;
 };

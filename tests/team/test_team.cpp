@@ -164,7 +164,9 @@ TEST(Formation, ErrorsNameTheFileLineAndKey) {
     }
     return std::string("no error");
   };
-  std::string ten;
+  std::string ten, roles =
+                       "roles: {2: defender, 3: defender, 4: midfielder, 5: midfielder, 6: midfielder, "
+                       "7: midfielder, 8: midfielder, 9: forward, 10: forward";
   for (int u = 1; u <= 10; ++u) ten += "  " + std::to_string(u) + ": [-10, " + std::to_string(u) + "]\n";
   EXPECT_NE(error("spots:\n" + ten).find("uniform number 11 has no spot"), std::string::npos)
       << error("spots:\n" + ten);
@@ -173,7 +175,15 @@ TEST(Formation, ErrorsNameTheFileLineAndKey) {
   EXPECT_NE(error("spots:\n" + ten + "  11: [-5]\n").find("expected [x, y]"), std::string::npos);
   EXPECT_NE(error("folow: {x: 1}\nspots:\n" + ten).find("unknown key"), std::string::npos);
   EXPECT_NE(error("spots:\n" + ten + "  12: [-5, 0]\n").find("unknown key"), std::string::npos);
-  EXPECT_EQ(error("spots:\n" + ten + "  11: [-5, 0]\n"), "no error");
+  const std::string eleven = "spots:\n" + ten + "  11: [-5, 0]\n";
+  EXPECT_NE(error(eleven).find("no roles"), std::string::npos) << error(eleven);
+  EXPECT_NE(error(eleven + roles + "}").find("uniform number 11 has no role"), std::string::npos);
+  EXPECT_NE(error(eleven + roles + ", 11: striker}").find("expected defender, midfielder or forward"),
+            std::string::npos);
+  EXPECT_NE(error(eleven + roles + ", 11: forward, 1: forward}").find("its role is goalkeeper"),
+            std::string::npos);
+  EXPECT_EQ(error(eleven + roles + ", 11: forward}"), "no error");
+  EXPECT_EQ(team::parse_formation(eleven + roles + ", 11: forward}", "my.yaml").role(9), team::Role::Forward);
 }
 
 // Before kick-off and after goals each player moves to its own spot; the kick-off taker to the
@@ -242,7 +252,7 @@ TEST(Tactics, OurSetPlaysWaitForTheTeam) {
   Player k = keeper();
   const std::string early = k.cycle({"(hear 1 referee free_kick_l)", "(see 1 ((b) 0.5 0))"});
   EXPECT_EQ(early.rfind("(kick", 0), std::string::npos) << early;
-  EXPECT_EQ(k.tactics.role(), team::Role::Taker);
+  EXPECT_EQ(k.tactics.duty(), team::Duty::Taker);
   k.time = 80;
   const std::string before = k.cycle({"(see 80 ((b) 0.5 0))"});
   EXPECT_EQ(before.rfind("(kick", 0), std::string::npos) << before;
@@ -255,7 +265,7 @@ TEST(Tactics, OurSetPlaysWaitForTheTeam) {
   seven.time = 1;
   EXPECT_EQ(seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 0.5 30))"}),
             "(turn 30)");  // kicks best ahead
-  EXPECT_EQ(seven.tactics.role(), team::Role::Taker);
+  EXPECT_EQ(seven.tactics.duty(), team::Duty::Taker);
   seven.time = 81;
   const std::string kick = seven.cycle({"(see 81 ((b) 0.5 0))"});
   EXPECT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
@@ -289,16 +299,16 @@ TEST(Tactics, ALateTakerLeavesTheBallToATeammateWaitingThere) {
     seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 " + ball + mate + ")"});
     seven.time = time;
     seven.cycle({"(see " + std::to_string(time) + " " + ball + mate + ")"});
-    return seven.tactics.role();
+    return seven.tactics.duty();
   };
   const std::string near = "((b) 12 0)", far = "((b) 40 0)";
-  EXPECT_EQ(at(30, near, " ((p \"FuzzySoccer\" 9) 4 0)"), team::Role::Taker);     // 8 m short of it
-  EXPECT_NE(at(30, near, " ((p \"FuzzySoccer\" 9) 12.5 2)"), team::Role::Taker);  // at it
+  EXPECT_EQ(at(30, near, " ((p \"FuzzySoccer\" 9) 4 0)"), team::Duty::Taker);     // 8 m short of it
+  EXPECT_NE(at(30, near, " ((p \"FuzzySoccer\" 9) 12.5 2)"), team::Duty::Taker);  // at it
   const std::string nearer = " ((p \"FuzzySoccer\" 9) 30 0)";                     // 10 m from the ball
-  EXPECT_NE(at(30, far, nearer), team::Role::Taker);                              // 40 m off: not yet
-  EXPECT_EQ(at(45, far, nearer), team::Role::Taker);
-  EXPECT_EQ(at(30, far, ""), team::Role::Taker);  // no teammate seen nearer
-  EXPECT_NE(at(20, far, ""), team::Role::Taker);  // before 25 cycles
+  EXPECT_NE(at(30, far, nearer), team::Duty::Taker);                              // 40 m off: not yet
+  EXPECT_EQ(at(45, far, nearer), team::Duty::Taker);
+  EXPECT_EQ(at(30, far, ""), team::Duty::Taker);  // no teammate seen nearer
+  EXPECT_NE(at(20, far, ""), team::Duty::Taker);  // before 25 cycles
 }
 
 // Two players at the ball of our set play would both kick it, and the kicks add up: the one
@@ -332,7 +342,7 @@ TEST(Tactics, ASetPlaysTakerRunsToTheBall) {
   seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 20 0))"});
   seven.time = 30;  // nobody has come: it goes
   EXPECT_EQ(seven.cycle({"(see 30 ((b) 20 0))"}), "(dash 100)");
-  EXPECT_EQ(seven.tactics.role(), team::Role::Taker);
+  EXPECT_EQ(seven.tactics.duty(), team::Duty::Taker);
 }
 
 // The taker of a set play may not play the ball again before another player has: a kick-off
@@ -348,7 +358,7 @@ TEST(Tactics, AKickOffsTakerLeavesItsPassAlone) {
   ten.time = 82;
   const std::string next = ten.cycle({"(hear 82 referee play_on)", "(see 82 ((b) 0.6 170))"});
   EXPECT_EQ(next.rfind("(kick", 0), std::string::npos) << next;
-  EXPECT_NE(ten.tactics.role(), team::Role::Chaser);
+  EXPECT_NE(ten.tactics.duty(), team::Duty::Chaser);
 }
 
 // A goal kick must leave our area before anyone plays it: the keeper does not pass to a
@@ -359,6 +369,9 @@ TEST(Tactics, AGoalKickIsNotPassedToATeammateInOurArea) {
   std::string spots = "spots:\n  1: [-50, 0]\n  2: [-40, -15]\n";
   for (int u = 3; u <= 11; ++u)
     spots += "  " + std::to_string(u) + ": [-3, " + std::to_string(3 * u - 3) + "]\n";
+  spots +=
+      "roles: {2: defender, 3: defender, 4: defender, 5: defender, 6: midfielder, 7: midfielder, "
+      "8: midfielder, 9: midfielder, 10: forward, 11: forward}\n";
   static const team::Formation f = team::parse_formation("follow: {x: 0, y: 0}\n" + spots, "area.yaml");
   // the keeper's command at the end of the goal kick's 80-cycle wait, the ball at its feet
   const auto goal_kick = [](const team::Formation& formation) {
@@ -382,14 +395,14 @@ TEST(Tactics, TheGoalkeeperStepsOutOnTheBallsLineWhenItIsFar) {
   Player k = keeper();
   // ball 20 m ahead at (-30, 0): the keeper's place is 4 m out, straight ahead
   EXPECT_EQ(k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 20 0))"}), "(dash 100)");
-  EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
+  EXPECT_EQ(k.tactics.duty(), team::Duty::Keeper);
 }
 
 TEST(Tactics, TheGoalkeeperGoesForABallInItsAreaThatATeammateIsNearer) {
   Player k = keeper();
   // the ball 10 m ahead at (-40, 0), in the area; player 3 stands 3 m from it
   k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 0) ((p \"FuzzySoccer\" 3) 7.6 -23))"});
-  EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
+  EXPECT_EQ(k.tactics.duty(), team::Duty::Keeper);
   k.time = 2;
   EXPECT_EQ(k.cycle({"(see 2 ((b) 10 0) ((p \"FuzzySoccer\" 3) 7.6 -23))"}), "(dash 100)");
 }
@@ -426,7 +439,7 @@ TEST(Tactics, TheGoalkeeperLeavesALooseBallAnOpponentReachesFirst) {
   k.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 0) ((p \"HELIOS\" 9) 12.5 0))"});
   k.time = 2;
   const std::string c = k.cycle({"(see 2 ((b) 10 0) ((p \"HELIOS\" 9) 12.5 0))"});
-  EXPECT_EQ(k.tactics.role(), team::Role::Keeper);
+  EXPECT_EQ(k.tactics.duty(), team::Duty::Keeper);
   EXPECT_NE(c, "(dash 100)") << c;
 }
 
@@ -519,21 +532,21 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   // halfway from our goal to the ball: (-31, -5.9), in the way of a pass to it, 15 degrees to
   // the left (goal side, (-33.4, -6.5), would be 17)
   const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0))"});
-  EXPECT_EQ(back.tactics.role(), team::Role::Mark);
+  EXPECT_EQ(back.tactics.duty(), team::Duty::Mark);
   ASSERT_EQ(c.rfind("(dash ", 0), 0u) << c;
   EXPECT_NEAR(std::stod(c.substr(c.rfind(' '))), 15.3, 0.7) << c;
   Player alone('l', 3);  // nobody to mark: it holds its spot
   alone.cycle();
   alone.time = 1;
   alone.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0))"});
-  EXPECT_EQ(alone.tactics.role(), team::Role::Support);
+  EXPECT_EQ(alone.tactics.duty(), team::Duty::Support);
   // at (-12, 8), the ball at (-14, 30) in our half, an opponent at (-19, 18) nearest its spot:
   // forwards mark too
   Player forward('l', 11);
   forward.cycle();
   forward.time = 1;
   forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 22.09 95.2) ((p \"HELIOS\" 6) 12.21 125))"});
-  EXPECT_EQ(forward.tactics.role(), team::Role::Mark);
+  EXPECT_EQ(forward.tactics.duty(), team::Duty::Mark);
 }
 
 // In their half a forward goes 10 m ahead of the ball, where a pass can find it: number 11 at
@@ -546,7 +559,7 @@ TEST(Tactics, AForwardGoesAheadOfTheBallInTheirHalf) {
   // an opponent 4 m from it, in our half, is not marked: the forward goes ahead
   const std::string c =
       forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 37.12 -62.7) ((p \"HELIOS\" 6) 4 10))"});
-  EXPECT_EQ(forward.tactics.role(), team::Role::Support);
+  EXPECT_EQ(forward.tactics.duty(), team::Duty::Support);
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
   EXPECT_NEAR(dir, -20, 3) << c;
@@ -674,14 +687,14 @@ TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
   taker.cycle();
   taker.time = 1;
   taker.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.7 0))"});
-  EXPECT_EQ(taker.tactics.role(), team::Role::Chaser);
+  EXPECT_EQ(taker.tactics.duty(), team::Duty::Chaser);
   EXPECT_EQ(taker.session.stats().decisions, 1);
 
   Player back('l', 2);  // at (-35, -22), the ball 40 m ahead: player 10's spot is nearer
   back.cycle();
   back.time = 1;
   const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 40 0))"});
-  EXPECT_EQ(back.tactics.role(), team::Role::Support);
+  EXPECT_EQ(back.tactics.duty(), team::Duty::Support);
   EXPECT_EQ(back.session.stats().decisions, 0);
   EXPECT_EQ(c.rfind("(turn -", 0), 0u) << c;  // toward its spot, shifted up and out: (-32, -30.8)
 }
@@ -695,10 +708,10 @@ TEST(Tactics, APassIsMetByThePlayerItRollsToward) {
     p.cycle();
     p.time = 1;
     p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) " + ball + ") ((p \"FuzzySoccer\" 7) 14.5 0))"});
-    return p.tactics.role();
+    return p.tactics.duty();
   };
-  EXPECT_EQ(role("12 0 -1.5 0"), team::Role::Chaser);
-  EXPECT_NE(role("12 0"), team::Role::Chaser);
+  EXPECT_EQ(role("12 0 -1.5 0"), team::Duty::Chaser);
+  EXPECT_NE(role("12 0"), team::Duty::Chaser);
 }
 
 // With room in our half the ball at the feet is dribbled upfield rather than left to the rule
@@ -785,7 +798,7 @@ TEST(Tactics, ACoverNearItsSpotDashesAsideRatherThanTurn) {
   back.time = 1;
   const std::string c =
       back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 4 60) ((p \"HELIOS\" 9) 4.8 60))"});
-  EXPECT_EQ(back.tactics.role(), team::Role::Cover);
+  EXPECT_EQ(back.tactics.duty(), team::Duty::Cover);
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
   EXPECT_EQ(power, 100) << c;
@@ -819,13 +832,13 @@ TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
   ours.cycle();
   ours.time = 1;
   EXPECT_EQ(ours.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 5 0))"}), "(dash 100)");
-  EXPECT_EQ(ours.tactics.role(), team::Role::Taker);
+  EXPECT_EQ(ours.tactics.duty(), team::Duty::Taker);
 
   Player theirs('l', 7);
   theirs.cycle();
   theirs.time = 1;
   const std::string c = theirs.cycle({"(hear 1 referee kick_in_r)", "(see 1 ((b) 5 0))"});
-  EXPECT_EQ(theirs.tactics.role(), team::Role::KeepAway);
+  EXPECT_EQ(theirs.tactics.duty(), team::Duty::KeepAway);
   EXPECT_EQ(c.rfind("(turn ", 0), 0u) << c;  // away from the ball, to its spot behind
   EXPECT_GT(std::abs(std::stod(c.substr(6))), 90) << c;
 }

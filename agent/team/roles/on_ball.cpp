@@ -1,0 +1,42 @@
+#include <optional>
+
+#include "team/planner.hpp"
+#include "team/roles/roles.hpp"
+
+namespace team {
+namespace {
+constexpr double kPressed = 5;  // metres: an opponent this near the ball presses its holder
+}  // namespace
+
+// Near our goal a ball at the feet is cleared, near theirs it is shot; a pressed player passes
+// when a pass is on (the rule set would dribble into them); in our half, or pressed, the ball
+// is dribbled where no opponent gets to it first. Elsewhere the ball is the rule set's.
+bool on_ball(const Situation& s, Memory& m, rcss::Commands& out) {
+  m.count(Duty::Chaser);
+  if (s.kickable) {
+    const bool pressed = s.opponent_near(s.ball, kPressed);
+    if (s.ball.x < kPressLine || shot_on(s)) {
+      take_kick(s, m, out);
+      return true;
+    }
+    if (pressed)
+      if (const std::optional<Roll> pass = pass_way(s)) {
+        play_pass(s, m, *pass, out);
+        return true;
+      }
+    if (pressed || s.ball.x < 0)
+      if (const std::optional<Roll> d = dribble_way(s)) {
+        play_dribble(s, m, *d, out);
+        return true;
+      }
+  } else if (s.w.step() <= m.dribble_until) {  // after its dribbled ball
+    go_to_ball(s, out, 100);
+    return true;
+  }
+  // an opponent dribbling in our half is met goal side, not chased: running at a dribbled ball
+  // ends level with it, where it can be neither kicked nor tackled
+  if (!s.kickable && s.ball.x < 0 && s.opponent_near(s.ball, kHeld)) return cover(s, m, out, 0);
+  return false;
+}
+
+}  // namespace team

@@ -1,0 +1,230 @@
+#include "team/situation.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace team {
+namespace {
+constexpr double kMargin = 1.0;        // metres: nearer than a teammate by less still chases
+constexpr double kRolling = 0.5;       // metres a cycle: a loose ball this fast goes to who meets it first
+constexpr double kReach = 1;           // metres: about a kickable distance
+constexpr double kMateAtBall = 1.5;    // metres: a teammate this near the ball is taking the set play
+constexpr int kTakerMemory = 5;        // cycles: a teammate seen at the ball this lately is there still
+constexpr double kCloser = 0.1;        // metres: a player nearer the ball by this is surely nearer
+constexpr double kTackleDist = 2;      // rcssserver 19's tackle_dist
+constexpr double kPassReach = 1.5;     // metres: an opponent this near a pass's way takes it
+constexpr double kUnseenPace = 0.5;    // metres a cycle an opponent out of sight is allowed to have gone
+constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
+}  // namespace
+
+Spot toward(Spot from, Spot to, double by) {
+  const double d = std::max(distance(from, to), 0.1);
+  return {from.x + by * (to.x - from.x) / d, from.y + by * (to.y - from.y) / d};
+}
+
+// side_dash_rate 0.4, back_dash_rate 0.7
+double dash_rate(double dir) {
+  constexpr double side = 0.4, back = 0.7;
+  const double a = std::abs(dir);
+  return a > 90 ? back - (back - side) * (1 - (a - 90) / 90) : side + (1 - side) * (1 - a / 90);
+}
+
+double next_speed(double speed, const rcss::PlayerPhysics& p) {
+  return std::min(speed * p.decay + 100 * p.dash_power_rate * p.effort_max, p.speed_max);
+}
+
+Situation::Situation(const rcss::WorldModel& world, const Formation& formation)
+    : w(world), f(formation), s(world.side() == rcss::Side::Right ? -1 : 1), unum(world.unum()) {
+  const rcss::Estimate& e = w.pose();
+  me = {s * e.x, s * e.y};
+  body = e.body;
+  const auto b = w.ball_now();
+  ball_known = e.valid && b && w.ball_age() <= kBallForget;
+  ball = b ? Spot{s * b->x, s * b->y} : Spot{};
+  ball_v = {s * w.ball().vx, s * w.ball().vy};
+  decay = w.ball_decay();
+  const skills::Senses senses = w.senses();
+  kickable = senses.ball_kickable;
+  ball_distance = distance(me, ball);
+  ball_direction = direction_to(ball);
+  if (senses.percept.ball_visible) {  // this cycle's view beats the estimate
+    ball_distance = senses.percept.ball_distance;
+    ball_direction = senses.percept.ball_direction;
+  }
+  double speed = 0;
+  for (std::size_t k = 1; k < run_.size(); ++k) run_[k] = run_[k - 1] + (speed = next_speed(speed, w.default_type()));
+  opponent_speed_ = w.fastest_type().top_speed();
+  ball_rank = rank(false);
+  goal_side_rank = rank(true);
+  our_reach = reach_cycles(me);
+  for (int u = 1; u <= kTeamSize; ++u)
+    if (u != unum && u != f.goalkeeper) our_reach = std::min(our_reach, reach_cycles(believed(u)));
+  their_reach = kHorizon + 1;
+  for (int o = 1; o <= kTeamSize; ++o)
+    if (const std::optional<Spot> seen = opponent(o, kOpponentMemory))
+      their_reach = std::min(their_reach, reach_cycles(*seen));
+}
+
+double Situation::dashed(int cycles) const {
+  const int k = std::max(cycles, 0), n = static_cast<int>(run_.size());
+  if (k < n) return run_[static_cast<std::size_t>(k)];
+  return run_[run_.size() - 1] + (k - n + 1) * (run_[run_.size() - 1] - run_[run_.size() - 2]);
+}
+
+Situation::Interception Situation::intercept(double reach) const {
+  Interception best{ball, false};
+  double least = 1e9;  // metres short of best.at
+  double roll = 0, step = 1, speed = 0;
+  std::array<double, kHorizon + 1> run{};  // metres covered in k full-power dashes from rest
+  for (int k = 0; k <= kHorizon; ++k) {
+    if (k > 0)
+      run[static_cast<std::size_t>(k)] = run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
+    const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
+    if (std::abs(p.x) > rcss::kPitchHalfLength || std::abs(p.y) > rcss::kPitchHalfWidth) break;
+    const double need = distance(me, p) - reach, dir = direction_to(p);
+    const int turns = turn_cycles(dir);
+    const double at_once = need - dash_rate(dir) * run[static_cast<std::size_t>(k)];
+    // within kRunAngle `run` dashes at the angle without turning: that is the at-once case
+    const double turning = turns > 0 && k >= turns ? need - run[static_cast<std::size_t>(k - turns)] : 1e9;
+    if (at_once <= 0 || turning <= 0) return {p, at_once <= 0, k};
+    if (std::min(at_once, turning) < least) {
+      least = std::min(at_once, turning);
+      best = {p, at_once <= turning};
+    }
+    roll += step;
+    step *= decay;
+  }
+  return best;
+}
+
+// The server divides a turn by 1 + inertia_moment * speed, and the speed decays while it
+// turns, so a player on the move needs two turns to face about.
+int Situation::turn_cycles(double dir) const {
+  double left = std::abs(dir), speed = w.speed();
+  int n = 0;
+  for (; left > kRunAngle && n < 4; ++n) {
+    left -= 180 / (1 + w.physics().inertia_moment * speed);
+    speed *= w.physics().decay;
+  }
+  return n;
+}
+
+std::optional<Spot> Situation::lately(const rcss::Mate& seen, int memory) const {
+  if (seen.seen_step < 0 || w.step() - seen.seen_step > memory) return std::nullopt;
+  return ours(seen.at);
+}
+
+Spot Situation::believed(int u) const {
+  if (const std::optional<Spot> seen = mate(u, kMateMemory)) return *seen;
+  return f.spot(u, ball);
+}
+
+// A loose ball on the move (a pass, a clearance) is anyone's who gets to its way sooner: the
+// player it rolls toward meets it rather than wait until it is the nearest.
+int Situation::rank(bool goal_side) const {
+  const bool rolling =
+      !goal_side && std::hypot(ball_v.x, ball_v.y) > kRolling && !opponent_near(ball, kHeld) && !kickable;
+  const int mine = rolling ? reach_cycles(me) : 0;
+  int nearer = 0;
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == unum || u == f.goalkeeper) continue;
+    const Spot at = believed(u);
+    if (goal_side && at.x > ball.x - 1) continue;
+    if (rolling ? reach_cycles(at) + 1 < mine : distance(at, ball) + kMargin < ball_distance) ++nearer;
+  }
+  return nearer;
+}
+
+int Situation::reach_cycles(Spot from) const {
+  double roll = 0, step = 1;
+  for (int k = 0; k <= kHorizon; ++k) {
+    const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
+    if (std::abs(p.x) > rcss::kPitchHalfLength || std::abs(p.y) > rcss::kPitchHalfWidth) break;
+    if (distance(from, p) - kReach <= dashed(k)) return k;
+    roll += step;
+    step *= decay;
+  }
+  return kHorizon + 1;
+}
+
+bool Situation::mate_seen_nearer() const {
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == unum || u == f.goalkeeper) continue;
+    const std::optional<Spot> seen = mate(u, kMateMemory);
+    if (seen && distance(*seen, ball) + kMargin < ball_distance) return true;
+  }
+  return false;
+}
+
+bool Situation::mate_at_ball() const {
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == unum) continue;
+    const std::optional<Spot> seen = mate(u, kMateMemory);
+    if (seen && distance(*seen, ball) < kMateAtBall) return true;
+  }
+  return false;
+}
+
+// A field teammate with a lower number seen in the last few cycles within kicking reach of the
+// ball, or a player nearer it seen just now without a number (within 3 m outside the view
+// cone; the opponents keep 9.15 m away).
+bool Situation::other_taker_at_ball() const {
+  for (int u = 1; u < unum; ++u) {
+    if (u == f.goalkeeper) continue;
+    const std::optional<Spot> seen = mate(u, kTakerMemory);
+    if (seen && distance(*seen, ball) < kMateAtBall) return true;
+  }
+  if (w.step() - w.close_step() > 1) return false;
+  for (const Spot& p : w.close_players())
+    if (distance(ours(p), ball) < std::min(kMateAtBall, ball_distance - kCloser)) return true;
+  return false;
+}
+
+bool Situation::opponent_near(Spot p, double radius) const {
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const std::optional<Spot> seen = opponent(o, 2);
+    if (seen && distance(*seen, p) < radius) return true;
+  }
+  return false;
+}
+
+bool Situation::first_there(Spot at, int cycles) const {
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const std::optional<Spot> seen = opponent(o, 2);
+    if (seen && (distance(*seen, at) - kReach) / opponent_speed_ < cycles) return false;
+  }
+  return true;
+}
+
+bool Situation::heading_in() const {
+  if (ball_v.x >= -0.1) return false;
+  if (ball.x + ball_v.x / (1 - decay) > -rcss::kPitchHalfLength) return false;  // it rolls v / (1 - decay)
+  const double y = ball.y + ball_v.y / ball_v.x * (-rcss::kPitchHalfLength - ball.x);
+  return std::abs(y) < kGoalHalfWidth;
+}
+
+// A pass looks further back than a dribble: with 10 cycles, helios-base took 44% of our passes
+// in play, with 30 39% (docs/results/team-matches.md).
+std::vector<Threat> Situation::threats(bool pass) const {
+  std::vector<Threat> t;
+  for (int o = 1; o <= kTeamSize; ++o) {
+    const rcss::Mate& seen = w.opponent(o);
+    const int age = w.step() - seen.seen_step;
+    if (seen.seen_step >= 0 && age <= (pass ? kPassMemory : kOpponentMemory))
+      t.push_back({ours(seen.at), kUnseenPace * age});
+  }
+  if (w.step() - w.close_step() <= 1)
+    for (const Spot& c : w.close_players()) t.push_back({ours(c), 0});
+  return t;
+}
+
+bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycles, bool pass) const {
+  const double reach = (pass ? kPassReach : kTackleDist) + opponent_speed_ * (pass ? dashed(cycles - 1) : cycles);
+  for (const Threat& t : threats) {
+    const double dx = t.at.x - at.x, dy = t.at.y - at.y, r = reach + t.slack;
+    if (dx * dx + dy * dy <= r * r) return true;
+  }
+  return false;
+}
+
+}  // namespace team
