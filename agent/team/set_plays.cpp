@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 
 #include "team/planner.hpp"
 #include "team/set_plays.hpp"
@@ -8,9 +9,25 @@ namespace team {
 namespace {
 using rcss::PlayMode;
 constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
-constexpr int kRestartWait = 80;        // cycles our set plays wait (the referee drops the ball at 100)
+// Our set plays are taken once the teammates the taker sees stand at their spots, at the earliest
+// after kRestartEarliest cycles, at the latest after kRestartLatest: waiting longer took playing
+// time from the opponent as a defence (the referee drops the ball at 100).
+constexpr int kRestartEarliest = 10;
+constexpr int kRestartLatest = 30;
+constexpr double kInPlace = 3;  // metres from its spot: a teammate is in place
+constexpr int kInPlaceSeen = 3;  // cycles: teammates seen this lately count
 constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;  // metres
+// Whether every teammate seen lately stands within kInPlace of its set-play spot.
+bool team_in_place(const Situation& s) {
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == s.unum) continue;
+    const std::optional<Spot> seen = s.mate(u, kInPlaceSeen);
+    const Spot spot = u == s.f.goalkeeper ? s.f.home[static_cast<std::size_t>(u)] : s.f.spot(u, s.ball);
+    if (seen && distance(*seen, spot) > kInPlace) return false;
+  }
+  return true;
+}
 }  // namespace
 
 bool set_play(const Situation& s, Memory& m, rcss::Commands& out) {
@@ -50,7 +67,8 @@ bool set_play(const Situation& s, Memory& m, rcss::Commands& out) {
       if (s.w.stamina() >= kStaminaReserve) out.limit_dash(100);
       // a set play is taken once: step in until the ball is surely within reach
       const bool sure = s.kickable && s.ball_distance < s.w.kickable_area() - kSureKick;
-      if (sure && age < kRestartWait) {  // the team reaches its spots meanwhile
+      const bool wait = age < kRestartEarliest || (age < kRestartLatest && !team_in_place(s));
+      if (sure && wait) {  // the team reaches its spots meanwhile
         if (keeper_kicks)
           face_centre(s, out);
         else if (std::abs(s.ball_direction) > 10)

@@ -245,19 +245,19 @@ TEST(Tactics, TheGoalkeeperDoesNotCatchATeammatesPass) {
   EXPECT_EQ(k.cycle({"(see 3 ((b) 0.8 10))"}), "(catch 10)");
 }
 
-// Our set plays wait 80 cycles of the referee's 100 for the team to reach its spots: the
-// keeper's restart (taken at once, its pass found defenders still at the edge of our area,
-// among the opponents who had attacked) and a field player's kick-in alike.
-TEST(Tactics, OurSetPlaysWaitForTheTeam) {
+// Our set plays wait for the team to reach its spots, but no longer than 30 cycles (a longer
+// wait took playing time from the opponent) and no less than 10: the keeper's restart (taken at
+// once, its pass found defenders still at the edge of our area) and a field player's kick-in.
+TEST(Tactics, OurSetPlaysWaitForTheTeamUpTo30Cycles) {
   Player k = keeper();
   const std::string early = k.cycle({"(hear 1 referee free_kick_l)", "(see 1 ((b) 0.5 0))"});
   EXPECT_EQ(early.rfind("(kick", 0), std::string::npos) << early;
   EXPECT_EQ(k.tactics.duty(), team::Duty::Taker);
-  k.time = 80;
-  const std::string before = k.cycle({"(see 80 ((b) 0.5 0))"});
+  k.time = 20;  // number 2 seen 17 m short of its spot (-35, -22): the team is not in place
+  const std::string before = k.cycle({"(see 20 ((b) 0.5 0) ((p \"FuzzySoccer\" 2) 22 -40))"});
   EXPECT_EQ(before.rfind("(kick", 0), std::string::npos) << before;
-  k.time = 81;
-  const std::string late = k.cycle({"(see 81 ((b) 0.5 0))"});
+  k.time = 31;  // 30 cycles after the call: no longer
+  const std::string late = k.cycle({"(see 31 ((b) 0.5 0) ((p \"FuzzySoccer\" 2) 22 -40))"});
   EXPECT_EQ(late.rfind("(kick ", 0), 0u) << late;
 
   Player seven('l', 7);  // at (-23, -7) facing their goal, the ball at its feet, a little aside
@@ -266,8 +266,11 @@ TEST(Tactics, OurSetPlaysWaitForTheTeam) {
   EXPECT_EQ(seven.cycle({"(hear 1 referee kick_in_l)", "(see 1 ((b) 0.5 30))"}),
             "(turn 30)");  // kicks best ahead
   EXPECT_EQ(seven.tactics.duty(), team::Duty::Taker);
-  seven.time = 81;
-  const std::string kick = seven.cycle({"(see 81 ((b) 0.5 0))"});
+  seven.time = 10;  // nobody it sees is out of place, but the team gets 10 cycles at least
+  const std::string soon = seven.cycle({"(see 10 ((b) 0.5 0))"});
+  EXPECT_EQ(soon.rfind("(kick", 0), std::string::npos) << soon;
+  seven.time = 11;
+  const std::string kick = seven.cycle({"(see 11 ((b) 0.5 0))"});
   EXPECT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
 }
 
@@ -373,7 +376,7 @@ TEST(Tactics, AGoalKickIsNotPassedToATeammateInOurArea) {
       "roles: {2: defender, 3: defender, 4: defender, 5: defender, 6: midfielder, 7: midfielder, "
       "8: midfielder, 9: midfielder, 10: forward, 11: forward}\n";
   static const team::Formation f = team::parse_formation("follow: {x: 0, y: 0}\n" + spots, "area.yaml");
-  // the keeper's command at the end of the goal kick's 80-cycle wait, the ball at its feet
+  // the keeper's command at the end of the goal kick's wait, the ball at its feet
   const auto goal_kick = [](const team::Formation& formation) {
     Player k('l', 1, "before_kick_off", formation);
     k.cycle();
