@@ -52,6 +52,10 @@ std::string move_command(double x, double y) { return call("move", {x, y}); }
 std::string catch_command(double direction) { return call("catch", {direction}); }
 std::string tackle_command(double direction) { return call("tackle", {direction}); }
 std::string change_view_command(std::string_view width) { return "(change_view " + std::string(width) + ")"; }
+std::string attentionto_command(int unum) {
+  return unum > 0 ? "(attentionto our " + std::to_string(unum) + ")" : "(attentionto off)";
+}
+
 std::string say_command(std::string_view message) {
   std::string m(message.substr(0, kMaxCommand - 9));
   // Quoted, rcssserver takes anything but a quote (librcsc's alphabet has ' ', '(' and ')').

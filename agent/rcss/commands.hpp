@@ -29,6 +29,8 @@ std::string catch_command(double direction);              // goalkeeper, directi
 std::string tackle_command(double direction);             // v12+: the ball is pushed toward `direction`
 std::string change_view_command(std::string_view width);  // narrow | normal | wide
 std::string say_command(std::string_view message);
+// Listen to teammate `unum` above the others (one is heard a cycle); 0: to none in particular.
+std::string attentionto_command(int unum);
 std::string done_command();
 std::string gaussian_see_command();
 

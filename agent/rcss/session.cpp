@@ -51,6 +51,10 @@ void Commands::say(std::string_view message) {
   if (!say_) say_ = say_command(message);
 }
 
+void Commands::attend(int unum) {
+  if (!attention_) attention_ = attentionto_command(unum);
+}
+
 Session::Session(const brain::Engine& engine, SessionConfig config, Tactics* tactics)
     : config_(std::move(config)),
       tactics_(tactics),
@@ -205,6 +209,7 @@ void Session::send(Commands& c, std::vector<std::string>& out) {
     ++stats_.neck_commands;
   }
   if (c.view()) out.push_back(*c.view());
+  if (c.attention()) out.push_back(*c.attention());
   if (c.said()) {
     out.push_back(*c.said());
     ++stats_.says;

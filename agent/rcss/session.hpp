@@ -50,12 +50,14 @@ class Commands : public skills::Body {
   void turn_neck(double moment);                 // besides the body command
   void change_view(std::string_view width);      // likewise: narrow | normal | wide
   void say(std::string_view message);            // likewise: to every player within earshot
+  void attend(int unum);                         // likewise: attentionto (0: off)
   // From now on this cycle's dashes are at most `power` strong (a team player saving stamina).
   void limit_dash(double power) { dash_limit_ = std::clamp(power, 0.0, 100.0); }
   const std::optional<std::string>& command() const { return command_; }
   const std::optional<std::string>& neck() const { return neck_; }
   const std::optional<std::string>& view() const { return view_; }
   const std::optional<std::string>& said() const { return say_; }
+  const std::optional<std::string>& attention() const { return attention_; }
   double moment() const { return moment_; }
   // This cycle's kick, if the body command is one: power and direction off the body.
   const std::optional<std::pair<double, double>>& kick() const { return kick_; }
@@ -68,7 +70,7 @@ class Commands : public skills::Body {
   }
   bool directional_;
   double inertia_, speed_, moment_ = 0, dash_limit_ = 100;
-  std::optional<std::string> command_, neck_, view_, say_;
+  std::optional<std::string> command_, neck_, view_, say_, attention_;
   std::optional<std::pair<double, double>> kick_;
 };
 

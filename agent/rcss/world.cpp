@@ -343,8 +343,11 @@ void WorldModel::see_ball(const SeenObject& o) {
 // for ours when we have not seen the ball since.
 void WorldModel::hear_mate(const Hear& h) {
   const say::Heard heard = say::decode(h.text, ball_speed_max_);
-  if (!heard.ball || (ball_.known && ball_.seen_step >= step_ - 1)) return;
   const double f = team_frame();
+  if (heard.pass)
+    pass_ = {step_ - 1, h.unum, heard.pass->receiver, f * heard.pass->receive_point.x,
+             f * heard.pass->receive_point.y};
+  if (!heard.ball || (ball_.known && ball_.seen_step >= step_ - 1)) return;
   BallMemory b;
   b.known = b.global = true;
   b.seen_step = step_ - 1;

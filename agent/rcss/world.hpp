@@ -56,6 +56,13 @@ struct Spot {
   double x = 0, y = 0;  // global, metres
 };
 
+// A pass a teammate said it played (librcsc's pass part): to whom, and where it is met.
+struct HeardPass {
+  int step = -1;  // when it was said (the cycle before it was heard); -1: none heard
+  int from = 0, receiver = 0;
+  double x = 0, y = 0;  // the receive point, global
+};
+
 // A teammate (or an opponent) as last seen, by uniform number.
 struct Mate {
   int seen_step = -1;  // never seen
@@ -96,6 +103,7 @@ class WorldModel {
   const SenseBody& body() const { return last_body_; }
   const Estimate& pose() const { return pose_; }
   const BallMemory& ball() const { return ball_; }
+  const HeardPass& heard_pass() const { return pass_; }
   const Fix& last_fix() const { return fix_; }
   const NoiseModel& noise() const { return noise_; }
   const PlayerPhysics& physics() const { return physics_; }
@@ -182,6 +190,7 @@ class WorldModel {
   int time_ = 0, step_ = -1, kicked_step_ = -1;
   Estimate pose_;
   BallMemory ball_;
+  HeardPass pass_;
   Fix fix_;
   SenseBody last_body_;
   bool have_body_ = false;

@@ -6,9 +6,9 @@
 
 namespace team {
 namespace {
-constexpr double kLayRoom = 3.5;      // metres: with no opponent this near the ball, a kick may take two
-constexpr double kKickShort = 0.4;    // metres a cycle: two kicks must gain this over one
-constexpr double kSideStep = 5;       // metres: nearer spots are reached facing the ball
+constexpr double kLayRoom = 3.5;    // metres: with no opponent this near the ball, a kick may take two
+constexpr double kKickShort = 0.4;  // metres a cycle: two kicks must gain this over one
+constexpr double kSideStep = 5;     // metres: nearer spots are reached facing the ball
 constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
 constexpr double kTacklePush = 2.7;   // metres a cycle: tackle_power_rate * max_tackle_power
 constexpr double kTackleGain = 0.8;   // metres a cycle upfield: a weaker push leaves them the ball
@@ -58,7 +58,8 @@ std::optional<Lay> lay_spot(const Situation& s, Spot to, double speed) {
       const double heading = (s.body + a) * kDeg;  // global: a step that way is s times it in ours
       const Spot spot{next.x + s.s * r * std::cos(heading), next.y + s.s * r * std::sin(heading)};
       if (!plan_kick(s, s.bearing(s.ball, spot), distance(s.ball, spot)).exact) continue;
-      if (const double sp = lay_speed(s, next, spot, to, speed); !best || sp > best->speed) best = Lay{spot, sp};
+      if (const double sp = lay_speed(s, next, spot, to, speed); !best || sp > best->speed)
+        best = Lay{spot, sp};
     }
   return best;
 }
@@ -68,6 +69,7 @@ void Memory::count(Duty d) {
   duty = d;
   switch (d) {
     case Duty::Chaser: ++stats.chaser; break;
+    case Duty::Receiver: ++stats.receiver; break;
     case Duty::Support: ++stats.support; break;
     case Duty::Keeper: ++stats.keeper; break;
     case Duty::Taker: ++stats.taker; break;
@@ -176,7 +178,8 @@ bool tackle(const Situation& s, Memory& m, rcss::Commands& out, double fails, bo
   if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > fails) return false;
   double best_dir = 0, best_x = -1e9;
   for (double dir = -90; dir <= 90; dir += 5) {
-    const double push = kTacklePush * (1 - std::abs(dir) / 180) * (1 - 0.5 * std::abs(s.ball_direction) / 180);
+    const double push =
+        kTacklePush * (1 - std::abs(dir) / 180) * (1 - 0.5 * std::abs(s.ball_direction) / 180);
     const double x = s.ball_v.x + push * s.s * std::cos((s.body + dir) * kDeg);  // our x after the push
     if (x > best_x) {
       best_x = x;

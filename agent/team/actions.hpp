@@ -13,11 +13,22 @@ namespace team {
 inline constexpr double kStaminaReserve = 3000;  // above effort_dec_thr * stamina_max (2400)
 
 // What the player did this cycle (counted for the match summary).
-enum class Duty : std::uint8_t { Setup, Search, Chaser, Cover, Mark, Support, Keeper, Taker, KeepAway };
+enum class Duty : std::uint8_t {
+  Setup,
+  Search,
+  Chaser,
+  Receiver,
+  Cover,
+  Mark,
+  Support,
+  Keeper,
+  Taker,
+  KeepAway
+};
 
 struct TacticsStats {
-  int chaser = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0, search = 0,
-      catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0,
+  int chaser = 0, receiver = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0,
+      search = 0, catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0,
       passes = 0;  // kicks: the tactics' own
 };
 
@@ -30,6 +41,11 @@ struct Memory {
   int dribble_until = -1;     // the step by which this player meets its dribbled ball
   std::string mode;           // the referee's last call, and the cycle it came
   int mode_start = 0;
+  int attention = -1;  // the teammate last listened to (attentionto), 0 none
+  struct PassPlayed {  // this player's last pass, to be said
+    int step = -1, receiver = 0;
+    Spot at, ball, velocity;  // ours: the receive point, and the ball as kicked
+  } pass;
   TacticsStats stats;
   void count(Duty d);
 };

@@ -11,19 +11,19 @@ namespace {
 
 using rcss::PlayMode;
 
-constexpr double kShotRange = 25;     // metres from their goal: shoot (docs/results/team-matches.md)
-constexpr double kLongShot = 30;      // metres from their goal: shoot if the keeper cannot get there
-constexpr double kKeeperLag = 1;      // metres: a keeper sees a shot a cycle after the kick
-constexpr double kShotAim = 5.6;      // metres from the middle of the goal: the widest aim (a post is at 7.01)
-constexpr double kShotSpeed = 2.5;    // metres a cycle: a full-power kick's usual first speed
-constexpr double kCatchReach = 1.3;   // metres: a keeper's catch (catchable_area_l 1.2, and the ball)
-constexpr double kOpen = 4;           // metres: an opponent this near a pass's way closes it
-constexpr double kArrival = 0.8;      // metres a cycle: a pass's speed as it reaches the receiver
-constexpr double kShortPass = 20;     // metres: the longest pass of a free kick in our half
-constexpr double kShortBack = 5;      // metres toward our goal line a short pass may go
-constexpr int kDribbleCycles = 6;     // cycles of roll: a dribble meets its ball within these
-constexpr double kDribbleWide = 90;   // degrees off upfield: the widest way a dribble goes
-constexpr double kDribbleBack = 1;    // metres: a dribble may lose this much ground
+constexpr double kShotRange = 25;    // metres from their goal: shoot (docs/results/team-matches.md)
+constexpr double kLongShot = 30;     // metres from their goal: shoot if the keeper cannot get there
+constexpr double kKeeperLag = 1;     // metres: a keeper sees a shot a cycle after the kick
+constexpr double kShotAim = 5.6;     // metres from the middle of the goal: the widest aim (a post is at 7.01)
+constexpr double kShotSpeed = 2.5;   // metres a cycle: a full-power kick's usual first speed
+constexpr double kCatchReach = 1.3;  // metres: a keeper's catch (catchable_area_l 1.2, and the ball)
+constexpr double kOpen = 4;          // metres: an opponent this near a pass's way closes it
+constexpr double kArrival = 0.8;     // metres a cycle: a pass's speed as it reaches the receiver
+constexpr double kShortPass = 20;    // metres: the longest pass of a free kick in our half
+constexpr double kShortBack = 5;     // metres toward our goal line a short pass may go
+constexpr int kDribbleCycles = 6;    // cycles of roll: a dribble meets its ball within these
+constexpr double kDribbleWide = 90;  // degrees off upfield: the widest way a dribble goes
+constexpr double kDribbleBack = 1;   // metres: a dribble may lose this much ground
 constexpr double kPassMin = 3, kPassMax = 35;  // metres from the ball to a teammate passed to
 
 bool open(const Situation& s, Spot to);
@@ -52,8 +52,9 @@ std::optional<Spot> pass_target(const Situation& s) {
 // that `meets` (the ball's place and cycle of roll) says is met within `cycles` furthest
 // upfield, gaining more than `least` metres, where none of `them` gets to the ball on its way
 // first (beaten_to), nor to the meeting a cycle later.
-std::optional<Roll> best_roll(const Situation& s, const std::vector<Threat>& them, const std::vector<double>& ways,
-                              std::initializer_list<double> speeds, int cycles, double least, bool pass,
+std::optional<Roll> best_roll(const Situation& s, const std::vector<Threat>& them,
+                              const std::vector<double>& ways, std::initializer_list<double> speeds,
+                              int cycles, double least, bool pass,
                               const std::function<bool(Spot, int)>& meets) {
   std::optional<Roll> best;
   double best_gain = least;
@@ -73,7 +74,7 @@ std::optional<Roll> best_roll(const Situation& s, const std::vector<Threat>& the
         if (!meets(p, c)) continue;
         if (!s.beaten_to(them, p, c + 1, pass) && p.x - s.ball.x > best_gain) {
           best_gain = p.x - s.ball.x;
-          best = Roll{dir, speed, c, p};
+          best = Roll{dir, speed, c, p, {speed * ux, speed * uy}};
         }
         break;
       }
@@ -177,6 +178,7 @@ std::optional<Roll> dribble_way(const Situation& s) {
 void play_pass(const Situation& s, Memory& m, const Roll& pass, rcss::Commands& out) {
   ++m.stats.kicks;
   ++m.stats.passes;
+  m.pass = {s.w.step(), pass.receiver, pass.at, s.ball, pass.velocity};
   kick_to(s, pass.direction, pass.speed, out);
 }
 
@@ -202,10 +204,13 @@ std::optional<Roll> pass_way(const Situation& s) {
     if (d < kPassMin || d > kPassMax) continue;
     const double to = std::atan2(at.y - s.ball.y, at.x - s.ball.x) / kDeg;
     const std::optional<Roll> pass =
-        best_roll(s, them, {to - 10, to - 5, to, to + 5, to + 10}, {1.2, 1.6, 2.0, 2.4, 2.8}, Situation::kHorizon,
-                  best ? best->at.x - s.ball.x : 0, true,
+        best_roll(s, them, {to - 10, to - 5, to, to + 5, to + 10}, {1.2, 1.6, 2.0, 2.4, 2.8},
+                  Situation::kHorizon, best ? best->at.x - s.ball.x : 0, true,
                   [&](Spot p, int c) { return distance(at, p) - reach <= s.dashed(c - 1); });
-    if (pass) best = pass;
+    if (pass) {
+      best = pass;
+      best->receiver = u;
+    }
   }
   return best;
 }

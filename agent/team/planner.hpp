@@ -12,6 +12,8 @@ struct Roll {
   double direction, speed;  // the kick's way (degrees off the body) and the ball's speed
   int cycles;               // until the ball is met
   Spot at;                  // where (ours)
+  Spot velocity{};          // the ball's as it leaves (ours)
+  int receiver = 0;         // a pass's, by uniform number
 };
 
 struct Shot {

@@ -8,14 +8,14 @@
 namespace team {
 namespace {
 using rcss::PlayMode;
-constexpr double kKeepAway = 10;        // metres from the ball on their set plays (the rules say 9.15)
+constexpr double kKeepAway = 10;  // metres from the ball on their set plays (the rules say 9.15)
 // Our set plays are taken once the teammates the taker sees stand at their spots, at the earliest
 // after kRestartEarliest cycles, at the latest after kRestartLatest: waiting longer took playing
 // time from the opponent as a defence (the referee drops the ball at 100).
 constexpr int kRestartEarliest = 10;
 constexpr int kRestartLatest = 30;
-constexpr double kInPlace = 3;  // metres from its spot: a teammate is in place
-constexpr int kInPlaceSeen = 3;  // cycles: teammates seen this lately count
+constexpr double kInPlace = 3;          // metres from its spot: a teammate is in place
+constexpr int kInPlaceSeen = 3;         // cycles: teammates seen this lately count
 constexpr int kSetPlayPatience = 25;    // cycles of our set play before anyone near takes it
 constexpr double kLateTakerRange = 30;  // metres
 // Whether every teammate seen lately stands within kInPlace of its set-play spot.
@@ -38,8 +38,8 @@ bool set_play(const Situation& s, Memory& m, rcss::Commands& out) {
                                     ? static_cast<rcss::Side>(-static_cast<int>(call.side))
                                     : call.side;
   const bool kick = mode == PlayMode::KickOff || mode == PlayMode::KickIn || mode == PlayMode::FreeKick ||
-                    mode == PlayMode::CornerKick || mode == PlayMode::GoalKick || mode == PlayMode::GoalieCatch ||
-                    mode == PlayMode::Offside || mode == PlayMode::Foul;
+                    mode == PlayMode::CornerKick || mode == PlayMode::GoalKick ||
+                    mode == PlayMode::GoalieCatch || mode == PlayMode::Offside || mode == PlayMode::Foul;
   if (!kick) {  // half time, time up, a drop ball about to be play on
     m.count(Duty::Setup);
     return true;
@@ -59,7 +59,7 @@ bool set_play(const Situation& s, Memory& m, rcss::Commands& out) {
     // and kick-ins in 16 full matches): of two there, one leaves it (other_taker_at_ball)
     const bool mine =
         mode == PlayMode::KickOff ? s.unum == s.f.kick_off_taker()
-        : keeper_kicks         ? s.unum == s.f.goalkeeper
+        : keeper_kicks            ? s.unum == s.f.goalkeeper
                        : s.unum != s.f.goalkeeper && (late || s.ball_rank == 0) && !s.other_taker_at_ball();
     if (mine) {
       m.count(Duty::Taker);

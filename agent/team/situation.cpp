@@ -5,16 +5,17 @@
 
 namespace team {
 namespace {
-constexpr double kMargin = 1.0;        // metres: nearer than a teammate by less still chases
-constexpr double kRolling = 0.5;       // metres a cycle: a loose ball this fast goes to who meets it first
-constexpr double kReach = 1;           // metres: about a kickable distance
-constexpr double kMateAtBall = 1.5;    // metres: a teammate this near the ball is taking the set play
-constexpr int kTakerMemory = 5;        // cycles: a teammate seen at the ball this lately is there still
-constexpr double kCloser = 0.1;        // metres: a player nearer the ball by this is surely nearer
-constexpr double kTackleDist = 2;      // rcssserver 19's tackle_dist
-constexpr double kPassReach = 1.5;     // metres: an opponent this near a pass's way takes it
-constexpr double kUnseenPace = 0.5;    // metres a cycle an opponent out of sight is allowed to have gone
+constexpr double kMargin = 1.0;          // metres: nearer than a teammate by less still chases
+constexpr double kRolling = 0.5;         // metres a cycle: a loose ball this fast goes to who meets it first
+constexpr double kReach = 1;             // metres: about a kickable distance
+constexpr double kMateAtBall = 1.5;      // metres: a teammate this near the ball is taking the set play
+constexpr int kTakerMemory = 5;          // cycles: a teammate seen at the ball this lately is there still
+constexpr double kCloser = 0.1;          // metres: a player nearer the ball by this is surely nearer
+constexpr double kTackleDist = 2;        // rcssserver 19's tackle_dist
+constexpr double kPassReach = 1.5;       // metres: an opponent this near a pass's way takes it
+constexpr double kUnseenPace = 0.5;      // metres a cycle an opponent out of sight is allowed to have gone
 constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
+constexpr int kPassListen = 20;          // cycles a said pass is still on its way
 }  // namespace
 
 Spot toward(Spot from, Spot to, double by) {
@@ -52,13 +53,25 @@ Situation::Situation(const rcss::WorldModel& world, const Formation& formation)
     ball_direction = senses.percept.ball_direction;
   }
   double speed = 0;
-  for (std::size_t k = 1; k < run_.size(); ++k) run_[k] = run_[k - 1] + (speed = next_speed(speed, w.default_type()));
+  for (std::size_t k = 1; k < run_.size(); ++k)
+    run_[k] = run_[k - 1] + (speed = next_speed(speed, w.default_type()));
   opponent_speed_ = w.fastest_type().top_speed();
   ball_rank = rank(false);
   goal_side_rank = rank(true);
   our_reach = reach_cycles(me);
   for (int u = 1; u <= kTeamSize; ++u)
     if (u != unum && u != f.goalkeeper) our_reach = std::min(our_reach, reach_cycles(believed(u)));
+  double nearest = 1e9;
+  for (int u = 1; u <= kTeamSize; ++u)
+    if (const std::optional<Spot> seen = mate(u, kMateMemory);
+        seen && u != unum && distance(*seen, ball) < nearest) {
+      nearest = distance(*seen, ball);
+      nearest_mate = u;
+    }
+  const rcss::HeardPass& pass = w.heard_pass();
+  if (pass.step >= 0 && pass.receiver == unum && w.step() - pass.step <= kPassListen &&
+      w.play_mode().mode == rcss::PlayMode::PlayOn)
+    pass_to_me = ours({pass.x, pass.y});
   their_reach = kHorizon + 1;
   for (int o = 1; o <= kTeamSize; ++o)
     if (const std::optional<Spot> seen = opponent(o, kOpponentMemory))
@@ -78,7 +91,8 @@ Situation::Interception Situation::intercept(double reach) const {
   std::array<double, kHorizon + 1> run{};  // metres covered in k full-power dashes from rest
   for (int k = 0; k <= kHorizon; ++k) {
     if (k > 0)
-      run[static_cast<std::size_t>(k)] = run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
+      run[static_cast<std::size_t>(k)] =
+          run[static_cast<std::size_t>(k - 1)] + (speed = next_speed(speed, w.physics()));
     const Spot p{ball.x + ball_v.x * roll, ball.y + ball_v.y * roll};
     if (std::abs(p.x) > rcss::kPitchHalfLength || std::abs(p.y) > rcss::kPitchHalfWidth) break;
     const double need = distance(me, p) - reach, dir = direction_to(p);
@@ -219,7 +233,8 @@ std::vector<Threat> Situation::threats(bool pass) const {
 }
 
 bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycles, bool pass) const {
-  const double reach = (pass ? kPassReach : kTackleDist) + opponent_speed_ * (pass ? dashed(cycles - 1) : cycles);
+  const double reach =
+      (pass ? kPassReach : kTackleDist) + opponent_speed_ * (pass ? dashed(cycles - 1) : cycles);
   for (const Threat& t : threats) {
     const double dx = t.at.x - at.x, dy = t.at.y - at.y, r = reach + t.slack;
     if (dx * dx + dy * dy <= r * r) return true;

@@ -61,6 +61,12 @@ struct Situation {
   // Cycles until the ball, or its way, is reached: by the quickest of our field players (this
   // one included) and by the quickest opponent seen lately (kHorizon + 1: not before it stops).
   int our_reach = 0, their_reach = 0;
+  // Of the teammates seen lately, the one nearest the ball, this player aside (0: none seen):
+  // the one to listen to.
+  int nearest_mate = 0;
+  // The receive point of a pass a teammate said it played to this player in the last few
+  // cycles of this play mode, if one did.
+  std::optional<Spot> pass_to_me;
 
   Situation(const rcss::WorldModel& world, const Formation& formation);
 
@@ -116,8 +122,8 @@ struct Situation {
 
  private:
   int rank(bool goal_side) const;
-  std::array<double, 64> run_{};           // metres covered in k full-power dashes from rest
-  double opponent_speed_;                   // the fastest type's top speed
+  std::array<double, 64> run_{};  // metres covered in k full-power dashes from rest
+  double opponent_speed_;         // the fastest type's top speed
 };
 
 }  // namespace team

@@ -74,6 +74,7 @@ bool Tactics::play_on(const Situation& s, rcss::Commands& out) {
   // gives the opponents a free kick): a kick-off passed back rolls past its taker
   const bool barred = s.w.step() - m_.set_kick_step <= kFaultGuard;
   if (!barred && tackle(s, m_, out, kTackleFails)) return true;
+  if (s.pass_to_me && !s.kickable && !s.opponent_near(s.ball, kHeld)) return receive(s, m_, out);
   if (!barred && s.ball_rank == 0) return on_ball(s, m_, out);
   switch (f_->role(s.unum)) {
     case Role::Forward: return forward(s, m_, out, barred);
@@ -105,9 +106,23 @@ void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
   if (want && w.view_width() != want) out.change_view(want);
   // The teammate nearest the ball tells the others where it is and how it rolls, when it sees
   // it this cycle and does not kick it (a kick changes the roll): librcsc's ball part, which
-  // helios-base players understand too.
-  if (w.ball_age() == 0 && w.ball().heard_from == 0 && w.ball().global && !out.kick() && s.ball_rank == 0)
+  // helios-base players understand too. A passer says its pass instead: the receiver, the
+  // receive point, and the ball as kicked.
+  const Memory::PassPlayed& p = m_.pass;
+  if (p.step == w.step() && out.kick()) {
+    if (const auto part = rcss::say::pass_part(
+            {p.receiver, {p.at.x, p.at.y}, {{p.ball.x, p.ball.y}, {p.velocity.x, p.velocity.y}}},
+            w.ball_speed_max()))
+      out.say(*part);
+  } else if (w.ball_age() == 0 && w.ball().heard_from == 0 && w.ball().global && !out.kick() &&
+             s.ball_rank == 0) {
     out.say(rcss::say::ball_part({{s.ball.x, s.ball.y}, {s.ball_v.x, s.ball_v.y}}, w.ball_speed_max()));
+  }
+  // Of the teammates, one is heard a cycle: the one nearest the ball, who says where it is.
+  if (s.nearest_mate != 0 && s.nearest_mate != m_.attention) {
+    out.attend(s.nearest_mate);
+    m_.attention = s.nearest_mate;
+  }
 }
 
 void Tactics::idle(const rcss::WorldModel& w, rcss::Commands& out) {

@@ -58,13 +58,15 @@ struct Player {
     c.default_action = skills::DefaultAction::None;
     return c;
   }
-  std::string neck, view, said;  // the last cycle's turn_neck, change_view and say, or ""
+  std::string neck, view, said,
+      attention;  // the last cycle's turn_neck, change_view, say and attentionto, or ""
   // A cycle: sense_body, the extra messages, think; the body command sent, or "".
   std::string cycle(const std::vector<std::string>& messages = {}) {
     std::string body;
     neck.clear();
     view.clear();
     said.clear();
+    attention.clear();
     const auto take = [&] {
       for (const std::string& c : out)
         if (c.rfind("(turn_neck", 0) == 0)
@@ -73,6 +75,8 @@ struct Player {
           view = c;
         else if (c.rfind("(say ", 0) == 0)
           said = c;
+        else if (c.rfind("(attentionto ", 0) == 0)
+          attention = c;
         else if (c != "(done)")
           body = c;
     };
@@ -769,6 +773,56 @@ TEST(Tactics, APressedPlayerPassesWhereNoOpponentSeenLatelyGetsThereFirst) {
   };
   EXPECT_LT(std::abs(pass(false)), 12);      // toward number 10
   EXPECT_LT(std::abs(pass(true) + 70), 15);  // toward number 8
+}
+
+// The passer says its pass in librcsc's pass part (receiver, receive point, the ball as kicked),
+// and the receiver that hears it leaves its role to meet the ball there: the ball it does not
+// see at the receive point, the ball it sees on its way.
+TEST(Tactics, APasserSaysItsPassAndTheReceiverGoesToMeetIt) {
+  Player seven('l', 7);  // at (-23, -7), facing the centre spot, the ball at its feet, pressed
+  seven.cycle();
+  seven.time = 1;
+  const std::string kick =
+      seven.cycle({"(hear 1 referee play_on)",
+                   "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 20 0) ((p \"HELIOS\" 9) 3 100))"});
+  ASSERT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
+  ASSERT_EQ(seven.tactics.stats().passes, 1);
+  ASSERT_EQ(seven.said.rfind("(say \"p", 0), 0u) << seven.said;
+  const std::string part = seven.said.substr(6, 10);
+  const rcss::say::Heard h = rcss::say::decode(part, 3.0);
+  ASSERT_TRUE(h.pass) << seven.said;
+  EXPECT_EQ(h.pass->receiver, 10);
+  EXPECT_NEAR(h.pass->ball.pos.x, -22.5, 0.5);  // the ball at 7's feet, 0.5 m toward the centre spot
+  EXPECT_GT(h.pass->receive_point.x, -15);      // met upfield, near where 10 stands (about -4)
+  EXPECT_GT(h.pass->ball.vel.x, 1);             // rolling upfield
+
+  Player ten('l', 10);  // at its spot (-1, -10.5), the ball 40 m away and unseen this cycle
+  ten.cycle();
+  ten.time = 1;
+  ten.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 -170))"});
+  ten.time = 5;
+  ten.cycle({"(hear 5 30 our 7 \"" + part + "\")"});
+  EXPECT_EQ(ten.tactics.duty(), team::Duty::Receiver);
+  Player nine('l', 9);  // the same pass heard by another: not its business
+  nine.cycle();
+  nine.time = 1;
+  nine.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 -170))"});
+  nine.time = 5;
+  nine.cycle({"(hear 5 30 our 7 \"" + part + "\")"});
+  EXPECT_NE(nine.tactics.duty(), team::Duty::Receiver);
+}
+
+// One teammate is heard a cycle: each player listens to the one it believes nearest the ball,
+// who says where the ball is, and tells the server only when that changes.
+TEST(Tactics, EachPlayerListensToTheTeammateNearestTheBall) {
+  Player back('l', 2);  // at (-35, -22); number 3 (-35, -7) is seen nearer the ball ahead
+  back.cycle();
+  back.time = 1;
+  back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 30) ((p \"FuzzySoccer\" 3) 8 60))"});
+  EXPECT_EQ(back.attention, "(attentionto our 3)");
+  back.time = 2;
+  back.cycle({"(see 2 ((b) 10 30) ((p \"FuzzySoccer\" 3) 8 60))"});
+  EXPECT_EQ(back.attention, "");  // unchanged: not said again
 }
 
 // A ball 1.5 m ahead is out of kicking reach (1.085 m) but a tackle wins it 82% of the time:

@@ -1,7 +1,7 @@
 // Two teams of our agents (`agent --players 11`) play 600 synch-mode cycles on a real rcssserver
 // with the match options: every player stands at its formation spot at the kick-off, the
-// kick-offs of both halves are taken after the team's 80-cycle wait, well within the referee's
-// 100, no player is answered with an (error ...), both exit 0, both teams' players say where the
+// kick-offs of both halves are taken 10-30 cycles after the call (the team in place, never
+// later than 30), no player is answered with an (error ...), both exit 0, both teams' players say where the
 // ball is (librcsc's format), and each team's coach has put its players on the player types it
 // chose.
 // Live: runs when RCSSSERVER names an rcssserver binary.
@@ -109,8 +109,8 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
     if (p.mode.rfind("kick_off_", 0) != 0) continue;
     ++kick_offs;
     EXPECT_FALSE(p.dropped) << p.mode << " at " << p.start;
-    EXPECT_GE(p.cycles, 80) << p.mode << " at " << p.start << " took " << p.cycles << " cycles";
-    EXPECT_LE(p.cycles, 90) << p.mode << " at " << p.start << " took " << p.cycles << " cycles";
+    EXPECT_GE(p.cycles, 10) << p.mode << " at " << p.start << " took " << p.cycles << " cycles";
+    EXPECT_LE(p.cycles, 31) << p.mode << " at " << p.start << " took " << p.cycles << " cycles";
   }
   EXPECT_GE(kick_offs, 2);
 

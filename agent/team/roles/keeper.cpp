@@ -6,11 +6,11 @@
 
 namespace team {
 namespace {
-constexpr double kMaxCatchAngle = 90;    // degrees: rcssserver 19 clamps catches to +-90 of the body
-constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
-constexpr double kKeeperRush = 4;        // metres: a held ball this near is still the keeper's
-constexpr double kKeeperWait = 0.5;      // metres: a keeper this near where it catches the ball waits
-constexpr double kCatchAside = 0.45;     // metres: half catchable_area_w, less the see's noise
+constexpr double kMaxCatchAngle = 90;       // degrees: rcssserver 19 clamps catches to +-90 of the body
+constexpr double kGoalHalfWidth = 7.01;     // rcssserver's goal_width / 2
+constexpr double kKeeperRush = 4;           // metres: a held ball this near is still the keeper's
+constexpr double kKeeperWait = 0.5;         // metres: a keeper this near where it catches the ball waits
+constexpr double kCatchAside = 0.45;        // metres: half catchable_area_w, less the see's noise
 constexpr double kKeeperTackleFails = 0.5;  // a shot that would pass the keeper is worth more
 constexpr double kGoalAreaX = -rcss::kPitchHalfLength + 5.5, kGoalAreaY = 9.16;  // our goal area
 }  // namespace

@@ -39,4 +39,13 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out) {
   return false;
 }
 
+bool receive(const Situation& s, Memory& m, rcss::Commands& out) {
+  m.count(Duty::Receiver);
+  if (s.w.ball_age() <= 1)
+    go_to_ball(s, out, 100);
+  else
+    run(s.direction_to(*s.pass_to_me), 100, out);
+  return true;
+}
+
 }  // namespace team

@@ -13,6 +13,9 @@ bool keeper(const Situation& s, Memory& m, rcss::Commands& out, bool plays_rules
 // The field player nearest the ball: the ball at its feet is played by the planner where the
 // team needs it (cleared, shot, passed when pressed, dribbled in our half), else the rule set's.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out);
+// A player a teammate said it passed to: meets the ball, or goes to the receive point while it
+// does not see the ball.
+bool receive(const Situation& s, Memory& m, rcss::Commands& out);
 // Defenders and midfielders off the ball: close the ball down goal side, mark, hold the spot.
 bool back(const Situation& s, Memory& m, rcss::Commands& out, bool barred);
 // Forwards off the ball: ahead of a ball in their half, else as the backs.
