@@ -1,20 +1,41 @@
-// What to do with the ball at a player's feet: shots, passes, dribbles and clearances.
+// The planner: what to do with the ball at a player's feet. Every ball move it can make (shots,
+// passes to a teammate's feet or ahead of it, through passes into the space beyond it,
+// dribbles, clearances) is generated as a candidate, each pass and dribble checked against
+// every opponent seen lately (Situation::beaten_to), and one evaluator scores them all.
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "team/actions.hpp"
 
 namespace team {
 
-// A kick for a player to meet the ball further on: a dribble or a pass.
-struct Roll {
-  double direction, speed;  // the kick's way (degrees off the body) and the ball's speed
-  int cycles;               // until the ball is met
-  Spot at;                  // where (ours)
-  Spot velocity{};          // the ball's as it leaves (ours)
-  int receiver = 0;         // a pass's, by uniform number
+enum class Move : std::uint8_t { Shot, Pass, ThroughPass, Dribble, Clear };
+
+struct BallMove {
+  Move kind = Move::Pass;
+  double direction = 0, speed = 0;  // the kick's way (degrees off the body) and the ball's speed
+  int cycles = 0;                   // until the ball is met (a shot or clearance: 0)
+  Spot at{};                        // where it is met, or aimed at (ours)
+  Spot velocity{};                  // the ball's as it leaves (ours)
+  int receiver = 0;                 // a pass's, by uniform number
+  double value = 0;                 // the evaluator's score
 };
+
+// Which moves a caller allows.
+struct MoveKinds {
+  bool shots = false, passes = false, dribbles = false, clears = false;
+};
+
+// Every candidate of those kinds that can be played from here, scored.
+std::vector<BallMove> candidates(const Situation& s, MoveKinds kinds);
+// The evaluator: what a move is worth to the team (higher is better).
+double evaluate(const Situation& s, const BallMove& move);
+// The best candidate of those kinds, if any.
+std::optional<BallMove> plan(const Situation& s, MoveKinds kinds);
+void play(const Situation& s, Memory& m, const BallMove& move, rcss::Commands& out);
 
 struct Shot {
   Spot at;
@@ -24,13 +45,8 @@ struct Shot {
 Shot shot_target(const Situation& s);
 // Whether to shoot: near their goal always, from further out when the keeper cannot get there.
 bool shot_on(const Situation& s);
-// A pass that a teammate meets before any opponent seen lately could get to the ball.
-std::optional<Roll> pass_way(const Situation& s);
-// A dribble that this player meets again before any opponent seen lately could get to it.
-std::optional<Roll> dribble_way(const Situation& s);
-void play_pass(const Situation& s, Memory& m, const Roll& pass, rcss::Commands& out);
-void play_dribble(const Situation& s, Memory& m, const Roll& dribble, rcss::Commands& out);
-// Shoot, pass or clear a ball at the feet.
+// Shoot when a shot is on, else pass, else clear: the ball at the feet at a set play, in our
+// third, or when the rule set sends nothing.
 void take_kick(const Situation& s, Memory& m, rcss::Commands& out);
 
 }  // namespace team

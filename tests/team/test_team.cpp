@@ -812,6 +812,27 @@ TEST(Tactics, APasserSaysItsPassAndTheReceiverGoesToMeetIt) {
   EXPECT_NE(nine.tactics.duty(), team::Duty::Receiver);
 }
 
+// The planner scores every candidate with one evaluator: with the space beyond number 10 free,
+// the pass goes through into it, for 10 to run onto; with an opponent seen there, it does not.
+TEST(Tactics, AThroughPassGoesIntoTheSpaceBeyondAForwardWhenNoOpponentIsThere) {
+  const auto receive_x = [](const std::string& beyond) {
+    Player seven('l', 7);  // at (-23, -7), facing the centre spot, pressed
+    seven.cycle();
+    seven.time = 1;
+    const std::string kick = seven.cycle({"(hear 1 referee play_on)",
+                                          "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 20 0) "
+                                          "((p \"HELIOS\" 9) 3 100)" +
+                                              beyond + ")"});
+    EXPECT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
+    const rcss::say::Heard h = rcss::say::decode(seven.said.size() > 6 ? seven.said.substr(6, 10) : "", 3.0);
+    return h.pass ? h.pass->receive_point.x : -100.0;
+  };
+  const double free = receive_x("");
+  EXPECT_GT(free, -2) << "10 stands near x = -4: the ball is met beyond it";
+  const double blocked = receive_x(" ((p \"HELIOS\" 4) 27 0)");  // 7 m beyond 10
+  EXPECT_LT(blocked, free - 3);
+}
+
 // One teammate is heard a cycle: each player listens to the one it believes nearest the ball,
 // who says where the ball is, and tells the server only when that changes.
 TEST(Tactics, EachPlayerListensToTheTeammateNearestTheBall) {

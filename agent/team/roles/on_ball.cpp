@@ -8,9 +8,10 @@ namespace {
 constexpr double kPressed = 5;  // metres: an opponent this near the ball presses its holder
 }  // namespace
 
-// Near our goal a ball at the feet is cleared, near theirs it is shot; a pressed player passes
-// when a pass is on (the rule set would dribble into them); in our half, or pressed, the ball
-// is dribbled where no opponent gets to it first. Elsewhere the ball is the rule set's.
+// Near our goal a ball at the feet is passed or cleared, near theirs it is shot; a pressed
+// player passes or dribbles, whichever the planner values more (the rule set would dribble into
+// them); in our half the ball is dribbled where no opponent gets to it first. Elsewhere, in
+// their half, the ball is the rule set's.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out) {
   m.count(Duty::Chaser);
   if (s.kickable) {
@@ -19,14 +20,9 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out) {
       take_kick(s, m, out);
       return true;
     }
-    if (pressed)
-      if (const std::optional<Roll> pass = pass_way(s)) {
-        play_pass(s, m, *pass, out);
-        return true;
-      }
     if (pressed || s.ball.x < 0)
-      if (const std::optional<Roll> d = dribble_way(s)) {
-        play_dribble(s, m, *d, out);
+      if (const std::optional<BallMove> move = plan(s, {.passes = pressed, .dribbles = true})) {
+        play(s, m, *move, out);
         return true;
       }
   } else if (s.w.step() <= m.dribble_until) {  // after its dribbled ball
