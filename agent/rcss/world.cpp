@@ -347,6 +347,7 @@ void WorldModel::hear_mate(const Hear& h) {
   if (heard.pass)
     pass_ = {step_ - 1, h.unum, heard.pass->receiver, f * heard.pass->receive_point.x,
              f * heard.pass->receive_point.y};
+  if (heard.offside_line) offside_line_ = {step_ - 1, *heard.offside_line};
   if (!heard.ball || (ball_.known && ball_.seen_step >= step_ - 1)) return;
   BallMemory b;
   b.known = b.global = true;

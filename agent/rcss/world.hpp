@@ -63,6 +63,12 @@ struct HeardPass {
   double x = 0, y = 0;  // the receive point, global
 };
 
+// Our offside line (their last defender's x, in our team's frame) as a teammate said it.
+struct HeardLine {
+  int step = -1;  // -1: none heard
+  double x = 0;
+};
+
 // A teammate (or an opponent) as last seen, by uniform number.
 struct Mate {
   int seen_step = -1;  // never seen
@@ -104,6 +110,7 @@ class WorldModel {
   const Estimate& pose() const { return pose_; }
   const BallMemory& ball() const { return ball_; }
   const HeardPass& heard_pass() const { return pass_; }
+  const HeardLine& heard_offside_line() const { return offside_line_; }
   const Fix& last_fix() const { return fix_; }
   const NoiseModel& noise() const { return noise_; }
   const PlayerPhysics& physics() const { return physics_; }
@@ -191,6 +198,7 @@ class WorldModel {
   Estimate pose_;
   BallMemory ball_;
   HeardPass pass_;
+  HeardLine offside_line_;
   Fix fix_;
   SenseBody last_body_;
   bool have_body_ = false;

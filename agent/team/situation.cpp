@@ -16,6 +16,7 @@ constexpr double kPassReach = 1.5;       // metres: an opponent this near a pass
 constexpr double kUnseenPace = 0.5;      // metres a cycle an opponent out of sight is allowed to have gone
 constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
 constexpr int kPassListen = 20;          // cycles a said pass is still on its way
+constexpr double kL = rcss::kPitchHalfLength;
 }  // namespace
 
 Spot toward(Spot from, Spot to, double by) {
@@ -72,6 +73,7 @@ Situation::Situation(const rcss::WorldModel& world, const Formation& formation)
   if (pass.step >= 0 && pass.receiver == unum && w.step() - pass.step <= kPassListen &&
       w.play_mode().mode == rcss::PlayMode::PlayOn)
     pass_to_me = ours({pass.x, pass.y});
+  offside_line = line_of_seen();
   their_reach = kHorizon + 1;
   for (int o = 1; o <= kTeamSize; ++o)
     if (const std::optional<Spot> seen = opponent(o, kOpponentMemory))
@@ -147,6 +149,31 @@ int Situation::rank(bool goal_side) const {
     if (rolling ? reach_cycles(at) + 1 < mine : distance(at, ball) + kMargin < ball_distance) ++nearer;
   }
   return nearer;
+}
+
+double Situation::line_of_seen() {
+  std::array<double, 2> last{-kL, -kL};  // the two furthest toward their goal
+  int seen = 0;
+  for (int o = 1; o <= kTeamSize; ++o)
+    if (const std::optional<Spot> at = opponent(o, kOpponentMemory)) {
+      ++seen;
+      if (at->x > last[0]) {
+        last[1] = last[0];
+        last[0] = at->x;
+      } else if (at->x > last[1]) {
+        last[1] = at->x;
+      }
+    }
+  double line = 0;
+  const rcss::HeardLine& heard = w.heard_offside_line();
+  if (seen >= 2) {
+    line = last[1];
+    seen_line = line_known = true;
+  } else if (heard.step >= 0 && w.step() - heard.step <= kOpponentMemory) {
+    line = heard.x;
+    line_known = true;
+  }
+  return std::max({line, ball.x, 0.0});
 }
 
 int Situation::reach_cycles(Spot from) const {

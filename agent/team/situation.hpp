@@ -67,6 +67,11 @@ struct Situation {
   // The receive point of a pass a teammate said it played to this player in the last few
   // cycles of this play mode, if one did.
   std::optional<Spot> pass_to_me;
+  // Our offside line: the x of their second-last player (the last defender in front of their
+  // goalkeeper) among those seen lately, or as a teammate said it, never behind the ball or
+  // the halfway line. `line_known`: seen or heard lately; `seen_line`: this player saw it.
+  double offside_line = 0;
+  bool line_known = false, seen_line = false;
 
   Situation(const rcss::WorldModel& world, const Formation& formation);
 
@@ -122,6 +127,7 @@ struct Situation {
 
  private:
   int rank(bool goal_side) const;
+  double line_of_seen();
   std::array<double, 64> run_{};  // metres covered in k full-power dashes from rest
   double opponent_speed_;         // the fastest type's top speed
 };

@@ -116,7 +116,12 @@ void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
       out.say(*part);
   } else if (w.ball_age() == 0 && w.ball().heard_from == 0 && w.ball().global && !out.kick() &&
              s.ball_rank == 0) {
-    out.say(rcss::say::ball_part({{s.ball.x, s.ball.y}, {s.ball_v.x, s.ball_v.y}}, w.ball_speed_max()));
+    // with our offside line, where it saw it (librcsc says it only from x = 10 on)
+    std::string said =
+        rcss::say::ball_part({{s.ball.x, s.ball.y}, {s.ball_v.x, s.ball_v.y}}, w.ball_speed_max());
+    if (s.seen_line)
+      if (const auto line = rcss::say::offside_line_part(s.offside_line)) said += *line;
+    out.say(said);
   }
   // Of the teammates, one is heard a cycle: the one nearest the ball, who says where it is.
   if (s.nearest_mate != 0 && s.nearest_mate != m_.attention) {

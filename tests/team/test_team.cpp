@@ -464,6 +464,13 @@ TEST(Tactics, TheNearestToTheBallSaysWhereItIs) {
     ASSERT_TRUE(h.ball) << back.said;
     EXPECT_NEAR(h.ball->pos.x, -30, 0.5) << side;  // 5 m ahead of it, toward their goal
     EXPECT_NEAR(h.ball->pos.y, -22, 0.5) << side;
+    EXPECT_FALSE(h.offside_line);  // it has seen none of them
+    // seeing two of them at x = 15 and 20, it says our offside line too: 15
+    back.time = 2;
+    back.cycle({"(see 2 ((b) 5 0) ((p \"HELIOS\" 4) 50.04 2.29) ((p \"HELIOS\" 5) 55.08 -3.12))"});
+    const rcss::say::Heard line = rcss::say::decode(back.said.substr(6, 8), 3.0);
+    ASSERT_TRUE(line.offside_line) << back.said;
+    EXPECT_NEAR(*line.offside_line, 15, 0.6) << side;
   }
 }
 
@@ -570,6 +577,24 @@ TEST(Tactics, AForwardGoesAheadOfTheBallInTheirHalf) {
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
   EXPECT_NEAR(dir, -20, 3) << c;
+}
+
+// With the ball ours, a forward waits onside, 1 m behind our offside line (their second-last
+// player: their keeper at (50, 0), defenders at (0, -5) and (0, 15), so the line is the ball's
+// x, 5), in the gap of their back line nearest its spot (-2 m across: the gap at 5): number 11
+// at (-12, 8) goes to (4, 5), 10.6 degrees to the left; without either rule it went to (15, -2).
+TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
+  Player forward('l', 11);
+  forward.cycle();
+  forward.time = 1;
+  const std::string c =
+      forward.cycle({"(hear 1 referee play_on)",
+                     "(see 1 ((b) 37.12 -62.7) ((p \"HELIOS\" 2) 17.69 -47.29) ((p \"HELIOS\" 3) "
+                     "13.89 30.26) ((p \"HELIOS\" 1 goalie) 62.51 -7.35))"});
+  EXPECT_EQ(forward.tactics.duty(), team::Duty::Support);
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
+  EXPECT_NEAR(dir, -10.6, 1.5) << c;
 }
 
 // Player 7 in play on, placed by `flags` with the ball at its feet: the command it sends on
