@@ -96,8 +96,9 @@ struct Team {
 // Before the first kick-off the online coach puts our players on the fastest player types
 // (team::choose_types); without it they play the types rcssserver hands out by joining order.
 // It asks for all eleven numbers, so that the process of a split team that joins last can
-// choose for the whole team (a number not in the game is refused with a warning).
-void coach(const Team& t, const team::Formation& formation, const std::string& name,
+// choose for the whole team (a number not in the game is refused with a warning). True when it
+// changed at least one type.
+bool coach(const Team& t, const team::Formation& formation, const std::string& name,
            const rcss::ClientOptions& client) {
   std::vector<int> all(team::kTeamSize);
   for (int u = 1; u <= team::kTeamSize; ++u) all[static_cast<std::size_t>(u - 1)] = u;
@@ -112,6 +113,15 @@ void coach(const Team& t, const team::Formation& formation, const std::string& n
     spdlog::info("coach: player types (number type) {}", r.message);
   else
     spdlog::warn("coach: {}; the players keep the types rcssserver gave them", r.message);
+  return r.ok;
+}
+
+// --coach-only: the coach alone, for a team whose players joined from other processes (a mixed
+// team of ours and helios-base's, say): once they are all in, it picks every number's type.
+int coach_only(const Team& t, const std::string& name, const rcss::ClientOptions& client) {
+  const team::Formation formation =
+      t.formation.empty() ? team::default_formation() : team::load_formation(t.formation);
+  return coach(t, formation, name, client) ? cli::kSuccess : cli::kFailure;
 }
 
 // Several players in this process, one session each on one thread (rcss::run_team).
@@ -194,7 +204,9 @@ int main(int argc, char** argv) {
   app.add_option("--host", client.host, "server host")->capture_default_str();
   app.add_option("--port", client.port, "server player port")->capture_default_str();
   app.add_option("--team", session.team, "team name (1-15 of + - . / 0-9 : A-Z _ a-z ...)")->required();
-  app.add_option("--ruleset", ruleset, "rule set file")->required()->transform(cli::data_file());
+  CLI::Option* ruleset_option =
+      app.add_option("--ruleset", ruleset, "rule set file (required, except with --coach-only)")
+          ->transform(cli::data_file());
   app.add_option("--client-version", session.version, "the rcssserver protocol version to speak")
       ->check(CLI::Range(7, 19))
       ->capture_default_str();
@@ -241,16 +253,29 @@ int main(int argc, char** argv) {
                  "team: the server's online-coach port, whose coach picks our player types (default: "
                  "--port + 2; 0: no coach)")
       ->check(CLI::Range(0, 65535));
+  bool only_coach = false;
+  app.add_flag("--coach-only", only_coach,
+               "join only as the team's online coach, put all eleven on the player types it picks for "
+               "the formation, and exit (for a team whose players joined from other processes)")
+      ->excludes(count)
+      ->excludes(numbers);
   if (const auto status = cli::parse(app, "agent", argc, argv)) return *status;
   const bool as_team = count->count() > 0 || numbers->count() > 0;
+  if (only_coach && (session.goalie || session.reconnect_unum > 0 || !team_options.goalie_ruleset.empty() ||
+                     team_options.coach_port == 0))
+    return cli::usage_error(
+        "agent", "--coach-only takes no --goalie, --reconnect, --goalie-ruleset or --coach-port 0");
+  if (!only_coach && ruleset_option->count() == 0) return cli::usage_error("agent", "--ruleset is required");
   if (as_team && (session.goalie || session.reconnect_unum > 0))
     return cli::usage_error("agent",
                             "--goalie and --reconnect are for one player; a team's goalkeeper is its "
                             "formation's");
-  if (!as_team && (!team_options.formation.empty() || !team_options.goalie_ruleset.empty() ||
-                   team_options.coach_port >= 0))
+  if (!as_team && !only_coach &&
+      (!team_options.formation.empty() || !team_options.goalie_ruleset.empty() ||
+       team_options.coach_port >= 0))
     return cli::usage_error("agent",
-                            "--formation, --goalie-ruleset and --coach-port need --players or --unums");
+                            "--formation, --goalie-ruleset and --coach-port need --players, --unums or "
+                            "--coach-only");
   if (team_options.goalie_ruleset != "none" && !team_options.goalie_ruleset.empty()) {
     team_options.goalie_ruleset = cli::find_data(team_options.goalie_ruleset);
     if (!std::filesystem::is_regular_file(team_options.goalie_ruleset))
@@ -270,6 +295,12 @@ int main(int argc, char** argv) {
     return cli::usage_error("agent",
                             "--team: team name '" + session.team + "' is not accepted by rcssserver");
   client.init_timeout = client.silence_timeout = std::chrono::milliseconds(static_cast<long>(timeout * 1000));
+  if (only_coach) try {
+      return coach_only(team_options, session.team, client);
+    } catch (const std::exception& e) {
+      spdlog::error("{}", brain::printable(e.what(), 2000));
+      return cli::kFailure;
+    }
   try {
     profile::RuleFile file = profile::load_rule_file(ruleset);
     profile::Profile& p = file.profile;

@@ -58,6 +58,9 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheOption) {
       {{FS_AGENT_BINARY, "--ruleset", champion}, "--team is required"},
       {{FS_AGENT_BINARY, "--team", "T", "--ruleset", champion, "--unums", "3-1"}, "--unums"},
       {{FS_AGENT_BINARY, "--team", "T", "--ruleset", champion, "--client-version", "3"}, "--client-version"},
+      {{FS_AGENT_BINARY, "--team", "T"}, "--ruleset is required"},
+      {{FS_AGENT_BINARY, "--team", "T", "--coach-only", "--players", "3"}, "--players excludes --coach-only"},
+      {{FS_AGENT_BINARY, "--team", "T", "--coach-only", "--coach-port", "0"}, "--coach-only takes no"},
       {{FS_SIMPLESOCCER_BINARY, "demo"}, "--replay is required"},
       {{FS_SIMPLESOCCER_BINARY, "demo", "--replay", "r", "--seed", "x"}, "--seed"},
   };

@@ -1,6 +1,7 @@
-// The real rcssserver of the live tests: the binary $RCSSSERVER names. Without it a live test
-// skips with a message, except under CI=true, where CI builds the server (.ci/run) and a skip
-// would hide a failure: there it fails.
+// The real rcssserver of the live tests: the binary $RCSSSERVER names (and for the tests against
+// helios-base, its folder $HELIOS names). Without it a live test skips with a message, except
+// under CI=true, where CI builds the server and helios-base (.ci/run) and a skip would hide a
+// failure: there it fails.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -27,6 +28,13 @@ inline bool under_ci() {
   return ci && std::string(ci) == "true";
 }
 
+// helios-base's folder, as tools/build-helios prints it: the folder $HELIOS names.
+inline std::optional<std::string> live_helios() {
+  const char* h = std::getenv("HELIOS");
+  if (!h || !*h) return std::nullopt;
+  return std::string(h);
+}
+
 // server-configs/training.options, as the trainer's pitches use it.
 inline std::vector<std::string> training_options() {
   const std::string file = "server-configs/training.options";
@@ -43,3 +51,14 @@ inline std::vector<std::string> training_options() {
     GTEST_SKIP() << "set RCSSSERVER to an rcssserver binary to run the live tests";                 \
   }                                                                                                 \
   const std::string binary = *binary##_or
+
+// Declares `const std::string dir` (helios-base's folder), or skips the test (fails it under CI,
+// where .ci/run builds helios-base too).
+#define FS_REQUIRE_HELIOS(dir)                                                                       \
+  const std::optional<std::string> dir##_or = test_support::live_helios();                           \
+  if (!dir##_or) {                                                                                   \
+    if (test_support::under_ci()) FAIL() << "CI=true but HELIOS is not set: .ci/run builds it";      \
+    GTEST_SKIP() << "set HELIOS to helios-base's folder (tools/build-helios) to run the live tests " \
+                    "against helios-base";                                                           \
+  }                                                                                                  \
+  const std::string dir = *dir##_or
