@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "brain/config_reader.hpp"
 #include "rcss/landmarks.hpp"
@@ -41,6 +44,33 @@ rcss::Spot Formation::spot(int unum, rcss::Spot ball) const {
   const double x = h.x + follow_x * ball.x, y = h.y * narrow + follow_y * ball.y;
   return {std::clamp(x, line, rcss::kPitchHalfLength - 5),
           std::clamp(y, -rcss::kPitchHalfWidth + 2, rcss::kPitchHalfWidth - 2)};
+}
+
+rcss::Spot Formation::place(int unum, rcss::Spot ball, bool ours) const {
+  const std::optional<Shape>& shape = ours ? offence : defence;
+  return shape ? shape->spot(unum, ball) : spot(unum, ball);
+}
+
+namespace {
+// The cell of `v` in the ascending `grid` (its lower index) and where in it, 0 to 1.
+std::pair<std::size_t, double> cell(const std::vector<double>& grid, double v) {
+  if (grid.size() == 1 || v <= grid.front()) return {0, 0};
+  if (v >= grid.back()) return {grid.size() - 2, 1};
+  const std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(grid.begin(), grid.end(), v) - grid.begin()) - 1;
+  return {i, (v - grid[i]) / (grid[i + 1] - grid[i])};
+}
+}  // namespace
+
+rcss::Spot Shape::spot(int unum, rcss::Spot ball) const {
+  const std::size_t u = static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize));
+  const auto [ix, fx] = cell(xs, ball.x);
+  const auto [iy, fy] = cell(ys, ball.y);
+  const std::size_t nx = xs.size() > 1 ? 1 : 0, ny = ys.size() > 1 ? 1 : 0;
+  const auto corner = [&](std::size_t dx, std::size_t dy) { return at[ys.size() * (ix + dx) + iy + dy][u]; };
+  const rcss::Spot a = corner(0, 0), b = corner(nx, 0), c = corner(0, ny), d = corner(nx, ny);
+  return {(1 - fx) * ((1 - fy) * a.x + fy * c.x) + fx * ((1 - fy) * b.x + fy * d.x),
+          (1 - fx) * ((1 - fy) * a.y + fy * c.y) + fx * ((1 - fy) * b.y + fy * d.y)};
 }
 
 int Formation::kick_off_taker() const {
@@ -115,9 +145,65 @@ void read_roles(const brain::ConfigNode& root, Formation& f) {
 }
 }  // namespace
 
+namespace {
+rcss::Spot read_spot(const brain::ConfigNode& at, double x_max) {
+  if (!at.is_sequence() || at.size() != 2) at.fail("expected [x, y] in metres");
+  return {at.at(0).number_in(-rcss::kPitchHalfLength, x_max),
+          at.at(1).number_in(-rcss::kPitchHalfWidth, rcss::kPitchHalfWidth)};
+}
+
+// A shape: samples `- ball: [x, y]` with the `spots` of the field players, whose ball
+// positions make a full grid. The goalkeeper keeps its own place (roles/keeper.cpp).
+Shape read_shape(const brain::ConfigNode& samples, const Formation& f) {
+  if (!samples.is_sequence() || samples.size() == 0)
+    samples.fail("expected a list of samples (- ball: [x, y], spots: ...)");
+  std::vector<std::pair<rcss::Spot, std::array<rcss::Spot, kTeamSize + 1>>> read;
+  Shape shape;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const brain::ConfigNode sample = samples.at(i);
+    sample.only_keys({"ball", "spots"});
+    const rcss::Spot ball = read_spot(sample["ball"], rcss::kPitchHalfLength);
+    const brain::ConfigNode spots = sample["spots"];
+    std::array<rcss::Spot, kTeamSize + 1> at = f.home;
+    std::vector<std::string> numbers;
+    for (int u = 1; u <= kTeamSize; ++u)
+      if (u != f.goalkeeper) numbers.push_back(std::to_string(u));
+    spots.only_keys(numbers);
+    for (const std::string& key : numbers) {
+      if (!spots.has(key))
+        spots.fail("uniform number " + key + " has no spot (a sample places every field player)");
+      at[static_cast<std::size_t>(std::stoi(key))] = read_spot(spots[key], rcss::kPitchHalfLength);
+    }
+    for (const auto& [b, _] : read)
+      if (b.x == ball.x && b.y == ball.y) sample["ball"].fail("a second sample at this ball position");
+    read.emplace_back(ball, at);
+    shape.xs.push_back(ball.x);
+    shape.ys.push_back(ball.y);
+  }
+  for (auto* v : {&shape.xs, &shape.ys}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  if (shape.xs.size() * shape.ys.size() != read.size())
+    samples.fail("the samples' ball positions must make a grid, every x with every y: " +
+                 std::to_string(shape.xs.size()) + " x and " + std::to_string(shape.ys.size()) + " y need " +
+                 std::to_string(shape.xs.size() * shape.ys.size()) + " samples, not " +
+                 std::to_string(read.size()));
+  shape.at.resize(read.size());
+  for (const auto& [ball, at] : read) {
+    const auto ix = static_cast<std::size_t>(std::lower_bound(shape.xs.begin(), shape.xs.end(), ball.x) -
+                                             shape.xs.begin());
+    const auto iy = static_cast<std::size_t>(std::lower_bound(shape.ys.begin(), shape.ys.end(), ball.y) -
+                                             shape.ys.begin());
+    shape.at[shape.ys.size() * ix + iy] = at;
+  }
+  return shape;
+}
+}  // namespace
+
 Formation parse_formation(std::string_view text, const std::string& source) {
   const brain::ConfigNode root = brain::ConfigNode::parse(text, source);
-  root.only_keys({"name", "goalkeeper", "follow", "back_line", "spots", "roles"});
+  root.only_keys({"name", "goalkeeper", "follow", "back_line", "spots", "roles", "shapes"});
   Formation f;
   f.name = root.has("name") ? root["name"].text() : "unnamed";
   if (root.has("goalkeeper")) f.goalkeeper = static_cast<int>(root["goalkeeper"].integer_in(0, kTeamSize));
@@ -142,6 +228,14 @@ Formation parse_formation(std::string_view text, const std::string& source) {
                                            at.at(1).number_in(-rcss::kPitchHalfWidth, rcss::kPitchHalfWidth)};
   }
   read_roles(root, f);
+  if (root.has("shapes")) {
+    const brain::ConfigNode shapes = root["shapes"];
+    shapes.only_keys({"offence", "defence"});
+    if (!shapes.has("offence") || !shapes.has("defence"))
+      shapes.fail("give both shapes: offence and defence");
+    f.offence = read_shape(shapes["offence"], f);
+    f.defence = read_shape(shapes["defence"], f);
+  }
   return f;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -20,6 +21,15 @@ inline constexpr int kTeamSize = 11;
 enum class Role : std::uint8_t { Goalkeeper, Defender, Midfielder, Forward };
 const char* role_name(Role r);
 
+// Play-on spots given at sample ball positions on a grid (every x with every y), interpolated
+// bilinearly between them, as base teams give theirs; a ball beyond the grid counts as on its
+// edge.
+struct Shape {
+  std::vector<double> xs, ys;                             // the grid's ball positions, ascending
+  std::vector<std::array<rcss::Spot, kTeamSize + 1>> at;  // by sample: ys.size() * ix + iy
+  rcss::Spot spot(int unum, rcss::Spot ball) const;
+};
+
 struct Formation {
   std::string name;
   int goalkeeper = 1;                            // uniform number, 0 for none
@@ -28,8 +38,14 @@ struct Formation {
   double follow_x = 0.6, follow_y = 0.4;
   double back_line = -47;  // spots hold this x or upfield; the back four drop past it, goal side of the ball
 
-  // Where `unum` holds its place with the ball at `ball` (both in our coordinates).
+  // The offence shape (we have the ball) and the defence shape (they have it), when given.
+  std::optional<Shape> offence, defence;
+
+  // Where `unum` holds its place with the ball at `ball` (both in our coordinates), by the
+  // follow rule.
   rcss::Spot spot(int unum, rcss::Spot ball) const;
+  // The same in the shape for who has the ball (`ours`), where the formation gives shapes.
+  rcss::Spot place(int unum, rcss::Spot ball, bool ours) const;
   Role role(int unum) const { return roles[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))]; }
   // The field player whose home is nearest the centre spot (the lowest number on a tie).
   int kick_off_taker() const;

@@ -61,6 +61,8 @@ struct Situation {
   // Cycles until the ball, or its way, is reached: by the quickest of our field players (this
   // one included) and by the quickest opponent seen lately (kHorizon + 1: not before it stops).
   int our_reach = 0, their_reach = 0;
+  // We have the ball, or will first: with no opponent seen lately, only when about to.
+  bool ours() const { return their_reach <= kHorizon ? our_reach <= their_reach : our_reach <= 3; }
   // Of the teammates seen lately, the one nearest the ball, this player aside (0: none seen):
   // the one to listen to.
   int nearest_mate = 0;

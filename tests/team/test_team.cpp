@@ -111,6 +111,58 @@ TEST(Formation, TheDefault442PlacesElevenInOurHalf) {
 
 // A ball past the back line: the back four drop goal side of it and close in toward the goal
 // (never behind the goal area's edge); the midfield holds the line to meet a ball played back.
+// The 4-4-2's shapes are given at sample ball positions and interpolated between them: its
+// defence shape is the follow rule at every sample, exact between samples where the rule is
+// linear; its offence shape stands further upfield.
+TEST(Formation, ShapesInterpolateBetweenTheirSamples) {
+  const team::Formation& f = team::default_formation();
+  ASSERT_TRUE(f.offence && f.defence);
+  for (const rcss::Spot ball : {rcss::Spot{-30, 0}, rcss::Spot{-7.5, 12.5}, rcss::Spot{22.5, -20}})
+    for (int u = 2; u <= team::kTeamSize; ++u) {
+      const rcss::Spot rule = f.spot(u, ball), defence = f.place(u, ball, false),
+                       offence = f.place(u, ball, true);
+      EXPECT_NEAR(defence.x, rule.x, 0.1) << u << " at " << ball.x << ", " << ball.y;
+      EXPECT_NEAR(defence.y, rule.y, 0.1) << u << " at " << ball.x << ", " << ball.y;
+      EXPECT_GT(offence.x, defence.x + 4) << u;
+    }
+  // a ball beyond the grid counts as on its edge
+  EXPECT_NEAR(f.place(7, {52, 0}, true).x, f.place(7, {45, 0}, true).x, 1e-9);
+}
+
+TEST(Formation, AShapesSamplesMustMakeAGridAndPlaceEveryFieldPlayer) {
+  std::string base = "spots:\n", field;
+  for (int u = 1; u <= 11; ++u) base += "  " + std::to_string(u) + ": [-10, " + std::to_string(u) + "]\n";
+  base +=
+      "roles: {2: defender, 3: defender, 4: defender, 5: defender, 6: midfielder, 7: midfielder, "
+      "8: midfielder, 9: midfielder, 10: forward, 11: forward}\n";
+  for (int u = 2; u <= 11; ++u) field += (u > 2 ? ", " : "") + std::to_string(u) + ": [0, 0]";
+  const auto sample = [&](const std::string& ball) {
+    return "    - {ball: " + ball + ", spots: {" + field + "}}\n";
+  };
+  const auto error = [&](const std::string& offence) {
+    try {
+      team::parse_formation(base + "shapes:\n  offence:\n" + offence + "  defence:\n" + sample("[0, 0]"),
+                            "my.yaml");
+    } catch (const brain::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(sample("[0, 0]") + sample("[10, 0]") + sample("[0, 10]") + sample("[10, 10]")), "no error");
+  const std::string three = error(sample("[0, 0]") + sample("[10, 0]") + sample("[0, 10]"));
+  EXPECT_NE(three.find("must make a grid"), std::string::npos) << three;
+  EXPECT_NE(three.find("my.yaml"), std::string::npos) << three;
+  EXPECT_NE(error(sample("[0, 0]") + sample("[0, 0]")).find("a second sample"), std::string::npos);
+  EXPECT_NE(error("    - {ball: [0, 0], spots: {2: [0, 0]}}\n").find("uniform number 3 has no spot"),
+            std::string::npos);
+  try {
+    team::parse_formation(base + "shapes:\n  offence:\n" + sample("[0, 0]"), "my.yaml");
+    ADD_FAILURE() << "one shape alone";
+  } catch (const brain::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("both shapes"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Formation, TheBackFourDropGoalSideOfABallPastTheirLine) {
   const team::Formation& f = team::default_formation();
   const rcss::Spot ball{-42, 0};
@@ -911,7 +963,15 @@ TEST(Tactics, ACoverNearItsSpotDashesAsideRatherThanTurn) {
 // Beyond 20 m the server names a player's team but not its number: the player is tracked as
 // the one of that team that could have got there since it was last seen.
 TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
-  Player back('l', 3);  // at (-35, -7), facing their goal
+  // the follow rule alone, which keeps number 3 on its spot here (the offence shape would move
+  // it, and the harness does not move players)
+  static const team::Formation still = [] {
+    team::Formation f = team::default_formation();
+    f.offence.reset();
+    f.defence.reset();
+    return f;
+  }();
+  Player back('l', 3, "before_kick_off", still);  // at (-35, -7), facing their goal
   back.cycle();
   back.time = 1;
   back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 19 0))"});

@@ -97,7 +97,7 @@ bool back(const Situation& s, Memory& m, rcss::Commands& out, bool barred) {
     return cover(s, m, out, s.goal_side_rank);
   if (mark(s, m, out)) return true;
   m.count(Duty::Support);
-  hold(s, s.f.spot(s.unum, s.ball), out, 1.5);
+  hold(s, s.f.place(s.unum, s.ball, s.ours()), out, 1.5);
   return true;
 }
 

@@ -38,10 +38,10 @@ double gap_nearest(const Situation& s, double y) {
 // the gap of their back line nearest its spot (as far as it has seen or heard them); else it
 // plays as the backs do.
 bool forward(const Situation& s, Memory& m, rcss::Commands& out, bool barred) {
-  const bool ours = s.our_reach <= s.their_reach;
+  const bool ours = s.ours();
   if (s.ball.x <= 0 && !ours) return back(s, m, out, barred);
   m.count(Duty::Support);
-  Spot spot = s.f.spot(s.unum, s.ball);
+  Spot spot = s.f.place(s.unum, s.ball, ours);
   spot.x = std::max(spot.x, std::min(s.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));
   if (s.line_known) spot.x = std::min(spot.x, s.offside_line - kOnside);
   if (ours) spot.y = gap_nearest(s, spot.y);
