@@ -4,31 +4,19 @@
 // Live: runs when RCSSSERVER names an rcssserver binary.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 
 #include "support/live_server.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/shell.hpp"
 #include "support/source_path.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// Runs `command` in a shell; its standard output and exit code.
-std::pair<std::string, int> run(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return {"", -1};
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get()))
-    out.append(buffer.data(), n);
-  const int status = pclose(pipe.release());
-  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
-}
+using test_support::run_shell;
 
 std::string team(const std::string& name) {
   return std::string(FS_AGENT_BINARY) + " --team " + name + " --players 2 --ruleset " +
@@ -42,7 +30,7 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
   const std::string command = "RCSSSERVER='" + binary + "' TRAINER='" + FS_TRAINER_BINARY + "' " +
                               test_support::source_path("tools/matches") + " -j 2 2 '" + dir.string() +
                               "' '" + team("Ours") + "' '" + team("Theirs") + "' server::half_time=3 2>&1";
-  const auto [out, code] = run(command);
+  const auto [out, code] = run_shell(command);
   ASSERT_EQ(code, 0) << out;
   EXPECT_NE(out.find("1: Ours "), std::string::npos) << out;
   EXPECT_NE(out.find("2: Ours "), std::string::npos) << out;
@@ -64,15 +52,16 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
 
   // again: nothing is played (a server would write a second game log), the same is printed
   const fs::file_time_type before = fs::last_write_time(dir / "2" / "summary.txt");
-  const auto [again, again_code] = run(command);
+  const auto [again, again_code] = run_shell(command);
   EXPECT_EQ(again_code, 0) << again;
   EXPECT_EQ(again, out);
   EXPECT_EQ(fs::last_write_time(dir / "2" / "summary.txt"), before);
 
-  const auto [bad, bad_code] = run(test_support::source_path("tools/matches") + " two x a b 2>&1");
+  const auto [bad, bad_code] = run_shell(test_support::source_path("tools/matches") + " two x a b 2>&1");
   EXPECT_EQ(bad_code, 2);
   EXPECT_NE(bad.find("N must be a whole number"), std::string::npos) << bad;
-  const auto [bad_j, bad_j_code] = run(test_support::source_path("tools/matches") + " -j 0 2 x a b 2>&1");
+  const auto [bad_j, bad_j_code] =
+      run_shell(test_support::source_path("tools/matches") + " -j 0 2 x a b 2>&1");
   EXPECT_EQ(bad_j_code, 2);
   EXPECT_NE(bad_j.find("-j takes a whole number"), std::string::npos) << bad_j;
 }

@@ -9,13 +9,11 @@
 // Live: runs when RCSSSERVER names an rcssserver binary and HELIOS helios-base's folder.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,9 +21,11 @@
 #include "brain/text_io.hpp"
 #include "rcss/messages.hpp"
 #include "rcss/world.hpp"
+#include "support/game_log_start.hpp"
 #include "support/live_server.hpp"
 #include "support/processes.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/shell.hpp"
 #include "support/source_path.hpp"
 #include "team/formation.hpp"
 
@@ -33,17 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Runs `command` in a shell; its standard output and exit code.
-std::pair<std::string, int> run(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return {"", -1};
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get()))
-    out.append(buffer.data(), n);
-  const int status = pclose(pipe.release());
-  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
-}
+using test_support::run_shell;
 
 fs::path only_file(const fs::path& dir, const std::string& extension) {
   for (const auto& e : fs::directory_iterator(dir))
@@ -94,8 +84,8 @@ TEST(Live, MixedTeamsOfOursAndHeliosBaseJoinWithTheirNumbers) {
   const std::string env = "RCSSSERVER='" + binary + "' TRAINER='" + FS_TRAINER_BINARY + "' AGENT='" +
                           FS_AGENT_BINARY + "' HELIOS='" + helios + "' ";
   const auto [out, code] =
-      run(env + test_support::source_path("tools/match") + " '" + dir.string() + "' '" +
-          mixed("9-11", "MixA") + "' '" + mixed("1-8", "MixB") + "' server::half_time=15 2>&1");
+      run_shell(env + test_support::source_path("tools/match") + " '" + dir.string() + "' '" +
+                mixed("9-11", "MixA") + "' '" + mixed("1-8", "MixB") + "' server::half_time=15 2>&1");
   ASSERT_EQ(code, 0) << out;
   std::printf("[   live   ] %s", out.c_str());
   EXPECT_TRUE(has(out, " MixB after 300 cycles")) << out;
@@ -172,20 +162,7 @@ TEST(Live, MixedTeamsOfOursAndHeliosBaseJoinWithTheirNumbers) {
   }
   EXPECT_EQ(coaches["MixA"], 1);
   EXPECT_EQ(coaches["MixB"], 1);
-  std::vector<rcss::PlayerPhysics> types;
-  std::string first_show;
-  rcss::Decoder decoder;
-  std::istringstream game(brain::read_text_file(rcg, "game log"));
-  for (std::string line; std::getline(game, line);) {
-    if (line.rfind("(player_type ", 0) == 0) {
-      const rcss::Message& type = decoder.decode(line);
-      ASSERT_EQ(type.kind, rcss::Message::Kind::PlayerType) << line;
-      types.resize(std::max(types.size(), static_cast<std::size_t>(type.unum) + 1));
-      types[static_cast<std::size_t>(type.unum)] = rcss::read_physics(type);
-    } else if (line.rfind("(show 1 ", 0) == 0) {
-      first_show = line;
-    }
-  }
+  const auto [types, first_show] = test_support::read_game_log_start(brain::read_text_file(rcg, "game log"));
   ASSERT_FALSE(first_show.empty()) << "no show at time 1 in " << rcg;
   const auto ours = team::choose_types(team::default_formation(), {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}, types);
   EXPECT_EQ(asked["MixB"], (std::map<int, int>(ours.begin(), ours.end())));
@@ -213,8 +190,8 @@ TEST(Live, MixedTeamsOfOursAndHeliosBaseJoinWithTheirNumbers) {
   const int port = std::stoi(out.substr(on + 14));
   for (const int p : {port, port + 2}) EXPECT_EQ(running_on(p), std::vector<std::string>{}) << "port " << p;
 
-  const auto [bad, bad_code] = run(test_support::source_path("tools/mixed-team") +
-                                   " --ours 11-9 --team T --ruleset x --port 6000 2>&1");
+  const auto [bad, bad_code] = run_shell(test_support::source_path("tools/mixed-team") +
+                                         " --ours 11-9 --team T --ruleset x --port 6000 2>&1");
   EXPECT_EQ(bad_code, 2);
   EXPECT_TRUE(has(bad, "--ours: the range '11-9' runs backwards")) << bad;
 }

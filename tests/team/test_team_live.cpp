@@ -19,6 +19,7 @@
 #include "rcss/say.hpp"
 #include "rcss/server.hpp"
 #include "rcss/world.hpp"
+#include "support/game_log_start.hpp"
 #include "support/live_server.hpp"
 #include "support/source_path.hpp"
 #include "team/formation.hpp"
@@ -130,21 +131,7 @@ TEST(Live, TwoTeamsPlayAMatchFromTheirFormations) {
   std::printf("[   live   ] says in 600 cycles: Ours %d, Theirs %d\n", says["Ours"], says["Theirs"]);
 
   // each team's coach put its players on the types team::choose_types picks from those offered
-  const std::string text = brain::read_text_file(rcg, "game log");
-  std::vector<rcss::PlayerPhysics> types;
-  rcss::Decoder decoder;
-  std::string first_show;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.rfind("(player_type ", 0) == 0) {
-      const rcss::Message& type = decoder.decode(line);
-      ASSERT_EQ(type.kind, rcss::Message::Kind::PlayerType) << line;
-      types.resize(std::max(types.size(), static_cast<std::size_t>(type.unum) + 1));
-      types[static_cast<std::size_t>(type.unum)] = rcss::read_physics(type);
-    } else if (line.rfind("(show 1 ", 0) == 0) {
-      first_show = line;
-    }
-  }
+  const auto [types, first_show] = test_support::read_game_log_start(brain::read_text_file(rcg, "game log"));
   ASSERT_EQ(types.size(), 18u);
   const auto choice =
       team::choose_types(team::default_formation(), {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}, types);
