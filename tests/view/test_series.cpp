@@ -67,6 +67,8 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
   write("after", "1", 2, 1);
   write("after", "2", 1, 1);
   fsys::create_directories(dir.path() / "before" / "3");  // not played yet: no game log
+  fsys::create_directories(dir.path() / "before" / "4");  // being played: rcssserver's log so far
+  std::ofstream(dir.path() / "before" / "4" / "incomplete.rcg") << "ULG6\n";
   const auto before = view::load_series((dir.path() / "before").string());
   ASSERT_EQ(before.size(), 3u);
   EXPECT_EQ(before[2].side[1].goals, 4);  // 10 after 2

@@ -85,6 +85,9 @@ std::vector<MatchSummary> load_series(const std::string& dir) {
     std::string game;
     for (const auto& f : fsys::directory_iterator(match.path())) {
       const std::string n = f.path().filename().string();
+      // rcssserver writes a match it is still playing as incomplete.rcg: a series in progress
+      // is read as far as it has been played
+      if (n.starts_with("incomplete.")) continue;
       if (f.is_regular_file() && (n.ends_with(".rcg") || n.ends_with(".rcg.gz"))) {
         if (!game.empty()) throw std::runtime_error(match.path().string() + ": holds more than one game log");
         game = f.path().string();
