@@ -396,18 +396,33 @@ TEST(Live, NothingOutlivesAKilledTrainer) { stop_play(SIGKILL); }
 TEST(Live, PlayStopsOnInterruptWithStatus130) { stop_play(SIGINT); }
 
 // The local UDP ports of this process's network namespace.
-std::vector<int> local_udp_ports() {
-  std::vector<int> ports;
+// The inodes of the UDP sockets in this process's network namespace (the tenth column of
+// /proc/net/udp): a socket is there exactly when it lives in that namespace, whatever its port
+// (a port number alone can be another process's on a busy machine).
+std::vector<std::string> udp_socket_inodes() {
+  std::vector<std::string> inodes;
   std::ifstream in(test_support::proc_dir() / "net" / "udp");
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     std::istringstream row(line);
-    std::string slot, local;
-    row >> slot >> local;
-    ports.push_back(std::stoi(local.substr(local.find(':') + 1), nullptr, 16));
+    std::string field;
+    for (int k = 0; k < 10 && row >> field; ++k) {
+    }
+    inodes.push_back(field);
   }
-  return ports;
+  return inodes;
+}
+
+// The inodes of process `pid`'s sockets, from its descriptors ("socket:[N]").
+std::vector<std::string> socket_inodes_of(pid_t pid) {
+  std::vector<std::string> inodes;
+  std::error_code ec;
+  for (const auto& fd : fs::directory_iterator(test_support::proc_dir(pid) / "fd", ec)) {
+    const std::string target = fs::read_symlink(fd.path(), ec).string();
+    if (!ec && target.rfind("socket:[", 0) == 0) inodes.push_back(target.substr(8, target.size() - 9));
+  }
+  return inodes;
 }
 
 std::string net_namespace(pid_t pid) {
@@ -432,8 +447,11 @@ TEST(Live, IsolatedServersHaveNoSocketOutsideTheTrainer) {
         !test_support::under_ci())
       GTEST_SKIP() << "this kernel refuses network namespaces: " << play.log();
     ASSERT_GT(server, 0) << play.log();
-    const std::vector<int> ports = local_udp_ports();
-    const bool visible = std::find(ports.begin(), ports.end(), port) != ports.end();
+    const std::vector<std::string> here = udp_socket_inodes(), its = socket_inodes_of(server);
+    ASSERT_FALSE(its.empty()) << "the server " << server << " on port " << port << " has no socket";
+    const bool visible = std::any_of(its.begin(), its.end(), [&](const std::string& i) {
+      return std::find(here.begin(), here.end(), i) != here.end();
+    });
     if (std::string(mode) == "required") {
       EXPECT_NE(net_namespace(server), net_namespace(-1));
       EXPECT_FALSE(visible) << "port " << port << " is open in the trainer's original namespace";
