@@ -278,6 +278,12 @@ TEST(Match, ATextLogIsValidatedAndItsErrorsNameIt) {
   const auto error = [](const std::string& rcl) {
     return test_support::error_of([&] { view::parse_rcl_referee(rcl, "m.rcl"); });
   };
+  // rcssserver 19's own order at half time (a capture): the call stamped 3001, then commands of 3000
+  EXPECT_EQ(
+      error("3000,0\tRecv A_2: (turn 1)\n3001,0\t(referee half_time)\n3000,0\tRecv A_3: (move -11 4)\n"), "");
+  EXPECT_NE(
+      error("3001,0\t(referee half_time)\n2999,0\tRecv A_3: (dash 9)\n").find("m.rcl:2: time 2999 before"),
+      std::string::npos);
   EXPECT_NE(error("50,0\t(referee offside_l)\n40,0\t(referee play_on)\n").find("m.rcl:2: time 40 before"),
             std::string::npos);
   EXPECT_NE(error("2147483647,0\t(referee play_on)\n").find("m.rcl:1: time 2147483647 out of range"),

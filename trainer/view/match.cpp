@@ -158,9 +158,11 @@ std::vector<RefereeRecord> parse_rcl_referee(std::string_view text, const std::s
     if (ec != std::errc{} || ec2 != std::errc{} || q >= stop || *q != '\t')
       fail("not a text-log line (TIME,STEP<tab>RECORD)");
     if (time < 0 || time > kMaxTime || step < 0) fail("time " + std::to_string(time) + " out of range");
-    if (time < last)
+    // rcssserver stamps its half-time call with the next cycle and then logs the commands that
+    // clients sent in the cycle just ended: a line may be one cycle behind the latest
+    if (time < last - 1)
       fail("time " + std::to_string(time) + " before the line above's " + std::to_string(last));
-    last = time;
+    last = std::max(last, time);
     const std::string_view record = l.substr(static_cast<std::size_t>(q + 1 - l.data()));
     if (!record.starts_with("(referee ")) continue;
     const std::string_view mode = record.substr(9, record.size() >= 10 ? record.size() - 10 : 0);
