@@ -111,11 +111,14 @@ TEST(Formation, TheDefault442PlacesElevenInOurHalf) {
 
 // A ball past the back line: the back four drop goal side of it and close in toward the goal
 // (never behind the goal area's edge); the midfield holds the line to meet a ball played back.
-// The 4-4-2's shapes are given at sample ball positions and interpolated between them: its
-// defence shape is the follow rule at every sample, exact between samples where the rule is
-// linear; its offence shape stands further upfield.
+// server-configs/formation-442-shapes.yaml gives its shapes at sample ball positions, and they
+// are interpolated between them: its defence shape is the follow rule at every sample, exact
+// between samples where the rule is linear; its offence shape stands further upfield. The
+// default 4-4-2 has none.
 TEST(Formation, ShapesInterpolateBetweenTheirSamples) {
-  const team::Formation& f = team::default_formation();
+  EXPECT_FALSE(team::default_formation().offence || team::default_formation().defence);
+  const team::Formation f =
+      team::load_formation(test_support::source_path("server-configs/formation-442-shapes.yaml"));
   ASSERT_TRUE(f.offence && f.defence);
   for (const rcss::Spot ball : {rcss::Spot{-30, 0}, rcss::Spot{-7.5, 12.5}, rcss::Spot{22.5, -20}})
     for (int u = 2; u <= team::kTeamSize; ++u) {
@@ -963,15 +966,7 @@ TEST(Tactics, ACoverNearItsSpotDashesAsideRatherThanTurn) {
 // Beyond 20 m the server names a player's team but not its number: the player is tracked as
 // the one of that team that could have got there since it was last seen.
 TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
-  // the follow rule alone, which keeps number 3 on its spot here (the offence shape would move
-  // it, and the harness does not move players)
-  static const team::Formation still = [] {
-    team::Formation f = team::default_formation();
-    f.offence.reset();
-    f.defence.reset();
-    return f;
-  }();
-  Player back('l', 3, "before_kick_off", still);  // at (-35, -7), facing their goal
+  Player back('l', 3);  // at (-35, -7), facing their goal
   back.cycle();
   back.time = 1;
   back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 19 0))"});
