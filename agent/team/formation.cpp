@@ -114,14 +114,26 @@ std::vector<std::pair<int, int>> choose_types(const Formation& f, const std::vec
 }
 
 namespace {
+// The keys 1 to 11, less `skip` (0: none).
+std::vector<std::string> uniform_numbers(int skip = 0) {
+  std::vector<std::string> numbers;
+  for (int u = 1; u <= kTeamSize; ++u)
+    if (u != skip) numbers.push_back(std::to_string(u));
+  return numbers;
+}
+
+rcss::Spot read_spot(const brain::ConfigNode& at, double x_max) {
+  if (!at.is_sequence() || at.size() != 2) at.fail("expected [x, y] in metres");
+  return {at.at(0).number_in(-rcss::kPitchHalfLength, x_max),
+          at.at(1).number_in(-rcss::kPitchHalfWidth, rcss::kPitchHalfWidth)};
+}
+
 // Every field number's role; the goalkeeper's number is the goalkeeper, named or not.
 void read_roles(const brain::ConfigNode& root, Formation& f) {
   if (!root.has("roles"))
     root.fail("no roles: name each uniform number's role (defender, midfielder or forward)");
   const brain::ConfigNode roles = root["roles"];
-  std::vector<std::string> numbers;
-  for (int u = 1; u <= kTeamSize; ++u) numbers.push_back(std::to_string(u));
-  roles.only_keys(numbers);
+  roles.only_keys(uniform_numbers());
   for (int u = 1; u <= kTeamSize; ++u) {
     const std::string key = std::to_string(u);
     auto& role = f.roles[static_cast<std::size_t>(u)];
@@ -146,12 +158,6 @@ void read_roles(const brain::ConfigNode& root, Formation& f) {
 }  // namespace
 
 namespace {
-rcss::Spot read_spot(const brain::ConfigNode& at, double x_max) {
-  if (!at.is_sequence() || at.size() != 2) at.fail("expected [x, y] in metres");
-  return {at.at(0).number_in(-rcss::kPitchHalfLength, x_max),
-          at.at(1).number_in(-rcss::kPitchHalfWidth, rcss::kPitchHalfWidth)};
-}
-
 // A shape: samples `- ball: [x, y]` with the `spots` of the field players, whose ball
 // positions make a full grid. The goalkeeper keeps its own place (roles/keeper.cpp).
 Shape read_shape(const brain::ConfigNode& samples, const Formation& f) {
@@ -165,9 +171,7 @@ Shape read_shape(const brain::ConfigNode& samples, const Formation& f) {
     const rcss::Spot ball = read_spot(sample["ball"], rcss::kPitchHalfLength);
     const brain::ConfigNode spots = sample["spots"];
     std::array<rcss::Spot, kTeamSize + 1> at = f.home;
-    std::vector<std::string> numbers;
-    for (int u = 1; u <= kTeamSize; ++u)
-      if (u != f.goalkeeper) numbers.push_back(std::to_string(u));
+    const std::vector<std::string> numbers = uniform_numbers(f.goalkeeper);
     spots.only_keys(numbers);
     for (const std::string& key : numbers) {
       if (!spots.has(key))
@@ -215,17 +219,12 @@ Formation parse_formation(std::string_view text, const std::string& source) {
   }
   if (root.has("back_line")) f.back_line = root["back_line"].number_in(-rcss::kPitchHalfLength, 0);
   const brain::ConfigNode spots = root["spots"];
-  std::vector<std::string> numbers;
-  for (int u = 1; u <= kTeamSize; ++u) numbers.push_back(std::to_string(u));
-  spots.only_keys(numbers);
+  spots.only_keys(uniform_numbers());
   for (int u = 1; u <= kTeamSize; ++u) {
     const std::string key = std::to_string(u);
     if (!spots.has(key)) spots.fail("uniform number " + key + " has no spot (a formation places all 11)");
-    const brain::ConfigNode at = spots[key];
-    if (!at.is_sequence() || at.size() != 2) at.fail("expected [x, y] in metres");
     // the referee wants every player inside its own half before kick-off
-    f.home[static_cast<std::size_t>(u)] = {at.at(0).number_in(-rcss::kPitchHalfLength, -0.5),
-                                           at.at(1).number_in(-rcss::kPitchHalfWidth, rcss::kPitchHalfWidth)};
+    f.home[static_cast<std::size_t>(u)] = read_spot(spots[key], -0.5);
   }
   read_roles(root, f);
   if (root.has("shapes")) {
