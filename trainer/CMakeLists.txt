@@ -28,8 +28,8 @@ add_library(landscape landscape/measures.cpp landscape/statistics.cpp landscape/
 target_link_libraries(landscape PUBLIC simplesoccer_evaluation)
 
 # robocup: evaluation on rcssserver processes of our own (thesis chapter 5): pitches (trainer
-# and player in one thread) and the evaluator pool. Knows nothing of SimpleSoccer.
-add_library(robocup robocup/pitch.cpp robocup/evaluator.cpp robocup/calibration.cpp)
+# and player in one thread, helios-base's opponents beside them) and the evaluator pool. Knows nothing of SimpleSoccer.
+add_library(robocup robocup/opponents.cpp robocup/pitch.cpp robocup/evaluator.cpp robocup/calibration.cpp)
 target_link_libraries(robocup PUBLIC evaluation rcss rcss_server parallel)
 
 # experiment: experiment files (YAML) resolved into every setting of a run, and back.

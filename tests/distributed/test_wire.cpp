@@ -39,7 +39,7 @@ TEST(Wire, RecordsArriveAsSent) {
   r.evaluations = {{0.25, true, 2, 7, 1000, 0.5}, {1.0, false, 0, 0, 0, 0}};
   robocup::EpisodeLog log;
   log.seed = 99;
-  log.result = {3, 11, 400, robocup::EpisodeEnd::Idle, -12.5, 3.25};
+  log.result = {3, 11, 400, robocup::EpisodeEnd::Lost, -12.5, 3.25, 2, 30.5, 8.25};
   log.fitness = 0.125;
   r.episodes = {{log, log}, {}};
   const distributed::Records back = distributed::decode_records(distributed::encode(r));
@@ -52,8 +52,11 @@ TEST(Wire, RecordsArriveAsSent) {
   EXPECT_FALSE(back.evaluations[1].valid);
   ASSERT_EQ(back.episodes.size(), 2u);
   ASSERT_EQ(back.episodes[0].size(), 2u);
-  EXPECT_EQ(back.episodes[0][1].result.end, robocup::EpisodeEnd::Idle);
+  EXPECT_EQ(back.episodes[0][1].result.end, robocup::EpisodeEnd::Lost);
   EXPECT_EQ(back.episodes[0][1].result.start_x, -12.5);
+  EXPECT_EQ(back.episodes[0][1].result.shots, 2);
+  EXPECT_EQ(back.episodes[0][1].result.start_to_goal, 30.5);
+  EXPECT_EQ(back.episodes[0][1].result.closest_to_goal, 8.25);
   EXPECT_EQ(back.episodes[0][1].fitness, 0.125);
   EXPECT_TRUE(back.episodes[1].empty());
 }
@@ -62,7 +65,7 @@ TEST(Wire, RecordsArriveAsSent) {
 TEST(Wire, ExperimentsTravelWhole) {
   for (const char* file :
        {"trainer/configs/chapter4/table5.yaml", "trainer/configs/chapter6/skills/exp03.yaml",
-        "trainer/configs/chapter5/table7.yaml"}) {
+        "trainer/configs/chapter5/table7.yaml", "trainer/configs/opponents/keeper-defender.yaml"}) {
     const experiment::Experiment e = experiment::load_experiment(test_support::source_path(file));
     const distributed::Setup s = distributed::decode_setup(
         distributed::encode(distributed::setup_of(e, 5, 3, rcss::Isolation::Required)));

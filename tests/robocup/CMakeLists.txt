@@ -1,4 +1,5 @@
-add_executable(test_robocup test_robocup.cpp test_agent_playback.cpp test_game_logs.cpp test_calibration.cpp)
+add_executable(test_robocup test_robocup.cpp test_agent_playback.cpp test_game_logs.cpp test_calibration.cpp
+                            test_opponents.cpp)
 target_link_libraries(test_robocup PRIVATE run GTest::gtest_main)
 # The live tests run only when RCSSSERVER names an rcssserver binary; they start the trainer
 # and the agent.

@@ -126,6 +126,27 @@ TEST_F(RunFolder, EpisodesOfARepeatedGenerationAreReplaced) {
   EXPECT_EQ(t.seed(3, "seed"), 42u);
 }
 
+// A run of 1.0.0 resumes: its rows keep their cells, with the columns it did not have left empty.
+TEST_F(RunFolder, EpisodeLogsOfTheFirstReleaseKeepTheirRowsUnderTheNewColumns) {
+  const fsys::path file = dir_ / "episodes.csv";
+  std::ofstream(file) << "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y\n"
+                      << "0,0,7,0.5,1,4,90,target_goals,-20,3\n";
+  robocup::EpisodeLog l;
+  l.result.shots = 2;
+  l.result.closest_to_goal = 6.5;
+  run_folder::write_episodes(file, 1, {{l}});
+  EXPECT_NO_THROW(run_folder::check_episodes(file));
+  const run_folder::Table t = run_folder::Table::read(file);
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.line(0), "0,0,7,0.5,1,4,90,target_goals,-20,3,,");
+  EXPECT_EQ(t.text(0, "shots"), "");
+  EXPECT_EQ(t.integer(1, "shots"), 2);
+  EXPECT_EQ(t.number(1, "closest"), 6.5);
+  std::ofstream(file, std::ios::app) << "2,0,1,0.5,0,0,10,lost,0,0,many,3\n";
+  EXPECT_NE(error_of([&] { run_folder::check_episodes(file); }).find("episodes.csv:4: column 'shots'"),
+            std::string::npos);
+}
+
 TEST_F(RunFolder, DamagedEpisodeLogsAreFoundBeforeAnyPlay) {
   robocup::EpisodeLog l;
   l.seed = 12612740072060474475ull;  // seeds use all 64 bits
@@ -133,7 +154,7 @@ TEST_F(RunFolder, DamagedEpisodeLogsAreFoundBeforeAnyPlay) {
   run_folder::write_episodes(file, 0, {{l}, {l}});
   EXPECT_NO_THROW(run_folder::check_episodes(file));
   EXPECT_NO_THROW(run_folder::check_episodes(dir_ / "none.csv"));  // a run without episodes yet
-  std::ofstream(file, std::ios::app) << "zebra,0,1,0.5,0,0,10,time_up,0,0\n";
+  std::ofstream(file, std::ios::app) << "zebra,0,1,0.5,0,0,10,time_up,0,0,0,0\n";
   EXPECT_NE(error_of([&] { run_folder::check_episodes(file); }).find("episodes.csv:4: column 'generation'"),
             std::string::npos);
   run_folder::write_episodes(dir_ / "cut.csv", 0, {{l}});

@@ -152,6 +152,9 @@ void put(Writer& w, const robocup::EpisodeLog& e) {
   w.u8(static_cast<std::uint8_t>(e.result.end));
   w.f64(e.result.start_x);
   w.f64(e.result.start_y);
+  w.u64(static_cast<std::uint64_t>(e.result.shots));
+  w.f64(e.result.start_to_goal);
+  w.f64(e.result.closest_to_goal);
   w.f64(e.fitness);
 }
 
@@ -161,9 +164,13 @@ robocup::EpisodeLog episode(Reader& r) {
   e.result.goals = static_cast<int>(r.count(1u << 30));
   e.result.kicks = static_cast<int>(r.count(1u << 30));
   e.result.cycles = static_cast<int>(r.count(1u << 30));
-  e.result.end = static_cast<robocup::EpisodeEnd>(r.below(4));
+  e.result.end = static_cast<robocup::EpisodeEnd>(
+      r.below(static_cast<std::uint8_t>(robocup::kEpisodeEndWords.words.size())));
   e.result.start_x = r.f64();
   e.result.start_y = r.f64();
+  e.result.shots = static_cast<int>(r.count(1u << 30));
+  e.result.start_to_goal = r.f64();
+  e.result.closest_to_goal = r.f64();
   e.fitness = r.f64();
   return e;
 }

@@ -1,5 +1,7 @@
 #include "evaluation/fitness.hpp"
 
+#include <algorithm>
+
 #include "ga/random.hpp"
 
 namespace evaluation {
@@ -8,6 +10,11 @@ double fitness(FitnessFunction f, const GameOutcome& g, double normaliser) {
   if (g.goals > 0) return 1.0 / (2.0 * g.goals);
   if (g.kicks == 0 || f == FitnessFunction::Goals) return 1.0;
   if (f == FitnessFunction::RoboCup) return 1.0 - g.kicks / (2.0 * g.ticks);
+  if (f == FitnessFunction::Opposition) {
+    const double d0 = g.start_ball_goal_distance;
+    const double progress = d0 > 0 ? std::min(1.0, g.min_ball_goal_distance / d0) : 1.0;
+    return 0.5 + 0.3 * progress + (g.shots == 0 ? 0.1 : 0.0) + (g.lost ? 0.1 : 0.0);
+  }
   return 0.5 + g.min_ball_goal_distance / (2.0 * normaliser);
 }
 

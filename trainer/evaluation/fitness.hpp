@@ -14,8 +14,13 @@ enum class FitnessFunction {
   Goals,         // Equation 5: 1 without a goal
   RoboCup,       // Equation 6: 1 - kicks / (2 ticks) when the ball was kicked
   SimpleSoccer,  // Equation 7: 0.5 + dist / (2 D) when the ball was kicked
+  // Against opposition (issue 42): 0.5 + 0.3 d / d0 + 0.1 without a shot on target + 0.1 when
+  // the keeper caught the ball or an opponent won it, when the ball was kicked; d0 is the ball's
+  // start distance from the goal's centre, d the least it had (d / d0 at most 1).
+  Opposition,
 };
-inline constexpr brain::WordTable<FitnessFunction, 3> kFitnessWords{{"goals", "robocup", "simplesoccer"}};
+inline constexpr brain::WordTable<FitnessFunction, 4> kFitnessWords{
+    {"goals", "robocup", "simplesoccer", "opposition"}};
 inline std::string_view word(FitnessFunction f) { return kFitnessWords.word(f); }
 
 struct GameOutcome {
@@ -23,6 +28,10 @@ struct GameOutcome {
   int kicks = 0;
   int ticks = 0;
   double min_ball_goal_distance = 0;  // the closest the ball came to the goal attacked
+  // Against opposition only:
+  double start_ball_goal_distance = 0;  // where the ball started from the goal attacked
+  int shots = 0;                        // kicks that sent the ball on target
+  bool lost = false;                    // the keeper caught the ball or an opponent won it
 };
 
 // `normaliser` is Eq 7's field length D; on the 31 x 61 field sqrt(16^2 + 62^2), so that the

@@ -16,11 +16,13 @@ namespace experiment {
 
 // Evaluation on rcssserver (`environment: robocup`, thesis chapter 5).
 struct RoboCupSettings {
-  std::string server;           // rcssserver binary; empty: $RCSSSERVER
-  int servers = 0;              // servers in parallel; 0: one per core
-  robocup::EpisodeRules rules;  // Table 8
-  int watchdog_ms = 1500;       // a server silent this long is restarted
-  std::string options_text;     // server options, server-configs/training.options by default
+  std::string server;                   // rcssserver binary; empty: $RCSSSERVER
+  int servers = 0;                      // servers in parallel; 0: one per core
+  robocup::EpisodeRules rules;          // Table 8
+  robocup::StartRegion start;           // Table 8: the own half, the ball on the centre spot
+  robocup::OpponentSettings opponents;  // none unless the experiment names them
+  int watchdog_ms = 1500;               // a server silent this long is restarted
+  std::string options_text;             // server options, server-configs/training.options by default
 };
 
 struct Experiment {

@@ -10,8 +10,16 @@
 namespace robocup {
 namespace {
 
-// What the fitness functions need of an episode (Eq 7's ball distance is SimpleSoccer's only).
-evaluation::GameOutcome outcome(const EpisodeResult& r) { return {r.goals, r.kicks, r.cycles, 0}; }
+// What the fitness functions need of an episode.
+evaluation::GameOutcome outcome(const EpisodeResult& r) {
+  return {r.goals,
+          r.kicks,
+          r.cycles,
+          r.closest_to_goal,
+          r.start_to_goal,
+          r.shots,
+          r.end == EpisodeEnd::Caught || r.end == EpisodeEnd::Lost};
+}
 
 }  // namespace
 
@@ -69,6 +77,15 @@ std::vector<pid_t> RoboCupEvaluator::server_pids() const {
   return pids;
 }
 
+std::vector<pid_t> RoboCupEvaluator::opponent_pids() const {
+  const std::lock_guard lock(mutex_);
+  std::vector<pid_t> pids;
+  for (const auto& p : pitches_)
+    if (p)
+      for (const pid_t o : p->opponent_pids()) pids.push_back(o);
+  return pids;
+}
+
 EpisodeLog RoboCupEvaluator::play_episode(const brain::Engine& engine, std::uint64_t seed, int k,
                                           const CycleObserver& observer) {
   for (int attempt = 1;; ++attempt) {
@@ -82,9 +99,9 @@ EpisodeLog RoboCupEvaluator::play_episode(const brain::Engine& engine, std::uint
       }
       ++restarts_;
       if (attempt >= setup_.attempts)
-        throw std::runtime_error("rcssserver failed " + std::to_string(attempt) +
+        throw std::runtime_error("a pitch (rcssserver and its clients) failed " + std::to_string(attempt) +
                                  " times in a row on one episode; last: " + failure.what());
-      spdlog::warn("{}\nrestarting that server and playing the episode again", failure.what());
+      spdlog::warn("{}\nrestarting that pitch and playing the episode again", failure.what());
     }
   }
 }

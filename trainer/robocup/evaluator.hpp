@@ -62,7 +62,8 @@ class RoboCupEvaluator : public ga::Evaluator, public EpisodeSource {
   int servers() const { return static_cast<int>(pitches_.size()); }
   int restarts() const { return restarts_; }
   long long cycles() const;
-  std::vector<pid_t> server_pids() const;  // of the pitches running now (tests kill them)
+  std::vector<pid_t> server_pids() const;    // of the pitches running now (tests kill them)
+  std::vector<pid_t> opponent_pids() const;  // of their opponents
   // The episodes of the last batch, by candidate.
   const std::vector<std::vector<EpisodeLog>>& last_batch() const { return last_batch_; }
   const std::vector<std::vector<EpisodeLog>>* episodes() const override { return &last_batch_; }

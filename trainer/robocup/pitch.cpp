@@ -3,7 +3,9 @@
 #include <poll.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 
 #include "brain/membership.hpp"
 #include "ga/random.hpp"
@@ -15,11 +17,39 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 using Kind = rcss::Message::Kind;
 
-Placement start_placement(std::uint64_t seed) {
+namespace {
+
+constexpr double kGoalX = 52.5, kGoalHalfWidth = 7.01;  // rcssserver's field: goal_width 14.02
+
+double to_goal(double x, double y) { return std::hypot(kGoalX - x, y); }
+
+}  // namespace
+
+Placement start_placement(std::uint64_t seed, const StartRegion& region, int opponents) {
   ga::Rng rng(ga::mix_seed(seed, 0x706c616365));  // "place"
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * ga::uniform01(rng); };
   Placement p;
-  p.x = -51.5 + 50.5 * ga::uniform01(rng);
-  p.y = -33.0 + 66.0 * ga::uniform01(rng);
+  p.x = between(region.x_min, region.x_max);
+  p.y = between(region.y_min, region.y_max);
+  switch (region.ball) {
+    case StartRegion::Ball::Centre: break;
+    case StartRegion::Ball::AtFeet:
+      p.ball_x = p.x + 0.6;  // kickable at once (1.085 m for the default type), facing the goal
+      p.ball_y = p.y;
+      break;
+    case StartRegion::Ball::Loose:
+      p.ball_x = between(region.x_min, region.x_max);
+      p.ball_y = between(region.y_min, region.y_max);
+      break;
+  }
+  for (int k = 0; k < opponents; ++k) {
+    if (k == 0) {
+      p.opponents.emplace_back(between(50.5, 51.5), between(-4, 4));
+      continue;
+    }
+    const double from = std::min(p.ball_x + 5, 46.0);
+    p.opponents.emplace_back(between(from, 47), between(-15, 15));
+  }
   return p;
 }
 
@@ -107,6 +137,7 @@ void Pitch::fail(const std::string& what) {
 }
 
 void Pitch::start(const PitchSettings& s) {
+  opponents_.clear();
   player_link_.reset();
   trainer_.reset();
   session_.reset();
@@ -151,15 +182,70 @@ void Pitch::start(const PitchSettings& s) {
     if (!pump(view, out)) continue;
     last_view_ = view;
     if (view.player_seen) break;
-    if (player_think_pending_) {
-      session_->handle("(think)", out);
-      for (const std::string& c : out) player_link_->send(c);
-      player_think_pending_ = false;
-    }
-    answer();
+    idle_cycle(view);
   }
+  join_opponents(s);
   spdlog::debug("rcssserver pid {} ready on port {}", server_->pid(), server_->port());
   if (s.on_start) s.on_start(*server_);
+}
+
+void Pitch::idle_cycle(View& view) {
+  std::vector<std::string> out;
+  if (player_think_pending_) {
+    session_->handle("(think)", out);
+    for (const std::string& c : out) player_link_->send(c);
+    player_think_pending_ = false;
+  }
+  answer();
+  out.clear();
+  pump(view, out);
+  last_view_ = view;
+}
+
+void Pitch::join_opponents(const PitchSettings& s) {
+  for (int unum = 1; unum <= s.opponents.count(); ++unum) {
+    {
+      const rcss::PrivateNetwork::Scope inside(s.network.get());  // its socket with the server's
+      opponents_.push_back(
+          std::make_unique<Opponent>(s.opponents, s.opponents.helios, unum, server_->port(), server_->dir()));
+    }
+    const Opponent& o = *opponents_.back();
+    const auto deadline = Clock::now() + s.startup;
+    View view = last_view_;
+    const auto in = [&] {
+      return std::any_of(view.opponents.begin(), view.opponents.end(),
+                         [&](const Seen& p) { return p.unum == unum; });
+    };
+    while (!in()) {
+      if (!opponents_.back()->running()) fail(o, "ended before it joined");
+      if (Clock::now() > deadline)
+        fail(o, "did not join within " + std::to_string(s.startup.count()) + " ms");
+      idle_cycle(view);
+    }
+  }
+}
+
+void Pitch::fail(const Opponent& o, const std::string& what) {
+  throw PitchFailure(o.name() + ", an opponent on the rcssserver of port " + std::to_string(server_->port()) +
+                     ", " + what + "; its output ends:\n" + o.log_tail());
+}
+
+std::vector<pid_t> Pitch::opponent_pids() const {
+  std::vector<pid_t> pids;
+  for (const auto& o : opponents_) pids.push_back(o->pid());
+  return pids;
+}
+
+void Pitch::check_opponents() {
+  for (const auto& o : opponents_)
+    if (!o->running()) fail(*o, "has exited");
+}
+
+bool Pitch::opponent_holds_ball(const View& view) const {
+  const double reach = session_->world().kickable_area();  // no coach: everyone plays the default type
+  return std::any_of(view.opponents.begin(), view.opponents.end(), [&](const Seen& p) {
+    return std::hypot(p.x - view.ball_x, p.y - view.ball_y) <= reach;
+  });
 }
 
 // Reads datagrams from both links until a cycle is complete: in synch mode the trainer's and
@@ -201,17 +287,22 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
         } else if (m.kind == Kind::SeeGlobal) {
           view.time = m.time;
           view.player_seen = false;
+          view.opponents.clear();
           fresh_view_ = true;
           for (const rcss::SeenObject& o : m.objects) {
             if (o.type == rcss::SeenObject::Type::Ball) {
               view.ball_x = o.x;
               view.ball_y = o.y;
+              view.ball_vx = o.vx;
+              view.ball_vy = o.vy;
             } else if (o.type == rcss::SeenObject::Type::Player && o.unum == 1 &&
                        o.team == settings_.player.team) {
               view.player_seen = true;
               view.player_x = o.x;
               view.player_y = o.y;
               view.player_body = o.body_direction;
+            } else if (o.type == rcss::SeenObject::Type::Player && o.team == settings_.opponents.team) {
+              view.opponents.push_back({o.unum, o.x, o.y});
             }
           }
         } else if (m.kind == Kind::Error) {
@@ -242,7 +333,10 @@ void Pitch::answer() {
 void Pitch::place(const Placement& p) {
   trainer_->send(rcss::change_mode_command("play_on"));
   trainer_->send(rcss::trainer_move_player(settings_.player.team, 1, p.x, p.y, 0));
-  trainer_->send(rcss::trainer_move_ball(0, 0));
+  for (std::size_t k = 0; k < p.opponents.size() && k < opponents_.size(); ++k)
+    trainer_->send(rcss::trainer_move_player(settings_.opponents.team, static_cast<int>(k) + 1,
+                                             p.opponents[k].first, p.opponents[k].second, 180));
+  trainer_->send(rcss::trainer_move_ball(p.ball_x, p.ball_y));
   trainer_->send(rcss::recover_command());
 }
 
@@ -273,10 +367,12 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
     ~Idle() { session.play(engine, 0); }
   } idle{*session_, *idle_engine_};
   const EpisodeRules& rules = settings_.rules;
-  const Placement at = start_placement(seed);
+  const Placement at = start_placement(seed, settings_.start, static_cast<int>(opponents_.size()));
   EpisodeResult r;
   r.start_x = at.x;
   r.start_y = at.y;
+  r.start_to_goal = r.closest_to_goal = to_goal(at.ball_x, at.ball_y);
+  check_opponents();
   session_->play(engine, ga::mix_seed(seed, 0x706c6179));  // "play"
   place(at);
   const int start = time_;
@@ -286,7 +382,9 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
   };
   const auto [kicks0, actions0] = counters();
   sent_.clear();
-  int actions = actions0, last_action = start;
+  int actions = actions0, last_action = start, held = 0;
+  bool shot_under_way = false;
+  const double decay = session_->world().ball_decay();
   std::vector<std::string> out;
   View view = last_view_;
   for (;;) {
@@ -308,13 +406,30 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
     ++cycles_;
     r.cycles = time_ - start;
     const auto [kicks, now_actions] = counters();
+    const bool kicked = kicks - kicks0 > r.kicks;
     r.kicks = kicks - kicks0;
     if (now_actions != actions) {
       actions = now_actions;
       last_action = time_;
     }
+    check_opponents();
+    r.closest_to_goal = std::min(r.closest_to_goal, to_goal(view.ball_x, view.ball_y));
+    // A shot: the ball, just kicked, rolls far enough to cross the goal line inside the posts.
+    const bool on_target =
+        view.ball_vx > 0 && view.ball_x + view.ball_vx / (1 - decay) >= kGoalX &&
+        std::abs(view.ball_y + view.ball_vy * (kGoalX - view.ball_x) / view.ball_vx) < kGoalHalfWidth;
+    if (!on_target) {
+      shot_under_way = false;
+    } else if (kicked && !shot_under_way) {
+      ++r.shots;
+      shot_under_way = true;
+    }
     bool replace = false;
     for (const rcss::RefereeCall& c : calls_) {
+      if (c.mode == rcss::PlayMode::GoalieCatch) {  // only theirs can catch
+        r.end = EpisodeEnd::Caught;
+        return r;
+      }
       if (c.mode == rcss::PlayMode::Goal && c.side == rcss::Side::Left) {
         if (++r.goals >= rules.target_goals) {
           r.end = EpisodeEnd::TargetGoals;
@@ -328,6 +443,15 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
         }
         replace = true;
       }
+    }
+    held = opponent_holds_ball(view) ? held + 1 : 0;
+    if (!opponents_.empty() && held >= settings_.opponents.hold_cycles) {
+      r.end = EpisodeEnd::Lost;
+      return r;
+    }
+    if (rules.half_field && view.ball_x < 0) {
+      r.end = EpisodeEnd::OutOfHalf;
+      return r;
     }
     if (r.cycles >= rules.max_cycles) {
       r.end = EpisodeEnd::TimeUp;

@@ -2,11 +2,13 @@
 // which evaluation episodes run back to back (thesis 4.6.1, Table 8). Both clients live in the
 // calling thread; in synch mode the server steps as soon as both have answered (done).
 //
-// Per episode the trainer places the player at a random spot of its own half facing the goal
-// it attacks and the ball on the centre spot, switches to play_on and restores stamina. After
-// a goal it resets player and ball at once instead of sitting out the referee's 50 frozen
-// after-goal steps. The episode ends at the target goals, when the ball leaves the field, after
-// the maximum game time or after a stretch of cycles without a kick, dash or turn.
+// Per episode the trainer places the player at a random spot of its start region (Table 8: its
+// own half) facing the goal it attacks, the ball on the centre spot, at the player's feet or
+// loose in the region, and the opponents if there are any (opponents.hpp), switches to play_on
+// and restores stamina. After a goal it resets them at once instead of sitting out the referee's
+// 50 frozen after-goal steps. The episode ends at the target goals, when the ball leaves the
+// field (or their half), after the maximum game time or a stretch of cycles without a kick, dash
+// or turn, at the goalkeeper's catch, or once an opponent has held the ball a while.
 #pragma once
 
 #include <atomic>
@@ -24,6 +26,7 @@
 #include "rcss/isolation.hpp"
 #include "rcss/server.hpp"
 #include "rcss/session.hpp"
+#include "robocup/opponents.hpp"
 
 namespace robocup {
 
@@ -32,11 +35,12 @@ struct EpisodeRules {
   int max_cycles = 1200;  // 120 s of game time
   int idle_cycles = 100;  // 10 s without a player action
   bool ball_out_ends = true;
+  bool half_field = false;  // the ball back across the halfway line ends it (Half Field Offense)
 };
 
-enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle };
-inline constexpr brain::WordTable<EpisodeEnd, 4> kEpisodeEndWords{
-    {"target_goals", "ball_out", "time_up", "idle"}};
+enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle, Caught, Lost, OutOfHalf };
+inline constexpr brain::WordTable<EpisodeEnd, 7> kEpisodeEndWords{
+    {"target_goals", "ball_out", "time_up", "idle", "caught", "lost", "out_of_half"}};
 inline std::string_view word(EpisodeEnd e) { return kEpisodeEndWords.word(e); }
 
 struct EpisodeResult {
@@ -45,13 +49,28 @@ struct EpisodeResult {
   int cycles = 0;  // game cycles the episode lasted (Eq 6's ticks)
   EpisodeEnd end = EpisodeEnd::TimeUp;
   double start_x = 0, start_y = 0;
+  int shots = 0;               // our kicks that sent the ball on its way into the goal mouth
+  double start_to_goal = 0;    // the ball's distance from the centre of the goal attacked, at the start
+  double closest_to_goal = 0;  // ... and the least it had in the episode
 };
 
-struct Placement {
-  double x = 0, y = 0;  // the player, own-half coordinates; the ball starts on the centre spot
+// Where episodes start: the player uniform over a rectangle of the field (the server's
+// coordinates, attacking the goal at x = 52.5), the ball as `ball` says.
+struct StartRegion {
+  enum class Ball { Centre, AtFeet, Loose };  // the centre spot, 0.6 m before the player, in the region
+  double x_min = -51.5, x_max = -1, y_min = -33, y_max = 33;  // Table 8: the own half, a metre off its lines
+  Ball ball = Ball::Centre;
 };
-// The start of an episode with seed `seed`: uniform over the own half, a metre off its lines.
-Placement start_placement(std::uint64_t seed);
+inline constexpr brain::WordTable<StartRegion::Ball, 3> kStartBallWords{{"centre", "at_feet", "loose"}};
+
+struct Placement {
+  double x = 0, y = 0;                               // the player
+  double ball_x = 0, ball_y = 0;                     // the ball
+  std::vector<std::pair<double, double>> opponents;  // by uniform number from 1, the goalkeeper
+};
+// The start of an episode with seed `seed`. The goalkeeper starts on its goal line's middle 8 m,
+// the defenders between the ball and their goal, within 15 m of the long axis.
+Placement start_placement(std::uint64_t seed, const StartRegion& region = {}, int opponents = 0);
 
 // Pitches need the offline trainer with the referee on; throws std::invalid_argument naming
 // `source` when the options do not give server::coach_w_referee=true.
@@ -71,7 +90,9 @@ struct PitchSettings {
   EpisodeRules rules;
   std::chrono::milliseconds watchdog{1500};  // no datagram for this long: the pitch has failed
   std::chrono::milliseconds startup{5000};   // the server must take both clients within this
-  std::filesystem::path dir;                 // run the server here (game logs); empty: scratch
+  StartRegion start;
+  OpponentSettings opponents;  // helios: the folder, resolved (helios_folder)
+  std::filesystem::path dir;   // run the server here (game logs); empty: scratch
   std::function<void(const rcss::ServerProcess&)> on_start;  // told of each server once both clients are in
   // Where the server and its clients live when this process keeps the host's network (an MPI
   // rank); null: this process's own namespace.
@@ -129,19 +150,30 @@ class Pitch {
   Truth step(const std::vector<std::string>& commands);
 
   pid_t server_pid() const { return server_->pid(); }
+  std::vector<pid_t> opponent_pids() const;  // goalkeeper first
   std::uint16_t port() const { return server_->port(); }
   const rcss::ServerProcess& server() const { return *server_; }
   long long cycles() const { return cycles_; }  // game cycles run on this pitch
 
  private:
+  struct Seen {
+    int unum = 0;
+    double x = 0, y = 0;
+  };
   struct View {  // the trainer's see_global of one cycle
     int time = -1;
     bool player_seen = false;
-    double player_x = 0, player_y = 0, player_body = 0, ball_x = 0, ball_y = 0;
+    double player_x = 0, player_y = 0, player_body = 0, ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;
+    std::vector<Seen> opponents;
   };
   void start(const PitchSettings& settings);
+  void join_opponents(const PitchSettings& settings);
   bool pump(View& view, std::vector<std::string>& player_out);  // until the next cycle is complete
+  void idle_cycle(View& view);  // one cycle in which the player decides with the idle engine
   void fail(const std::string& what);
+  void fail(const Opponent& o, const std::string& what);
+  void check_opponents();
+  bool opponent_holds_ball(const View& view) const;
   void place(const Placement& p);
   void answer();  // the trainer's (done) for the cycle in hand
 
@@ -152,6 +184,7 @@ class Pitch {
   std::unique_ptr<rcss::Connection> trainer_, player_link_;
   std::unique_ptr<brain::Engine> idle_engine_;  // decides between episodes
   std::unique_ptr<rcss::Session> session_;
+  std::vector<std::unique_ptr<Opponent>> opponents_;  // stopped before the server
   rcss::Decoder trainer_decoder_;
   bool trainer_owes_done_ = false;
   bool fresh_view_ = false;  // a see_global not yet consumed (real-time mode)

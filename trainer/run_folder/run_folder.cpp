@@ -24,7 +24,7 @@ namespace fsys = std::filesystem;
 using brain::format_number;
 
 constexpr const char* kEpisodeHeader =
-    "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y\n";
+    "generation,individual,seed,fitness,goals,kicks,cycles,end,start_x,start_y,shots,closest\n";
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
@@ -190,8 +190,10 @@ void write_episodes(const fsys::path& file, int generation,
   std::string rows = kEpisodeHeader;
   if (fsys::exists(file)) {
     const Table kept = Table::read(file);
+    // a file of 1.0.0 lacks the last two columns: they stay empty in its rows
+    const std::string missing = kept.has("closest") ? "" : ",,";
     for (std::size_t r = 0; r < kept.rows(); ++r)
-      if (kept.integer(r, "generation") < generation) rows += kept.line(r) + "\n";
+      if (kept.integer(r, "generation") < generation) rows += kept.line(r) + missing + "\n";
   }
   for (std::size_t i = 0; i < batch.size(); ++i)
     for (const robocup::EpisodeLog& l : batch[i])
@@ -199,7 +201,8 @@ void write_episodes(const fsys::path& file, int generation,
               format_number(l.fitness, 10) + "," + std::to_string(l.result.goals) + "," +
               std::to_string(l.result.kicks) + "," + std::to_string(l.result.cycles) + "," +
               std::string(robocup::word(l.result.end)) + "," + format_number(l.result.start_x, 6) + "," +
-              format_number(l.result.start_y, 6) + "\n";
+              format_number(l.result.start_y, 6) + "," + std::to_string(l.result.shots) + "," +
+              format_number(l.result.closest_to_goal, 6) + "\n";
   write_atomically(file, rows);
 }
 
@@ -304,6 +307,8 @@ void check_episodes(const fsys::path& file) {
     for (const char* column : {"generation", "individual", "goals", "kicks", "cycles"}) t.integer(r, column);
     t.seed(r, "seed");
     for (const char* column : {"fitness", "start_x", "start_y"}) t.number(r, column);
+    if (t.has("shots") && !t.text(r, "shots").empty()) t.integer(r, "shots");  // empty in 1.0.0's rows
+    if (t.has("closest") && !t.text(r, "closest").empty()) t.number(r, "closest");
     if (!robocup::kEpisodeEndWords.parse(t.text(r, "end")))
       throw std::runtime_error(file.string() + ":" + std::to_string(t.line_number(r)) + ": column 'end': '" +
                                brain::printable(t.text(r, "end"), 40) + "' is none of " +

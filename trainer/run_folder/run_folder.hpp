@@ -23,6 +23,7 @@ class Table {
  public:
   static Table read(const std::filesystem::path& path);
   std::size_t rows() const { return cells_.size(); }
+  bool has(const std::string& column) const { return columns_.count(column) > 0; }
   const std::string& text(std::size_t row, const std::string& column) const;
   double number(std::size_t row, const std::string& column) const;
   long long integer(std::size_t row, const std::string& column) const;

@@ -1,0 +1,27 @@
+# One attacker against helios-base's goalkeeper and one of its defenders on rcssserver (issue 42,
+# Half Field Offense's 1 against 2): each episode starts with the ball at the attacker's feet
+# somewhere in their half and ends at a goal, the keeper's catch, the ball won by an opponent
+# (held 5 cycles), out of play or back in our half, or after 300 cycles. Needs RCSSSERVER and
+# HELIOS (tools/build-rcssserver, tools/build-helios).
+#   trainer play --config trainer/configs/opponents/keeper-defender.yaml --ruleset FILE --games 200
+#   trainer evolve --config trainer/configs/opponents/keeper-defender.yaml
+base: ../chapter5/table7.yaml
+name: keeper-defender
+fitness:
+  function: opposition         # goals first, then how near the ball came, a shot on target, not losing it
+  games: 5
+player:
+  default_action: hunt1        # Goto Ball
+robocup:
+  target_goals: 1              # an attack ends at its goal
+  max_cycles: 300
+  idle_cycles: 100
+  ball_out_ends: true
+  half_field: true             # the ball back in our half ends the attack
+  start:
+    region: [0, 25, -20, 20]   # x min, x max, y min, y max of the attacker's start (metres)
+    ball: at_feet              # centre | at_feet | loose
+  opponents:
+    helios: env                # env ($HELIOS) or helios-base's folder
+    defenders: 1               # besides the goalkeeper
+    hold_cycles: 5             # an opponent that keeps the ball 5 cycles has won it

@@ -1,0 +1,7 @@
+# keeper-defender.yaml with the goalkeeper alone: one attacker against helios-base's goalkeeper.
+#   trainer play --config trainer/configs/opponents/keeper.yaml --ruleset FILE --games 200
+base: keeper-defender.yaml
+name: keeper
+robocup:
+  opponents:
+    defenders: 0

@@ -1,0 +1,77 @@
+#include "robocup/opponents.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+namespace robocup {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The library folder helios-base's start.sh puts on LD_LIBRARY_PATH (tools/build-helios writes
+// it there), or empty.
+std::string library_path(const std::string& folder) {
+  std::ifstream in(fs::path(folder) / "start.sh");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("LIBPATH=", 0) == 0) return line.substr(8);
+  return {};
+}
+
+std::vector<std::string> environment(const std::string& folder) {
+  std::string path = library_path(folder);
+  if (const char* old = std::getenv("LD_LIBRARY_PATH"); old && *old) path += (path.empty() ? "" : ":") + std::string(old);
+  return rcss::environment_with("LD_LIBRARY_PATH", path);
+}
+
+}  // namespace
+
+std::string helios_folder(const std::string& configured) {
+  std::string f = configured;
+  if (f.empty())
+    if (const char* env = std::getenv("HELIOS")) f = env;
+  if (f.empty())
+    throw std::runtime_error(
+        "no helios-base for the opponents: set HELIOS or robocup.opponents.helios in the experiment to "
+        "the folder tools/build-helios prints");
+  const fs::path p(f);
+  if (!fs::is_directory(p)) throw std::runtime_error("helios-base folder '" + f + "' is not a folder");
+  const auto lacks = [&](const std::string& what) {
+    return std::runtime_error("helios-base folder '" + f + "' has no " + what +
+                              " (tools/build-helios prints the folder it builds)");
+  };
+  if (!fs::is_regular_file(p / "player.conf")) throw lacks("player.conf");
+  if (!fs::is_directory(p / "formations-dt")) throw lacks("formations-dt folder");
+  if (::access((p / "sample_player").c_str(), X_OK) != 0) throw lacks("executable sample_player");
+  return fs::absolute(p).string();
+}
+
+Opponent::Opponent(const OpponentSettings& s, const std::string& folder, int unum, std::uint16_t port,
+                   const fs::path& dir)
+    : unum_(unum),
+      process_(
+          [&] {
+            const fs::path f(folder);
+            std::vector<std::string> args{(f / "sample_player").string(), "--player-config",
+                                          (f / "player.conf").string(), "--config_dir",
+                                          (f / "formations-dt").string(), "-h", "127.0.0.1", "-p",
+                                          std::to_string(port), "-t", s.team};
+            if (unum == 1) args.emplace_back("-g");
+            return args;
+          }(),
+          environment(folder), dir, "opponent-" + std::to_string(unum) + ".log") {}
+
+std::string Opponent::name() const {
+  const std::string who = unum_ == 1 ? "goalkeeper" : "defender " + std::to_string(unum_);
+  return "helios-base's " + who + " (pid " + std::to_string(process_.pid()) + ")";
+}
+
+std::string Opponent::log_tail(std::size_t bytes) const {
+  const std::string all = process_.log();
+  return all.size() > bytes ? "..." + all.substr(all.size() - bytes) : all;
+}
+
+}  // namespace robocup
