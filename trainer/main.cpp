@@ -118,7 +118,12 @@ void add_play(CLI::App& app, run::PlayOptions& o) {
   CLI::App* cmd =
       app.add_subcommand("play", "Play games with a rule set (SimpleSoccer or rcssserver) and count goals");
   add_isolation(cmd, o.isolation);
-  cmd->add_option("--ruleset", o.ruleset, "rule set file")->required()->transform(cli::data_file());
+  CLI::Option* ruleset =
+      cmd->add_option("--ruleset", o.ruleset, "rule set file")->transform(cli::data_file());
+  cmd->add_flag("--helios-attacker", o.helios_attacker,
+                "robocup: helios-base's own attacker plays instead of a rule set, on the same starts "
+                "(needs HELIOS or robocup.opponents.helios)")
+      ->excludes(ruleset);
   cmd->add_option("--config", o.config, "experiment YAML whose player and simulator settings to use")
       ->transform(cli::data_file());
   cmd->add_option("--games", o.games, "games to play, each from a random start")

@@ -17,6 +17,7 @@
 #include "evaluation/fitness.hpp"
 #include "experiment/experiment.hpp"
 #include "robocup/evaluator.hpp"
+#include "run/play.hpp"
 #include "support/error_of.hpp"
 #include "support/live_server.hpp"
 #include "support/processes.hpp"
@@ -70,13 +71,14 @@ TEST(Opponents, TheExperimentNamesThemAndWritesThemBack) {
   EXPECT_TRUE(e.robocup.opponents.helios.empty());  // env: $HELIOS
   EXPECT_TRUE(e.robocup.rules.half_field);
   EXPECT_EQ(e.robocup.start.ball, robocup::StartRegion::Ball::AtFeet);
-  EXPECT_EQ(e.robocup.start.x_max, 25);
+  EXPECT_EQ(e.robocup.start.x_max, 30);
   EXPECT_EQ(e.setup.fitness, evaluation::FitnessFunction::Opposition);
   const experiment::Experiment keeper =
       experiment::load_experiment(test_support::source_path("trainer/configs/opponents/keeper.yaml"));
   EXPECT_EQ(keeper.robocup.opponents.count(), 1);
   const std::string text = experiment::to_yaml(e, "default", "default", "default");
-  const experiment::Experiment back = experiment::parse_experiment(text, test_support::source_path(kKeeperDefender));
+  const experiment::Experiment back =
+      experiment::parse_experiment(text, test_support::source_path(kKeeperDefender));
   EXPECT_EQ(experiment::to_yaml(back, "default", "default", "default"), text);
   EXPECT_EQ(back.robocup.opponents.count(), 2);
   EXPECT_EQ(parse("  opponents: none\n").robocup.opponents.count(), 0);
@@ -90,7 +92,8 @@ TEST(Opponents, BadSettingsAreLocatedErrors) {
     return error_of([&] { parse(section, extra); });
   };
   EXPECT_NE(error("  start:\n    region: [0, 25, -20]\n").find("x.yaml:4"), std::string::npos);
-  EXPECT_NE(error("  start:\n    region: [0, 25, -20]\n").find("[x min, x max, y min, y max]"), std::string::npos);
+  EXPECT_NE(error("  start:\n    region: [0, 25, -20]\n").find("[x min, x max, y min, y max]"),
+            std::string::npos);
   EXPECT_NE(error("  start:\n    region: [25, 0, -20, 20]\n").find("a minimum is above its maximum"),
             std::string::npos);
   EXPECT_NE(error("  start:\n    region: [0, 60, -20, 20]\n").find("x.yaml:4"), std::string::npos);
@@ -156,7 +159,9 @@ robocup::RoboCupSetup opposed_setup(const std::string& binary, const std::string
   return s;
 }
 
-brain::RuleSet champion() { return brain::load_rules(test_support::source_path("rulesets/table5-champion.rules")); }
+brain::RuleSet champion() {
+  return brain::load_rules(test_support::source_path("rulesets/table5-champion.rules"));
+}
 
 // The Table 5 champion against a goalkeeper and a defender: every episode ends in one of the
 // ways an attack ends, the keeper catches some, and nothing of the pitch outlives it.
@@ -189,6 +194,39 @@ TEST(Live, EpisodesAgainstHeliosBaseEndAsAnAttackEnds) {
   EXPECT_EQ(ends[EpisodeEnd::Idle], 0);
 }
 
+// helios-base's own attacker in our player's place: the same starts, its kicks counted from the
+// trainer's view, and it scores against the goalkeeper alone sometimes.
+TEST(Live, HeliosBasesAttackerPlaysTheSameStarts) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  FS_REQUIRE_HELIOS(helios);
+  std::atomic<bool> stop{false};
+  robocup::RoboCupSetup ours = opposed_setup(binary, helios);
+  robocup::RoboCupSetup anchor = ours;
+  anchor.pitch.helios_attacker = true;
+  robocup::RoboCupEvaluator ev(anchor, stop), mine(ours, stop);
+  const brain::Engine engine(champion(), ours.player.membership, ours.player.engine);
+  int kicks = 0, ended_by_play = 0;
+  std::vector<pid_t> pids;
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    const robocup::EpisodeLog l = ev.play_episode(engine, seed, 0);
+    EXPECT_EQ(l.result.start_x, mine.play_episode(engine, seed, 0).result.start_x);
+    kicks += l.result.kicks;
+    ended_by_play += l.result.end != EpisodeEnd::Idle && l.result.end != EpisodeEnd::TimeUp;
+  }
+  EXPECT_GT(kicks, 24) << "it dribbles: more than one kick an episode";
+  EXPECT_EQ(ended_by_play, 12);
+  EXPECT_EQ(ev.restarts(), 0);
+}
+
+TEST(Opponents, HeliosBasesAttackerIsForRcssserverAndTakesNoRuleSet) {
+  run::PlayOptions o;
+  o.helios_attacker = true;
+  EXPECT_NE(error_of([&] { run::play(o, false); }).find("--helios-attacker plays on rcssserver"),
+            std::string::npos);
+  o.helios_attacker = false;
+  EXPECT_NE(error_of([&] { run::play(o, false); }).find("play needs --ruleset"), std::string::npos);
+}
+
 // An opponent killed mid-run: its pitch is replaced and the episode played again.
 TEST(Live, AnOpponentThatDiesIsReplacedWithItsPitch) {
   FS_REQUIRE_LIVE_SERVER(binary);
@@ -217,12 +255,14 @@ void broken_opponent(const std::string& script, const std::string& expected) {
   const test_support::ScratchDir dir("broken-helios");
   std::ofstream(dir.path() / "player.conf") << "";
   fs::create_directory(dir.path() / "formations-dt");
-  std::ofstream(dir.path() / "sample_player") << "#!/bin/sh\necho \"$$\" > " << (dir.path() / "pid").string()
-                                              << "\n" << script << "\n";
+  std::ofstream(dir.path() / "sample_player")
+      << "#!/bin/sh\necho \"$$\" > " << (dir.path() / "pid").string() << "\n"
+      << script << "\n";
   ::chmod((dir.path() / "sample_player").c_str(), 0755);
   std::atomic<bool> stop{false};
   robocup::RoboCupSetup setup = opposed_setup(binary, dir.path().string());
   setup.pitch.startup = 1500ms;
+  setup.attempts = 1;
   robocup::RoboCupEvaluator ev(setup, stop);
   const brain::Engine engine(champion(), setup.player.membership, setup.player.engine);
   const std::string e = error_of([&] { ev.play_episode(engine, 1, 0); });
@@ -235,8 +275,11 @@ void broken_opponent(const std::string& script, const std::string& expected) {
 }
 
 TEST(Live, AnOpponentThatCrashesAtOnceIsNamed) {
-  broken_opponent("echo 'cannot load librcsc' >&2; exit 127", "ended before it joined; its output ends:\ncannot load librcsc");
+  broken_opponent("echo 'cannot load librcsc' >&2; exit 127",
+                  "ended before it joined; its output ends:\ncannot load librcsc");
 }
-TEST(Live, AnOpponentThatNeverJoinsIsNamed) { broken_opponent("exec sleep 60", "did not join within 1500 ms"); }
+TEST(Live, AnOpponentThatNeverJoinsIsNamed) {
+  broken_opponent("exec sleep 60", "did not join within 1500 ms");
+}
 
 }  // namespace

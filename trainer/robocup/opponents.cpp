@@ -23,7 +23,8 @@ std::string library_path(const std::string& folder) {
 
 std::vector<std::string> environment(const std::string& folder) {
   std::string path = library_path(folder);
-  if (const char* old = std::getenv("LD_LIBRARY_PATH"); old && *old) path += (path.empty() ? "" : ":") + std::string(old);
+  if (const char* old = std::getenv("LD_LIBRARY_PATH"); old && *old)
+    path += (path.empty() ? "" : ":") + std::string(old);
   return rcss::environment_with("LD_LIBRARY_PATH", path);
 }
 
@@ -49,27 +50,51 @@ std::string helios_folder(const std::string& configured) {
   return fs::absolute(p).string();
 }
 
-Opponent::Opponent(const OpponentSettings& s, const std::string& folder, int unum, std::uint16_t port,
-                   const fs::path& dir)
-    : unum_(unum),
-      process_(
-          [&] {
-            const fs::path f(folder);
-            std::vector<std::string> args{(f / "sample_player").string(), "--player-config",
-                                          (f / "player.conf").string(), "--config_dir",
-                                          (f / "formations-dt").string(), "-h", "127.0.0.1", "-p",
-                                          std::to_string(port), "-t", s.team};
-            if (unum == 1) args.emplace_back("-g");
-            return args;
-          }(),
-          environment(folder), dir, "opponent-" + std::to_string(unum) + ".log") {}
+namespace {
 
-std::string Opponent::name() const {
-  const std::string who = unum_ == 1 ? "goalkeeper" : "defender " + std::to_string(unum_);
-  return "helios-base's " + who + " (pid " + std::to_string(process_.pid()) + ")";
+std::string log_name(const fs::path& dir, const std::string& team) {
+  for (int n = 1;; ++n) {
+    const std::string name = "helios-" + team + "-" + std::to_string(n) + ".log";
+    if (!fs::exists(dir / name)) return name;
+  }
 }
 
-std::string Opponent::log_tail(std::size_t bytes) const {
+std::vector<std::string> arguments(const std::string& folder, const std::string& team, bool goalie,
+                                   std::uint16_t port) {
+  const fs::path f(folder);
+  std::vector<std::string> args{(f / "sample_player").string(),
+                                "--player-config",
+                                (f / "player.conf").string(),
+                                "--config_dir",
+                                (f / "formations-dt").string(),
+                                "-h",
+                                "127.0.0.1",
+                                "-p",
+                                std::to_string(port),
+                                "-t",
+                                team};
+  if (goalie) args.emplace_back("-g");
+  return args;
+}
+
+}  // namespace
+
+HeliosPlayer::HeliosPlayer(const std::string& folder, const std::string& team, bool goalie, std::string role,
+                           std::uint16_t port, const fs::path& dir)
+    : role_(std::move(role)),
+      process_(arguments(folder, team, goalie, port), environment(folder), dir, log_name(dir, team)) {}
+
+std::unique_ptr<HeliosPlayer> start_opponent(const OpponentSettings& s, int unum, std::uint16_t port,
+                                             const fs::path& dir) {
+  return std::make_unique<HeliosPlayer>(
+      s.helios, s.team, unum == 1, unum == 1 ? "goalkeeper" : "defender " + std::to_string(unum), port, dir);
+}
+
+std::string HeliosPlayer::name() const {
+  return "helios-base's " + role_ + " (pid " + std::to_string(process_.pid()) + ")";
+}
+
+std::string HeliosPlayer::log_tail(std::size_t bytes) const {
   const std::string all = process_.log();
   return all.size() > bytes ? "..." + all.substr(all.size() - bytes) : all;
 }

@@ -16,9 +16,9 @@
 namespace robocup {
 
 struct OpponentSettings {
-  std::string helios;              // helios-base's folder (tools/build-helios); empty: $HELIOS
-  int defenders = -1;              // -1: no opponents at all; else a goalkeeper and this many defenders
-  int hold_cycles = 10;            // an opponent with the ball this many cycles in a row wins it
+  std::string helios;    // helios-base's folder (tools/build-helios); empty: $HELIOS
+  int defenders = -1;    // -1: no opponents at all; else a goalkeeper and this many defenders
+  int hold_cycles = 10;  // an opponent with the ball this many cycles in a row wins it
   std::string team = "HELIOS_base";
   int count() const { return defenders < 0 ? 0 : defenders + 1; }
 };
@@ -27,21 +27,25 @@ struct OpponentSettings {
 // advice when it does not hold an executable sample_player, player.conf and formations-dt.
 std::string helios_folder(const std::string& configured);
 
-// One helios-base player of the opponents, uniform number `unum` (1 is the goalkeeper), joining
-// the server on `port`, run in `dir` with its output in opponent-N.log.
-class Opponent {
+// One helios-base player, `role` ("goalkeeper", "defender 2", "attacker"), joining team `team`
+// on the server of `port` (as its goalkeeper when `goalie`), run in `dir` with its output in
+// helios-TEAM-N.log, where N counts the players started there.
+class HeliosPlayer {
  public:
-  Opponent(const OpponentSettings& s, const std::string& folder, int unum, std::uint16_t port,
-           const std::filesystem::path& dir);
-  int unum() const { return unum_; }
+  HeliosPlayer(const std::string& folder, const std::string& team, bool goalie, std::string role,
+               std::uint16_t port, const std::filesystem::path& dir);
   bool running() { return process_.running(); }
   pid_t pid() const { return process_.pid(); }
-  std::string name() const;              // "helios-base's goalkeeper (pid P)"
+  std::string name() const;  // "helios-base's goalkeeper (pid P)"
   std::string log_tail(std::size_t bytes = 600) const;
 
  private:
-  int unum_;
+  std::string role_;
   rcss::ChildProcess process_;
 };
+
+// Opponent `unum` of `s`: the goalkeeper for 1, else a defender.
+std::unique_ptr<HeliosPlayer> start_opponent(const OpponentSettings& s, int unum, std::uint16_t port,
+                                             const std::filesystem::path& dir);
 
 }  // namespace robocup

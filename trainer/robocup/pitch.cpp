@@ -138,6 +138,8 @@ void Pitch::fail(const std::string& what) {
 
 void Pitch::start(const PitchSettings& s) {
   opponents_.clear();
+  helios_attacker_.reset();
+  attacker_unum_ = s.helios_attacker ? 11 : 1;
   player_link_.reset();
   trainer_.reset();
   session_.reset();
@@ -165,13 +167,15 @@ void Pitch::start(const PitchSettings& s) {
       if ((joined = m.kind == Kind::Init)) break;
     }
   }
+  if (s.helios_attacker) join_dummies(attacker_unum_ - 1);
   trainer_->send(rcss::ear_command(true));
   trainer_->send(rcss::eye_command(true));
   // Then the player, until the trainer sees it on the pitch.
   View view;
   std::vector<std::string> out;
   auto next_hello = Clock::now();
-  while (!view.player_seen) {
+  if (s.helios_attacker) join_helios_attacker(s);
+  while (!s.helios_attacker && !view.player_seen) {
     if (Clock::now() > deadline)
       fail("did not take the player within " + std::to_string(s.startup.count()) + " ms");
     if (!session_->connected() && Clock::now() >= next_hello) {
@@ -206,10 +210,9 @@ void Pitch::join_opponents(const PitchSettings& s) {
   for (int unum = 1; unum <= s.opponents.count(); ++unum) {
     {
       const rcss::PrivateNetwork::Scope inside(s.network.get());  // its socket with the server's
-      opponents_.push_back(
-          std::make_unique<Opponent>(s.opponents, s.opponents.helios, unum, server_->port(), server_->dir()));
+      opponents_.push_back(start_opponent(s.opponents, unum, server_->port(), server_->dir()));
     }
-    const Opponent& o = *opponents_.back();
+    const HeliosPlayer& o = *opponents_.back();
     const auto deadline = Clock::now() + s.startup;
     View view = last_view_;
     const auto in = [&] {
@@ -225,7 +228,45 @@ void Pitch::join_opponents(const PitchSettings& s) {
   }
 }
 
-void Pitch::fail(const Opponent& o, const std::string& what) {
+// Clients that join our team and leave at once: rcssserver numbers players in the order they join
+// and never gives a number again, so the next player of ours gets number count + 1. Done before
+// the trainer's eye is on, when the server waits for nobody.
+void Pitch::join_dummies(int count) {
+  for (int k = 0; k < count; ++k) {
+    std::unique_ptr<rcss::Connection> link;
+    {
+      const rcss::PrivateNetwork::Scope inside(settings_.network.get());
+      link = std::make_unique<rcss::Connection>("127.0.0.1", server_->port());
+    }
+    const auto deadline = Clock::now() + settings_.startup;
+    bool joined = false;
+    while (!joined) {
+      if (Clock::now() > deadline || !server_->running()) fail("did not take a stand-in player");
+      link->send("(init " + settings_.player.team + " (version 19))");
+      for (auto r = link->receive(200ms); r && !joined; r = link->receive(20ms))
+        joined = r->rfind("(init ", 0) == 0;
+    }
+    link->send("(bye)");
+  }
+}
+
+void Pitch::join_helios_attacker(const PitchSettings& s) {
+  {
+    const rcss::PrivateNetwork::Scope inside(s.network.get());
+    helios_attacker_ = std::make_unique<HeliosPlayer>(s.opponents.helios, s.player.team, false, "attacker",
+                                                      server_->port(), server_->dir());
+  }
+  const auto deadline = Clock::now() + s.startup;
+  View view = last_view_;
+  while (!view.player_seen) {
+    if (!helios_attacker_->running()) fail(*helios_attacker_, "ended before it joined");
+    if (Clock::now() > deadline)
+      fail(*helios_attacker_, "did not join within " + std::to_string(s.startup.count()) + " ms");
+    idle_cycle(view);
+  }
+}
+
+void Pitch::fail(const HeliosPlayer& o, const std::string& what) {
   throw PitchFailure(o.name() + ", an opponent on the rcssserver of port " + std::to_string(server_->port()) +
                      ", " + what + "; its output ends:\n" + o.log_tail());
 }
@@ -239,6 +280,17 @@ std::vector<pid_t> Pitch::opponent_pids() const {
 void Pitch::check_opponents() {
   for (const auto& o : opponents_)
     if (!o->running()) fail(*o, "has exited");
+  if (helios_attacker_ && !helios_attacker_->running()) fail(*helios_attacker_, "has exited");
+}
+
+// The ball, within the attacker's reach a cycle ago, gained speed or turned more than the decay
+// and the noise explain: it kicked (or tackled) it.
+bool Pitch::kicked_by_attacker(const View& before, const View& now, double decay) const {
+  if (std::hypot(before.ball_x - before.player_x, before.ball_y - before.player_y) >
+      session_->world().kickable_area() + 0.2)
+    return false;
+  const double ex = before.ball_vx * decay, ey = before.ball_vy * decay;
+  return std::hypot(now.ball_vx - ex, now.ball_vy - ey) > 0.1;
 }
 
 bool Pitch::opponent_holds_ball(const View& view) const {
@@ -295,7 +347,7 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
               view.ball_y = o.y;
               view.ball_vx = o.vx;
               view.ball_vy = o.vy;
-            } else if (o.type == rcss::SeenObject::Type::Player && o.unum == 1 &&
+            } else if (o.type == rcss::SeenObject::Type::Player && o.unum == attacker_unum_ &&
                        o.team == settings_.player.team) {
               view.player_seen = true;
               view.player_x = o.x;
@@ -332,7 +384,7 @@ void Pitch::answer() {
 
 void Pitch::place(const Placement& p) {
   trainer_->send(rcss::change_mode_command("play_on"));
-  trainer_->send(rcss::trainer_move_player(settings_.player.team, 1, p.x, p.y, 0));
+  trainer_->send(rcss::trainer_move_player(settings_.player.team, attacker_unum_, p.x, p.y, 0));
   for (std::size_t k = 0; k < p.opponents.size() && k < opponents_.size(); ++k)
     trainer_->send(rcss::trainer_move_player(settings_.opponents.team, static_cast<int>(k) + 1,
                                              p.opponents[k].first, p.opponents[k].second, 180));
@@ -401,16 +453,24 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
     sent_.clear();
     answer();
     out.clear();
+    const View before = view;
     pump(view, out);
     last_view_ = view;
     ++cycles_;
     r.cycles = time_ - start;
-    const auto [kicks, now_actions] = counters();
-    const bool kicked = kicks - kicks0 > r.kicks;
-    r.kicks = kicks - kicks0;
-    if (now_actions != actions) {
-      actions = now_actions;
-      last_action = time_;
+    bool kicked = false;
+    if (helios_attacker_) {  // no sense_body of its own: its kicks as the trainer sees them
+      kicked = r.cycles > 1 && kicked_by_attacker(before, view, decay);  // not the placement's jump
+      r.kicks += kicked ? 1 : 0;
+      last_action = time_;  // and helios-base's player is never idle
+    } else {
+      const auto [kicks, now_actions] = counters();
+      kicked = kicks - kicks0 > r.kicks;
+      r.kicks = kicks - kicks0;
+      if (now_actions != actions) {
+        actions = now_actions;
+        last_action = time_;
+      }
     }
     check_opponents();
     r.closest_to_goal = std::min(r.closest_to_goal, to_goal(view.ball_x, view.ball_y));

@@ -92,7 +92,10 @@ struct PitchSettings {
   std::chrono::milliseconds startup{5000};   // the server must take both clients within this
   StartRegion start;
   OpponentSettings opponents;  // helios: the folder, resolved (helios_folder)
-  std::filesystem::path dir;   // run the server here (game logs); empty: scratch
+  // helios-base's own attacker plays in our player's place (the anchor of issue 42's baselines):
+  // it joins as number 11, helios-base's centre forward, after 10 stand-ins that leave at once.
+  bool helios_attacker = false;
+  std::filesystem::path dir;  // run the server here (game logs); empty: scratch
   std::function<void(const rcss::ServerProcess&)> on_start;  // told of each server once both clients are in
   // Where the server and its clients live when this process keeps the host's network (an MPI
   // rank); null: this process's own namespace.
@@ -171,9 +174,12 @@ class Pitch {
   bool pump(View& view, std::vector<std::string>& player_out);  // until the next cycle is complete
   void idle_cycle(View& view);  // one cycle in which the player decides with the idle engine
   void fail(const std::string& what);
-  void fail(const Opponent& o, const std::string& what);
+  void fail(const HeliosPlayer& o, const std::string& what);
+  void join_dummies(int count);
+  void join_helios_attacker(const PitchSettings& settings);
   void check_opponents();
   bool opponent_holds_ball(const View& view) const;
+  bool kicked_by_attacker(const View& before, const View& now, double decay) const;
   void place(const Placement& p);
   void answer();  // the trainer's (done) for the cycle in hand
 
@@ -184,7 +190,9 @@ class Pitch {
   std::unique_ptr<rcss::Connection> trainer_, player_link_;
   std::unique_ptr<brain::Engine> idle_engine_;  // decides between episodes
   std::unique_ptr<rcss::Session> session_;
-  std::vector<std::unique_ptr<Opponent>> opponents_;  // stopped before the server
+  std::vector<std::unique_ptr<HeliosPlayer>> opponents_;  // stopped before the server
+  std::unique_ptr<HeliosPlayer> helios_attacker_;         // in our player's place, when asked
+  int attacker_unum_ = 1;
   rcss::Decoder trainer_decoder_;
   bool trainer_owes_done_ = false;
   bool fresh_view_ = false;  // a see_global not yet consumed (real-time mode)

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -74,10 +75,38 @@ PlaySummary summarise(const std::vector<GameScore>& games, bool print) {
   s.goals_per_game = goals / n;
   s.kicks_per_game = kicks / n;
   s.mean_fitness = fitness / n;
+  double squares = 0;
+  for (const GameScore& g : games) squares += (g.goals - s.goals_per_game) * (g.goals - s.goals_per_game);
+  const double se = s.games > 1 ? std::sqrt(squares / (n - 1) / n) : 0;
   if (print)
-    std::printf("%d games: %.3f goals per game, %.1f%% of games with at least one goal, mean fitness %.4f\n",
-                s.games, s.goals_per_game, 100.0 * s.games_with_goal / n, s.mean_fitness);
+    std::printf(
+        "%d games: %.3f goals per game (standard error %.3f), %.1f%% of games with at least one goal, mean "
+        "fitness %.4f\n",
+        s.games, s.goals_per_game, se, 100.0 * s.games_with_goal / n, s.mean_fitness);
   return s;
+}
+
+// "ended by: caught 80 (40.0%), lost 41 (20.5%), ...", and the shots on target a game.
+void print_ends(const std::vector<robocup::EpisodeLog>& games, bool print) {
+  if (!print || games.empty()) return;
+  std::vector<int> ends(robocup::kEpisodeEndWords.words.size());
+  int shots = 0;
+  for (const robocup::EpisodeLog& l : games) {
+    ++ends[static_cast<std::size_t>(l.result.end)];
+    shots += l.result.shots;
+  }
+  std::string line;
+  for (std::size_t k = 0; k < ends.size(); ++k)
+    if (ends[k] > 0) {
+      char part[80];
+      std::snprintf(part, sizeof part, "%s%.*s %d (%.1f%%)", line.empty() ? "" : ", ",
+                    static_cast<int>(robocup::kEpisodeEndWords.words[k].size()),
+                    robocup::kEpisodeEndWords.words[k].data(), ends[k],
+                    100.0 * ends[k] / static_cast<double>(games.size()));
+      line += part;
+    }
+  std::printf("ended by: %s; shots on target %.3f a game\n", line.c_str(),
+              shots / static_cast<double>(games.size()));
 }
 
 // Game `g` on its own server in `dir`, with the game log on and the per-cycle log beside it.
@@ -118,6 +147,10 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
   }
   const brain::Engine engine(file.rules, e.setup.player.membership, e.setup.player.engine);
   robocup::RoboCupSetup setup = experiment::robocup_setup(e, o.threads);
+  if (o.helios_attacker) {
+    setup.pitch.helios_attacker = true;
+    setup.pitch.opponents.helios = robocup::helios_folder(e.robocup.opponents.helios);
+  }
   if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P
     setup.pitch.on_start = [](const rcss::ServerProcess& s) {
       spdlog::info("rcssserver (pid {}) on port {}", static_cast<int>(s.pid()), s.port());
@@ -130,7 +163,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
     return out;
   };
   if (!o.log_dir.empty()) {
-    const GameProvenance p{o.ruleset,
+    const GameProvenance p{o.helios_attacker ? std::string("helios-base's attacker") : o.ruleset,
                            profile::header_text(file),
                            file.has_profile,
                            experiment::player_profile(e),
@@ -152,6 +185,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
       std::fflush(stdout);
       progress.advance();
     }
+    print_ends(games, print);
     return summarise(scores(), print);
   }
   robocup::RoboCupEvaluator evaluator(setup, rcss::stop_requested());
@@ -170,6 +204,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
     }
     progress.advance();
   });
+  print_ends(games, print);
   return summarise(scores(), print);
 }
 
@@ -250,6 +285,15 @@ std::string game_yaml(const GameProvenance& p, std::uint64_t game_seed, const ro
 
 PlaySummary play(const PlayOptions& o, bool print) {
   Experiment e = o.config.empty() ? experiment::default_experiment() : experiment::load_experiment(o.config);
+  if (o.helios_attacker) {
+    if (o.environment == brain::Environment::SimpleSoccer ||
+        (!o.environment && e.environment != brain::Environment::RoboCup))
+      throw std::runtime_error(
+          "--helios-attacker plays on rcssserver: give a robocup experiment or --env robocup");
+    return play_robocup(o, std::move(e), profile::RuleFile{}, print);
+  }
+  if (o.ruleset.empty())
+    throw std::runtime_error("play needs --ruleset FILE (or, on rcssserver, --helios-attacker)");
   const profile::RuleFile file = read_rule_file(o, e);  // in the experiment's own environment
   if (o.environment) experiment::set_environment(e, *o.environment);
   if (e.environment == brain::Environment::RoboCup) return play_robocup(o, std::move(e), file, print);

@@ -34,6 +34,8 @@ struct PlayOptions {
   std::string log_dir;                            // robocup: write game-NNN folders here
   std::string server_options;                     // robocup: options file instead of the experiment's
   rcss::Isolation isolation = rcss::Isolation::Preferred;  // robocup: the servers' network namespace
+  // robocup: helios-base's own attacker plays instead of a rule set (the baseline of issue 42)
+  bool helios_attacker = false;
 };
 
 struct PlaySummary {

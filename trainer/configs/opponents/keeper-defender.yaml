@@ -19,7 +19,7 @@ robocup:
   ball_out_ends: true
   half_field: true             # the ball back in our half ends the attack
   start:
-    region: [0, 25, -20, 20]   # x min, x max, y min, y max of the attacker's start (metres)
+    region: [5, 30, -20, 20]   # x min, x max, y min, y max of the attacker's start (metres)
     ball: at_feet              # centre | at_feet | loose
   opponents:
     helios: env                # env ($HELIOS) or helios-base's folder
