@@ -15,7 +15,7 @@ fs_fuzz_target(fuzz_checkpoint ga/fuzz/fuzz_checkpoint.cpp ga)
 
 # evaluation: what every evaluator shares: fitness functions, the mean over games, game seeds,
 # the player setup.
-add_library(evaluation evaluation/fitness.cpp)
+add_library(evaluation evaluation/fitness.cpp evaluation/opposition.cpp)
 target_link_libraries(evaluation PUBLIC ga skills)
 
 # simplesoccer_evaluation: the SimpleSoccer evaluator, on every core.

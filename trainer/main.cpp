@@ -122,7 +122,7 @@ void add_play(CLI::App& app, run::PlayOptions& o) {
       cmd->add_option("--ruleset", o.ruleset, "rule set file")->transform(cli::data_file());
   cmd->add_flag("--helios-attacker", o.helios_attacker,
                 "robocup: helios-base's own attacker plays instead of a rule set, on the same starts "
-                "(needs HELIOS or robocup.opponents.helios)")
+                "(needs HELIOS or opposition.helios)")
       ->excludes(ruleset);
   cmd->add_option("--config", o.config, "experiment YAML whose player and simulator settings to use")
       ->transform(cli::data_file());

@@ -33,15 +33,15 @@ using test_support::error_of;
 
 const std::string kKeeperDefender = "trainer/configs/opponents/keeper-defender.yaml";
 
-experiment::Experiment parse(const std::string& robocup_section, const std::string& extra = "") {
-  return experiment::parse_experiment("environment: robocup\n" + extra + "robocup:\n" + robocup_section,
+experiment::Experiment parse(const std::string& opposition_section) {
+  return experiment::parse_experiment("environment: robocup\nopposition:\n" + opposition_section,
                                       test_support::source_path("trainer/configs/x.yaml"));
 }
 
 TEST(Opponents, StartsAreReproducibleAndInTheirRegion) {
-  const robocup::StartRegion region{0, 25, -20, 20, robocup::StartRegion::Ball::AtFeet};
+  const evaluation::StartRegion region{0, 25, -20, 20, evaluation::StartRegion::Ball::AtFeet};
   for (std::uint64_t seed = 0; seed < 200; ++seed) {
-    const robocup::Placement p = robocup::start_placement(seed, region, 3);
+    const evaluation::Placement p = evaluation::start_placement(seed, region, 3);
     EXPECT_GE(p.x, 0);
     EXPECT_LE(p.x, 25);
     EXPECT_LE(std::abs(p.y), 20);
@@ -55,42 +55,40 @@ TEST(Opponents, StartsAreReproducibleAndInTheirRegion) {
       EXPECT_LE(p.opponents[k].first, 47);
       EXPECT_LE(std::abs(p.opponents[k].second), 15);
     }
-    EXPECT_EQ(p.opponents[1].first, robocup::start_placement(seed, region, 3).opponents[1].first);
+    EXPECT_EQ(p.opponents[1].first, evaluation::start_placement(seed, region, 3).opponents[1].first);
   }
   // Table 8's start is as it was: the same player spots, the ball on the centre spot.
-  const robocup::Placement table8 = robocup::start_placement(7);
-  EXPECT_EQ(table8.x, robocup::start_placement(7, {}, 2).x);
+  const evaluation::Placement table8 = evaluation::start_placement(7);
+  EXPECT_EQ(table8.x, evaluation::start_placement(7, {}, 2).x);
   EXPECT_EQ(table8.ball_x, 0);
   EXPECT_TRUE(table8.opponents.empty());
 }
 
 TEST(Opponents, TheExperimentNamesThemAndWritesThemBack) {
   const experiment::Experiment e = experiment::load_experiment(test_support::source_path(kKeeperDefender));
-  EXPECT_EQ(e.robocup.opponents.count(), 2);
-  EXPECT_EQ(e.robocup.opponents.hold_cycles, 5);
-  EXPECT_TRUE(e.robocup.opponents.helios.empty());  // env: $HELIOS
-  EXPECT_TRUE(e.robocup.rules.half_field);
-  EXPECT_EQ(e.robocup.start.ball, robocup::StartRegion::Ball::AtFeet);
-  EXPECT_EQ(e.robocup.start.x_max, 30);
+  EXPECT_EQ(e.opposition.count(), 2);
+  EXPECT_EQ(e.opposition.hold_cycles, 5);
+  EXPECT_TRUE(e.opposition.helios.empty());  // env: $HELIOS
+  EXPECT_TRUE(e.opposition.half_field);
+  EXPECT_EQ(e.opposition.start.ball, evaluation::StartRegion::Ball::AtFeet);
+  EXPECT_EQ(e.opposition.start.x_max, 30);
   EXPECT_EQ(e.setup.fitness, evaluation::FitnessFunction::Opposition);
   const experiment::Experiment keeper =
       experiment::load_experiment(test_support::source_path("trainer/configs/opponents/keeper.yaml"));
-  EXPECT_EQ(keeper.robocup.opponents.count(), 1);
+  EXPECT_EQ(keeper.opposition.count(), 1);
   const std::string text = experiment::to_yaml(e, "default", "default", "default");
   const experiment::Experiment back =
       experiment::parse_experiment(text, test_support::source_path(kKeeperDefender));
   EXPECT_EQ(experiment::to_yaml(back, "default", "default", "default"), text);
-  EXPECT_EQ(back.robocup.opponents.count(), 2);
-  EXPECT_EQ(parse("  opponents: none\n").robocup.opponents.count(), 0);
+  EXPECT_EQ(back.opposition.count(), 2);
+  EXPECT_EQ(parse("  defenders: none\n").opposition.count(), 0);
   EXPECT_EQ(experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/table7.yaml"))
-                .robocup.opponents.count(),
+                .opposition.count(),
             0);
 }
 
 TEST(Opponents, BadSettingsAreLocatedErrors) {
-  const auto error = [](const std::string& section, const std::string& extra = "") {
-    return error_of([&] { parse(section, extra); });
-  };
+  const auto error = [](const std::string& section) { return error_of([&] { parse(section); }); };
   EXPECT_NE(error("  start:\n    region: [0, 25, -20]\n").find("x.yaml:4"), std::string::npos);
   EXPECT_NE(error("  start:\n    region: [0, 25, -20]\n").find("[x min, x max, y min, y max]"),
             std::string::npos);
@@ -99,9 +97,9 @@ TEST(Opponents, BadSettingsAreLocatedErrors) {
   EXPECT_NE(error("  start:\n    region: [0, 60, -20, 20]\n").find("x.yaml:4"), std::string::npos);
   EXPECT_NE(error("  start:\n    ball: head\n").find("centre, at_feet"), std::string::npos);
   EXPECT_NE(error("  half_field: true\n").find("the start region must lie in theirs"), std::string::npos);
-  EXPECT_NE(error("  opponents: some\n").find("expected none or a map"), std::string::npos);
-  EXPECT_NE(error("  opponents:\n    defenders: 11\n").find("x.yaml:4"), std::string::npos);
-  EXPECT_NE(error("  opponents:\n    keeper: 1\n").find("keeper"), std::string::npos);
+  EXPECT_NE(error("  defenders: some\n").find("x.yaml:3"), std::string::npos);
+  EXPECT_NE(error("  defenders: 11\n").find("x.yaml:3"), std::string::npos);
+  EXPECT_NE(error("  keeper: 1\n").find("keeper"), std::string::npos);
   const std::string simplesoccer = error_of([] {
     experiment::parse_experiment("fitness:\n  function: opposition\n",
                                  test_support::source_path("trainer/configs/x.yaml"));
@@ -146,13 +144,13 @@ TEST(Opponents, AMissingOrBrokenHeliosFolderIsAClearError) {
   ::unsetenv("HELIOS");
   const std::string unset = error_of([] { robocup::helios_folder(""); });
   if (!kept.empty()) ::setenv("HELIOS", kept.c_str(), 1);
-  EXPECT_NE(unset.find("set HELIOS or robocup.opponents.helios"), std::string::npos) << unset;
+  EXPECT_NE(unset.find("set HELIOS or opposition.helios"), std::string::npos) << unset;
 }
 
 robocup::RoboCupSetup opposed_setup(const std::string& binary, const std::string& helios) {
   experiment::Experiment e = experiment::load_experiment(test_support::source_path(kKeeperDefender));
   e.robocup.server = binary;
-  e.robocup.opponents.helios = helios;
+  e.opposition.helios = helios;
   robocup::RoboCupSetup s = experiment::robocup_setup(e, 1);
   s.pitch.server.options = test_support::training_options();
   s.games = 1;

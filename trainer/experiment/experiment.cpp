@@ -79,7 +79,7 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
 }
 
 // start: region [x min, x max, y min, y max] of the player, ball centre | at_feet | loose.
-void read_start(const ConfigNode& n, robocup::StartRegion& s) {
+void read_start(const ConfigNode& n, evaluation::StartRegion& s) {
   n.only_keys({"region", "ball"});
   if (n.has("region")) {
     const ConfigNode r = n["region"];
@@ -91,29 +91,34 @@ void read_start(const ConfigNode& n, robocup::StartRegion& s) {
     s.y_max = r.at(3).number_in(-34, 34);
     if (s.x_min > s.x_max || s.y_min > s.y_max) r.fail("a minimum is above its maximum");
   }
-  if (n.has("ball")) s.ball = n["ball"].word(robocup::kStartBallWords);
+  if (n.has("ball")) s.ball = n["ball"].word(evaluation::kStartBallWords);
 }
 
-// opponents: none, or helios (env or a folder), defenders (a goalkeeper and this many), hold_cycles.
-void read_opponents(const ConfigNode& n, robocup::OpponentSettings& o) {
-  if (!n.is_map()) {
-    if (n.text() != "none") n.fail("expected none or a map of helios, defenders and hold_cycles");
-    o.defenders = -1;
-    return;
+// opposition: start, half_field, defenders (none, or a goalkeeper and this many), hold_cycles, helios.
+void read_opposition(const ConfigNode& n, evaluation::Opposition& o) {
+  n.only_keys({"start", "half_field", "defenders", "hold_cycles", "helios"});
+  if (n.has("start")) read_start(n["start"], o.start);
+  if (n.has("half_field")) o.half_field = n["half_field"].boolean();
+  if (n.has("defenders")) {
+    const ConfigNode d = n["defenders"];
+    o.defenders =
+        !d.is_map() && !d.is_sequence() && d.text() == "none" ? -1 : static_cast<int>(d.integer_in(0, 10));
   }
-  n.only_keys({"helios", "defenders", "hold_cycles"});
+  if (n.has("hold_cycles")) o.hold_cycles = static_cast<int>(n["hold_cycles"].integer_in(1, 100000));
   if (n.has("helios")) {
     o.helios = n["helios"].text();
     if (o.helios == "env") o.helios.clear();
   }
-  o.defenders =
-      n.has("defenders") ? static_cast<int>(n["defenders"].integer_in(0, 10)) : std::max(o.defenders, 0);
-  if (n.has("hold_cycles")) o.hold_cycles = static_cast<int>(n["hold_cycles"].integer_in(1, 100000));
+  if (o.half_field && o.start.x_min < 0)
+    n[n.has("start") ? "start" : "half_field"].fail(
+        "half_field ends an episode when the ball is back in our half, so the start region must lie in "
+        "theirs "
+        "(x min at least 0)");
 }
 
 void read_robocup(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
   n.only_keys({"server", "servers", "options", "target_goals", "max_cycles", "idle_cycles", "ball_out_ends",
-               "half_field", "start", "opponents", "watchdog_ms"});
+               "watchdog_ms"});
   RoboCupSettings& r = e.robocup;
   if (n.has("server")) {
     r.server = n["server"].text();
@@ -134,14 +139,6 @@ void read_robocup(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
   if (n.has("max_cycles")) r.rules.max_cycles = static_cast<int>(n["max_cycles"].integer_in(1, 100000000));
   if (n.has("idle_cycles")) r.rules.idle_cycles = static_cast<int>(n["idle_cycles"].integer_in(1, 100000000));
   if (n.has("ball_out_ends")) r.rules.ball_out_ends = n["ball_out_ends"].boolean();
-  if (n.has("half_field")) r.rules.half_field = n["half_field"].boolean();
-  if (n.has("start")) read_start(n["start"], r.start);
-  if (n.has("opponents")) read_opponents(n["opponents"], r.opponents);
-  if (r.rules.half_field && r.start.x_min < 0)
-    n[n.has("start") ? "start" : "half_field"].fail(
-        "half_field ends an episode when the ball is back in our half, so the start region must lie in "
-        "theirs "
-        "(x min at least 0)");
   if (n.has("watchdog_ms")) r.watchdog_ms = static_cast<int>(n["watchdog_ms"].integer_in(100, 600000));
 }
 
@@ -167,10 +164,8 @@ robocup::RoboCupSetup robocup_setup(const Experiment& e, int servers) {
   s.pitch.server.binary = rcss::server_binary(e.robocup.server);
   s.pitch.server.options = rcss::parse_options(e.robocup.options_text, "server options");
   s.pitch.rules = e.robocup.rules;
-  s.pitch.start = e.robocup.start;
-  s.pitch.opponents = e.robocup.opponents;
-  if (s.pitch.opponents.count() > 0)
-    s.pitch.opponents.helios = robocup::helios_folder(e.robocup.opponents.helios);
+  s.pitch.opposition = e.opposition;
+  if (e.opposition.count() > 0) s.pitch.opposition.helios = robocup::helios_folder(e.opposition.helios);
   s.pitch.watchdog = std::chrono::milliseconds(e.robocup.watchdog_ms);
   s.pitch.player.default_action = e.setup.player.default_action;
   s.pitch.player.directional = e.setup.player.directional;
@@ -273,7 +268,7 @@ Experiment parse_experiment(std::string_view text, const std::string& path, std:
   chain.emplace_back(path);
   const ConfigNode root = ConfigNode::parse(text, path);
   root.only_keys({"base", "name", "environment", "trials", "seed", "ga", "fitness", "player", "simulator",
-                  "snapshots", "walk", "seeding", "robocup"});
+                  "snapshots", "walk", "seeding", "robocup", "opposition"});
   const fsys::path dir = fsys::path(path).parent_path();
   // An experiment may name a base experiment and change only some of its settings.
   Experiment e = root.has("base") ? load_base(root["base"], dir, chain) : default_experiment();
@@ -311,6 +306,7 @@ Experiment parse_experiment(std::string_view text, const std::string& path, std:
   }
   if (root.has("player")) read_player(root["player"], dir, e);
   if (root.has("robocup")) read_robocup(root["robocup"], dir, e);
+  if (root.has("opposition")) read_opposition(root["opposition"], e.opposition);
   if (e.environment == brain::Environment::RoboCup &&
       e.setup.fitness == evaluation::FitnessFunction::SimpleSoccer) {
     const ConfigNode where = root.has("fitness") ? root["fitness"] : root;
@@ -404,24 +400,24 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
     put("max_cycles", r.rules.max_cycles);
     put("idle_cycles", r.rules.idle_cycles);
     put("ball_out_ends", r.rules.ball_out_ends);
-    put("half_field", r.rules.half_field);
-    y << YAML::Key << "start" << YAML::Value << YAML::BeginMap;
-    y << YAML::Key << "region" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(r.start.x_min)
-      << num(r.start.x_max) << num(r.start.y_min) << num(r.start.y_max) << YAML::EndSeq;
-    put("ball", std::string(robocup::kStartBallWords.word(r.start.ball)));
-    y << YAML::EndMap;
-    if (r.opponents.count() == 0) {
-      put("opponents", std::string("none"));
-    } else {
-      y << YAML::Key << "opponents" << YAML::Value << YAML::BeginMap;
-      put("helios", r.opponents.helios.empty() ? std::string("env") : r.opponents.helios);
-      put("defenders", r.opponents.defenders);
-      put("hold_cycles", r.opponents.hold_cycles);
-      y << YAML::EndMap;
-    }
     put("watchdog_ms", r.watchdog_ms);
     y << YAML::EndMap;
   }
+  const evaluation::Opposition& o = e.opposition;
+  y << YAML::Key << "opposition" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "start" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "region" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(o.start.x_min)
+    << num(o.start.x_max) << num(o.start.y_min) << num(o.start.y_max) << YAML::EndSeq;
+  put("ball", std::string(evaluation::kStartBallWords.word(o.start.ball)));
+  y << YAML::EndMap;
+  put("half_field", o.half_field);
+  if (o.defenders < 0)
+    put("defenders", std::string("none"));
+  else
+    put("defenders", o.defenders);
+  put("hold_cycles", o.hold_cycles);
+  put("helios", o.helios.empty() ? std::string("env") : o.helios);
+  y << YAML::EndMap;
   y << YAML::EndMap;
   return brain::emitted_text(y);
 }

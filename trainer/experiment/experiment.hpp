@@ -6,6 +6,7 @@
 #include <string>
 
 #include "brain/skillset.hpp"
+#include "evaluation/opposition.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "ga/evolution.hpp"
 #include "landscape/walk.hpp"
@@ -16,13 +17,11 @@ namespace experiment {
 
 // Evaluation on rcssserver (`environment: robocup`, thesis chapter 5).
 struct RoboCupSettings {
-  std::string server;                   // rcssserver binary; empty: $RCSSSERVER
-  int servers = 0;                      // servers in parallel; 0: one per core
-  robocup::EpisodeRules rules;          // Table 8
-  robocup::StartRegion start;           // Table 8: the own half, the ball on the centre spot
-  robocup::OpponentSettings opponents;  // none unless the experiment names them
-  int watchdog_ms = 1500;               // a server silent this long is restarted
-  std::string options_text;             // server options, server-configs/training.options by default
+  std::string server;           // rcssserver binary; empty: $RCSSSERVER
+  int servers = 0;              // servers in parallel; 0: one per core
+  robocup::EpisodeRules rules;  // Table 8
+  int watchdog_ms = 1500;       // a server silent this long is restarted
+  std::string options_text;     // server options, server-configs/training.options by default
 };
 
 struct Experiment {
@@ -34,6 +33,8 @@ struct Experiment {
   brain::Environment environment = brain::Environment::SimpleSoccer;
   evaluation::SimpleSoccerSetup setup;  // simulator, player, fitness function, games
   RoboCupSettings robocup;
+  // Where episodes start and who defends (issue 42); Table 8's start without opponents unless given.
+  evaluation::Opposition opposition;
   std::vector<int> snapshots;      // generations whose population fitness ring is drawn
   int seed_copies = 1;             // copies of each seed rule set in the first population
   landscape::WalkSettings walk;    // trainer walk: walks, steps (the seed is `seed`)

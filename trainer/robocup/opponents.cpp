@@ -36,7 +36,7 @@ std::string helios_folder(const std::string& configured) {
     if (const char* env = std::getenv("HELIOS")) f = env;
   if (f.empty())
     throw std::runtime_error(
-        "no helios-base for the opponents: set HELIOS or robocup.opponents.helios in the experiment to "
+        "no helios-base: set HELIOS or opposition.helios in the experiment to "
         "the folder tools/build-helios prints");
   const fs::path p(f);
   if (!fs::is_directory(p)) throw std::runtime_error("helios-base folder '" + f + "' is not a folder");
@@ -84,10 +84,11 @@ HeliosPlayer::HeliosPlayer(const std::string& folder, const std::string& team, b
     : role_(std::move(role)),
       process_(arguments(folder, team, goalie, port), environment(folder), dir, log_name(dir, team)) {}
 
-std::unique_ptr<HeliosPlayer> start_opponent(const OpponentSettings& s, int unum, std::uint16_t port,
+std::unique_ptr<HeliosPlayer> start_opponent(const evaluation::Opposition& s, int unum, std::uint16_t port,
                                              const fs::path& dir) {
-  return std::make_unique<HeliosPlayer>(
-      s.helios, s.team, unum == 1, unum == 1 ? "goalkeeper" : "defender " + std::to_string(unum), port, dir);
+  return std::make_unique<HeliosPlayer>(s.helios, kOpponentTeam, unum == 1,
+                                        unum == 1 ? "goalkeeper" : "defender " + std::to_string(unum), port,
+                                        dir);
 }
 
 std::string HeliosPlayer::name() const {

@@ -1,4 +1,4 @@
-// Opponents on a pitch (issue 42, as Half Field Offense has them): helios-base's goalkeeper and
+// Opponents on a pitch (issue 42's task, evaluation/opposition.hpp): helios-base's goalkeeper and
 // 0 to N of its defenders, each a sample_player process beside the pitch's server, on the right.
 // They join one at a time, because rcssserver numbers a team's players in the order they join:
 // the goalkeeper first (number 1), then the defenders as 2, 3, ... (helios-base's centre backs,
@@ -11,17 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/opposition.hpp"
 #include "rcss/server.hpp"
 
 namespace robocup {
 
-struct OpponentSettings {
-  std::string helios;    // helios-base's folder (tools/build-helios); empty: $HELIOS
-  int defenders = -1;    // -1: no opponents at all; else a goalkeeper and this many defenders
-  int hold_cycles = 10;  // an opponent with the ball this many cycles in a row wins it
-  std::string team = "HELIOS_base";
-  int count() const { return defenders < 0 ? 0 : defenders + 1; }
-};
+inline constexpr const char* kOpponentTeam = "HELIOS_base";  // helios-base's own name
 
 // helios-base's folder: `configured`, or $HELIOS when empty. Throws std::runtime_error with
 // advice when it does not hold an executable sample_player, player.conf and formations-dt.
@@ -45,7 +40,7 @@ class HeliosPlayer {
 };
 
 // Opponent `unum` of `s`: the goalkeeper for 1, else a defender.
-std::unique_ptr<HeliosPlayer> start_opponent(const OpponentSettings& s, int unum, std::uint16_t port,
+std::unique_ptr<HeliosPlayer> start_opponent(const evaluation::Opposition& s, int unum, std::uint16_t port,
                                              const std::filesystem::path& dir);
 
 }  // namespace robocup

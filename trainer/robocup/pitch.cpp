@@ -25,34 +25,6 @@ double to_goal(double x, double y) { return std::hypot(kGoalX - x, y); }
 
 }  // namespace
 
-Placement start_placement(std::uint64_t seed, const StartRegion& region, int opponents) {
-  ga::Rng rng(ga::mix_seed(seed, 0x706c616365));  // "place"
-  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * ga::uniform01(rng); };
-  Placement p;
-  p.x = between(region.x_min, region.x_max);
-  p.y = between(region.y_min, region.y_max);
-  switch (region.ball) {
-    case StartRegion::Ball::Centre: break;
-    case StartRegion::Ball::AtFeet:
-      p.ball_x = p.x + 0.6;  // kickable at once (1.085 m for the default type), facing the goal
-      p.ball_y = p.y;
-      break;
-    case StartRegion::Ball::Loose:
-      p.ball_x = between(region.x_min, region.x_max);
-      p.ball_y = between(region.y_min, region.y_max);
-      break;
-  }
-  for (int k = 0; k < opponents; ++k) {
-    if (k == 0) {
-      p.opponents.emplace_back(between(50.5, 51.5), between(-4, 4));
-      continue;
-    }
-    const double from = std::min(p.ball_x + 5, 46.0);
-    p.opponents.emplace_back(between(from, 47), between(-15, 15));
-  }
-  return p;
-}
-
 namespace {
 
 // The value the options give `name` (the last one wins, as on the server's command line).
@@ -207,10 +179,10 @@ void Pitch::idle_cycle(View& view) {
 }
 
 void Pitch::join_opponents(const PitchSettings& s) {
-  for (int unum = 1; unum <= s.opponents.count(); ++unum) {
+  for (int unum = 1; unum <= s.opposition.count(); ++unum) {
     {
       const rcss::PrivateNetwork::Scope inside(s.network.get());  // its socket with the server's
-      opponents_.push_back(start_opponent(s.opponents, unum, server_->port(), server_->dir()));
+      opponents_.push_back(start_opponent(s.opposition, unum, server_->port(), server_->dir()));
     }
     const HeliosPlayer& o = *opponents_.back();
     const auto deadline = Clock::now() + s.startup;
@@ -253,7 +225,7 @@ void Pitch::join_dummies(int count) {
 void Pitch::join_helios_attacker(const PitchSettings& s) {
   {
     const rcss::PrivateNetwork::Scope inside(s.network.get());
-    helios_attacker_ = std::make_unique<HeliosPlayer>(s.opponents.helios, s.player.team, false, "attacker",
+    helios_attacker_ = std::make_unique<HeliosPlayer>(s.opposition.helios, s.player.team, false, "attacker",
                                                       server_->port(), server_->dir());
   }
   const auto deadline = Clock::now() + s.startup;
@@ -353,7 +325,7 @@ bool Pitch::pump(View& view, std::vector<std::string>& out) {
               view.player_x = o.x;
               view.player_y = o.y;
               view.player_body = o.body_direction;
-            } else if (o.type == rcss::SeenObject::Type::Player && o.team == settings_.opponents.team) {
+            } else if (o.type == rcss::SeenObject::Type::Player && o.team == kOpponentTeam) {
               view.opponents.push_back({o.unum, o.x, o.y});
             }
           }
@@ -386,8 +358,8 @@ void Pitch::place(const Placement& p) {
   trainer_->send(rcss::change_mode_command("play_on"));
   trainer_->send(rcss::trainer_move_player(settings_.player.team, attacker_unum_, p.x, p.y, 0));
   for (std::size_t k = 0; k < p.opponents.size() && k < opponents_.size(); ++k)
-    trainer_->send(rcss::trainer_move_player(settings_.opponents.team, static_cast<int>(k) + 1,
-                                             p.opponents[k].first, p.opponents[k].second, 180));
+    trainer_->send(rcss::trainer_move_player(kOpponentTeam, static_cast<int>(k) + 1, p.opponents[k].first,
+                                             p.opponents[k].second, 180));
   trainer_->send(rcss::trainer_move_ball(p.ball_x, p.ball_y));
   trainer_->send(rcss::recover_command());
 }
@@ -419,7 +391,7 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
     ~Idle() { session.play(engine, 0); }
   } idle{*session_, *idle_engine_};
   const EpisodeRules& rules = settings_.rules;
-  const Placement at = start_placement(seed, settings_.start, static_cast<int>(opponents_.size()));
+  const Placement at = start_placement(seed, settings_.opposition.start, static_cast<int>(opponents_.size()));
   EpisodeResult r;
   r.start_x = at.x;
   r.start_y = at.y;
@@ -505,11 +477,11 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
       }
     }
     held = opponent_holds_ball(view) ? held + 1 : 0;
-    if (!opponents_.empty() && held >= settings_.opponents.hold_cycles) {
+    if (!opponents_.empty() && held >= settings_.opposition.hold_cycles) {
       r.end = EpisodeEnd::Lost;
       return r;
     }
-    if (rules.half_field && view.ball_x < 0) {
+    if (settings_.opposition.half_field && view.ball_x < 0) {
       r.end = EpisodeEnd::OutOfHalf;
       return r;
     }

@@ -22,6 +22,7 @@
 
 #include "brain/engine.hpp"
 #include "brain/word_table.hpp"
+#include "evaluation/opposition.hpp"
 #include "rcss/connection.hpp"
 #include "rcss/isolation.hpp"
 #include "rcss/server.hpp"
@@ -35,7 +36,6 @@ struct EpisodeRules {
   int max_cycles = 1200;  // 120 s of game time
   int idle_cycles = 100;  // 10 s without a player action
   bool ball_out_ends = true;
-  bool half_field = false;  // the ball back across the halfway line ends it (Half Field Offense)
 };
 
 enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle, Caught, Lost, OutOfHalf };
@@ -54,23 +54,8 @@ struct EpisodeResult {
   double closest_to_goal = 0;  // ... and the least it had in the episode
 };
 
-// Where episodes start: the player uniform over a rectangle of the field (the server's
-// coordinates, attacking the goal at x = 52.5), the ball as `ball` says.
-struct StartRegion {
-  enum class Ball { Centre, AtFeet, Loose };  // the centre spot, 0.6 m before the player, in the region
-  double x_min = -51.5, x_max = -1, y_min = -33, y_max = 33;  // Table 8: the own half, a metre off its lines
-  Ball ball = Ball::Centre;
-};
-inline constexpr brain::WordTable<StartRegion::Ball, 3> kStartBallWords{{"centre", "at_feet", "loose"}};
-
-struct Placement {
-  double x = 0, y = 0;                               // the player
-  double ball_x = 0, ball_y = 0;                     // the ball
-  std::vector<std::pair<double, double>> opponents;  // by uniform number from 1, the goalkeeper
-};
-// The start of an episode with seed `seed`. The goalkeeper starts on its goal line's middle 8 m,
-// the defenders between the ball and their goal, within 15 m of the long axis.
-Placement start_placement(std::uint64_t seed, const StartRegion& region = {}, int opponents = 0);
+using evaluation::Placement;
+using evaluation::start_placement;
 
 // Pitches need the offline trainer with the referee on; throws std::invalid_argument naming
 // `source` when the options do not give server::coach_w_referee=true.
@@ -90,8 +75,7 @@ struct PitchSettings {
   EpisodeRules rules;
   std::chrono::milliseconds watchdog{1500};  // no datagram for this long: the pitch has failed
   std::chrono::milliseconds startup{5000};   // the server must take both clients within this
-  StartRegion start;
-  OpponentSettings opponents;  // helios: the folder, resolved (helios_folder)
+  evaluation::Opposition opposition;         // helios: the folder, resolved (helios_folder)
   // helios-base's own attacker plays in our player's place (the anchor of issue 42's baselines):
   // it joins as number 11, helios-base's centre forward, after 10 stand-ins that leave at once.
   bool helios_attacker = false;

@@ -8,8 +8,8 @@
 //   trial-NN/best.rules        the trial's best rule set, when the trial is done
 //   best.rules          the best rule set of all trials
 //   seeds/NN.rules, seeds.txt   the seed rule sets of the first population and where they came from
-//   trial-NN/episodes.csv      RoboCup runs: every episode (seed, goals, kicks, cycles, end, start)
-//   server.options, rcssserver.txt   RoboCup runs: the server options and the server's version
+//   trial-NN/episodes.csv      RoboCup runs: every episode (seed, goals, kicks, cycles, end, start, shots,
+//   closest) server.options, rcssserver.txt   RoboCup runs: the server options and the server's version
 //   trials.csv          one row per finished trial
 //   average.svg, best.svg, goals.svg   plots in the style of thesis Figures 32-34
 #pragma once

@@ -149,7 +149,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
   robocup::RoboCupSetup setup = experiment::robocup_setup(e, o.threads);
   if (o.helios_attacker) {
     setup.pitch.helios_attacker = true;
-    setup.pitch.opponents.helios = robocup::helios_folder(e.robocup.opponents.helios);
+    setup.pitch.opposition.helios = robocup::helios_folder(e.opposition.helios);
   }
   if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P
     setup.pitch.on_start = [](const rcss::ServerProcess& s) {

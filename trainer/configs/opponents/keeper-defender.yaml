@@ -17,11 +17,11 @@ robocup:
   max_cycles: 300
   idle_cycles: 100
   ball_out_ends: true
-  half_field: true             # the ball back in our half ends the attack
+opposition:
   start:
     region: [5, 30, -20, 20]   # x min, x max, y min, y max of the attacker's start (metres)
     ball: at_feet              # centre | at_feet | loose
-  opponents:
-    helios: env                # env ($HELIOS) or helios-base's folder
-    defenders: 1               # besides the goalkeeper
-    hold_cycles: 5             # an opponent that keeps the ball 5 cycles has won it
+  half_field: true             # the ball back in our half ends the attack
+  defenders: 1                 # besides the goalkeeper; none: no opponents at all
+  hold_cycles: 5               # an opponent that keeps the ball 5 cycles has won it
+  helios: env                  # rcssserver: env ($HELIOS) or helios-base's folder

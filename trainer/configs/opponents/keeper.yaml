@@ -2,6 +2,5 @@
 #   trainer play --config trainer/configs/opponents/keeper.yaml --ruleset FILE --games 200
 base: keeper-defender.yaml
 name: keeper
-robocup:
-  opponents:
-    defenders: 0
+opposition:
+  defenders: 0
