@@ -3,6 +3,7 @@ add_library(simplesoccer
   config.cpp
   game.cpp
   scripted.cpp
+  opponents.cpp
   replay.cpp
   text_file.cpp
   render.cpp)

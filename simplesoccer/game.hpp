@@ -145,6 +145,9 @@ class Game {
   // views are refreshed.
   void place_player(int p, Cell cell, double facing);
   void place_ball(Cell cell);
+  // ... and play on without a kick-off: the ball counts as touched, so nobody is kept out of the
+  // centre circle.
+  void play_on() { ball_touched_ = true; }
 
   bool on_field(Cell c) const { return c.x >= 0 && c.x < cfg_.length && c.y >= 0 && c.y < cfg_.width; }
   bool in_goal(Cell c, Side end) const;

@@ -19,7 +19,8 @@ add_library(evaluation evaluation/fitness.cpp evaluation/opposition.cpp)
 target_link_libraries(evaluation PUBLIC ga skills)
 
 # simplesoccer_evaluation: the SimpleSoccer evaluator, on every core.
-add_library(simplesoccer_evaluation evaluation/simplesoccer_evaluator.cpp evaluation/early_end.cpp)
+add_library(simplesoccer_evaluation evaluation/simplesoccer_evaluator.cpp evaluation/opposed_game.cpp
+                                    evaluation/early_end.cpp)
 target_link_libraries(simplesoccer_evaluation PUBLIC evaluation simplesoccer parallel)
 
 # landscape: random walks over the fitness landscape, their measures and statistics (thesis 2.4,

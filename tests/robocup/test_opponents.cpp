@@ -66,24 +66,24 @@ TEST(Opponents, StartsAreReproducibleAndInTheirRegion) {
 
 TEST(Opponents, TheExperimentNamesThemAndWritesThemBack) {
   const experiment::Experiment e = experiment::load_experiment(test_support::source_path(kKeeperDefender));
-  EXPECT_EQ(e.opposition.count(), 2);
-  EXPECT_EQ(e.opposition.hold_cycles, 5);
-  EXPECT_TRUE(e.opposition.helios.empty());  // env: $HELIOS
-  EXPECT_TRUE(e.opposition.half_field);
-  EXPECT_EQ(e.opposition.start.ball, evaluation::StartRegion::Ball::AtFeet);
-  EXPECT_EQ(e.opposition.start.x_max, 30);
+  EXPECT_EQ(e.setup.opposition.count(), 2);
+  EXPECT_EQ(e.setup.opposition.hold_cycles, 5);
+  EXPECT_TRUE(e.setup.opposition.helios.empty());  // env: $HELIOS
+  EXPECT_TRUE(e.setup.opposition.half_field);
+  EXPECT_EQ(e.setup.opposition.start.ball, evaluation::StartRegion::Ball::AtFeet);
+  EXPECT_EQ(e.setup.opposition.start.x_max, 30);
   EXPECT_EQ(e.setup.fitness, evaluation::FitnessFunction::Opposition);
   const experiment::Experiment keeper =
       experiment::load_experiment(test_support::source_path("trainer/configs/opponents/keeper.yaml"));
-  EXPECT_EQ(keeper.opposition.count(), 1);
+  EXPECT_EQ(keeper.setup.opposition.count(), 1);
   const std::string text = experiment::to_yaml(e, "default", "default", "default");
   const experiment::Experiment back =
       experiment::parse_experiment(text, test_support::source_path(kKeeperDefender));
   EXPECT_EQ(experiment::to_yaml(back, "default", "default", "default"), text);
-  EXPECT_EQ(back.opposition.count(), 2);
-  EXPECT_EQ(parse("  defenders: none\n").opposition.count(), 0);
+  EXPECT_EQ(back.setup.opposition.count(), 2);
+  EXPECT_EQ(parse("  defenders: none\n").setup.opposition.count(), 0);
   EXPECT_EQ(experiment::load_experiment(test_support::source_path("trainer/configs/chapter5/table7.yaml"))
-                .opposition.count(),
+                .setup.opposition.count(),
             0);
 }
 
@@ -100,11 +100,8 @@ TEST(Opponents, BadSettingsAreLocatedErrors) {
   EXPECT_NE(error("  defenders: some\n").find("x.yaml:3"), std::string::npos);
   EXPECT_NE(error("  defenders: 11\n").find("x.yaml:3"), std::string::npos);
   EXPECT_NE(error("  keeper: 1\n").find("keeper"), std::string::npos);
-  const std::string simplesoccer = error_of([] {
-    experiment::parse_experiment("fitness:\n  function: opposition\n",
-                                 test_support::source_path("trainer/configs/x.yaml"));
-  });
-  EXPECT_NE(simplesoccer.find("only rcssserver has so far"), std::string::npos) << simplesoccer;
+  EXPECT_NE(error("  simplesoccer:\n    catch_probability: 2\n").find("x.yaml:4"), std::string::npos);
+  EXPECT_NE(error("  simplesoccer:\n    keeper_speed: 2\n").find("keeper_speed"), std::string::npos);
 }
 
 // Goals first, then how near the ball came; a shot on target and keeping the ball are worth a
@@ -150,7 +147,7 @@ TEST(Opponents, AMissingOrBrokenHeliosFolderIsAClearError) {
 robocup::RoboCupSetup opposed_setup(const std::string& binary, const std::string& helios) {
   experiment::Experiment e = experiment::load_experiment(test_support::source_path(kKeeperDefender));
   e.robocup.server = binary;
-  e.opposition.helios = helios;
+  e.setup.opposition.helios = helios;
   robocup::RoboCupSetup s = experiment::robocup_setup(e, 1);
   s.pitch.server.options = test_support::training_options();
   s.games = 1;

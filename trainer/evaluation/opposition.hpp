@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -24,13 +25,19 @@ struct StartRegion {
 inline constexpr brain::WordTable<StartRegion::Ball, 3> kStartBallWords{{"centre", "at_feet", "loose"}};
 
 struct Placement {
-  double x = 0, y = 0;            // the player
-  double ball_x = 0, ball_y = 0;  // the ball
+  double x = 0, y = 0;                               // the player
+  double ball_x = 0, ball_y = 0;                     // the ball
   std::vector<std::pair<double, double>> opponents;  // by uniform number from 1, the goalkeeper
 };
 // The start of an episode with seed `seed`. The goalkeeper starts on its goal line's middle 8 m,
 // the defenders between the ball and their goal, within 15 m of the long axis.
 Placement start_placement(std::uint64_t seed, const StartRegion& region = {}, int opponents = 0);
+
+// How an episode ended, in either world (run folders' episodes.csv).
+enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle, Caught, Lost, OutOfHalf };
+inline constexpr brain::WordTable<EpisodeEnd, 7> kEpisodeEndWords{
+    {"target_goals", "ball_out", "time_up", "idle", "caught", "lost", "out_of_half"}};
+inline std::string_view word(EpisodeEnd e) { return kEpisodeEndWords.word(e); }
 
 struct Opposition {
   StartRegion start;

@@ -3,48 +3,18 @@
 #include <optional>
 #include <vector>
 
+#include "evaluation/opposed_game.hpp"
+#include "evaluation/simplesoccer_body.hpp"
 #include "ga/random.hpp"
 #include "parallel/parallel_for.hpp"
 
 namespace evaluation {
-namespace {
-
-using simplesoccer::Command;
-
-// The skills' body over one SimpleSoccer player.
-class Body : public skills::Body {
- public:
-  Body(simplesoccer::Game& game, int id) : game_(game), id_(id) {}
-  bool directional() const override { return !game_.config().robocup_emulation; }
-  void turn(double d) override { game_.command(id_, Command::turn(d)); }
-  void dash(double d, double p) override { game_.command(id_, Command::dash(d, p)); }
-  void kick(double d, double p) override { game_.command(id_, Command::kick(d, p)); }
-
- private:
-  simplesoccer::Game& game_;
-  int id_;
-};
-
-skills::Senses senses(const simplesoccer::View& v) {
-  skills::Senses s;
-  s.percept.ball_visible = v.ball.visible;
-  s.percept.ball_distance = v.ball.distance;
-  s.percept.ball_direction = v.ball.direction;
-  const simplesoccer::Seen& goal = v.attacked_goal();
-  s.percept.goal_visible = goal.visible;
-  s.percept.goal_distance = goal.distance;
-  s.percept.goal_direction = goal.direction;
-  s.ball_kickable = v.ball_kickable;
-  return s;
-}
-
-}  // namespace
 
 GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uint64_t seed,
                       simplesoccer::Replay* replay, EarlyEnd* early) {
   game.reset(seed);
   player.reset(ga::mix_seed(seed, 0x706c6179));
-  Body body(game, 0);
+  SimpleSoccerBody body(game, 0);
   std::optional<simplesoccer::Recorder> recorder;
   if (replay) recorder.emplace(game);
   if (replay) early = nullptr;  // a replay shows every tick
@@ -80,10 +50,14 @@ ga::Evaluation SimpleSoccerEvaluator::evaluate_one(const ga::Chromosome& chromos
   const brain::Engine engine(rules, setup_.player.membership, setup_.player.engine);
   skills::Player player(engine, setup_.player.default_action, seed);
   if (setup_.decision_memo) player.use_memo(&field.memo);
-  EarlyEnd* early = setup_.early_end ? &field.early : nullptr;
+  // The early end knows a lone player's game only.
+  EarlyEnd* early = setup_.early_end && setup_.opposition.count() == 0 ? &field.early : nullptr;
   GameMean mean;
   for (int k = 0; k < setup_.games; ++k) {
-    const GameOutcome g = play_game(field.game, player, game_seed(seed, k), nullptr, early);
+    const GameOutcome g =
+        setup_.opposition.count() > 0
+            ? play_opposed(field.game, player, game_seed(seed, k), setup_.opposition, setup_.opponents).game
+            : play_game(field.game, player, game_seed(seed, k), nullptr, early);
     mean.add(fitness(setup_.fitness, g, setup_.simulator.distance_normaliser()), g);
   }
   return mean.mean();
@@ -94,8 +68,8 @@ void SimpleSoccerEvaluator::evaluate(std::span<const ga::Candidate> batch, std::
   parallel::parallel_for(batch.size(), threads_, [&](int worker, std::size_t i) {
     auto& field = fields_[static_cast<std::size_t>(worker)];
     if (!field)
-      field.reset(new Field{simplesoccer::Game(setup_.simulator, 1, 0, 0), EarlyEnd(setup_.simulator),
-                            brain::DecisionMemo()});
+      field.reset(new Field{simplesoccer::Game(setup_.simulator, 1, setup_.opposition.count(), 0),
+                            EarlyEnd(setup_.simulator), brain::DecisionMemo()});
     out[i] = evaluate_one(*batch[i].chromosome, batch[i].seed, *field);
   });
 }

@@ -8,9 +8,11 @@
 
 #include "evaluation/early_end.hpp"
 #include "evaluation/fitness.hpp"
+#include "evaluation/opposition.hpp"
 #include "evaluation/player.hpp"
 #include "ga/evaluation.hpp"
 #include "simplesoccer/game.hpp"
+#include "simplesoccer/opponents.hpp"
 #include "simplesoccer/replay.hpp"
 #include "skills/player.hpp"
 
@@ -21,6 +23,10 @@ struct SimpleSoccerSetup {
   PlayerSetup player;
   FitnessFunction fitness = FitnessFunction::SimpleSoccer;
   int games = 1;  // fitness is the mean over this many games, each from its own random start
+  // The task against a goalkeeper and defenders (issue 42), in both worlds; SimpleSoccer plays its
+  // opponents with `opponents`' controllers.
+  Opposition opposition;
+  simplesoccer::OpponentParams opponents;
   // Games end as soon as their outcome is fixed (early_end.hpp), and decisions are memoised by
   // percept (brain/decision_memo.hpp), both with the results of doing without; off only to check
   // exactly that, and to measure what they save.

@@ -94,9 +94,24 @@ void read_start(const ConfigNode& n, evaluation::StartRegion& s) {
   if (n.has("ball")) s.ball = n["ball"].word(evaluation::kStartBallWords);
 }
 
-// opposition: start, half_field, defenders (none, or a goalkeeper and this many), hold_cycles, helios.
-void read_opposition(const ConfigNode& n, evaluation::Opposition& o) {
-  n.only_keys({"start", "half_field", "defenders", "hold_cycles", "helios"});
+// opposition.simplesoccer: the SimpleSoccer controllers standing in for helios-base's players.
+void read_controllers(const ConfigNode& n, simplesoccer::OpponentParams& p) {
+  n.only_keys({"keeper_power", "keeper_out", "keeper_max_out", "catch_reach", "catch_probability",
+               "defender_power", "clear_probability"});
+  if (n.has("keeper_power")) p.keeper_power = n["keeper_power"].number_in(0, 100);
+  if (n.has("keeper_out")) p.keeper_out = n["keeper_out"].number_in(0, 1);
+  if (n.has("keeper_max_out")) p.keeper_max_out = n["keeper_max_out"].number_in(0, 1000);
+  if (n.has("catch_reach")) p.catch_reach = n["catch_reach"].number_in(0, 1000);
+  if (n.has("catch_probability")) p.catch_probability = n["catch_probability"].number_in(0, 1);
+  if (n.has("defender_power")) p.defender_power = n["defender_power"].number_in(0, 100);
+  if (n.has("clear_probability")) p.clear_probability = n["clear_probability"].number_in(0, 1);
+}
+
+// opposition: start, half_field, defenders (none, or a goalkeeper and this many), hold_cycles,
+// helios (rcssserver), simplesoccer (its controllers).
+void read_opposition(const ConfigNode& n, evaluation::SimpleSoccerSetup& setup) {
+  evaluation::Opposition& o = setup.opposition;
+  n.only_keys({"start", "half_field", "defenders", "hold_cycles", "helios", "simplesoccer"});
   if (n.has("start")) read_start(n["start"], o.start);
   if (n.has("half_field")) o.half_field = n["half_field"].boolean();
   if (n.has("defenders")) {
@@ -109,6 +124,7 @@ void read_opposition(const ConfigNode& n, evaluation::Opposition& o) {
     o.helios = n["helios"].text();
     if (o.helios == "env") o.helios.clear();
   }
+  if (n.has("simplesoccer")) read_controllers(n["simplesoccer"], setup.opponents);
   if (o.half_field && o.start.x_min < 0)
     n[n.has("start") ? "start" : "half_field"].fail(
         "half_field ends an episode when the ball is back in our half, so the start region must lie in "
@@ -164,8 +180,9 @@ robocup::RoboCupSetup robocup_setup(const Experiment& e, int servers) {
   s.pitch.server.binary = rcss::server_binary(e.robocup.server);
   s.pitch.server.options = rcss::parse_options(e.robocup.options_text, "server options");
   s.pitch.rules = e.robocup.rules;
-  s.pitch.opposition = e.opposition;
-  if (e.opposition.count() > 0) s.pitch.opposition.helios = robocup::helios_folder(e.opposition.helios);
+  s.pitch.opposition = e.setup.opposition;
+  if (e.setup.opposition.count() > 0)
+    s.pitch.opposition.helios = robocup::helios_folder(e.setup.opposition.helios);
   s.pitch.watchdog = std::chrono::milliseconds(e.robocup.watchdog_ms);
   s.pitch.player.default_action = e.setup.player.default_action;
   s.pitch.player.directional = e.setup.player.directional;
@@ -306,7 +323,7 @@ Experiment parse_experiment(std::string_view text, const std::string& path, std:
   }
   if (root.has("player")) read_player(root["player"], dir, e);
   if (root.has("robocup")) read_robocup(root["robocup"], dir, e);
-  if (root.has("opposition")) read_opposition(root["opposition"], e.opposition);
+  if (root.has("opposition")) read_opposition(root["opposition"], e.setup);
   if (e.environment == brain::Environment::RoboCup &&
       e.setup.fitness == evaluation::FitnessFunction::SimpleSoccer) {
     const ConfigNode where = root.has("fitness") ? root["fitness"] : root;
@@ -314,12 +331,6 @@ Experiment parse_experiment(std::string_view text, const std::string& path, std:
         "the simplesoccer fitness function (Eq 7) needs SimpleSoccer; a robocup experiment takes robocup (Eq "
         "6), opposition or goals");
   }
-  if (e.environment == brain::Environment::SimpleSoccer &&
-      e.setup.fitness == evaluation::FitnessFunction::Opposition)
-    (root.has("fitness") ? root["fitness"] : root)
-        .fail(
-            "the opposition fitness function needs opponents, which only rcssserver has so far: environment: "
-            "robocup");
   if (root.has("simulator")) {
     const std::string source = default_or_file(root["simulator"], dir, embedded::simplesoccer_default_config,
                                                "simplesoccer/config/default.yaml", e.simulator_text);
@@ -403,7 +414,7 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
     put("watchdog_ms", r.watchdog_ms);
     y << YAML::EndMap;
   }
-  const evaluation::Opposition& o = e.opposition;
+  const evaluation::Opposition& o = e.setup.opposition;
   y << YAML::Key << "opposition" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "start" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "region" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(o.start.x_min)
@@ -417,6 +428,16 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
     put("defenders", o.defenders);
   put("hold_cycles", o.hold_cycles);
   put("helios", o.helios.empty() ? std::string("env") : o.helios);
+  const simplesoccer::OpponentParams& c = e.setup.opponents;
+  y << YAML::Key << "simplesoccer" << YAML::Value << YAML::BeginMap;
+  put("keeper_power", num(c.keeper_power));
+  put("keeper_out", num(c.keeper_out));
+  put("keeper_max_out", num(c.keeper_max_out));
+  put("catch_reach", num(c.catch_reach));
+  put("catch_probability", num(c.catch_probability));
+  put("defender_power", num(c.defender_power));
+  put("clear_probability", num(c.clear_probability));
+  y << YAML::EndMap;
   y << YAML::EndMap;
   y << YAML::EndMap;
   return brain::emitted_text(y);

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "brain/skillset.hpp"
-#include "evaluation/opposition.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "ga/evolution.hpp"
 #include "landscape/walk.hpp"
@@ -33,8 +32,6 @@ struct Experiment {
   brain::Environment environment = brain::Environment::SimpleSoccer;
   evaluation::SimpleSoccerSetup setup;  // simulator, player, fitness function, games
   RoboCupSettings robocup;
-  // Where episodes start and who defends (issue 42); Table 8's start without opponents unless given.
-  evaluation::Opposition opposition;
   std::vector<int> snapshots;      // generations whose population fitness ring is drawn
   int seed_copies = 1;             // copies of each seed rule set in the first population
   landscape::WalkSettings walk;    // trainer walk: walks, steps (the seed is `seed`)

@@ -38,10 +38,9 @@ struct EpisodeRules {
   bool ball_out_ends = true;
 };
 
-enum class EpisodeEnd { TargetGoals, BallOut, TimeUp, Idle, Caught, Lost, OutOfHalf };
-inline constexpr brain::WordTable<EpisodeEnd, 7> kEpisodeEndWords{
-    {"target_goals", "ball_out", "time_up", "idle", "caught", "lost", "out_of_half"}};
-inline std::string_view word(EpisodeEnd e) { return kEpisodeEndWords.word(e); }
+using evaluation::EpisodeEnd;
+using evaluation::kEpisodeEndWords;
+using evaluation::word;
 
 struct EpisodeResult {
   int goals = 0;

@@ -12,6 +12,7 @@
 #include "brain/rule_text.hpp"
 #include "brain/text_io.hpp"
 #include "cli/progress.hpp"
+#include "evaluation/opposed_game.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "experiment/experiment.hpp"
 #include "parallel/parallel_for.hpp"
@@ -149,7 +150,7 @@ PlaySummary play_robocup(const PlayOptions& o, Experiment e, const profile::Rule
   robocup::RoboCupSetup setup = experiment::robocup_setup(e, o.threads);
   if (o.helios_attacker) {
     setup.pitch.helios_attacker = true;
-    setup.pitch.opposition.helios = robocup::helios_folder(e.opposition.helios);
+    setup.pitch.opposition.helios = robocup::helios_folder(e.setup.opposition.helios);
   }
   if (print)  // so a monitor can follow a real-time game: rcssmonitor --server-port P
     setup.pitch.on_start = [](const rcss::ServerProcess& s) {
@@ -300,18 +301,36 @@ PlaySummary play(const PlayOptions& o, bool print) {
   choose_world(o, file, e);
   const brain::Engine engine(file.rules, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, o.seed);
-  simplesoccer::Game game(e.setup.simulator, 1, 0, o.seed);
+  const evaluation::Opposition& task = e.setup.opposition;
+  simplesoccer::Game game(e.setup.simulator, 1, task.count(), o.seed);
   std::vector<GameScore> scores;
+  std::vector<robocup::EpisodeLog> ends;  // against opponents, as on rcssserver
   for (int g = 0; g < o.games; ++g) {
     simplesoccer::Replay replay;
     const bool record = g == 0 && !o.replay.empty();
-    const evaluation::GameOutcome out =
-        evaluation::play_game(game, player, evaluation::game_seed(o.seed, g), record ? &replay : nullptr);
+    const std::uint64_t seed = evaluation::game_seed(o.seed, g);
+    evaluation::GameOutcome out;
+    if (task.count() > 0) {
+      const evaluation::OpposedOutcome opposed =
+          evaluation::play_opposed(game, player, seed, task, e.setup.opponents, record ? &replay : nullptr);
+      out = opposed.game;
+      robocup::EpisodeLog l;
+      l.result.end = opposed.end;
+      l.result.shots = out.shots;
+      ends.push_back(l);
+    } else {
+      out = evaluation::play_game(game, player, seed, record ? &replay : nullptr);
+    }
     if (record) simplesoccer::save_replay(o.replay, replay);
     scores.push_back({out.goals, out.kicks,
                       evaluation::fitness(e.setup.fitness, out, e.setup.simulator.distance_normaliser())});
-    if (print) std::printf("game %d: %d goals, %d kicks, %d ticks\n", g + 1, out.goals, out.kicks, out.ticks);
+    if (print && task.count() > 0)
+      std::printf("game %d: %d goals, %d kicks, %d ticks, ended by %s\n", g + 1, out.goals, out.kicks,
+                  out.ticks, std::string(evaluation::word(ends.back().result.end)).c_str());
+    else if (print)
+      std::printf("game %d: %d goals, %d kicks, %d ticks\n", g + 1, out.goals, out.kicks, out.ticks);
   }
+  print_ends(ends, print);
   return summarise(scores, print);
 }
 

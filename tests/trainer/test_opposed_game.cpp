@@ -1,0 +1,142 @@
+// The task against a goalkeeper and defenders in SimpleSoccer (evaluation/opposed_game.hpp,
+// simplesoccer/opponents.hpp): the starts of rcssserver's episodes, the controllers, the ends.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "brain/rule_text.hpp"
+#include "evaluation/opposed_game.hpp"
+#include "evaluation/simplesoccer_evaluator.hpp"
+#include "experiment/experiment.hpp"
+#include "ga/chromosome.hpp"
+#include "support/source_path.hpp"
+
+namespace {
+
+using evaluation::EpisodeEnd;
+namespace ss = simplesoccer;
+
+experiment::Experiment task(const std::string& name = "simplesoccer-keeper-defender") {
+  return experiment::load_experiment(test_support::source_path("trainer/configs/opponents/" + name + ".yaml"));
+}
+
+brain::RuleSet rules(const experiment::Experiment& e, const std::string& text) {
+  return brain::parse_rules(text, "test rules", e.skills);
+}
+
+// Ends of `n` episodes of `text` (the Table 5 champion's Goto Ball default) with these controllers.
+std::map<EpisodeEnd, int> ends(const experiment::Experiment& e, const brain::RuleSet& r,
+                               const ss::OpponentParams& params, int n, int* goals = nullptr, int* shots = nullptr) {
+  const brain::Engine engine(r, e.setup.player.membership, e.setup.player.engine);
+  skills::Player player(engine, e.setup.player.default_action, 1);
+  ss::Game game(e.setup.simulator, 1, e.setup.opposition.count(), 0);
+  std::map<EpisodeEnd, int> out;
+  for (int k = 0; k < n; ++k) {
+    const evaluation::OpposedOutcome o =
+        evaluation::play_opposed(game, player, evaluation::game_seed(3, k), e.setup.opposition, params);
+    ++out[o.end];
+    if (goals) *goals += o.game.goals;
+    if (shots) *shots += o.game.shots;
+    EXPECT_LE(o.game.min_ball_goal_distance, o.game.start_ball_goal_distance);
+    EXPECT_EQ(o.game.lost, o.end == EpisodeEnd::Caught || o.end == EpisodeEnd::Lost);
+  }
+  return out;
+}
+
+const char* kChampion = "rulesets/table5-champion.rules";
+
+// One seed, one attack, in both worlds: the grid holds rcssserver's start, cell by metre.
+TEST(OpposedGame, TheSameSeedStartsTheSameAttackAsOnRcssserver) {
+  const experiment::Experiment e = task();
+  ss::Game game(e.setup.simulator, 1, 2, 0);
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    evaluation::start_opposed(game, seed, e.setup.opposition);
+    const evaluation::Placement at = evaluation::start_placement(seed, e.setup.opposition.start, 2);
+    EXPECT_EQ(game.player_cell(0), evaluation::grid_cell(e.setup.simulator, at.x, at.y));
+    EXPECT_EQ(game.ball(), (ss::Cell{game.player_cell(0).x + 1, game.player_cell(0).y}));
+    EXPECT_TRUE(game.kickable(0));
+    EXPECT_EQ(game.player_cell(1), evaluation::grid_cell(e.setup.simulator, at.opponents[0].first, at.opponents[0].second));
+    EXPECT_GE(game.player_cell(1).x, 102);  // on the goal line's middle
+    EXPECT_GT(game.player_cell(2).x, game.ball().x);
+  }
+  EXPECT_EQ(evaluation::grid_cell(e.setup.simulator, 0, 0), (ss::Cell{52, 34}));
+  EXPECT_EQ(evaluation::grid_cell(e.setup.simulator, 52.5, -34), (ss::Cell{104, 0}));
+}
+
+// A player that never touches the ball: the defender takes it and keeps it (lost), or clears it
+// upfield (back in our half), as its clear probability says.
+TEST(OpposedGame, TheDefenderWinsTheBallAndHoldsOrClearsIt) {
+  const experiment::Experiment e = task();
+  const brain::RuleSet idle = rules(e, "if Ball is VeryFar then DoNothing\n");
+  experiment::Experiment still = e;
+  still.setup.player.default_action = skills::DefaultAction::None;
+  ss::OpponentParams holds = e.setup.opponents, clears = e.setup.opponents;
+  holds.clear_probability = 0;
+  clears.clear_probability = 1;
+  const auto held = ends(still, idle, holds, 30);
+  EXPECT_EQ(held.count(EpisodeEnd::Lost) ? held.at(EpisodeEnd::Lost) : 0, 30);
+  const auto cleared = ends(still, idle, clears, 30);
+  EXPECT_EQ(cleared.count(EpisodeEnd::Lost), 0u);
+  EXPECT_GT(cleared.count(EpisodeEnd::OutOfHalf) ? cleared.at(EpisodeEnd::OutOfHalf) : 0, 20);
+}
+
+// The goalkeeper catches what comes within its reach in its area, as often as it is told to; a
+// keeper that never catches lets more goals in. Every goal was a shot on target first.
+TEST(OpposedGame, TheKeeperCatchesAsOftenAsItIsToldTo) {
+  const experiment::Experiment e = task("simplesoccer-keeper");
+  const brain::RuleSet champion = brain::load_rules(test_support::source_path(kChampion));
+  ss::OpponentParams never = e.setup.opponents, always = e.setup.opponents;
+  never.catch_probability = 0;
+  always.catch_probability = 1;
+  int goals_never = 0, goals_always = 0, shots = 0;
+  const auto a = ends(e, champion, never, 100, &goals_never, &shots);
+  const auto b = ends(e, champion, always, 100, &goals_always);
+  EXPECT_EQ(a.count(EpisodeEnd::Caught), 0u);
+  EXPECT_GT(b.count(EpisodeEnd::Caught) ? b.at(EpisodeEnd::Caught) : 0, 50);
+  EXPECT_GT(goals_never, goals_always);
+  EXPECT_GE(shots, goals_never);
+}
+
+// The evaluator plays the task when the experiment names opponents: the same rule sets score the
+// same on one thread as on two, and a champion of the empty goal scores less against a keeper.
+TEST(OpposedGame, TheEvaluatorPlaysTheTaskTheSameOnAnyThreads) {
+  experiment::Experiment e = task();
+  e.setup.games = 5;
+  std::vector<ga::Chromosome> chromosomes;
+  ga::Rng rng(5);
+  const ga::Alphabet alphabet(e.skills);
+  for (int i = 0; i < 12; ++i) chromosomes.push_back(ga::random_chromosome(rng, alphabet, e.ga.max_length, 0.5));
+  chromosomes.push_back(ga::encode(brain::load_rules(test_support::source_path(kChampion))));
+  std::vector<ga::Candidate> batch;
+  for (std::size_t i = 0; i < chromosomes.size(); ++i) batch.push_back({&chromosomes[i], i});
+  std::vector<ga::Evaluation> one(batch.size()), two(batch.size());
+  evaluation::SimpleSoccerEvaluator(e.setup, 1).evaluate(batch, one);
+  evaluation::SimpleSoccerEvaluator(e.setup, 2).evaluate(batch, two);
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_EQ(one[i].fitness, two[i].fitness) << i;
+    EXPECT_EQ(one[i].goals, two[i].goals) << i;
+    if (one[i].valid) {
+      EXPECT_GT(one[i].fitness, 0.25);
+    }
+  }
+  experiment::Experiment alone = e;
+  alone.setup.opposition.defenders = -1;
+  std::vector<ga::Evaluation> empty_goal(batch.size());
+  evaluation::SimpleSoccerEvaluator(alone.setup, 1).evaluate(batch, empty_goal);
+  EXPECT_GT(empty_goal.back().goals, one.back().goals);
+}
+
+TEST(OpposedGame, TheControllersAreAnExperimentsKeysAndWriteBack) {
+  const experiment::Experiment e = task();
+  EXPECT_EQ(e.environment, brain::Environment::SimpleSoccer);
+  EXPECT_EQ(e.setup.opposition.count(), 2);
+  EXPECT_EQ(e.setup.fitness, evaluation::FitnessFunction::Opposition);
+  EXPECT_EQ(e.setup.simulator.length, 105);
+  EXPECT_EQ(e.setup.simulator.goal_target, 1);
+  experiment::Experiment changed = e;
+  changed.setup.opponents.catch_probability = 0.25;
+  const std::string text = experiment::to_yaml(changed, "default", "default", "default");
+  EXPECT_NE(text.find("catch_probability: 0.25"), std::string::npos) << text;
+}
+
+}  // namespace

@@ -1,0 +1,34 @@
+// One episode of the task against a goalkeeper and defenders (evaluation/opposition.hpp) in
+// SimpleSoccer: our player is West player 0, the goalkeeper East player 1 and the defenders East
+// players 2, 3, ..., played by simplesoccer/opponents.hpp's controllers. The start is the one
+// rcssserver's pitch makes from the same seed, mapped onto the grid; the episode ends as there.
+#pragma once
+
+#include <cstdint>
+
+#include "evaluation/fitness.hpp"
+#include "evaluation/opposition.hpp"
+#include "simplesoccer/game.hpp"
+#include "simplesoccer/opponents.hpp"
+#include "simplesoccer/replay.hpp"
+#include "skills/player.hpp"
+
+namespace evaluation {
+
+struct OpposedOutcome {
+  GameOutcome game;  // distances in cells
+  EpisodeEnd end = EpisodeEnd::TimeUp;
+};
+
+// `game` must hold one West player and task.count() East players.
+OpposedOutcome play_opposed(simplesoccer::Game& game, skills::Player& player, std::uint64_t seed,
+                            const Opposition& task, const simplesoccer::OpponentParams& params,
+                            simplesoccer::Replay* replay = nullptr);
+
+// The start of episode `seed`: the game reset and its players and ball placed.
+void start_opposed(simplesoccer::Game& game, std::uint64_t seed, const Opposition& task);
+
+// Where a point of rcssserver's field (metres, 105 x 68) lies on `config`'s grid.
+simplesoccer::Cell grid_cell(const simplesoccer::Config& config, double x, double y);
+
+}  // namespace evaluation
