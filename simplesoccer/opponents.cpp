@@ -15,7 +15,8 @@ bool in_penalty_area(const Config& c, Cell cell, Side end) {
 
 // Whether another player stands in the next cell from `self` in absolute direction `dir`.
 bool blocked(const Game& game, int p, Cell self, double dir) {
-  const Cell next{self.x + round_to_int(std::cos(dir * kDegToRad)), self.y + round_to_int(std::sin(dir * kDegToRad))};
+  const Cell next{self.x + round_to_int(std::cos(dir * kDegToRad)),
+                  self.y + round_to_int(std::sin(dir * kDegToRad))};
   for (int q = 0; q < game.player_count(); ++q)
     if (q != p && game.player_cell(q) == next) return true;
   return false;
@@ -33,13 +34,23 @@ Command go_to(const Game& game, int p, Cell target, double power) {
 
 }  // namespace
 
-Command keeper_command(const Game& game, int keeper, const OpponentParams& params) {
+Command keeper_command(const Game& game, int keeper, const OpponentParams& params,
+                       std::span<const Cell> ball_path) {
   const Config& c = game.config();
+  // A shot: where the ball passes that the keeper gets to first, running a cell a tick at full power.
+  const double speed = params.keeper_power / 100.0 * c.dash_cells_at_full_power;
+  const Cell self = game.player_cell(keeper);
+  for (std::size_t t = 0; t < ball_path.size(); ++t) {
+    const double run = std::max(0.0, static_cast<double>(t) + 1 - params.keeper_reaction) * speed;
+    if (distance(self, ball_path[t]) <= run + params.catch_reach)
+      return go_to(game, keeper, ball_path[t], params.keeper_power);
+  }
   const Cell goal = c.goal_cell(game.team(keeper));  // a team's own goal is at the end it starts in
   const Cell ball = game.ball();
   const double out = std::min(params.keeper_max_out, params.keeper_out * distance(goal, ball));
   const double d = std::max(distance(goal, ball), 1.0);
-  Cell spot{round_to_int(goal.x + (ball.x - goal.x) * out / d), round_to_int(goal.y + (ball.y - goal.y) * out / d)};
+  Cell spot{round_to_int(goal.x + (ball.x - goal.x) * out / d),
+            round_to_int(goal.y + (ball.y - goal.y) * out / d)};
   spot.x = std::clamp(spot.x, 0, c.length - 1);
   spot.y = std::clamp(spot.y, c.goal_top(), c.goal_bottom());
   if (game.kickable(keeper) || distance(game.player_cell(keeper), ball) <= params.catch_reach)
@@ -56,10 +67,10 @@ bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params
 Command defender_command(const Game& game, int defender, bool clears, const OpponentParams& params) {
   if (!game.kickable(defender)) return go_to(game, defender, game.ball(), params.defender_power);
   if (!clears) return Command::none();
+  // It came at the ball from the goal side, so straight ahead is upfield: kicked at once, as
+  // rcssserver lets a player kick any way (which SimpleSoccer's RoboCup emulation does not).
   const Cell far_goal = game.config().goal_cell(opponent(game.team(defender)));
   const double dir = normalize_degrees(direction_to(game.ball(), far_goal) - game.facing(defender));
-  // Kicks go where the body faces in RoboCup emulation: turn upfield first, the ball at its feet.
-  if (game.config().robocup_emulation && std::abs(dir) > 20) return Command::turn(dir);
   return Command::kick(game.config().robocup_emulation ? 0 : dir, 100);
 }
 

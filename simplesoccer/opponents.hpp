@@ -4,23 +4,32 @@
 // helios-base's players, whom they stand in for, keep a full world model. Their parameters are
 // set from helios-base's goalkeeper and defenders measured on rcssserver
 // (docs/results/opponents-simplesoccer.md).
+#include <span>
+
 #include "simplesoccer/game.hpp"
 
 namespace simplesoccer {
 
+// The defaults are tools/calibrate-opponents' fit to helios-base 66fd63d on rcssserver 19
+// (docs/results/opponents-simplesoccer.md): a reach far beyond rcssserver's 1.2 m catchable area
+// stands in for how well helios-base's goalkeeper reads a shot.
 struct OpponentParams {
   double keeper_power = 100;       // dash power of the goalkeeper
-  double keeper_out = 0.2;         // it stands this share of the ball's distance out from the goal...
+  int keeper_reaction = 0;         // ticks a shot travels before the goalkeeper moves for it
+  double keeper_out = 0.6;         // it stands this share of the ball's distance out from the goal...
   double keeper_max_out = 6;       // ... and at most this many cells out
-  double catch_reach = 2;          // cells: a ball this near a goalkeeper in its area may be caught,
-  double catch_probability = 0.9;  // in each tick it is, with this probability
+  double catch_reach = 4.5;        // cells: a ball this near a goalkeeper in its area may be caught,
+  double catch_probability = 1;    // in each tick it is, with this probability
   double defender_power = 100;     // dash power of the defenders
-  double clear_probability = 0.5;  // a defender that wins the ball clears it upfield (else holds it)
+  double clear_probability = 0.1;  // a defender that wins the ball clears it upfield (else holds it)
   friend bool operator==(const OpponentParams&, const OpponentParams&) = default;
 };
 
-// The goalkeeper's command: to its spot between the ball and the middle of the goal it keeps.
-Command keeper_command(const Game& game, int keeper, const OpponentParams& params);
+// The goalkeeper's command: to its spot between the ball and the middle of the goal it keeps, or,
+// when `ball_path` gives the cells a ball on its way to goal will roll through in the coming
+// ticks, to the first of them it can reach in time.
+Command keeper_command(const Game& game, int keeper, const OpponentParams& params,
+                       std::span<const Cell> ball_path = {});
 // Whether the ball is within the goalkeeper's reach inside its penalty area.
 bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params);
 // A defender's command: to the ball; once it is kickable, a clearance toward the other goal when

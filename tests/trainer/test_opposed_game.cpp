@@ -17,7 +17,8 @@ using evaluation::EpisodeEnd;
 namespace ss = simplesoccer;
 
 experiment::Experiment task(const std::string& name = "simplesoccer-keeper-defender") {
-  return experiment::load_experiment(test_support::source_path("trainer/configs/opponents/" + name + ".yaml"));
+  return experiment::load_experiment(
+      test_support::source_path("trainer/configs/opponents/" + name + ".yaml"));
 }
 
 brain::RuleSet rules(const experiment::Experiment& e, const std::string& text) {
@@ -26,7 +27,8 @@ brain::RuleSet rules(const experiment::Experiment& e, const std::string& text) {
 
 // Ends of `n` episodes of `text` (the Table 5 champion's Goto Ball default) with these controllers.
 std::map<EpisodeEnd, int> ends(const experiment::Experiment& e, const brain::RuleSet& r,
-                               const ss::OpponentParams& params, int n, int* goals = nullptr, int* shots = nullptr) {
+                               const ss::OpponentParams& params, int n, int* goals = nullptr,
+                               int* shots = nullptr) {
   const brain::Engine engine(r, e.setup.player.membership, e.setup.player.engine);
   skills::Player player(engine, e.setup.player.default_action, 1);
   ss::Game game(e.setup.simulator, 1, e.setup.opposition.count(), 0);
@@ -55,7 +57,8 @@ TEST(OpposedGame, TheSameSeedStartsTheSameAttackAsOnRcssserver) {
     EXPECT_EQ(game.player_cell(0), evaluation::grid_cell(e.setup.simulator, at.x, at.y));
     EXPECT_EQ(game.ball(), (ss::Cell{game.player_cell(0).x + 1, game.player_cell(0).y}));
     EXPECT_TRUE(game.kickable(0));
-    EXPECT_EQ(game.player_cell(1), evaluation::grid_cell(e.setup.simulator, at.opponents[0].first, at.opponents[0].second));
+    EXPECT_EQ(game.player_cell(1),
+              evaluation::grid_cell(e.setup.simulator, at.opponents[0].first, at.opponents[0].second));
     EXPECT_GE(game.player_cell(1).x, 102);  // on the goal line's middle
     EXPECT_GT(game.player_cell(2).x, game.ball().x);
   }
@@ -64,7 +67,7 @@ TEST(OpposedGame, TheSameSeedStartsTheSameAttackAsOnRcssserver) {
 }
 
 // A player that never touches the ball: the defender takes it and keeps it (lost), or clears it
-// upfield (back in our half), as its clear probability says.
+// upfield (back in our half, or into touch), as its clear probability says.
 TEST(OpposedGame, TheDefenderWinsTheBallAndHoldsOrClearsIt) {
   const experiment::Experiment e = task();
   const brain::RuleSet idle = rules(e, "if Ball is VeryFar then DoNothing\n");
@@ -77,7 +80,9 @@ TEST(OpposedGame, TheDefenderWinsTheBallAndHoldsOrClearsIt) {
   EXPECT_EQ(held.count(EpisodeEnd::Lost) ? held.at(EpisodeEnd::Lost) : 0, 30);
   const auto cleared = ends(still, idle, clears, 30);
   EXPECT_EQ(cleared.count(EpisodeEnd::Lost), 0u);
-  EXPECT_GT(cleared.count(EpisodeEnd::OutOfHalf) ? cleared.at(EpisodeEnd::OutOfHalf) : 0, 20);
+  const auto n = [&](EpisodeEnd end) { return cleared.count(end) ? cleared.at(end) : 0; };
+  EXPECT_GE(n(EpisodeEnd::OutOfHalf) + n(EpisodeEnd::BallOut), 25);  // cleared upfield or into touch
+  EXPECT_GT(n(EpisodeEnd::OutOfHalf), 10);
 }
 
 // The goalkeeper catches what comes within its reach in its area, as often as it is told to; a
@@ -105,7 +110,8 @@ TEST(OpposedGame, TheEvaluatorPlaysTheTaskTheSameOnAnyThreads) {
   std::vector<ga::Chromosome> chromosomes;
   ga::Rng rng(5);
   const ga::Alphabet alphabet(e.skills);
-  for (int i = 0; i < 12; ++i) chromosomes.push_back(ga::random_chromosome(rng, alphabet, e.ga.max_length, 0.5));
+  for (int i = 0; i < 12; ++i)
+    chromosomes.push_back(ga::random_chromosome(rng, alphabet, e.ga.max_length, 0.5));
   chromosomes.push_back(ga::encode(brain::load_rules(test_support::source_path(kChampion))));
   std::vector<ga::Candidate> batch;
   for (std::size_t i = 0; i < chromosomes.size(); ++i) batch.push_back({&chromosomes[i], i});

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "evaluation/simplesoccer_body.hpp"
 #include "ga/random.hpp"
@@ -43,20 +45,24 @@ void start_opposed(ss::Game& game, std::uint64_t seed, const Opposition& task) {
   }
   // At the feet is the next cell ahead: 0.6 m rounds into the player's own cell as often as not.
   game.play_on();  // an attack under way, not a kick-off
-  game.place_ball(start.ball == StartRegion::Ball::AtFeet ? ss::Cell{std::min(self.x + 1, c.length - 1), self.y}
-                                                          : grid_cell(c, at.ball_x, at.ball_y));
+  game.place_ball(start.ball == StartRegion::Ball::AtFeet
+                      ? ss::Cell{std::min(self.x + 1, c.length - 1), self.y}
+                      : grid_cell(c, at.ball_x, at.ball_y));
 }
 
 namespace {
 
-// Whether the ball, left to roll with nobody touching it, goes into the East goal.
-bool on_target(const ss::Game& game) {
+// Whether the ball, left to roll with nobody touching it, goes into the East goal; `path` gets
+// the cells it rolls through, a tick each.
+bool on_target(const ss::Game& game, std::vector<ss::Cell>& path) {
   ss::Game rest = game;  // a few kilobytes, copied only after our kicks
   const int goals = rest.stats().goals[0];
+  path.clear();
   ss::Cell last = rest.ball();
   // A slow ball stays in its cell for ticks while it rolls: at rest only after 10 ticks in one.
   for (int t = 0, still = 0; t < 200 && !rest.over() && still < 10; ++t) {
     rest.tick();
+    path.push_back(rest.ball());
     if (rest.stats().goals[0] > goals) return true;
     still = rest.ball() == last ? still + 1 : 0;
     last = rest.ball();
@@ -80,12 +86,12 @@ ss::Cell grid_cell(const ss::Config& c, double x, double y) {
           std::clamp(ss::round_to_int(c.centre_y() + y * c.width / 68.0), 0, c.width - 1)};
 }
 
-OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_t seed, const Opposition& task,
-                            const ss::OpponentParams& params, ss::Replay* replay) {
+OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_t seed,
+                            const Opposition& task, const ss::OpponentParams& params, ss::Replay* replay) {
   start_opposed(game, seed, task);
   player.reset(ga::mix_seed(seed, 0x706c6179));  // "play", as play_game
   const int opponents = game.player_count() - 1;
-  ga::Rng rng(ga::mix_seed(seed, 0x6f7070));  // "opp": catches and clearances
+  ga::Rng rng(ga::mix_seed(seed, 0x6f7070));                  // "opp": catches and clearances
   std::array<std::optional<bool>, ss::kMaxPlayers> clears{};  // drawn at a defender's first touch
   SimpleSoccerBody body(game, 0);
   std::optional<ss::Recorder> recorder;
@@ -96,6 +102,8 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
   g.start_ball_goal_distance = g.min_ball_goal_distance = ss::distance(game.ball(), goal);
   int held = 0;
   bool shot_under_way = false;
+  std::vector<ss::Cell> path;  // of the ball on target, from the tick after the kick
+  std::size_t rolled = 0;      // ticks of it gone by
   const auto finish = [&](EpisodeEnd end) {
     out.end = end;
     g.goals = game.stats().goals[0];
@@ -107,7 +115,10 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
   };
   while (!game.over()) {
     player.act(senses(game.view(0)), body);
-    if (opponents > 0) game.command(1, ss::keeper_command(game, 1, params));
+    const std::span<const ss::Cell> ahead = shot_under_way && rolled < path.size()
+                                                ? std::span<const ss::Cell>(path).subspan(rolled)
+                                                : std::span<const ss::Cell>();
+    if (opponents > 0) game.command(1, ss::keeper_command(game, 1, params, ahead));
     for (int d = 2; d <= opponents; ++d) {
       auto& c = clears[static_cast<std::size_t>(d)];
       if (!c && game.kickable(d)) c = ga::uniform01(rng) < params.clear_probability;
@@ -115,14 +126,17 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
     }
     game.tick();
     if (recorder) recorder->capture();
-    if (game.last_events().kicker == 0) {  // a kick that scores at once was a shot too
-      const bool on = game.last_events().goal || on_target(game);
+    ++rolled;
+    if (game.last_events().kicker >= 0) {  // a kick that scores at once was a shot too
+      const bool on = game.last_events().kicker == 0 && (game.last_events().goal || on_target(game, path));
       if (on && !shot_under_way) ++g.shots;
       shot_under_way = on;
+      rolled = 0;
     }
     if (game.over()) break;
     g.min_ball_goal_distance = std::min(g.min_ball_goal_distance, ss::distance(game.ball(), goal));
-    if (opponents > 0 && ss::keeper_can_catch(game, 1, params) && ga::uniform01(rng) < params.catch_probability)
+    if (opponents > 0 && ss::keeper_can_catch(game, 1, params) &&
+        ga::uniform01(rng) < params.catch_probability)
       return finish(EpisodeEnd::Caught);
     bool theirs = false;
     for (int p = 1; p <= opponents; ++p) theirs = theirs || game.kickable(p);

@@ -96,9 +96,11 @@ void read_start(const ConfigNode& n, evaluation::StartRegion& s) {
 
 // opposition.simplesoccer: the SimpleSoccer controllers standing in for helios-base's players.
 void read_controllers(const ConfigNode& n, simplesoccer::OpponentParams& p) {
-  n.only_keys({"keeper_power", "keeper_out", "keeper_max_out", "catch_reach", "catch_probability",
-               "defender_power", "clear_probability"});
+  n.only_keys({"keeper_power", "keeper_reaction", "keeper_out", "keeper_max_out", "catch_reach",
+               "catch_probability", "defender_power", "clear_probability"});
   if (n.has("keeper_power")) p.keeper_power = n["keeper_power"].number_in(0, 100);
+  if (n.has("keeper_reaction"))
+    p.keeper_reaction = static_cast<int>(n["keeper_reaction"].integer_in(0, 1000));
   if (n.has("keeper_out")) p.keeper_out = n["keeper_out"].number_in(0, 1);
   if (n.has("keeper_max_out")) p.keeper_max_out = n["keeper_max_out"].number_in(0, 1000);
   if (n.has("catch_reach")) p.catch_reach = n["catch_reach"].number_in(0, 1000);
@@ -431,6 +433,7 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   const simplesoccer::OpponentParams& c = e.setup.opponents;
   y << YAML::Key << "simplesoccer" << YAML::Value << YAML::BeginMap;
   put("keeper_power", num(c.keeper_power));
+  put("keeper_reaction", c.keeper_reaction);
   put("keeper_out", num(c.keeper_out));
   put("keeper_max_out", num(c.keeper_max_out));
   put("catch_reach", num(c.catch_reach));
