@@ -222,6 +222,41 @@ TEST(Opponents, HeliosBasesAttackerIsForRcssserverAndTakesNoRuleSet) {
   EXPECT_NE(error_of([&] { run::play(o, false); }).find("play needs --ruleset"), std::string::npos);
 }
 
+// kill -9 to a trainer playing against opponents: its helios-base players go with its servers.
+TEST(Live, NoOpponentOutlivesAKilledTrainer) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  FS_REQUIRE_HELIOS(helios);
+  const test_support::ScratchDir dir("opponents-kill");
+  const std::string marker = "FS_TEST_MARK=opponents-" + std::to_string(::getpid());
+  std::vector<std::string> env = rcss::environment_with("RCSSSERVER", binary);
+  env.push_back(marker);
+  rcss::ChildProcess play(
+      {FS_TRAINER_BINARY, "play", "--config", test_support::source_path(kKeeperDefender), "--ruleset",
+       test_support::source_path("rulesets/table5-champion.rules"), "--games", "5000", "--threads", "1"},
+      env, dir.path(), "play.log");
+  const auto helios_players = [&] {
+    int n = 0;
+    for (const pid_t p : test_support::marked_processes(marker)) {
+      std::ifstream in(test_support::proc_dir(p) / "comm");
+      std::string comm;
+      n += (in >> comm) && comm == "sample_player";
+    }
+    return n;
+  };
+  for (int i = 0; i < 500 && helios_players() < 2; ++i) std::this_thread::sleep_for(20ms);
+  ASSERT_EQ(helios_players(), 2) << play.log();
+  ::kill(play.pid(), SIGKILL);
+  play.stop();  // reaps the trainer and ends this test's own watcher of it, which carries the marker too
+  for (int i = 0; i < 100 && !test_support::marked_processes(marker).empty(); ++i)
+    std::this_thread::sleep_for(20ms);
+  for (const pid_t p : test_support::marked_processes(marker)) {
+    std::ifstream in(test_support::proc_dir(p) / "cmdline");
+    std::string cmd{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    for (char& c : cmd) c = c ? c : ' ';
+    ADD_FAILURE() << "outlived the trainer: " << p << " " << cmd.substr(0, 200);
+  }
+}
+
 // An opponent killed mid-run: its pitch is replaced and the episode played again.
 TEST(Live, AnOpponentThatDiesIsReplacedWithItsPitch) {
   FS_REQUIRE_LIVE_SERVER(binary);

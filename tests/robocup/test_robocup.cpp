@@ -342,19 +342,6 @@ std::vector<std::pair<pid_t, int>> servers_of(const rcss::ChildProcess& play, st
   return servers;
 }
 
-// The processes whose environment holds `marker` (FS_TEST_MARK=...), ours excluded.
-std::vector<pid_t> marked_processes(const std::string& marker) {
-  std::vector<pid_t> found;
-  for (const auto& entry : fs::directory_iterator(test_support::kProc)) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == ::getpid()) continue;
-    std::ifstream in(entry.path() / "environ", std::ios::binary);
-    const std::string env{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (env.find(marker) != std::string::npos && !gone(std::stoi(name))) found.push_back(std::stoi(name));
-  }
-  return found;
-}
-
 // `trainer play --env robocup` stopped by `signal` in the middle of its games: within 2 s no
 // rcssserver of it and no scratch folder is left. With kill -9 nothing of the trainer runs to
 // clean up; SIGINT stops it with status 130, as the README promises.
@@ -482,12 +469,13 @@ TEST(Live, AWrappedServerLeavesNoChildren) {
     std::vector<ga::Candidate> batch{{&c, 1}, {&c, 2}};
     std::vector<ga::Evaluation> out(batch.size());
     ev.evaluate(batch, out);
-    EXPECT_GE(marked_processes(marker).size(), 4u)
+    EXPECT_GE(test_support::marked_processes(marker).size(), 4u)
         << "two wrappers and their two servers (and watchers) while they run";
   }
   // SIGKILL is delivered asynchronously: give the kernel a moment to finish them.
-  for (int i = 0; i < 50 && !marked_processes(marker).empty(); ++i) std::this_thread::sleep_for(20ms);
-  EXPECT_TRUE(marked_processes(marker).empty());
+  for (int i = 0; i < 50 && !test_support::marked_processes(marker).empty(); ++i)
+    std::this_thread::sleep_for(20ms);
+  EXPECT_TRUE(test_support::marked_processes(marker).empty());
   ::unsetenv("FS_TEST_MARK");
 }
 

@@ -3,11 +3,13 @@
 
 #include <sys/types.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace test_support {
 
@@ -29,6 +31,19 @@ inline bool gone_within(pid_t pid, std::chrono::milliseconds limit) {
   while (!gone(pid) && std::chrono::steady_clock::now() < end)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   return gone(pid);
+}
+
+// The processes whose environment holds `marker` (FS_TEST_MARK=...), ours excluded.
+inline std::vector<pid_t> marked_processes(const std::string& marker) {
+  std::vector<pid_t> found;
+  for (const auto& entry : std::filesystem::directory_iterator(kProc)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == ::getpid()) continue;
+    std::ifstream in(entry.path() / "environ", std::ios::binary);
+    const std::string env{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (env.find(marker) != std::string::npos && !gone(std::stoi(name))) found.push_back(std::stoi(name));
+  }
+  return found;
 }
 
 }  // namespace test_support
