@@ -283,7 +283,7 @@ TEST(Live, EvolveResumesAndStopsOnInterrupt) {
     std::ofstream(damaged / "trial-01" / "episodes.csv", std::ios::app) << "garbage\n";
     rcss::ChildProcess resumed({trainer, "evolve", "--resume", damaged.string()}, env, dir, "damaged.log");
     EXPECT_EQ(resumed.wait(60s), std::optional<int>(1)) << resumed.log();
-    EXPECT_NE(resumed.log().find("episodes.csv:8: 1 cells, the header has 10"), std::string::npos)
+    EXPECT_NE(resumed.log().find("episodes.csv:8: 1 cells, the header has 12"), std::string::npos)
         << resumed.log();
   }
   {
