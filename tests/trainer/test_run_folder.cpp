@@ -126,6 +126,21 @@ TEST_F(RunFolder, EpisodesOfARepeatedGenerationAreReplaced) {
   EXPECT_EQ(t.seed(3, "seed"), 42u);
 }
 
+// A trainer killed while it saved leaves write_atomically's temporary file; a resume removes it
+// and nothing else.
+TEST_F(RunFolder, AResumeRemovesTheUnfinishedWritesOfAKilledTrainer) {
+  fsys::create_directories(dir_ / "trial-01");
+  std::ofstream(dir_ / "trial-01" / "checkpoint.txt.tmp.RN1vXy") << "half";
+  std::ofstream(dir_ / "trials.csv.tmp.a1B2c3") << "half";
+  std::ofstream(dir_ / "trial-01" / "checkpoint.txt") << "whole";
+  std::ofstream(dir_ / "notes.tmp.txt") << "a user's";
+  run_folder::remove_unfinished_writes(dir_);
+  EXPECT_FALSE(fsys::exists(dir_ / "trial-01" / "checkpoint.txt.tmp.RN1vXy"));
+  EXPECT_FALSE(fsys::exists(dir_ / "trials.csv.tmp.a1B2c3"));
+  EXPECT_TRUE(fsys::exists(dir_ / "trial-01" / "checkpoint.txt"));
+  EXPECT_TRUE(fsys::exists(dir_ / "notes.tmp.txt"));
+}
+
 // A run of 1.0.0 resumes: its rows keep their cells, with the columns it did not have left empty.
 TEST_F(RunFolder, EpisodeLogsOfTheFirstReleaseKeepTheirRowsUnderTheNewColumns) {
   const fsys::path file = dir_ / "episodes.csv";

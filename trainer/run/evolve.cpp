@@ -318,6 +318,7 @@ int evolve(const EvolveOptions& o) {
       throw std::runtime_error(dir.string() + ": not a run folder (no config.yaml)");
     lock.emplace(dir);
     run_folder::refuse_links(dir);
+    run_folder::remove_unfinished_writes(dir);  // of a trainer killed while it saved
     e = experiment::load_experiment((dir / "config.yaml").string());
     if (e.environment == brain::Environment::RoboCup)
       distributed::isolate_servers(o.isolation);  // before any thread

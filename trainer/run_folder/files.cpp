@@ -10,6 +10,7 @@
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
+#include <vector>
 
 namespace run_folder {
 
@@ -86,6 +87,20 @@ void refuse_links(const std::filesystem::path& dir) {
       throw std::runtime_error(it->path().string() +
                                ": a symbolic link in a run folder; refused (its files are files of its own)");
   }
+}
+
+void remove_unfinished_writes(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> unfinished;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (it.depth() > 2) it.disable_recursion_pending();
+    const std::string name = it->path().filename().string();
+    const auto at = name.rfind(".tmp.");
+    if (at != std::string::npos && at + 11 == name.size() && it->is_regular_file(ec))
+      unfinished.push_back(it->path());
+  }
+  for (const auto& p : unfinished) std::filesystem::remove(p, ec);
 }
 
 std::filesystem::path timestamped_folder(const std::string& name) {

@@ -18,6 +18,10 @@ void check_writable(const std::filesystem::path& path);
 // Throws, naming it, when a file or folder of the run folder `dir` is a symbolic link.
 void refuse_links(const std::filesystem::path& dir);
 
+// Removes the temporary files of write_atomically that a killed writer left in the run folder
+// `dir` (NAME.tmp.XXXXXX); the caller holds the folder's lock, so no writer is at work.
+void remove_unfinished_writes(const std::filesystem::path& dir);
+
 // runs/<name>-<YYYYmmdd>-<HHMMSS>, the default place of a run's output.
 std::filesystem::path timestamped_folder(const std::string& name);
 
