@@ -168,7 +168,7 @@ pid_t rank_pid(pid_t mpirun, int rank) {
   for (const auto& task : fsys::directory_iterator(test_support::proc_dir(mpirun) / "task")) {
     std::ifstream children(task.path() / "children");
     for (pid_t child; children >> child;) {
-      std::ifstream environ(test_support::proc_dir(child) / "environ", std::ios::binary);
+      std::istringstream environ(test_support::proc_text(test_support::proc_dir(child) / "environ"));
       for (std::string v; std::getline(environ, v, '\0');)
         if (v == "OMPI_COMM_WORLD_RANK=" + std::to_string(rank)) return child;
     }
@@ -255,7 +255,11 @@ TEST_F(Mpi, CtrlCToMpirunKeepsEveryFinishedGeneration) {
   o.resume = cut.string();
   o.stop_after = 1;
   ASSERT_EQ(run::evolve(o), 0);
-  EXPECT_EQ(rows(), kept + 1);
+  // A SIGKILL between the checkpoint and generations.csv (saved in that order) leaves the table a
+  // generation behind the checkpoint, whose history the resume writes back: one row more then.
+  const int after = rows();
+  EXPECT_TRUE(after == kept + 1 || after == kept + 2)
+      << after << " rows after the resume, " << kept << " before";
 }
 
 }  // namespace
@@ -268,11 +272,9 @@ std::vector<pid_t> serving_descendants(pid_t root) {
   for (const auto& entry : fsys::directory_iterator(test_support::kProc)) {
     const std::string id = entry.path().filename().string();
     if (id.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream comm(entry.path() / "comm"), cmdline(entry.path() / "cmdline", std::ios::binary);
-    std::string c;
-    const std::string args{std::istreambuf_iterator<char>(cmdline), std::istreambuf_iterator<char>()};
-    if (!std::getline(comm, c) || c != "rcssserver" || args.find("server::port=") == std::string::npos)
-      continue;
+    const std::string c = test_support::proc_text(entry.path() / "comm");
+    const std::string args = test_support::proc_text(entry.path() / "cmdline");
+    if (c != "rcssserver\n" || args.find("server::port=") == std::string::npos) continue;
     pid_t p = std::stoi(id);
     for (int depth = 0; depth < 16 && p > 1 && p != root; ++depth) {
       std::ifstream stat(test_support::proc_dir(p) / "stat");

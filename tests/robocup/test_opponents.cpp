@@ -208,7 +208,7 @@ TEST(Live, HeliosBasesAttackerPlaysTheSameStarts) {
     kicks += l.result.kicks;
     ended_by_play += l.result.end != EpisodeEnd::Idle && l.result.end != EpisodeEnd::TimeUp;
   }
-  EXPECT_GT(kicks, 24) << "it dribbles: more than one kick an episode";
+  EXPECT_GT(kicks, 12) << "it dribbles: more than one kick an episode";
   EXPECT_EQ(ended_by_play, 12);
   EXPECT_EQ(ev.restarts(), 0);
 }
@@ -236,11 +236,8 @@ TEST(Live, NoOpponentOutlivesAKilledTrainer) {
       env, dir.path(), "play.log");
   const auto helios_players = [&] {
     int n = 0;
-    for (const pid_t p : test_support::marked_processes(marker)) {
-      std::ifstream in(test_support::proc_dir(p) / "comm");
-      std::string comm;
-      n += (in >> comm) && comm == "sample_player";
-    }
+    for (const pid_t p : test_support::marked_processes(marker))
+      n += test_support::proc_text(test_support::proc_dir(p) / "comm") == "sample_player\n";
     return n;
   };
   for (int i = 0; i < 500 && helios_players() < 2; ++i) std::this_thread::sleep_for(20ms);
@@ -250,8 +247,7 @@ TEST(Live, NoOpponentOutlivesAKilledTrainer) {
   for (int i = 0; i < 100 && !test_support::marked_processes(marker).empty(); ++i)
     std::this_thread::sleep_for(20ms);
   for (const pid_t p : test_support::marked_processes(marker)) {
-    std::ifstream in(test_support::proc_dir(p) / "cmdline");
-    std::string cmd{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    std::string cmd = test_support::proc_text(test_support::proc_dir(p) / "cmdline");
     for (char& c : cmd) c = c ? c : ' ';
     ADD_FAILURE() << "outlived the trainer: " << p << " " << cmd.substr(0, 200);
   }

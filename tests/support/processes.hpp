@@ -7,6 +7,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <ios>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
@@ -17,6 +19,17 @@ namespace test_support {
 inline const std::filesystem::path kProc{"/proc"};
 inline std::filesystem::path proc_dir(pid_t pid = 0) {
   return kProc / (pid > 0 ? std::to_string(pid) : std::string("self"));
+}
+
+// A file of /proc, whole; empty when its process ended meanwhile (libstdc++ throws when a read
+// of a vanished process's file fails, whatever the stream's exception mask).
+inline std::string proc_text(const std::filesystem::path& file) {
+  try {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  } catch (const std::ios_base::failure&) {
+    return {};
+  }
 }
 
 // Gone: /proc no longer lists it, or it is a zombie nobody reaped yet.
@@ -39,8 +52,7 @@ inline std::vector<pid_t> marked_processes(const std::string& marker) {
   for (const auto& entry : std::filesystem::directory_iterator(kProc)) {
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == ::getpid()) continue;
-    std::ifstream in(entry.path() / "environ", std::ios::binary);
-    const std::string env{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string env = proc_text(entry.path() / "environ");
     if (env.find(marker) != std::string::npos && !gone(std::stoi(name))) found.push_back(std::stoi(name));
   }
   return found;
