@@ -178,25 +178,28 @@ void Pitch::idle_cycle(View& view) {
   last_view_ = view;
 }
 
+// Idle cycles until `joined` holds for the trainer's view: `p` must stay alive and join in time.
+void Pitch::await(HeliosPlayer& p, const std::function<bool(const View&)>& joined) {
+  const auto deadline = Clock::now() + settings_.startup;
+  View view = last_view_;
+  while (!joined(view)) {
+    if (!p.running()) fail(p, "ended before it joined");
+    if (Clock::now() > deadline)
+      fail(p, "did not join within " + std::to_string(settings_.startup.count()) + " ms");
+    idle_cycle(view);
+  }
+}
+
 void Pitch::join_opponents(const PitchSettings& s) {
   for (int unum = 1; unum <= s.opposition.count(); ++unum) {
     {
       const rcss::PrivateNetwork::Scope inside(s.network.get());  // its socket with the server's
       opponents_.push_back(start_opponent(s.opposition, unum, server_->port(), server_->dir()));
     }
-    const HeliosPlayer& o = *opponents_.back();
-    const auto deadline = Clock::now() + s.startup;
-    View view = last_view_;
-    const auto in = [&] {
-      return std::any_of(view.opponents.begin(), view.opponents.end(),
+    await(*opponents_.back(), [unum](const View& v) {
+      return std::any_of(v.opponents.begin(), v.opponents.end(),
                          [&](const Seen& p) { return p.unum == unum; });
-    };
-    while (!in()) {
-      if (!opponents_.back()->running()) fail(o, "ended before it joined");
-      if (Clock::now() > deadline)
-        fail(o, "did not join within " + std::to_string(s.startup.count()) + " ms");
-      idle_cycle(view);
-    }
+    });
   }
 }
 
@@ -228,14 +231,7 @@ void Pitch::join_helios_attacker(const PitchSettings& s) {
     helios_attacker_ = std::make_unique<HeliosPlayer>(s.opposition.helios, s.player.team, false, "attacker",
                                                       server_->port(), server_->dir());
   }
-  const auto deadline = Clock::now() + s.startup;
-  View view = last_view_;
-  while (!view.player_seen) {
-    if (!helios_attacker_->running()) fail(*helios_attacker_, "ended before it joined");
-    if (Clock::now() > deadline)
-      fail(*helios_attacker_, "did not join within " + std::to_string(s.startup.count()) + " ms");
-    idle_cycle(view);
-  }
+  await(*helios_attacker_, [](const View& v) { return v.player_seen; });
 }
 
 void Pitch::fail(const HeliosPlayer& o, const std::string& what) {
@@ -410,7 +406,7 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
   bool shot_under_way = false;
   const double decay = session_->world().ball_decay();
   std::vector<std::string> out;
-  View view = last_view_;
+  View view = last_view_, before;
   for (;;) {
     // The player decides for the cycle in hand, then the trainer lets the server step.
     if (player_think_pending_) {
@@ -425,7 +421,7 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
     sent_.clear();
     answer();
     out.clear();
-    const View before = view;
+    if (helios_attacker_) before = view;  // its kicks are seen in the change from the last view
     pump(view, out);
     last_view_ = view;
     ++cycles_;

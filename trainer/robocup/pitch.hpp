@@ -154,6 +154,7 @@ class Pitch {
   };
   void start(const PitchSettings& settings);
   void join_opponents(const PitchSettings& settings);
+  void await(HeliosPlayer& player, const std::function<bool(const View&)>& joined);
   bool pump(View& view, std::vector<std::string>& player_out);  // until the next cycle is complete
   void idle_cycle(View& view);  // one cycle in which the player decides with the idle engine
   void fail(const std::string& what);
