@@ -17,6 +17,7 @@ SkillSet SkillSet::chapter4() {
   SkillSet s;
   s.actions.fill(true);
   s.actions[static_cast<std::size_t>(Action::Hunt)] = false;
+  s.actions[static_cast<std::size_t>(Action::Shoot)] = false;
   return s;
 }
 

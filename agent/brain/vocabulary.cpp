@@ -18,17 +18,10 @@ constexpr std::array<std::string_view, kPowerCount> kPowers{
 // The RoboCup rule set of thesis 4.7.6.1 speaks of kick and dash strength instead.
 constexpr std::array<std::string_view, kPowerCount> kPowerAliases{
     "VerySoft", "Soft", "SlightlySoft", "Medium", "SlightlyHard", "Hard", "VeryHard"};
-constexpr std::array<std::string_view, kActionCount> kActions{"Turn",
-                                                              "Dash",
-                                                              "Kick",
-                                                              "RunTowardGoal",
-                                                              "RunTowardBall",
-                                                              "GoToBall",
-                                                              "KickTowardGoal",
-                                                              "DribbleTowardGoal",
-                                                              "Dribble",
-                                                              "DoNothing",
-                                                              "Hunt"};
+constexpr std::array<std::string_view, kActionCount> kActions{
+    "Turn",          "Dash",      "Kick",           "RunTowardGoal",
+    "RunTowardBall", "GoToBall",  "KickTowardGoal", "DribbleTowardGoal",
+    "Dribble",       "DoNothing", "Hunt",           "Shoot"};
 
 bool iequal(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;

@@ -39,13 +39,15 @@ inline constexpr int kConsequentDirectionCount = kDirectionCount + 2;
 enum class Power : std::uint8_t { VeryLow, Low, SlightlyLow, MediumPower, SlightlyHigh, High, VeryHigh };
 inline constexpr int kPowerCount = 7;
 
+// Shoot is ours, beyond the thesis: KickTowardGoal aimed where the opponents seen are furthest
+// from the ball's way (skills/shot.hpp), the skill a player needs once there is a goalkeeper.
 // clang-format off
 enum class Action : std::uint8_t {
   Turn, Dash, Kick, RunTowardGoal, RunTowardBall, GoToBall, KickTowardGoal, DribbleTowardGoal,
-  Dribble, DoNothing, Hunt
+  Dribble, DoNothing, Hunt, Shoot
 };
 // clang-format on
-inline constexpr int kActionCount = 11;
+inline constexpr int kActionCount = 12;
 
 enum class Connector : std::uint8_t { And, Or };
 

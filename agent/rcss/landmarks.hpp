@@ -24,6 +24,7 @@ struct LineGeometry {
 };
 
 inline constexpr double kPitchHalfLength = 52.5;
+inline constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width 14.02, halved
 inline constexpr double kPitchHalfWidth = 34.0;
 
 std::span<const Landmark> landmarks();  // in the server's see order

@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <span>
 
 #include "rcss/say.hpp"
+#include "skills/shot.hpp"
 
 namespace rcss {
 namespace {
@@ -388,8 +390,29 @@ skills::Senses WorldModel::senses() const {
     p.goal_visible = true;
     p.goal_distance = std::hypot(dx, dy);
     p.goal_direction = normalize_deg(std::atan2(dy, dx) / kDeg - pose_.body);
+    if (s.ball_kickable) s.shot_direction = shot_direction();
   }
   return s;
+}
+
+// The Shoot skill's aim (skills/shot.hpp) past the opponents seen in the last kShotMemory cycles:
+// a full kick of the ball where it lies, opponents of the fastest type that start a cycle late
+// (they must see the kick) and take the ball within a goalkeeper's catch.
+double WorldModel::shot_direction() const {
+  constexpr int kShotMemory = 10;
+  std::array<skills::Point, 11> in_way;
+  std::size_t n = 0;
+  for (int u = 1; u <= 11; ++u) {
+    const Mate& o = opponents_[static_cast<std::size_t>(u)];
+    if (o.seen_step >= 0 && step_ - o.seen_step <= kShotMemory) in_way[n++] = {o.at.x, o.at.y};
+  }
+  const Spot ball = ball_now().value_or(Spot{pose_.x, pose_.y});
+  const double speed = std::min(ball_speed_max_, kick_rate() * 100), run = fastest_type().top_speed();
+  const skills::Aim aim = skills::best_aim({ball.x, ball.y}, goal_x(), skills::kAimWidth * kGoalHalfWidth, 9,
+                                           std::span<const skills::Point>(in_way.data(), n),
+                                           {speed, ball_decay_, catchable_length_},
+                                           [run](int cycles) { return run * std::max(cycles - 1, 0); });
+  return normalize_deg(std::atan2(aim.at.y - ball.y, aim.at.x - ball.x) / kDeg - pose_.body);
 }
 
 }  // namespace rcss

@@ -169,6 +169,7 @@ class WorldModel {
   void see_ball(const SeenObject& o);
   void hear_mate(const Hear& h);
   void ball_relative(double& distance, double& direction) const;
+  double shot_direction() const;
   void see_player(const SeenObject& o, Mate& m) const;
   void see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const;
   void see_touch(const Message& m);

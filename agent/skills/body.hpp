@@ -3,6 +3,8 @@
 // player perceives each cycle and the primitive commands it can issue, one per cycle.
 #pragma once
 
+#include <optional>
+
 #include "brain/engine.hpp"
 
 namespace skills {
@@ -10,6 +12,9 @@ namespace skills {
 struct Senses {
   brain::Percept percept;      // the ball and the goal the player attacks, relative to its facing
   bool ball_kickable = false;  // the ball is within kickable distance (seen or not)
+  // Degrees off the body to kick at for the best shot (skills/shot.hpp), when the ball is
+  // kickable and the goal known: the body works it out, as only it knows where opponents are.
+  std::optional<double> shot_direction;
 };
 
 class Body {

@@ -148,6 +148,9 @@ void Player::perform(const brain::ActionOutput& out, const Senses& s, Body& body
       break;
     case Action::DoNothing: break;
     case Action::Hunt: hunt(DefaultAction::Hunt2, s, body); break;
+    case Action::Shoot:
+      if (s.shot_direction && s.ball_kickable) aim(Kind::Kick, *s.shot_direction, power, body);
+      break;
   }
 }
 

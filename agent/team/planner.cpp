@@ -6,6 +6,8 @@
 #include <functional>
 #include <initializer_list>
 
+#include "skills/shot.hpp"
+
 namespace team {
 namespace {
 
@@ -228,22 +230,11 @@ void take_kick(const Situation& s, Memory& m, rcss::Commands& out) {
 // catching within kCatchReach.
 Shot shot_target(const Situation& s) {
   const Spot keeper = s.opponent(1, kOpponentMemory).value_or(Spot{kL - 1, 0});
-  Shot best{{kL, 0}, -1e9};
-  for (int i = -4; i <= 4; ++i) {
-    const Spot aim{kL, kShotAim * i / 4};
-    const double len = std::max(distance(s.ball, aim), 0.1);
-    const double ux = (aim.x - s.ball.x) / len, uy = (aim.y - s.ball.y) / len;
-    const double along = std::clamp((keeper.x - s.ball.x) * ux + (keeper.y - s.ball.y) * uy, 0.0, len);
-    const double aside = distance(keeper, {s.ball.x + along * ux, s.ball.y + along * uy});
-    int cycles = 0;  // until the ball passes the keeper's nearest point of its way
-    for (double rolled = 0, speed = kShotSpeed; rolled < along && cycles < 50; ++cycles) {
-      rolled += speed;
-      speed *= s.decay;
-    }
-    const double margin = aside - kCatchReach - s.dashed(cycles);
-    if (margin > best.margin) best = {aim, margin};
-  }
-  return best;
+  const skills::Point in_way[] = {{keeper.x, keeper.y}};
+  const skills::Aim aim =
+      skills::best_aim({s.ball.x, s.ball.y}, kL, kShotAim, 9, in_way, {kShotSpeed, s.decay, kCatchReach},
+                       [&s](int cycles) { return s.dashed(cycles); });
+  return {{aim.at.x, aim.at.y}, aim.margin};
 }
 
 // It starts a cycle late, having to see the kick first.

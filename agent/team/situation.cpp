@@ -5,17 +5,16 @@
 
 namespace team {
 namespace {
-constexpr double kMargin = 1.0;          // metres: nearer than a teammate by less still chases
-constexpr double kRolling = 0.5;         // metres a cycle: a loose ball this fast goes to who meets it first
-constexpr double kReach = 1;             // metres: about a kickable distance
-constexpr double kMateAtBall = 1.5;      // metres: a teammate this near the ball is taking the set play
-constexpr int kTakerMemory = 5;          // cycles: a teammate seen at the ball this lately is there still
-constexpr double kCloser = 0.1;          // metres: a player nearer the ball by this is surely nearer
-constexpr double kTackleDist = 2;        // rcssserver 19's tackle_dist
-constexpr double kPassReach = 1.5;       // metres: an opponent this near a pass's way takes it
-constexpr double kUnseenPace = 0.5;      // metres a cycle an opponent out of sight is allowed to have gone
-constexpr double kGoalHalfWidth = 7.01;  // rcssserver's goal_width / 2
-constexpr int kPassListen = 20;          // cycles a said pass is still on its way
+constexpr double kMargin = 1.0;      // metres: nearer than a teammate by less still chases
+constexpr double kRolling = 0.5;     // metres a cycle: a loose ball this fast goes to who meets it first
+constexpr double kReach = 1;         // metres: about a kickable distance
+constexpr double kMateAtBall = 1.5;  // metres: a teammate this near the ball is taking the set play
+constexpr int kTakerMemory = 5;      // cycles: a teammate seen at the ball this lately is there still
+constexpr double kCloser = 0.1;      // metres: a player nearer the ball by this is surely nearer
+constexpr double kTackleDist = 2;    // rcssserver 19's tackle_dist
+constexpr double kPassReach = 1.5;   // metres: an opponent this near a pass's way takes it
+constexpr double kUnseenPace = 0.5;  // metres a cycle an opponent out of sight is allowed to have gone
+constexpr int kPassListen = 20;      // cycles a said pass is still on its way
 constexpr double kL = rcss::kPitchHalfLength;
 }  // namespace
 
@@ -241,7 +240,7 @@ bool Situation::heading_in() const {
   if (ball_v.x >= -0.1) return false;
   if (ball.x + ball_v.x / (1 - decay) > -rcss::kPitchHalfLength) return false;  // it rolls v / (1 - decay)
   const double y = ball.y + ball_v.y / ball_v.x * (-rcss::kPitchHalfLength - ball.x);
-  return std::abs(y) < kGoalHalfWidth;
+  return std::abs(y) < rcss::kGoalHalfWidth;
 }
 
 // A pass looks further back than a dribble: with 10 cycles, helios-base took 44% of our passes

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "brain/rule_text.hpp"
 #include "fixture.hpp"
 #include "rcss/session.hpp"
 #include "support.hpp"
@@ -193,6 +194,43 @@ TEST(Session, LogsShowServerTextEscapedAndShort) {
   EXPECT_EQ(log.find('\x1b'), std::string::npos);
   EXPECT_EQ(log.find('\x07'), std::string::npos);
   EXPECT_LT(log.size(), 2000u) << log.substr(0, 300);
+}
+
+// A rule set's Shoot on rcssserver: the player at (40, 0) facing their goal (placed by the flags
+// it sees), the ball at its feet, their goalkeeper at (51, 4): the kick goes to the far side of
+// the goal, and to the other side for a keeper at (51, -4).
+TEST(Session, ShootKicksAwayFromTheirGoalkeeper) {
+  const brain::Engine engine(brain::parse_rules("if Ball is At then Shoot VeryHigh", "test"),
+                             brain::default_membership(brain::Environment::RoboCup));
+  const std::string flags =
+      "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
+      "((f r t 20) 26.6 -49) ((f r b 20) 26.6 49) ((b) 0.5 0)";
+  const std::string body =
+      " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) (dash 0) (turn 0)"
+      " (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))";
+  const auto kick = [&](const std::string& keeper) {
+    rcss::SessionConfig c;
+    c.directional = true;
+    rcss::Session session(engine, c);
+    std::vector<std::string> out;
+    session.handle("(init l 7 play_on)", out);
+    for (int t = 1; t <= 2; ++t) {
+      out.clear();
+      session.handle("(sense_body " + std::to_string(t) + body, out);
+      session.handle("(see " + std::to_string(t) + " " + flags + " ((p \"HELIOS\" 1 goalie) " + keeper + "))",
+                     out);
+      session.handle("(think)", out);
+    }
+    const auto k =
+        std::find_if(out.begin(), out.end(), [](const std::string& x) { return x.rfind("(kick ", 0) == 0; });
+    return k == out.end() ? std::string() : *k;
+  };
+  const std::string left = kick("11.7 20"), right = kick("11.7 -20");
+  ASSERT_EQ(left.rfind("(kick ", 0), 0u) << left;
+  ASSERT_EQ(right.rfind("(kick ", 0), 0u) << right;
+  const auto direction = [](const std::string& k) { return std::stod(k.substr(k.rfind(' ') + 1)); };
+  EXPECT_LT(direction(left), -15) << left;  // toward (52.5, -5.6), 25 degrees left
+  EXPECT_GT(direction(right), 15) << right;
 }
 
 }  // namespace

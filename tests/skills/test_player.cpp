@@ -73,6 +73,19 @@ TEST(Skills, KickTowardGoalNeedsTheGoalAndTheBall) {
             (std::vector<std::string>{"kick -40 20"}));
 }
 
+// Shoot kicks where the body says the best shot goes (it alone knows where the opponents are),
+// and, like KickTowardGoal, needs the ball at its feet and a known goal.
+TEST(Skills, ShootKicksWhereTheBodyAims) {
+  Fixture f("if Ball is At then Shoot Low");
+  skills::Senses open = sees(1, 0, true, true, 30);
+  open.shot_direction = -12;
+  skills::Senses no_shot = sees(1, 0, true, true, 30);
+  EXPECT_EQ(f.run({open, no_shot, sees(1, 0, false, true, 30)}), (std::vector<std::string>{"kick -12 20"}));
+  f.body.aims = false;
+  f.body.log.clear();
+  EXPECT_EQ(f.run({open, open}), (std::vector<std::string>{"turn -12", "kick 0 20"}));
+}
+
 TEST(Skills, GoToBallKeepsGoingUntilTheBallIsKickable) {
   Fixture f("if Ball is VeryFar then GoToBall Low");  // fires only at the start
   EXPECT_EQ(

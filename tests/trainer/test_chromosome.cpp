@@ -81,6 +81,8 @@ TEST(Chromosome, AlphabetsFollowTheSkillSet) {
   EXPECT_EQ(ga::Alphabet(SkillSet::chapter4()).premises.size(), 68u);  // connectors drawn apart: 136 / 2
   SkillSet all = SkillSet::full(Mode::Native);
   EXPECT_EQ(ga::Alphabet(all).premises.size(), 70u);
+  EXPECT_EQ(ga::Alphabet(all).consequents.size(), 209u + 7u);  // and Shoot at seven powers
+  all.actions[static_cast<std::size_t>(Action::Shoot)] = false;
   EXPECT_EQ(ga::Alphabet(all).consequents.size(), 209u);
   SkillSet base;
   base.mode = Mode::Native;

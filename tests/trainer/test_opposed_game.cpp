@@ -102,6 +102,25 @@ TEST(OpposedGame, TheKeeperCatchesAsOftenAsItIsToldTo) {
   EXPECT_GE(shots, goals_never);
 }
 
+// Shoot aims where the goalkeeper is furthest from the ball's way: against a keeper of short reach
+// it scores from where KickTowardGoal, at the middle of the goal, is caught every time.
+TEST(OpposedGame, ShootScoresPastAKeeperThatCatchesWhatIsKickedAtTheMiddle) {
+  const experiment::Experiment e = task("simplesoccer-keeper");
+  const auto attack = [&](const std::string& shot) {
+    return rules(e, "if Goal is not Far and Goal is not VeryFar and Goal is not SlightlyFar then " + shot +
+                        " VeryHigh\nif Ball is not At then GoToBall VeryHigh\n"
+                        "if Ball is At then DribbleTowardGoal VeryLow\n");
+  };
+  ss::OpponentParams short_reach = e.setup.opponents;
+  short_reach.catch_reach = 1.5;
+  int shoot = 0, kick = 0;
+  ends(e, attack("Shoot"), short_reach, 100, &shoot);
+  const auto kicked = ends(e, attack("KickTowardGoal"), short_reach, 100, &kick);
+  EXPECT_GT(shoot, 20);
+  EXPECT_LT(kick, shoot / 4);
+  EXPECT_GT(kicked.count(EpisodeEnd::Caught) ? kicked.at(EpisodeEnd::Caught) : 0, 75);
+}
+
 // The evaluator plays the task when the experiment names opponents: the same rule sets score the
 // same on one thread as on two, and a champion of the empty goal scores less against a keeper.
 TEST(OpposedGame, TheEvaluatorPlaysTheTaskTheSameOnAnyThreads) {

@@ -114,7 +114,7 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
     return out;
   };
   while (!game.over()) {
-    player.act(senses(game.view(0)), body);
+    player.act(senses(game, 0, params.catch_reach), body);
     const std::span<const ss::Cell> ahead = shot_under_way && rolled < path.size()
                                                 ? std::span<const ss::Cell>(path).subspan(rolled)
                                                 : std::span<const ss::Cell>();

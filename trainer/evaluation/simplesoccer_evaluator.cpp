@@ -25,7 +25,7 @@ GameOutcome play_game(simplesoccer::Game& game, skills::Player& player, std::uin
       ticks = early->final_ticks();
       break;
     }
-    player.act(senses(game.view(0)), body);
+    player.act(senses(game, 0), body);
     game.tick();
     if (recorder) recorder->capture();
     if (early) early->after_tick(game);

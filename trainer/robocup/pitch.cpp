@@ -19,7 +19,7 @@ using Kind = rcss::Message::Kind;
 
 namespace {
 
-constexpr double kGoalX = 52.5, kGoalHalfWidth = 7.01;  // rcssserver's field: goal_width 14.02
+constexpr double kGoalX = rcss::kPitchHalfLength;
 
 double to_goal(double x, double y) { return std::hypot(kGoalX - x, y); }
 
@@ -445,7 +445,7 @@ EpisodeResult Pitch::play(const brain::Engine& engine, std::uint64_t seed, const
     // A shot: the ball, just kicked, rolls far enough to cross the goal line inside the posts.
     const bool on_target =
         view.ball_vx > 0 && view.ball_x + view.ball_vx / (1 - decay) >= kGoalX &&
-        std::abs(view.ball_y + view.ball_vy * (kGoalX - view.ball_x) / view.ball_vx) < kGoalHalfWidth;
+        std::abs(view.ball_y + view.ball_vy * (kGoalX - view.ball_x) / view.ball_vx) < rcss::kGoalHalfWidth;
     if (!on_target) {
       shot_under_way = false;
     } else if (kicked && !shot_under_way) {

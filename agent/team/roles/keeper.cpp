@@ -7,7 +7,6 @@
 namespace team {
 namespace {
 constexpr double kMaxCatchAngle = 90;       // degrees: rcssserver 19 clamps catches to +-90 of the body
-constexpr double kGoalHalfWidth = 7.01;     // rcssserver's goal_width / 2
 constexpr double kKeeperRush = 4;           // metres: a held ball this near is still the keeper's
 constexpr double kKeeperWait = 0.5;         // metres: a keeper this near where it catches the ball waits
 constexpr double kCatchAside = 0.45;        // metres: half catchable_area_w, less the see's noise
@@ -77,15 +76,15 @@ bool keeper(const Situation& s, Memory& m, rcss::Commands& out, bool plays_rules
   }
   // on the line that halves the angle the goal makes at the ball, a little out as the ball
   // comes nearer (nearer the ball, the goal's angle is smaller)
-  const Spot post_a{-rcss::kPitchHalfLength, -kGoalHalfWidth},
-      post_b{-rcss::kPitchHalfLength, kGoalHalfWidth};
+  const Spot post_a{-rcss::kPitchHalfLength, -rcss::kGoalHalfWidth},
+      post_b{-rcss::kPitchHalfLength, rcss::kGoalHalfWidth};
   const double da = std::max(distance(s.ball, post_a), 0.1), db = std::max(distance(s.ball, post_b), 0.1);
   const double bx = (post_a.x - s.ball.x) / da + (post_b.x - s.ball.x) / db;
   const double by = (post_a.y - s.ball.y) / da + (post_b.y - s.ball.y) / db;
   // where the halving line meets the goal line
   const double gy =
       std::abs(bx) < 1e-6 ? s.ball.y : s.ball.y + by * (-rcss::kPitchHalfLength - s.ball.x) / bx;
-  const Spot line{-rcss::kPitchHalfLength, std::clamp(gy, -kGoalHalfWidth, kGoalHalfWidth)};
+  const Spot line{-rcss::kPitchHalfLength, std::clamp(gy, -rcss::kGoalHalfWidth, rcss::kGoalHalfWidth)};
   hold(s, toward(line, s.ball, std::clamp(distance(s.ball, line) * 0.2, 1.0, 4.0)), out, 0.7);
   return true;
 }

@@ -12,6 +12,10 @@ fitness:
   games: 5
 player:
   default_action: hunt1        # Goto Ball
+  # Table 2's actions and Shoot: a kick at the goal where the goalkeeper is furthest from the way
+  mode: emulation
+  actions: [Turn, Dash, Kick, RunTowardGoal, RunTowardBall, GoToBall, KickTowardGoal, DribbleTowardGoal,
+            Dribble, DoNothing, Shoot]
 robocup:
   target_goals: 1              # an attack ends at its goal
   max_cycles: 300
