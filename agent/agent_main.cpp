@@ -141,6 +141,9 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
                           keeper_file->profile.engine());
   }
   const brain::Engine& keeper = keeper_engine ? *keeper_engine : engine;
+  const bool shoots = std::any_of(file.rules.rules.begin(), file.rules.rules.end(), [](const brain::Rule& r) {
+    return r.consequent.action == brain::Action::Shoot;
+  });
   std::vector<std::unique_ptr<team::Tactics>> tactics;
   std::vector<std::unique_ptr<rcss::Session>> sessions;
   std::vector<rcss::Session*> players;
@@ -149,19 +152,19 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
     c.goalie = u == formation.goalkeeper;
     c.seed = base.seed + static_cast<std::uint64_t>(u);
     c.default_action = skills::DefaultAction::None;  // an idle rule set leaves the cycle to the team
-    tactics.push_back(std::make_unique<team::Tactics>(formation, c.goalie && keeper_rules));
+    tactics.push_back(std::make_unique<team::Tactics>(formation, c.goalie && keeper_rules, shoots));
     sessions.push_back(std::make_unique<rcss::Session>(c.goalie ? keeper : engine, c, tactics.back().get()));
     players.push_back(sessions.back().get());
   }
-  spdlog::info("team {}: {} players ({}), formation {}, rule set {}, goalkeeper {}", base.team,
-               t.unums.size(),
-               t.unums.front() == t.unums.back()
-                   ? std::to_string(t.unums.front())
-                   : std::to_string(t.unums.front()) + "..." + std::to_string(t.unums.back()),
-               formation.name, ruleset,
-               formation.goalkeeper == 0 ? "none"
-               : keeper_rules            ? "plays " + t.goalie_ruleset
-                                         : "hand-coded");
+  spdlog::info(
+      "team {}: {} players ({}), formation {}, rule set {}{}, goalkeeper {}", base.team, t.unums.size(),
+      t.unums.front() == t.unums.back()
+          ? std::to_string(t.unums.front())
+          : std::to_string(t.unums.front()) + "..." + std::to_string(t.unums.back()),
+      formation.name, ruleset, shoots ? " (with Shoot rules: it holds the ball in their final third)" : "",
+      formation.goalkeeper == 0 ? "none"
+      : keeper_rules            ? "plays " + t.goalie_ruleset
+                                : "hand-coded");
   rcss::catch_interrupts();
   rcss::ClientOptions options = client;
   if (t.coach_port != 0) options.joined = [&] { coach(t, formation, base.team, client); };

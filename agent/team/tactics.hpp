@@ -19,9 +19,10 @@ class Tactics : public rcss::Tactics {
  public:
   // `formation` must outlive the tactics.
   // `keeper_plays_rules`: the goalkeeper plays its rule set for a ball in its penalty area that
-  // it cannot catch (else it goes to the ball and clears it).
-  Tactics(const Formation& formation, bool keeper_plays_rules)
-      : f_(&formation), keeper_rules_(keeper_plays_rules) {}
+  // it cannot catch (else it goes to the ball and clears it). `rules_shoot`: the field players'
+  // rule set has Shoot rules (see on_ball).
+  Tactics(const Formation& formation, bool keeper_plays_rules, bool rules_shoot = false)
+      : f_(&formation), keeper_rules_(keeper_plays_rules), rules_shoot_(rules_shoot) {}
 
   rcss::Spot kick_off_spot(const rcss::WorldModel& w) override;
   bool take(const rcss::WorldModel& w, rcss::Commands& out) override;
@@ -38,6 +39,7 @@ class Tactics : public rcss::Tactics {
 
   const Formation* f_;
   bool keeper_rules_;
+  bool rules_shoot_;
   Memory m_;
   std::optional<Situation> now_;
   int now_step_ = -1;

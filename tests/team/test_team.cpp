@@ -47,8 +47,8 @@ struct Player {
   std::string speed = "0 0";     // and the speed: metres a cycle, direction off the head
 
   Player(char side, int unum, const std::string& mode = "before_kick_off",
-         const team::Formation& formation = team::default_formation())
-      : tactics(formation, false), session(engine(), config(unum), &tactics) {
+         const team::Formation& formation = team::default_formation(), bool rules_shoot = false)
+      : tactics(formation, false, rules_shoot), session(engine(), config(unum), &tactics) {
     session.handle("(init " + std::string(1, side) + " " + std::to_string(unum) + " " + mode + ")", out);
     session.handle("(server_param (half_time 300) (simulator_step 100) (catchable_area_l 1.2))", out);
   }
@@ -654,8 +654,9 @@ TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
 
 // Player 7 in play on, placed by `flags` with the ball at its feet: the command it sends on
 // seeing their keeper at each of `keepers` ("DISTANCE DIRECTION") in turn, a cycle each.
-std::vector<std::string> kicks_seeing(const std::string& flags, const std::vector<std::string>& keepers) {
-  Player p('l', 7);
+std::vector<std::string> kicks_seeing(const std::string& flags, const std::vector<std::string>& keepers,
+                                      bool rules_shoot = false) {
+  Player p('l', 7, "before_kick_off", team::default_formation(), rules_shoot);
   p.cycle();
   p.time = 1;
   p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});  // localised there
@@ -683,6 +684,18 @@ TEST(Tactics, AShotGoesWhereTheirKeeperCannotReach) {
   const std::string& d = sent[1];
   ASSERT_EQ(d.rfind("(kick 100 ", 0), 0u) << d;
   EXPECT_GT(std::stod(d.substr(10)), 15) << d;
+}
+
+// A rule set with Shoot rules holds the ball in their final third, where the planner would shoot:
+// the same ball at the feet 12 m out is the rule set's (the Table 5 champion's, which runs on).
+TEST(Tactics, ARuleSetThatShootsHoldsTheBallInTheirFinalThird) {
+  const std::string flags =
+      "((f g r t) 14.3 -29) ((f g r b) 14.3 29) ((f r 0) 17.5 0) ((f r t 10) 20.2 -30) ((f r b 10) 20.2 30) "
+      "((f r t 20) 26.6 -49) ((f r b 20) 26.6 49)";
+  const std::string planner = kicks_seeing(flags, {"11.7 20"})[0];
+  const std::string rules = kicks_seeing(flags, {"11.7 20"}, true)[0];
+  EXPECT_EQ(planner.rfind("(kick 100 ", 0), 0u) << planner;
+  EXPECT_EQ(rules, "(dash 97.5)");
 }
 
 // From 16-25 m the ball is shot even when their keeper, in the middle of its goal, could get to

@@ -11,11 +11,13 @@ constexpr double kPressed = 5;  // metres: an opponent this near the ball presse
 // Near our goal a ball at the feet is passed or cleared, near theirs it is shot; a pressed
 // player passes or dribbles, whichever the planner values more (the rule set would dribble into
 // them); in our half the ball is dribbled where no opponent gets to it first. Elsewhere, in
-// their half, the ball is the rule set's.
-bool on_ball(const Situation& s, Memory& m, rcss::Commands& out) {
+// their half, the ball is the rule set's. A rule set that shoots was evolved to beat a goalkeeper
+// and defenders from their final third (trainer/configs/opponents/): there the ball is its own.
+bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot) {
   m.count(Duty::Chaser);
   if (s.kickable) {
     const bool pressed = s.opponent_near(s.ball, kPressed);
+    if (rules_shoot && s.ball.x > kFinalThird) return false;
     if (s.ball.x < kPressLine || shot_on(s)) {
       take_kick(s, m, out);
       return true;

@@ -12,7 +12,8 @@ namespace team {
 bool keeper(const Situation& s, Memory& m, rcss::Commands& out, bool plays_rules);
 // The field player nearest the ball: the ball at its feet is played by the planner where the
 // team needs it (cleared, shot, passed when pressed, dribbled in our half), else the rule set's.
-bool on_ball(const Situation& s, Memory& m, rcss::Commands& out);
+// `rules_shoot`: the rule set has Shoot rules, and holds the ball in their final third.
+bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot);
 // A player a teammate said it passed to: meets the ball, or goes to the receive point while it
 // does not see the ball.
 bool receive(const Situation& s, Memory& m, rcss::Commands& out);
