@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -266,15 +267,15 @@ TEST_F(Mpi, CtrlCToMpirunKeepsEveryFinishedGeneration) {
 
 namespace {
 
-// The rcssserver processes serving a pitch (not a --version probe) that descend from `root`.
-std::vector<pid_t> serving_descendants(pid_t root) {
+// The processes named `comm` whose command line holds `arg` that descend from `root`.
+std::vector<pid_t> descendants(pid_t root, const std::string& comm, const std::string& arg) {
   std::vector<pid_t> found;
   for (const auto& entry : fsys::directory_iterator(test_support::kProc)) {
     const std::string id = entry.path().filename().string();
     if (id.find_first_not_of("0123456789") != std::string::npos) continue;
     const std::string c = test_support::proc_text(entry.path() / "comm");
     const std::string args = test_support::proc_text(entry.path() / "cmdline");
-    if (c != "rcssserver\n" || args.find("server::port=") == std::string::npos) continue;
+    if (c != comm + "\n" || args.find(arg) == std::string::npos) continue;
     pid_t p = std::stoi(id);
     for (int depth = 0; depth < 16 && p > 1 && p != root; ++depth) {
       std::ifstream stat(test_support::proc_dir(p) / "stat");
@@ -284,6 +285,11 @@ std::vector<pid_t> serving_descendants(pid_t root) {
     if (p == root) found.push_back(std::stoi(id));
   }
   return found;
+}
+
+// The rcssserver processes serving a pitch (not a --version probe) that descend from `root`.
+std::vector<pid_t> serving_descendants(pid_t root) {
+  return descendants(root, "rcssserver", "server::port=");
 }
 
 std::string net_namespace(pid_t pid) {
@@ -358,6 +364,50 @@ TEST_F(Mpi, RoboCupRanksPlayOnServersOfTheirOwn) {
             std::string::npos);
   expect_both_ranks_played(job.log(), out);
   EXPECT_TRUE(fsys::exists(out / "best.rules"));
+}
+
+// Against helios-base's goalkeeper and defender, each rank's pitch starts opponents of its own
+// beside its server; every episode ends as an attack ends, and no opponent outlives the run.
+TEST_F(Mpi, RanksPlayAttacksAgainstHeliosBaseOnPitchesOfTheirOwn) {
+  FS_REQUIRE_MPI();
+  FS_REQUIRE_LIVE_SERVER(binary);
+  FS_REQUIRE_HELIOS(helios);
+  std::ofstream(dir_ / "attack.yaml")
+      << "base: " << test_support::source_path("trainer/configs/opponents/keeper-defender.yaml")
+      << "\ntrials: 1\nga:\n  population: 6\n  generations: 2\nfitness:\n  games: 1\n";
+  std::vector<std::string> env = mpi_environment("RCSSSERVER", binary);
+  std::erase_if(env, [](const std::string& v) { return v.rfind("HELIOS=", 0) == 0; });
+  env.push_back("HELIOS=" + helios);
+  const fsys::path out = dir_ / "attack";
+  rcss::ChildProcess job(mpirun(2, {"evolve", "--config", (dir_ / "attack.yaml").string(), "--out",
+                                    out.string(), "--threads", "1"}),
+                         env, dir_, "attack.log");
+  std::set<pid_t> servers, opponents;
+  const auto deadline = std::chrono::steady_clock::now() + 180s;
+  while (!job.wait(20ms) && std::chrono::steady_clock::now() < deadline) {
+    for (pid_t s : serving_descendants(job.pid())) servers.insert(s);
+    for (pid_t o : descendants(job.pid(), "sample_player", "-t")) opponents.insert(o);
+  }
+  ASSERT_EQ(job.wait(60s), std::optional<int>(0)) << job.log();
+  EXPECT_EQ(servers.size(), 2u) << job.log();
+  EXPECT_GE(opponents.size(), 4u) << job.log();  // a goalkeeper and a defender on each rank's pitch
+  expect_both_ranks_played(job.log(), out);
+  std::istringstream episodes(read(out / "trial-01/episodes.csv"));
+  std::string line;
+  std::getline(episodes, line);
+  const std::set<std::string> attack_ends{"target_goals", "ball_out", "time_up",    "idle",
+                                          "caught",       "lost",     "out_of_half"};
+  const std::size_t column =
+      static_cast<std::size_t>(std::count(line.begin(), line.begin() + line.find(",end"), ',') + 1);
+  while (std::getline(episodes, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= column && std::getline(row, cell, ','); ++i) {
+    }
+    EXPECT_TRUE(attack_ends.count(cell)) << line;
+  }
+  for (pid_t o : opponents)
+    EXPECT_TRUE(test_support::gone_within(o, 10s)) << "opponent " << o << " outlived the run";
 }
 
 // A worker that cannot build its evaluator (here: no rcssserver on its node) stops the run
