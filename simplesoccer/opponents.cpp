@@ -53,15 +53,20 @@ Command keeper_command(const Game& game, int keeper, const OpponentParams& param
             round_to_int(goal.y + (ball.y - goal.y) * out / d)};
   spot.x = std::clamp(spot.x, 0, c.length - 1);
   spot.y = std::clamp(spot.y, c.goal_top(), c.goal_bottom());
-  if (game.kickable(keeper) || distance(game.player_cell(keeper), ball) <= params.catch_reach)
+  if (game.kickable(keeper) || distance(self, ball) <= params.catch_reach)
     spot = ball;  // a ball in reach: go for it
   return go_to(game, keeper, spot, params.keeper_power);
 }
 
-bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params) {
+bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params,
+                      std::optional<Cell> ball_before) {
   const Side own = game.team(keeper);
-  return in_penalty_area(game.config(), game.ball(), own) &&
-         distance(game.player_cell(keeper), game.ball()) <= params.catch_reach + 1e-9;
+  const Cell k = game.player_cell(keeper), b = game.ball(), a = ball_before.value_or(b);
+  // the nearest point of the ball's way this tick: a fast ball passes a keeper between two cells
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((k.x - a.x) * dx + (k.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  const double near = std::hypot(a.x + t * dx - k.x, a.y + t * dy - k.y);
+  return in_penalty_area(game.config(), b, own) && near <= params.catch_reach + 1e-9;
 }
 
 Command defender_command(const Game& game, int defender, bool clears, const OpponentParams& params) {

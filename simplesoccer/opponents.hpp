@@ -6,22 +6,25 @@
 // (docs/results/opponents-simplesoccer.md).
 #include <span>
 
+#include <optional>
+
 #include "simplesoccer/game.hpp"
 
 namespace simplesoccer {
 
-// The defaults are tools/calibrate-opponents' fit to helios-base 66fd63d on rcssserver 19
-// (docs/results/opponents-simplesoccer.md): a reach far beyond rcssserver's 1.2 m catchable area
-// stands in for how well helios-base's goalkeeper reads a shot.
+// The defaults are tools/calibrate-opponents' fit to helios-base 66fd63d on rcssserver 19, with
+// probes that Shoot (docs/results/shoot.md): a keeper that moves for a shot 2 ticks late and
+// catches within a cell. (Fitted to probes that only kicked at the middle of the goal, a 4.5-cell
+// reach with no delay had stood in for how well it reads such shots.)
 struct OpponentParams {
   double keeper_power = 100;       // dash power of the goalkeeper
-  int keeper_reaction = 0;         // ticks a shot travels before the goalkeeper moves for it
-  double keeper_out = 0.6;         // it stands this share of the ball's distance out from the goal...
+  int keeper_reaction = 2;         // ticks a shot travels before the goalkeeper moves for it
+  double keeper_out = 0.4;         // it stands this share of the ball's distance out from the goal...
   double keeper_max_out = 6;       // ... and at most this many cells out
-  double catch_reach = 4.5;        // cells: a ball this near a goalkeeper in its area may be caught,
-  double catch_probability = 1;    // in each tick it is, with this probability
+  double catch_reach = 1;          // cells: a ball this near a goalkeeper in its area may be caught,
+  double catch_probability = 0.8;  // in each tick it is, with this probability
   double defender_power = 100;     // dash power of the defenders
-  double clear_probability = 0.1;  // a defender that wins the ball clears it upfield (else holds it)
+  double clear_probability = 0.5;  // a defender that wins the ball clears it upfield (else holds it)
   friend bool operator==(const OpponentParams&, const OpponentParams&) = default;
 };
 
@@ -30,8 +33,10 @@ struct OpponentParams {
 // ticks, to the first of them it can reach in time.
 Command keeper_command(const Game& game, int keeper, const OpponentParams& params,
                        std::span<const Cell> ball_path = {});
-// Whether the ball is within the goalkeeper's reach inside its penalty area.
-bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params);
+// Whether the ball, inside the goalkeeper's penalty area, is within its reach, or came within it
+// on its way this tick from `ball_before`.
+bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params,
+                      std::optional<Cell> ball_before = std::nullopt);
 // A defender's command: to the ball; once it is kickable, a clearance toward the other goal when
 // `clears`, else nothing (it keeps the ball at its feet).
 Command defender_command(const Game& game, int defender, bool clears, const OpponentParams& params);

@@ -111,7 +111,9 @@ TEST(OpposedGame, ShootScoresPastAKeeperThatCatchesWhatIsKickedAtTheMiddle) {
                         " VeryHigh\nif Ball is not At then GoToBall VeryHigh\n"
                         "if Ball is At then DribbleTowardGoal VeryLow\n");
   };
-  ss::OpponentParams short_reach = e.setup.opponents;
+  ss::OpponentParams short_reach = e.setup.opponents;  // quick and sure, but with a short reach
+  short_reach.keeper_reaction = 0;
+  short_reach.catch_probability = 1;
   short_reach.catch_reach = 1.5;
   int shoot = 0, kick = 0;
   ends(e, attack("Shoot"), short_reach, 100, &shoot);

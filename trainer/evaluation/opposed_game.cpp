@@ -124,6 +124,7 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
       if (!c && game.kickable(d)) c = ga::uniform01(rng) < params.clear_probability;
       game.command(d, ss::defender_command(game, d, c.value_or(false), params));
     }
+    const ss::Cell before = game.ball();
     game.tick();
     if (recorder) recorder->capture();
     ++rolled;
@@ -135,7 +136,7 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
     }
     if (game.over()) break;
     g.min_ball_goal_distance = std::min(g.min_ball_goal_distance, ss::distance(game.ball(), goal));
-    if (opponents > 0 && ss::keeper_can_catch(game, 1, params) &&
+    if (opponents > 0 && ss::keeper_can_catch(game, 1, params, before) &&
         ga::uniform01(rng) < params.catch_probability)
       return finish(EpisodeEnd::Caught);
     bool theirs = false;
