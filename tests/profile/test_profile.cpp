@@ -113,7 +113,7 @@ TEST(RuleFile, ShippedFilesPrintBackIdentically) {
     EXPECT_TRUE(f.has_profile) << entry.path();
     EXPECT_EQ(profile::to_text(f), text) << entry.path();
   }
-  EXPECT_EQ(files, 3);
+  EXPECT_EQ(files, 5);
 }
 
 struct BadProfile {
