@@ -21,6 +21,7 @@ inline double shot_direction(const simplesoccer::Game& game, const simplesoccer:
   std::size_t n = 0;
   for (const ss::SeenPlayer& p : v.players())
     if (p.team != v.team) opponents[n++] = {static_cast<double>(p.cell.x), static_cast<double>(p.cell.y)};
+  if (n == 0) return v.attacked_goal().direction;  // nobody in the way: the middle, as KickTowardGoal
   const ss::Cell ball = game.ball(), goal = c.goal_cell(v.attacking);
   const double dy = c.centre_y();
   const skills::Aim aim = skills::best_aim(

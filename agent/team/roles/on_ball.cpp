@@ -16,8 +16,8 @@ constexpr double kPressed = 5;  // metres: an opponent this near the ball presse
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot) {
   m.count(Duty::Chaser);
   if (s.kickable) {
-    const bool pressed = s.opponent_near(s.ball, kPressed);
     if (rules_shoot && s.ball.x > kFinalThird) return false;
+    const bool pressed = s.opponent_near(s.ball, kPressed);
     if (s.ball.x < kPressLine || shot_on(s)) {
       take_kick(s, m, out);
       return true;
