@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace simplesoccer {
 namespace {
@@ -32,6 +34,28 @@ Command go_to(const Game& game, int p, Cell target, double power) {
   return std::abs(dir) > 20 ? Command::turn(dir) : Command::dash(0, power);
 }
 
+// The point of the ball's way this tick, from `a` to `b`, nearest to cell `k`: a fast ball
+// passes a player between two cells.
+std::pair<double, double> nearest_on_way(Cell a, Cell b, Cell k) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((k.x - a.x) * dx + (k.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return {a.x + t * dx, a.y + t * dy};
+}
+
+// Ticks for player `p` to get the ball within kicking distance, running a cell a tick.
+int ticks_to_ball(const Game& game, int p) {
+  const double d = distance(game.player_cell(p), game.ball()) - game.config().kickable_distance;
+  return d <= 0 ? 0 : static_cast<int>(std::ceil(d / game.config().dash_cells_at_full_power));
+}
+
+// The fastest of the other team's players to the ball.
+int their_ticks_to_ball(const Game& game, int p) {
+  int best = std::numeric_limits<int>::max();
+  for (int q = 0; q < game.player_count(); ++q)
+    if (game.team(q) != game.team(p)) best = std::min(best, ticks_to_ball(game, q));
+  return best;
+}
+
 }  // namespace
 
 Command keeper_command(const Game& game, int keeper, const OpponentParams& params,
@@ -53,30 +77,51 @@ Command keeper_command(const Game& game, int keeper, const OpponentParams& param
             round_to_int(goal.y + (ball.y - goal.y) * out / d)};
   spot.x = std::clamp(spot.x, 0, c.length - 1);
   spot.y = std::clamp(spot.y, c.goal_top(), c.goal_bottom());
-  if (game.kickable(keeper) || distance(self, ball) <= params.catch_reach)
-    spot = ball;  // a ball in reach: go for it
+  const bool first = params.keeper_chase > 0 && in_penalty_area(c, ball, game.team(keeper)) &&
+                     ticks_to_ball(game, keeper) < their_ticks_to_ball(game, keeper) + params.keeper_chase;
+  if (first || game.kickable(keeper) || distance(self, ball) <= params.catch_reach)
+    spot = ball;  // a ball in reach, or one in its area it gets to in time: go for it
   return go_to(game, keeper, spot, params.keeper_power);
 }
 
 bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params,
                       std::optional<Cell> ball_before) {
-  const Side own = game.team(keeper);
-  const Cell k = game.player_cell(keeper), b = game.ball(), a = ball_before.value_or(b);
-  // the nearest point of the ball's way this tick: a fast ball passes a keeper between two cells
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((k.x - a.x) * dx + (k.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  const double near = std::hypot(a.x + t * dx - k.x, a.y + t * dy - k.y);
-  return in_penalty_area(game.config(), b, own) && near <= params.catch_reach + 1e-9;
+  const Cell k = game.player_cell(keeper), b = game.ball();
+  const auto [x, y] = nearest_on_way(ball_before.value_or(b), b, k);
+  return in_penalty_area(game.config(), b, game.team(keeper)) &&
+         std::hypot(x - k.x, y - k.y) <= params.catch_reach + 1e-9;
+}
+
+std::optional<Cell> defender_stops(const Game& game, int defender, Cell ball_before) {
+  const Cell d = game.player_cell(defender), b = game.ball();
+  const double reach = game.config().kickable_distance + 1e-9;
+  // a ball it had at its feet (its own clearance) or has there now needs no stopping
+  if (b == ball_before || game.kickable(defender) || distance(ball_before, d) <= reach) return std::nullopt;
+  const auto [x, y] = nearest_on_way(ball_before, b, d);
+  if (std::hypot(x - d.x, y - d.y) > reach) return std::nullopt;
+  return Cell{round_to_int(x), round_to_int(y)};
 }
 
 Command defender_command(const Game& game, int defender, bool clears, const OpponentParams& params) {
-  if (!game.kickable(defender)) return go_to(game, defender, game.ball(), params.defender_power);
+  if (!game.kickable(defender)) {
+    const Cell ball = game.ball();
+    if (params.defender_gap <= 0 ||
+        ticks_to_ball(game, defender) < their_ticks_to_ball(game, defender) + params.defender_reach)
+      return go_to(game, defender, ball, params.defender_power);
+    const Cell goal = game.config().goal_cell(game.team(defender));
+    const double d = distance(ball, goal);
+    const double from_goal = std::min(d, std::max(d - params.defender_gap, params.defender_depth));
+    const Cell spot{round_to_int(goal.x + (ball.x - goal.x) * from_goal / std::max(d, 1.0)),
+                    round_to_int(goal.y + (ball.y - goal.y) * from_goal / std::max(d, 1.0))};
+    return go_to(game, defender, spot, params.defender_power);
+  }
   if (!clears) return Command::none();
-  // It came at the ball from the goal side, so straight ahead is upfield: kicked at once, as
-  // rcssserver lets a player kick any way (which SimpleSoccer's RoboCup emulation does not).
+  // Upfield, toward the other goal. SimpleSoccer's RoboCup emulation kicks only straight ahead,
+  // so a defender facing away from upfield turns first (a clearance takes a cycle or two there too).
   const Cell far_goal = game.config().goal_cell(opponent(game.team(defender)));
   const double dir = normalize_degrees(direction_to(game.ball(), far_goal) - game.facing(defender));
-  return Command::kick(game.config().robocup_emulation ? 0 : dir, 100);
+  if (!game.config().robocup_emulation) return Command::kick(dir, 100);
+  return std::abs(dir) > 45 ? Command::turn(dir) : Command::kick(0, 100);
 }
 
 }  // namespace simplesoccer

@@ -18,13 +18,23 @@ namespace simplesoccer {
 // reach with no delay had stood in for how well it reads such shots.)
 struct OpponentParams {
   double keeper_power = 100;       // dash power of the goalkeeper
-  int keeper_reaction = 2;         // ticks a shot travels before the goalkeeper moves for it
+  int keeper_reaction = 1;         // ticks a shot travels before the goalkeeper moves for it
   double keeper_out = 0.4;         // it stands this share of the ball's distance out from the goal...
   double keeper_max_out = 6;       // ... and at most this many cells out
-  double catch_reach = 1;          // cells: a ball this near a goalkeeper in its area may be caught,
+  double catch_reach = 1.5;        // cells: a ball this near a goalkeeper in its area may be caught,
   double catch_probability = 0.8;  // in each tick it is, with this probability
+  // It goes for a ball in its penalty area that it gets to before the attacker or fewer than this
+  // many ticks after, as helios-base's goalie chases (0: only for shots and balls in reach).
+  int keeper_chase = 0;
   double defender_power = 100;     // dash power of the defenders
   double clear_probability = 0.5;  // a defender that wins the ball clears it upfield (else holds it)
+  // helios-base's defender goes for the ball only when it gets there within `defender_reach`
+  // ticks of the attacker (Bhv_BasicMove's intercept rule); else it keeps `defender_gap` cells
+  // goal side of the ball, no nearer its goal than `defender_depth` cells (its formation spot).
+  // A gap of 0 runs at the ball from the start.
+  int defender_reach = 3;
+  double defender_gap = 7;
+  double defender_depth = 9;
   friend bool operator==(const OpponentParams&, const OpponentParams&) = default;
 };
 
@@ -37,8 +47,13 @@ Command keeper_command(const Game& game, int keeper, const OpponentParams& param
 // on its way this tick from `ball_before`.
 bool keeper_can_catch(const Game& game, int keeper, const OpponentParams& params,
                       std::optional<Cell> ball_before = std::nullopt);
-// A defender's command: to the ball; once it is kickable, a clearance toward the other goal when
-// `clears`, else nothing (it keeps the ball at its feet).
+// Where defender `d` stops the ball that passed within its kicking distance on its way this tick
+// from `ball_before` (rcssserver's ball cannot slip through an intercepting player's reach
+// between two cycles as it can between two of the grid's cells); nothing if it did not.
+std::optional<Cell> defender_stops(const Game& game, int defender, Cell ball_before);
+// A defender's command: to the ball when it gets there first or nearly (`defender_reach`), else
+// to its spot goal side of the ball; once the ball is kickable, a clearance toward the other goal
+// when `clears`, else nothing (it keeps the ball at its feet).
 Command defender_command(const Game& game, int defender, bool clears, const OpponentParams& params);
 
 }  // namespace simplesoccer

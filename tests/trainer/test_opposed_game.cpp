@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
 
 #include "brain/rule_text.hpp"
 #include "evaluation/opposed_game.hpp"
@@ -66,14 +67,17 @@ TEST(OpposedGame, TheSameSeedStartsTheSameAttackAsOnRcssserver) {
   EXPECT_EQ(evaluation::grid_cell(e.setup.simulator, 52.5, -34), (ss::Cell{104, 0}));
 }
 
-// A player that never touches the ball: the defender takes it and keeps it (lost), or clears it
-// upfield (back in our half, or into touch), as its clear probability says.
+// A player that never touches the ball: a defender that runs at the ball (gap 0) takes it and
+// keeps it (lost), or clears it upfield (back in our half, or into touch), as its clear
+// probability says.
 TEST(OpposedGame, TheDefenderWinsTheBallAndHoldsOrClearsIt) {
   const experiment::Experiment e = task();
   const brain::RuleSet idle = rules(e, "if Ball is VeryFar then DoNothing\n");
   experiment::Experiment still = e;
   still.setup.player.default_action = skills::DefaultAction::None;
-  ss::OpponentParams holds = e.setup.opponents, clears = e.setup.opponents;
+  ss::OpponentParams holds = e.setup.opponents;
+  holds.defender_gap = 0;
+  ss::OpponentParams clears = holds;
   holds.clear_probability = 0;
   clears.clear_probability = 1;
   const auto held = ends(still, idle, holds, 30);
@@ -83,6 +87,87 @@ TEST(OpposedGame, TheDefenderWinsTheBallAndHoldsOrClearsIt) {
   const auto n = [&](EpisodeEnd end) { return cleared.count(end) ? cleared.at(end) : 0; };
   EXPECT_GE(n(EpisodeEnd::OutOfHalf) + n(EpisodeEnd::BallOut), 25);  // cleared upfield or into touch
   EXPECT_GT(n(EpisodeEnd::OutOfHalf), 10);
+}
+
+// helios-base's defender waits goal side of a ball at the attacker's feet, `defender_gap` cells
+// off on its way to goal, and goes for it when it can get there within `defender_reach` ticks of
+// the attacker: a ball left alone 2 cells ahead of the defender is taken.
+TEST(OpposedGame, TheDefenderWaitsGoalSideOfAHeldBallAndGoesForOneInReach) {
+  const experiment::Experiment e = task();
+  const ss::OpponentParams& params = e.setup.opponents;
+  ASSERT_GT(params.defender_gap, 3);
+  ss::Game game(e.setup.simulator, 1, 2, 0);
+  const ss::Cell goal = e.setup.simulator.goal_cell(ss::Side::East);
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    evaluation::start_opposed(game, seed, e.setup.opposition);
+    for (int t = 0; t < 60; ++t) {
+      game.command(2, ss::defender_command(game, 2, false, params));
+      game.tick();
+    }
+    const ss::Cell d = game.player_cell(2), ball = game.ball();
+    EXPECT_FALSE(game.kickable(2)) << seed;
+    if (ss::distance(ball, goal) > params.defender_depth + params.defender_gap + 2) {
+      EXPECT_NEAR(ss::distance(d, ball), params.defender_gap, 2.0) << seed;
+      EXPECT_LT(ss::distance(d, goal), ss::distance(ball, goal) - params.defender_gap + 2) << seed;
+    }
+    // The attacker's ball, left 2 cells from the defender and 10 from the attacker.
+    game.place_ball({d.x - 2, d.y});
+    game.place_player(0, {d.x - 12, d.y}, 0);
+    for (int t = 0; t < 4 && !game.kickable(2); ++t) {
+      game.command(2, ss::defender_command(game, 2, false, params));
+      game.tick();
+    }
+    EXPECT_TRUE(game.kickable(2)) << seed;
+  }
+}
+
+// A kick that passes within a defender's kicking distance between two ticks stops at it, as
+// rcssserver's ball cannot slip past an intercepting player; one that passes wider rolls on.
+TEST(OpposedGame, ADefenderStopsABallThatPassesWithinItsReach) {
+  const experiment::Experiment e = task();
+  ss::Game game(e.setup.simulator, 1, 2, 0);
+  const auto stopped_at = [&](ss::Cell defender) -> std::optional<ss::Cell> {
+    evaluation::start_opposed(game, 0, e.setup.opposition);
+    game.place_player(0, {60, 20}, 0);
+    game.place_ball({61, 20});
+    game.place_player(2, defender, 180);
+    game.command(0, ss::Command::kick(0, 100));
+    for (int t = 0; t < 12; ++t) {
+      const ss::Cell before = game.ball();
+      game.tick();
+      if (const auto at = ss::defender_stops(game, 2, before)) return at;
+      if (game.kickable(2)) return game.ball();  // it ended the tick at the defender's feet
+    }
+    return std::nullopt;
+  };
+  for (int x = 66; x <= 80; ++x) {  // wherever the defender stands along the ball's way
+    const auto near = stopped_at({x, 21});
+    ASSERT_TRUE(near.has_value()) << x;
+    EXPECT_LE(ss::distance(*near, {x, 21}), e.setup.simulator.kickable_distance + 1e-9) << x;
+    EXPECT_FALSE(stopped_at({x, 23}).has_value()) << x;
+  }
+}
+
+// helios-base's goalie goes for a loose ball in its area that it reaches first; keeper_chase 0
+// leaves it to the ball's way and reach.
+TEST(OpposedGame, TheKeeperChasesALooseBallInItsAreaWhenToldTo) {
+  const experiment::Experiment e = task("simplesoccer-keeper");
+  ss::Game game(e.setup.simulator, 1, 1, 0);
+  const auto gap_after = [&](int chase) {
+    ss::OpponentParams params = e.setup.opponents;
+    params.keeper_chase = chase;
+    evaluation::start_opposed(game, 0, e.setup.opposition);
+    game.place_player(1, {103, 34}, 180);
+    game.place_ball({96, 30});
+    game.place_player(0, {80, 30}, 0);
+    for (int t = 0; t < 8; ++t) {
+      game.command(1, ss::keeper_command(game, 1, params));
+      game.tick();
+    }
+    return ss::distance(game.player_cell(1), game.ball());
+  };
+  EXPECT_LE(gap_after(2), e.setup.simulator.kickable_distance);
+  EXPECT_GT(gap_after(0), 3);
 }
 
 // The goalkeeper catches what comes within its reach in its area, as often as it is told to; a
@@ -162,8 +247,10 @@ TEST(OpposedGame, TheControllersAreAnExperimentsKeysAndWriteBack) {
   EXPECT_EQ(e.setup.simulator.goal_target, 1);
   experiment::Experiment changed = e;
   changed.setup.opponents.catch_probability = 0.25;
+  changed.setup.opponents.defender_gap = 4.5;
   const std::string text = experiment::to_yaml(changed, "default", "default", "default");
   EXPECT_NE(text.find("catch_probability: 0.25"), std::string::npos) << text;
+  EXPECT_NE(text.find("defender_gap: 4.5"), std::string::npos) << text;
 }
 
 }  // namespace

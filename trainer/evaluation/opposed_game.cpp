@@ -126,6 +126,8 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
     }
     const ss::Cell before = game.ball();
     game.tick();
+    for (int d = 2; d <= opponents; ++d)
+      if (const auto at = ss::defender_stops(game, d, before)) game.place_ball(*at);
     if (recorder) recorder->capture();
     ++rolled;
     if (game.last_events().kicker >= 0) {  // a kick that scores at once was a shot too

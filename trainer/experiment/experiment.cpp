@@ -97,7 +97,8 @@ void read_start(const ConfigNode& n, evaluation::StartRegion& s) {
 // opposition.simplesoccer: the SimpleSoccer controllers standing in for helios-base's players.
 void read_controllers(const ConfigNode& n, simplesoccer::OpponentParams& p) {
   n.only_keys({"keeper_power", "keeper_reaction", "keeper_out", "keeper_max_out", "catch_reach",
-               "catch_probability", "defender_power", "clear_probability"});
+               "catch_probability", "defender_power", "clear_probability", "defender_reach", "defender_gap",
+               "defender_depth", "keeper_chase"});
   if (n.has("keeper_power")) p.keeper_power = n["keeper_power"].number_in(0, 100);
   if (n.has("keeper_reaction"))
     p.keeper_reaction = static_cast<int>(n["keeper_reaction"].integer_in(0, 1000));
@@ -107,6 +108,10 @@ void read_controllers(const ConfigNode& n, simplesoccer::OpponentParams& p) {
   if (n.has("catch_probability")) p.catch_probability = n["catch_probability"].number_in(0, 1);
   if (n.has("defender_power")) p.defender_power = n["defender_power"].number_in(0, 100);
   if (n.has("clear_probability")) p.clear_probability = n["clear_probability"].number_in(0, 1);
+  if (n.has("keeper_chase")) p.keeper_chase = static_cast<int>(n["keeper_chase"].integer_in(0, 1000));
+  if (n.has("defender_reach")) p.defender_reach = static_cast<int>(n["defender_reach"].integer_in(0, 1000));
+  if (n.has("defender_gap")) p.defender_gap = n["defender_gap"].number_in(0, 1000);
+  if (n.has("defender_depth")) p.defender_depth = n["defender_depth"].number_in(0, 1000);
 }
 
 // opposition: start, half_field, defenders (none, or a goalkeeper and this many), hold_cycles,
@@ -440,6 +445,10 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   put("catch_probability", num(c.catch_probability));
   put("defender_power", num(c.defender_power));
   put("clear_probability", num(c.clear_probability));
+  put("keeper_chase", c.keeper_chase);
+  put("defender_reach", c.defender_reach);
+  put("defender_gap", num(c.defender_gap));
+  put("defender_depth", num(c.defender_depth));
   y << YAML::EndMap;
   y << YAML::EndMap;
   y << YAML::EndMap;
