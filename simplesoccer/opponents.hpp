@@ -13,9 +13,9 @@
 namespace simplesoccer {
 
 // The defaults are tools/calibrate-opponents' fit to helios-base 66fd63d on rcssserver 19, with
-// probes that Shoot (docs/results/shoot.md): a keeper that moves for a shot 2 ticks late and
-// catches within a cell. (Fitted to probes that only kicked at the middle of the goal, a 4.5-cell
-// reach with no delay had stood in for how well it reads such shots.)
+// probes that Shoot (docs/results/defender-model.md): a keeper that moves for a shot a tick late
+// and catches within 1.5 cells, a defender that waits 7 cells goal side of the ball (its gap and
+// depth read off rcssserver's logs) and goes for the ball within 3 ticks of the attacker.
 struct OpponentParams {
   double keeper_power = 100;       // dash power of the goalkeeper
   int keeper_reaction = 1;         // ticks a shot travels before the goalkeeper moves for it
