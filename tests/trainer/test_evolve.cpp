@@ -105,6 +105,23 @@ TEST_F(Evolve, AResumedRunEqualsAnUninterruptedOne) {
     EXPECT_EQ(read(whole / f), read(cut / f)) << f;
 }
 
+// Leaders evaluated several times (ga.leaders) resume like any run: the resumed best, evaluated
+// again from its seeds, must score the mean it claims.
+TEST_F(Evolve, ARunWithLeadersResumesAndEqualsAnUninterruptedOne) {
+  std::ofstream((dir_ / "leaders.yaml").string())
+      << "base: small.yaml\nga:\n  leaders: 3\n  leader_evaluations: 4\n";
+  config_ = (dir_ / "leaders.yaml").string();
+  const fsys::path whole = evolve("whole", 2);
+  EXPECT_NE(read(whole / "config.yaml").find("leader_evaluations: 4"), std::string::npos);
+  const fsys::path cut = evolve("cut", 2, 6);
+  run::EvolveOptions o;
+  o.resume = cut.string();
+  o.threads = 1;
+  EXPECT_EQ(run::evolve(o), 0);
+  for (const char* f : {"trial-01/generations.csv", "trial-02/generations.csv", "best.rules", "trials.csv"})
+    EXPECT_EQ(read(whole / f), read(cut / f)) << f;
+}
+
 // Checkpoints are written every few seconds, but Ctrl-C saves the generation that just ended.
 TEST_F(Evolve, CtrlCKeepsTheLastFinishedGenerationAndTheRunResumesIdentically) {
   std::ofstream(dir_ / "long.yaml")

@@ -2,7 +2,12 @@
 
 #include <cmath>
 
+#include <vector>
+
+#include "brain/skillset.hpp"
 #include "evaluation/fitness.hpp"
+#include "ga/evolution.hpp"
+#include "ga/random.hpp"
 #include "ga/selection.hpp"
 #include "simplesoccer/config.hpp"
 
@@ -72,6 +77,57 @@ TEST(Selection, ElitesAreTheFittestShareBestFirst) {
   EXPECT_EQ(ga::elites(f, p), (std::vector<std::size_t>{7, 3}));
   p.method = ga::SelectionMethod::Roulette;
   EXPECT_TRUE(ga::elites(f, p).empty());
+}
+
+// A noisy evaluator: a rule set's true fitness (from its length) plus noise from the seed, as
+// episodes from random starts give; it counts the evaluations it is asked for.
+class NoisyEvaluator : public ga::Evaluator {
+ public:
+  static double truth(const ga::Chromosome& c) { return 0.4 + 0.005 * static_cast<double>(c.size() % 40); }
+  void evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) override {
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      ga::Rng rng(batch[i].seed);
+      out[i].fitness = truth(*batch[i].chromosome) + 0.4 * (ga::uniform01(rng) - 0.5);
+      out[i].valid = true;
+      out[i].goals = static_cast<double>(batch[i].seed % 7);
+    }
+    asked += batch.size();
+  }
+  std::size_t asked = 0;
+};
+
+// With leaders, the run's best is the mean of its evaluations: a noisy first evaluation no longer
+// crowns the luckiest rule set (the winner's curse), at leaders x (evaluations - 1) more a generation.
+TEST(Leaders, TheRunsBestIsTheMeanOfItsEvaluationsNotItsLuckiestOne) {
+  const auto run = [](int leaders, NoisyEvaluator& evaluator) {
+    ga::GaConfig g;
+    g.population = 100;
+    g.generations = 3;
+    g.target_fitness = 0;
+    g.leaders = leaders;
+    g.leader_evaluations = 25;
+    ga::Evolution evo(g, brain::SkillSet::chapter4(), 9);
+    for (evo.evaluate(evaluator); !evo.finished(); evo.evaluate(evaluator)) evo.breed();
+    return evo;
+  };
+  NoisyEvaluator plain, judged;
+  const ga::Evolution lucky = run(0, plain), fair = run(5, judged);
+  EXPECT_EQ(plain.asked, 300u);
+  EXPECT_EQ(judged.asked, 300u + 3u * 5u * 24u);
+  // one evaluation: the best's fitness is far below its truth; the mean of 25: near it
+  EXPECT_LT(lucky.best().evaluation.fitness, NoisyEvaluator::truth(lucky.best().chromosome) - 0.12);
+  EXPECT_NEAR(fair.best().evaluation.fitness, NoisyEvaluator::truth(fair.best().chromosome), 0.06);
+  // and it is what those 25 evaluations give, from the seeds the run names
+  ASSERT_TRUE(fair.best_seed().has_value());
+  std::vector<ga::Candidate> again;
+  for (int k = 0; k < 25; ++k)
+    again.push_back(
+        {&fair.best().chromosome, k == 0 ? *fair.best_seed() : ga::leader_seed(*fair.best_seed(), k)});
+  std::vector<ga::Evaluation> each(again.size());
+  NoisyEvaluator check;
+  check.evaluate(again, each);
+  EXPECT_EQ(ga::mean_evaluation(each).fitness, fair.best().evaluation.fitness);
+  EXPECT_EQ(ga::mean_evaluation(each).goals, fair.best().evaluation.goals);
 }
 
 }  // namespace

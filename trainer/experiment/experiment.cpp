@@ -39,7 +39,7 @@ void read_ga(const ConfigNode& n, ga::GaConfig& g) {
   n.only_keys({"population", "generations", "max_length", "premise_probability", "selection",
                "tournament_size", "tournament_selector", "elite_retention", "crossover",
                "crossover_probability", "mutation_rate", "mutation_probability", "target_fitness",
-               "random_search"});
+               "random_search", "leaders", "leader_evaluations"});
   if (n.has("population")) g.population = static_cast<int>(n["population"].integer_in(2, 1000000));
   if (n.has("generations")) g.generations = static_cast<int>(n["generations"].integer_in(1, 1000000));
   if (n.has("max_length")) g.max_length = static_cast<int>(n["max_length"].integer_in(2, 10000));
@@ -56,6 +56,9 @@ void read_ga(const ConfigNode& n, ga::GaConfig& g) {
   if (n.has("mutation_probability")) g.mutation.probability = n["mutation_probability"].number_in(0, 1);
   if (n.has("target_fitness")) g.target_fitness = n["target_fitness"].number_in(0, 1);
   if (n.has("random_search")) g.random_search = n["random_search"].boolean();
+  if (n.has("leaders")) g.leaders = static_cast<int>(n["leaders"].integer_in(0, 1000000));
+  if (n.has("leader_evaluations"))
+    g.leader_evaluations = static_cast<int>(n["leader_evaluations"].integer_in(1, 1000));
 }
 
 void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
@@ -384,6 +387,8 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   put("mutation_probability", num(g.mutation.probability));
   put("target_fitness", num(g.target_fitness));
   put("random_search", g.random_search);
+  put("leaders", g.leaders);
+  put("leader_evaluations", g.leader_evaluations);
   y << YAML::EndMap;
   y << YAML::Key << "fitness" << YAML::Value << YAML::BeginMap;
   put("function", std::string(evaluation::word(e.setup.fitness)));

@@ -38,8 +38,14 @@ void Evolution::evaluate(Evaluator& evaluator) {
         {&population_[i].chromosome, mix_seed(seed_, static_cast<std::uint64_t>(generation_) + 1, i)});
   std::vector<Evaluation> out(population_.size());
   evaluator.evaluate(batch, out);
-  for (std::size_t i = 0; i < population_.size(); ++i) {
-    population_[i].evaluation = out[i];
+  std::vector<std::size_t> judged;  // who may become the run's best
+  if (config_.leaders > 0 && config_.leader_evaluations > 1) {
+    judged = evaluate_leaders(evaluator, batch, out);
+  } else {
+    for (std::size_t i = 0; i < population_.size(); ++i) judged.push_back(i);
+  }
+  for (std::size_t i = 0; i < population_.size(); ++i) population_[i].evaluation = out[i];
+  for (std::size_t i : judged) {
     if (!has_best_ || out[i].fitness < best_.evaluation.fitness) {
       best_ = population_[i];
       best_seed_ = batch[i].seed;
@@ -48,6 +54,54 @@ void Evolution::evaluate(Evaluator& evaluator) {
   }
   evaluated_ = true;
   history_.push_back(measure());
+}
+
+std::uint64_t leader_seed(std::uint64_t first, int k) {
+  return mix_seed(first, 0x6c656164, static_cast<std::uint64_t>(k));  // "lead"
+}
+
+Evaluation mean_evaluation(std::span<const Evaluation> evaluations) {
+  Evaluation m = evaluations.front();
+  m.fitness = m.goals = m.kicks = m.ticks = m.min_ball_goal_distance = 0;
+  for (const Evaluation& e : evaluations) {
+    m.fitness += e.fitness;
+    m.goals += e.goals;
+    m.kicks += e.kicks;
+    m.ticks += e.ticks;
+    m.min_ball_goal_distance += e.min_ball_goal_distance;
+  }
+  const double n = static_cast<double>(evaluations.size());
+  m.fitness /= n;
+  m.goals /= n;
+  m.kicks /= n;
+  m.ticks /= n;
+  m.min_ball_goal_distance /= n;
+  return m;
+}
+
+// The generation's fittest by one evaluation, evaluated again (one batch for all), their `out`
+// replaced by the mean; returns their indices in population order.
+std::vector<std::size_t> Evolution::evaluate_leaders(Evaluator& evaluator, std::span<const Candidate> batch,
+                                                     std::span<Evaluation> out) const {
+  std::vector<std::size_t> order(out.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return out[a].fitness < out[b].fitness; });
+  order.resize(std::min(order.size(), static_cast<std::size_t>(config_.leaders)));
+  std::sort(order.begin(), order.end());
+  const int more = config_.leader_evaluations - 1;
+  std::vector<Candidate> again;
+  for (std::size_t i : order)
+    for (int k = 1; k <= more; ++k) again.push_back({batch[i].chromosome, leader_seed(batch[i].seed, k)});
+  std::vector<Evaluation> extra(again.size());
+  evaluator.evaluate(again, extra);
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    std::vector<Evaluation> all{out[order[j]]};
+    const auto first = extra.begin() + static_cast<std::ptrdiff_t>(j * static_cast<std::size_t>(more));
+    all.insert(all.end(), first, first + more);
+    out[order[j]] = mean_evaluation(all);
+  }
+  return order;
 }
 
 bool Evolution::finished() const {

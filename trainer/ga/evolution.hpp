@@ -6,6 +6,7 @@
 #include <functional>
 #include <iosfwd>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,17 @@ struct GaConfig {
   MutationPolicy mutation;
   double target_fitness = 0.05;  // stop when the best is at or below this; 0 disables
   bool random_search = false;    // thesis 4.7.5: each generation a fresh random population
+  // Against noise (not in the thesis): each generation's `leaders` fittest are evaluated
+  // `leader_evaluations` times in all, and their mean stands; the run's best is one of them.
+  // A noisy evaluation otherwise crowns the luckiest rule set, not the best. 0: off.
+  int leaders = 0;
+  int leader_evaluations = 1;
 };
+
+// The seed of a leader's k-th further evaluation (k >= 1), after its first with `first`.
+std::uint64_t leader_seed(std::uint64_t first, int k);
+// The mean of several evaluations of one rule set, field by field, summed in order.
+Evaluation mean_evaluation(std::span<const Evaluation> evaluations);
 
 struct GenerationStats {
   int generation = 0;
@@ -81,6 +92,8 @@ class Evolution {
     return random_chromosome(rng, alphabet_, config_.max_length, config_.premise_probability);
   }
   GenerationStats measure() const;
+  std::vector<std::size_t> evaluate_leaders(Evaluator& evaluator, std::span<const Candidate> batch,
+                                            std::span<Evaluation> out) const;
 
   GaConfig config_;
   Alphabet alphabet_;

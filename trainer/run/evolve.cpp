@@ -171,9 +171,16 @@ class Run {
   // cannot be repeated, and is checked on its ranges alone.
   void check_best(const ga::Evolution& evo, const fsys::path& checkpoint) const {
     if (!evo.best_seed() || e_.environment != brain::Environment::SimpleSoccer) return;
-    const ga::Candidate candidate{&evo.best().chromosome, *evo.best_seed()};
-    ga::Evaluation again;
-    evaluator_->evaluate({&candidate, 1}, {&again, 1});
+    // a leader's best is the mean of its evaluations (GaConfig::leaders)
+    const ga::GaConfig& g = evo.config();
+    const int n = g.leaders > 0 ? std::max(1, g.leader_evaluations) : 1;
+    std::vector<ga::Candidate> batch;
+    for (int k = 0; k < n; ++k)
+      batch.push_back(
+          {&evo.best().chromosome, k == 0 ? *evo.best_seed() : ga::leader_seed(*evo.best_seed(), k)});
+    std::vector<ga::Evaluation> each(batch.size());
+    evaluator_->evaluate(batch, each);
+    const ga::Evaluation again = ga::mean_evaluation(each);
     const ga::Evaluation& claimed = evo.best().evaluation;
     if (again.fitness != claimed.fitness || again.valid != claimed.valid || again.goals != claimed.goals ||
         again.kicks != claimed.kicks || again.ticks != claimed.ticks ||
