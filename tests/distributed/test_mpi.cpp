@@ -1,7 +1,9 @@
 // `mpirun -n 3 trainer ...` end to end: a run under MPI is the threaded run, byte for byte
 // (the folder lock's pid and the walk's timing aside), and a rank that dies stops the job
 // with a message naming it and a resume hint, after which the run resumes to the same result.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -165,6 +167,21 @@ TEST_F(Mpi, ASeriesAndAWalkEqualTheirThreadedRuns) {
 }
 
 // The ranks of a running mpirun, by /proc: the children it started, each with its rank.
+// Whether the run folder's lock is free within `limit`: mpirun's SIGKILL tears a rank down after
+// mpirun itself has gone, and the rank's lock goes with it.
+bool unlocked_within(const fsys::path& dir, std::chrono::seconds limit) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  do {
+    const int fd = ::open((dir / ".lock").c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return true;
+    const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+    ::close(fd);  // releases it again
+    if (free) return true;
+    std::this_thread::sleep_for(50ms);
+  } while (std::chrono::steady_clock::now() < deadline);
+  return false;
+}
+
 pid_t rank_pid(pid_t mpirun, int rank) {
   for (const auto& task : fsys::directory_iterator(test_support::proc_dir(mpirun) / "task")) {
     std::ifstream children(task.path() / "children");
@@ -252,6 +269,7 @@ TEST_F(Mpi, CtrlCToMpirunKeepsEveryFinishedGeneration) {
   EXPECT_GE(kept, last_logged_generation(log)) << log;
 
   // It resumes from the last generation kept.
+  ASSERT_TRUE(unlocked_within(cut, 30s)) << "rank 0 still holds the run folder";
   run::EvolveOptions o;
   o.resume = cut.string();
   o.stop_after = 1;
