@@ -42,15 +42,18 @@ std::pair<double, double> nearest_on_way(Cell a, Cell b, Cell k) {
   return {a.x + t * dx, a.y + t * dy};
 }
 
-// Ticks for player `p` to get the ball within kicking distance, running a cell a tick.
-int ticks_to_ball(const Game& game, int p) {
+// Ticks for player `p` to get the ball within kicking distance, running at `power`; a player
+// that cannot run never gets there.
+double ticks_to_ball(const Game& game, int p, double power = 100) {
+  const double speed = power / 100.0 * game.config().dash_cells_at_full_power;
   const double d = distance(game.player_cell(p), game.ball()) - game.config().kickable_distance;
-  return d <= 0 ? 0 : static_cast<int>(std::ceil(d / game.config().dash_cells_at_full_power));
+  if (d <= 0) return 0;
+  return speed > 0 ? std::ceil(d / speed) : std::numeric_limits<double>::infinity();
 }
 
-// The fastest of the other team's players to the ball.
-int their_ticks_to_ball(const Game& game, int p) {
-  int best = std::numeric_limits<int>::max();
+// The fastest of the other team's players to the ball (at full power: their dash is not known).
+double their_ticks_to_ball(const Game& game, int p) {
+  double best = std::numeric_limits<double>::infinity();
   for (int q = 0; q < game.player_count(); ++q)
     if (game.team(q) != game.team(p)) best = std::min(best, ticks_to_ball(game, q));
   return best;
@@ -78,7 +81,8 @@ Command keeper_command(const Game& game, int keeper, const OpponentParams& param
   spot.x = std::clamp(spot.x, 0, c.length - 1);
   spot.y = std::clamp(spot.y, c.goal_top(), c.goal_bottom());
   const bool first = params.keeper_chase > 0 && in_penalty_area(c, ball, game.team(keeper)) &&
-                     ticks_to_ball(game, keeper) < their_ticks_to_ball(game, keeper) + params.keeper_chase;
+                     ticks_to_ball(game, keeper, params.keeper_power) <
+                         their_ticks_to_ball(game, keeper) + params.keeper_chase;
   if (first || game.kickable(keeper) || distance(self, ball) <= params.catch_reach)
     spot = ball;  // a ball in reach, or one in its area it gets to in time: go for it
   return go_to(game, keeper, spot, params.keeper_power);
@@ -99,20 +103,23 @@ std::optional<Cell> defender_stops(const Game& game, int defender, Cell ball_bef
   if (b == ball_before || game.kickable(defender) || distance(ball_before, d) <= reach) return std::nullopt;
   const auto [x, y] = nearest_on_way(ball_before, b, d);
   if (std::hypot(x - d.x, y - d.y) > reach) return std::nullopt;
-  return Cell{round_to_int(x), round_to_int(y)};
+  const Cell at{round_to_int(x), round_to_int(y)};
+  return distance(at, d) <= reach ? at : d;  // rounding may leave its reach: then at its feet
 }
 
 Command defender_command(const Game& game, int defender, bool clears, const OpponentParams& params) {
   if (!game.kickable(defender)) {
     const Cell ball = game.ball();
-    if (params.defender_gap <= 0 ||
-        ticks_to_ball(game, defender) < their_ticks_to_ball(game, defender) + params.defender_reach)
+    if (params.defender_gap <= 0 || ticks_to_ball(game, defender, params.defender_power) <
+                                        their_ticks_to_ball(game, defender) + params.defender_reach)
       return go_to(game, defender, ball, params.defender_power);
     const Cell goal = game.config().goal_cell(game.team(defender));
     const double d = distance(ball, goal);
     const double from_goal = std::min(d, std::max(d - params.defender_gap, params.defender_depth));
-    const Cell spot{round_to_int(goal.x + (ball.x - goal.x) * from_goal / std::max(d, 1.0)),
-                    round_to_int(goal.y + (ball.y - goal.y) * from_goal / std::max(d, 1.0))};
+    const Config& c = game.config();
+    const Cell spot{
+        std::clamp(round_to_int(goal.x + (ball.x - goal.x) * from_goal / std::max(d, 1.0)), 0, c.length - 1),
+        std::clamp(round_to_int(goal.y + (ball.y - goal.y) * from_goal / std::max(d, 1.0)), 0, c.width - 1)};
     return go_to(game, defender, spot, params.defender_power);
   }
   if (!clears) return Command::none();

@@ -10,6 +10,7 @@
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "experiment/experiment.hpp"
 #include "ga/chromosome.hpp"
+#include "support/shell.hpp"
 #include "support/source_path.hpp"
 
 namespace {
@@ -251,6 +252,24 @@ TEST(OpposedGame, TheControllersAreAnExperimentsKeysAndWriteBack) {
   const std::string text = experiment::to_yaml(changed, "default", "default", "default");
   EXPECT_NE(text.find("catch_probability: 0.25"), std::string::npos) << text;
   EXPECT_NE(text.find("defender_gap: 4.5"), std::string::npos) << text;
+}
+
+// tools/calibrate-opponents tries every grid point on one SimpleSoccer game before it measures
+// rcssserver for minutes: a bad key or value is refused at once, with the trainer's message.
+TEST(OpposedGame, CalibrationRefusesABadGridBeforeItPlaysOnRcssserver) {
+  const std::string tool = "RCSSSERVER=/nonexistent TRAINER='" + std::string(FS_TRAINER_BINARY) + "' " +
+                           test_support::source_path("tools/calibrate-opponents");
+  const std::string probe = " " + test_support::source_path(kChampion) + " 2>&1";
+  const auto [key, key_code] = test_support::run_shell(tool + " --grid 'defender_gap=5 bogus_key=1'" + probe);
+  EXPECT_EQ(key_code, 1) << key;
+  EXPECT_NE(key.find("bogus_key': unknown key"), std::string::npos) << key;
+  EXPECT_EQ(key.find("measuring rcssserver"), std::string::npos) << key;
+  const auto [value, value_code] = test_support::run_shell(tool + " --grid 'keeper_reaction=1,1.5'" + probe);
+  EXPECT_EQ(value_code, 1) << value;
+  EXPECT_NE(value.find("expected a whole number, got '1.5'"), std::string::npos) << value;
+  const auto [axis, axis_code] = test_support::run_shell(tool + " --grid 'defender_gap'" + probe);
+  EXPECT_EQ(axis_code, 2) << axis;
+  EXPECT_NE(axis.find("is not NAME=VALUE,VALUE"), std::string::npos) << axis;
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ void Evolution::evaluate(Evaluator& evaluator) {
     }
   }
   evaluated_ = true;
-  history_.push_back(measure());
+  history_.push_back(measure(judged));
 }
 
 std::uint64_t leader_seed(std::uint64_t first, int k) {
@@ -139,15 +139,15 @@ void Evolution::breed() {
   evaluated_ = false;
 }
 
-GenerationStats Evolution::measure() const {
+GenerationStats Evolution::measure(const std::vector<std::size_t>& judged) const {
   GenerationStats s;
   s.generation = generation_;
   std::set<std::string> premises, consequents;
   double fitness = 0, length = 0, rules = 0, valid = 0;
   s.best_fitness = 1.0;
+  for (std::size_t j : judged) s.best_fitness = std::min(s.best_fitness, population_[j].evaluation.fitness);
   for (const Individual& i : population_) {
     fitness += i.evaluation.fitness;
-    s.best_fitness = std::min(s.best_fitness, i.evaluation.fitness);
     const int goals = static_cast<int>(i.evaluation.goals + 0.5);
     if (i.evaluation.valid) ++s.goal_histogram[static_cast<std::size_t>(std::clamp(goals, 0, 9))];
     length += static_cast<double>(i.chromosome.size());

@@ -42,7 +42,7 @@ Evaluation mean_evaluation(std::span<const Evaluation> evaluations);
 struct GenerationStats {
   int generation = 0;
   double average_fitness = 0;
-  double best_fitness = 1;
+  double best_fitness = 1;               // of the rule sets that may be the run's best (with leaders: theirs)
   std::array<int, 10> goal_histogram{};  // valid rule sets scoring 0, 1, ..., 8, >8 goals (Table 15)
   double average_length = 0;
   double average_rules = 0;
@@ -91,7 +91,7 @@ class Evolution {
   Chromosome fresh(Rng& rng) const {
     return random_chromosome(rng, alphabet_, config_.max_length, config_.premise_probability);
   }
-  GenerationStats measure() const;
+  GenerationStats measure(const std::vector<std::size_t>& judged) const;
   std::vector<std::size_t> evaluate_leaders(Evaluator& evaluator, std::span<const Candidate> batch,
                                             std::span<Evaluation> out) const;
 

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,6 +46,24 @@ using plot::Chart;
 using plot::Series;
 using run_folder::trial_dir;
 using run_folder::write_atomically;
+
+// Passes batches on and keeps the episodes of the first one since `start()`: a generation's
+// population. Its leaders' further evaluations (GaConfig::leaders) come after and are not logged.
+class PopulationEpisodes : public ga::Evaluator {
+ public:
+  explicit PopulationEpisodes(ga::Evaluator& inner) : inner_(inner) {}
+  void start() { kept_.reset(); }
+  void evaluate(std::span<const ga::Candidate> batch, std::span<ga::Evaluation> out) override {
+    inner_.evaluate(batch, out);
+    if (const auto* e = distributed::episodes(inner_); e && !kept_) kept_ = *e;
+  }
+  std::string report() const override { return inner_.report(); }
+  const std::vector<std::vector<robocup::EpisodeLog>>* episodes() const { return kept_ ? &*kept_ : nullptr; }
+
+ private:
+  ga::Evaluator& inner_;
+  std::optional<std::vector<std::vector<robocup::EpisodeLog>>> kept_;
+};
 
 // Progress: a line rewritten in place on a terminal, plain log lines otherwise.
 class Progress {
@@ -116,16 +135,18 @@ class Run {
       run_folder::check_episodes(tdir / "episodes.csv");
     std::optional<Clock::time_point> saved;  // this process's last checkpoint of the trial
     std::optional<ga::Evolution> unsaved;    // the last finished generation, when not saved yet
+    PopulationEpisodes population(*evaluator_);
     while (!evo.finished()) {
       const auto start = Clock::now();
+      population.start();
       try {
-        evo.evaluate(*evaluator_);
+        evo.evaluate(population);
       } catch (const robocup::Interrupted&) {  // a signal during play: keep the last finished generation
         if (unsaved) save(tdir, t, *unsaved);
         throw;
       }
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      if (const auto* episodes = distributed::episodes(*evaluator_))
+      if (const auto* episodes = population.episodes())
         run_folder::write_episodes(tdir / "episodes.csv", evo.generation(), *episodes);
       ++generations_run_;
       const bool interrupted = rcss::stop_requested();  // read once: a signal may come at any time
