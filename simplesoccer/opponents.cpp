@@ -42,6 +42,13 @@ std::pair<double, double> nearest_on_way(Cell a, Cell b, Cell k) {
   return {a.x + t * dx, a.y + t * dy};
 }
 
+// The cell `along` cells from `from` on the way to `to` (rounded).
+Cell toward(Cell from, Cell to, double along) {
+  const double d = std::max(distance(from, to), 1.0);
+  return {round_to_int(from.x + (to.x - from.x) * along / d),
+          round_to_int(from.y + (to.y - from.y) * along / d)};
+}
+
 // Ticks for player `p` to get the ball within kicking distance, running at `power`; a player
 // that cannot run never gets there.
 double ticks_to_ball(const Game& game, int p, double power = 100) {
@@ -74,10 +81,7 @@ Command keeper_command(const Game& game, int keeper, const OpponentParams& param
   }
   const Cell goal = c.goal_cell(game.team(keeper));  // a team's own goal is at the end it starts in
   const Cell ball = game.ball();
-  const double out = std::min(params.keeper_max_out, params.keeper_out * distance(goal, ball));
-  const double d = std::max(distance(goal, ball), 1.0);
-  Cell spot{round_to_int(goal.x + (ball.x - goal.x) * out / d),
-            round_to_int(goal.y + (ball.y - goal.y) * out / d)};
+  Cell spot = toward(goal, ball, std::min(params.keeper_max_out, params.keeper_out * distance(goal, ball)));
   spot.x = std::clamp(spot.x, 0, c.length - 1);
   spot.y = std::clamp(spot.y, c.goal_top(), c.goal_bottom());
   const bool first = params.keeper_chase > 0 && in_penalty_area(c, ball, game.team(keeper)) &&
@@ -115,12 +119,11 @@ Command defender_command(const Game& game, int defender, bool clears, const Oppo
       return go_to(game, defender, ball, params.defender_power);
     const Cell goal = game.config().goal_cell(game.team(defender));
     const double d = distance(ball, goal);
-    const double from_goal = std::min(d, std::max(d - params.defender_gap, params.defender_depth));
+    const Cell spot =
+        toward(goal, ball, std::min(d, std::max(d - params.defender_gap, params.defender_depth)));
     const Config& c = game.config();
-    const Cell spot{
-        std::clamp(round_to_int(goal.x + (ball.x - goal.x) * from_goal / std::max(d, 1.0)), 0, c.length - 1),
-        std::clamp(round_to_int(goal.y + (ball.y - goal.y) * from_goal / std::max(d, 1.0)), 0, c.width - 1)};
-    return go_to(game, defender, spot, params.defender_power);
+    return go_to(game, defender, {std::clamp(spot.x, 0, c.length - 1), std::clamp(spot.y, 0, c.width - 1)},
+                 params.defender_power);
   }
   if (!clears) return Command::none();
   // Upfield, toward the other goal. SimpleSoccer's RoboCup emulation kicks only straight ahead,

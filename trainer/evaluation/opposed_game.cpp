@@ -126,16 +126,15 @@ OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_
     }
     const ss::Cell before = game.ball();
     game.tick();
-    bool stopped = false;
-    // (after a goal the ball is back on the centre spot: nothing passed a defender)
-    for (int d = 2; d <= opponents && !game.last_events().goal && !stopped; ++d)
-      if (const auto at = ss::defender_stops(game, d, before)) {
-        game.place_ball(*at);
-        stopped = true;
-      }
+    if (!game.last_events().goal)  // (after a goal the ball is back on the centre spot)
+      for (int d = 2; d <= opponents; ++d)
+        if (const auto at = ss::defender_stops(game, d, before)) {
+          game.place_ball(*at);
+          shot_under_way = false;  // the keeper has no shot to go for now
+          break;
+        }
     if (recorder) recorder->capture();
     ++rolled;
-    if (stopped) shot_under_way = false;   // the keeper has no shot to go for now
     if (game.last_events().kicker >= 0) {  // a kick that scores at once was a shot too
       const bool on = game.last_events().kicker == 0 && (game.last_events().goal || on_target(game, path));
       if (on && !shot_under_way) ++g.shots;

@@ -39,7 +39,7 @@ void Evolution::evaluate(Evaluator& evaluator) {
   std::vector<Evaluation> out(population_.size());
   evaluator.evaluate(batch, out);
   std::vector<std::size_t> judged;  // who may become the run's best
-  if (config_.leaders > 0 && config_.leader_evaluations > 1) {
+  if (config_.judges_leaders()) {
     judged = evaluate_leaders(evaluator, batch, out);
   } else {
     for (std::size_t i = 0; i < population_.size(); ++i) judged.push_back(i);

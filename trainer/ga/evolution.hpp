@@ -32,6 +32,7 @@ struct GaConfig {
   // A noisy evaluation otherwise crowns the luckiest rule set, not the best. 0: off.
   int leaders = 0;
   int leader_evaluations = 1;
+  bool judges_leaders() const { return leaders > 0 && leader_evaluations > 1; }
 };
 
 // The seed of a leader's k-th further evaluation (k >= 1), after its first with `first`.

@@ -193,8 +193,7 @@ class Run {
   void check_best(const ga::Evolution& evo, const fsys::path& checkpoint) const {
     if (!evo.best_seed() || e_.environment != brain::Environment::SimpleSoccer) return;
     // a leader's best is the mean of its evaluations (GaConfig::leaders)
-    const ga::GaConfig& g = evo.config();
-    const int n = g.leaders > 0 ? std::max(1, g.leader_evaluations) : 1;
+    const int n = evo.config().judges_leaders() ? evo.config().leader_evaluations : 1;
     std::vector<ga::Candidate> batch;
     for (int k = 0; k < n; ++k)
       batch.push_back(
