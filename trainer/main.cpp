@@ -271,6 +271,9 @@ int run_command(int argc, char** argv) {
   rules_cmd->add_flag("--robocup", rules.robocup, "use the RoboCup (metres) membership defaults");
   rules_cmd->add_option("--ball", rules.ball, "decide: ball DISTANCE,DIRECTION or none")->default_str("none");
   rules_cmd->add_option("--goal", rules.goal, "decide: goal DISTANCE,DIRECTION or none")->default_str("none");
+  rules_cmd
+      ->add_option("--opponent", rules.opponent, "decide: the nearest opponent DISTANCE,DIRECTION or none")
+      ->default_str("none");
 
   run::ViewOptions view;
   CLI::App* view_cmd = app.add_subcommand(

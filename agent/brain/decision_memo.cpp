@@ -6,17 +6,22 @@ namespace brain {
 namespace {
 
 bool same(const Percept& a, const Percept& b) {
+  const auto eq = [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
   return a.ball_visible == b.ball_visible && a.goal_visible == b.goal_visible &&
-         std::bit_cast<std::uint64_t>(a.ball_distance) == std::bit_cast<std::uint64_t>(b.ball_distance) &&
-         std::bit_cast<std::uint64_t>(a.ball_direction) == std::bit_cast<std::uint64_t>(b.ball_direction) &&
-         std::bit_cast<std::uint64_t>(a.goal_distance) == std::bit_cast<std::uint64_t>(b.goal_distance) &&
-         std::bit_cast<std::uint64_t>(a.goal_direction) == std::bit_cast<std::uint64_t>(b.goal_direction);
+         a.opponent_visible == b.opponent_visible && eq(a.ball_distance, b.ball_distance) &&
+         eq(a.ball_direction, b.ball_direction) && eq(a.goal_distance, b.goal_distance) &&
+         eq(a.goal_direction, b.goal_direction) && eq(a.opponent_distance, b.opponent_distance) &&
+         eq(a.opponent_direction, b.opponent_direction);
 }
 
 std::uint64_t hash(const Percept& p) {
-  std::uint64_t h =
-      (p.ball_visible ? 0x9E3779B97F4A7C15ull : 0) ^ (p.goal_visible ? 0xC2B2AE3D27D4EB4Full : 0);
-  for (const double v : {p.ball_distance, p.ball_direction, p.goal_distance, p.goal_direction}) {
+  std::uint64_t h = (p.ball_visible ? 0x9E3779B97F4A7C15ull : 0) ^
+                    (p.goal_visible ? 0xC2B2AE3D27D4EB4Full : 0) ^
+                    (p.opponent_visible ? 0x165667B19E3779F9ull : 0);
+  for (const double v : {p.ball_distance, p.ball_direction, p.goal_distance, p.goal_direction,
+                         p.opponent_distance, p.opponent_direction}) {
     h ^= std::bit_cast<std::uint64_t>(v);
     h *= 0xFF51AFD7ED558CCDull;
     h ^= h >> 33;

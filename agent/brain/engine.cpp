@@ -106,9 +106,9 @@ Engine::Engine(const RuleSet& rules, const Membership& membership, EngineOptions
 }
 
 void Engine::fuzzify(const Percept& p, double* literal) const {
-  const bool visible[kObjectCount] = {p.ball_visible, p.goal_visible};
-  const double distance[kObjectCount] = {p.ball_distance, p.goal_distance};
-  const double direction[kObjectCount] = {p.ball_direction, p.goal_direction};
+  const bool visible[kObjectCount] = {p.ball_visible, p.goal_visible, p.opponent_visible};
+  const double distance[kObjectCount] = {p.ball_distance, p.goal_distance, p.opponent_distance};
+  const double direction[kObjectCount] = {p.ball_direction, p.goal_direction, p.opponent_direction};
   const double unseen_not = options_.unseen == Unseen::Complement ? 1.0 : 0.0;
   for (int o = 0; o < kObjectCount; ++o) {
     double* lit = literal + o * kTermCount * 2;

@@ -36,7 +36,8 @@
 namespace brain {
 
 // The crisp inputs (thesis 4.3.1): distance and direction of the ball and of the player's goal,
-// and whether each is visible. Directions in degrees, negative to the left.
+// and whether each is visible; and of the nearest opponent seen, for Opponent premises.
+// Directions in degrees, negative to the left.
 struct Percept {
   bool ball_visible = false;
   double ball_distance = 0;
@@ -44,6 +45,9 @@ struct Percept {
   bool goal_visible = false;
   double goal_distance = 0;
   double goal_direction = 0;
+  bool opponent_visible = false;
+  double opponent_distance = 0;
+  double opponent_direction = 0;
 };
 
 enum class Defuzzifier : std::uint8_t { MeanOfMaximum, FuzzyliteMeanOfMaximum };

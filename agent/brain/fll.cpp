@@ -9,7 +9,11 @@ namespace {
 
 std::string num(double v) { return format_number(v); }
 
-std::string object_name(Object o) { return o == Object::Ball ? "ball" : "goal"; }
+std::string object_name(Object o) {
+  std::string n(word(o));
+  n[0] = static_cast<char>(n[0] - 'A' + 'a');
+  return n;
+}
 
 std::string trapezoid(const std::string& name, const Trapezoid& t) {
   return "  term: " + name + " Trapezoid " + num(t.a) + " " + num(t.b) + " " + num(t.c) + " " + num(t.d) +
@@ -103,7 +107,7 @@ std::string to_fll(const RuleSet& rules, const Membership& m, const EngineOption
   };
   auto direction_name = [](std::size_t i) { return word(static_cast<Direction>(i)); };
   auto power_name = [](std::size_t i) { return word(static_cast<Power>(i)); };
-  for (Object o : {Object::Ball, Object::Goal}) {
+  for (Object o : {Object::Ball, Object::Goal, Object::Opponent}) {
     const std::string n = object_name(o);
     out << variable("InputVariable", n + "_distance", m.distance, m.distance_sets, term_name(0), "");
     out << variable("InputVariable", n + "_direction", m.direction, m.direction_sets,
@@ -155,12 +159,17 @@ std::string to_fll(const RuleSet& rules, const Membership& m, const EngineOption
 }
 
 std::string fld_input_header() {
-  return "ball_distance ball_direction ball_visible goal_distance goal_direction goal_visible";
+  return "ball_distance ball_direction ball_visible goal_distance goal_direction goal_visible "
+         "opponent_distance opponent_direction opponent_visible";
 }
 
 std::string fld_inputs(const Percept& p) {
-  return num(p.ball_distance) + " " + num(p.ball_direction) + " " + (p.ball_visible ? "1" : "0") + " " +
-         num(p.goal_distance) + " " + num(p.goal_direction) + " " + (p.goal_visible ? "1" : "0");
+  const auto object = [](double distance, double direction, bool visible) {
+    return num(distance) + " " + num(direction) + " " + (visible ? "1" : "0");
+  };
+  return object(p.ball_distance, p.ball_direction, p.ball_visible) + " " +
+         object(p.goal_distance, p.goal_direction, p.goal_visible) + " " +
+         object(p.opponent_distance, p.opponent_direction, p.opponent_visible);
 }
 
 }  // namespace brain

@@ -10,6 +10,7 @@ SkillSet SkillSet::full(Mode mode) {
   s.actions.fill(true);
   s.visible_premise = true;
   s.toward_directions = true;
+  s.opponent_premise = true;
   return s;
 }
 
@@ -40,6 +41,7 @@ std::string violation(const Rule& rule, const SkillSet& skills) {
   for (const Premise& p : rule.premises) {
     if (p.term == Term::Visible && p.object != Object::Ball) return "only the Ball can be Visible";
     if (!skills.allows(p.term)) return "the Visible premise is not in this skill set";
+    if (!skills.allows(p.object)) return "the Opponent premise is not in this skill set";
   }
   return violation(rule.consequent, skills);
 }
@@ -58,6 +60,7 @@ void emit_skillset(YAML::Emitter& out, const SkillSet& s) {
   out << YAML::EndSeq;
   out << YAML::Key << "visible_premise" << YAML::Value << s.visible_premise;
   out << YAML::Key << "toward_directions" << YAML::Value << s.toward_directions;
+  if (s.opponent_premise) out << YAML::Key << "opponent_premise" << YAML::Value << true;
 }
 
 std::string skillset_yaml(const SkillSet& s, const std::string& indent) {
@@ -88,6 +91,7 @@ SkillSet read_skillset(const ConfigNode& root) {
   if (actions.size() == 0) actions.fail("a skill set needs at least one action");
   if (root.has("visible_premise")) s.visible_premise = root["visible_premise"].boolean();
   if (root.has("toward_directions")) s.toward_directions = root["toward_directions"].boolean();
+  if (root.has("opponent_premise")) s.opponent_premise = root["opponent_premise"].boolean();
   return s;
 }
 

@@ -16,10 +16,12 @@ struct SkillSet {
   std::array<bool, kActionCount> actions{};  // indexed by Action
   bool visible_premise = false;              // "Ball is [not] Visible" (thesis 6.5.4)
   bool toward_directions = false;            // TowardBall / TowardGoal consequents (thesis 6.3)
+  bool opponent_premise = false;             // "Opponent is Near" ...: the nearest opponent seen
   friend bool operator==(const SkillSet&, const SkillSet&) = default;
 
   bool allows(Action a) const { return actions[static_cast<std::size_t>(a)]; }
   bool allows(Term t) const { return t != Term::Visible || visible_premise; }
+  bool allows(Object o) const { return o != Object::Opponent || opponent_premise; }
   bool allows(Direction d) const { return direction_set(d).has_value() || toward_directions; }
 
   // Every word of the language in the given mode; what rule files are read with by default.
@@ -41,13 +43,15 @@ namespace brain {
 
 // Reads a skill set from YAML text; errors name `source`, the key and its line.
 SkillSet parse_skillset(std::string_view yaml, const std::string& source);
-// Reads the skill-set keys (mode, actions, visible_premise, toward_directions) of a mapping
-// that may hold other keys too.
+// Reads the skill-set keys (mode, actions, visible_premise, toward_directions,
+// opponent_premise) of a mapping that may hold other keys too.
 SkillSet read_skillset(const ConfigNode& node);
-inline const std::vector<std::string> kSkillSetKeys{"mode", "actions", "visible_premise",
-                                                    "toward_directions"};
+inline const std::vector<std::string> kSkillSetKeys{"mode", "actions", "visible_premise", "toward_directions",
+                                                    "opponent_premise"};
 // The skill-set keys as YAML that read_skillset takes back, each line led by `indent`; and the
 // same keys as entries of a mapping the emitter has open (a profile, an experiment's player).
+// opponent_premise is written only when set, so that files of the thesis's skill sets stay as
+// they were.
 std::string skillset_yaml(const SkillSet& skills, const std::string& indent);
 void emit_skillset(YAML::Emitter& out, const SkillSet& skills);
 

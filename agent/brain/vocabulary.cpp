@@ -5,7 +5,7 @@
 namespace brain {
 namespace {
 
-constexpr std::array<std::string_view, kObjectCount> kObjects{"Ball", "Goal"};
+constexpr std::array<std::string_view, kObjectCount> kObjects{"Ball", "Goal", "Opponent"};
 constexpr std::array<std::string_view, kTermCount> kTerms{
     "At",       "VeryNear",      "Near",    "SlightlyNear", "MediumDistant", "SlightlyFar",
     "Far",      "VeryFar",       "Left180", "VeryLeft",     "Left",          "SlightlyLeft",

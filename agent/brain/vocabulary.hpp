@@ -8,8 +8,10 @@
 
 namespace brain {
 
-enum class Object : std::uint8_t { Ball, Goal };
-inline constexpr int kObjectCount = 2;
+// Opponent is ours, beyond the thesis: the nearest opponent the player sees, for a player that
+// must get past a goalkeeper and defenders (SkillSet::opponent_premise).
+enum class Object : std::uint8_t { Ball, Goal, Opponent };
+inline constexpr int kObjectCount = 3;
 
 // Premise sets: eight distance sets, nine direction sets, and VISIBLE (thesis 6.5.4).
 // (rows as the thesis groups the sets)

@@ -67,7 +67,9 @@ void read_world(const brain::ConfigNode& profile, Profile& p) {
 Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path& dir) {
   std::vector<std::string> keys = kKeys;
   keys.push_back(kWorldKey);
-  node.only_keys(keys);  // the world's key too: a version 1 profile that has one is told below
+  std::vector<std::string> known = keys;
+  known.insert(known.end(), kOptionalKeys.begin(), kOptionalKeys.end());
+  node.only_keys(known);  // the world's key too: a version 1 profile that has one is told below
   if (!node.has("profile")) node.fail("the player profile lacks 'profile' (every key of it is required)");
   const long long version = node["profile"].integer_in(1, 1000);
   if (version > kVersion)
@@ -101,6 +103,7 @@ std::string value_of(const Profile& p, const std::string& key) {
   if (key == "unseen") return std::string(brain::kUnseenWords.word(p.unseen));
   if (key == "ties") return std::string(brain::kTieWords.word(p.ties));
   if (key == "directional") return p.directional ? "true" : "false";
+  if (key == "opponent_premise") return p.skills.opponent_premise ? "true" : "false";
   if (key == "membership") return p.membership ? "custom" : "default";
   throw std::invalid_argument("no profile key '" + key + "'");
 }
@@ -136,7 +139,9 @@ std::string to_yaml(const Profile& p) {
 
 std::vector<std::string> differences(const Profile& a, const Profile& b) {
   std::vector<std::string> keys;
-  for (const std::string& key : kKeys)
+  std::vector<std::string> all = kKeys;
+  all.insert(all.end(), kOptionalKeys.begin(), kOptionalKeys.end());
+  for (const std::string& key : all)
     if (key == "membership" ? a.membership != b.membership : value_of(a, key) != value_of(b, key))
       keys.push_back(key);
   return keys;

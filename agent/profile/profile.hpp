@@ -7,6 +7,7 @@
 //   actions: [Turn, Dash, Kick]    #   "Ball is Visible" premises, TowardBall/TowardGoal
 //   visible_premise: false
 //   toward_directions: false
+//   opponent_premise: true         # optional: "Opponent is ..." premises (brain/vocabulary.hpp)
 //   default_action: hunt1          # none | hunt1 | hunt2 | hunt3 (thesis Table 3)
 //   unseen: complement             # how IS NOT reads an unseen object (brain/engine.hpp)
 //   ties: first_rule               # which of equally supported actions wins
@@ -76,6 +77,9 @@ struct Profile {
 inline const std::vector<std::string> kKeys{
     "profile",        "mode",   "actions", "visible_premise", "toward_directions",
     "default_action", "unseen", "ties",    "directional",     "membership"};
+// Player keys that may be left out: a profile without one is the thesis's (opponent_premise
+// false), so that rule files written before it still read the same.
+inline const std::vector<std::string> kOptionalKeys{"opponent_premise"};
 inline const std::string kWorldKey = "simulator";
 
 // Reads a profile from a YAML mapping; a membership file it names is relative to `dir`. Every

@@ -391,8 +391,23 @@ skills::Senses WorldModel::senses() const {
     p.goal_distance = std::hypot(dx, dy);
     p.goal_direction = normalize_deg(std::atan2(dy, dx) / kDeg - pose_.body);
     if (s.ball_kickable) s.shot_direction = shot_direction();
+    nearest_opponent(p);
   }
   return s;
+}
+
+// The Opponent premises' object: the nearest opponent seen in the last config_.opponent_memory
+// cycles, where it was then, from where this player is now.
+void WorldModel::nearest_opponent(brain::Percept& p) const {
+  for (int u = 1; u <= 11; ++u) {
+    const Mate& o = opponents_[static_cast<std::size_t>(u)];
+    if (o.seen_step < 0 || step_ - o.seen_step > config_.opponent_memory) continue;
+    const double d = std::hypot(o.at.x - pose_.x, o.at.y - pose_.y);
+    if (p.opponent_visible && d >= p.opponent_distance) continue;
+    p.opponent_visible = true;
+    p.opponent_distance = d;
+    p.opponent_direction = normalize_deg(std::atan2(o.at.y - pose_.y, o.at.x - pose_.x) / kDeg - pose_.body);
+  }
 }
 
 // The Shoot skill's aim (skills/shot.hpp) past the opponents seen in the last kShotMemory cycles:

@@ -18,6 +18,7 @@ namespace rcss {
 
 struct WorldConfig {
   int ball_memory = 3;      // cycles a ball out of sight is still believed where predicted
+  int opponent_memory = 3;  // cycles an opponent out of sight is believed where last seen
   double max_goal_sd = 10;  // metres: a vaguer position estimate makes the goal "unseen"
 };
 
@@ -170,6 +171,7 @@ class WorldModel {
   void hear_mate(const Hear& h);
   void ball_relative(double& distance, double& direction) const;
   double shot_direction() const;
+  void nearest_opponent(brain::Percept& p) const;
   void see_player(const SeenObject& o, Mate& m) const;
   void see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const;
   void see_touch(const Message& m);

@@ -116,6 +116,27 @@ TEST(Engine, VisibleIsCrispAndItsNegationIsItsComplement) {
   EXPECT_EQ(e.decide(ball_at(30)).output.action, Action::GoToBall);
 }
 
+// A player that must get past a defender reads where the nearest opponent is, as it reads the
+// ball and the goal; an opponent it does not see belongs to no set.
+TEST(Engine, OpponentPremisesReadTheNearestOpponent) {
+  const Engine e = engine(
+      "if Opponent is Near and Opponent is Straight then Turn Right\n"
+      "if Ball is Near then Kick Low");
+  Percept p = ball_at(2.5);  // Near(2.5) = 0.25
+  p.opponent_visible = true;
+  p.opponent_distance = 5;  // Near(5) = 0.5
+  p.opponent_direction = 0;
+  const Decision near = e.decide(p);
+  EXPECT_EQ(near.output.action, Action::Turn);
+  EXPECT_DOUBLE_EQ(near.output.support, 0.5);
+  p.opponent_direction = 90;  // not Straight
+  EXPECT_EQ(e.decide(p).output.action, Action::Kick);
+  p.opponent_visible = false;
+  p.opponent_direction = 0;
+  EXPECT_EQ(e.decide(p).output.action, Action::Kick);
+  EXPECT_DOUBLE_EQ(engine("if Opponent is not Near then Dash Low").decide(ball_at(0)).output.support, 1.0);
+}
+
 TEST(Engine, TheStrongestActionWinsAndTiesGoToTheEarlierRule) {
   const std::string kick = "if Ball is Near then Kick Low\n";
   const std::string dash = "if Ball is SlightlyNear then Dash High\n";

@@ -39,6 +39,9 @@ Percept random_percept(ga::Rng& rng) {
   p.goal_visible = ga::chance(rng, 0.6);
   p.goal_distance = 70 * ga::uniform01(rng);
   p.goal_direction = 360 * ga::uniform01(rng) - 180;
+  p.opponent_visible = ga::chance(rng, 0.7);
+  p.opponent_distance = 30 * ga::uniform01(rng);
+  p.opponent_direction = 360 * ga::uniform01(rng) - 180;
   return p;
 }
 

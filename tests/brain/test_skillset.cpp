@@ -17,6 +17,24 @@ TEST(SkillSet, ReadsYaml) {
   EXPECT_FALSE(s.allows(Direction::TowardGoal));
 }
 
+// Opponent premises are ours, not the thesis's: a skill set has them only when it says so, and a
+// rule that uses one fits no other.
+TEST(SkillSet, OpponentPremisesOnlyWhenAsked) {
+  const SkillSet thesis = parse_skillset("mode: emulation\nactions: [Turn, Kick]\n", "s.yaml");
+  EXPECT_FALSE(thesis.allows(Object::Opponent));
+  EXPECT_TRUE(thesis.allows(Object::Ball));
+  EXPECT_EQ(skillset_yaml(thesis, "").find("opponent_premise"), std::string::npos);
+  const SkillSet ours =
+      parse_skillset("mode: emulation\nactions: [Turn, Kick]\nopponent_premise: true\n", "s.yaml");
+  EXPECT_TRUE(ours.allows(Object::Opponent));
+  EXPECT_EQ(parse_skillset(skillset_yaml(ours, ""), "again"), ours);
+  Rule r;
+  r.premises.push_back({Object::Opponent, false, Term::Near, Connector::And});
+  r.consequent = {Action::Turn, Direction::Right, std::nullopt};
+  EXPECT_EQ(violation(r, ours), "");
+  EXPECT_EQ(violation(r, thesis), "the Opponent premise is not in this skill set");
+}
+
 void expect_config_error(const std::string& yaml, const std::string& fragment) {
   try {
     parse_skillset(yaml, "skills.yaml");

@@ -266,6 +266,26 @@ TEST(WorldModel, AKickedBallIsBelievedToRollTheKicksWay) {
   EXPECT_NEAR(far.ball_now()->x, -7, 0.05);
 }
 
+// The Opponent premises' object: the nearest opponent seen lately (not a nearer teammate), from
+// where the player is; one unseen for longer than opponent_memory is not believed in.
+TEST(WorldModel, SensesTheNearestOpponentSeenLately) {
+  rcss::Decoder d;
+  rcss::WorldModel world;
+  world.set_team("Ours");
+  world.apply(d.decode("(init l 2 play_on)"));
+  world.apply(d.decode(sense_body(0, 0, 0)));
+  world.sent_move(-10, 0);
+  world.apply(d.decode(sense_body(0, 0, 1)));
+  world.apply(d.decode(
+      "(see 0 ((b) 5 0 0 0) ((p \"Ours\" 3) 4 0) ((p \"Them\" 2) 6 30) ((p \"Them\" 1 goalie) 40 0))"));
+  const brain::Percept p = world.senses().percept;
+  ASSERT_TRUE(p.opponent_visible);
+  EXPECT_NEAR(p.opponent_distance, 6, 0.01);
+  EXPECT_NEAR(p.opponent_direction, 30, 0.1);
+  for (int t = 1; t <= rcss::WorldConfig{}.opponent_memory + 1; ++t) next_step(d, world, t);
+  EXPECT_FALSE(world.senses().percept.opponent_visible);
+}
+
 // The referee stops the ball for a set play: a ball seen rolling stays where it was at the call.
 TEST(WorldModel, TheBallLiesStillForASetPlay) {
   rcss::Decoder d;

@@ -80,6 +80,8 @@ TEST(Chromosome, AlphabetsFollowTheSkillSet) {
   // skill with the added directions and Hunt in native mode, 135 for Turn, Dash and Kick alone.
   EXPECT_EQ(ga::Alphabet(SkillSet::chapter4()).premises.size(), 68u);  // connectors drawn apart: 136 / 2
   SkillSet all = SkillSet::full(Mode::Native);
+  EXPECT_EQ(ga::Alphabet(all).premises.size(), 70u + 34u);  // and the Opponent's 17 sets, negated or not
+  all.opponent_premise = false;
   EXPECT_EQ(ga::Alphabet(all).premises.size(), 70u);
   EXPECT_EQ(ga::Alphabet(all).consequents.size(), 209u + 7u);  // and Shoot at seven powers
   all.actions[static_cast<std::size_t>(Action::Shoot)] = false;

@@ -2,11 +2,13 @@
 // simplesoccer/opponents.hpp): the starts of rcssserver's episodes, the controllers, the ends.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <optional>
 
 #include "brain/rule_text.hpp"
 #include "evaluation/opposed_game.hpp"
+#include "evaluation/simplesoccer_body.hpp"
 #include "evaluation/simplesoccer_evaluator.hpp"
 #include "experiment/experiment.hpp"
 #include "ga/chromosome.hpp"
@@ -120,6 +122,33 @@ TEST(OpposedGame, TheDefenderWaitsGoalSideOfAHeldBallAndGoesForOneInReach) {
     }
     EXPECT_TRUE(game.kickable(2)) << seed;
   }
+}
+
+// The Opponent premises read the nearest opponent the attacker sees: here the defender ahead,
+// not the goalkeeper beyond it.
+TEST(OpposedGame, TheAttackerSensesItsNearestOpponent) {
+  const experiment::Experiment e = task();
+  ss::Game game(e.setup.simulator, 1, 2, 0);
+  evaluation::start_opposed(game, 1, e.setup.opposition);
+  const ss::Cell goal = e.setup.simulator.goal_cell(ss::Side::East);
+  game.place_player(0, {goal.x - 30, goal.y}, 0);
+  game.place_player(2, {goal.x - 25, goal.y + 3}, 180);
+  game.place_player(1, {goal.x - 1, goal.y}, 180);
+  const brain::Percept p = evaluation::senses(game, 0).percept;
+  ASSERT_TRUE(p.opponent_visible);
+  EXPECT_NEAR(p.opponent_distance, std::hypot(5, 3), 1e-9);
+  EXPECT_NEAR(p.opponent_direction, std::atan2(3, 5) * ss::kRadToDeg, 1e-9);  // to the right
+  game.place_player(0, {goal.x - 30, goal.y}, 180);                           // facing away, it sees neither
+  EXPECT_FALSE(evaluation::senses(game, 0).percept.opponent_visible);
+}
+
+// An experiment built on another one that asks for Opponent premises alone keeps the base's skills.
+TEST(OpposedGame, AnExperimentCanAddOpponentPremisesToItsBasesSkills) {
+  const experiment::Experiment e = task("simplesoccer-keeper-defender-opponent");
+  EXPECT_TRUE(e.skills.opponent_premise);
+  EXPECT_TRUE(e.skills.allows(brain::Action::Shoot));
+  EXPECT_EQ(e.skills.actions, task().skills.actions);
+  EXPECT_FALSE(task().skills.opponent_premise);
 }
 
 // A kick that passes within a defender's kicking distance between two ticks stops at it, as

@@ -57,6 +57,12 @@ inline skills::Senses senses(const simplesoccer::Game& game, int id, double reac
   s.percept.goal_visible = goal.visible;
   s.percept.goal_distance = goal.distance;
   s.percept.goal_direction = goal.direction;
+  for (const simplesoccer::SeenPlayer& o : v.players())  // the nearest opponent it sees
+    if (o.team != v.team && (!s.percept.opponent_visible || o.distance < s.percept.opponent_distance)) {
+      s.percept.opponent_visible = true;
+      s.percept.opponent_distance = o.distance;
+      s.percept.opponent_direction = o.direction;
+    }
   s.ball_kickable = v.ball_kickable;
   if (s.ball_kickable && goal.visible) s.shot_direction = shot_direction(game, v, reach);
   return s;

@@ -70,6 +70,10 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
     e.skills = brain::read_skillset(n);
     p.engine.mode = e.skills.mode;
   }
+  // a flag alone changes the base's skill set (an experiment built on another one)
+  if (n.has("visible_premise")) e.skills.visible_premise = n["visible_premise"].boolean();
+  if (n.has("toward_directions")) e.skills.toward_directions = n["toward_directions"].boolean();
+  if (n.has("opponent_premise")) e.skills.opponent_premise = n["opponent_premise"].boolean();
   if (n.has("default_action")) p.default_action = n["default_action"].word(skills::kDefaultActionWords);
   if (n.has("unseen")) p.engine.unseen = n["unseen"].word(brain::kUnseenWords);
   if (n.has("ties")) p.engine.ties = n["ties"].word(brain::kTieWords);

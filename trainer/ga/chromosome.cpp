@@ -7,11 +7,12 @@ namespace ga {
 
 Alphabet::Alphabet(const brain::SkillSet& skills) {
   using namespace brain;
-  for (Object o : {Object::Ball, Object::Goal})
+  for (Object o : {Object::Ball, Object::Goal, Object::Opponent})
     for (bool negated : {false, true})
       for (int t = 0; t < kTermCount; ++t) {
         const auto term = static_cast<Term>(t);
-        if (term == Term::Visible && (o != Object::Ball || !skills.allows(term))) continue;
+        if (!skills.allows(o) || (term == Term::Visible && (o != Object::Ball || !skills.allows(term))))
+          continue;
         premises.push_back({o, negated, term, Connector::And});
       }
   for (int a = 0; a < kActionCount; ++a) {

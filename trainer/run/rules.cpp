@@ -62,6 +62,7 @@ int run_rules(const RulesOptions& o) {
   brain::Percept p;
   read_object(o.ball, "ball", p.ball_visible, p.ball_distance, p.ball_direction);
   read_object(o.goal, "goal", p.goal_visible, p.goal_distance, p.goal_direction);
+  read_object(o.opponent, "opponent", p.opponent_visible, p.opponent_distance, p.opponent_direction);
   const brain::Engine engine(rules, membership, options);
   for (const brain::ActionOutput& a : engine.evaluate(p)) {
     std::cout << brain::word(a.action) << " support " << a.support;

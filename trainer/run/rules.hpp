@@ -13,9 +13,9 @@ struct RulesOptions {
   std::string file;
   std::string skillset;  // YAML skill set; empty: the profile's, else every word, in the mode below
   bool native = false;
-  std::string membership;  // YAML membership functions; empty: the profile's
-  bool robocup = false;    // default membership for RoboCup (metres) instead of SimpleSoccer
-  std::string ball, goal;  // for decide: "DISTANCE,DIRECTION" or "none"
+  std::string membership;            // YAML membership functions; empty: the profile's
+  bool robocup = false;              // default membership for RoboCup (metres) instead of SimpleSoccer
+  std::string ball, goal, opponent;  // for decide: "DISTANCE,DIRECTION" or "none"
 };
 
 int run_rules(const RulesOptions& options);
