@@ -1,12 +1,43 @@
 #include "simplesoccer/opponents.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace simplesoccer {
 namespace {
+
+// Each key and its member: whole keys are ints.
+struct KeyMember {
+  ControllerKey key;
+  double OpponentParams::*real = nullptr;
+  int OpponentParams::*count = nullptr;
+};
+constexpr double kMany = 1000;
+const std::array<KeyMember, 12> kControllerKeys{{
+    {{"keeper_power", 0, 100, false}, &OpponentParams::keeper_power},
+    {{"keeper_reaction", 0, kMany, true}, nullptr, &OpponentParams::keeper_reaction},
+    {{"keeper_out", 0, 1, false}, &OpponentParams::keeper_out},
+    {{"keeper_max_out", 0, kMany, false}, &OpponentParams::keeper_max_out},
+    {{"catch_reach", 0, kMany, false}, &OpponentParams::catch_reach},
+    {{"catch_probability", 0, 1, false}, &OpponentParams::catch_probability},
+    {{"defender_power", 0, 100, false}, &OpponentParams::defender_power},
+    {{"clear_probability", 0, 1, false}, &OpponentParams::clear_probability},
+    {{"keeper_chase", 0, kMany, true}, nullptr, &OpponentParams::keeper_chase},
+    {{"defender_reach", 0, kMany, true}, nullptr, &OpponentParams::defender_reach},
+    {{"defender_gap", 0, kMany, false}, &OpponentParams::defender_gap},
+    {{"defender_depth", 0, kMany, false}, &OpponentParams::defender_depth},
+}};
+
+const KeyMember& member(std::string_view name) {
+  for (const KeyMember& k : kControllerKeys)
+    if (name == k.key.name) return k;
+  throw std::invalid_argument("no SimpleSoccer controller key '" + std::string(name) + "'");
+}
 
 // rcssserver's penalty area, 16.5 m deep and 40.32 m wide, in cells of this field (105 x 68 m).
 bool in_penalty_area(const Config& c, Cell cell, Side end) {
@@ -67,6 +98,28 @@ double their_ticks_to_ball(const Game& game, int p) {
 }
 
 }  // namespace
+
+std::span<const ControllerKey> controller_keys() {
+  static const std::array<ControllerKey, kControllerKeys.size()> keys = [] {
+    std::array<ControllerKey, kControllerKeys.size()> k{};
+    for (std::size_t i = 0; i < k.size(); ++i) k[i] = kControllerKeys[i].key;
+    return k;
+  }();
+  return keys;
+}
+
+double controller(const OpponentParams& p, std::string_view name) {
+  const KeyMember& k = member(name);
+  return k.real ? p.*k.real : p.*k.count;
+}
+
+void set_controller(OpponentParams& p, std::string_view name, double value) {
+  const KeyMember& k = member(name);
+  if (k.real)
+    p.*k.real = value;
+  else
+    p.*k.count = static_cast<int>(std::lround(value));
+}
 
 Command keeper_command(const Game& game, int keeper, const OpponentParams& params,
                        std::span<const Cell> ball_path) {

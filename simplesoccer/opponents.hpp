@@ -4,9 +4,9 @@
 // helios-base's players, whom they stand in for, keep a full world model. Their parameters are
 // set from helios-base's goalkeeper and defenders measured on rcssserver
 // (docs/results/opponents-simplesoccer.md).
-#include <span>
-
 #include <optional>
+#include <span>
+#include <string_view>
 
 #include "simplesoccer/game.hpp"
 
@@ -37,6 +37,18 @@ struct OpponentParams {
   double defender_depth = 9;
   friend bool operator==(const OpponentParams&, const OpponentParams&) = default;
 };
+
+// The controllers' keys as an experiment's opposition.simplesoccer names them, with the values
+// each may take (a whole key takes whole numbers).
+struct ControllerKey {
+  const char* name;
+  double min, max;
+  bool whole;
+};
+std::span<const ControllerKey> controller_keys();
+// The key's value in `p`, or sets it (a whole key rounded); an unknown name throws.
+double controller(const OpponentParams& p, std::string_view name);
+void set_controller(OpponentParams& p, std::string_view name, double value);
 
 // The goalkeeper's command: to its spot between the ball and the middle of the goal it keeps, or,
 // when `ball_path` gives the cells a ball on its way to goal will roll through in the coming

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "brain/rule_text.hpp"
 #include "evaluation/opposed_game.hpp"
@@ -140,6 +141,43 @@ TEST(OpposedGame, TheAttackerSensesItsNearestOpponent) {
   EXPECT_NEAR(p.opponent_direction, std::atan2(3, 5) * ss::kRadToDeg, 1e-9);  // to the right
   game.place_player(0, {goal.x - 30, goal.y}, 180);                           // facing away, it sees neither
   EXPECT_FALSE(evaluation::senses(game, 0).percept.opponent_visible);
+}
+
+// A controller key given as [low, high] is drawn afresh for each episode, the same for the same
+// seed, and written back as the range; a bad range names its key.
+TEST(OpposedGame, ARangedControllerKeyIsDrawnForEachEpisode) {
+  const std::string base =
+      test_support::source_path("trainer/configs/opponents/simplesoccer-keeper-defender.yaml");
+  const std::string text = "base: " + base +
+                           "\nname: varied\nopposition:\n  simplesoccer:\n"
+                           "    defender_gap: [5, 9]\n    defender_reach: [2, 4]\n";
+  const experiment::Experiment e = experiment::parse_experiment(text, "varied.yaml");
+  ASSERT_EQ(e.setup.opponent_ranges.size(), 2u);
+  std::set<int> reaches;
+  std::set<double> gaps;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    const ss::OpponentParams p =
+        evaluation::episode_controllers(e.setup.opponents, e.setup.opponent_ranges, seed);
+    EXPECT_EQ(p, evaluation::episode_controllers(e.setup.opponents, e.setup.opponent_ranges, seed));
+    EXPECT_GE(p.defender_gap, 5);
+    EXPECT_LE(p.defender_gap, 9);
+    EXPECT_EQ(p.keeper_reaction, e.setup.opponents.keeper_reaction);
+    reaches.insert(p.defender_reach);
+    gaps.insert(p.defender_gap);
+  }
+  EXPECT_EQ(reaches, (std::set<int>{2, 3, 4}));
+  EXPECT_GT(gaps.size(), 40u);
+  const std::string written = experiment::to_yaml(e, "default", "default", "default");
+  EXPECT_NE(written.find("defender_gap: [5, 9]"), std::string::npos) << written;
+  EXPECT_EQ(experiment::parse_experiment(written, "again.yaml").setup.opponent_ranges,
+            e.setup.opponent_ranges);
+  for (const char* bad : {"[9, 5]", "[1, 2, 3]", "[a, 2]"}) try {
+      experiment::parse_experiment(
+          "base: " + base + "\nopposition:\n  simplesoccer:\n    defender_gap: " + bad + "\n", "bad.yaml");
+      ADD_FAILURE() << bad;
+    } catch (const std::exception& x) {
+      EXPECT_NE(std::string(x.what()).find("defender_gap"), std::string::npos) << x.what();
+    }
 }
 
 // An experiment built on another one that asks for Opponent premises alone keeps the base's skills.

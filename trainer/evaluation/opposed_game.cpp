@@ -86,6 +86,24 @@ ss::Cell grid_cell(const ss::Config& c, double x, double y) {
           std::clamp(ss::round_to_int(c.centre_y() + y * c.width / 68.0), 0, c.width - 1)};
 }
 
+simplesoccer::OpponentParams episode_controllers(const simplesoccer::OpponentParams& params,
+                                                 std::span<const ControllerRange> ranges,
+                                                 std::uint64_t seed) {
+  ss::OpponentParams p = params;
+  if (ranges.empty()) return p;
+  ga::Rng rng(ga::mix_seed(seed, 0x76617279));                // "vary"
+  for (const ss::ControllerKey& k : ss::controller_keys()) {  // in the keys' order, however read
+    const auto it =
+        std::find_if(ranges.begin(), ranges.end(), [&k](const auto& r) { return r.key == k.name; });
+    if (it == ranges.end()) continue;
+    const ControllerRange& r = *it;
+    const double v = r.whole ? ga::uniform_int(rng, static_cast<int>(r.low), static_cast<int>(r.high))
+                             : r.low + (r.high - r.low) * ga::uniform01(rng);
+    ss::set_controller(p, r.key, v);
+  }
+  return p;
+}
+
 OpposedOutcome play_opposed(ss::Game& game, skills::Player& player, std::uint64_t seed,
                             const Opposition& task, const ss::OpponentParams& params, ss::Replay* replay) {
   start_opposed(game, seed, task);

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <string>
 
 #include "evaluation/fitness.hpp"
 #include "evaluation/opposition.hpp"
@@ -19,6 +21,19 @@ struct OpposedOutcome {
   GameOutcome game;  // distances in cells
   EpisodeEnd end = EpisodeEnd::TimeUp;
 };
+
+// A controller key drawn afresh for each episode, uniformly from [low, high] (whole numbers for a
+// whole key): the controllers are only fitted to helios-base's players, so rules evolved against
+// a spread of them cannot lean on one fit's faults.
+struct ControllerRange {
+  std::string key;
+  double low = 0, high = 0;
+  bool whole = false;
+  friend bool operator==(const ControllerRange&, const ControllerRange&) = default;
+};
+// `params` with each ranged key drawn for episode `seed`.
+simplesoccer::OpponentParams episode_controllers(const simplesoccer::OpponentParams& params,
+                                                 std::span<const ControllerRange> ranges, std::uint64_t seed);
 
 // `game` must hold one West player and task.count() East players.
 OpposedOutcome play_opposed(simplesoccer::Game& game, skills::Player& player, std::uint64_t seed,

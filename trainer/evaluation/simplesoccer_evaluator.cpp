@@ -56,7 +56,9 @@ ga::Evaluation SimpleSoccerEvaluator::evaluate_one(const ga::Chromosome& chromos
   for (int k = 0; k < setup_.games; ++k) {
     const GameOutcome g =
         setup_.opposition.count() > 0
-            ? play_opposed(field.game, player, game_seed(seed, k), setup_.opposition, setup_.opponents).game
+            ? play_opposed(field.game, player, game_seed(seed, k), setup_.opposition,
+                           episode_controllers(setup_.opponents, setup_.opponent_ranges, game_seed(seed, k)))
+                  .game
             : play_game(field.game, player, game_seed(seed, k), nullptr, early);
     mean.add(fitness(setup_.fitness, g, setup_.simulator.distance_normaliser()), g);
   }

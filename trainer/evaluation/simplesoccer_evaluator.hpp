@@ -8,6 +8,7 @@
 
 #include "evaluation/early_end.hpp"
 #include "evaluation/fitness.hpp"
+#include "evaluation/opposed_game.hpp"
 #include "evaluation/opposition.hpp"
 #include "evaluation/player.hpp"
 #include "ga/evaluation.hpp"
@@ -27,6 +28,7 @@ struct SimpleSoccerSetup {
   // opponents with `opponents`' controllers.
   Opposition opposition;
   simplesoccer::OpponentParams opponents;
+  std::vector<ControllerRange> opponent_ranges;  // keys drawn afresh for each episode
   // Games end as soon as their outcome is fixed (early_end.hpp), and decisions are memoised by
   // percept (brain/decision_memo.hpp), both with the results of doing without; off only to check
   // exactly that, and to measure what they save.

@@ -1,5 +1,6 @@
 #include "experiment/experiment.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "brain/config_reader.hpp"
@@ -101,24 +102,32 @@ void read_start(const ConfigNode& n, evaluation::StartRegion& s) {
   if (n.has("ball")) s.ball = n["ball"].word(evaluation::kStartBallWords);
 }
 
-// opposition.simplesoccer: the SimpleSoccer controllers standing in for helios-base's players.
-void read_controllers(const ConfigNode& n, simplesoccer::OpponentParams& p) {
-  n.only_keys({"keeper_power", "keeper_reaction", "keeper_out", "keeper_max_out", "catch_reach",
-               "catch_probability", "defender_power", "clear_probability", "defender_reach", "defender_gap",
-               "defender_depth", "keeper_chase"});
-  if (n.has("keeper_power")) p.keeper_power = n["keeper_power"].number_in(0, 100);
-  if (n.has("keeper_reaction"))
-    p.keeper_reaction = static_cast<int>(n["keeper_reaction"].integer_in(0, 1000));
-  if (n.has("keeper_out")) p.keeper_out = n["keeper_out"].number_in(0, 1);
-  if (n.has("keeper_max_out")) p.keeper_max_out = n["keeper_max_out"].number_in(0, 1000);
-  if (n.has("catch_reach")) p.catch_reach = n["catch_reach"].number_in(0, 1000);
-  if (n.has("catch_probability")) p.catch_probability = n["catch_probability"].number_in(0, 1);
-  if (n.has("defender_power")) p.defender_power = n["defender_power"].number_in(0, 100);
-  if (n.has("clear_probability")) p.clear_probability = n["clear_probability"].number_in(0, 1);
-  if (n.has("keeper_chase")) p.keeper_chase = static_cast<int>(n["keeper_chase"].integer_in(0, 1000));
-  if (n.has("defender_reach")) p.defender_reach = static_cast<int>(n["defender_reach"].integer_in(0, 1000));
-  if (n.has("defender_gap")) p.defender_gap = n["defender_gap"].number_in(0, 1000);
-  if (n.has("defender_depth")) p.defender_depth = n["defender_depth"].number_in(0, 1000);
+// opposition.simplesoccer: the SimpleSoccer controllers standing in for helios-base's players. A
+// key given as [low, high] is drawn afresh for each episode (evaluation::ControllerRange).
+void read_controllers(const ConfigNode& n, evaluation::SimpleSoccerSetup& setup) {
+  std::vector<std::string> names;
+  for (const simplesoccer::ControllerKey& k : simplesoccer::controller_keys()) names.emplace_back(k.name);
+  n.only_keys(names);
+  std::vector<evaluation::ControllerRange>& ranges = setup.opponent_ranges;
+  for (const simplesoccer::ControllerKey& k : simplesoccer::controller_keys()) {
+    if (!n.has(k.name)) continue;
+    std::erase_if(ranges,
+                  [&k](const evaluation::ControllerRange& r) { return r.key == k.name; });  // the base's
+    const ConfigNode v = n[k.name];
+    const auto value = [&k](const ConfigNode& x) {
+      return k.whole ? static_cast<double>(
+                           x.integer_in(static_cast<long long>(k.min), static_cast<long long>(k.max)))
+                     : x.number_in(k.min, k.max);
+    };
+    if (!v.is_sequence()) {
+      simplesoccer::set_controller(setup.opponents, k.name, value(v));
+      continue;
+    }
+    if (v.size() != 2) v.fail("expected a number or a range [low, high]");
+    const double low = value(v.at(0)), high = value(v.at(1));
+    if (low > high) v.fail("a range [low, high] needs low <= high");
+    ranges.push_back({k.name, low, high, k.whole});
+  }
 }
 
 // opposition: start, half_field, defenders (none, or a goalkeeper and this many), hold_cycles,
@@ -138,7 +147,7 @@ void read_opposition(const ConfigNode& n, evaluation::SimpleSoccerSetup& setup) 
     o.helios = n["helios"].text();
     if (o.helios == "env") o.helios.clear();
   }
-  if (n.has("simplesoccer")) read_controllers(n["simplesoccer"], setup.opponents);
+  if (n.has("simplesoccer")) read_controllers(n["simplesoccer"], setup);
   if (o.half_field && o.start.x_min < 0)
     n[n.has("start") ? "start" : "half_field"].fail(
         "half_field ends an episode when the ball is back in our half, so the start region must lie in "
@@ -446,18 +455,15 @@ std::string to_yaml(const Experiment& e, const std::string& membership_file,
   put("helios", o.helios.empty() ? std::string("env") : o.helios);
   const simplesoccer::OpponentParams& c = e.setup.opponents;
   y << YAML::Key << "simplesoccer" << YAML::Value << YAML::BeginMap;
-  put("keeper_power", num(c.keeper_power));
-  put("keeper_reaction", c.keeper_reaction);
-  put("keeper_out", num(c.keeper_out));
-  put("keeper_max_out", num(c.keeper_max_out));
-  put("catch_reach", num(c.catch_reach));
-  put("catch_probability", num(c.catch_probability));
-  put("defender_power", num(c.defender_power));
-  put("clear_probability", num(c.clear_probability));
-  put("keeper_chase", c.keeper_chase);
-  put("defender_reach", c.defender_reach);
-  put("defender_gap", num(c.defender_gap));
-  put("defender_depth", num(c.defender_depth));
+  for (const simplesoccer::ControllerKey& k : simplesoccer::controller_keys()) {
+    y << YAML::Key << k.name << YAML::Value;
+    const auto range = std::find_if(e.setup.opponent_ranges.begin(), e.setup.opponent_ranges.end(),
+                                    [&k](const evaluation::ControllerRange& r) { return r.key == k.name; });
+    if (range != e.setup.opponent_ranges.end())
+      y << YAML::Flow << YAML::BeginSeq << num(range->low) << num(range->high) << YAML::EndSeq;
+    else
+      y << num(simplesoccer::controller(c, k.name));
+  }
   y << YAML::EndMap;
   y << YAML::EndMap;
   y << YAML::EndMap;

@@ -311,8 +311,10 @@ PlaySummary play(const PlayOptions& o, bool print) {
     const std::uint64_t seed = evaluation::game_seed(o.seed, g);
     evaluation::GameOutcome out;
     if (task.count() > 0) {
-      const evaluation::OpposedOutcome opposed =
-          evaluation::play_opposed(game, player, seed, task, e.setup.opponents, record ? &replay : nullptr);
+      const evaluation::OpposedOutcome opposed = evaluation::play_opposed(
+          game, player, seed, task,
+          evaluation::episode_controllers(e.setup.opponents, e.setup.opponent_ranges, seed),
+          record ? &replay : nullptr);
       out = opposed.game;
       robocup::EpisodeLog l;
       l.result.end = opposed.end;
