@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <initializer_list>
@@ -141,10 +142,10 @@ void read_vision(const Reader& r, const YAML::Node& n, Config& c) {
 
 void read_actions(const Reader& r, const YAML::Node& n, Config& c) {
   r.require_map(n, "actions");
-  r.only_keys(
-      n, "actions.",
-      {"kickable_distance", "dash_cells_at_full_power", "kick_cells_at_full_power", "robocup_emulation",
-       "turn_limit_running", "kick_speed_at_full_power", "ball_decay", "dash_speed_by_power"});
+  r.only_keys(n, "actions.",
+              {"kickable_distance", "dash_cells_at_full_power", "kick_cells_at_full_power",
+               "robocup_emulation", "turn_limit_running", "kick_speed_at_full_power", "ball_decay",
+               "dash_speed_by_power", "kick_adds_to_roll"});
   r.read_real(n, "actions.", "kickable_distance", 0.0, 100.0, false, false, c.kickable_distance);
   r.read_int(n, "actions.", "dash_cells_at_full_power", 0, 1000, c.dash_cells_at_full_power);
   r.read_int(n, "actions.", "kick_cells_at_full_power", 0, 1000, c.kick_cells_at_full_power);
@@ -152,6 +153,7 @@ void read_actions(const Reader& r, const YAML::Node& n, Config& c) {
   r.read_real(n, "actions.", "kick_speed_at_full_power", 0.0, 100.0, true, false, c.kick_speed_at_full_power);
   r.read_real(n, "actions.", "ball_decay", 0.0, 1.0, true, false, c.ball_decay);
   r.read_bool(n, "actions.", "dash_speed_by_power", c.dash_speed_by_power);
+  r.read_bool(n, "actions.", "kick_adds_to_roll", c.kick_adds_to_roll);
   r.read_real(n, "actions.", "turn_limit_running", 0.0, 180.0, false, false, c.turn_limit_running);
 }
 
@@ -237,7 +239,7 @@ std::vector<std::pair<std::string, std::string>> config_values(const Config& c) 
   const auto choice = [](std::initializer_list<const char*> words, auto value) {
     return std::string(word_of(words, static_cast<std::size_t>(value)));
   };
-  return {
+  std::vector<std::pair<std::string, std::string>> v{
       {"field.length", std::to_string(c.length)},
       {"field.width", std::to_string(c.width)},
       {"field.goal_width", std::to_string(c.goal_width)},
@@ -261,6 +263,13 @@ std::vector<std::pair<std::string, std::string>> config_values(const Config& c) 
       {"game.reset_players_after_goal", choice(kAfterGoalWords, c.reset_players_after_goal)},
       {"game.ball_out_ends", flag(c.ball_out_ends)},
   };
+  // written only when set, so that rule files of worlds without it stay as they were
+  if (c.kick_adds_to_roll) {
+    const auto at =
+        std::find_if(v.begin(), v.end(), [](const auto& kv) { return kv.first == "actions.ball_decay"; });
+    v.insert(at + 1, {"actions.kick_adds_to_roll", flag(true)});
+  }
+  return v;
 }
 
 void emit_config(YAML::Emitter& out, const Config& c) {

@@ -39,6 +39,10 @@ struct Config {
   double kick_speed_at_full_power = 1.0;  // cells per tick a full kick starts the ball at
   double ball_decay = 1.0;                // share of its speed a rolling ball keeps each tick
   bool dash_speed_by_power = false;       // a dash runs at power% of a cell per tick
+  // A kick adds power% of kick_speed_at_full_power to the ball's roll, as rcssserver's kick adds
+  // to its velocity, and the ball rolls until its speed decays away; else a kick starts the ball
+  // afresh at full speed whatever the power, which sets only how far it goes.
+  bool kick_adds_to_roll = false;
   bool robocup_emulation = false;
   double turn_limit_running = 180.0;  // degrees a player can turn in the tick after moving a cell
   // Game.

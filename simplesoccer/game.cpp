@@ -189,12 +189,16 @@ void Game::apply(int p, const Command& cmd) {
 
 void Game::kick(int p, const Command& cmd, double abs_dir) {
   if (events_.kicker >= 0 || !kickable(p)) return;  // first kick of a tick wins; out of reach does nothing
-  ball_.motion =
-      make_motion(ball_.cell, abs_dir, power_cells(cmd.power, cfg_.kick_cells_at_full_power), ball_heading_);
-  // Whatever the power: a slow ball would be overrun by its kicker, which rcssserver's
-  // collisions keep behind it and the grid's do not (README, "SimpleSoccer calibrated").
-  ball_.motion.speed = cfg_.kick_speed_at_full_power;
-  ball_.stride = 0.0;
+  if (cfg_.kick_adds_to_roll) {
+    add_to_roll(cmd.power, abs_dir);
+  } else {
+    ball_.motion = make_motion(ball_.cell, abs_dir, power_cells(cmd.power, cfg_.kick_cells_at_full_power),
+                               ball_heading_);
+    // Whatever the power: a slow ball would be overrun by its kicker, which rcssserver's
+    // collisions keep behind it and the grid's do not (README, "SimpleSoccer calibrated").
+    ball_.motion.speed = cfg_.kick_speed_at_full_power;
+    ball_.stride = 0.0;
+  }
   ball_.last_kicker = p;
   ball_touched_ = true;
   events_.kicker = p;
@@ -204,6 +208,29 @@ void Game::kick(int p, const Command& cmd, double abs_dir) {
   players_[p].motion.face = cmd.face;
   players_[p].motion.face_dir = abs_dir;
   end_dash(p);
+}
+
+// rcssserver's kick: the kick's velocity, power% of a full kick's, added to the ball's roll and
+// capped at a full kick's speed; the ball then rolls as far as that speed decays over.
+void Game::add_to_roll(double power, double abs_dir) {
+  const Motion& m = ball_.motion;
+  double vx = 0, vy = 0;
+  if (m.active()) {  // sx, sy step the major axis a cell: the roll's way
+    const double len = std::hypot(m.sx, m.sy);
+    vx = m.speed * m.sx / len;
+    vy = m.speed * m.sy / len;
+  }
+  const double kick = cfg_.kick_speed_at_full_power * std::clamp(power / 100.0, 0.0, 1.0);
+  vx += kick * std::cos(abs_dir * kDegToRad);
+  vy += kick * std::sin(abs_dir * kDegToRad);
+  const double speed = std::min(std::hypot(vx, vy), cfg_.kick_speed_at_full_power);
+  const double full_roll =
+      cfg_.kick_cells_at_full_power / cfg_.kick_speed_at_full_power;  // cells a unit of speed
+  const bool going_on = m.active();
+  ball_.motion =
+      make_motion(ball_.cell, std::atan2(vy, vx) / kDegToRad, round_to_int(speed * full_roll), ball_heading_);
+  ball_.motion.speed = speed;
+  if (!going_on) ball_.stride = 0.0;
 }
 
 // Ends the player's action; `face` (and turns) take effect here.

@@ -203,6 +203,7 @@ class Game {
   void apply(int p, const Command& cmd);
   void kick(int p, const Command& cmd, double abs_dir);
   void end_dash(int p);
+  void add_to_roll(double power, double abs_dir);
   void step_ball();
   bool roll_one_cell();  // false when the ball stopped: a goal or a wall
   void score(Side end);

@@ -17,6 +17,10 @@ actions:
   ball_decay: 1.0             # share of its speed a rolling ball keeps each tick (1: no slowing)
   dash_speed_by_power: false  # true: a dash runs at power% of a cell per tick, as rcssserver's
                               # speed follows dash power; false: a cell per tick at any power
+  kick_adds_to_roll: false    # true: a kick adds power% of kick_speed_at_full_power to the ball's
+                              # roll, as rcssserver's adds to its velocity, and the ball rolls until
+                              # its speed decays away; false: every kick starts it afresh at full
+                              # speed, power setting only how far (written out only when true)
   robocup_emulation: false    # true: the simulator's dash and kick ignore their direction and go
                               # straight ahead, like rcssserver 7's. The fuzzy player's RoboCup
                               # emulation (thesis Table 2: the Dash and Kick actions go straight)

@@ -157,6 +157,7 @@ TEST(Config, EveryKeyIsWrittenOutAndReadsBackTheSame) {
   odd.kick_speed_at_full_power = 2.5;
   odd.ball_decay = 0.94;
   odd.dash_speed_by_power = true;
+  odd.kick_adds_to_roll = true;
   odd.robocup_emulation = true;
   odd.turn_limit_running = 45;
   odd.tick_limit = 1200;
@@ -173,7 +174,7 @@ TEST(Config, EveryKeyIsWrittenOutAndReadsBackTheSame) {
     ASSERT_TRUE(out.good()) << out.GetLastError();
     EXPECT_EQ(ss::parse_config(out.c_str(), "emitted.yaml"), c) << out.c_str();
     EXPECT_EQ(ss::read_config(YAML::Load(out.c_str()), "emitted.yaml", "simulator."), c) << out.c_str();
-    EXPECT_EQ(ss::config_values(c).size(), 22u);
+    EXPECT_EQ(ss::config_values(c).size(), c.kick_adds_to_roll ? 23u : 22u);  // written only when set
   }
   EXPECT_NE(ss::config_values(odd), ss::config_values(ss::Config{}));
   // Errors inside another document name its keys with the prefix.

@@ -342,4 +342,30 @@ TEST(Calibrated, AFastBallRollsSeveralCellsPerTickAndSlowsDown) {
   EXPECT_EQ(g.ball(), (Cell{46, 15}));
 }
 
+// rcssserver's kick adds to the ball's velocity: a soft kick starts it slowly, a second adds to
+// its roll, and the ball goes as far as its speed decays over. Without kick_adds_to_roll every
+// kick leaves at full speed.
+TEST(Calibrated, AKickAddsItsPowerToTheBallsRoll) {
+  ss::Config cfg = native();
+  cfg.kick_speed_at_full_power = 2.0;
+  cfg.kick_cells_at_full_power = 40;  // 20 cells a unit of speed
+  cfg.ball_decay = 0.95;
+  cfg.kick_adds_to_roll = true;
+  ss::Game g = sstest::one_player(cfg, {20, 15}, 0.0, {21, 15});
+  g.command(0, Command::kick(0.0, 25.0));  // 0.5 cells a tick: a cell every second tick
+  g.tick();
+  EXPECT_EQ(g.ball(), (Cell{21, 15}));
+  g.command(0, Command::kick(0.0, 25.0));  // 0.475 + 0.5: about a cell a tick now
+  g.tick();
+  EXPECT_EQ(g.ball(), (Cell{22, 15}));
+  g.tick();
+  EXPECT_EQ(g.ball(), (Cell{23, 15}));
+  sstest::run(g, 300);  // 0.95 cells a tick at the second kick: 19 cells from there
+  EXPECT_NEAR(g.ball().x, 21 + 19, 1);
+  ss::Game full = sstest::one_player(native(), {20, 15}, 0.0, {21, 15});
+  full.command(0, Command::kick(0.0, 25.0));
+  full.tick();
+  EXPECT_GT(full.ball().x, 21);  // the old kick: at full speed at once
+}
+
 }  // namespace rcss_like
