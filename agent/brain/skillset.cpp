@@ -89,10 +89,14 @@ SkillSet read_skillset(const ConfigNode& root) {
     s.actions[static_cast<std::size_t>(*action)] = true;
   }
   if (actions.size() == 0) actions.fail("a skill set needs at least one action");
-  if (root.has("visible_premise")) s.visible_premise = root["visible_premise"].boolean();
-  if (root.has("toward_directions")) s.toward_directions = root["toward_directions"].boolean();
-  if (root.has("opponent_premise")) s.opponent_premise = root["opponent_premise"].boolean();
+  read_skillset_flags(root, s);
   return s;
+}
+
+void read_skillset_flags(const ConfigNode& node, SkillSet& s) {
+  if (node.has("visible_premise")) s.visible_premise = node["visible_premise"].boolean();
+  if (node.has("toward_directions")) s.toward_directions = node["toward_directions"].boolean();
+  if (node.has("opponent_premise")) s.opponent_premise = node["opponent_premise"].boolean();
 }
 
 }  // namespace brain

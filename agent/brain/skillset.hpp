@@ -46,6 +46,9 @@ SkillSet parse_skillset(std::string_view yaml, const std::string& source);
 // Reads the skill-set keys (mode, actions, visible_premise, toward_directions,
 // opponent_premise) of a mapping that may hold other keys too.
 SkillSet read_skillset(const ConfigNode& node);
+// Sets the flags (visible_premise, toward_directions, opponent_premise) the mapping gives, leaving
+// the rest of `skills` as it is (an experiment that changes its base's skill set).
+void read_skillset_flags(const ConfigNode& node, SkillSet& skills);
 inline const std::vector<std::string> kSkillSetKeys{"mode", "actions", "visible_premise", "toward_directions",
                                                     "opponent_premise"};
 // The skill-set keys as YAML that read_skillset takes back, each line led by `indent`; and the

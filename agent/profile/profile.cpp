@@ -62,13 +62,20 @@ void read_world(const brain::ConfigNode& profile, Profile& p) {
   p.world = World::SimpleSoccer;
 }
 
+// The player's keys, required and optional.
+std::vector<std::string> player_keys() {
+  std::vector<std::string> keys = kKeys;
+  keys.insert(keys.end(), kOptionalKeys.begin(), kOptionalKeys.end());
+  return keys;
+}
+
 }  // namespace
 
 Profile read_profile(const brain::ConfigNode& node, const std::filesystem::path& dir) {
   std::vector<std::string> keys = kKeys;
   keys.push_back(kWorldKey);
-  std::vector<std::string> known = keys;
-  known.insert(known.end(), kOptionalKeys.begin(), kOptionalKeys.end());
+  std::vector<std::string> known = player_keys();
+  known.push_back(kWorldKey);
   node.only_keys(known);  // the world's key too: a version 1 profile that has one is told below
   if (!node.has("profile")) node.fail("the player profile lacks 'profile' (every key of it is required)");
   const long long version = node["profile"].integer_in(1, 1000);
@@ -139,9 +146,7 @@ std::string to_yaml(const Profile& p) {
 
 std::vector<std::string> differences(const Profile& a, const Profile& b) {
   std::vector<std::string> keys;
-  std::vector<std::string> all = kKeys;
-  all.insert(all.end(), kOptionalKeys.begin(), kOptionalKeys.end());
-  for (const std::string& key : all)
+  for (const std::string& key : player_keys())
     if (key == "membership" ? a.membership != b.membership : value_of(a, key) != value_of(b, key))
       keys.push_back(key);
   return keys;

@@ -91,12 +91,8 @@ simplesoccer::OpponentParams episode_controllers(const simplesoccer::OpponentPar
                                                  std::uint64_t seed) {
   ss::OpponentParams p = params;
   if (ranges.empty()) return p;
-  ga::Rng rng(ga::mix_seed(seed, 0x76617279));                // "vary"
-  for (const ss::ControllerKey& k : ss::controller_keys()) {  // in the keys' order, however read
-    const auto it =
-        std::find_if(ranges.begin(), ranges.end(), [&k](const auto& r) { return r.key == k.name; });
-    if (it == ranges.end()) continue;
-    const ControllerRange& r = *it;
+  ga::Rng rng(ga::mix_seed(seed, 0x76617279));  // "vary"
+  for (const ControllerRange& r : ranges) {
     const double v = r.whole ? ga::uniform_int(rng, static_cast<int>(r.low), static_cast<int>(r.high))
                              : r.low + (r.high - r.low) * ga::uniform01(rng);
     ss::set_controller(p, r.key, v);

@@ -31,7 +31,8 @@ struct ControllerRange {
   bool whole = false;
   friend bool operator==(const ControllerRange&, const ControllerRange&) = default;
 };
-// `params` with each ranged key drawn for episode `seed`.
+// `params` with each ranged key drawn for episode `seed`, in the order given (the experiment
+// keeps them in the keys' order, so that a resumed run draws the same).
 simplesoccer::OpponentParams episode_controllers(const simplesoccer::OpponentParams& params,
                                                  std::span<const ControllerRange> ranges, std::uint64_t seed);
 

@@ -70,11 +70,9 @@ void read_player(const ConfigNode& n, const fsys::path& dir, Experiment& e) {
   if (n.has("mode") || n.has("actions")) {
     e.skills = brain::read_skillset(n);
     p.engine.mode = e.skills.mode;
+  } else {
+    brain::read_skillset_flags(n, e.skills);  // a flag alone changes the base's skill set
   }
-  // a flag alone changes the base's skill set (an experiment built on another one)
-  if (n.has("visible_premise")) e.skills.visible_premise = n["visible_premise"].boolean();
-  if (n.has("toward_directions")) e.skills.toward_directions = n["toward_directions"].boolean();
-  if (n.has("opponent_premise")) e.skills.opponent_premise = n["opponent_premise"].boolean();
   if (n.has("default_action")) p.default_action = n["default_action"].word(skills::kDefaultActionWords);
   if (n.has("unseen")) p.engine.unseen = n["unseen"].word(brain::kUnseenWords);
   if (n.has("ties")) p.engine.ties = n["ties"].word(brain::kTieWords);
@@ -128,6 +126,14 @@ void read_controllers(const ConfigNode& n, evaluation::SimpleSoccerSetup& setup)
     if (low > high) v.fail("a range [low, high] needs low <= high");
     ranges.push_back({k.name, low, high, k.whole});
   }
+  // in the keys' order, however base and experiment gave them: episodes draw them in this order
+  const auto order = [](const evaluation::ControllerRange& r) {
+    const auto keys = simplesoccer::controller_keys();
+    return std::find_if(keys.begin(), keys.end(), [&r](const auto& k) { return r.key == k.name; }) -
+           keys.begin();
+  };
+  std::sort(ranges.begin(), ranges.end(),
+            [&order](const auto& a, const auto& b) { return order(a) < order(b); });
 }
 
 // opposition: start, half_field, defenders (none, or a goalkeeper and this many), hold_cycles,
