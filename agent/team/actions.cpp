@@ -25,13 +25,6 @@ std::optional<double> fastest_departure(double max_accel, double bx, double by, 
   return std::clamp(along + std::sqrt(room), 0.0, cap);  // 0: it can only be stopped
 }
 
-// Where this player's body is next cycle if it does not dash (it moves by its velocity).
-Spot next_place(const Situation& s) {
-  const double mine =
-      ((s.w.body().has_speed_direction ? s.w.body().speed_direction : 0) + s.w.pose().head()) * kDeg;
-  return {s.me.x + s.s * s.w.speed() * std::cos(mine), s.me.y + s.s * s.w.speed() * std::sin(mine)};
-}
-
 // The speed a second kick sends toward `to` a ball laid at `spot` by one kick this cycle: it
 // still rolls the lay's way at the ball's decay of the lay's speed, and the kick rate is that
 // of the spot relative to the body at `next`, where it is next cycle.
@@ -64,6 +57,12 @@ std::optional<Lay> lay_spot(const Situation& s, Spot to, double speed) {
   return best;
 }
 }  // namespace
+
+Spot next_place(const Situation& s) {
+  const double mine =
+      ((s.w.body().has_speed_direction ? s.w.body().speed_direction : 0) + s.w.pose().head()) * kDeg;
+  return {s.me.x + s.s * s.w.speed() * std::cos(mine), s.me.y + s.s * s.w.speed() * std::sin(mine)};
+}
 
 void Memory::count(Duty d) {
   duty = d;

@@ -29,7 +29,7 @@ enum class Duty : std::uint8_t {
 struct TacticsStats {
   int chaser = 0, receiver = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0,
       search = 0, catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0,
-      passes = 0;  // kicks: the tactics' own
+      passes = 0, holds = 0;  // kicks: the tactics' own
 };
 
 // A player's memory of its own play.
@@ -58,6 +58,8 @@ struct Kick {
 // cycle, or as fast as one kick can send it that way.
 Kick plan_kick(const Situation& s, double dir, double speed);
 void kick_to(const Situation& s, double dir, double speed, rcss::Commands& out);
+// Where this player's body is next cycle if it does not dash (it moves by its velocity).
+Spot next_place(const Situation& s);
 // Kick the ball toward `to` at `speed`, in two kicks when one falls well short and nobody can
 // get at the ball meanwhile.
 void kick_well(const Situation& s, Memory& m, Spot to, double speed, rcss::Commands& out);

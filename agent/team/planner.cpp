@@ -29,12 +29,17 @@ constexpr double kDribbleWide = 90;                // degrees off upfield: the w
 constexpr double kDribbleBack = 1;                 // metres: a dribble may lose this much ground
 constexpr std::array<double, 2> kLeads = {5, 10};  // metres beyond the receiver a through pass goes
 constexpr double kThroughSlack = 3;                // metres from there it must be met
+constexpr double kHoldRoom = 3;    // metres: an opponent a dash nearer next cycle is still beyond a tackle
+constexpr double kHoldWay = 30;    // degrees between the spots around the body a hold tries
+constexpr double kHoldNear = 0.6;  // metres from the body: clear of it (player_size + ball_size 0.385)
 // The evaluator's weights, in units of the ball's place (place_value).
 constexpr double kShotWorth = 2;          // a shot that is on beats any pass
 constexpr double kPassRisk = 0.05;        // a pass, even one checked, can go astray
 constexpr double kRollRisk = 0.002;       // a cycle more of roll gives the unseen more time
 constexpr double kKeep = 0.03;            // a dribble keeps the ball with the player who has it
 constexpr double kClearLoss = 0.3;        // a clearance mostly goes to the opponent
+constexpr double kHoldRisk = 0.1;         // a held ball gains nothing and lets them close in: any
+                                          // safe pass losing less than kBackPass beats it
 constexpr double kShortPerMetre = 0.005;  // a short restart: the nearer teammate the better
 
 // What the ball at `p` is worth to us: the ground gained, and the nearness to their goal.
@@ -156,6 +161,39 @@ void dribbles(const Situation& s, std::vector<BallMove>& out) {
       out);
 }
 
+// Holding the ball: with an opponent closing in, one kick moves the ball to the spot within this
+// player's reach next cycle that is furthest from every opponent, and so keeps it until a pass
+// or dribble opens, as base teams do (helios-base keeps the ball 10-13 kicks a possession). A
+// spot counts only beyond kHoldRoom of each, the kick must get it there, and the ball stays in.
+void holds(const Situation& s, std::vector<BallMove>& out) {
+  const std::vector<Threat> them = s.threats(false);
+  if (them.empty()) return;
+  const Spot next = next_place(s);
+  const double reach = s.w.kickable_area() - kSureKick;
+  std::optional<BallMove> best;
+  double room = kHoldRoom;
+  for (const double r : {kHoldNear, std::max(kHoldNear, reach - 0.1)})
+    for (double a = -180; a < 180; a += kHoldWay) {
+      const Spot p{next.x + r * std::cos(a * kDeg), next.y + r * std::sin(a * kDeg)};
+      if (std::abs(p.x) > kL - 0.5 || std::abs(p.y) > rcss::kPitchHalfWidth - 0.5) continue;
+      double nearest = 1e9;
+      for (const Threat& t : them) nearest = std::min(nearest, distance(t.at, p) - t.slack);
+      if (nearest <= room) continue;
+      const double dir = s.bearing(s.ball, p), speed = distance(s.ball, p);
+      if (!plan_kick(s, dir, speed).exact) continue;
+      room = nearest;
+      BallMove hold;
+      hold.kind = Move::Hold;
+      hold.direction = dir;
+      hold.speed = speed;
+      hold.cycles = 1;
+      hold.at = p;
+      hold.velocity = {p.x - s.ball.x, p.y - s.ball.y};
+      best = hold;
+    }
+  if (best) out.push_back(*best);
+}
+
 }  // namespace
 
 // The ball's place where a move leaves it ours, less what each kind of move risks; a shot that
@@ -168,6 +206,7 @@ double evaluate(const Situation& s, const BallMove& move) {
       return place_value(move.at) - kPassRisk - kRollRisk * move.cycles;
     case Move::ThroughPass: return place_value(move.at) - kPassRisk - kRollRisk * move.cycles;
     case Move::Dribble: return place_value(move.at) + kKeep - kRollRisk * move.cycles;
+    case Move::Hold: return place_value(s.ball) - kHoldRisk;
     case Move::Clear: return (1 - kClearLoss) * place_value(move.at) - kClearLoss;
   }
   return 0;
@@ -183,6 +222,7 @@ std::vector<BallMove> candidates(const Situation& s, MoveKinds kinds) {
   }
   if (kinds.passes) passes(s, out);
   if (kinds.dribbles) dribbles(s, out);
+  if (kinds.holds) holds(s, out);
   if (kinds.clears) {  // toward the nearer wing, upfield
     BallMove clear;
     clear.kind = Move::Clear;
@@ -214,6 +254,7 @@ void play(const Situation& s, Memory& m, const BallMove& move, rcss::Commands& o
       ++m.stats.dribbles;
       m.dribble_until = s.w.step() + move.cycles;
       break;
+    case Move::Hold: ++m.stats.holds; break;
   }
   ++m.stats.kicks;
   kick_to(s, move.direction, move.speed, out);

@@ -1,7 +1,8 @@
 // The planner: what to do with the ball at a player's feet. Every ball move it can make (shots,
 // passes to a teammate's feet or ahead of it, through passes into the space beyond it,
-// dribbles, clearances) is generated as a candidate, each pass and dribble checked against
-// every opponent seen lately (Situation::beaten_to), and one evaluator scores them all.
+// dribbles, holding the ball, clearances) is generated as a candidate, each pass, dribble and
+// hold checked against every opponent seen lately (Situation::beaten_to), and one evaluator
+// scores them all.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,7 @@
 
 namespace team {
 
-enum class Move : std::uint8_t { Shot, Pass, ThroughPass, Dribble, Clear };
+enum class Move : std::uint8_t { Shot, Pass, ThroughPass, Dribble, Hold, Clear };
 
 struct BallMove {
   Move kind = Move::Pass;
@@ -26,7 +27,7 @@ struct BallMove {
 
 // Which moves a caller allows.
 struct MoveKinds {
-  bool shots = false, passes = false, dribbles = false, clears = false;
+  bool shots = false, passes = false, dribbles = false, holds = false, clears = false;
 };
 
 // Every candidate of those kinds that can be played from here, scored.

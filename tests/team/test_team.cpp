@@ -868,6 +868,34 @@ TEST(Tactics, APressedPlayerPassesWhereNoOpponentSeenLatelyGetsThereFirst) {
   EXPECT_LT(std::abs(pass(true) + 70), 15);  // toward number 8
 }
 
+// A pressed player with no pass or dribble open keeps the ball: one kick moves it to the far
+// side of its body from the opponent closing in (3 m ahead), within its reach next cycle. Its
+// teammates are all seen out of a pass's range. With the opponent 1.5 m off no spot is out of a
+// tackle's reach next cycle, and it does not hold.
+TEST(Tactics, APressedPlayerWithNoPassOpenHoldsTheBallAwayFromTheOpponent) {
+  const auto kick = [](double opponent, int* holds) {
+    Player seven('l', 7);  // at (-23, -7), facing the centre spot
+    seven.cycle();
+    seven.time = 1;
+    std::string mates;
+    for (int u = 2; u <= 11; ++u)
+      if (u != 7) mates += " ((p \"FuzzySoccer\" " + std::to_string(u) + ") 37 " + std::to_string(4 * u - 30) + ")";
+    const std::string k = seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"HELIOS\" 9) " +
+                                                                        std::to_string(opponent) + " 0)" + mates + ")"});
+    *holds = seven.tactics.stats().holds;
+    return k;
+  };
+  int holds = 0;
+  const std::string held = kick(3, &holds);
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(held.c_str(), "(kick %lf %lf)", &power, &dir), 2) << held;
+  EXPECT_EQ(holds, 1) << held;
+  EXPECT_GT(std::abs(dir), 150) << held;  // back past the body, away from the opponent ahead
+  EXPECT_LT(power, 60) << held;           // about 1.3 m: the ball stays within reach
+  kick(1.5, &holds);
+  EXPECT_EQ(holds, 0);
+}
+
 // The passer says its pass in librcsc's pass part (receiver, receive point, the ball as kicked),
 // and the receiver that hears it leaves its role to meet the ball there: the ball it does not
 // see at the receive point, the ball it sees on its way.
