@@ -91,9 +91,12 @@ Kick plan_kick(const Situation& s, double dir, double speed) {
   const double bx = gx * std::cos(b) + gy * std::sin(b), by = -gx * std::sin(b) + gy * std::cos(b);
   const double ux = std::cos(dir * kDeg), uy = std::sin(dir * kDeg);
   const double cap = std::min(speed, s.w.ball_speed_max());
-  Kick k{fastest_departure(max_accel, bx, by, ux, uy, cap).value_or(cap), 0, 0, true};
-  const double ax = k.speed * ux - bx, ay = k.speed * uy - by, accel = std::hypot(ax, ay);
-  k.exact = accel <= max_accel + 1e-9;
+  const std::optional<double> fastest = fastest_departure(max_accel, bx, by, ux, uy, cap);
+  // exact only at the speed asked: passes planned at a speed one kick could not give left at
+  // 1.9 m a cycle where 2.8 was asked, and were taken (docs/results/pass-speed.md)
+  Kick k{fastest.value_or(0), 0, 0, fastest && *fastest >= cap - 1e-9};
+  const double leaves = fastest.value_or(cap);  // none that way: the kick tries the speed asked
+  const double ax = leaves * ux - bx, ay = leaves * uy - by, accel = std::hypot(ax, ay);
   k.power = std::min(accel, max_accel) / rate;
   k.direction = std::atan2(ay, ax) / kDeg;
   return k;

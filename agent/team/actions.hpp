@@ -51,8 +51,9 @@ struct Memory {
 };
 
 struct Kick {
-  double speed, power, direction;  // the ball's departure speed, and the command
-  bool exact;                      // false: the ball cannot be sent that way at that speed
+  double speed;             // the ball's departure speed that way (0: one kick cannot send it that way)
+  double power, direction;  // the command
+  bool exact;               // false: one kick cannot send the ball that way at the speed asked
 };
 // The kick that makes the ball leave toward `dir` (degrees off the body) at `speed` metres a
 // cycle, or as fast as one kick can send it that way.

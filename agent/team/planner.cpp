@@ -69,8 +69,10 @@ void rolls(const Situation& s, const std::vector<Threat>& them, BallMove move,
   for (const double way : ways) {
     const double ux = std::cos(way * kDeg), uy = std::sin(way * kDeg);
     const double dir = s.bearing(s.ball, {s.ball.x + 10 * ux, s.ball.y + 10 * uy});
-    for (const double speed : speeds) {
-      if (!plan_kick(s, dir, speed).exact) continue;
+    for (const double asked : speeds) {
+      // rolled at the speed the kick gives: a ball asked for more leaves as fast as one kick can
+      const double speed = plan_kick(s, dir, asked).speed;
+      if (speed <= 0) continue;
       double roll = 0, step = speed;
       for (int c = 1; c <= cycles; ++c) {
         roll += step;

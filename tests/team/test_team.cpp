@@ -18,6 +18,8 @@
 #include "rcss/session.hpp"
 #include "support/source_path.hpp"
 #include "team/formation.hpp"
+#include "team/planner.hpp"
+#include "team/situation.hpp"
 #include "team/tactics.hpp"
 
 namespace {
@@ -894,6 +896,35 @@ TEST(Tactics, APressedPlayerWithNoPassOpenHoldsTheBallAwayFromTheOpponent) {
   EXPECT_LT(power, 60) << held;           // about 1.3 m: the ball stays within reach
   kick(1.5, &holds);
   EXPECT_EQ(holds, 0);
+}
+
+// A kick is exact only at the speed asked: a ball lying still half a metre ahead leaves at most
+// at about 2.6 m a cycle (kick_power_rate 0.027, less for its distance from the body). Every
+// pass the planner offers is one that one kick gives: with passes asked at 2.8 m a cycle
+// counted as exact, the ball left at 1.9 and helios-base took it.
+TEST(Tactics, APassIsPlannedOnlyAtASpeedOneKickGivesTheBall) {
+  Player seven('l', 7);  // at (-23, -7), facing the centre spot
+  seven.cycle();
+  // the cycle's messages without its think: the world as the kick is chosen, before it is sent
+  for (const std::string& m : {sense_body(1, 1), std::string("(hear 1 referee play_on)"),
+                               std::string("(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 25 0) ((p \"FuzzySoccer\" 8) "
+                                           "20 -60) ((p \"HELIOS\" 9) 4 100))")})
+    seven.session.handle(m, seven.out);
+  const team::Situation s(seven.session.world(), team::default_formation());
+  const team::Kick hard = team::plan_kick(s, 0, 2.8);
+  EXPECT_FALSE(hard.exact);
+  EXPECT_LT(hard.speed, 2.7);
+  EXPECT_GT(hard.speed, 2.4);
+  const team::Kick soft = team::plan_kick(s, 0, 1.6);
+  EXPECT_TRUE(soft.exact);
+  EXPECT_NEAR(soft.speed, 1.6, 1e-9);
+  const std::vector<team::BallMove> moves = team::candidates(s, {.passes = true, .dribbles = true, .holds = true});
+  int passes = 0;
+  for (const team::BallMove& m : moves) {
+    passes += m.kind == team::Move::Pass || m.kind == team::Move::ThroughPass;
+    EXPECT_TRUE(team::plan_kick(s, m.direction, m.speed).exact) << m.speed << " " << m.direction;
+  }
+  EXPECT_GT(passes, 0);
 }
 
 // The passer says its pass in librcsc's pass part (receiver, receive point, the ball as kicked),
