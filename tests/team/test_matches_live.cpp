@@ -3,11 +3,15 @@
 // same command run again resumes from the summaries on disk instead of playing again.
 // Live: runs when RCSSSERVER names an rcssserver binary.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "support/live_server.hpp"
+#include "support/processes.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/shell.hpp"
 #include "support/source_path.hpp"
@@ -64,6 +68,29 @@ TEST(Live, ASeriesOfMatchesPrintsTheMeansAndResumes) {
       run_shell(test_support::source_path("tools/matches") + " -j 0 2 x a b 2>&1");
   EXPECT_EQ(bad_j_code, 2);
   EXPECT_NE(bad_j.find("-j takes a whole number"), std::string::npos) << bad_j;
+}
+
+// A series told to stop (SIGTERM to tools/matches, as a batch system or `kill PID` does) stops
+// the match under way and everything it started, and says how to resume.
+TEST(Live, ASeriesToldToStopLeavesNothingRunning) {
+  FS_REQUIRE_LIVE_SERVER(binary);
+  const test_support::ScratchDir scratch("fs-matches-stop");
+  const fs::path dir = scratch.path() / "series";
+  const std::string mark = "FS_TEST_MARK=matches-stop-" + std::to_string(::getpid());
+  const std::string command =
+      mark + " RCSSSERVER='" + binary + "' TRAINER='" + FS_TRAINER_BINARY + "' " +
+      test_support::source_path("tools/matches") + " 2 '" + dir.string() + "' '" + team("Ours") + "' '" +
+      team("Theirs") + "' >'" + dir.string() +
+      ".log' 2>&1 & m=$!; sleep 4; kill -TERM $m; wait $m; echo \"status $?\"; cat '" + dir.string() +
+      ".log'";
+  const auto [out, code] = run_shell(command);
+  EXPECT_NE(out.find("status 130"), std::string::npos) << out;
+  EXPECT_NE(out.find("interrupted; run the same command to resume"), std::string::npos) << out;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!test_support::marked_processes(mark).empty() && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_TRUE(test_support::marked_processes(mark).empty()) << out;
+  EXPECT_FALSE(fs::exists(dir / "1" / "summary.txt"));
 }
 
 }  // namespace

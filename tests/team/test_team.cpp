@@ -881,9 +881,11 @@ TEST(Tactics, APressedPlayerWithNoPassOpenHoldsTheBallAwayFromTheOpponent) {
     seven.time = 1;
     std::string mates;
     for (int u = 2; u <= 11; ++u)
-      if (u != 7) mates += " ((p \"FuzzySoccer\" " + std::to_string(u) + ") 37 " + std::to_string(4 * u - 30) + ")";
-    const std::string k = seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"HELIOS\" 9) " +
-                                                                        std::to_string(opponent) + " 0)" + mates + ")"});
+      if (u != 7)
+        mates += " ((p \"FuzzySoccer\" " + std::to_string(u) + ") 37 " + std::to_string(4 * u - 30) + ")";
+    const std::string k =
+        seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"HELIOS\" 9) " +
+                                                     std::to_string(opponent) + " 0)" + mates + ")"});
     *holds = seven.tactics.stats().holds;
     return k;
   };
@@ -906,9 +908,10 @@ TEST(Tactics, APassIsPlannedOnlyAtASpeedOneKickGivesTheBall) {
   Player seven('l', 7);  // at (-23, -7), facing the centre spot
   seven.cycle();
   // the cycle's messages without its think: the world as the kick is chosen, before it is sent
-  for (const std::string& m : {sense_body(1, 1), std::string("(hear 1 referee play_on)"),
-                               std::string("(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 25 0) ((p \"FuzzySoccer\" 8) "
-                                           "20 -60) ((p \"HELIOS\" 9) 4 100))")})
+  for (const std::string& m :
+       {sense_body(1, 1), std::string("(hear 1 referee play_on)"),
+        std::string("(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 25 0) ((p \"FuzzySoccer\" 8) "
+                    "20 -60) ((p \"HELIOS\" 9) 4 100))")})
     seven.session.handle(m, seven.out);
   const team::Situation s(seven.session.world(), team::default_formation());
   const team::Kick hard = team::plan_kick(s, 0, 2.8);
@@ -918,7 +921,8 @@ TEST(Tactics, APassIsPlannedOnlyAtASpeedOneKickGivesTheBall) {
   const team::Kick soft = team::plan_kick(s, 0, 1.6);
   EXPECT_TRUE(soft.exact);
   EXPECT_NEAR(soft.speed, 1.6, 1e-9);
-  const std::vector<team::BallMove> moves = team::candidates(s, {.passes = true, .dribbles = true, .holds = true});
+  const std::vector<team::BallMove> moves =
+      team::candidates(s, {.passes = true, .dribbles = true, .holds = true});
   int passes = 0;
   for (const team::BallMove& m : moves) {
     passes += m.kind == team::Move::Pass || m.kind == team::Move::ThroughPass;
