@@ -10,9 +10,9 @@ constexpr double kPressed = 5;  // metres: an opponent this near the ball presse
 
 // Near our goal a ball at the feet is passed or cleared, near theirs it is shot; a pressed
 // player passes, dribbles or holds the ball, whichever the planner values more (the rule set
-// would dribble into them); in our half the ball is dribbled where no opponent gets to it first. Elsewhere, in
-// their half, the ball is the rule set's. A rule set that shoots was evolved to beat a goalkeeper
-// and defenders from their final third (trainer/configs/opponents/): there the ball is its own.
+// would dribble into them); in our half the ball is dribbled where no opponent gets to it first. Elsewhere,
+// in their half, the ball is the rule set's. A rule set that shoots was evolved to beat a goalkeeper and
+// defenders from their final third (trainer/configs/opponents/): there the ball is its own.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot) {
   m.count(Duty::Chaser);
   if (s.kickable) {
@@ -23,7 +23,8 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
       return true;
     }
     if (pressed || s.ball.x < 0)
-      if (const std::optional<BallMove> move = plan(s, {.passes = pressed, .dribbles = true, .holds = pressed})) {
+      if (const std::optional<BallMove> move =
+              plan(s, {.passes = pressed, .dribbles = true, .holds = pressed})) {
         play(s, m, *move, out);
         return true;
       }
