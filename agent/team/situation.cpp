@@ -220,6 +220,15 @@ bool Situation::other_taker_at_ball() const {
   return false;
 }
 
+bool Situation::mate_kicks_first() const {
+  for (int u = 1; u < unum; ++u) {
+    if (u == f.goalkeeper) continue;
+    const std::optional<Spot> seen = mate(u, 2);
+    if (seen && distance(*seen, ball) < w.kickable_area()) return true;
+  }
+  return false;
+}
+
 bool Situation::opponent_near(Spot p, double radius) const {
   for (int o = 1; o <= kTeamSize; ++o) {
     const std::optional<Spot> seen = opponent(o, 2);

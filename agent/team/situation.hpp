@@ -115,6 +115,9 @@ struct Situation {
   bool mate_at_ball() const;
   // Whether another of our takers is at the ball of our set play.
   bool other_taker_at_ball() const;
+  // Whether a field teammate with a lower number, seen in the last two cycles, has the ball
+  // within its kicking reach: of two at the ball, that one plays it.
+  bool mate_kicks_first() const;
   // Whether an opponent seen in the last two cycles is within `radius` of `p`.
   bool opponent_near(Spot p, double radius) const;
   // Whether this player gets to `at` in `cycles` before every opponent seen just now.

@@ -73,6 +73,13 @@ bool Tactics::play_on(const Situation& s, rcss::Commands& out) {
   // the taker of a set play may not play the ball again before another player has (the referee
   // gives the opponents a free kick): a kick-off passed back rolls past its taker
   const bool barred = s.w.step() - m_.set_kick_step <= kFaultGuard;
+  // two kicks in one cycle add up and send the ball neither's way (a sixth of our kicks in
+  // play, docs/results/pass-speed.md): the other steps off toward its place
+  if (s.kickable && s.mate_kicks_first()) {
+    m_.count(Duty::Support);
+    hold(s, f_->place(s.unum, s.ball, s.ours()), out, 1.5);
+    return true;
+  }
   if (!barred && tackle(s, m_, out, kTackleFails)) return true;
   if (s.pass_to_me && !s.kickable && !s.opponent_near(s.ball, kHeld)) return receive(s, m_, out);
   if (!barred && s.ball_rank == 0) return on_ball(s, m_, out, rules_shoot_);

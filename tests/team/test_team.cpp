@@ -931,6 +931,28 @@ TEST(Tactics, APassIsPlannedOnlyAtASpeedOneKickGivesTheBall) {
   EXPECT_GT(passes, 0);
 }
 
+// Of two of ours with the ball within kicking reach, the lower number plays it and the other
+// steps off: two kicks in one cycle add up and send the ball neither's way.
+TEST(Tactics, OfTwoPlayersAtTheBallInPlayTheLowerNumberKicks) {
+  const auto command = [](int unum, int mate) {
+    Player p('l', unum);
+    p.cycle();
+    p.time = 1;
+    return p.cycle({"(hear 1 referee play_on)",
+                    "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" " + std::to_string(mate) + ") 1.2 30))"});
+  };
+  EXPECT_EQ(command(7, 8).rfind("(kick ", 0), 0u) << command(7, 8);
+  const std::string eight = command(8, 7);
+  EXPECT_NE(eight.rfind("(kick ", 0), 0u) << eight;
+  EXPECT_FALSE(eight.empty());
+  // a teammate out of reach of the ball leaves it to this one
+  Player p('l', 8);
+  p.cycle();
+  p.time = 1;
+  const std::string alone = p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 7) 3 30))"});
+  EXPECT_EQ(alone.rfind("(kick ", 0), 0u) << alone;
+}
+
 // The passer says its pass in librcsc's pass part (receiver, receive point, the ball as kicked),
 // and the receiver that hears it leaves its role to meet the ball there: the ball it does not
 // see at the receive point, the ball it sees on its way.
