@@ -114,7 +114,10 @@ void passes(const Situation& s, std::vector<BallMove>& out) {
     // a goal kick must leave the area before anyone plays it: one rolling to a teammate in the
     // area let the referee drop the ball (docs/results/team-matches.md)
     if (mode == PlayMode::GoalKick && in_our_area(at)) continue;
-    const auto meets = [&](Spot p, int c) { return distance(at, p) - reach <= s.dashed(c - 1); };
+    // the receiver hears the pass the cycle after the kick and may have to turn: a cycle less
+    // of running than the ball rolls, and one more in hand (half the passes helios-base took had
+    // reached their receive point first, docs/results/pass-speed.md)
+    const auto meets = [&](Spot p, int c) { return distance(at, p) - reach <= s.dashed(c - 2); };
     const double to = std::atan2(at.y - s.ball.y, at.x - s.ball.x) / kDeg;
     // a set play's pass may also be sent to arrive slowly, at kArrival
     const double slow = kArrival + (1 - s.decay) * d;

@@ -949,7 +949,8 @@ TEST(Tactics, OfTwoPlayersAtTheBallInPlayTheLowerNumberKicks) {
   Player p('l', 8);
   p.cycle();
   p.time = 1;
-  const std::string alone = p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 7) 3 30))"});
+  const std::string alone =
+      p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 7) 3 30))"});
   EXPECT_EQ(alone.rfind("(kick ", 0), 0u) << alone;
 }
 
@@ -974,13 +975,18 @@ TEST(Tactics, APasserSaysItsPassAndTheReceiverGoesToMeetIt) {
   EXPECT_GT(h.pass->receive_point.x, -15);      // met upfield, near where 10 stands (about -4)
   EXPECT_GT(h.pass->ball.vel.x, 1);             // rolling upfield
 
-  Player ten('l', 10);  // at its spot (-1, -10.5), the ball 40 m away and unseen this cycle
+  Player ten('l', 10);  // at its spot (-1, -10.5), the ball 20 m away and unseen this cycle
   ten.cycle();
   ten.time = 1;
-  ten.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 -170))"});
+  ten.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 20 -150))"});
   ten.time = 5;
-  ten.cycle({"(hear 5 30 our 7 \"" + part + "\")"});
+  std::string run = ten.cycle({"(hear 5 30 our 7 \"" + part + "\")"});
   EXPECT_EQ(ten.tactics.duty(), team::Duty::Receiver);
+  // at full power, though 20 m from the ball the half's stamina budget would hold it to 45
+  for (ten.time = 6; run.rfind("(dash ", 0) != 0 && ten.time < 8; ++ten.time) run = ten.cycle();
+  double power = 0;
+  ASSERT_EQ(std::sscanf(run.c_str(), "(dash %lf", &power), 1) << run;
+  EXPECT_EQ(power, 100) << run;
   Player nine('l', 9);  // the same pass heard by another: not its business
   nine.cycle();
   nine.time = 1;

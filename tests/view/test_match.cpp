@@ -193,6 +193,35 @@ TEST(Match, HowLongEachSideHadTheBall) {
       << text;
 }
 
+// Kicks in play that another player's kick or tackle met in the same cycle (rcssserver adds
+// them up), from the players' flags in the show after the kick: left's 10 kicks at 2 as right's
+// 10 tackles, at 11 with left's 9 kicking too, at 21 alone (right's 10 still held after its
+// tackle, left's 9 with a kick that missed the ball).
+TEST(Match, KicksMetByAnotherPlayersInTheSameCycle) {
+  const auto cycle = [](int time, double bx, double vx, double x, const char* l10, const char* l9,
+                        const char* r10) {
+    const auto n = [](double v) { return std::to_string(v); };
+    return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 9) 0 " + l9 + " " +
+           n(x + 0.5) + " 0.5 0 0 0 0) ((l 10) 0 " + l10 + " " + n(x - 0.5) + " 0 0 0 0 0) ((r 10) 0 " + r10 +
+           " " + n(x + 0.5) + " -0.5 0 0 180 0))\n";
+  };
+  const std::string log =
+      "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + cycle(1, -20, 0, -20, "0x1", "0x1", "0x1") +
+      cycle(2, -18, 1.88, -20, "0x3", "0x1", "0x1001") + cycle(10, 0, 0, 0, "0x1", "0x1", "0x1") +
+      cycle(11, 2, 1.88, 0, "0x3", "0x3", "0x1") + cycle(20, 10, 0, 10, "0x1", "0x1", "0x1001") +
+      cycle(21, 12, 1.88, 10, "0x3", "0x7", "0x1001");
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "k.rcg"));
+  EXPECT_EQ(m.side[0].kicks_in_play, 3);
+  EXPECT_EQ(m.side[0].kicks_with_mate, 1);
+  EXPECT_EQ(m.side[0].kicks_with_opponent, 1);
+  EXPECT_EQ(m.side[1].kicks_in_play, 0);
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("left   kicks in play 3: another player's kick or tackle in the same cycle, a "
+                      "teammate's 1, an opponent's 1"),
+            std::string::npos)
+      << text;
+}
+
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {
   // an offside of the left team is a free kick for the right; the .rcg has no record of it
   const std::string rcl =

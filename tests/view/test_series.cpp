@@ -88,6 +88,8 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
       table.find("| shots for | 0.00 ± 0.00 (0.00-0.00) | 0.00 ± 0.00 (0.00-0.00) | 0.00 | - (no spread) |"),
       std::string::npos)
       << table;
+  EXPECT_NE(table.find("| kicks in play met by a teammate's (%) |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| kicks in play met by an opponent's (%) |"), std::string::npos) << table;
   EXPECT_NE(test_support::error_of([&] {
               view::load_series((dir.path() / "nothing").string());
             }).find("not a folder of matches"),

@@ -75,6 +75,28 @@ Kick kicker_in(const Show& s) {
   return k;
 }
 
+// Whether `p` kicked the ball, or tackled it, in the cycle that ended with `after` (a tackle's
+// flag stays up while its player is held: it is new since `before`).
+bool touched(const LoggedPlayer& p, const Show& before) {
+  if ((p.state & kLoggedKick) && !(p.state & kLoggedKickFault)) return true;
+  if (!(p.state & kLoggedTackle) || (p.state & kLoggedTackleFault)) return false;
+  return std::none_of(before.players.begin(), before.players.end(), [&](const LoggedPlayer& b) {
+    return b.side == p.side && b.unum == p.unum && (b.state & kLoggedTackle);
+  });
+}
+
+// A kick in play, and whether another player kicked or tackled the ball in the same cycle.
+void count_shared(SidePlay& p, const Show& before, const Show& after, const Kick& kicker) {
+  ++p.kicks_in_play;
+  bool mate = false, opponent = false;
+  for (const LoggedPlayer& o : after.players) {
+    if ((o.side == kicker.side && o.unum == kicker.unum) || !touched(o, before)) continue;
+    (o.side == kicker.side ? mate : opponent) = true;
+  }
+  p.kicks_with_mate += mate;
+  p.kicks_with_opponent += opponent;
+}
+
 // The side of the first kick after each set play's own, before the next set play (kicks in
 // time order).
 void follow_set_plays(MatchSummary& m, const std::vector<std::pair<int, char>>& kicks) {
@@ -245,6 +267,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     kicks.emplace_back(s.time, side);
     kickers.push_back({s.time, side, kicker.unum});
     in_play.push_back(log.modes[static_cast<std::size_t>(before.mode)] == "play_on");
+    if (in_play.back()) count_shared(p, before, s, kicker);
     own_half.push_back(in_play.back() && (side == 'l' ? before.ball_x < 0 : before.ball_x > 0));
     if (side != last_kicker) ++p.possessions;
     last_kicker = holder = side;
@@ -299,6 +322,12 @@ std::string summary_text(const MatchSummary& m) {
     out << (k == 0 ? "left " : "right") << "  passes in play " << p.passes << ": completed "
         << p.passes_completed << " (" << (p.passes > 0 ? 100.0 * p.passes_completed / p.passes : 0.0)
         << "%)\n";
+  }
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    out << (k == 0 ? "left " : "right") << "  kicks in play " << p.kicks_in_play
+        << ": another player's kick or tackle in the same cycle, a teammate's " << p.kicks_with_mate
+        << ", an opponent's " << p.kicks_with_opponent << "\n";
   }
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];

@@ -152,6 +152,7 @@ class Reader {
     p.x = number(x, "a player's x");
     p.y = number(y, "a player's y");
     p.body = number(body, "a player's body direction");
+    p.state = flags;
     s.players.push_back(p);
   }
 

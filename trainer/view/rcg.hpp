@@ -21,8 +21,14 @@ struct LoggedPlayer {
   char side = 'l';  // 'l' or 'r'
   int unum = 0;
   double x = 0, y = 0, body = 0;  // metres, degrees (rcssserver's frame: y down, angles clockwise)
+  unsigned long state = 0;        // rcssserver's flags of the cycle: kLoggedKick, kLoggedTackle, ...
   friend bool operator==(const LoggedPlayer&, const LoggedPlayer&) = default;
 };
+
+// rcssserver's player state flags: a kick sent in the cycle (with kLoggedKickFault, the ball was
+// out of reach), and a tackle (kept for the tackle_cycles the player is held after it).
+inline constexpr unsigned long kLoggedKick = 0x2, kLoggedKickFault = 0x4, kLoggedTackle = 0x1000,
+                               kLoggedTackleFault = 0x2000;
 
 struct Show {
   int time = 0;

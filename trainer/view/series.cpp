@@ -73,6 +73,8 @@ MatchFigures figures(const MatchSummary& m, char side) {
   f.territory = share(side == 'l' ? m.ball_right_half : m.ball_left_half, play_on);
   f.possession = share(a.held, play_on);
   f.play_on = play_on;
+  f.mate_kicks = share(a.kicks_with_mate, a.kicks_in_play);
+  f.opponent_kicks = share(a.kicks_with_opponent, a.kicks_in_play);
   return f;
 }
 
@@ -155,7 +157,9 @@ std::string series_table(const std::vector<std::vector<MatchSummary>>& series,
                               {"passes completed (%)", &MatchFigures::pass_completion, 1},
                               {"ball in their half (% of play on)", &MatchFigures::territory, 1},
                               {"possession (% of play on)", &MatchFigures::possession, 1},
-                              {"play-on cycles", &MatchFigures::play_on, 0}};
+                              {"play-on cycles", &MatchFigures::play_on, 0},
+                              {"kicks in play met by a teammate's (%)", &MatchFigures::mate_kicks, 1},
+                              {"kicks in play met by an opponent's (%)", &MatchFigures::opponent_kicks, 1}};
   std::vector<std::vector<MatchFigures>> figs(series.size());
   for (std::size_t s = 0; s < series.size(); ++s)
     for (const MatchSummary& m : series[s]) figs[s].push_back(figures(m, side));

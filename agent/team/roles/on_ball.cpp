@@ -40,6 +40,8 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
 
 bool receive(const Situation& s, Memory& m, rcss::Commands& out) {
   m.count(Duty::Receiver);
+  // a pass is met at full speed: the half's stamina budget would slow a receiver far from the ball
+  if (s.w.stamina() >= kStaminaReserve) out.limit_dash(100);
   if (s.w.ball_age() <= 1)
     go_to_ball(s, out, 100);
   else
