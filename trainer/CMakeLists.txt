@@ -51,7 +51,7 @@ target_link_libraries(plot PUBLIC brain)
 # view: rcssserver game logs (.rcg, and .rcg.gz through zlib) and the page that plays them back in a
 # browser.
 find_package(ZLIB REQUIRED)
-add_library(view view/rcg.cpp view/page.cpp view/match.cpp view/series.cpp)
+add_library(view view/rcg.cpp view/page.cpp view/match.cpp view/series.cpp view/passes.cpp)
 target_link_libraries(view PUBLIC run_folder rcss_protocol simplesoccer PRIVATE ZLIB::ZLIB)
 fs_fuzz_target(fuzz_rcg view/fuzz/fuzz_rcg.cpp view)
 

@@ -283,9 +283,11 @@ int run_command(int argc, char** argv) {
                        "our player's per-cycle log (default: cycles.csv beside the game log)");
   CLI::Option* page = view_cmd->add_option("--out", view.out, "the page to write");
   view_cmd->add_flag("--summary", view.summary, "print the score, shots, catches, ball halves and set plays");
+  view_cmd->add_flag("--passes", view.passes,
+                     "print the passes each side said (librcsc's pass part) against what the ball did");
   view_cmd->callback([&] {
-    if (page->count() == 0 && !view.summary)
-      throw CLI::ValidationError("view", "give --out PAGE, --summary or both");
+    if (page->count() == 0 && !view.summary && !view.passes)
+      throw CLI::ValidationError("view", "give --out PAGE, --summary, --passes or several");
     if (const std::string why = run::out_overwrites_input(view); !why.empty())
       throw CLI::ValidationError("view", why);
   });

@@ -8,6 +8,7 @@
 #include "run_folder/files.hpp"
 #include "view/match.hpp"
 #include "view/page.hpp"
+#include "view/passes.hpp"
 #include "view/series.hpp"
 
 namespace run {
@@ -42,6 +43,14 @@ int view_game(const ViewOptions& o) {
     std::vector<view::RefereeRecord> calls;
     if (!rcl.empty()) calls = view::load_rcl_referee(rcl);
     std::fputs(view::summary_text(view::summarise(log, rcl.empty() ? nullptr : &calls)).c_str(), stdout);
+  }
+  if (o.passes) {
+    const std::string rcl = view::text_log_beside(o.game);
+    if (rcl.empty())
+      throw std::invalid_argument(o.game + ": no text log (.rcl) beside it, where the passes said are");
+    std::fputs(
+        view::passes_text(log, view::audit_passes(log, view::read_log_text(rcl, "text log"), rcl)).c_str(),
+        stdout);
   }
   if (o.out.empty()) return 0;
   if (const std::string why = out_overwrites_input(o); !why.empty()) throw std::invalid_argument(why);

@@ -13,6 +13,7 @@ struct ViewOptions {
   std::string cycles;    // cycles.csv; empty: the one beside the game log, if any
   std::string out;       // the page; empty: none
   bool summary = false;  // print the match summary (view/match.hpp)
+  bool passes = false;   // print the passes said against what the ball did (view/passes.hpp)
 };
 
 int view_game(const ViewOptions& options);

@@ -1,0 +1,164 @@
+#include "view/passes.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "brain/text_io.hpp"
+#include "rcss/say.hpp"
+
+namespace view {
+namespace {
+
+constexpr double kBallDecay = 0.94;     // rcssserver's default ball_decay
+constexpr double kBallSpeedMax = 3.0;   // rcssserver's default ball_speed_max: librcsc's scale
+constexpr double kMeetSlack = 0.3;      // metres short of the receive point: the ball is there
+constexpr int kFollow = 100;            // cycles after the kick a next touch is looked for
+constexpr unsigned long kCatch = 0x10, kCatchFault = 0x20;  // rcssserver's goalie catch flags
+
+struct Said {
+  char side;
+  int unum;
+  rcss::say::Pass pass;
+};
+
+// "TIME,STEP\tRecv TEAM_UNUM: ...(say "MESSAGE")...": the passes said, by cycle.
+std::multimap<int, Said> said_passes(const GameLog& log, std::string_view rcl, const std::string& source) {
+  std::multimap<int, Said> out;
+  int line = 0;
+  for (std::size_t at = 0; at < rcl.size();) {
+    const std::size_t end = std::min(rcl.find('\n', at), rcl.size());
+    const std::string_view l = rcl.substr(at, end - at);
+    at = end + 1;
+    ++line;
+    const std::size_t recv = l.find("\tRecv "), colon = l.find(": ");
+    if (recv == std::string_view::npos || colon == std::string_view::npos || colon < recv) continue;
+    const std::size_t say = l.find("(say \"", colon);
+    if (say == std::string_view::npos) continue;
+    int time = 0;
+    if (const auto r = std::from_chars(l.data(), l.data() + l.size(), time); r.ec != std::errc() || *r.ptr != ',')
+      throw std::runtime_error(source + ":" + std::to_string(line) + ": a say without its time");
+    const std::string_view who = l.substr(recv + 6, colon - recv - 6);  // TEAM_UNUM
+    const std::size_t bar = who.rfind('_');
+    if (bar == std::string_view::npos) continue;
+    const std::string team(who.substr(0, bar));
+    int unum = 0;
+    std::from_chars(who.data() + bar + 1, who.data() + who.size(), unum);
+    const char side = team == log.team_l ? 'l' : team == log.team_r ? 'r' : 0;
+    if (!side || unum < 1 || unum > 11) continue;
+    const std::size_t close = l.find('"', say + 6);
+    if (close == std::string_view::npos) continue;
+    const rcss::say::Heard h = rcss::say::decode(l.substr(say + 6, close - say - 6), kBallSpeedMax);
+    if (h.pass) out.emplace(time, Said{side, unum, *h.pass});
+  }
+  return out;
+}
+
+// Whether `p` played the ball in the cycle before `after` (its kick, a tackle new since
+// `before`, a catch).
+bool touched(const LoggedPlayer& p, const Show& before) {
+  if ((p.state & kLoggedKick) && !(p.state & kLoggedKickFault)) return true;
+  if ((p.state & kCatch) && !(p.state & kCatchFault)) return true;
+  if (!(p.state & kLoggedTackle) || (p.state & kLoggedTackleFault)) return false;
+  return std::none_of(before.players.begin(), before.players.end(), [&](const LoggedPlayer& b) {
+    return b.side == p.side && b.unum == p.unum && (b.state & kLoggedTackle);
+  });
+}
+
+// The cycles the said ball rolls before it has come as far as the receive point.
+int meeting_cycles(const rcss::say::Pass& p) {
+  const double d = std::hypot(p.receive_point.x - p.ball.pos.x, p.receive_point.y - p.ball.pos.y);
+  double roll = 0, step = std::hypot(p.ball.vel.x, p.ball.vel.y);
+  for (int c = 1; c <= kFollow; ++c) {
+    roll += step;
+    step *= kBallDecay;
+    if (roll >= d - kMeetSlack) return c;
+  }
+  return kFollow;
+}
+
+std::size_t band(double speed) {
+  return static_cast<std::size_t>(
+      std::upper_bound(kPassSpeedBands.begin(), kPassSpeedBands.end(), speed) - kPassSpeedBands.begin());
+}
+
+}  // namespace
+
+std::array<PassAudit, 2> audit_passes(const GameLog& log, std::string_view rcl, const std::string& source) {
+  std::array<PassAudit, 2> audit{};
+  std::map<int, std::size_t> show_at;  // cycle -> index in log.shows
+  for (std::size_t i = 0; i < log.shows.size(); ++i) show_at.emplace(log.shows[i].time, i);
+  const std::multimap<int, Said> said = said_passes(log, rcl, source);
+  for (const auto& [time, s] : said) {
+    const auto now = show_at.find(time), next = show_at.find(time + 1);
+    if (now == show_at.end() || next == show_at.end()) continue;
+    const Show& kick = log.shows[now->second];
+    if (log.modes[static_cast<std::size_t>(kick.mode)] != "play_on") continue;
+    // two passers of a side in one cycle: their kicks add up and neither's pass is what it said
+    const auto [lo, hi] = said.equal_range(time);
+    if (std::count_if(lo, hi, [&](const auto& o) { return o.second.side == s.side; }) > 1) continue;
+    PassAudit& a = audit[s.side == 'l' ? 0 : 1];
+    ++a.said;
+    const Show& after = log.shows[next->second];
+    const double given = std::hypot(after.ball_vx, after.ball_vy) / kBallDecay;
+    PassBand& b = a.by_speed[band(std::hypot(s.pass.ball.vel.x, s.pass.ball.vel.y))];
+    ++b.said;
+    b.given += given;
+    const int meet = meeting_cycles(s.pass);
+    bool found = false;
+    for (std::size_t i = next->second + 1; i < log.shows.size() && !found; ++i) {
+      const Show &prev = log.shows[i - 1], &sh = log.shows[i];
+      if (sh.time > time + kFollow || log.modes[static_cast<std::size_t>(sh.mode)] != "play_on") break;
+      for (const LoggedPlayer& p : sh.players) {
+        if (!touched(p, prev)) continue;
+        found = true;
+        if (p.side != s.side) {
+          ++a.to_opponent;
+          ++b.taken;
+          a.taken_on_way += sh.time - 1 - time < meet;
+        } else {
+          ++(p.unum == s.pass.receiver ? a.to_receiver : p.unum == s.unum ? a.to_passer : a.to_mate);
+        }
+        break;
+      }
+    }
+    a.untouched += !found;
+  }
+  return audit;
+}
+
+std::string passes_text(const GameLog& log, const std::array<PassAudit, 2>& audit) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  for (int k = 0; k < 2; ++k) {
+    const PassAudit& a = audit[static_cast<std::size_t>(k)];
+    const std::string& team = k == 0 ? log.team_l : log.team_r;
+    out.precision(0);
+    out << (k == 0 ? "left " : "right") << "  " << brain::printable(team.empty() ? "?" : team, 64)
+        << ": passes said in play " << a.said << "; next touch the receiver's " << a.to_receiver
+        << ", the passer's " << a.to_passer << ", another teammate's " << a.to_mate << ", the other side's " << a.to_opponent << " ("
+        << a.taken_on_way << " before the ball reached the receive point), nobody's " << a.untouched << "\n";
+    for (std::size_t i = 0; i < a.by_speed.size(); ++i) {
+      const PassBand& b = a.by_speed[i];
+      if (b.said == 0) continue;
+      out.precision(1);
+      out << "       said at ";
+      if (i == 0)
+        out << "under " << kPassSpeedBands[0];
+      else if (i == kPassSpeedBands.size())
+        out << kPassSpeedBands.back() << " or more";
+      else
+        out << kPassSpeedBands[i - 1] << "-" << kPassSpeedBands[i];
+      out.precision(2);
+      out << " m a cycle: " << b.said << ", the kick gave " << b.given / b.said << " on average, the other side's touch next after "
+          << b.taken << "\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace view
