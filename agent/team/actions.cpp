@@ -93,7 +93,7 @@ Kick plan_kick(const Situation& s, double dir, double speed) {
   const double cap = std::min(speed, s.w.ball_speed_max());
   const std::optional<double> fastest = fastest_departure(max_accel, bx, by, ux, uy, cap);
   // exact only at the speed asked: passes planned at a speed one kick could not give left at
-  // 1.9 m a cycle where 2.8 was asked, and were taken (docs/results/pass-speed.md)
+  // 1.9 m a cycle where 2.8 was asked, and were taken (docs/results/passes.md)
   Kick k{fastest.value_or(0), 0, 0, fastest && *fastest >= cap - 1e-9};
   const double leaves = fastest.value_or(cap);  // none that way: the kick tries the speed asked
   const double ax = leaves * ux - bx, ay = leaves * uy - by, accel = std::hypot(ax, ay);

@@ -115,8 +115,8 @@ void passes(const Situation& s, std::vector<BallMove>& out) {
     // area let the referee drop the ball (docs/results/team-matches.md)
     if (mode == PlayMode::GoalKick && in_our_area(at)) continue;
     // the receiver hears the pass the cycle after the kick and may have to turn: a cycle less
-    // of running than the ball rolls, and one more in hand (half the passes helios-base took had
-    // reached their receive point first, docs/results/pass-speed.md)
+    // of running than the ball rolls, and one more in hand (of our passes helios-base took, it
+    // took half after the ball had reached the receive point: docs/results/passes.md)
     const auto meets = [&](Spot p, int c) { return distance(at, p) - reach <= s.dashed(c - 2); };
     const double to = std::atan2(at.y - s.ball.y, at.x - s.ball.x) / kDeg;
     // a set play's pass may also be sent to arrive slowly, at kArrival

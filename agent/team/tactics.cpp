@@ -73,8 +73,8 @@ bool Tactics::play_on(const Situation& s, rcss::Commands& out) {
   // the taker of a set play may not play the ball again before another player has (the referee
   // gives the opponents a free kick): a kick-off passed back rolls past its taker
   const bool barred = s.w.step() - m_.set_kick_step <= kFaultGuard;
-  // two kicks in one cycle add up and send the ball neither's way (a sixth of our kicks in
-  // play, docs/results/pass-speed.md): the other steps off toward its place
+  // two kicks in one cycle add up and send the ball neither's way (3% of our kicks in play,
+  // docs/results/passes.md): the other steps off toward its place
   if (s.kickable && s.mate_kicks_first()) {
     m_.count(Duty::Support);
     hold(s, f_->place(s.unum, s.ball, s.ours()), out, 1.5);
