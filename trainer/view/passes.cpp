@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -14,10 +15,10 @@
 namespace view {
 namespace {
 
-constexpr double kBallDecay = 0.94;     // rcssserver's default ball_decay
-constexpr double kBallSpeedMax = 3.0;   // rcssserver's default ball_speed_max: librcsc's scale
-constexpr double kMeetSlack = 0.3;      // metres short of the receive point: the ball is there
-constexpr int kFollow = 100;            // cycles after the kick a next touch is looked for
+constexpr double kBallDecay = 0.94;    // rcssserver's default ball_decay
+constexpr double kBallSpeedMax = 3.0;  // rcssserver's default ball_speed_max: librcsc's scale
+constexpr double kMeetSlack = 0.3;     // metres short of the receive point: the ball is there
+constexpr int kFollow = 100;           // cycles after the kick a next touch is looked for
 constexpr unsigned long kCatch = 0x10, kCatchFault = 0x20;  // rcssserver's goalie catch flags
 
 struct Said {
@@ -40,7 +41,8 @@ std::multimap<int, Said> said_passes(const GameLog& log, std::string_view rcl, c
     const std::size_t say = l.find("(say \"", colon);
     if (say == std::string_view::npos) continue;
     int time = 0;
-    if (const auto r = std::from_chars(l.data(), l.data() + l.size(), time); r.ec != std::errc() || *r.ptr != ',')
+    if (const auto r = std::from_chars(l.data(), l.data() + l.size(), time);
+        r.ec != std::errc() || *r.ptr != ',')
       throw std::runtime_error(source + ":" + std::to_string(line) + ": a say without its time");
     const std::string_view who = l.substr(recv + 6, colon - recv - 6);  // TEAM_UNUM
     const std::size_t bar = who.rfind('_');
@@ -53,7 +55,12 @@ std::multimap<int, Said> said_passes(const GameLog& log, std::string_view rcl, c
     const std::size_t close = l.find('"', say + 6);
     if (close == std::string_view::npos) continue;
     const rcss::say::Heard h = rcss::say::decode(l.substr(say + 6, close - say - 6), kBallSpeedMax);
-    if (h.pass) out.emplace(time, Said{side, unum, *h.pass});
+    if (!h.pass) continue;
+    // librcsc's places are its team's, attacking toward +x: the right side's are turned round
+    rcss::say::Pass p = *h.pass;
+    if (side == 'r')
+      for (rcss::say::Point* v : {&p.receive_point, &p.ball.pos, &p.ball.vel}) *v = {-v->x, -v->y};
+    out.emplace(time, Said{side, unum, p});
   }
   return out;
 }
@@ -81,9 +88,15 @@ int meeting_cycles(const rcss::say::Pass& p) {
   return kFollow;
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
 std::size_t band(double speed) {
-  return static_cast<std::size_t>(
-      std::upper_bound(kPassSpeedBands.begin(), kPassSpeedBands.end(), speed) - kPassSpeedBands.begin());
+  return static_cast<std::size_t>(std::upper_bound(kPassSpeedBands.begin(), kPassSpeedBands.end(), speed) -
+                                  kPassSpeedBands.begin());
 }
 
 }  // namespace
@@ -109,6 +122,20 @@ std::array<PassAudit, 2> audit_passes(const GameLog& log, std::string_view rcl, 
     ++b.said;
     b.given += given;
     const int meet = meeting_cycles(s.pass);
+    const auto receiver_from_point = [&](int cycle) -> std::optional<double> {
+      const auto at = show_at.find(cycle);
+      if (at == show_at.end()) return std::nullopt;
+      for (const LoggedPlayer& p : log.shows[at->second].players)
+        if (p.side == s.side && p.unum == s.pass.receiver)
+          return std::hypot(p.x - s.pass.receive_point.x, p.y - s.pass.receive_point.y);
+      return std::nullopt;
+    };
+    const std::optional<double> from_kick = receiver_from_point(time),
+                                from_meeting = receiver_from_point(time + meet);
+    if (from_kick && from_meeting) {
+      a.receiver_at_kick.push_back(*from_kick);
+      a.receiver_at_meeting.push_back(*from_meeting);
+    }
     bool found = false;
     for (std::size_t i = next->second + 1; i < log.shows.size() && !found; ++i) {
       const Show &prev = log.shows[i - 1], &sh = log.shows[i];
@@ -140,8 +167,14 @@ std::string passes_text(const GameLog& log, const std::array<PassAudit, 2>& audi
     out.precision(0);
     out << (k == 0 ? "left " : "right") << "  " << brain::printable(team.empty() ? "?" : team, 64)
         << ": passes said in play " << a.said << "; next touch the receiver's " << a.to_receiver
-        << ", the passer's " << a.to_passer << ", another teammate's " << a.to_mate << ", the other side's " << a.to_opponent << " ("
-        << a.taken_on_way << " before the ball reached the receive point), nobody's " << a.untouched << "\n";
+        << ", the passer's " << a.to_passer << ", another teammate's " << a.to_mate << ", the other side's "
+        << a.to_opponent << " (" << a.taken_on_way << " before the ball reached the receive point), nobody's "
+        << a.untouched << "\n";
+    if (!a.receiver_at_kick.empty()) {
+      out.precision(1);
+      out << "       the receiver from the receive point (median): " << median(a.receiver_at_kick)
+          << " m at the kick, " << median(a.receiver_at_meeting) << " m when the ball got there\n";
+    }
     for (std::size_t i = 0; i < a.by_speed.size(); ++i) {
       const PassBand& b = a.by_speed[i];
       if (b.said == 0) continue;
@@ -154,8 +187,8 @@ std::string passes_text(const GameLog& log, const std::array<PassAudit, 2>& audi
       else
         out << kPassSpeedBands[i - 1] << "-" << kPassSpeedBands[i];
       out.precision(2);
-      out << " m a cycle: " << b.said << ", the kick gave " << b.given / b.said << " on average, the other side's touch next after "
-          << b.taken << "\n";
+      out << " m a cycle: " << b.said << ", the kick gave " << b.given / b.said
+          << " on average, the other side's touch next after " << b.taken << "\n";
     }
   }
   return out.str();

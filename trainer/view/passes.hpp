@@ -8,6 +8,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "view/rcg.hpp"
 
@@ -26,6 +27,9 @@ struct PassAudit {
   int to_receiver = 0, to_passer = 0, to_mate = 0, to_opponent = 0, untouched = 0;  // who touched it next
   int taken_on_way = 0;  // of to_opponent: before the ball had rolled as far as the receive point
   std::array<PassBand, kPassSpeedBands.size() + 1> by_speed{};  // by the speed said
+  // the receiver's distance from the receive point at the kick, and when the ball had rolled
+  // there (metres; passes whose receiver the log shows then)
+  std::vector<double> receiver_at_kick, receiver_at_meeting;
 };
 
 // Both sides' passes (left, right). `rcl` is the text log's content; `source` names it in errors.
