@@ -75,22 +75,12 @@ Kick kicker_in(const Show& s) {
   return k;
 }
 
-// Whether `p` kicked the ball, or tackled it, in the cycle that ended with `after` (a tackle's
-// flag stays up while its player is held: it is new since `before`).
-bool touched(const LoggedPlayer& p, const Show& before) {
-  if ((p.state & kLoggedKick) && !(p.state & kLoggedKickFault)) return true;
-  if (!(p.state & kLoggedTackle) || (p.state & kLoggedTackleFault)) return false;
-  return std::none_of(before.players.begin(), before.players.end(), [&](const LoggedPlayer& b) {
-    return b.side == p.side && b.unum == p.unum && (b.state & kLoggedTackle);
-  });
-}
-
 // A kick in play, and whether another player kicked or tackled the ball in the same cycle.
 void count_shared(SidePlay& p, const Show& before, const Show& after, const Kick& kicker) {
   ++p.kicks_in_play;
   bool mate = false, opponent = false;
   for (const LoggedPlayer& o : after.players) {
-    if ((o.side == kicker.side && o.unum == kicker.unum) || !touched(o, before)) continue;
+    if ((o.side == kicker.side && o.unum == kicker.unum) || !played_ball(o, before)) continue;
     (o.side == kicker.side ? mate : opponent) = true;
   }
   p.kicks_with_mate += mate;

@@ -19,7 +19,6 @@ constexpr double kBallDecay = 0.94;    // rcssserver's default ball_decay
 constexpr double kBallSpeedMax = 3.0;  // rcssserver's default ball_speed_max: librcsc's scale
 constexpr double kMeetSlack = 0.3;     // metres short of the receive point: the ball is there
 constexpr int kFollow = 100;           // cycles after the kick a next touch is looked for
-constexpr unsigned long kCatch = 0x10, kCatchFault = 0x20;  // rcssserver's goalie catch flags
 
 struct Said {
   char side;
@@ -63,17 +62,6 @@ std::multimap<int, Said> said_passes(const GameLog& log, std::string_view rcl, c
     out.emplace(time, Said{side, unum, p});
   }
   return out;
-}
-
-// Whether `p` played the ball in the cycle before `after` (its kick, a tackle new since
-// `before`, a catch).
-bool touched(const LoggedPlayer& p, const Show& before) {
-  if ((p.state & kLoggedKick) && !(p.state & kLoggedKickFault)) return true;
-  if ((p.state & kCatch) && !(p.state & kCatchFault)) return true;
-  if (!(p.state & kLoggedTackle) || (p.state & kLoggedTackleFault)) return false;
-  return std::none_of(before.players.begin(), before.players.end(), [&](const LoggedPlayer& b) {
-    return b.side == p.side && b.unum == p.unum && (b.state & kLoggedTackle);
-  });
 }
 
 // The cycles the said ball rolls before it has come as far as the receive point.
@@ -141,7 +129,7 @@ std::array<PassAudit, 2> audit_passes(const GameLog& log, std::string_view rcl, 
       const Show &prev = log.shows[i - 1], &sh = log.shows[i];
       if (sh.time > time + kFollow || log.modes[static_cast<std::size_t>(sh.mode)] != "play_on") break;
       for (const LoggedPlayer& p : sh.players) {
-        if (!touched(p, prev)) continue;
+        if (!played_ball(p, prev)) continue;
         found = true;
         if (p.side != s.side) {
           ++a.to_opponent;

@@ -167,6 +167,15 @@ class Reader {
 
 }  // namespace
 
+bool played_ball(const LoggedPlayer& p, const Show& before) {
+  if ((p.state & kLoggedKick) && !(p.state & kLoggedKickFault)) return true;
+  if ((p.state & kLoggedCatch) && !(p.state & kLoggedCatchFault)) return true;
+  if (!(p.state & kLoggedTackle) || (p.state & kLoggedTackleFault)) return false;
+  return std::none_of(before.players.begin(), before.players.end(), [&](const LoggedPlayer& b) {
+    return b.side == p.side && b.unum == p.unum && (b.state & kLoggedTackle);
+  });
+}
+
 bool is_gzip(std::string_view data) { return data.size() >= 2 && data[0] == '\x1f' && data[1] == '\x8b'; }
 
 std::string gunzip(std::string_view data, const std::string& source, std::size_t max_bytes) {

@@ -26,9 +26,10 @@ struct LoggedPlayer {
 };
 
 // rcssserver's player state flags: a kick sent in the cycle (with kLoggedKickFault, the ball was
-// out of reach), and a tackle (kept for the tackle_cycles the player is held after it).
-inline constexpr unsigned long kLoggedKick = 0x2, kLoggedKickFault = 0x4, kLoggedTackle = 0x1000,
-                               kLoggedTackleFault = 0x2000;
+// out of reach), a goalie's catch, and a tackle (kept for the tackle_cycles the player is held
+// after it).
+inline constexpr unsigned long kLoggedKick = 0x2, kLoggedKickFault = 0x4, kLoggedCatch = 0x10,
+                               kLoggedCatchFault = 0x20, kLoggedTackle = 0x1000, kLoggedTackleFault = 0x2000;
 
 struct Show {
   int time = 0;
@@ -38,6 +39,10 @@ struct Show {
   std::vector<LoggedPlayer> players;  // those on the field
   friend bool operator==(const Show&, const Show&) = default;
 };
+
+// Whether `p`, as the show `after` the cycle logs it, played the ball in that cycle: its kick, its
+// catch, or a tackle new since `before` (the show of the cycle before).
+bool played_ball(const LoggedPlayer& p, const Show& before);
 
 struct GameLog {
   int version = 0;
