@@ -193,7 +193,7 @@ TEST(Match, HowLongEachSideHadTheBall) {
       << text;
 }
 
-// Kicks in play that another player's kick or tackle met in the same cycle (rcssserver adds
+// Kicks in play that another player's kick, tackle or catch met in the same cycle (rcssserver adds
 // them up), from the players' flags in the show after the kick: left's 10 kicks at 2 as right's
 // 10 tackles, at 11 with left's 9 kicking too, at 21 alone (right's 10 still held after its
 // tackle, left's 9 with a kick that missed the ball).
@@ -216,7 +216,7 @@ TEST(Match, KicksMetByAnotherPlayersInTheSameCycle) {
   EXPECT_EQ(m.side[0].kicks_with_opponent, 1);
   EXPECT_EQ(m.side[1].kicks_in_play, 0);
   const std::string text = view::summary_text(m);
-  EXPECT_NE(text.find("left   kicks in play 3: another player's kick or tackle in the same cycle, a "
+  EXPECT_NE(text.find("left   kicks in play 3: another player's kick, tackle or catch in the same cycle, a "
                       "teammate's 1, an opponent's 1"),
             std::string::npos)
       << text;

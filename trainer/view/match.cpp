@@ -316,7 +316,7 @@ std::string summary_text(const MatchSummary& m) {
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
     out << (k == 0 ? "left " : "right") << "  kicks in play " << p.kicks_in_play
-        << ": another player's kick or tackle in the same cycle, a teammate's " << p.kicks_with_mate
+        << ": another player's kick, tackle or catch in the same cycle, a teammate's " << p.kicks_with_mate
         << ", an opponent's " << p.kicks_with_opponent << "\n";
   }
   for (int k = 0; k < 2; ++k) {

@@ -31,7 +31,7 @@ struct SidePlay {
   // Kicks in play on whose next kick, before any referee call, was another player's: passes, and
   // those a teammate played next (a dribble, the same player again, is neither).
   int passes = 0, passes_completed = 0;
-  // kicks in play, and of them those another player's kick or tackle met in the same cycle (the
+  // kicks in play, and of them those another player's kick, tackle or catch met in the same cycle (the
   // server adds the kicks up): a teammate's, an opponent's
   int kicks_in_play = 0, kicks_with_mate = 0, kicks_with_opponent = 0;
   int held = 0;  // play_on cycles after this side's kick, before any other kick or call
