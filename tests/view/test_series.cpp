@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "rcss/say.hpp"
 #include "support/error_of.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -66,6 +67,10 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
   write("before", "10", 0, 4);
   write("after", "1", 2, 1);
   write("after", "2", 1, 1);
+  // the text log beside one of them: left's 10 says a pass as it kicks at 1
+  const auto part = rcss::say::pass_part({9, {20, 0}, {{10, 0}, {2, 0}}}, 3.0);
+  std::ofstream(dir.path() / "after" / "1" / "game.rcl")
+      << "1,0\tRecv A_10: (kick 70 0)(say \"" << *part << "\")\n";
   fsys::create_directories(dir.path() / "before" / "3");  // not played yet: no game log
   fsys::create_directories(dir.path() / "before" / "4");  // being played: rcssserver's log so far
   std::ofstream(dir.path() / "before" / "4" / "incomplete.rcg") << "ULG6\n";
@@ -88,6 +93,10 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
       table.find("| shots for | 0.00 ± 0.00 (0.00-0.00) | 0.00 ± 0.00 (0.00-0.00) | 0.00 | - (no spread) |"),
       std::string::npos)
       << table;
+  EXPECT_NE(table.find("| passes said (librcsc's pass part) | 0.0 ± 0.0 (0.0-0.0) | 0.5 ± 0.5 (0.0-1.0) |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| of them, the receiver's touch next (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by a teammate's (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by an opponent's (%) |"), std::string::npos) << table;
   EXPECT_NE(test_support::error_of([&] {

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "view/passes.hpp"
 #include "view/rcg.hpp"
 
 namespace view {
@@ -57,6 +58,7 @@ struct MatchSummary {
   std::array<SidePlay, 2> side;                 // left, right
   int ball_left_half = 0, ball_right_half = 0;  // play_on cycles with the ball on each side of x = 0
   std::vector<SetPlay> set_plays;
+  std::array<PassAudit, 2> passes{};  // the passes each side said, when the text log was read
 };
 
 // A referee call as the server's text log (.rcl) has it: "TIME,STEP\t(referee MODE)".

@@ -73,6 +73,10 @@ MatchFigures figures(const MatchSummary& m, char side) {
   f.territory = share(side == 'l' ? m.ball_right_half : m.ball_left_half, play_on);
   f.possession = share(a.held, play_on);
   f.play_on = play_on;
+  const PassAudit& said = m.passes[us];
+  f.passes_said = said.said;
+  f.said_received = share(said.to_receiver, said.said);
+  f.said_taken = share(said.to_opponent, said.said);
   f.mate_kicks = share(a.kicks_with_mate, a.kicks_in_play);
   f.opponent_kicks = share(a.kicks_with_opponent, a.kicks_in_play);
   return f;
@@ -109,9 +113,15 @@ std::vector<MatchSummary> load_series(const std::string& dir) {
   std::vector<MatchSummary> out;
   for (const std::string& game : ordered) {
     const std::string text = text_log_beside(game);
-    const std::vector<RefereeRecord> calls =
-        text.empty() ? std::vector<RefereeRecord>{} : load_rcl_referee(text);
-    out.push_back(summarise(load_rcg(game), text.empty() ? nullptr : &calls));
+    const GameLog log = load_rcg(game);
+    if (text.empty()) {
+      out.push_back(summarise(log, nullptr));
+      continue;
+    }
+    const std::string rcl = read_log_text(text, "text log");
+    const std::vector<RefereeRecord> calls = parse_rcl_referee(rcl, text);
+    out.push_back(summarise(log, &calls));
+    out.back().passes = audit_passes(log, rcl, text);
   }
   if (out.empty()) throw std::runtime_error(dir + ": holds no match folder with a game log (.rcg)");
   return out;
@@ -158,6 +168,9 @@ std::string series_table(const std::vector<std::vector<MatchSummary>>& series,
                               {"ball in their half (% of play on)", &MatchFigures::territory, 1},
                               {"possession (% of play on)", &MatchFigures::possession, 1},
                               {"play-on cycles", &MatchFigures::play_on, 0},
+                              {"passes said (librcsc's pass part)", &MatchFigures::passes_said, 1},
+                              {"of them, the receiver's touch next (%)", &MatchFigures::said_received, 1},
+                              {"of them, the other side's touch next (%)", &MatchFigures::said_taken, 1},
                               {"kicks in play met by a teammate's (%)", &MatchFigures::mate_kicks, 1},
                               {"kicks in play met by an opponent's (%)", &MatchFigures::opponent_kicks, 1}};
   std::vector<std::vector<MatchFigures>> figs(series.size());

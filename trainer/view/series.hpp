@@ -14,10 +14,11 @@ namespace view {
 // The figures of one match for `side` ('l' or 'r'), those a team is judged by.
 struct MatchFigures {
   double goals_for = 0, goals_against = 0, shots_for = 0, shots_against = 0;
-  double passes = 0, pass_completion = 0;     // passes in play a match, and the share completed (%)
-  double territory = 0;                       // play-on cycles with the ball in the other half (%)
-  double possession = 0;                      // play-on cycles after this side's kick (%)
-  double play_on = 0;                         // play-on cycles
+  double passes = 0, pass_completion = 0;  // passes in play a match, and the share completed (%)
+  double territory = 0;                    // play-on cycles with the ball in the other half (%)
+  double possession = 0;                   // play-on cycles after this side's kick (%)
+  double play_on = 0;                      // play-on cycles
+  double passes_said = 0, said_received = 0, said_taken = 0;  // said passes, and who played next (%)
   double mate_kicks = 0, opponent_kicks = 0;  // kicks in play met by a teammate's or opponent's (%)
 };
 MatchFigures figures(const MatchSummary& m, char side);
