@@ -1,8 +1,8 @@
 // The planner: what to do with the ball at a player's feet. Every ball move it can make (shots,
 // passes to a teammate's feet or ahead of it, through passes into the space beyond it,
-// dribbles, holding the ball, clearances) is generated as a candidate, each pass, dribble and
-// hold checked against every opponent seen lately (Situation::beaten_to), and one evaluator
-// scores them all.
+// dribbles, holding the ball, clearances) is generated as a candidate, each pass and dribble
+// checked against every opponent seen lately (Situation::beaten_to) and each hold against their
+// distance, and one evaluator scores them all.
 #pragma once
 
 #include <cstdint>

@@ -209,22 +209,20 @@ bool Situation::mate_at_ball() const {
 // ball, or a player nearer it seen just now without a number (within 3 m outside the view
 // cone; the opponents keep 9.15 m away).
 bool Situation::other_taker_at_ball() const {
-  for (int u = 1; u < unum; ++u) {
-    if (u == f.goalkeeper) continue;
-    const std::optional<Spot> seen = mate(u, kTakerMemory);
-    if (seen && distance(*seen, ball) < kMateAtBall) return true;
-  }
+  if (lower_mate_at_ball(kMateAtBall, kTakerMemory)) return true;
   if (w.step() - w.close_step() > 1) return false;
   for (const Spot& p : w.close_players())
     if (distance(ours(p), ball) < std::min(kMateAtBall, ball_distance - kCloser)) return true;
   return false;
 }
 
-bool Situation::mate_kicks_first() const {
+bool Situation::mate_kicks_first() const { return lower_mate_at_ball(w.kickable_area(), 2); }
+
+bool Situation::lower_mate_at_ball(double radius, int memory) const {
   for (int u = 1; u < unum; ++u) {
     if (u == f.goalkeeper) continue;
-    const std::optional<Spot> seen = mate(u, 2);
-    if (seen && distance(*seen, ball) < w.kickable_area()) return true;
+    const std::optional<Spot> seen = mate(u, memory);
+    if (seen && distance(*seen, ball) < radius) return true;
   }
   return false;
 }

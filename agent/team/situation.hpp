@@ -133,6 +133,9 @@ struct Situation {
 
  private:
   int rank(bool goal_side) const;
+  // Whether a field teammate numbered below this player, seen in the last `memory` cycles, was
+  // within `radius` of the ball.
+  bool lower_mate_at_ball(double radius, int memory) const;
   double line_of_seen();
   std::array<double, 64> run_{};  // metres covered in k full-power dashes from rest
   double opponent_speed_;         // the fastest type's top speed

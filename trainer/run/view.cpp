@@ -38,20 +38,17 @@ std::string out_overwrites_input(const ViewOptions& o) {
 
 int view_game(const ViewOptions& o) {
   const view::GameLog log = view::load_rcg(o.game);
+  const std::string rcl = view::text_log_beside(o.game);  // GAME.rcl, or GAME.rcl.gz
+  if (o.passes && rcl.empty())
+    throw std::invalid_argument(o.game + ": no text log (.rcl) beside it, where the passes said are");
+  const std::string text =
+      (o.summary || o.passes) && !rcl.empty() ? view::read_log_text(rcl, "text log") : "";
   if (o.summary) {
-    const std::string rcl = view::text_log_beside(o.game);  // GAME.rcl, or GAME.rcl.gz
-    std::vector<view::RefereeRecord> calls;
-    if (!rcl.empty()) calls = view::load_rcl_referee(rcl);
+    const std::vector<view::RefereeRecord> calls =
+        rcl.empty() ? std::vector<view::RefereeRecord>{} : view::parse_rcl_referee(text, rcl);
     std::fputs(view::summary_text(view::summarise(log, rcl.empty() ? nullptr : &calls)).c_str(), stdout);
   }
-  if (o.passes) {
-    const std::string rcl = view::text_log_beside(o.game);
-    if (rcl.empty())
-      throw std::invalid_argument(o.game + ": no text log (.rcl) beside it, where the passes said are");
-    std::fputs(
-        view::passes_text(log, view::audit_passes(log, view::read_log_text(rcl, "text log"), rcl)).c_str(),
-        stdout);
-  }
+  if (o.passes) std::fputs(view::passes_text(log, view::audit_passes(log, text, rcl)).c_str(), stdout);
   if (o.out.empty()) return 0;
   if (const std::string why = out_overwrites_input(o); !why.empty()) throw std::invalid_argument(why);
   const std::string cycles = cycles_of(o);

@@ -15,7 +15,6 @@
 namespace view {
 namespace {
 
-constexpr double kBallDecay = 0.94;   // rcssserver's default ball_decay
 constexpr double kKickJump = 0.3;     // m/cycle: a velocity change no decay explains
 constexpr double kKickerReach = 2.0;  // metres: a kicker stands this near the ball
 constexpr double kGoalHalfWidth = 7.01;
@@ -49,7 +48,7 @@ bool on_goal(char kicker, double x, double y, double vx, double vy) {
   const double line = kicker == 'l' ? kPitchHalfLength : -kPitchHalfLength;
   if ((line - x) * vx <= 0) return false;
   const double t = (line - x) / vx;  // in units of the velocity
-  const double reach = std::hypot(vx, vy) / (1 - kBallDecay);
+  const double reach = std::hypot(vx, vy) / (1 - kLoggedBallDecay);
   if (std::hypot(line - x, t * vy) > reach) return false;
   return std::abs(y + t * vy) < kGoalHalfWidth + 1;
 }
@@ -247,7 +246,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     }
     if (i == 0 || log.shows[i - 1].time + 1 != s.time) continue;  // one step apart
     const Show& before = log.shows[i - 1];
-    const double dvx = s.ball_vx - kBallDecay * before.ball_vx, dvy = s.ball_vy - kBallDecay * before.ball_vy;
+    const double dvx = s.ball_vx - kLoggedBallDecay * before.ball_vx,
+                 dvy = s.ball_vy - kLoggedBallDecay * before.ball_vy;
     if (std::hypot(dvx, dvy) < kKickJump) continue;
     const Kick kicker = kicker_in(before);
     const char side = kicker.side;

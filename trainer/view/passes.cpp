@@ -15,7 +15,6 @@
 namespace view {
 namespace {
 
-constexpr double kBallDecay = 0.94;    // rcssserver's default ball_decay
 constexpr double kBallSpeedMax = 3.0;  // rcssserver's default ball_speed_max: librcsc's scale
 constexpr double kMeetSlack = 0.3;     // metres short of the receive point: the ball is there
 constexpr int kFollow = 100;           // cycles after the kick a next touch is looked for
@@ -70,7 +69,7 @@ int meeting_cycles(const rcss::say::Pass& p) {
   double roll = 0, step = std::hypot(p.ball.vel.x, p.ball.vel.y);
   for (int c = 1; c <= kFollow; ++c) {
     roll += step;
-    step *= kBallDecay;
+    step *= kLoggedBallDecay;
     if (roll >= d - kMeetSlack) return c;
   }
   return kFollow;
@@ -105,7 +104,7 @@ std::array<PassAudit, 2> audit_passes(const GameLog& log, std::string_view rcl, 
     PassAudit& a = audit[s.side == 'l' ? 0 : 1];
     ++a.said;
     const Show& after = log.shows[next->second];
-    const double given = std::hypot(after.ball_vx, after.ball_vy) / kBallDecay;
+    const double given = std::hypot(after.ball_vx, after.ball_vy) / kLoggedBallDecay;
     PassBand& b = a.by_speed[band(std::hypot(s.pass.ball.vel.x, s.pass.ball.vel.y))];
     ++b.said;
     b.given += given;

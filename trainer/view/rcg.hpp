@@ -25,6 +25,8 @@ struct LoggedPlayer {
   friend bool operator==(const LoggedPlayer&, const LoggedPlayer&) = default;
 };
 
+inline constexpr double kLoggedBallDecay = 0.94;  // rcssserver's default ball_decay
+
 // rcssserver's player state flags: a kick sent in the cycle (with kLoggedKickFault, the ball was
 // out of reach), a goalie's catch, and a tackle (kept for the tackle_cycles the player is held
 // after it).
