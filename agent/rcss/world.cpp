@@ -16,7 +16,21 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 }  // namespace
 
-WorldModel::WorldModel(WorldConfig config) : config_(config) {}
+WorldModel::WorldModel(WorldConfig config) : config_(config) { looked_.fill(-1); }
+
+namespace {
+constexpr double kSector = 10;  // degrees of one looked_ sector
+std::size_t sector(double dir) {
+  return static_cast<std::size_t>(std::floor((normalize_deg(dir) + 180) / kSector)) % 36;
+}
+}  // namespace
+
+double WorldModel::view_angle(std::string_view width) const {
+  const double rate = width == "narrow" ? 2.0 / 3 : width == "wide" ? 2.0 : 4.0 / 3;
+  return rate * visible_angle_;
+}
+
+int WorldModel::looked_at(double dir) const { return looked_[sector(dir)]; }
 
 void WorldModel::apply(const Message& m) {
   using K = Message::Kind;
@@ -115,6 +129,7 @@ void WorldModel::on_params(const Message& m) {
     ball_accel_max_ = checked(m, "ball_accel_max", ball_accel_max_, 0, 100);
     ball_speed_max_ = checked(m, "ball_speed_max", ball_speed_max_, 0, 100);
     catchable_length_ = checked(m, "catchable_area_l", catchable_length_, 0, 10);
+    visible_angle_ = checked(m, "visible_angle", visible_angle_, 1, 360);
     // half_time is sent in seconds; the referee counts it in steps of simulator_step ms
     const double half = m.param("half_time", 300), step = checked(m, "simulator_step", 100, 1, 1000);
     half_time_ =
@@ -193,6 +208,13 @@ void WorldModel::on_see(const Message& m) {
     pose_.sd_head = fix_.sd_head;
     pose_.valid = true;
     pose_.last_fix = step_;
+  }
+  if (pose_.valid) {  // the sectors whose middle the cone covers
+    const double half = view_angle(view_width_) / 2;
+    for (std::size_t i = 0; i < looked_.size(); ++i) {
+      const double middle = -180 + kSector * (static_cast<double>(i) + 0.5);
+      if (std::abs(normalize_deg(middle - pose_.head())) <= half) looked_[i] = step_;
+    }
   }
   for (const SeenObject& o : m.objects) {
     if ((o.type == SeenObject::Type::Ball || o.type == SeenObject::Type::CloseBall) && o.has_distance)

@@ -8,6 +8,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rcss/localise.hpp"
@@ -162,6 +163,12 @@ class WorldModel {
   double catchable_length_max() const { return catchable_length_ * physics_.catch_stretch; }
   double stamina() const { return last_body_.stamina; }
   const std::string& view_width() const { return view_width_; }  // the last sense_body's
+  // Degrees of the view cone a see shows at `width` ("narrow", "normal", "wide"): rcssserver's
+  // synch see, which v18+ players are switched to, shows 2/3, 4/3 and 2 of visible_angle.
+  double view_angle(std::string_view width) const;
+  // The step at which the global direction `dir` (degrees) from this player was last inside
+  // a see's view cone, in 10-degree sectors; -1 if never. Players there are no older.
+  int looked_at(double dir) const;
 
  private:
   void on_params(const Message& m);
@@ -189,6 +196,8 @@ class WorldModel {
   std::array<Mate, 12> mates_{}, opponents_{};
   std::vector<Spot> close_;
   int close_step_ = -1;
+  double visible_angle_ = 90;
+  std::array<int, 36> looked_{};
   Touch last_touch_ = Touch::Unknown;
   Side side_ = Side::None;
   int unum_ = 0;

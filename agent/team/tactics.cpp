@@ -17,6 +17,30 @@ constexpr double kTackleFails = 0.3;  // tackle only when it fails this rarely
 constexpr double kMaxNeck = 90;       // rcssserver's maxneckang (and -minneckang)
 constexpr double kCloseView = 8;      // metres from the ball: a narrow view nearer
 constexpr double kWideView = 25;      // metres from the ball: a wider view beyond
+// metres: a ball this near next cycle is shown whatever the head faces (visible_distance 3, less
+// the noise and a cycle of this player's run)
+constexpr double kFelt = 2.2;
+constexpr int kStale = 20;  // cycles: a direction unseen this long is as unknown as one never seen
+
+// The head direction (global, within the neck's reach of a body facing `body`) whose view cone
+// of `angle` degrees covers what this player has looked at least lately, upfield on a tie.
+double scan_direction(const Situation& s, double body, double angle) {
+  const double upfield = s.s > 0 ? 0 : 180;
+  double best = body, most = -1;
+  for (double head = body - kMaxNeck; head <= body + kMaxNeck; head += 10) {
+    double stale = 0;
+    for (double d = head - angle / 2 + 5; d < head + angle / 2; d += 10) {
+      const int seen = s.w.looked_at(d);
+      stale += seen < 0 ? kStale : std::min(kStale, s.w.step() - seen);
+    }
+    stale -= 1e-3 * std::abs(rcss::normalize_deg(head - upfield));
+    if (stale > most) {
+      most = stale;
+      best = head;
+    }
+  }
+  return best;
+}
 }  // namespace
 
 const Situation& Tactics::now(const rcss::WorldModel& w) {
@@ -98,7 +122,15 @@ bool Tactics::play_on(const Situation& s, rcss::Commands& out) {
 void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
   const Situation& s = now(w);
   if (!w.pose().valid) return;
-  const double target = s.ball_known ? s.ball_direction - out.body_turn() : 0;
+  double target = s.ball_known ? s.ball_direction - out.body_turn() : 0;
+  // Near the ball, which every see shows when this near, the head scans for the opponents a
+  // pass or dribble must beat: most that take our passes were not in the passer's view
+  // (docs/results/passes.md)
+  if (s.ball_known && !out.kick() && distance(s.me, {s.ball.x + s.ball_v.x, s.ball.y + s.ball_v.y}) < kFelt) {
+    const double body = w.pose().body + out.body_turn();
+    const double narrow = w.view_angle("narrow");
+    target = rcss::normalize_deg(scan_direction(s, body, narrow) - body);
+  }
   const double moment = std::clamp(target, -kMaxNeck, kMaxNeck) - w.pose().neck;
   if (std::abs(moment) > 1) out.turn_neck(moment);
   // Far from the ball a wide view (180 degrees, a see every third cycle in synch see) shows the

@@ -32,10 +32,11 @@ const brain::Engine& engine() {
 }
 
 std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 130600,
-                       const std::string& width = "normal", const std::string& speed = "0 0", int turns = 0) {
+                       const std::string& width = "normal", const std::string& speed = "0 0", int turns = 0,
+                       int head = 0) {
   return "(sense_body " + std::to_string(time) + " (view_mode high " + width + ") (stamina " +
-         std::to_string(stamina) + " 1 " + std::to_string(capacity) + ") (speed " + speed +
-         ") (head_angle 0) (kick 0) (dash 0) (turn " + std::to_string(turns) +
+         std::to_string(stamina) + " 1 " + std::to_string(capacity) + ") (speed " + speed + ") (head_angle " +
+         std::to_string(head) + ") (kick 0) (dash 0) (turn " + std::to_string(turns) +
          ") (say 0) (turn_neck 0) (catch 0) (move " + std::to_string(moves) + ") (change_view 0))";
 }
 
@@ -47,6 +48,7 @@ struct Player {
   int time = 0, moves = 0, turns = 0, stamina = 8000, capacity = 130600;
   std::string width = "normal";  // the view width the sense_body reports
   std::string speed = "0 0";     // and the speed: metres a cycle, direction off the head
+  int head = 0;                  // and the head's angle off the body
 
   Player(char side, int unum, const std::string& mode = "before_kick_off",
          const team::Formation& formation = team::default_formation(), bool rules_shoot = false)
@@ -82,7 +84,7 @@ struct Player {
         else if (c != "(done)")
           body = c;
     };
-    session.handle(sense_body(time, moves, stamina, capacity, width, speed, turns), out);
+    session.handle(sense_body(time, moves, stamina, capacity, width, speed, turns, head), out);
     for (const std::string& m : messages) {
       session.handle(m, out);
       take();
@@ -546,6 +548,32 @@ TEST(Tactics, TheHeadTurnsTowardTheBall) {
   ASSERT_EQ(c.rfind("(turn ", 0), 0u) << c;
   const double turn = std::stod(c.substr(6));
   EXPECT_EQ(away.neck, turn > 0 ? "(turn_neck -90)" : "(turn_neck 90)") << c;
+}
+
+// Near the ball, which the server shows within visible_distance whatever the head faces, the
+// head looks round for opponents, first where it has never looked, then where it looked least
+// lately; the ball itself is seen all the while.
+TEST(Tactics, APlayerNearTheBallLooksWhereItHasNotLookedLately) {
+  Player p('l', 7);  // on its spot, facing their goal
+  p.cycle();
+  p.time = 1;
+  const std::string go = p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.8 0))"});
+  ASSERT_EQ(go.rfind("(dash", 0), 0u) << go;  // to the ball, not yet at its feet
+  ASSERT_EQ(p.neck.rfind("(turn_neck ", 0), 0u);
+  const int first = std::stoi(p.neck.substr(11));
+  EXPECT_GE(std::abs(first), 60) << p.neck;  // clear of the cone it saw: -60 to 60
+  p.head = first;
+  p.time = 2;
+  p.cycle({"(see 2 ((B) 1.7 " + std::to_string(-first) + "))"});
+  ASSERT_EQ(p.neck.rfind("(turn_neck ", 0), 0u);
+  const int second = first + std::stoi(p.neck.substr(11));
+  EXPECT_GE(std::abs(second), 60) << p.neck;
+  EXPECT_LT(first * second, 0) << "the other side: " << first << ", " << second;
+  Player far('l', 7);  // 20 m from the ball the head stays on it
+  far.cycle();
+  far.time = 1;
+  far.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 20 10))"});
+  EXPECT_EQ(far.neck, "(turn_neck 10)");
 }
 
 // Stamina: a player low on stamina walks at the pace it recovers, and one away from the ball
