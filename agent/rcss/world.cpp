@@ -226,10 +226,16 @@ void WorldModel::on_see(const Message& m) {
   // beyond unum_far_length (20 m) the server names the team but not the number: such a player
   // is taken for the one of that team, not seen this step, that could have got there since it
   // was last seen (about a metre a cycle), the nearest such
+  std::vector<Mate> fresh;
   for (const SeenObject& o : m.objects)
     if (o.type == SeenObject::Type::Player && o.has_distance && o.unum == 0 && !team_.empty() &&
-        !o.team.empty())
-      see_unnamed(o, o.team == team_ ? mates_ : opponents_);
+        !o.team.empty() && !see_unnamed(o, o.team == team_ ? mates_ : opponents_) && o.team != team_ &&
+        pose_.valid && fresh.size() < 11) {
+      Mate seen;
+      see_player(o, seen);
+      fresh.push_back(seen);
+    }
+  keep_unnamed(fresh);
   close_.clear();
   close_step_ = step_;
   for (const SeenObject& o : m.objects)
@@ -267,8 +273,22 @@ void WorldModel::see_player(const SeenObject& o, Mate& m) const {
   m.at = {pose_.x + o.distance * std::cos(a), pose_.y + o.distance * std::sin(a)};
 }
 
-void WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const {
-  if (!pose_.valid) return;
+// The cone just seen shows whether an unnamed opponent kept from before is still where it was
+// (the server shows players to team_far_length, 40 m); what it does not cover is kept.
+void WorldModel::keep_unnamed(const std::vector<Mate>& fresh) {
+  const double half = view_angle(view_width_) / 2;
+  std::erase_if(unnamed_, [&](const Mate& m) {
+    const double dx = m.at.x - pose_.x, dy = m.at.y - pose_.y;
+    const bool in_cone = pose_.valid && std::hypot(dx, dy) < 40 &&
+                         std::abs(normalize_deg(std::atan2(dy, dx) / kDeg - pose_.head())) < half - 5;
+    return in_cone || step_ - m.seen_step > kUnnamedMemory;
+  });
+  for (const Mate& m : fresh)
+    if (unnamed_.size() < 11) unnamed_.push_back(m);
+}
+
+bool WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const {
+  if (!pose_.valid) return false;
   Mate seen;
   see_player(o, seen);
   Mate* best = nullptr;
@@ -284,6 +304,7 @@ void WorldModel::see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) co
     }
   }
   if (best) *best = seen;
+  return best != nullptr;
 }
 
 double WorldModel::kick_rate() const {
@@ -351,8 +372,11 @@ void WorldModel::see_ball(const SeenObject& o) {
       b.vy =
           o.dist_change * std::sin(a) + tangential * std::cos(a) + last_body_.speed * std::sin(mine * kDeg);
     } else if (ball_.known && ball_.global && dt > 0 && dt <= 3) {
-      b.vx = (b.x - ball_.x) / dt;
-      b.vy = (b.y - ball_.y) / dt;
+      // the ball moved by its velocity before each cycle's decay: v / decay + v / decay^2 ...
+      double cycles = 0;
+      for (int k = 1; k <= dt; ++k) cycles += std::pow(ball_decay_, -k);
+      b.vx = (b.x - ball_.x) / cycles;
+      b.vy = (b.y - ball_.y) / cycles;
     }
   }
   // a see after this step's kick shows the ball before the kick acts on it

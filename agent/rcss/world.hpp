@@ -151,6 +151,11 @@ class WorldModel {
   // the view cone, where the server sends them as (P), and the step of that see (global).
   const std::vector<Spot>& close_players() const { return close_; }
   int close_step() const { return close_step_; }
+  // The opponents seen without a number (beyond unum_far_length) that could not be taken for
+  // one seen before, each as last seen: kept until a see's cone covers the place again
+  // without them, or for kUnnamedMemory cycles. An opponent never within 20 m is only here.
+  static constexpr int kUnnamedMemory = 30;
+  const std::vector<Mate>& unnamed_opponents() const { return unnamed_; }
   // Which side was last seen with the ball within kicking reach (the referee's back-pass rule
   // forbids a goalkeeper to catch a teammate's pass).
   enum class Touch : std::uint8_t { Unknown, Mate, Opponent };
@@ -180,7 +185,9 @@ class WorldModel {
   double shot_direction() const;
   void nearest_opponent(brain::Percept& p) const;
   void see_player(const SeenObject& o, Mate& m) const;
-  void see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const;
+  // Whether the player was taken for one of `team` seen before.
+  bool see_unnamed(const SeenObject& o, std::array<Mate, 12>& team) const;
+  void keep_unnamed(const std::vector<Mate>& fresh);
   void see_touch(const Message& m);
 
   WorldConfig config_;
@@ -196,6 +203,7 @@ class WorldModel {
   std::array<Mate, 12> mates_{}, opponents_{};
   std::vector<Spot> close_;
   int close_step_ = -1;
+  std::vector<Mate> unnamed_;
   double visible_angle_ = 90;
   std::array<int, 36> looked_{};
   Touch last_touch_ = Touch::Unknown;

@@ -260,6 +260,10 @@ std::vector<Threat> Situation::threats(bool pass) const {
     if (seen.seen_step >= 0 && age <= (pass ? kPassMemory : kOpponentMemory))
       t.push_back({ours(seen.at), kUnseenPace * age});
   }
+  for (const rcss::Mate& seen : w.unnamed_opponents()) {
+    const int age = w.step() - seen.seen_step;
+    if (age <= (pass ? kPassMemory : kOpponentMemory)) t.push_back({ours(seen.at), kUnseenPace * age});
+  }
   if (w.step() - w.close_step() <= 1)
     for (const Spot& c : w.close_players()) t.push_back({ours(c), 0});
   return t;

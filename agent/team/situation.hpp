@@ -124,8 +124,8 @@ struct Situation {
   bool first_there(Spot at, int cycles) const;
   // Whether the ball rolls into our goal if nobody touches it.
   bool heading_in() const;
-  // The opponents seen lately (for a `pass`, over a longer memory) and the players seen just
-  // now without a number, close by.
+  // The opponents seen lately, named or not (for a `pass`, over a longer memory), and the
+  // players seen just now without a team, close by.
   std::vector<Threat> threats(bool pass) const;
   // Whether one of `threats` could come within a tackle of `at` within `cycles` (of a `pass`,
   // within kicking reach, from rest a cycle late).

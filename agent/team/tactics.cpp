@@ -20,7 +20,8 @@ constexpr double kWideView = 25;      // metres from the ball: a wider view beyo
 // metres: a ball this near next cycle is shown whatever the head faces (visible_distance 3, less
 // the noise and a cycle of this player's run)
 constexpr double kFelt = 2.2;
-constexpr int kStale = 20;  // cycles: a direction unseen this long is as unknown as one never seen
+constexpr double kDashReach = 0.6;  // metres: a full-power dash from rest
+constexpr int kStale = 20;          // cycles: a direction unseen this long is as unknown as one never seen
 
 // The head direction (global, within the neck's reach of a body facing `body`) whose view cone
 // of `angle` degrees covers what this player has looked at least lately, upfield on a tie.
@@ -124,9 +125,11 @@ void Tactics::look(const rcss::WorldModel& w, rcss::Commands& out) {
   if (!w.pose().valid) return;
   double target = s.ball_known ? s.ball_direction - out.body_turn() : 0;
   // Near the ball, which every see shows when this near, the head scans for the opponents a
-  // pass or dribble must beat: most that take our passes were not in the passer's view
-  // (docs/results/passes.md)
-  if (s.ball_known && !out.kick() && distance(s.me, {s.ball.x + s.ball_v.x, s.ball.y + s.ball_v.y}) < kFelt) {
+  // pass or dribble must beat: most that took our passes had not been in the passer's view
+  // (docs/results/passes.md). The cycle before a kick it looks at the ball again: only inside
+  // the cone does the server show how the ball rolls.
+  const double next = distance(next_place(s), {s.ball.x + s.ball_v.x, s.ball.y + s.ball_v.y});
+  if (s.ball_known && !out.kick() && next < kFelt && next > s.w.kickable_area() + kDashReach) {
     const double body = w.pose().body + out.body_turn();
     const double narrow = w.view_angle("narrow");
     target = rcss::normalize_deg(scan_direction(s, body, narrow) - body);

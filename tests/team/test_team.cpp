@@ -564,11 +564,16 @@ TEST(Tactics, APlayerNearTheBallLooksWhereItHasNotLookedLately) {
   EXPECT_GE(std::abs(first), 60) << p.neck;  // clear of the cone it saw: -60 to 60
   p.head = first;
   p.time = 2;
-  p.cycle({"(see 2 ((B) 1.7 " + std::to_string(-first) + "))"});
+  p.cycle({"(see 2 ((B) 1.8 " + std::to_string(-first) + "))"});
   ASSERT_EQ(p.neck.rfind("(turn_neck ", 0), 0u);
   const int second = first + std::stoi(p.neck.substr(11));
   EXPECT_GE(std::abs(second), 60) << p.neck;
   EXPECT_LT(first * second, 0) << "the other side: " << first << ", " << second;
+  p.head = second;
+  p.time = 3;  // about to come within kicking reach: the head goes back to the ball
+  p.cycle({"(see 3 ((B) 1.2 " + std::to_string(-second) + "))"});
+  ASSERT_EQ(p.neck.rfind("(turn_neck ", 0), 0u);
+  EXPECT_NEAR(second + std::stod(p.neck.substr(11)), 0, 5) << p.neck;
   Player far('l', 7);  // 20 m from the ball the head stays on it
   far.cycle();
   far.time = 1;
@@ -1115,6 +1120,51 @@ TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
       EXPECT_LT(back.session.world().opponent(o).seen_step, 0) << o;
     }
   }
+}
+
+// An opponent seen without a number that is nobody seen before is kept where it was seen: while
+// the head looks away, for 30 cycles, and not once the cone shows its place empty.
+TEST(Tactics, AnOpponentSeenOnlyWithoutANumberIsKeptUntilItsPlaceIsSeenEmpty) {
+  Player back('l', 3);  // at (-35, -7), facing their goal
+  back.cycle();
+  back.time = 1;
+  back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\") 30 40))"});
+  const std::vector<rcss::Mate>& kept = back.session.world().unnamed_opponents();
+  ASSERT_EQ(kept.size(), 1u);
+  back.head = -90;  // looking away: the opponent's place 130 degrees off the head
+  for (back.time = 2; back.time <= 31; ++back.time)
+    back.cycle({"(see " + std::to_string(back.time) + " ((b) 30 90))"});
+  EXPECT_EQ(kept.size(), 1u);
+  back.cycle({"(see 32 ((b) 30 90))"});
+  EXPECT_EQ(kept.size(), 0u);  // 31 cycles old
+  Player again('l', 3);
+  again.cycle();
+  again.time = 1;
+  again.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\") 30 40))"});
+  again.time = 2;
+  again.cycle({"(see 2 ((b) 30 0))"});  // 40 degrees off the head, inside the cone, and gone
+  EXPECT_TRUE(again.session.world().unnamed_opponents().empty());
+}
+
+// A pass checks the opponents the server shows without a number too: one on the way to number
+// 10 (who is 22 m ahead) sends the pass aside, toward number 8.
+TEST(Tactics, APassIsNotPlayedThroughAnOpponentSeenWithoutANumber) {
+  const auto pass = [](const std::string& blocker) {
+    Player seven('l', 7);  // at (-23, -7), facing the centre spot
+    seven.cycle();
+    seven.time = 1;
+    const std::string kick =
+        seven.cycle({"(hear 1 referee play_on)",
+                     "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 22 0) ((p \"FuzzySoccer\" 8) "
+                     "10 -70) ((p \"HELIOS\" 9) 3 100)" +
+                         blocker + ")"});
+    double power = 0, dir = 0;
+    EXPECT_EQ(std::sscanf(kick.c_str(), "(kick %lf %lf)", &power, &dir), 2) << kick;
+    EXPECT_EQ(seven.tactics.stats().passes, 1) << kick;
+    return dir;
+  };
+  EXPECT_LT(std::abs(pass("")), 12);                        // toward number 10
+  EXPECT_GT(std::abs(pass(" ((p \"HELIOS\") 12 0)")), 30);  // aside, not through it
 }
 
 TEST(Tactics, OurKickInIsTakenByTheNearestAndTheirsKeepsUsAway) {
