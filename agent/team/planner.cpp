@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <initializer_list>
+#include <optional>
 
 #include "skills/shot.hpp"
 
@@ -108,7 +109,12 @@ void passes(const Situation& s, std::vector<BallMove>& out) {
   const double least = mode == PlayMode::KickOff ? -2 * kL : s.ball.x < kPressLine ? 0 : -kBackPass;
   for (int u = 1; u <= kTeamSize; ++u) {
     if (u == s.unum || u == s.f.goalkeeper) continue;
-    const Spot at = s.believed(u);
+    // in play a pass goes to a teammate seen lately, not to its formation spot: 40% of our
+    // passes went to teammates unseen for 20 cycles, and the other side took more of them
+    // (docs/results/passes.md); a set play's receivers stand where the taker waited
+    const std::optional<Spot> seen = s.mate(u, kMateMemory);
+    if (!seen && mode == PlayMode::PlayOn) continue;
+    const Spot at = seen.value_or(s.believed(u));
     const double d = distance(at, s.ball);
     if (d < kPassMin || d > longest) continue;
     // a goal kick must leave the area before anyone plays it: one rolling to a teammate in the

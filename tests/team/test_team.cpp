@@ -903,6 +903,20 @@ TEST(Tactics, APressedPlayerPassesWhereNoOpponentSeenLatelyGetsThereFirst) {
   EXPECT_LT(std::abs(pass(true) + 70), 15);  // toward number 8
 }
 
+// In play a pass goes only to a teammate seen in the last 20 cycles: a pressed player that has
+// seen none of them does not pass to their formation spots, and passes once it sees one there.
+TEST(Tactics, InPlayAPassGoesOnlyToATeammateSeenLately) {
+  const auto passes = [](const std::string& mates) {
+    Player seven('l', 7);  // at (-23, -7), facing the centre spot
+    seven.cycle();
+    seven.time = 1;
+    seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"HELIOS\" 9) 3 100)" + mates + ")"});
+    return seven.tactics.stats().passes;
+  };
+  EXPECT_EQ(passes(""), 0);
+  EXPECT_EQ(passes(" ((p \"FuzzySoccer\" 10) 20 0)"), 1);
+}
+
 // A pressed player with no pass or dribble open keeps the ball: one kick moves it to the far
 // side of its body from the opponent closing in (3 m ahead), within its reach next cycle. Its
 // teammates are all seen out of a pass's range. With the opponent 1.5 m off no spot is out of a
