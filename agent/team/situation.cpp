@@ -42,8 +42,10 @@ Situation::Situation(const rcss::WorldModel& world, const Formation& formation)
   const auto b = w.ball_now();
   ball_known = e.valid && b && w.ball_age() <= kBallForget;
   ball = b ? Spot{s * b->x, s * b->y} : Spot{};
-  ball_v = {s * w.ball().vx, s * w.ball().vy};
   decay = w.ball_decay();
+  // as it rolls now: the sighting's velocity has decayed every cycle since
+  const double slowed = std::pow(decay, std::max(w.ball_age(), 0));
+  ball_v = {s * w.ball().vx * slowed, s * w.ball().vy * slowed};
   const skills::Senses senses = w.senses();
   kickable = senses.ball_kickable;
   ball_distance = distance(me, ball);

@@ -1043,6 +1043,45 @@ TEST(Tactics, APasserSaysItsPassAndTheReceiverGoesToMeetIt) {
   EXPECT_NE(nine.tactics.duty(), team::Duty::Receiver);
 }
 
+// A receiver meets the pass on its way though it does not see the ball again: the ball said
+// with the pass rolls on in its world, so it keeps one course, and turns at most once.
+TEST(Tactics, AReceiverThatNoLongerSeesTheBallKeepsItsCourseToMeetIt) {
+  Player seven('l', 7);  // at (-23, -7), facing the centre spot, the ball at its feet, pressed
+  seven.cycle();
+  seven.time = 1;
+  seven.cycle({"(hear 1 referee play_on)",
+               "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 20 20) ((p \"HELIOS\" 9) 3 100))"});
+  ASSERT_EQ(seven.tactics.stats().passes, 1);
+  const std::string part = seven.said.substr(6, 10);
+  Player ten('l', 10);  // at its spot (-1, -10.5), facing the centre spot, the ball behind it
+  ten.cycle();
+  ten.time = 1;
+  ten.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 20 -150))"});
+  ten.time = 2;
+  std::vector<std::string> commands{ten.cycle({"(hear 2 30 our 7 \"" + part + "\")"})};
+  for (ten.time = 3; ten.time <= 8; ++ten.time) commands.push_back(ten.cycle());
+  int turns = 0;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    EXPECT_EQ(ten.tactics.duty(), team::Duty::Receiver);
+    if (commands[i].rfind("(turn ", 0) == 0) {
+      ++turns;
+      EXPECT_TRUE(i == 0 || commands[i - 1].rfind("(turn ", 0) == 0) << i << ": " << commands[i];
+    }
+  }
+  EXPECT_LE(turns, 1) << commands[0] << " " << commands[1] << " " << commands[2];
+}
+
+// The ball's velocity is as it rolls now: what the last see showed, decayed every cycle since.
+TEST(Tactics, TheBallUnseenForCyclesRollsSlowerByItsDecay) {
+  Player p('l', 7);
+  p.cycle();
+  p.time = 1;
+  p.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 10 0 -1 0))"});
+  for (p.time = 2; p.time <= 4; ++p.time) p.cycle();
+  const team::Situation s(p.session.world(), team::default_formation());
+  EXPECT_NEAR(std::hypot(s.ball_v.x, s.ball_v.y), std::pow(0.94, 3), 0.02);
+}
+
 // The planner scores every candidate with one evaluator: with the space beyond number 10 free,
 // the pass goes through into it, for 10 to run onto; with an opponent seen there, it does not.
 TEST(Tactics, AThroughPassGoesIntoTheSpaceBeyondAForwardWhenNoOpponentIsThere) {

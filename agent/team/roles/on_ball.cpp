@@ -42,7 +42,10 @@ bool receive(const Situation& s, Memory& m, rcss::Commands& out) {
   m.count(Duty::Receiver);
   // a pass is met at full speed: the half's stamina budget would slow a receiver far from the ball
   if (s.w.stamina() >= kStaminaReserve) out.limit_dash(100);
-  if (s.w.ball_age() <= 1)
+  // the pass's ball rolls on in the world model as said or seen since: it is met on its way,
+  // seen or not, and the receive point is run to only when it cannot be reached in time (to
+  // switch between the two as sees come and go turned the receiver about, twice when moving)
+  if (s.intercept(s.w.kickable_area() - kSureKick).cycles < Situation::kHorizon)
     go_to_ball(s, out, 100);
   else
     run(s.direction_to(*s.pass_to_me), 100, out);
