@@ -86,8 +86,7 @@ Kick plan_kick(const Situation& s, double dir, double speed) {
   const double rate = s.w.kick_rate();
   const double max_accel = std::min(100 * rate, s.w.ball_accel_max());
   // the ball's velocity now, in the body's frame (x ahead, y to the right)
-  const double decay = std::pow(s.decay, std::max(s.w.ball_age(), 0));
-  const double gx = s.s * s.ball_v.x * decay, gy = s.s * s.ball_v.y * decay, b = s.body * kDeg;
+  const double gx = s.s * s.ball_v.x, gy = s.s * s.ball_v.y, b = s.body * kDeg;
   const double bx = gx * std::cos(b) + gy * std::sin(b), by = -gx * std::sin(b) + gy * std::cos(b);
   const double ux = std::cos(dir * kDeg), uy = std::sin(dir * kDeg);
   const double cap = std::min(speed, s.w.ball_speed_max());
