@@ -2,6 +2,7 @@
 // what the ball did in the game log, on a small match written here.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <string>
 
 #include "rcss/say.hpp"
@@ -15,8 +16,8 @@ std::string show(int time, double bx, double vx, double l7, const char* f7, doub
                  double r5, const char* f5) {
   const auto n = [](double v) { return std::to_string(v); };
   return "(show " + std::to_string(time) + " ((b) " + n(bx) + " 0 " + n(vx) + " 0) ((l 7) 0 " + f7 + " " +
-         n(l7) + " 0 0 0 0 0) ((l 10) 0 " + f10 + " " + n(l10) + " 0 0 0 0 0) ((r 5) 0 " + f5 + " " + n(r5) +
-         " 3 0 0 180 0))\n";
+         n(l7) + " 0 0 0 0 0 (v h 120)) ((l 10) 0 " + f10 + " " + n(l10) + " 0 0 0 0 0 (v h 120)) ((r 5) 0 " +
+         f5 + " " + n(r5) + " 3 0 0 180 0 (v h 120)))\n";
 }
 
 std::string said(int time, const std::string& who, double speed, double receive_x) {
@@ -56,11 +57,17 @@ TEST(Passes, ThePassesSaidAgainstWhatTheBallDid) {
   EXPECT_EQ(l.by_speed[4].said, 1);  // 2.5 or more
   EXPECT_NEAR(l.by_speed[4].given, 1.0, 0.01);
   EXPECT_EQ(l.by_speed[4].taken, 1);
+  // at the second kick right's 5 stood 45 degrees off 7's head, inside its 120-degree cone
+  EXPECT_EQ(l.taker_in_view, (std::array<int, 4>{1, 0, 0, 0}));
   const std::string text = view::passes_text(log, audit);
   EXPECT_NE(
       text.find("left   A: passes said in play 2; next touch the receiver's 1, the passer's 0, another "
                 "teammate's 0, the other side's 1 (1 before the ball reached the receive point), nobody's 0"),
       std::string::npos)
+      << text;
+  EXPECT_NE(text.find("the other side's taker last in the passer's view cone: at the kick 1, 2-10 cycles "
+                      "before 0, 11-30 before 0, not in 30 cycles 0"),
+            std::string::npos)
       << text;
   // 10 stood 6 m from the receive point (-1) at the first kick and 1 m when the ball got there;
   // the log has no show of the second's meeting

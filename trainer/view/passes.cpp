@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,9 @@ namespace {
 constexpr double kBallSpeedMax = 3.0;  // rcssserver's default ball_speed_max: librcsc's scale
 constexpr double kMeetSlack = 0.3;     // metres short of the receive point: the ball is there
 constexpr int kFollow = 100;           // cycles after the kick a next touch is looked for
+constexpr int kLookBack = 30;          // cycles before the kick the taker is looked for in the passer's view
+constexpr double kSeenFar = 40;        // metres: rcssserver's team_far_length, beyond which nobody is seen
+constexpr double kFelt = 3;            // metres: its visible_distance, within which everybody is
 
 struct Said {
   char side;
@@ -73,6 +77,33 @@ int meeting_cycles(const rcss::say::Pass& p) {
     if (roll >= d - kMeetSlack) return c;
   }
   return kFollow;
+}
+
+const LoggedPlayer* logged(const Show& show, char side, int unum) {
+  for (const LoggedPlayer& p : show.players)
+    if (p.side == side && p.unum == unum) return &p;
+  return nullptr;
+}
+
+// Whether `other` lies inside `viewer`'s view cone (or close enough to be seen whatever its head faces).
+bool in_view(const LoggedPlayer& viewer, const LoggedPlayer& other) {
+  const double dx = other.x - viewer.x, dy = other.y - viewer.y, d = std::hypot(dx, dy);
+  if (d <= kFelt) return true;
+  const double off =
+      std::remainder(std::atan2(dy, dx) * 180 / std::numbers::pi - viewer.body - viewer.neck, 360);
+  return d < kSeenFar && std::abs(off) <= viewer.view / 2;
+}
+
+// The bucket of taker_in_view: the cycles before the kick at show `kick` that the taker was
+// last in the passer's view.
+std::size_t last_in_view(const GameLog& log, std::size_t kick, const Said& passer,
+                         const LoggedPlayer& taker) {
+  for (std::size_t back = 0; back <= kLookBack && back <= kick; ++back) {
+    const Show& sh = log.shows[kick - back];
+    const LoggedPlayer *me = logged(sh, passer.side, passer.unum), *them = logged(sh, taker.side, taker.unum);
+    if (me && them && me->view > 0 && in_view(*me, *them)) return back <= 1 ? 0 : back <= 10 ? 1 : 2;
+  }
+  return 3;
 }
 
 double median(std::vector<double> v) {
@@ -134,6 +165,7 @@ std::array<PassAudit, 2> audit_passes(const GameLog& log, std::string_view rcl, 
           ++a.to_opponent;
           ++b.taken;
           a.taken_on_way += sh.time - 1 - time < meet;
+          ++a.taker_in_view[last_in_view(log, now->second, s, p)];
         } else {
           ++(p.unum == s.pass.receiver ? a.to_receiver : p.unum == s.unum ? a.to_passer : a.to_mate);
         }
@@ -157,6 +189,12 @@ std::string passes_text(const GameLog& log, const std::array<PassAudit, 2>& audi
         << ", the passer's " << a.to_passer << ", another teammate's " << a.to_mate << ", the other side's "
         << a.to_opponent << " (" << a.taken_on_way << " before the ball reached the receive point), nobody's "
         << a.untouched << "\n";
+    if (a.to_opponent > 0) {
+      const std::array<int, 4>& v = a.taker_in_view;
+      out << "       the other side's taker last in the passer's view cone: at the kick " << v[0]
+          << ", 2-10 cycles before " << v[1] << ", 11-30 before " << v[2] << ", not in 30 cycles " << v[3]
+          << "\n";
+    }
     if (!a.receiver_at_kick.empty()) {
       out.precision(1);
       out << "       the receiver from the receive point (median): " << median(a.receiver_at_kick)

@@ -26,6 +26,9 @@ struct PassAudit {
   int said = 0;  // in play on, one passer of the side in the cycle, the next show in the log
   int to_receiver = 0, to_passer = 0, to_mate = 0, to_opponent = 0, untouched = 0;  // who touched it next
   int taken_on_way = 0;  // of to_opponent: before the ball had rolled as far as the receive point
+  // of to_opponent: the cycles before the kick that the player who took it was last inside the
+  // passer's view cone (within 40 m, or 3 m whatever the head faced): 0-1, 2-10, 11-30, not in 30
+  std::array<int, 4> taker_in_view{};
   std::array<PassBand, kPassSpeedBands.size() + 1> by_speed{};  // by the speed said
   // the receiver's distance from the receive point at the kick, and when the ball had rolled
   // there (metres; passes whose receiver the log shows then)

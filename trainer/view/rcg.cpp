@@ -152,6 +152,10 @@ class Reader {
     p.x = number(x, "a player's x");
     p.y = number(y, "a player's y");
     p.body = number(body, "a player's body direction");
+    if (const rcss::Node neck = body.next(); neck.is_atom()) p.neck = number(neck, "a player's neck angle");
+    for (rcss::Node part = body.next(); part.valid(); part = part.next())
+      if (part.is_list() && part.first().is_atom("v") && part.first().next().next().is_atom())
+        p.view = number(part.first().next().next(), "a player's view width");
     p.state = flags;
     s.players.push_back(p);
   }

@@ -21,6 +21,8 @@ struct LoggedPlayer {
   char side = 'l';  // 'l' or 'r'
   int unum = 0;
   double x = 0, y = 0, body = 0;  // metres, degrees (rcssserver's frame: y down, angles clockwise)
+  double neck = 0;                // degrees off the body
+  double view = 0;                // the view cone's width in degrees, 0 where the log gives none
   unsigned long state = 0;        // rcssserver's flags of the cycle: kLoggedKick, kLoggedTackle, ...
   friend bool operator==(const LoggedPlayer&, const LoggedPlayer&) = default;
 };
