@@ -878,19 +878,6 @@ TEST(Tactics, ABallAtTheFeetWithRoomInOurHalfIsDribbledUpfield) {
   EXPECT_GT(std::abs(aside_dir - dir), 10) << free << " " << aside;  // shorter, and away from it
 }
 
-// In our half a player that is not pressed but has no dribble open (an opponent 6 m ahead
-// reaches every ball it could dribble) passes to a teammate that gets there first.
-TEST(Tactics, WithNoDribbleOpenInOurHalfTheBallIsPassed) {
-  Player seven('l', 7);  // at (-23, -7), facing the centre spot
-  seven.cycle();
-  seven.time = 1;
-  const std::string kick =
-      seven.cycle({"(hear 1 referee play_on)",
-                   "(see 1 ((b) 0.5 0) ((p \"HELIOS\" 9) 6 0) ((p \"FuzzySoccer\" 8) 18 -70))"});
-  EXPECT_EQ(seven.tactics.stats().dribbles, 0) << kick;
-  EXPECT_EQ(seven.tactics.stats().passes, 1) << kick;
-}
-
 // A pressed player passes where a teammate meets the ball before any opponent seen in the last
 // 30 cycles could get to it: number 7 passes upfield to number 10, but to number 8, aside, when
 // an opponent seen 15 cycles before stood on the way to 10 (with the dribble's memory of 10

@@ -10,8 +10,7 @@ constexpr double kPressed = 5;  // metres: an opponent this near the ball presse
 
 // Near our goal a ball at the feet is passed or cleared, near theirs it is shot; a pressed
 // player passes, dribbles or holds the ball, whichever the planner values more (the rule set
-// would dribble into them); in our half the ball is dribbled where no opponent gets to it first,
-// else passed where a teammate does. Elsewhere,
+// would dribble into them); in our half the ball is dribbled where no opponent gets to it first. Elsewhere,
 // in their half, the ball is the rule set's. A rule set that shoots was evolved to beat a goalkeeper and
 // defenders from their final third (trainer/configs/opponents/): there the ball is its own.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot) {
@@ -23,16 +22,12 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
       take_kick(s, m, out);
       return true;
     }
-    if (pressed || s.ball.x < 0) {
-      std::optional<BallMove> move = plan(s, {.passes = pressed, .dribbles = true, .holds = pressed});
-      // with no dribble open in our half a safe pass, not the rule set's dribble at them: a
-      // third of our kicks in play were the rule set's, all in our half
-      if (!move && s.ball.x < 0) move = plan(s, {.passes = true});
-      if (move) {
+    if (pressed || s.ball.x < 0)
+      if (const std::optional<BallMove> move =
+              plan(s, {.passes = pressed, .dribbles = true, .holds = pressed})) {
         play(s, m, *move, out);
         return true;
       }
-    }
   } else if (s.w.step() <= m.dribble_until) {  // after its dribbled ball
     go_to_ball(s, out, 100);
     return true;
