@@ -21,7 +21,7 @@ WorldModel::WorldModel(WorldConfig config) : config_(config) { looked_.fill(-1);
 namespace {
 constexpr double kSector = 10;  // degrees of one looked_ sector
 std::size_t sector(double dir) {
-  return static_cast<std::size_t>(std::floor((normalize_deg(dir) + 180) / kSector)) % 36;
+  return static_cast<std::size_t>(std::floor((normalize_deg(dir) + 180) / kSector)) % kLookSectors;
 }
 }  // namespace
 
@@ -225,16 +225,20 @@ void WorldModel::on_see(const Message& m) {
   }
   // beyond unum_far_length (20 m) the server names the team but not the number: such a player
   // is taken for the one of that team, not seen this step, that could have got there since it
-  // was last seen (about a metre a cycle), the nearest such
+  // was last seen (about a metre a cycle), the nearest such; an opponent that is nobody is kept
+  // without a number
   std::vector<Mate> fresh;
-  for (const SeenObject& o : m.objects)
-    if (o.type == SeenObject::Type::Player && o.has_distance && o.unum == 0 && !team_.empty() &&
-        !o.team.empty() && !see_unnamed(o, o.team == team_ ? mates_ : opponents_) && o.team != team_ &&
-        pose_.valid && fresh.size() < 11) {
+  for (const SeenObject& o : m.objects) {
+    if (o.type != SeenObject::Type::Player || !o.has_distance || o.unum != 0 || team_.empty() ||
+        o.team.empty())
+      continue;
+    const bool mate = o.team == team_;
+    if (!see_unnamed(o, mate ? mates_ : opponents_) && !mate && pose_.valid && fresh.size() < 11) {
       Mate seen;
       see_player(o, seen);
       fresh.push_back(seen);
     }
+  }
   keep_unnamed(fresh);
   close_.clear();
   close_step_ = step_;

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,6 +17,8 @@
 #include "skills/body.hpp"
 
 namespace rcss {
+
+inline constexpr std::size_t kLookSectors = 36;  // 10-degree directions of WorldModel::looked_at
 
 struct WorldConfig {
   int ball_memory = 3;      // cycles a ball out of sight is still believed where predicted
@@ -205,7 +208,7 @@ class WorldModel {
   int close_step_ = -1;
   std::vector<Mate> unnamed_;
   double visible_angle_ = 90;
-  std::array<int, 36> looked_{};
+  std::array<int, kLookSectors> looked_{};
   Touch last_touch_ = Touch::Unknown;
   Side side_ = Side::None;
   int unum_ = 0;

@@ -114,7 +114,7 @@ void passes(const Situation& s, std::vector<BallMove>& out) {
     // (docs/results/passes.md); a set play's receivers stand where the taker waited
     const std::optional<Spot> seen = s.mate(u, kMateMemory);
     if (!seen && mode == PlayMode::PlayOn) continue;
-    const Spot at = seen.value_or(s.believed(u));
+    const Spot at = seen ? *seen : s.believed(u);
     const double d = distance(at, s.ball);
     if (d < kPassMin || d > longest) continue;
     // a goal kick must leave the area before anyone plays it: one rolling to a teammate in the

@@ -256,16 +256,13 @@ bool Situation::heading_in() const {
 // in play, with 30 39% (docs/results/team-matches.md).
 std::vector<Threat> Situation::threats(bool pass) const {
   std::vector<Threat> t;
-  for (int o = 1; o <= kTeamSize; ++o) {
-    const rcss::Mate& seen = w.opponent(o);
+  const auto add = [&](const rcss::Mate& seen) {
     const int age = w.step() - seen.seen_step;
     if (seen.seen_step >= 0 && age <= (pass ? kPassMemory : kOpponentMemory))
       t.push_back({ours(seen.at), kUnseenPace * age});
-  }
-  for (const rcss::Mate& seen : w.unnamed_opponents()) {
-    const int age = w.step() - seen.seen_step;
-    if (age <= (pass ? kPassMemory : kOpponentMemory)) t.push_back({ours(seen.at), kUnseenPace * age});
-  }
+  };
+  for (int o = 1; o <= kTeamSize; ++o) add(w.opponent(o));
+  for (const rcss::Mate& seen : w.unnamed_opponents()) add(seen);
   if (w.step() - w.close_step() <= 1)
     for (const Spot& c : w.close_players()) t.push_back({ours(c), 0});
   return t;

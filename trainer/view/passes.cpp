@@ -143,10 +143,9 @@ std::array<PassAudit, 2> audit_passes(const GameLog& log, std::string_view rcl, 
     const auto receiver_from_point = [&](int cycle) -> std::optional<double> {
       const auto at = show_at.find(cycle);
       if (at == show_at.end()) return std::nullopt;
-      for (const LoggedPlayer& p : log.shows[at->second].players)
-        if (p.side == s.side && p.unum == s.pass.receiver)
-          return std::hypot(p.x - s.pass.receive_point.x, p.y - s.pass.receive_point.y);
-      return std::nullopt;
+      const LoggedPlayer* p = logged(log.shows[at->second], s.side, s.pass.receiver);
+      if (!p) return std::nullopt;
+      return std::hypot(p->x - s.pass.receive_point.x, p->y - s.pass.receive_point.y);
     };
     const std::optional<double> from_kick = receiver_from_point(time),
                                 from_meeting = receiver_from_point(time + meet);
