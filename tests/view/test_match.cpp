@@ -148,6 +148,30 @@ TEST(Match, PassesInPlayAndHowManyATeammatePlayedNext) {
   EXPECT_NE(text.find("right  passes in play 0: completed 0 (0%)"), std::string::npos) << text;
 }
 
+// Passes by the third of the pitch they were made in, each side in its own coordinates: left
+// kicks at -30 (its own third) and right plays the ball next there (x = 30 for right: its
+// attacking third); left kicks at 0 (the middle) and right plays it next at 20 (x = -20 for
+// right: its own third), and left plays it next.
+TEST(Match, PassesLostByTheThirdTheyWereMadeIn) {
+  const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + at(1, -30, 0, -30.5, 20) +
+                          at(2, -29, 1, -30.5, 20) + at(10, -30, 0, 0, -29.5) + at(11, -31, -1, 0, -29.5) +
+                          at(20, 0, 0, -0.5, 20.5) + at(21, 1, 1, -0.5, 20.5) + at(30, 20, 0, 40, 20.5) +
+                          at(31, 19, -1, 40, 20.5) + at(40, 40, 0, 39.5, 0) + at(41, 41, 1, 39.5, 0);
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "t.rcg"));
+  ASSERT_EQ(m.side[0].kicks, 3);
+  ASSERT_EQ(m.side[1].kicks, 2);
+  EXPECT_EQ(m.side[0].passes_from, (std::array<int, 3>{1, 1, 0}));
+  EXPECT_EQ(m.side[0].passes_lost_from, (std::array<int, 3>{1, 1, 0}));
+  EXPECT_EQ(m.side[1].passes_from, (std::array<int, 3>{1, 0, 1}));
+  EXPECT_EQ(m.side[1].passes_lost_from, (std::array<int, 3>{1, 0, 1}));
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(
+      text.find("left   passes in play 2: completed 0 (0%); from its own third 1, the middle 1, the other "
+                "side's 0, the other side's touch next after 1, 1, 0"),
+      std::string::npos)
+      << text;
+}
+
 // Who touches the ball next after a side's kicks in play in its own half: left kicks at -20 and
 // again at -11 (kept), then right plays it (lost); right's kick at -5 is in left's half; left's
 // kick at -30 is followed by a kick-in call before the next kick, and right's at 10 by no kick.

@@ -99,6 +99,8 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
   EXPECT_NE(table.find("| of them, the receiver's touch next (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by a teammate's (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by an opponent's (%) |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| passes lost in our third (the other side's touch next) |"), std::string::npos)
+      << table;
   EXPECT_NE(test_support::error_of([&] {
               view::load_series((dir.path() / "nothing").string());
             }).find("not a folder of matches"),
@@ -111,3 +113,16 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
 }
 
 }  // namespace
+
+// Where a side loses the ball: its passes from each third that the other side played next, from
+// that side's view.
+TEST(Series, PassesLostByThirdFromEachSidesView) {
+  view::MatchSummary m;
+  m.side[1].passes_from = {4, 2, 0};
+  m.side[1].passes_lost_from = {1, 2, 0};
+  const view::MatchFigures right = view::figures(m, 'r');
+  EXPECT_DOUBLE_EQ(right.lost_own_third, 1);
+  EXPECT_DOUBLE_EQ(right.lost_middle, 2);
+  EXPECT_DOUBLE_EQ(right.lost_their_third, 0);
+  EXPECT_DOUBLE_EQ(view::figures(m, 'l').lost_middle, 0);
+}

@@ -18,7 +18,6 @@ namespace {
 constexpr double kKickJump = 0.3;     // m/cycle: a velocity change no decay explains
 constexpr double kKickerReach = 2.0;  // metres: a kicker stands this near the ball
 constexpr double kGoalHalfWidth = 7.01;
-constexpr double kPitchHalfLength = 52.5;
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
@@ -120,9 +119,10 @@ void score_shots(MatchSummary& m, const std::vector<Shot>& shots,
 
 // Of each kick in play (`in_play[k]`) whose next kick came before any referee call: whether that
 // next kick was its side's, for kicks in the side's own half (`own_half[k]`), and for passes,
-// the kicks that the next one was another player's.
+// the kicks that the next one was another player's, by the third they were made in (`third[k]`).
 void follow_kicks(MatchSummary& m, const std::vector<Kick>& kicks, const std::vector<bool>& in_play,
-                  const std::vector<bool>& own_half, const std::vector<RefereeRecord>& calls) {
+                  const std::vector<bool>& own_half, const std::vector<int>& third,
+                  const std::vector<RefereeRecord>& calls) {
   std::size_t c = 0;
   for (std::size_t k = 0; k + 1 < kicks.size(); ++k) {
     const Kick &from = kicks[k], &to = kicks[k + 1];
@@ -138,7 +138,11 @@ void follow_kicks(MatchSummary& m, const std::vector<Kick>& kicks, const std::ve
     }
     if (to.side != from.side || to.unum != from.unum) {  // not a dribble
       ++p.passes;
-      if (to.side == from.side) ++p.passes_completed;
+      ++p.passes_from[static_cast<std::size_t>(third[k])];
+      if (to.side == from.side)
+        ++p.passes_completed;
+      else
+        ++p.passes_lost_from[static_cast<std::size_t>(third[k])];
     }
   }
 }
@@ -234,6 +238,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   std::vector<std::pair<int, char>> kicks;  // cycle, kicking side
   std::vector<Kick> kickers;                // the same with the kicker's number
   std::vector<bool> in_play, own_half;      // of each kick: made in play on (in its side's own half)
+  std::vector<int> third;                   // and the third of the pitch, 0 its side's own
   std::vector<Shot> shots;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
     const Show& s = log.shows[i];
@@ -259,6 +264,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     in_play.push_back(log.modes[static_cast<std::size_t>(before.mode)] == "play_on");
     if (in_play.back()) count_shared(p, before, s, kicker);
     own_half.push_back(in_play.back() && (side == 'l' ? before.ball_x < 0 : before.ball_x > 0));
+    const double x = side == 'l' ? before.ball_x : -before.ball_x;  // in the kicker's coordinates
+    third.push_back(x < kThirdEdge ? 0 : x < -kThirdEdge ? 1 : 2);
     if (side != last_kicker) ++p.possessions;
     last_kicker = holder = side;
     if (on_goal(side, s.ball_x, s.ball_y, s.ball_vx, s.ball_vy)) {
@@ -270,7 +277,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   }
   follow_set_plays(m, kicks);
   score_shots(m, shots, kicks, calls);
-  follow_kicks(m, kickers, in_play, own_half, calls);
+  follow_kicks(m, kickers, in_play, own_half, third, calls);
   return m;
 }
 
@@ -311,7 +318,9 @@ std::string summary_text(const MatchSummary& m) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
     out << (k == 0 ? "left " : "right") << "  passes in play " << p.passes << ": completed "
         << p.passes_completed << " (" << (p.passes > 0 ? 100.0 * p.passes_completed / p.passes : 0.0)
-        << "%)\n";
+        << "%); from its own third " << p.passes_from[0] << ", the middle " << p.passes_from[1]
+        << ", the other side's " << p.passes_from[2] << ", the other side's touch next after "
+        << p.passes_lost_from[0] << ", " << p.passes_lost_from[1] << ", " << p.passes_lost_from[2] << "\n";
   }
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];

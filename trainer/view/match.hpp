@@ -32,11 +32,19 @@ struct SidePlay {
   // Kicks in play on whose next kick, before any referee call, was another player's: passes, and
   // those a teammate played next (a dribble, the same player again, is neither).
   int passes = 0, passes_completed = 0;
+  // The same passes by the third of the pitch the kick was made in (this side's own, the middle,
+  // the other side's), and those the other side played next: where the ball is lost.
+  std::array<int, 3> passes_from{}, passes_lost_from{};
   // kicks in play, and of them those another player's kick, tackle or catch met in the same cycle (the
   // server adds the kicks up): a teammate's, an opponent's
   int kicks_in_play = 0, kicks_with_mate = 0, kicks_with_opponent = 0;
   int held = 0;  // play_on cycles after this side's kick, before any other kick or call
 };
+
+inline constexpr double kPitchHalfLength = 52.5;
+// The x (in a side's own coordinates, its goal at -kPitchHalfLength) where the middle third of
+// the pitch begins; it ends at the mirror image.
+inline constexpr double kThirdEdge = -kPitchHalfLength / 3;
 
 // The upper ends of the first two distance bands of SidePlay::shots_from, metres.
 inline constexpr std::array<double, 2> kShotRanges{16, 25};

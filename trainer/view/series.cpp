@@ -79,6 +79,9 @@ MatchFigures figures(const MatchSummary& m, char side) {
   f.said_taken = share(said.to_opponent, said.said);
   f.mate_kicks = share(a.kicks_with_mate, a.kicks_in_play);
   f.opponent_kicks = share(a.kicks_with_opponent, a.kicks_in_play);
+  f.lost_own_third = a.passes_lost_from[0];
+  f.lost_middle = a.passes_lost_from[1];
+  f.lost_their_third = a.passes_lost_from[2];
   return f;
 }
 
@@ -159,20 +162,24 @@ std::string series_table(const std::vector<std::vector<MatchSummary>>& series,
     double MatchFigures::*field;
     int digits;
   };
-  static const Row kRows[] = {{"goals for", &MatchFigures::goals_for, 2},
-                              {"goals against", &MatchFigures::goals_against, 2},
-                              {"shots for", &MatchFigures::shots_for, 2},
-                              {"shots against", &MatchFigures::shots_against, 2},
-                              {"passes in play", &MatchFigures::passes, 1},
-                              {"passes completed (%)", &MatchFigures::pass_completion, 1},
-                              {"ball in their half (% of play on)", &MatchFigures::territory, 1},
-                              {"possession (% of play on)", &MatchFigures::possession, 1},
-                              {"play-on cycles", &MatchFigures::play_on, 0},
-                              {"passes said (librcsc's pass part)", &MatchFigures::passes_said, 1},
-                              {"of them, the receiver's touch next (%)", &MatchFigures::said_received, 1},
-                              {"of them, the other side's touch next (%)", &MatchFigures::said_taken, 1},
-                              {"kicks in play met by a teammate's (%)", &MatchFigures::mate_kicks, 1},
-                              {"kicks in play met by an opponent's (%)", &MatchFigures::opponent_kicks, 1}};
+  static const Row kRows[] = {
+      {"goals for", &MatchFigures::goals_for, 2},
+      {"goals against", &MatchFigures::goals_against, 2},
+      {"shots for", &MatchFigures::shots_for, 2},
+      {"shots against", &MatchFigures::shots_against, 2},
+      {"passes in play", &MatchFigures::passes, 1},
+      {"passes completed (%)", &MatchFigures::pass_completion, 1},
+      {"ball in their half (% of play on)", &MatchFigures::territory, 1},
+      {"possession (% of play on)", &MatchFigures::possession, 1},
+      {"play-on cycles", &MatchFigures::play_on, 0},
+      {"passes said (librcsc's pass part)", &MatchFigures::passes_said, 1},
+      {"of them, the receiver's touch next (%)", &MatchFigures::said_received, 1},
+      {"of them, the other side's touch next (%)", &MatchFigures::said_taken, 1},
+      {"kicks in play met by a teammate's (%)", &MatchFigures::mate_kicks, 1},
+      {"kicks in play met by an opponent's (%)", &MatchFigures::opponent_kicks, 1},
+      {"passes lost in our third (the other side's touch next)", &MatchFigures::lost_own_third, 1},
+      {"passes lost in the middle third", &MatchFigures::lost_middle, 1},
+      {"passes lost in their third", &MatchFigures::lost_their_third, 1}};
   std::vector<std::vector<MatchFigures>> figs(series.size());
   for (std::size_t s = 0; s < series.size(); ++s)
     for (const MatchSummary& m : series[s]) figs[s].push_back(figures(m, side));
