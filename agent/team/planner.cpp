@@ -33,6 +33,7 @@ constexpr double kThroughSlack = 3;                // metres from there it must 
 constexpr double kHoldRoom = 3;    // metres: an opponent a dash nearer next cycle is still beyond a tackle
 constexpr double kHoldWay = 30;    // degrees between the spots around the body a hold tries
 constexpr double kHoldNear = 0.6;  // metres from the body: clear of it (player_size + ball_size 0.385)
+constexpr double kHoldFar = 10;    // metres: opponents further than this from a held ball count alike
 // The evaluator's weights, in units of the ball's place (place_value).
 constexpr double kShotWorth = 2;          // a shot that is on beats any pass
 constexpr double kPassRisk = 0.05;        // a pass, even one checked, can go astray
@@ -178,21 +179,23 @@ void dribbles(const Situation& s, std::vector<BallMove>& out) {
 // spot counts only beyond kHoldRoom of each, the kick must get it there, and the ball stays in.
 void holds(const Situation& s, std::vector<BallMove>& out) {
   const std::vector<Threat> them = s.threats(false);
-  if (them.empty()) return;
   const Spot next = next_place(s);
   const double reach = s.w.kickable_area() - kSureKick;
   std::optional<BallMove> best;
-  double room = kHoldRoom;
+  double most = -1e9;
   for (const double r : {kHoldNear, std::max(kHoldNear, reach - 0.1)})
     for (double a = -180; a < 180; a += kHoldWay) {
       const Spot p{next.x + r * std::cos(a * kDeg), next.y + r * std::sin(a * kDeg)};
       if (std::abs(p.x) > kL - 0.5 || std::abs(p.y) > rcss::kPitchHalfWidth - 0.5) continue;
-      double nearest = 1e9;
+      double nearest = kHoldFar;
       for (const Threat& t : them) nearest = std::min(nearest, distance(t.at, p) - t.slack);
-      if (nearest <= room) continue;
+      if (nearest <= kHoldRoom) continue;
       const double dir = s.bearing(s.ball, p), speed = distance(s.ball, p);
       if (!plan_kick(s, dir, speed).exact) continue;
-      room = nearest;
+      // upfield of the body on a tie: where the next dribble or pass goes
+      const double room = nearest + 0.01 * std::cos(a * kDeg);
+      if (room <= most) continue;
+      most = room;
       BallMove hold;
       hold.kind = Move::Hold;
       hold.direction = dir;

@@ -687,14 +687,20 @@ TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
   EXPECT_NEAR(dir, -10.6, 1.5) << c;
 }
 
+// `p` in play on where `flags` place it, with the ball at its feet and `more` in the same see:
+// the command it sends.
+std::string in_play_at(Player& p, const std::string& flags, const std::string& more = "") {
+  p.cycle();
+  p.time = 1;
+  return p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0)" + more + ")"});
+}
+
 // Player 7 in play on, placed by `flags` with the ball at its feet: the command it sends on
 // seeing their keeper at each of `keepers` ("DISTANCE DIRECTION") in turn, a cycle each.
 std::vector<std::string> kicks_seeing(const std::string& flags, const std::vector<std::string>& keepers,
                                       bool rules_shoot = false) {
   Player p('l', 7, "before_kick_off", team::default_formation(), rules_shoot);
-  p.cycle();
-  p.time = 1;
-  p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + " ((b) 0.5 0))"});  // localised there
+  in_play_at(p, flags);
   std::vector<std::string> sent;
   for (const std::string& k : keepers) {
     ++p.time;
@@ -818,10 +824,13 @@ TEST(Tactics, AKickFromBesideTheBodyIsMadeInTwoWhenNobodyIsNear) {
 }
 
 TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
-  Player taker('l', 10);  // at (-0.7, 0) for the kick-off
-  taker.cycle();
-  taker.time = 1;
-  taker.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.7 0))"});
+  // at (20, 0) in their final third, facing their goal (placed by the flags it sees), too far out
+  // to shoot: the ball at its feet is the rule set's
+  const std::string flags =
+      "((f g r t) 33.25 -12.17) ((f g r b) 33.25 12.17) ((f r 0) 37.5 0) ((f r t 10) 38.81 -14.93) "
+      "((f r b 10) 38.81 14.93)";
+  Player taker('l', 10);
+  in_play_at(taker, flags);
   EXPECT_EQ(taker.tactics.duty(), team::Duty::Chaser);
   EXPECT_EQ(taker.session.stats().decisions, 1);
 
@@ -945,6 +954,53 @@ TEST(Tactics, APressedPlayerWithNoPassOpenHoldsTheBallAwayFromTheOpponent) {
   EXPECT_LT(power, 60) << held;           // about 1.3 m: the ball stays within reach
   kick(1.5, &holds);
   EXPECT_EQ(holds, 0);
+}
+
+// With nothing on short of their final third the ball is kept, not left to the rule set (whose
+// kick ahead went to the other side nine times in ten): number 7, facing upfield, with opponents
+// 6 m off all round (no press, no dribble that one of them does not reach first) holds the ball
+// within its reach; facing our goal, it turns with the ball first.
+TEST(Tactics, WithNothingOnTheBallIsKeptNotLeftToTheRuleSet) {
+  Player seven('l', 7);  // at (-23, -7), facing the centre spot
+  seven.cycle();
+  seven.time = 1;
+  std::string ring;
+  for (int d = -120; d <= 180; d += 60)
+    ring += " ((p \"HELIOS\" " + std::to_string(2 + (d + 120) / 60) + ") 6 " + std::to_string(d) + ")";
+  const std::string k = seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0)" + ring + ")"});
+  EXPECT_EQ(seven.session.stats().decisions, 0) << k;
+  EXPECT_EQ(seven.tactics.stats().holds, 1) << k;
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(k.c_str(), "(kick %lf %lf)", &power, &dir), 2) << k;
+  EXPECT_LT(power, 60) << k;  // the ball stays within reach
+
+  // and the same at (5, 0) in their half facing our goal (placed by the flags it sees), the still
+  // ball at its feet: it turns upfield with the ball first
+  const std::string flags =
+      "((f g l t) 57.93 6.95) ((f g l b) 57.93 -6.95) ((f l 0) 62.5 0) ((f l t 10) 63.29 9.09) "
+      "((f l b 10) 63.29 -9.09)";
+  std::string close;  // 5.6 m off: the ball, 0.5 m toward our goal, is 5.1 m from the nearest
+  for (int d = -120; d <= 180; d += 60)
+    close += " ((p \"HELIOS\" " + std::to_string(2 + (d + 120) / 60) + ") 5.6 " + std::to_string(d) + ")";
+  Player back('l', 7);
+  const std::string t = in_play_at(back, flags, close);
+  EXPECT_EQ(back.session.stats().decisions, 0) << t;
+  double moment = 0;
+  ASSERT_EQ(std::sscanf(t.c_str(), "(turn %lf)", &moment), 1) << t;
+  EXPECT_GT(std::abs(moment), 90) << t;
+}
+
+// In their half short of the final third the ball at the feet is the planner's, not the rule
+// set's (whose kicks there went to the other side 95 times in 100 when our team played itself):
+// number 7 at (5, 0), facing their goal, nobody near, passes to number 10 open 15 m ahead.
+TEST(Tactics, InTheirHalfShortOfTheFinalThirdTheBallIsPlayedByThePlanner) {
+  const std::string flags =
+      "((f g r t) 48.01 -8.4) ((f g r b) 48.01 8.4) ((f r 0) 52.5 0) ((f r t 10) 53.44 -10.8) "
+      "((f r b 10) 53.44 10.8) ((f r t 20) 56.18 -20.9) ((f r b 20) 56.18 20.9)";
+  Player seven('l', 7);
+  const std::string k = in_play_at(seven, flags, " ((p \"FuzzySoccer\" 10) 15 10)");
+  EXPECT_EQ(seven.session.stats().decisions, 0) << k;
+  EXPECT_EQ(seven.tactics.stats().passes, 1) << k;
 }
 
 // A kick is exact only at the speed asked: a ball lying still half a metre ahead leaves at most

@@ -6,13 +6,32 @@
 namespace team {
 namespace {
 constexpr double kPressed = 5;  // metres: an opponent this near the ball presses its holder
+
+// With nothing on, the ball is kept rather than handed to the rule set, whose kick ahead went
+// to the other side nine times in ten: a ball still within reach next cycle lets the body turn
+// upfield, where dribbles open; else a hold moves it where no opponent gets to it next.
+bool keep(const Situation& s, Memory& m, rcss::Commands& out) {
+  const double upfield = s.direction_to({s.me.x + 10, s.me.y});
+  const Spot ball_next{s.ball.x + s.ball_v.x, s.ball.y + s.ball_v.y};
+  if (std::abs(upfield) > kRunAngle && distance(next_place(s), ball_next) < s.w.kickable_area() - kSureKick) {
+    out.turn(upfield);
+    return true;
+  }
+  if (const std::optional<BallMove> hold = plan(s, {.holds = true})) {
+    play(s, m, *hold, out);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 // Near our goal a ball at the feet is passed or cleared, near theirs it is shot; a pressed
 // player passes, dribbles or holds the ball, whichever the planner values more (the rule set
-// would dribble into them); in our half the ball is dribbled where no opponent gets to it first. Elsewhere,
-// in their half, the ball is the rule set's. A rule set that shoots was evolved to beat a goalkeeper and
-// defenders from their final third (trainer/configs/opponents/): there the ball is its own.
+// would dribble into them); in our half the ball is dribbled where no opponent gets to it first,
+// and in their half short of the final third also passed. With none of these on, it is kept. In
+// their final third the ball is the rule set's; a rule set that shoots was evolved to beat a
+// goalkeeper and defenders from there (trainer/configs/opponents/) and shoots for itself.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot) {
   m.count(Duty::Chaser);
   if (s.kickable) {
@@ -22,12 +41,14 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
       take_kick(s, m, out);
       return true;
     }
-    if (pressed || s.ball.x < 0)
+    if (pressed || s.ball.x < kFinalThird) {
       if (const std::optional<BallMove> move =
-              plan(s, {.passes = pressed, .dribbles = true, .holds = pressed})) {
+              plan(s, {.passes = pressed || s.ball.x >= 0, .dribbles = true, .holds = pressed})) {
         play(s, m, *move, out);
         return true;
       }
+      if (keep(s, m, out)) return true;
+    }
   } else if (s.w.step() <= m.dribble_until) {  // after its dribbled ball
     go_to_ball(s, out, 100);
     return true;

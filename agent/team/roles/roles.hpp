@@ -10,9 +10,10 @@ namespace team {
 
 // The goalkeeper; `plays_rules`: a ball in its area that it cannot catch is the rule set's.
 bool keeper(const Situation& s, Memory& m, rcss::Commands& out, bool plays_rules);
-// The field player nearest the ball: the ball at its feet is played by the planner where the
-// team needs it (cleared, shot, passed when pressed, dribbled in our half), else the rule set's.
-// `rules_shoot`: the rule set has Shoot rules, and holds the ball in their final third.
+// The field player nearest the ball: the ball at its feet is the planner's short of their final
+// third (cleared, passed, dribbled, held or kept) and when pressed or in range to shoot; in their
+// final third it is the rule set's. `rules_shoot`: the rule set has Shoot rules, and holds the
+// ball in their final third, pressed or not.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot);
 // A player a teammate said it passed to: meets the ball, or goes to the receive point while it
 // does not see the ball.
