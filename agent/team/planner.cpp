@@ -34,6 +34,8 @@ constexpr double kHoldRoom = 3;    // metres: an opponent a dash nearer next cyc
 constexpr double kHoldWay = 30;    // degrees between the spots around the body a hold tries
 constexpr double kHoldNear = 0.6;  // metres from the body: clear of it (player_size + ball_size 0.385)
 constexpr double kHoldFar = 10;    // metres: opponents further than this from a held ball count alike
+constexpr double kOutletNear = 12, kOutletFar = 45;  // metres from the ball: a forward cleared to
+constexpr double kOutletUp = 5;                      // metres upfield of the ball, at least
 // The evaluator's weights, in units of the ball's place (place_value).
 constexpr double kShotWorth = 2;          // a shot that is on beats any pass
 constexpr double kPassRisk = 0.05;        // a pass, even one checked, can go astray
@@ -208,6 +210,30 @@ void holds(const Situation& s, std::vector<BallMove>& out) {
   if (best) out.push_back(*best);
 }
 
+// A clearance goes to the forward waiting upfield (Formation::outlet) that has the most room
+// from the opponents seen lately, said as a pass so that it comes to meet the ball; with no
+// forward 12-45 m upfield, toward the nearer wing, 30 m upfield.
+BallMove clearance(const Situation& s) {
+  BallMove clear;
+  clear.kind = Move::Clear;
+  clear.at = {std::min(s.ball.x + 30, kL), s.ball.y < 0 ? -28.0 : 28.0};
+  const std::vector<Threat> them = s.threats(true);
+  double most = -1e9;
+  for (int u = 1; u <= kTeamSize; ++u) {
+    if (u == s.unum || s.f.role(u) != Role::Forward) continue;
+    const Spot at = s.mate(u, kMateMemory).value_or(s.f.outlet(u, s.ball));
+    const double d = distance(at, s.ball);
+    if (d < kOutletNear || d > kOutletFar || at.x < s.ball.x + kOutletUp) continue;
+    double room = 1e9;
+    for (const Threat& t : them) room = std::min(room, distance(t.at, at) - t.slack);
+    if (room <= most) continue;
+    most = room;
+    clear.at = at;
+    clear.receiver = u;
+  }
+  return clear;
+}
+
 }  // namespace
 
 // The ball's place where a move leaves it ours, less what each kind of move risks; a shot that
@@ -237,12 +263,7 @@ std::vector<BallMove> candidates(const Situation& s, MoveKinds kinds) {
   if (kinds.passes) passes(s, out);
   if (kinds.dribbles) dribbles(s, out);
   if (kinds.holds) holds(s, out);
-  if (kinds.clears) {  // toward the nearer wing, upfield
-    BallMove clear;
-    clear.kind = Move::Clear;
-    clear.at = {std::min(s.ball.x + 30, kL), s.ball.y < 0 ? -28.0 : 28.0};
-    out.push_back(clear);
-  }
+  if (kinds.clears) out.push_back(clearance(s));
   for (BallMove& m : out) m.value = evaluate(s, m);
   return out;
 }
@@ -257,8 +278,15 @@ std::optional<BallMove> plan(const Situation& s, MoveKinds kinds) {
 
 void play(const Situation& s, Memory& m, const BallMove& move, rcss::Commands& out) {
   switch (move.kind) {
-    case Move::Shot:
-    case Move::Clear: kick_well(s, m, move.at, s.w.ball_speed_max(), out); return;
+    case Move::Shot: kick_well(s, m, move.at, s.w.ball_speed_max(), out); return;
+    case Move::Clear:
+      kick_well(s, m, move.at, s.w.ball_speed_max(), out);
+      if (move.receiver != 0 && m.laid_step != s.w.step()) {  // said once the ball is on its way
+        const double dir = s.bearing(s.ball, move.at), speed = plan_kick(s, dir, s.w.ball_speed_max()).speed;
+        const double way = std::atan2(move.at.y - s.ball.y, move.at.x - s.ball.x);
+        m.pass = {s.w.step(), move.receiver, move.at, s.ball, {speed * std::cos(way), speed * std::sin(way)}};
+      }
+      return;
     case Move::Pass:
     case Move::ThroughPass:
       ++m.stats.passes;
