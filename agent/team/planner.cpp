@@ -210,9 +210,9 @@ void holds(const Situation& s, std::vector<BallMove>& out) {
   if (best) out.push_back(*best);
 }
 
-// A clearance goes to the forward waiting upfield (Formation::outlet) that has the most room
-// from the opponents seen lately, said as a pass so that it comes to meet the ball; with no
-// forward 12-45 m upfield, toward the nearer wing, 30 m upfield.
+// A clearance goes to the forward waiting upfield and wide (Formation::outlet), said as a pass
+// so that it comes to meet the ball; with none 12-45 m upfield, toward the nearer wing, 30 m
+// upfield.
 BallMove clearance(const Situation& s) {
   BallMove clear;
   clear.kind = Move::Clear;
@@ -220,8 +220,9 @@ BallMove clearance(const Situation& s) {
   const std::vector<Threat> them = s.threats(true);
   double most = -1e9;
   for (int u = 1; u <= kTeamSize; ++u) {
-    if (u == s.unum || s.f.role(u) != Role::Forward) continue;
-    const Spot at = s.mate(u, kMateMemory).value_or(s.f.outlet(u, s.ball));
+    const std::optional<Spot> outlet = s.f.outlet(u, s.ball);
+    if (u == s.unum || !outlet) continue;
+    const Spot at = s.mate(u, kMateMemory).value_or(*outlet);
     const double d = distance(at, s.ball);
     if (d < kOutletNear || d > kOutletFar || at.x < s.ball.x + kOutletUp) continue;
     double room = 1e9;

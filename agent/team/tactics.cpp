@@ -109,7 +109,7 @@ bool Tactics::play_on(const Situation& s, rcss::Commands& out) {
   if (s.pass_to_me && !s.kickable && !s.opponent_near(s.ball, kHeld)) return receive(s, m_, out);
   if (!barred && s.ball_rank == 0) return on_ball(s, m_, out, rules_shoot_);
   switch (f_->role(s.unum)) {
-    case Role::Forward: return forward(s, m_, out);
+    case Role::Forward: return forward(s, m_, out, barred);
     case Role::Goalkeeper:  // a goalkeeper's number that joined as a field player
     case Role::Defender:
     case Role::Midfielder: return back(s, m_, out, barred);

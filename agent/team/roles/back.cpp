@@ -63,8 +63,9 @@ bool mark(const Situation& s, Memory& m, rcss::Commands& out) {
       them.push_back(*seen);
   }
   std::vector<std::pair<int, Spot>> us;  // markers and their spots
-  for (int u = 1; u <= kTeamSize; ++u)   // forwards wait upfield as outlets: they mark nobody
-    if (u != s.f.goalkeeper && s.f.role(u) != Role::Forward) us.emplace_back(u, s.f.spot(u, s.ball));
+  const bool outlets = s.ball.x <= 0 && !s.ours();  // a forward at its outlet marks nobody
+  for (int u = 1; u <= kTeamSize; ++u)
+    if (u != s.f.goalkeeper && !(outlets && s.f.outlet(u, s.ball))) us.emplace_back(u, s.f.spot(u, s.ball));
   std::optional<Spot> marked;
   while (!marked) {
     std::size_t bi = 0, bj = 0;

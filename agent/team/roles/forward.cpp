@@ -36,16 +36,19 @@ double gap_nearest(const Situation& s, double y) {
 // When we have the ball (our quickest gets to it first) or it is in their half, a forward goes
 // ahead of it, where a pass can find it, but stays onside just behind their last defender, in
 // the gap of their back line nearest its spot (as far as it has seen or heard them). While they
-// have it in our half, it waits upfield at its outlet for our clearances instead of marking:
-// cleared to nobody, the ball went back to helios-base four times in five
-// (docs/results/ball-losses.md).
-bool forward(const Situation& s, Memory& m, rcss::Commands& out) {
+// have it in our half, the one on the ball's side waits upfield and wide for our clearances
+// (cleared to nobody, the ball went back to helios-base four times in five:
+// docs/results/ball-losses.md); the other plays as the backs do.
+bool forward(const Situation& s, Memory& m, rcss::Commands& out, bool barred) {
   const bool ours = s.ours();
-  m.count(Duty::Support);
   if (s.ball.x <= 0 && !ours) {
-    hold(s, s.f.outlet(s.unum, s.ball), out, 1.5);
+    const std::optional<Spot> outlet = s.f.outlet(s.unum, s.ball);
+    if (!outlet) return back(s, m, out, barred);
+    m.count(Duty::Support);
+    hold(s, *outlet, out, 1.5);
     return true;
   }
+  m.count(Duty::Support);
   Spot spot = s.f.place(s.unum, s.ball, ours);
   spot.x = std::max(spot.x, std::min(s.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));
   if (s.line_known) spot.x = std::min(spot.x, s.offside_line - kOnside);
