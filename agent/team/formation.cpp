@@ -19,9 +19,6 @@ namespace {
 constexpr double kGoalSide = 4;   // metres: a line the ball has passed drops this far goal side of it
 constexpr double kDeepest = -47;  // the line never drops behind the goal area's edge
 constexpr double kOnLine = 2;     // metres: a home this near the back line is on it
-// An outlet stands this far upfield of the ball, on our side of the halfway line, and this far
-// from the middle: where helios-base's wide forwards wait while it defends.
-constexpr double kOutletAhead = 20, kOutletLast = -2, kOutletWide = 24;
 }  // namespace
 
 const char* role_name(Role r) {
@@ -47,13 +44,6 @@ rcss::Spot Formation::spot(int unum, rcss::Spot ball) const {
   const double x = h.x + follow_x * ball.x, y = h.y * narrow + follow_y * ball.y;
   return {std::clamp(x, line, rcss::kPitchHalfLength - 5),
           std::clamp(y, -rcss::kPitchHalfWidth + 2, rcss::kPitchHalfWidth - 2)};
-}
-
-std::optional<rcss::Spot> Formation::outlet(int unum, rcss::Spot ball) const {
-  const rcss::Spot& h = home[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))];
-  const double side = ball.y < 0 ? -1 : 1;
-  if (role(unum) != Role::Forward || h.y * side <= 0) return std::nullopt;
-  return rcss::Spot{std::min(ball.x + kOutletAhead, kOutletLast), side * kOutletWide};
 }
 
 rcss::Spot Formation::place(int unum, rcss::Spot ball, bool ours) const {

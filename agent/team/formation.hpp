@@ -47,10 +47,6 @@ struct Formation {
   // The same in the shape for who has the ball (`ours`), where the formation gives shapes.
   rcss::Spot place(int unum, rcss::Spot ball, bool ours) const;
   Role role(int unum) const { return roles[static_cast<std::size_t>(std::clamp(unum, 0, kTeamSize))]; }
-  // Where a forward whose home is on the ball's side waits while the other side has the ball in
-  // our half: upfield of it and wide, as an outlet for our clearances (none for the others,
-  // who mark). Every player works it out alike, so a clearer knows where an unseen one stands.
-  std::optional<rcss::Spot> outlet(int unum, rcss::Spot ball) const;
   // The field player whose home is nearest the centre spot (the lowest number on a tie).
   int kick_off_taker() const;
 };

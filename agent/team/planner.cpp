@@ -34,8 +34,6 @@ constexpr double kHoldRoom = 3;    // metres: an opponent a dash nearer next cyc
 constexpr double kHoldWay = 30;    // degrees between the spots around the body a hold tries
 constexpr double kHoldNear = 0.6;  // metres from the body: clear of it (player_size + ball_size 0.385)
 constexpr double kHoldFar = 10;    // metres: opponents further than this from a held ball count alike
-constexpr double kOutletNear = 12, kOutletFar = 45;  // metres from the ball: a forward cleared to
-constexpr double kOutletUp = 5;                      // metres upfield of the ball, at least
 // The evaluator's weights, in units of the ball's place (place_value).
 constexpr double kShotWorth = 2;          // a shot that is on beats any pass
 constexpr double kPassRisk = 0.05;        // a pass, even one checked, can go astray
@@ -210,31 +208,6 @@ void holds(const Situation& s, std::vector<BallMove>& out) {
   if (best) out.push_back(*best);
 }
 
-// A clearance goes to the forward waiting upfield and wide (Formation::outlet), said as a pass
-// so that it comes to meet the ball; with none 12-45 m upfield, toward the nearer wing, 30 m
-// upfield.
-BallMove clearance(const Situation& s) {
-  BallMove clear;
-  clear.kind = Move::Clear;
-  clear.at = {std::min(s.ball.x + 30, kL), s.ball.y < 0 ? -28.0 : 28.0};
-  const std::vector<Threat> them = s.threats(true);
-  double most = -1e9;
-  for (int u = 1; u <= kTeamSize; ++u) {
-    const std::optional<Spot> outlet = s.f.outlet(u, s.ball);
-    if (u == s.unum || !outlet) continue;
-    const Spot at = s.mate(u, kMateMemory).value_or(*outlet);
-    const double d = distance(at, s.ball);
-    if (d < kOutletNear || d > kOutletFar || at.x < s.ball.x + kOutletUp) continue;
-    double room = 1e9;
-    for (const Threat& t : them) room = std::min(room, distance(t.at, at) - t.slack);
-    if (room <= most) continue;
-    most = room;
-    clear.at = at;
-    clear.receiver = u;
-  }
-  return clear;
-}
-
 }  // namespace
 
 // The ball's place where a move leaves it ours, less what each kind of move risks; a shot that
@@ -264,7 +237,12 @@ std::vector<BallMove> candidates(const Situation& s, MoveKinds kinds) {
   if (kinds.passes) passes(s, out);
   if (kinds.dribbles) dribbles(s, out);
   if (kinds.holds) holds(s, out);
-  if (kinds.clears) out.push_back(clearance(s));
+  if (kinds.clears) {  // toward the nearer wing, upfield
+    BallMove clear;
+    clear.kind = Move::Clear;
+    clear.at = {std::min(s.ball.x + 30, kL), s.ball.y < 0 ? -28.0 : 28.0};
+    out.push_back(clear);
+  }
   for (BallMove& m : out) m.value = evaluate(s, m);
   return out;
 }
@@ -279,15 +257,8 @@ std::optional<BallMove> plan(const Situation& s, MoveKinds kinds) {
 
 void play(const Situation& s, Memory& m, const BallMove& move, rcss::Commands& out) {
   switch (move.kind) {
-    case Move::Shot: kick_well(s, m, move.at, s.w.ball_speed_max(), out); return;
-    case Move::Clear:
-      kick_well(s, m, move.at, s.w.ball_speed_max(), out);
-      if (move.receiver != 0 && m.laid_step != s.w.step()) {  // said once the ball is on its way
-        const double dir = s.bearing(s.ball, move.at), speed = plan_kick(s, dir, s.w.ball_speed_max()).speed;
-        const double way = std::atan2(move.at.y - s.ball.y, move.at.x - s.ball.x);
-        m.pass = {s.w.step(), move.receiver, move.at, s.ball, {speed * std::cos(way), speed * std::sin(way)}};
-      }
-      return;
+    case Move::Shot:
+    case Move::Clear: kick_well(s, m, move.at, s.w.ball_speed_max(), out); return;
     case Move::Pass:
     case Move::ThroughPass:
       ++m.stats.passes;

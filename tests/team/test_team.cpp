@@ -644,56 +644,13 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   alone.time = 1;
   alone.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0))"});
   EXPECT_EQ(alone.tactics.duty(), team::Duty::Support);
-}
-
-// While the other side has the ball in our half, the forward on the ball's side marks nobody: it
-// waits upfield and wide as an outlet for our clearances. Number 11 at (-12, 8), the ball at
-// (-14, 30), an opponent at (-19, 18) nearest its spot (which it marked before): it goes to
-// (-2, 24), 58 degrees to the right. Number 10, on the other side, has no outlet: it marks.
-TEST(Tactics, AForwardWaitsUpfieldAsAnOutletWhileTheyHaveTheBallInOurHalf) {
+  // at (-12, 8), the ball at (-14, 30) in our half, an opponent at (-19, 18) nearest its spot:
+  // forwards mark too
   Player forward('l', 11);
   forward.cycle();
   forward.time = 1;
-  const std::string c =
-      forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 22.09 95.2) ((p \"HELIOS\" 6) 12.21 125))"});
-  EXPECT_EQ(forward.tactics.duty(), team::Duty::Support);
-  double turn = 0;  // beyond kRunAngle: it turns first
-  ASSERT_EQ(std::sscanf(c.c_str(), "(turn %lf)", &turn), 1) << c;
-  EXPECT_NEAR(turn, 58, 1) << c;
-  const team::Formation& f = team::default_formation();
-  ASSERT_TRUE(f.outlet(11, {-14, 30}));
-  EXPECT_NEAR(f.outlet(11, {-14, 30})->x, -2, 1e-9);  // 20 m upfield, but not past -2
-  EXPECT_NEAR(f.outlet(11, {-14, 30})->y, 24, 1e-9);
-  EXPECT_FALSE(f.outlet(10, {-14, 30}));
-  EXPECT_FALSE(f.outlet(7, {-14, 30}));  // a midfielder has none
-  ASSERT_TRUE(f.outlet(10, {-40, -5}));
-  EXPECT_NEAR(f.outlet(10, {-40, -5})->x, -20, 1e-9);
-  EXPECT_NEAR(f.outlet(10, {-40, -5})->y, -24, 1e-9);
-}
-
-// With no pass on, our third's clearance goes to the forward waiting at its outlet (believed
-// there, unseen) and is said as a pass to it: player 3 at (-35, -7), the ball at its feet, an
-// opponent at (-17, -2), no teammate seen; number 10's outlet is (-14.5, -24). Number 10 seen
-// behind the ball instead: the clearance goes to the wing, unsaid.
-TEST(Tactics, AClearanceGoesToTheForwardAtItsOutletAndIsSaidAsAPass) {
-  const auto cleared_to = [](const std::string& seen) {
-    Player back('l', 3);
-    back.cycle();
-    back.time = 1;
-    std::string kick = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) " + seen + ")"});
-    for (back.time = 2; back.time < 4 && back.said.rfind("(say \"p", 0) != 0; ++back.time)
-      kick = back.cycle({"(see " + std::to_string(back.time) + " ((b) 0.5 0) " + seen + ")"});
-    EXPECT_EQ(kick.rfind("(kick ", 0), 0u) << kick;
-    return rcss::say::decode(back.said.size() > 6 ? back.said.substr(6, 10) : "", 3.0).pass;
-  };
-  const std::string opponent = "((p \"HELIOS\" 9) 18.68 15.5)";
-  const auto wide = cleared_to(opponent);
-  ASSERT_TRUE(wide);
-  EXPECT_EQ(wide->receiver, 10);
-  EXPECT_NEAR(wide->receive_point.x, -14.5, 1);
-  EXPECT_NEAR(wide->receive_point.y, -24, 1);
-  EXPECT_GT(wide->ball.vel.x, 1.5);  // as fast as a kick sends it
-  EXPECT_FALSE(cleared_to(opponent + " ((p \"FuzzySoccer\" 10) 3 180)"));
+  forward.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 22.09 95.2) ((p \"HELIOS\" 6) 12.21 125))"});
+  EXPECT_EQ(forward.tactics.duty(), team::Duty::Mark);
 }
 
 // In their half a forward goes 10 m ahead of the ball, where a pass can find it: number 11 at

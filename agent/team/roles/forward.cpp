@@ -35,19 +35,11 @@ double gap_nearest(const Situation& s, double y) {
 
 // When we have the ball (our quickest gets to it first) or it is in their half, a forward goes
 // ahead of it, where a pass can find it, but stays onside just behind their last defender, in
-// the gap of their back line nearest its spot (as far as it has seen or heard them). While they
-// have it in our half, the one on the ball's side waits upfield and wide for our clearances
-// (cleared to nobody, the ball went back to helios-base four times in five:
-// docs/results/ball-losses.md); the other plays as the backs do.
+// the gap of their back line nearest its spot (as far as it has seen or heard them); else it
+// plays as the backs do.
 bool forward(const Situation& s, Memory& m, rcss::Commands& out, bool barred) {
   const bool ours = s.ours();
-  if (s.ball.x <= 0 && !ours) {
-    const std::optional<Spot> outlet = s.f.outlet(s.unum, s.ball);
-    if (!outlet) return back(s, m, out, barred);
-    m.count(Duty::Support);
-    hold(s, *outlet, out, 1.5);
-    return true;
-  }
+  if (s.ball.x <= 0 && !ours) return back(s, m, out, barred);
   m.count(Duty::Support);
   Spot spot = s.f.place(s.unum, s.ball, ours);
   spot.x = std::max(spot.x, std::min(s.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));

@@ -20,9 +20,7 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
 bool receive(const Situation& s, Memory& m, rcss::Commands& out);
 // Defenders and midfielders off the ball: close the ball down goal side, mark, hold the spot.
 bool back(const Situation& s, Memory& m, rcss::Commands& out, bool barred);
-// Forwards off the ball: ahead of the ball when we have it or it is in their half; else the one
-// on the ball's side upfield of it as an outlet for clearances (Formation::outlet), the other
-// as the backs.
+// Forwards off the ball: ahead of a ball in their half, else as the backs.
 bool forward(const Situation& s, Memory& m, rcss::Commands& out, bool barred);
 
 // Close the ball down from goal side: `lane` 0 on its way to the middle of our goal, 1 to the
