@@ -1003,6 +1003,21 @@ TEST(Tactics, InTheirHalfShortOfTheFinalThirdTheBallIsPlayedByThePlanner) {
   EXPECT_EQ(seven.tactics.stats().passes, 1) << k;
 }
 
+// In our third a ball at the feet with no pass on is dribbled out where no opponent gets to it
+// first, not cleared (helios-base took four clearances in five): number 3 at (-35, -7), facing
+// their goal, an opponent 15 m ahead, no teammate seen. With the opponent at its feet, it clears.
+TEST(Tactics, InOurThirdTheBallIsDribbledOutRatherThanCleared) {
+  Player three('l', 3);
+  const std::string k = in_play_at(three, "", " ((p \"HELIOS\" 9) 15 0)");
+  EXPECT_EQ(three.tactics.stats().dribbles, 1) << k;
+  double power = 0;
+  ASSERT_EQ(std::sscanf(k.c_str(), "(kick %lf", &power), 1) << k;
+  EXPECT_LT(power, 60) << k;  // a clearance goes at full power
+  Player pressed('l', 3);
+  in_play_at(pressed, "", " ((p \"HELIOS\" 9) 1.5 10)");
+  EXPECT_EQ(pressed.tactics.stats().dribbles, 0);
+}
+
 // A kick is exact only at the speed asked: a ball lying still half a metre ahead leaves at most
 // at about 2.6 m a cycle (kick_power_rate 0.027, less for its distance from the body). Every
 // pass the planner offers is one that one kick gives: with passes asked at 2.8 m a cycle

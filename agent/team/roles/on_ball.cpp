@@ -26,7 +26,8 @@ bool keep(const Situation& s, Memory& m, rcss::Commands& out) {
 
 }  // namespace
 
-// Near our goal a ball at the feet is passed or cleared, near theirs it is shot; a pressed
+// Near our goal a ball at the feet is passed, dribbled out or cleared (helios-base took four of
+// five clearances: docs/results/ball-losses.md), near theirs it is shot; a pressed
 // player passes, dribbles or holds the ball, whichever the planner values more (the rule set
 // would dribble into them); in our half the ball is dribbled where no opponent gets to it first,
 // and in their half short of the final third also passed. With none of these on, it is kept. In
@@ -37,8 +38,13 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
   if (s.kickable) {
     if (rules_shoot && s.ball.x > kFinalThird) return false;
     const bool pressed = s.opponent_near(s.ball, kPressed);
-    if (s.ball.x < kPressLine || shot_on(s)) {
+    if (shot_on(s)) {
       take_kick(s, m, out);
+      return true;
+    }
+    if (s.ball.x < kPressLine) {  // a dribble clear of them keeps the ball a clearance mostly loses
+      if (const std::optional<BallMove> move = plan(s, {.passes = true, .dribbles = true, .clears = true}))
+        play(s, m, *move, out);
       return true;
     }
     if (pressed || s.ball.x < kFinalThird) {
