@@ -24,7 +24,7 @@ inline constexpr int kOpponentMemory = 10;  // cycles an opponent is believed wh
 inline constexpr int kPassMemory = 30;      // the same for a pass, which goes further (see threats)
 inline constexpr double kHeld = 2;          // metres: an opponent this near the ball holds it
 inline constexpr double kSureKick = 0.2;    // metres inside the kickable distance, for the see's noise
-inline constexpr double kPressLine = -25;   // metres: a ball behind is cleared
+inline constexpr double kPressLine = -25;   // metres: behind it a ball is passed, dribbled out or cleared
 inline constexpr double kFinalThird = rcss::kPitchHalfLength / 3;  // metres: their third begins
 inline constexpr double kRunAngle = 35;  // degrees: a target this far aside is run to without turning
 inline constexpr double kAreaX = -rcss::kPitchHalfLength + 16.5, kAreaY = 20.16;  // our penalty area

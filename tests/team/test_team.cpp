@@ -961,13 +961,17 @@ TEST(Tactics, APressedPlayerWithNoPassOpenHoldsTheBallAwayFromTheOpponent) {
 // 6 m off all round (no press, no dribble that one of them does not reach first) holds the ball
 // within its reach; facing our goal, it turns with the ball first.
 TEST(Tactics, WithNothingOnTheBallIsKeptNotLeftToTheRuleSet) {
+  const auto ring = [](const std::string& distance) {  // six opponents round the player
+    std::string seen;
+    for (int d = -120; d <= 180; d += 60)
+      seen += " ((p \"HELIOS\" " + std::to_string(2 + (d + 120) / 60) + ") " + distance + " " +
+              std::to_string(d) + ")";
+    return seen;
+  };
   Player seven('l', 7);  // at (-23, -7), facing the centre spot
   seven.cycle();
   seven.time = 1;
-  std::string ring;
-  for (int d = -120; d <= 180; d += 60)
-    ring += " ((p \"HELIOS\" " + std::to_string(2 + (d + 120) / 60) + ") 6 " + std::to_string(d) + ")";
-  const std::string k = seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0)" + ring + ")"});
+  const std::string k = seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0)" + ring("6") + ")"});
   EXPECT_EQ(seven.session.stats().decisions, 0) << k;
   EXPECT_EQ(seven.tactics.stats().holds, 1) << k;
   double power = 0, dir = 0;
@@ -979,11 +983,8 @@ TEST(Tactics, WithNothingOnTheBallIsKeptNotLeftToTheRuleSet) {
   const std::string flags =
       "((f g l t) 57.93 6.95) ((f g l b) 57.93 -6.95) ((f l 0) 62.5 0) ((f l t 10) 63.29 9.09) "
       "((f l b 10) 63.29 -9.09)";
-  std::string close;  // 5.6 m off: the ball, 0.5 m toward our goal, is 5.1 m from the nearest
-  for (int d = -120; d <= 180; d += 60)
-    close += " ((p \"HELIOS\" " + std::to_string(2 + (d + 120) / 60) + ") 5.6 " + std::to_string(d) + ")";
-  Player back('l', 7);
-  const std::string t = in_play_at(back, flags, close);
+  Player back('l', 7);  // 5.6 m off: the ball, 0.5 m toward our goal, is 5.1 m from the nearest
+  const std::string t = in_play_at(back, flags, ring("5.6"));
   EXPECT_EQ(back.session.stats().decisions, 0) << t;
   double moment = 0;
   ASSERT_EQ(std::sscanf(t.c_str(), "(turn %lf)", &moment), 1) << t;
