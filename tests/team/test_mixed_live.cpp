@@ -11,8 +11,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -59,8 +57,7 @@ std::vector<std::string> running_on(int port) {
   for (const auto& e : fs::directory_iterator(test_support::kProc)) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream file(e.path() / "cmdline");  // empty when it is gone meanwhile
-    const std::string cmdline{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+    const std::string cmdline = test_support::proc_text(e.path() / "cmdline");
     std::istringstream args(cmdline);
     bool named = false;
     for (std::string a; std::getline(args, a, '\0');)
