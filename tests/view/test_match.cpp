@@ -146,6 +146,16 @@ TEST(Match, PassesInPlayAndHowManyATeammatePlayedNext) {
   const std::string text = view::summary_text(m);
   EXPECT_NE(text.find("left   passes in play 2: completed 1 (50%)"), std::string::npos) << text;
   EXPECT_NE(text.find("right  passes in play 0: completed 0 (0%)"), std::string::npos) << text;
+  // by the kicker's number: 10's pass went to 9, 9's to the other side
+  EXPECT_EQ(m.side[0].passes_by[10], 1);
+  EXPECT_EQ(m.side[0].passes_lost_by[10], 0);
+  EXPECT_EQ(m.side[0].passes_by[9], 1);
+  EXPECT_EQ(m.side[0].passes_lost_by[9], 1);
+  EXPECT_NE(text.find("left   passes in play by number (the other side's touch next): 9: 1 (1) 10: 1 (0)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("right  passes in play by number (the other side's touch next):\n"), std::string::npos)
+      << text;
 }
 
 // Passes by the third of the pitch they were made in, each side in its own coordinates: left

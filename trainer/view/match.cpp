@@ -137,12 +137,16 @@ void follow_kicks(MatchSummary& m, const std::vector<Kick>& kicks, const std::ve
       if (to.side == from.side) ++p.own_half_kept;
     }
     if (to.side != from.side || to.unum != from.unum) {  // not a dribble
+      const std::size_t by = static_cast<std::size_t>(std::clamp(from.unum, 0, 11));
       ++p.passes;
       ++p.passes_from[static_cast<std::size_t>(third[k])];
-      if (to.side == from.side)
+      ++p.passes_by[by];
+      if (to.side == from.side) {
         ++p.passes_completed;
-      else
+      } else {
         ++p.passes_lost_from[static_cast<std::size_t>(third[k])];
+        ++p.passes_lost_by[by];
+      }
     }
   }
 }
@@ -321,6 +325,13 @@ std::string summary_text(const MatchSummary& m) {
         << "%); from its own third " << p.passes_from[0] << ", the middle " << p.passes_from[1]
         << ", the other side's " << p.passes_from[2] << ", the other side's touch next after "
         << p.passes_lost_from[0] << ", " << p.passes_lost_from[1] << ", " << p.passes_lost_from[2] << "\n";
+  }
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    out << (k == 0 ? "left " : "right") << "  passes in play by number (the other side's touch next):";
+    for (std::size_t u = 1; u < p.passes_by.size(); ++u)
+      if (p.passes_by[u] > 0) out << " " << u << ": " << p.passes_by[u] << " (" << p.passes_lost_by[u] << ")";
+    out << "\n";
   }
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];

@@ -35,6 +35,9 @@ struct SidePlay {
   // The same passes by the third of the pitch the kick was made in (this side's own, the middle,
   // the other side's), and those the other side played next: where the ball is lost.
   std::array<int, 3> passes_from{}, passes_lost_from{};
+  // The same passes by the kicker's uniform number (index 1-11), and those the other side
+  // played next: which players lose the ball.
+  std::array<int, 12> passes_by{}, passes_lost_by{};
   // kicks in play, and of them those another player's kick, tackle or catch met in the same cycle (the
   // server adds the kicks up): a teammate's, an opponent's
   int kicks_in_play = 0, kicks_with_mate = 0, kicks_with_opponent = 0;
