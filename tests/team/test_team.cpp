@@ -912,6 +912,18 @@ TEST(Tactics, APressedPlayerPassesWhereNoOpponentSeenLatelyGetsThereFirst) {
   EXPECT_LT(std::abs(pass(true) + 70), 15);  // toward number 8
 }
 
+// In our half outside our third a player with room passes too, when a pass gains more than a
+// dribble: number 7, nobody near, passes to number 10 seen 20 m upfield.
+TEST(Tactics, UnpressedInOurHalfTheBallIsPassedUpfield) {
+  Player seven('l', 7);  // at (-23, -7), facing the centre spot
+  seven.cycle();
+  seven.time = 1;
+  const std::string kick =
+      seven.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 0.5 0) ((p \"FuzzySoccer\" 10) 20 0))"});
+  EXPECT_EQ(seven.tactics.stats().passes, 1) << kick;
+  EXPECT_EQ(seven.tactics.stats().dribbles, 0) << kick;
+}
+
 // In play a pass goes only to a teammate seen in the last 20 cycles: a pressed player that has
 // seen none of them does not pass to their formation spots, and passes once it sees one there.
 TEST(Tactics, InPlayAPassGoesOnlyToATeammateSeenLately) {

@@ -29,8 +29,8 @@ bool keep(const Situation& s, Memory& m, rcss::Commands& out) {
 // Near our goal a ball at the feet is passed, dribbled out or cleared (helios-base took four of
 // five clearances: docs/results/ball-losses.md), near theirs it is shot; a pressed
 // player passes, dribbles or holds the ball, whichever the planner values more (the rule set
-// would dribble into them); in our half the ball is dribbled where no opponent gets to it first,
-// and in their half short of the final third also passed. With none of these on, it is kept. In
+// would dribble into them); short of their final third the ball is passed or dribbled where no
+// opponent gets to it first, whichever gains more. With none of these on, it is kept. In
 // their final third the ball is the rule set's; a rule set that shoots was evolved to beat a
 // goalkeeper and defenders from there (trainer/configs/opponents/) and shoots for itself.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot) {
@@ -49,7 +49,7 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
     }
     if (pressed || s.ball.x < kFinalThird) {
       if (const std::optional<BallMove> move =
-              plan(s, {.passes = pressed || s.ball.x >= 0, .dribbles = true, .holds = pressed})) {
+              plan(s, {.passes = true, .dribbles = true, .holds = pressed})) {
         play(s, m, *move, out);
         return true;
       }
