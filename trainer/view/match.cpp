@@ -137,7 +137,7 @@ void follow_kicks(MatchSummary& m, const std::vector<Kick>& kicks, const std::ve
       if (to.side == from.side) ++p.own_half_kept;
     }
     if (to.side != from.side || to.unum != from.unum) {  // not a dribble
-      const std::size_t by = static_cast<std::size_t>(std::clamp(from.unum, 0, 11));
+      const std::size_t by = std::min(static_cast<std::size_t>(from.unum), p.passes_by.size() - 1);
       ++p.passes;
       ++p.passes_from[static_cast<std::size_t>(third[k])];
       ++p.passes_by[by];
