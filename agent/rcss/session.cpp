@@ -181,6 +181,7 @@ void Session::decide(std::vector<std::string>& out) {
   if (!tactics_ || !tactics_->take(world_, c)) {
     player_.act(senses, c);
     ++stats_.decisions;
+    if (c.kick()) ++stats_.rule_kicks;
     if (tactics_ && !c.command()) tactics_->idle(world_, c);
   }
   if (tactics_) tactics_->look(world_, c);

@@ -92,7 +92,8 @@ class Tactics {
 };
 
 struct SessionStats {
-  int cycles = 0, decisions = 0, body_commands = 0, neck_commands = 0, says = 0, errors = 0, ignored = 0;
+  int cycles = 0, decisions = 0, rule_kicks = 0, body_commands = 0, neck_commands = 0, says = 0, errors = 0,
+      ignored = 0;
 };
 
 class Session {

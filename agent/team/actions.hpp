@@ -29,7 +29,7 @@ enum class Duty : std::uint8_t {
 struct TacticsStats {
   int chaser = 0, receiver = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0,
       search = 0, catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0, passes = 0,
-      holds = 0;  // kicks: the tactics' own
+      holds = 0, clears = 0, shots = 0;  // kicks: the tactics' own
 };
 
 // A player's memory of its own play.

@@ -7,6 +7,8 @@
 #include <initializer_list>
 #include <optional>
 
+#include <spdlog/spdlog.h>
+
 #include "skills/shot.hpp"
 
 namespace team {
@@ -256,9 +258,15 @@ std::optional<BallMove> plan(const Situation& s, MoveKinds kinds) {
 }
 
 void play(const Situation& s, Memory& m, const BallMove& move, rcss::Commands& out) {
+  static constexpr const char* kNames[] = {"shot", "pass", "through pass", "dribble", "hold", "clearance"};
+  spdlog::debug("cycle {}: player {} plays a {} to ({:.1f}, {:.1f}), worth {:.3f}", s.w.time(), s.unum,
+                kNames[static_cast<int>(move.kind)], move.at.x, move.at.y, move.value);
   switch (move.kind) {
     case Move::Shot:
-    case Move::Clear: kick_well(s, m, move.at, s.w.ball_speed_max(), out); return;
+    case Move::Clear:
+      ++(move.kind == Move::Shot ? m.stats.shots : m.stats.clears);
+      kick_well(s, m, move.at, s.w.ball_speed_max(), out);
+      return;
     case Move::Pass:
     case Move::ThroughPass:
       ++m.stats.passes;

@@ -830,9 +830,10 @@ TEST(Tactics, TheNearestPlaysTheRuleSetAndTheOthersHoldTheirSpots) {
       "((f g r t) 33.25 -12.17) ((f g r b) 33.25 12.17) ((f r 0) 37.5 0) ((f r t 10) 38.81 -14.93) "
       "((f r b 10) 38.81 14.93)";
   Player taker('l', 10);
-  in_play_at(taker, flags);
+  const std::string k = in_play_at(taker, flags);
   EXPECT_EQ(taker.tactics.duty(), team::Duty::Chaser);
   EXPECT_EQ(taker.session.stats().decisions, 1);
+  EXPECT_EQ(taker.session.stats().rule_kicks, k.rfind("(kick ", 0) == 0 ? 1 : 0) << k;  // counted as sent
 
   Player back('l', 2);  // at (-35, -22), the ball 40 m ahead: player 10's spot is nearer
   back.cycle();
