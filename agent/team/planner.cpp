@@ -36,6 +36,8 @@ constexpr double kHoldRoom = 3;    // metres: an opponent a dash nearer next cyc
 constexpr double kHoldWay = 30;    // degrees between the spots around the body a hold tries
 constexpr double kHoldNear = 0.6;  // metres from the body: clear of it (player_size + ball_size 0.385)
 constexpr double kHoldFar = 10;    // metres: opponents further than this from a held ball count alike
+constexpr double kClearWide = 80;  // degrees off upfield: the widest way a clearance goes
+constexpr double kClearWay = 10;   // degrees between the ways a clearance tries
 // The evaluator's weights, in units of the ball's place (place_value).
 constexpr double kShotWorth = 2;          // a shot that is on beats any pass
 constexpr double kPassRisk = 0.05;        // a pass, even one checked, can go astray
@@ -210,6 +212,40 @@ void holds(const Situation& s, std::vector<BallMove>& out) {
   if (best) out.push_back(*best);
 }
 
+// Clearances: the ball kicked as hard as one kick can along a fan of ways upfield, each met
+// where the first player could get to it, a teammate seen lately or an opponent (or where it
+// leaves the pitch, theirs then). An unchecked clearance toward the wing was met by them a
+// median 15 m from where it was kicked (docs/results/pressure.md).
+void clearances(const Situation& s, std::vector<BallMove>& out) {
+  const double reach = s.w.kickable_area() - kSureKick;
+  const std::vector<Threat> them = s.threats(true);
+  for (double way = -kClearWide; way <= kClearWide; way += kClearWay) {
+    const double ux = std::cos(way * kDeg), uy = std::sin(way * kDeg);
+    BallMove clear;
+    clear.kind = Move::Clear;
+    clear.direction = s.bearing(s.ball, {s.ball.x + 10 * ux, s.ball.y + 10 * uy});
+    clear.speed = plan_kick(s, clear.direction, s.w.ball_speed_max()).speed;
+    if (clear.speed <= 0) continue;
+    clear.velocity = {clear.speed * ux, clear.speed * uy};
+    double roll = 0, step = clear.speed;
+    for (int c = 1; c <= Situation::kHorizon && clear.receiver == 0; ++c) {
+      roll += step;
+      step *= s.decay;
+      const Spot p{s.ball.x + roll * ux, s.ball.y + roll * uy};
+      if (std::abs(p.x) > kL || std::abs(p.y) > rcss::kPitchHalfWidth) break;
+      clear.at = p;
+      clear.cycles = c;
+      if (s.beaten_to(them, p, c, true)) break;
+      // a teammate hears of it a cycle late, as a pass's receiver does
+      for (int u = 1; u <= kTeamSize && clear.receiver == 0; ++u)
+        if (const std::optional<Spot> mate = s.mate(u, kMateMemory);
+            mate && u != s.unum && u != s.f.goalkeeper && distance(*mate, p) - reach <= s.dashed(c - 2))
+          clear.receiver = u;
+    }
+    if (clear.cycles > 0) out.push_back(clear);
+  }
+}
+
 }  // namespace
 
 // The ball's place where a move leaves it ours, less what each kind of move risks; a shot that
@@ -223,7 +259,11 @@ double evaluate(const Situation& s, const BallMove& move) {
     case Move::ThroughPass: return place_value(move.at) - kPassRisk - kRollRisk * move.cycles;
     case Move::Dribble: return place_value(move.at) + kKeep - kRollRisk * move.cycles;
     case Move::Hold: return place_value(s.ball) - kHoldRisk;
-    case Move::Clear: return (1 - kClearLoss) * place_value(move.at) - kClearLoss;
+    case Move::Clear:  // a teammate's first: as good as a pass (not at a restart kept short); else
+                       // mostly theirs where it is met
+      if (move.receiver != 0 && !short_restart(s))
+        return place_value(move.at) - kPassRisk - kRollRisk * move.cycles;
+      return (1 - kClearLoss) * place_value(move.at) - kClearLoss;
   }
   return 0;
 }
@@ -239,12 +279,7 @@ std::vector<BallMove> candidates(const Situation& s, MoveKinds kinds) {
   if (kinds.passes) passes(s, out);
   if (kinds.dribbles) dribbles(s, out);
   if (kinds.holds) holds(s, out);
-  if (kinds.clears) {  // toward the nearer wing, upfield
-    BallMove clear;
-    clear.kind = Move::Clear;
-    clear.at = {std::min(s.ball.x + 30, kL), s.ball.y < 0 ? -28.0 : 28.0};
-    out.push_back(clear);
-  }
+  if (kinds.clears) clearances(s, out);
   for (BallMove& m : out) m.value = evaluate(s, m);
   return out;
 }

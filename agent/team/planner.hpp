@@ -18,10 +18,10 @@ enum class Move : std::uint8_t { Shot, Pass, ThroughPass, Dribble, Hold, Clear }
 struct BallMove {
   Move kind = Move::Pass;
   double direction = 0, speed = 0;  // the kick's way (degrees off the body) and the ball's speed
-  int cycles = 0;                   // until the ball is met (a shot or clearance: 0)
+  int cycles = 0;                   // until the ball is met (a shot: 0)
   Spot at{};                        // where it is met, or aimed at (ours)
   Spot velocity{};                  // the ball's as it leaves (ours)
-  int receiver = 0;                 // a pass's, by uniform number
+  int receiver = 0;                 // a pass's (or a clearance's teammate), by uniform number
   double value = 0;                 // the evaluator's score
 };
 

@@ -429,7 +429,7 @@ TEST(Tactics, AKickOffsTakerLeavesItsPassAlone) {
 
 // A goal kick must leave our area before anyone plays it: the keeper does not pass to a
 // teammate inside the area (such a pass, rolling slowly across the area, let the referee drop
-// the ball at the 100th cycle), and clears instead when nobody outside is in reach.
+// the ball at the 100th cycle), and clears upfield instead when nobody outside is in reach.
 TEST(Tactics, AGoalKickIsNotPassedToATeammateInOurArea) {
   // player 2 inside our area, 12 m from the keeper; every other teammate beyond a pass's 30 m
   std::string spots = "spots:\n  1: [-50, 0]\n  2: [-40, -15]\n";
@@ -450,7 +450,7 @@ TEST(Tactics, AGoalKickIsNotPassedToATeammateInOurArea) {
   };
   const std::string c = goal_kick(f);
   ASSERT_EQ(c.rfind("(kick ", 0), 0u) << c;
-  EXPECT_GT(std::stod(c.substr(c.rfind(' ') + 1)), 0) << c;  // upfield toward the wing, not at player 2 (-58)
+  EXPECT_GT(std::stod(c.substr(c.rfind(' ') + 1)), -30) << c;  // upfield, not at player 2 (-58)
   // and a goal kick passed to a midfielder outside the area goes as fast as a kick can send it
   const std::string pass = goal_kick(team::default_formation());
   ASSERT_EQ(pass.rfind("(kick ", 0), 0u) << pass;
@@ -1030,6 +1030,29 @@ TEST(Tactics, InOurThirdTheBallIsDribbledOutRatherThanCleared) {
   Player pressed('l', 3);
   in_play_at(pressed, "", " ((p \"HELIOS\" 9) 1.5 10)");
   EXPECT_EQ(pressed.tactics.stats().dribbles, 0);
+}
+
+// A clearance goes the way where no opponent gets to the ball first: number 3 at (-35, -7),
+// facing their goal, pressed by an opponent 2.5 m off to its right, with another 8 m off in the
+// way toward the nearer wing that clearances used to take unchecked (35 degrees left).
+TEST(Tactics, AClearanceGoesWhereNoOpponentMeetsItFirst) {
+  Player three('l', 3);
+  const std::string k = in_play_at(three, "", " ((p \"HELIOS\" 9) 2.5 60) ((p \"HELIOS\" 8) 8 -35)");
+  EXPECT_EQ(three.tactics.stats().clears, 1) << k;
+  double power = 0, dir = 0;
+  ASSERT_EQ(std::sscanf(k.c_str(), "(kick %lf %lf)", &power, &dir), 2) << k;
+  EXPECT_GT(std::abs(dir + 35), 20) << k;
+}
+
+// Short of their final third a pressed player with nothing safe (no pass, dribble or hold)
+// clears the ball where no opponent meets it first, rather than leave it to the rule set, whose
+// kicks there went to the other side 24 times in 25: number 7 at (-23, -7), an opponent 1 m
+// ahead, nobody else seen.
+TEST(Tactics, ShortOfTheFinalThirdAPlayerWithNothingSafeClearsTheBall) {
+  Player seven('l', 7);
+  const std::string k = in_play_at(seven, "", " ((p \"HELIOS\" 9) 1 0)");
+  EXPECT_EQ(seven.session.stats().decisions, 0) << k;
+  EXPECT_EQ(seven.tactics.stats().clears, 1) << k;
 }
 
 // A kick is exact only at the speed asked: a ball lying still half a metre ahead leaves at most

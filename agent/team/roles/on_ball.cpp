@@ -30,9 +30,10 @@ bool keep(const Situation& s, Memory& m, rcss::Commands& out) {
 // five clearances: docs/results/ball-losses.md), near theirs it is shot; a pressed
 // player passes, dribbles or holds the ball, whichever the planner values more (the rule set
 // would dribble into them); short of their final third the ball is passed or dribbled where no
-// opponent gets to it first, whichever gains more. With none of these on, it is kept. In
-// their final third the ball is the rule set's; a rule set that shoots was evolved to beat a
-// goalkeeper and defenders from there (trainer/configs/opponents/) and shoots for itself.
+// opponent gets to it first, whichever gains more. With none of these on, it is kept, else
+// cleared. In their final third the ball is the rule set's; a rule set that shoots was evolved
+// to beat a goalkeeper and defenders from there (trainer/configs/opponents/) and shoots for
+// itself.
 bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoot) {
   m.count(Duty::Chaser);
   if (s.kickable) {
@@ -54,6 +55,13 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
         return true;
       }
       if (keep(s, m, out)) return true;
+      // with nothing safe, a checked clearance: the rule set's kicks here went to the other
+      // side 24 times in 25 (docs/results/pressure.md)
+      if (s.ball.x < kFinalThird)
+        if (const std::optional<BallMove> clear = plan(s, {.clears = true})) {
+          play(s, m, *clear, out);
+          return true;
+        }
     }
   } else if (s.w.step() <= m.dribble_until) {  // after its dribbled ball
     go_to_ball(s, out, 100);
