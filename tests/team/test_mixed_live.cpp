@@ -85,7 +85,11 @@ TEST(Live, MixedTeamsOfOursAndHeliosBaseJoinWithTheirNumbers) {
                 mixed("9-11", "MixA") + "' '" + mixed("1-8", "MixB") + "' server::half_time=15 2>&1");
   ASSERT_EQ(code, 0) << out;
   std::printf("[   live   ] %s", out.c_str());
-  EXPECT_TRUE(has(out, " MixB after 300 cycles")) << out;
+  // both halves played: the referee ends a half only once a set play called on its last cycle
+  // has been taken (a foul at cycle 299 ended this match at 301)
+  const std::size_t after = out.find(" MixB after ");
+  ASSERT_NE(after, std::string::npos) << out;
+  EXPECT_GE(std::stoi(out.substr(after + 12)), 300) << out;
   const std::string left = brain::read_text_file(dir / "left.log", "left log");
   const std::string right = brain::read_text_file(dir / "right.log", "right log");
   const std::string server = brain::read_text_file(dir / "server.log", "server log");
