@@ -102,11 +102,18 @@ void rolls(const Situation& s, const std::vector<Threat>& them, BallMove move,
   }
 }
 
+// Whether a teammate at `at` meets a kicked ball at `p` after `cycles` of roll: it hears of the
+// kick the cycle after it and may have to turn, so it has a cycle less of running than the ball
+// rolls, and one more in hand (of our passes helios-base took, it took half after the ball had
+// reached the receive point: docs/results/passes.md).
+bool meets_in_time(const Situation& s, Spot at, Spot p, int cycles) {
+  return distance(at, p) - (s.w.kickable_area() - kSureKick) <= s.dashed(cycles - 2);
+}
+
 // Passes to each field teammate 3-35 m away (where it is believed to be): to its feet or
 // 5-10 degrees aside, and through passes 5 or 10 m beyond it toward their goal, that it meets,
 // turning once and running, before any opponent could get to the ball.
 void passes(const Situation& s, std::vector<BallMove>& out) {
-  const double reach = s.w.kickable_area() - kSureKick;
   const std::vector<Threat> them = s.threats(true);
   const PlayMode mode = s.w.play_mode().mode;
   const bool short_only = short_restart(s);
@@ -125,10 +132,7 @@ void passes(const Situation& s, std::vector<BallMove>& out) {
     // a goal kick must leave the area before anyone plays it: one rolling to a teammate in the
     // area let the referee drop the ball (docs/results/team-matches.md)
     if (mode == PlayMode::GoalKick && in_our_area(at)) continue;
-    // the receiver hears the pass the cycle after the kick and may have to turn: a cycle less
-    // of running than the ball rolls, and one more in hand (of our passes helios-base took, it
-    // took half after the ball had reached the receive point: docs/results/passes.md)
-    const auto meets = [&](Spot p, int c) { return distance(at, p) - reach <= s.dashed(c - 2); };
+    const auto meets = [&](Spot p, int c) { return meets_in_time(s, at, p, c); };
     const double to = std::atan2(at.y - s.ball.y, at.x - s.ball.x) / kDeg;
     // a set play's pass may also be sent to arrive slowly, at kArrival
     const double slow = kArrival + (1 - s.decay) * d;
@@ -217,7 +221,6 @@ void holds(const Situation& s, std::vector<BallMove>& out) {
 // leaves the pitch, theirs then). An unchecked clearance toward the wing was met by them a
 // median 15 m from where it was kicked (docs/results/pressure.md).
 void clearances(const Situation& s, std::vector<BallMove>& out) {
-  const double reach = s.w.kickable_area() - kSureKick;
   const std::vector<Threat> them = s.threats(true);
   for (double way = -kClearWide; way <= kClearWide; way += kClearWay) {
     const double ux = std::cos(way * kDeg), uy = std::sin(way * kDeg);
@@ -236,10 +239,9 @@ void clearances(const Situation& s, std::vector<BallMove>& out) {
       clear.at = p;
       clear.cycles = c;
       if (s.beaten_to(them, p, c, true)) break;
-      // a teammate hears of it a cycle late, as a pass's receiver does
       for (int u = 1; u <= kTeamSize && clear.receiver == 0; ++u)
         if (const std::optional<Spot> mate = s.mate(u, kMateMemory);
-            mate && u != s.unum && u != s.f.goalkeeper && distance(*mate, p) - reach <= s.dashed(c - 2))
+            mate && u != s.unum && u != s.f.goalkeeper && meets_in_time(s, *mate, p, c))
           clear.receiver = u;
     }
     if (clear.cycles > 0) out.push_back(clear);
