@@ -299,18 +299,9 @@ void play(const Situation& s, Memory& m, const BallMove& move, rcss::Commands& o
   spdlog::debug("cycle {}: player {} plays a {} to ({:.1f}, {:.1f}), worth {:.3f}", s.w.time(), s.unum,
                 kNames[static_cast<int>(move.kind)], move.at.x, move.at.y, move.value);
   switch (move.kind) {
-    case Move::Clear:
-      ++m.stats.clears;
-      // one a teammate meets first is a pass: said, so that it goes to the ball (a third of the
-      // passes were no longer said when such clearances came in: docs/results/pressure.md)
-      if (move.receiver != 0) {
-        m.pass = {s.w.step(), move.receiver, move.at, s.ball, move.velocity};
-        break;
-      }
-      kick_well(s, m, move.at, s.w.ball_speed_max(), out);
-      return;
     case Move::Shot:
-      ++m.stats.shots;
+    case Move::Clear:
+      ++(move.kind == Move::Shot ? m.stats.shots : m.stats.clears);
       kick_well(s, m, move.at, s.w.ball_speed_max(), out);
       return;
     case Move::Pass:

@@ -1044,18 +1044,6 @@ TEST(Tactics, AClearanceGoesWhereNoOpponentMeetsItFirst) {
   EXPECT_GT(std::abs(dir + 35), 20) << k;
 }
 
-// A clearance a teammate meets first is said as a pass to it, so that the teammate goes to
-// meet it: number 3 at (-35, -7), facing their goal, pressed 1 m ahead, number 7 out wide.
-TEST(Tactics, AClearanceATeammateMeetsFirstIsSaidAsAPass) {
-  Player three('l', 3);
-  const std::string k = in_play_at(three, "", " ((p \"HELIOS\" 9) 1 0) ((p \"FuzzySoccer\" 7) 28 -40)");
-  ASSERT_EQ(three.tactics.stats().clears, 1) << k;
-  ASSERT_EQ(three.said.rfind("(say \"p", 0), 0u) << k << " " << three.said;
-  const rcss::say::Heard h = rcss::say::decode(three.said.substr(6, 10), 3.0);
-  ASSERT_TRUE(h.pass) << three.said;
-  EXPECT_EQ(h.pass->receiver, 7);
-}
-
 // Short of their final third a pressed player with nothing safe (no pass, dribble or hold)
 // clears the ball where no opponent meets it first, rather than leave it to the rule set, whose
 // kicks there went to the other side 24 times in 25: number 7 at (-23, -7), an opponent 1 m
