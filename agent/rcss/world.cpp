@@ -108,6 +108,14 @@ double checked(const Message& m, std::string_view name, double fallback, double 
 
 }  // namespace
 
+double TackleParams::chance(double ahead, double aside) const {
+  const double reach = ahead < 0 ? back_dist : dist;
+  if (reach <= 0) return 0;
+  const double fail =
+      std::pow(std::abs(ahead) / reach, exponent) + std::pow(std::abs(aside) / width, exponent);
+  return std::max(0.0, 1 - fail);
+}
+
 PlayerPhysics read_physics(const Message& m, PlayerPhysics p) {
   p.decay = checked(m, "player_decay", p.decay, 0, 0.99);
   p.inertia_moment = checked(m, "inertia_moment", p.inertia_moment, 0, 100);
@@ -125,6 +133,10 @@ void WorldModel::on_params(const Message& m) {
   if (m.kind == Message::Kind::ServerParam) {
     ball_size_ = checked(m, "ball_size", ball_size_, 0.01, 10);
     ball_decay_ = checked(m, "ball_decay", ball_decay_, 0, 1);
+    tackle_.dist = checked(m, "tackle_dist", tackle_.dist, 0, 10);
+    tackle_.back_dist = checked(m, "tackle_back_dist", tackle_.back_dist, 0, 10);
+    tackle_.width = checked(m, "tackle_width", tackle_.width, 0.01, 10);
+    tackle_.exponent = checked(m, "tackle_exponent", tackle_.exponent, 0.1, 100);
     kick_power_rate_ = checked(m, "kick_power_rate", kick_power_rate_, 0, 1);
     ball_accel_max_ = checked(m, "ball_accel_max", ball_accel_max_, 0, 100);
     ball_speed_max_ = checked(m, "ball_speed_max", ball_speed_max_, 0, 100);

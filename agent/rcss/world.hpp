@@ -35,6 +35,14 @@ struct PlayerPhysics {
   double top_speed() const { return std::min(speed_max, 100 * dash_power_rate * effort_max / (1 - decay)); }
 };
 
+// rcssserver's tackle: it reaches a ball up to `dist` ahead of the body (`back_dist` behind) and
+// `width` aside, and fails with probability (ahead / dist)^exponent + (aside / width)^exponent.
+struct TackleParams {
+  double dist = 2, back_dist = 0, width = 1.25, exponent = 6;
+  // The chance that a tackle takes a ball `ahead` metres in front of the body and `aside` off it.
+  double chance(double ahead, double aside) const;
+};
+
 // The type parameters in a server_param or player_type message, over `fallback`'s.
 PlayerPhysics read_physics(const Message& m, PlayerPhysics fallback = {});
 
@@ -129,6 +137,7 @@ class WorldModel {
   double ball_accel_max() const { return ball_accel_max_; }
   double ball_speed_max() const { return ball_speed_max_; }
   double ball_decay() const { return ball_decay_; }
+  const TackleParams& tackle() const { return tackle_; }
   // The default player type (type 0), and of the types the server sent, the fastest: what an
   // opponent of unknown type may be.
   const PlayerPhysics& default_type() const { return types_[0]; }
@@ -199,6 +208,7 @@ class WorldModel {
   std::array<PlayerPhysics, 32> types_{};
   int type_ = 0, types_sent_ = 1;
   double ball_size_ = 0.085, ball_decay_ = 0.94;
+  TackleParams tackle_;
   double kick_power_rate_ = 0.027, ball_accel_max_ = 2.7, ball_speed_max_ = 3;
   int half_time_ = 3000;
   double catchable_length_ = 1.2;

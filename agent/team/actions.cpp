@@ -6,10 +6,9 @@
 
 namespace team {
 namespace {
-constexpr double kLayRoom = 3.5;    // metres: with no opponent this near the ball, a kick may take two
-constexpr double kKickShort = 0.4;  // metres a cycle: two kicks must gain this over one
-constexpr double kSideStep = 5;     // metres: nearer spots are reached facing the ball
-constexpr double kTackleDist = 2, kTackleWidth = 1.25;  // rcssserver 19's tackle_dist, tackle_width
+constexpr double kLayRoom = 3.5;      // metres: with no opponent this near the ball, a kick may take two
+constexpr double kKickShort = 0.4;    // metres a cycle: two kicks must gain this over one
+constexpr double kSideStep = 5;       // metres: nearer spots are reached facing the ball
 constexpr double kTacklePush = 2.7;   // metres a cycle: tackle_power_rate * max_tackle_power
 constexpr double kTackleGain = 0.8;   // metres a cycle upfield: a weaker push leaves them the ball
 constexpr double kRecoveryDash = 40;  // about stamina_inc_max (45): a dash that costs no more
@@ -165,18 +164,17 @@ void hold(const Situation& s, Spot spot, rcss::Commands& out, double close) {
   run(dir, power, out);
 }
 
-// In our half only. The server's odds of failing: (ahead / tackle_dist)^6 + (aside /
-// tackle_width)^6; a tackle, won or lost, then holds the player for tackle_cycles (10). Its push
-// is tackle_power_rate * max_tackle_power * (1 - |dir| / 180) * (1 - 0.5 |ball's direction| /
-// 180), nothing backward, added to the ball's velocity: the direction that sends it furthest
-// upfield.
+// In our half only, at the server's odds (rcss::TackleParams); a tackle, won or lost, then
+// holds the player for tackle_cycles (10). Its push is tackle_power_rate * max_tackle_power *
+// (1 - |dir| / 180) * (1 - 0.5 |ball's direction| / 180), nothing backward, added to the
+// ball's velocity: the direction that sends it furthest upfield.
 bool tackle(const Situation& s, Memory& m, rcss::Commands& out, double fails, bool contested) {
   if (s.kickable || s.ball.x > 0 || s.w.ball_age() > 1) return false;
   if (contested && !s.opponent_near(s.ball, kHeld)) return false;
   const double a = s.ball_direction * kDeg;
   const double ahead = s.ball_distance * std::cos(a), aside = s.ball_distance * std::sin(a);
   if (ahead <= 0) return false;
-  if (std::pow(ahead / kTackleDist, 6) + std::pow(std::abs(aside) / kTackleWidth, 6) > fails) return false;
+  if (1 - s.w.tackle().chance(ahead, aside) > fails) return false;
   double best_dir = 0, best_x = -1e9;
   for (double dir = -90; dir <= 90; dir += 5) {
     const double push =

@@ -11,7 +11,6 @@ constexpr double kReach = 1;         // metres: about a kickable distance
 constexpr double kMateAtBall = 1.5;  // metres: a teammate this near the ball is taking the set play
 constexpr int kTakerMemory = 5;      // cycles: a teammate seen at the ball this lately is there still
 constexpr double kCloser = 0.1;      // metres: a player nearer the ball by this is surely nearer
-constexpr double kTackleDist = 2;    // rcssserver 19's tackle_dist
 constexpr double kPassReach = 1.5;   // metres: an opponent this near a pass's way takes it
 constexpr double kUnseenPace = 0.5;  // metres a cycle an opponent out of sight is allowed to have gone
 constexpr int kPassListen = 20;      // cycles a said pass is still on its way
@@ -270,7 +269,7 @@ std::vector<Threat> Situation::threats(bool pass) const {
 
 bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycles, bool pass) const {
   const double reach =
-      (pass ? kPassReach : kTackleDist) + opponent_speed_ * (pass ? dashed(cycles - 1) : cycles);
+      (pass ? kPassReach : w.tackle().dist) + opponent_speed_ * (pass ? dashed(cycles - 1) : cycles);
   for (const Threat& t : threats) {
     const double dx = t.at.x - at.x, dy = t.at.y - at.y, r = reach + t.slack;
     if (dx * dx + dy * dy <= r * r) return true;

@@ -286,6 +286,19 @@ TEST(WorldModel, SensesTheNearestOpponentSeenLately) {
   EXPECT_FALSE(world.senses().percept.opponent_visible);
 }
 
+// The tackle's reach and odds are the server's as it sent them, not rcssserver 19's defaults.
+TEST(WorldModel, TheTacklesOddsAreTheServers) {
+  rcss::Decoder d;
+  rcss::WorldModel world;
+  EXPECT_NEAR(world.tackle().chance(1, 0), 1 - std::pow(0.5, 6), 1e-9);  // before any server_param
+  world.apply(d.decode("(server_param (tackle_dist 2.5)(tackle_width 1)(tackle_back_dist 0.5))"));
+  EXPECT_EQ(world.tackle().dist, 2.5);
+  EXPECT_NEAR(world.tackle().chance(1.25, 0), 1 - std::pow(0.5, 6), 1e-9);
+  EXPECT_NEAR(world.tackle().chance(-0.25, 0.5), 1 - 2 * std::pow(0.5, 6), 1e-9);
+  EXPECT_EQ(world.tackle().chance(0, 1.1), 0);   // beyond tackle_width aside
+  EXPECT_EQ(world.tackle().chance(-0.6, 0), 0);  // beyond tackle_back_dist behind
+}
+
 // The referee stops the ball for a set play: a ball seen rolling stays where it was at the call.
 TEST(WorldModel, TheBallLiesStillForASetPlay) {
   rcss::Decoder d;
