@@ -229,8 +229,8 @@ TEST(Match, HowLongEachSideHadTheBall) {
 
 // Kicks in play that another player's kick, tackle or catch met in the same cycle (rcssserver adds
 // them up), from the players' flags in the show after the kick: left's 10 kicks at 2 as right's
-// 10 tackles, at 11 with left's 9 kicking too, at 21 alone (right's 10 still held after its
-// tackle, left's 9 with a kick that missed the ball).
+// 10 tackles (a contest, left's kick next), at 11 with left's 9 kicking too, at 21 alone (right's
+// 10 still held after its tackle, left's 9 with a kick that missed the ball).
 TEST(Match, KicksMetByAnotherPlayersInTheSameCycle) {
   const auto cycle = [](int time, double bx, double vx, double x, const char* l10, const char* l9,
                         const char* r10) {
@@ -249,10 +249,18 @@ TEST(Match, KicksMetByAnotherPlayersInTheSameCycle) {
   EXPECT_EQ(m.side[0].kicks_with_mate, 1);
   EXPECT_EQ(m.side[0].kicks_with_opponent, 1);
   EXPECT_EQ(m.side[1].kicks_in_play, 0);
+  EXPECT_EQ(m.contests, 1);
+  EXPECT_EQ(m.contests_next[0], 1);
+  EXPECT_EQ(m.contests_next[1], 0);
   const std::string text = view::summary_text(m);
   EXPECT_NE(text.find("left   kicks in play 3: another player's kick, tackle or catch in the same cycle, a "
                       "teammate's 1, an opponent's 1"),
             std::string::npos)
+      << text;
+  EXPECT_NE(
+      text.find("contests in play (both sides touched the ball in one cycle) 1: the next kick left's 1, "
+                "right's 0"),
+      std::string::npos)
       << text;
 }
 

@@ -99,6 +99,8 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
   EXPECT_NE(table.find("| of them, the receiver's touch next (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by a teammate's (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by an opponent's (%) |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| contests in play (both sides touched the ball in one cycle) |"), std::string::npos)
+      << table;
   EXPECT_NE(table.find("| passes lost in our third (the other side's touch next) |"), std::string::npos)
       << table;
   EXPECT_NE(test_support::error_of([&] {

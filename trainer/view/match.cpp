@@ -73,8 +73,9 @@ Kick kicker_in(const Show& s) {
   return k;
 }
 
-// A kick in play, and whether another player kicked or tackled the ball in the same cycle.
-void count_shared(SidePlay& p, const Show& before, const Show& after, const Kick& kicker) {
+// A kick in play, and whether another player kicked or tackled the ball in the same cycle;
+// true when one of the other side did.
+bool count_shared(SidePlay& p, const Show& before, const Show& after, const Kick& kicker) {
   ++p.kicks_in_play;
   bool mate = false, opponent = false;
   for (const LoggedPlayer& o : after.players) {
@@ -83,6 +84,7 @@ void count_shared(SidePlay& p, const Show& before, const Show& after, const Kick
   }
   p.kicks_with_mate += mate;
   p.kicks_with_opponent += opponent;
+  return opponent;
 }
 
 // The side of the first kick after each set play's own, before the next set play (kicks in
@@ -118,11 +120,12 @@ void score_shots(MatchSummary& m, const std::vector<Shot>& shots,
 }
 
 // Of each kick in play (`in_play[k]`) whose next kick came before any referee call: whether that
-// next kick was its side's, for kicks in the side's own half (`own_half[k]`), and for passes,
-// the kicks that the next one was another player's, by the third they were made in (`third[k]`).
+// next kick was its side's, for kicks in the side's own half (`own_half[k]`) and contests
+// (`contested[k]`), and for passes, the kicks that the next one was another player's, by the
+// third they were made in (`third[k]`).
 void follow_kicks(MatchSummary& m, const std::vector<Kick>& kicks, const std::vector<bool>& in_play,
-                  const std::vector<bool>& own_half, const std::vector<int>& third,
-                  const std::vector<RefereeRecord>& calls) {
+                  const std::vector<bool>& own_half, const std::vector<bool>& contested,
+                  const std::vector<int>& third, const std::vector<RefereeRecord>& calls) {
   std::size_t c = 0;
   for (std::size_t k = 0; k + 1 < kicks.size(); ++k) {
     const Kick &from = kicks[k], &to = kicks[k + 1];
@@ -131,6 +134,10 @@ void follow_kicks(MatchSummary& m, const std::vector<Kick>& kicks, const std::ve
     for (std::size_t i = c; i < calls.size() && calls[i].time <= to.time && !stopped; ++i)
       stopped = calls[i].mode != "play_on";
     if (!in_play[k] || stopped) continue;
+    if (contested[k]) {
+      ++m.contests;
+      ++m.contests_next[to.side == 'l' ? 0 : 1];
+    }
     SidePlay& p = m.side[from.side == 'l' ? 0 : 1];
     if (own_half[k]) {
       ++p.own_half_kicks;
@@ -242,6 +249,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   std::vector<std::pair<int, char>> kicks;  // cycle, kicking side
   std::vector<Kick> kickers;                // the same with the kicker's number
   std::vector<bool> in_play, own_half;      // of each kick: made in play on (in its side's own half)
+  std::vector<bool> contested;              // and met by an opponent's touch in the same cycle
   std::vector<int> third;                   // and the third of the pitch, 0 its side's own
   std::vector<Shot> shots;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
@@ -266,7 +274,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
     kicks.emplace_back(s.time, side);
     kickers.push_back({s.time, side, kicker.unum});
     in_play.push_back(log.modes[static_cast<std::size_t>(before.mode)] == "play_on");
-    if (in_play.back()) count_shared(p, before, s, kicker);
+    contested.push_back(in_play.back() && count_shared(p, before, s, kicker));
     own_half.push_back(in_play.back() && (side == 'l' ? before.ball_x < 0 : before.ball_x > 0));
     const double x = side == 'l' ? before.ball_x : -before.ball_x;  // in the kicker's coordinates
     third.push_back(x < kThirdEdge ? 0 : x < -kThirdEdge ? 1 : 2);
@@ -281,7 +289,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   }
   follow_set_plays(m, kicks);
   score_shots(m, shots, kicks, calls);
-  follow_kicks(m, kickers, in_play, own_half, third, calls);
+  follow_kicks(m, kickers, in_play, own_half, contested, third, calls);
   return m;
 }
 
@@ -339,6 +347,8 @@ std::string summary_text(const MatchSummary& m) {
         << ": another player's kick, tackle or catch in the same cycle, a teammate's " << p.kicks_with_mate
         << ", an opponent's " << p.kicks_with_opponent << "\n";
   }
+  out << "contests in play (both sides touched the ball in one cycle) " << m.contests
+      << ": the next kick left's " << m.contests_next[0] << ", right's " << m.contests_next[1] << "\n";
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
     out << (k == 0 ? "left " : "right") << "  had the ball (its kick last) " << p.held << " play-on cycles ("

@@ -69,6 +69,11 @@ struct MatchSummary {
   std::array<SidePlay, 2> side;                 // left, right
   int ball_left_half = 0, ball_right_half = 0;  // play_on cycles with the ball on each side of x = 0
   std::vector<SetPlay> set_plays;
+  // Contests: kicks in play that an opponent's kick, tackle or catch met in the same cycle (the
+  // ball goes neither's way) with a kick after before any referee call, and of those the side
+  // whose kick came next (left, right).
+  int contests = 0;
+  std::array<int, 2> contests_next{};
   std::array<PassAudit, 2> passes{};  // the passes each side said, when the text log was read
 };
 

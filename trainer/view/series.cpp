@@ -79,6 +79,8 @@ MatchFigures figures(const MatchSummary& m, char side) {
   f.said_taken = share(said.to_opponent, said.said);
   f.mate_kicks = share(a.kicks_with_mate, a.kicks_in_play);
   f.opponent_kicks = share(a.kicks_with_opponent, a.kicks_in_play);
+  f.contests = m.contests;
+  f.contests_won = share(m.contests_next[us], m.contests);
   f.lost_own_third = a.passes_lost_from[0];
   f.lost_middle = a.passes_lost_from[1];
   f.lost_their_third = a.passes_lost_from[2];
@@ -177,6 +179,8 @@ std::string series_table(const std::vector<std::vector<MatchSummary>>& series,
       {"of them, the other side's touch next (%)", &MatchFigures::said_taken, 1},
       {"kicks in play met by a teammate's (%)", &MatchFigures::mate_kicks, 1},
       {"kicks in play met by an opponent's (%)", &MatchFigures::opponent_kicks, 1},
+      {"contests in play (both sides touched the ball in one cycle)", &MatchFigures::contests, 1},
+      {"of them, our kick next (%)", &MatchFigures::contests_won, 1},
       {"passes lost in our third (the other side's touch next)", &MatchFigures::lost_own_third, 1},
       {"passes lost in the middle third", &MatchFigures::lost_middle, 1},
       {"passes lost in their third", &MatchFigures::lost_their_third, 1}};

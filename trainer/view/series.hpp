@@ -20,6 +20,7 @@ struct MatchFigures {
   double play_on = 0;                      // play-on cycles
   double passes_said = 0, said_received = 0, said_taken = 0;  // said passes, and who played next (%)
   double mate_kicks = 0, opponent_kicks = 0;  // kicks in play met by a teammate's or opponent's (%)
+  double contests = 0, contests_won = 0;  // contests in play, and the share with this side's kick next (%)
   // passes in play from this side's own third, the middle and the other side's third that the
   // other side played next (a match: a share would be undefined where a match has none)
   double lost_own_third = 0, lost_middle = 0, lost_their_third = 0;
