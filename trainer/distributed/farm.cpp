@@ -261,8 +261,9 @@ std::string FarmEvaluator::report() const {
   std::string s = "evaluations/s by rank:";
   char part[64];
   for (std::size_t r = 0; r < workers_.size(); ++r) {
-    std::snprintf(part, sizeof part, " %zu:%.0f", r,
-                  seconds_ > 0 ? static_cast<double>(workers_[r].evaluated) / seconds_ : 0.0);
+    const double rate = seconds_ > 0 ? static_cast<double>(workers_[r].evaluated) / seconds_ : 0.0;
+    // a tenth below 10: a rank playing rcssserver episodes evaluates less than one a second
+    std::snprintf(part, sizeof part, " %zu:%.*f", r, rate < 10 ? 1 : 0, rate);
     s += part;
   }
   std::snprintf(part, sizeof part, "  messaging %.1f ms, %.0f kB", 1000 * messaging_seconds_,
