@@ -246,7 +246,9 @@ void kill_mid_batch(int signal) {
   const auto pids = ev.server_pids();
   ASSERT_EQ(pids.size(), 1u);
   EXPECT_NE(pids.front(), victim);
-  EXPECT_LT(seconds, 15.0) << "four episodes and one restart";
+  // a bound, not a benchmark: a batch waiting on the dead server would never end, and on a
+  // machine loaded with three match series four episodes and a restart took 16 s
+  EXPECT_LT(seconds, 60.0) << "four episodes and one restart";
   std::printf("[   live   ] batch of 4 with one restart: %.2f s\n", seconds);
 }
 
