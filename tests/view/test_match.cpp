@@ -11,6 +11,7 @@
 #include "support/gzip.hpp"
 #include "support/scratch_dir.hpp"
 #include "view/match.hpp"
+#include "view/series.hpp"
 
 namespace {
 
@@ -262,6 +263,35 @@ TEST(Match, KicksMetByAnotherPlayersInTheSameCycle) {
                 "right's 0"),
       std::string::npos)
       << text;
+}
+
+// Fouls called (the offender is named in the call) and the players shown a card, whose flag
+// stays in every later show: left's 9 booked, right's 10 sent off.
+TEST(Match, FoulsCalledAndCardsShown) {
+  const auto show = [](int time, const char* l9, const char* r10) {
+    return "(show " + std::to_string(time) + " ((b) 0 0 0 0) ((l 9) 0 " + l9 + " -5 0 0 0 0 0) ((r 10) 0 " + r10 +
+           " 5 0 0 0 180 0))\n";
+  };
+  const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + show(1, "0x1", "0x1") +
+                          show(2, "0x40001", "0x1") + show(3, "0x40001", "0xc0001");
+  const std::string rcl =
+      "0,0\t(referee play_on)\n2,0\t(referee foul_charge_l)\n3,0\t(referee foul_push_r)\n4,0\t(referee "
+      "foul_charge_l)\n";
+  const std::vector<view::RefereeRecord> calls = view::parse_rcl_referee(rcl, "f.rcl");
+  const view::MatchSummary m = view::summarise(view::parse_rcg(log, "f.rcg"), &calls);
+  EXPECT_EQ(m.side[0].fouls, 2);
+  EXPECT_EQ(m.side[1].fouls, 1);
+  EXPECT_EQ(m.side[0].yellow_cards, 1);
+  EXPECT_EQ(m.side[0].red_cards, 0);
+  EXPECT_EQ(m.side[1].yellow_cards, 0);  // its yellow became a red
+  EXPECT_EQ(m.side[1].red_cards, 1);
+  ASSERT_EQ(m.set_plays.size(), 3u);
+  EXPECT_EQ(m.set_plays[0].taker, 'r');  // a foul of the left team: the right's free kick
+  const std::string text = view::summary_text(m);
+  EXPECT_NE(text.find("left   fouls called against it 2; players shown a card: yellow 1, red 0"), std::string::npos)
+      << text;
+  EXPECT_EQ(view::figures(m, 'r').cards, 1);
+  EXPECT_EQ(view::figures(m, 'l').fouls, 2);
 }
 
 TEST(Match, TheTextLogsCallsReplaceThePlaymodeRecords) {

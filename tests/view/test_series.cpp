@@ -103,6 +103,8 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
       << table;
   EXPECT_NE(table.find("| passes lost in our third (the other side's touch next) |"), std::string::npos)
       << table;
+  EXPECT_NE(table.find("| fouls called against us |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| our players shown a card |"), std::string::npos) << table;
   EXPECT_NE(test_support::error_of([&] {
               view::load_series((dir.path() / "nothing").string());
             }).find("not a folder of matches"),

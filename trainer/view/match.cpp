@@ -58,6 +58,19 @@ struct Kick {
   int unum = 0;
 };
 
+// The players shown a card at any time of the match: a card's flag stays in every show after it.
+void count_cards(MatchSummary& m, const GameLog& log) {
+  std::array<unsigned long, 24> flags{};  // by side and number
+  for (const Show& s : log.shows)
+    for (const LoggedPlayer& p : s.players)
+      if (p.unum >= 1 && p.unum <= 11) flags[static_cast<std::size_t>((p.side == 'l' ? 0 : 12) + p.unum)] |= p.state;
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    SidePlay& side = m.side[i < 12 ? 0 : 1];
+    side.red_cards += (flags[i] & kLoggedRedCard) ? 1 : 0;
+    side.yellow_cards += (flags[i] & kLoggedYellowCard) && !(flags[i] & kLoggedRedCard) ? 1 : 0;
+  }
+}
+
 // The player nearest the ball in `s`, if within kKickerReach: its side and number, else side 0.
 Kick kicker_in(const Show& s) {
   double best = kKickerReach;
@@ -234,6 +247,8 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
   for (std::size_t i = 0; i < calls.size(); ++i) {
     const std::string& name = calls[i].mode;
     if (starts_with(name, "goalie_catch_ball_")) ++m.side[name.back() == 'l' ? 0 : 1].catches;
+    if (starts_with(name, "foul_charge_") || starts_with(name, "foul_push_"))
+      ++m.side[name.back() == 'l' ? 0 : 1].fouls;
     // a goal follows the set play called last (by order: the clock stops while a goal is called)
     if (scorer(name) && !m.set_plays.empty() && !m.set_plays.back().goal)
       m.set_plays.back().goal = scorer(name);
@@ -287,6 +302,7 @@ MatchSummary summarise(const GameLog& log, const std::vector<RefereeRecord>* giv
       shots.push_back({s.time, side, d < kShotRanges[0] ? 0u : d < kShotRanges[1] ? 1u : 2u});
     }
   }
+  count_cards(m, log);
   follow_set_plays(m, kicks);
   score_shots(m, shots, kicks, calls);
   follow_kicks(m, kickers, in_play, own_half, contested, third, calls);
@@ -349,6 +365,11 @@ std::string summary_text(const MatchSummary& m) {
   }
   out << "contests in play (both sides touched the ball in one cycle) " << m.contests
       << ": the next kick left's " << m.contests_next[0] << ", right's " << m.contests_next[1] << "\n";
+  for (int k = 0; k < 2; ++k) {
+    const SidePlay& p = m.side[static_cast<std::size_t>(k)];
+    out << (k == 0 ? "left " : "right") << "  fouls called against it " << p.fouls << "; players shown a card: yellow "
+        << p.yellow_cards << ", red " << p.red_cards << "\n";
+  }
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
     out << (k == 0 ? "left " : "right") << "  had the ball (its kick last) " << p.held << " play-on cycles ("

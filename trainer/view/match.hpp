@@ -42,6 +42,9 @@ struct SidePlay {
   // server adds the kicks up): a teammate's, an opponent's
   int kicks_in_play = 0, kicks_with_mate = 0, kicks_with_opponent = 0;
   int held = 0;  // play_on cycles after this side's kick, before any other kick or call
+  // Fouls the referee called against this side (foul_charge, foul_push), and its players shown
+  // a yellow or a red card (the flags of the game log's shows).
+  int fouls = 0, yellow_cards = 0, red_cards = 0;
 };
 
 inline constexpr double kPitchHalfLength = 52.5;

@@ -33,7 +33,8 @@ inline constexpr double kLoggedBallDecay = 0.94;  // rcssserver's default ball_d
 // out of reach), a goalie's catch, and a tackle (kept for the tackle_cycles the player is held
 // after it).
 inline constexpr unsigned long kLoggedKick = 0x2, kLoggedKickFault = 0x4, kLoggedCatch = 0x10,
-                               kLoggedCatchFault = 0x20, kLoggedTackle = 0x1000, kLoggedTackleFault = 0x2000;
+                               kLoggedCatchFault = 0x20, kLoggedTackle = 0x1000, kLoggedTackleFault = 0x2000,
+                               kLoggedYellowCard = 0x40000, kLoggedRedCard = 0x80000;
 
 struct Show {
   int time = 0;

@@ -84,6 +84,8 @@ MatchFigures figures(const MatchSummary& m, char side) {
   f.lost_own_third = a.passes_lost_from[0];
   f.lost_middle = a.passes_lost_from[1];
   f.lost_their_third = a.passes_lost_from[2];
+  f.fouls = a.fouls;
+  f.cards = a.yellow_cards + a.red_cards;
   return f;
 }
 
@@ -183,7 +185,9 @@ std::string series_table(const std::vector<std::vector<MatchSummary>>& series,
       {"of them, our kick next (%)", &MatchFigures::contests_won, 1},
       {"passes lost in our third (the other side's touch next)", &MatchFigures::lost_own_third, 1},
       {"passes lost in the middle third", &MatchFigures::lost_middle, 1},
-      {"passes lost in their third", &MatchFigures::lost_their_third, 1}};
+      {"passes lost in their third", &MatchFigures::lost_their_third, 1},
+      {"fouls called against us", &MatchFigures::fouls, 2},
+      {"our players shown a card", &MatchFigures::cards, 2}};
   std::vector<std::vector<MatchFigures>> figs(series.size());
   for (std::size_t s = 0; s < series.size(); ++s)
     for (const MatchSummary& m : series[s]) figs[s].push_back(figures(m, side));

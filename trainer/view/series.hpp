@@ -24,6 +24,7 @@ struct MatchFigures {
   // passes in play from this side's own third, the middle and the other side's third that the
   // other side played next (a match: a share would be undefined where a match has none)
   double lost_own_third = 0, lost_middle = 0, lost_their_third = 0;
+  double fouls = 0, cards = 0;  // fouls called against this side, and its players shown a card
 };
 MatchFigures figures(const MatchSummary& m, char side);
 
