@@ -269,8 +269,8 @@ TEST(Match, KicksMetByAnotherPlayersInTheSameCycle) {
 // stays in every later show: left's 9 booked, right's 10 sent off.
 TEST(Match, FoulsCalledAndCardsShown) {
   const auto show = [](int time, const char* l9, const char* r10) {
-    return "(show " + std::to_string(time) + " ((b) 0 0 0 0) ((l 9) 0 " + l9 + " -5 0 0 0 0 0) ((r 10) 0 " + r10 +
-           " 5 0 0 0 180 0))\n";
+    return "(show " + std::to_string(time) + " ((b) 0 0 0 0) ((l 9) 0 " + l9 + " -5 0 0 0 0 0) ((r 10) 0 " +
+           r10 + " 5 0 0 0 180 0))\n";
   };
   const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + show(1, "0x1", "0x1") +
                           show(2, "0x40001", "0x1") + show(3, "0x40001", "0xc0001");
@@ -288,7 +288,8 @@ TEST(Match, FoulsCalledAndCardsShown) {
   ASSERT_EQ(m.set_plays.size(), 3u);
   EXPECT_EQ(m.set_plays[0].taker, 'r');  // a foul of the left team: the right's free kick
   const std::string text = view::summary_text(m);
-  EXPECT_NE(text.find("left   fouls called against it 2; players shown a card: yellow 1, red 0"), std::string::npos)
+  EXPECT_NE(text.find("left   fouls called against it 2; players shown a card: yellow 1, red 0"),
+            std::string::npos)
       << text;
   EXPECT_EQ(view::figures(m, 'r').cards, 1);
   EXPECT_EQ(view::figures(m, 'l').fouls, 2);

@@ -63,7 +63,8 @@ void count_cards(MatchSummary& m, const GameLog& log) {
   std::array<unsigned long, 24> flags{};  // by side and number
   for (const Show& s : log.shows)
     for (const LoggedPlayer& p : s.players)
-      if (p.unum >= 1 && p.unum <= 11) flags[static_cast<std::size_t>((p.side == 'l' ? 0 : 12) + p.unum)] |= p.state;
+      if (p.unum >= 1 && p.unum <= 11)
+        flags[static_cast<std::size_t>((p.side == 'l' ? 0 : 12) + p.unum)] |= p.state;
   for (std::size_t i = 0; i < flags.size(); ++i) {
     SidePlay& side = m.side[i < 12 ? 0 : 1];
     side.red_cards += (flags[i] & kLoggedRedCard) ? 1 : 0;
@@ -367,8 +368,8 @@ std::string summary_text(const MatchSummary& m) {
       << ": the next kick left's " << m.contests_next[0] << ", right's " << m.contests_next[1] << "\n";
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
-    out << (k == 0 ? "left " : "right") << "  fouls called against it " << p.fouls << "; players shown a card: yellow "
-        << p.yellow_cards << ", red " << p.red_cards << "\n";
+    out << (k == 0 ? "left " : "right") << "  fouls called against it " << p.fouls
+        << "; players shown a card: yellow " << p.yellow_cards << ", red " << p.red_cards << "\n";
   }
   for (int k = 0; k < 2; ++k) {
     const SidePlay& p = m.side[static_cast<std::size_t>(k)];
