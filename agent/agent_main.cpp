@@ -187,11 +187,12 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
     spdlog::info(
         "player {}: {} ({} cycles, {} commands, {} neck turns; chaser {}, receiver {}, cover {}, "
         "marking {}, support {}, keeper {}, set-play taker {}, keeping away {}, searching {}, "
-        "catch tries {}, tackles {}, kicks of its own {}, of them in two {}, dribbles {}, holds {}, "
-        "passes in play {}, clearances {}, shots {}, rule-set decisions {}, of them kicks {})",
+        "catch tries {}, tackles {}, of them fouls {}, frozen by its tackles {}, kicks of its own {}, "
+        "of them in two {}, dribbles {}, holds {}, passes in play {}, clearances {}, shots {}, "
+        "rule-set decisions {}, of them kicks {})",
         expected, results[i].message, s.stats().cycles, s.stats().body_commands, s.stats().neck_commands,
         st.chaser, st.receiver, st.cover, st.mark, st.support, st.keeper, st.taker, st.keep_away, st.search,
-        st.catch_tries, st.tackles, st.kicks, st.kicks_in_two, st.dribbles, st.holds, st.passes, st.clears,
+        st.catch_tries, st.tackles, st.fouls, st.frozen, st.kicks, st.kicks_in_two, st.dribbles, st.holds, st.passes, st.clears,
         st.shots, s.stats().decisions, s.stats().rule_kicks);
   }
   return code;

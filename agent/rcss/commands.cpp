@@ -50,7 +50,11 @@ std::string dash_command(double power, double direction) { return call("dash", {
 std::string kick_command(double power, double direction) { return call("kick", {power, direction}); }
 std::string move_command(double x, double y) { return call("move", {x, y}); }
 std::string catch_command(double direction) { return call("catch", {direction}); }
-std::string tackle_command(double direction) { return call("tackle", {direction}); }
+std::string tackle_command(double direction, bool foul) {
+  std::string s = call("tackle", {direction});
+  if (foul) s.insert(s.size() - 1, " on");
+  return s;
+}
 std::string change_view_command(std::string_view width) { return "(change_view " + std::string(width) + ")"; }
 std::string attentionto_command(int unum) {
   return unum > 0 ? "(attentionto our " + std::to_string(unum) + ")" : "(attentionto off)";

@@ -26,7 +26,10 @@ std::string dash_command(double power, double direction);  // v13+ servers
 std::string kick_command(double power, double direction);
 std::string move_command(double x, double y);
 std::string catch_command(double direction);              // goalkeeper, direction relative to the body
-std::string tackle_command(double direction);             // v12+: the ball is pushed toward `direction`
+// v12+: the ball is pushed toward `direction`; a `foul` (v14+) of an opponent at the ball
+// succeeds more often and then holds neither the tackler nor, for foul_cycles, the opponent,
+// but the referee may call it.
+std::string tackle_command(double direction, bool foul = false);
 std::string change_view_command(std::string_view width);  // narrow | normal | wide
 std::string say_command(std::string_view message);
 // Listen to teammate `unum` above the others (one is heard a cycle); 0: to none in particular.

@@ -312,6 +312,11 @@ bool Decoder::decode_sense_body(Node m) {
       b.change_view = count(v1);
     else if (name == "collision")
       b.collision = v1.text();
+    else if (name == "tackle" && v1.first().text() == "expires")
+      b.tackle_expires = count(v1.child(1));
+    else if (name == "foul")
+      for (Node part = v1; part.valid(); part = part.next())
+        if (part.first().text() == "card") b.booked = part.child(1).text() != "none";
   }
   return true;
 }
@@ -359,9 +364,13 @@ bool Decoder::decode_object(Node o, bool global, SeenObject& out) const {
   }
   std::array<double, 8> v{};
   std::size_t n = 0;
+  out.tackling = false;
   for (Node x = name.next(); x.valid(); x = x.next()) {
     const auto d = x.number();
-    if (!d) continue;  // trailing markers: t (tackling), k (kicking), f (foul)
+    if (!d) {  // trailing markers: t (tackling), k (kicking), f (foul)
+      out.tackling = out.tackling || x.is_atom("t");
+      continue;
+    }
     if (n < v.size()) v[n++] = *d;
   }
   if (n == 0) return false;

@@ -49,6 +49,8 @@ struct SenseBody {
   double head_angle = 0;  // neck angle relative to the body
   int kick = 0, dash = 0, turn = 0, say = 0, turn_neck = 0, catch_count = 0, move = 0, change_view = 0;
   std::string_view collision;
+  int tackle_expires = 0;  // cycles left of the freeze a tackle put the player in (v12+)
+  bool booked = false;     // the referee showed the player a card (v14+: yellow or red)
 };
 
 struct SeenObject {
@@ -70,6 +72,7 @@ struct SeenObject {
   bool has_distance = false;
   double distance = 0;
   double direction = 0;  // degrees relative to the head (see); global x for see_global
+  bool tackling = false;  // a player frozen by its tackle: the see's trailing t (v13+)
   bool has_change = false;
   double dist_change = 0, dir_change = 0;
   bool has_body = false;

@@ -37,7 +37,7 @@ void Commands::dash_at(double d, double p) {
 
 void Commands::catch_ball(double d) { set(catch_command(d)); }
 
-void Commands::tackle(double d) { set(tackle_command(d)); }
+void Commands::tackle(double d, bool foul) { set(tackle_command(d, foul)); }
 
 void Commands::turn_neck(double m) {
   if (!neck_) neck_ = turn_neck_command(std::clamp(m, -180.0, 180.0));

@@ -46,7 +46,7 @@ class Commands : public skills::Body {
   void kick_at(double direction, double power);  // in `direction` even when not directional
   void dash_at(double direction, double power);  // likewise (sideways and back dashes are slower)
   void catch_ball(double direction);             // goalkeepers only
-  void tackle(double direction);                 // push the ball toward `direction` (v12+)
+  void tackle(double direction, bool foul = false);  // push the ball toward `direction` (v12+)
   void turn_neck(double moment);                 // besides the body command
   void change_view(std::string_view width);      // likewise: narrow | normal | wide
   void say(std::string_view message);            // likewise: to every player within earshot

@@ -108,11 +108,11 @@ double checked(const Message& m, std::string_view name, double fallback, double 
 
 }  // namespace
 
-double TackleParams::chance(double ahead, double aside) const {
+double TackleParams::chance(double ahead, double aside, bool foul) const {
   const double reach = ahead < 0 ? back_dist : dist;
   if (reach <= 0) return 0;
-  const double fail =
-      std::pow(std::abs(ahead) / reach, exponent) + std::pow(std::abs(aside) / width, exponent);
+  const double e = foul ? foul_exponent : exponent;
+  const double fail = std::pow(std::abs(ahead) / reach, e) + std::pow(std::abs(aside) / width, e);
   return std::max(0.0, 1 - fail);
 }
 
@@ -137,6 +137,7 @@ void WorldModel::on_params(const Message& m) {
     tackle_.back_dist = checked(m, "tackle_back_dist", tackle_.back_dist, 0, 10);
     tackle_.width = checked(m, "tackle_width", tackle_.width, 0.01, 10);
     tackle_.exponent = checked(m, "tackle_exponent", tackle_.exponent, 0.1, 100);
+    tackle_.foul_exponent = checked(m, "foul_exponent", tackle_.foul_exponent, 0.1, 100);
     kick_power_rate_ = checked(m, "kick_power_rate", kick_power_rate_, 0, 1);
     ball_accel_max_ = checked(m, "ball_accel_max", ball_accel_max_, 0, 100);
     ball_speed_max_ = checked(m, "ball_speed_max", ball_speed_max_, 0, 100);
@@ -287,6 +288,7 @@ void WorldModel::see_player(const SeenObject& o, Mate& m) const {
   const double a = (pose_.head() + o.direction) * kDeg;
   m.seen_step = step_;
   m.at = {pose_.x + o.distance * std::cos(a), pose_.y + o.distance * std::sin(a)};
+  if (o.tackling) m.tackling_step = step_;
 }
 
 // The cone just seen shows whether an unnamed opponent kept from before is still where it was

@@ -37,10 +37,12 @@ struct PlayerPhysics {
 
 // rcssserver's tackle: it reaches a ball up to `dist` ahead of the body (`back_dist` behind) and
 // `width` aside, and fails with probability (ahead / dist)^exponent + (aside / width)^exponent.
+// A foul tackle (v14+) of a ball within an opponent's kicking reach fails with foul_exponent
+// in place of the exponent.
 struct TackleParams {
-  double dist = 2, back_dist = 0, width = 1.25, exponent = 6;
+  double dist = 2, back_dist = 0, width = 1.25, exponent = 6, foul_exponent = 10;
   // The chance that a tackle takes a ball `ahead` metres in front of the body and `aside` off it.
-  double chance(double ahead, double aside) const;
+  double chance(double ahead, double aside, bool foul = false) const;
 };
 
 // The type parameters in a server_param or player_type message, over `fallback`'s.
@@ -86,6 +88,7 @@ struct HeardLine {
 struct Mate {
   int seen_step = -1;  // never seen
   Spot at;
+  int tackling_step = -1;  // the last see that showed it frozen by its tackle
 };
 
 class WorldModel {
@@ -105,6 +108,10 @@ class WorldModel {
   // The last sense_body's move count says that the move sent before it was not carried out: a
   // player frozen by its tackle or a foul ignores every body command, moves included.
   bool move_ignored() const { return move_ignored_; }
+  // Cycles that this player's last tackle still holds it (rcssserver ignores its body commands
+  // till then), and whether the referee has shown it a card.
+  int frozen() const { return last_body_.tackle_expires; }
+  bool booked() const { return last_body_.booked; }
 
   skills::Senses senses() const;
 

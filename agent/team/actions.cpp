@@ -75,6 +75,7 @@ void Memory::count(Duty d) {
     case Duty::Search: ++stats.search; break;
     case Duty::Cover: ++stats.cover; break;
     case Duty::Mark: ++stats.mark; break;
+    case Duty::Frozen: ++stats.frozen; break;
     case Duty::Setup: break;
   }
 }
@@ -168,13 +169,18 @@ void hold(const Situation& s, Spot spot, rcss::Commands& out, double close) {
 // holds the player for tackle_cycles (10). Its push is tackle_power_rate * max_tackle_power *
 // (1 - |dir| / 180) * (1 - 0.5 |ball's direction| / 180), nothing backward, added to the
 // ball's velocity: the direction that sends it furthest upfield.
+// A ball at an opponent's feet outside our third is tackled as a foul while this player has no
+// card: it succeeds more often, and when it does neither the tackler nor (for foul_cycles) the
+// opponent can move; the referee calls half of them, a free kick for them where it happened and
+// perhaps a card. Nearer our goal that free kick is a chance for them (docs/results/fouls.md).
 bool tackle(const Situation& s, Memory& m, rcss::Commands& out, double fails, bool contested) {
   if (s.kickable || s.ball.x > 0 || s.w.ball_age() > 1) return false;
   if (contested && !s.opponent_near(s.ball, kHeld)) return false;
   const double a = s.ball_direction * kDeg;
   const double ahead = s.ball_distance * std::cos(a), aside = s.ball_distance * std::sin(a);
   if (ahead <= 0) return false;
-  if (1 - s.w.tackle().chance(ahead, aside) > fails) return false;
+  const bool foul = !s.w.booked() && s.ball.x > -kFinalThird && s.opponent_near(s.ball, s.w.kickable_area());
+  if (1 - s.w.tackle().chance(ahead, aside, foul) > fails) return false;
   double best_dir = 0, best_x = -1e9;
   for (double dir = -90; dir <= 90; dir += 5) {
     const double push =
@@ -187,7 +193,8 @@ bool tackle(const Situation& s, Memory& m, rcss::Commands& out, double fails, bo
   }
   if (contested && best_x < kTackleGain) return false;
   ++m.stats.tackles;
-  out.tackle(best_dir);
+  m.stats.fouls += foul ? 1 : 0;
+  out.tackle(best_dir, foul);
   return true;
 }
 

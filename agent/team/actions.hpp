@@ -23,13 +23,14 @@ enum class Duty : std::uint8_t {
   Support,
   Keeper,
   Taker,
-  KeepAway
+  KeepAway,
+  Frozen  // by its own tackle: rcssserver ignores its body commands
 };
 
 struct TacticsStats {
   int chaser = 0, receiver = 0, cover = 0, mark = 0, support = 0, keeper = 0, taker = 0, keep_away = 0,
       search = 0, catch_tries = 0, tackles = 0, kicks = 0, kicks_in_two = 0, dribbles = 0, passes = 0,
-      holds = 0, clears = 0, shots = 0;  // kicks: the tactics' own
+      holds = 0, clears = 0, shots = 0, fouls = 0, frozen = 0;  // kicks: the tactics' own
 };
 
 // A player's memory of its own play.

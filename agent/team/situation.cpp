@@ -61,7 +61,8 @@ Situation::Situation(const rcss::WorldModel& world, const Formation& formation)
   goal_side_rank = rank(true);
   our_reach = reach_cycles(me);
   for (int u = 1; u <= kTeamSize; ++u)
-    if (u != unum && u != f.goalkeeper) our_reach = std::min(our_reach, reach_cycles(believed(u)));
+    if (u != unum && u != f.goalkeeper && !frozen(w.mate(u)))
+      our_reach = std::min(our_reach, reach_cycles(believed(u)));
   double nearest = 1e9;
   for (int u = 1; u <= kTeamSize; ++u)
     if (const std::optional<Spot> seen = mate(u, kMateMemory);
@@ -76,7 +77,7 @@ Situation::Situation(const rcss::WorldModel& world, const Formation& formation)
   offside_line = line_of_seen();
   their_reach = kHorizon + 1;
   for (int o = 1; o <= kTeamSize; ++o)
-    if (const std::optional<Spot> seen = opponent(o, kOpponentMemory))
+    if (const std::optional<Spot> seen = opponent(o, kOpponentMemory); seen && !frozen(w.opponent(o)))
       their_reach = std::min(their_reach, reach_cycles(*seen));
 }
 
@@ -143,7 +144,7 @@ int Situation::rank(bool goal_side) const {
   const int mine = rolling ? reach_cycles(me) : 0;
   int nearer = 0;
   for (int u = 1; u <= kTeamSize; ++u) {
-    if (u == unum || u == f.goalkeeper) continue;
+    if (u == unum || u == f.goalkeeper || frozen(w.mate(u))) continue;
     const Spot at = believed(u);
     if (goal_side && at.x > ball.x - 1) continue;
     if (rolling ? reach_cycles(at) + 1 < mine : distance(at, ball) + kMargin < ball_distance) ++nearer;
@@ -190,7 +191,7 @@ int Situation::reach_cycles(Spot from) const {
 
 bool Situation::mate_seen_nearer() const {
   for (int u = 1; u <= kTeamSize; ++u) {
-    if (u == unum || u == f.goalkeeper) continue;
+    if (u == unum || u == f.goalkeeper || frozen(w.mate(u))) continue;
     const std::optional<Spot> seen = mate(u, kMateMemory);
     if (seen && distance(*seen, ball) + kMargin < ball_distance) return true;
   }

@@ -107,6 +107,11 @@ struct Situation {
   std::optional<Spot> lately(const rcss::Mate& seen, int memory) const;
   // Where teammate `u` is: where it was seen lately, else at its formation spot.
   Spot believed(int u) const;
+  // Whether a player was frozen by its tackle when last seen, in the last two cycles: it cannot
+  // go for the ball for up to tackle_cycles more.
+  bool frozen(const rcss::Mate& seen) const {
+    return seen.tackling_step >= 0 && seen.tackling_step == seen.seen_step && w.step() - seen.seen_step <= 2;
+  }
   // The cycles a field player at `from` takes to come within reach of the rolling ball's way,
   // dashing straight there from rest.
   int reach_cycles(Spot from) const;

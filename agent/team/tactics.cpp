@@ -84,6 +84,10 @@ bool Tactics::take(const rcss::WorldModel& w, rcss::Commands& out) {
     face_centre(s, out);
     return true;
   }
+  if (w.frozen() > 0) {  // rcssserver drops body commands till the freeze ends
+    m_.count(Duty::Frozen);
+    return true;
+  }
   if (!s.ball_known) {
     m_.count(Duty::Search);
     out.turn(60);

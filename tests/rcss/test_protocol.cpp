@@ -173,6 +173,15 @@ TEST(Decoder, SenseBodyV19AndV7) {
   EXPECT_EQ(b.body.dash, 1);
   EXPECT_EQ(b.body.move, 8);
   EXPECT_EQ(b.body.collision, "none");
+  EXPECT_EQ(b.body.tackle_expires, 0);
+  EXPECT_FALSE(b.body.booked);
+  // frozen by a tackle for 7 more cycles, with a yellow card
+  const Message& tackled = d.decode(
+      "(sense_body 9 (view_mode high normal) (stamina 7945 1 130555) (speed 0 0) (head_angle 0) (kick 0) "
+      "(dash 1) (turn 1) (say 0) (turn_neck 0) (catch 0) (move 8) (change_view 0) (tackle (expires 7) (count "
+      "3)) (collision none) (foul (charged 0) (card yellow)) (focus_point 0 0))");
+  EXPECT_EQ(tackled.body.tackle_expires, 7);
+  EXPECT_TRUE(tackled.body.booked);
   const Message& v7 = d.decode(
       "(sense_body 3 (view_mode high normal) (stamina 7945 1) (speed 0.23 1) (head_angle 0) "
       "(kick 0) (dash 1) (turn 1) (say 0) (turn_neck 0) (catch 0) (move 8) (change_view 0))");
@@ -185,7 +194,7 @@ TEST(Decoder, SeeObjects) {
   rcss::Decoder d;
   const Message& m = d.decode(
       "(see 4 ((f g r b) 17.8 23 -0.356 0.4) ((g r) 16.3 0 -0.326 -0) ((F) 0.2 -173) ((b) 3.7 0 -0.296 -0.1) "
-      "((l r) 16.3 90) ((p \"TeamB\" 3 goalie) 12 -5 0 0 170 10) ((p) 40 3) ((flag c) 10 0))");
+      "((l r) 16.3 90) ((p \"TeamB\" 3 goalie) 12 -5 0 0 170 10 t) ((p) 40 3) ((flag c) 10 0))");
   ASSERT_EQ(m.kind, K::See);
   ASSERT_EQ(m.objects.size(), 8u);
   using T = rcss::SeenObject::Type;
@@ -202,6 +211,8 @@ TEST(Decoder, SeeObjects) {
   EXPECT_EQ(m.objects[5].unum, 3);
   EXPECT_TRUE(m.objects[5].goalie);
   EXPECT_EQ(m.objects[5].body_direction, 170);
+  EXPECT_TRUE(m.objects[5].tackling);  // the trailing t: frozen by its tackle
+  EXPECT_FALSE(m.objects[6].tackling);
   EXPECT_EQ(m.objects[6].type, T::Player);
   EXPECT_EQ(m.objects[6].unum, 0);
   EXPECT_EQ(m.objects[7].landmark, 0);  // long names (v<6)
@@ -325,6 +336,8 @@ TEST(Commands, FormatAndLimits) {
   EXPECT_EQ(rcss::format_number(-0.001), "0");
   EXPECT_EQ(rcss::format_number(31.456), "31.46");
   EXPECT_EQ(rcss::dash_command(80, -45), "(dash 80 -45)");
+  EXPECT_EQ(rcss::tackle_command(-30), "(tackle -30)");
+  EXPECT_EQ(rcss::tackle_command(-30, true), "(tackle -30 on)");  // a foul
   EXPECT_EQ(rcss::trainer_move_player("TeamA", 1, 35, 0, 0), "(move (player TeamA 1) 35 0 0 0 0)");
   EXPECT_LT(rcss::say_command(std::string(20000, 'x')).size(), rcss::kMaxCommand);
   // librcsc's messages say parentheses and spaces, which rcssserver takes within quotes; a quote

@@ -33,11 +33,12 @@ const brain::Engine& engine() {
 
 std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 130600,
                        const std::string& width = "normal", const std::string& speed = "0 0", int turns = 0,
-                       int head = 0) {
+                       int head = 0, int frozen = 0, const std::string& card = "none") {
   return "(sense_body " + std::to_string(time) + " (view_mode high " + width + ") (stamina " +
          std::to_string(stamina) + " 1 " + std::to_string(capacity) + ") (speed " + speed + ") (head_angle " +
          std::to_string(head) + ") (kick 0) (dash 0) (turn " + std::to_string(turns) +
-         ") (say 0) (turn_neck 0) (catch 0) (move " + std::to_string(moves) + ") (change_view 0))";
+         ") (say 0) (turn_neck 0) (catch 0) (move " + std::to_string(moves) + ") (change_view 0) (tackle (expires " +
+         std::to_string(frozen) + ") (count 0)) (foul (charged 0) (card " + card + ")))";
 }
 
 // One team player on side `side` with uniform number `unum`, driven message by message.
@@ -49,6 +50,8 @@ struct Player {
   std::string width = "normal";  // the view width the sense_body reports
   std::string speed = "0 0";     // and the speed: metres a cycle, direction off the head
   int head = 0;                  // and the head's angle off the body
+  int frozen = 0;                // and the cycles its tackle still holds it
+  std::string card = "none";     // and its card
 
   Player(char side, int unum, const std::string& mode = "before_kick_off",
          const team::Formation& formation = team::default_formation(), bool rules_shoot = false)
@@ -84,7 +87,7 @@ struct Player {
         else if (c != "(done)")
           body = c;
     };
-    session.handle(sense_body(time, moves, stamina, capacity, width, speed, turns, head), out);
+    session.handle(sense_body(time, moves, stamina, capacity, width, speed, turns, head, frozen, card), out);
     for (const std::string& m : messages) {
       session.handle(m, out);
       take();
@@ -1244,6 +1247,63 @@ TEST(Tactics, ABallAtAnOpponentsFeetInOurHalfIsTackledUpfield) {
   const std::string c = loose.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 1.5 0))"});
   EXPECT_EQ(c.rfind("(tackle", 0), std::string::npos) << c;
   EXPECT_EQ(loose.tactics.stats().tackles, 0);
+}
+
+// Outside our third, a ball at an opponent's feet is tackled as a foul (98% at foul_exponent 10
+// from 1.5 m), but not with a card shown (a second is a red one), not in our third (its free
+// kick is a chance at our goal), and not of a ball beyond the opponent's kicking reach (the server
+// tackles that at the plain odds). The foul's odds reach further: a ball 1.7 m ahead fails 20%
+// of the time as a foul, 38% as a tackle.
+TEST(Tactics, AFoulTackleOnlyOutsideOurThirdWithoutACard) {
+  // at (-10, -5) in the middle third, facing their goal
+  const std::string mid = "((f c) 11.18 27) ((f c t) 30.68 -71) ((f c b) 40.26 76) ((f p r c) 46.27 6) "
+                          "((f p r t) 48.43 -18) ((f p r b) 52.43 29) ";
+  const auto tackle = [](const std::string& seen, const std::string& card, const std::string& flags) {
+    Player p('l', 7);
+    p.card = card;
+    p.cycle();
+    p.time = 1;
+    const std::string c = p.cycle({"(hear 1 referee play_on)", "(see 1 " + flags + seen + ")"});
+    EXPECT_EQ(p.tactics.stats().fouls, c.find(" on)") != std::string::npos ? 1 : 0) << c;
+    return c;
+  };
+  const std::string at_feet = "((b) 1.5 0) ((p \"HELIOS\" 9) 2.2 0)";
+  EXPECT_EQ(tackle(at_feet, "none", mid), "(tackle 0 on)");
+  EXPECT_EQ(tackle(at_feet, "yellow", mid), "(tackle 0)");
+  EXPECT_EQ(tackle("((b) 1.5 0) ((p \"HELIOS\" 9) 3.2 0)", "none", mid), "(tackle 0)");  // 1.7 m from it
+  EXPECT_EQ(tackle("((b) 1.7 0) ((p \"HELIOS\" 9) 2.4 0)", "none", mid), "(tackle 0 on)");
+  EXPECT_NE(tackle("((b) 1.7 0) ((p \"HELIOS\" 9) 2.4 0)", "yellow", mid).rfind("(tackle", 0), 0u);
+  // at (-45, -5) in our penalty area
+  const std::string ours = "((f c) 45.28 6) ((f c t) 53.54 -33) ((f c b) 59.55 41) ((f p l c) 10.30 29) "
+                           "((f p l t) 17.63 -59) ((f p l b) 26.72 70) ";
+  EXPECT_EQ(tackle(at_feet, "none", ours), "(tackle 0)");
+}
+
+// A player that its tackle holds sends no body command (rcssserver would drop it), and its
+// teammates leave the ball to the next nearest: number 3 at (-35, -7), the ball 5 m ahead,
+// number 4 half a metre from it. While 4 stands there, 3 covers; once 4 is seen frozen by its
+// tackle, 3 goes to the ball.
+TEST(Tactics, APlayerFrozenByItsTackleLeavesTheBallToTheNextNearest) {
+  Player frozen('l', 3);
+  frozen.cycle();
+  frozen.time = 1;
+  frozen.frozen = 4;
+  EXPECT_EQ(frozen.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 5 0))"}), "");
+  EXPECT_EQ(frozen.tactics.duty(), team::Duty::Frozen);
+  EXPECT_EQ(frozen.tactics.stats().frozen, 1);
+  frozen.time = 2;
+  frozen.frozen = 0;
+  EXPECT_NE(frozen.cycle({"(see 2 ((b) 5 0))"}), "");
+
+  const auto duty = [](const std::string& mate) {
+    Player back('l', 3);
+    back.cycle();
+    back.time = 1;
+    back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 5 0) " + mate + ")"});
+    return back.tactics.duty();
+  };
+  EXPECT_NE(duty("((p \"FuzzySoccer\" 4) 4.6 -4)"), team::Duty::Chaser);
+  EXPECT_EQ(duty("((p \"FuzzySoccer\" 4) 4.6 -4 t)"), team::Duty::Chaser);
 }
 
 // A cover near the spot goal side of a dribbler dashes there aside at once: a turn would take
