@@ -192,8 +192,8 @@ int play_team(const Team& t, const rcss::SessionConfig& base, const rcss::Client
         "rule-set decisions {}, of them kicks {})",
         expected, results[i].message, s.stats().cycles, s.stats().body_commands, s.stats().neck_commands,
         st.chaser, st.receiver, st.cover, st.mark, st.support, st.keeper, st.taker, st.keep_away, st.search,
-        st.catch_tries, st.tackles, st.fouls, st.frozen, st.kicks, st.kicks_in_two, st.dribbles, st.holds, st.passes, st.clears,
-        st.shots, s.stats().decisions, s.stats().rule_kicks);
+        st.catch_tries, st.tackles, st.fouls, st.frozen, st.kicks, st.kicks_in_two, st.dribbles, st.holds,
+        st.passes, st.clears, st.shots, s.stats().decisions, s.stats().rule_kicks);
   }
   return code;
 }

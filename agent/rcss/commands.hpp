@@ -25,7 +25,7 @@ std::string dash_command(double power);
 std::string dash_command(double power, double direction);  // v13+ servers
 std::string kick_command(double power, double direction);
 std::string move_command(double x, double y);
-std::string catch_command(double direction);              // goalkeeper, direction relative to the body
+std::string catch_command(double direction);  // goalkeeper, direction relative to the body
 // v12+: the ball is pushed toward `direction`; a `foul` (v14+) of an opponent at the ball
 // succeeds more often and then holds neither the tackler nor, for foul_cycles, the opponent,
 // but the referee may call it.

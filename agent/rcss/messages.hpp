@@ -71,7 +71,7 @@ struct SeenObject {
   Line line = Line::Left;  // for Line
   bool has_distance = false;
   double distance = 0;
-  double direction = 0;  // degrees relative to the head (see); global x for see_global
+  double direction = 0;   // degrees relative to the head (see); global x for see_global
   bool tackling = false;  // a player frozen by its tackle: the see's trailing t (v13+)
   bool has_change = false;
   double dist_change = 0, dir_change = 0;

@@ -43,14 +43,14 @@ class Commands : public skills::Body {
   void turn(double direction) override;
   void dash(double direction, double power) override;
   void kick(double direction, double power) override;
-  void kick_at(double direction, double power);  // in `direction` even when not directional
-  void dash_at(double direction, double power);  // likewise (sideways and back dashes are slower)
-  void catch_ball(double direction);             // goalkeepers only
+  void kick_at(double direction, double power);      // in `direction` even when not directional
+  void dash_at(double direction, double power);      // likewise (sideways and back dashes are slower)
+  void catch_ball(double direction);                 // goalkeepers only
   void tackle(double direction, bool foul = false);  // push the ball toward `direction` (v12+)
-  void turn_neck(double moment);                 // besides the body command
-  void change_view(std::string_view width);      // likewise: narrow | normal | wide
-  void say(std::string_view message);            // likewise: to every player within earshot
-  void attend(int unum);                         // likewise: attentionto (0: off)
+  void turn_neck(double moment);                     // besides the body command
+  void change_view(std::string_view width);          // likewise: narrow | normal | wide
+  void say(std::string_view message);                // likewise: to every player within earshot
+  void attend(int unum);                             // likewise: attentionto (0: off)
   // From now on this cycle's dashes are at most `power` strong (a team player saving stamina).
   void limit_dash(double power) { dash_limit_ = std::clamp(power, 0.0, 100.0); }
   const std::optional<std::string>& command() const { return command_; }

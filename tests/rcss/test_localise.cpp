@@ -297,7 +297,8 @@ TEST(WorldModel, TheTacklesOddsAreTheServers) {
   EXPECT_NEAR(world.tackle().chance(-0.25, 0.5), 1 - 2 * std::pow(0.5, 6), 1e-9);
   EXPECT_EQ(world.tackle().chance(0, 1.1), 0);   // beyond tackle_width aside
   EXPECT_EQ(world.tackle().chance(-0.6, 0), 0);  // beyond tackle_back_dist behind
-  world.apply(d.decode("(server_param (foul_exponent 8))"));  // a foul's odds, at the server's exponent
+  // a foul's odds, at the server's exponent
+  world.apply(d.decode("(server_param (foul_exponent 8))"));
   EXPECT_NEAR(world.tackle().chance(1.25, 0, true), 1 - std::pow(0.5, 8), 1e-9);
 }
 

@@ -37,8 +37,9 @@ std::string sense_body(int time, int moves, int stamina = 8000, int capacity = 1
   return "(sense_body " + std::to_string(time) + " (view_mode high " + width + ") (stamina " +
          std::to_string(stamina) + " 1 " + std::to_string(capacity) + ") (speed " + speed + ") (head_angle " +
          std::to_string(head) + ") (kick 0) (dash 0) (turn " + std::to_string(turns) +
-         ") (say 0) (turn_neck 0) (catch 0) (move " + std::to_string(moves) + ") (change_view 0) (tackle (expires " +
-         std::to_string(frozen) + ") (count 0)) (foul (charged 0) (card " + card + ")))";
+         ") (say 0) (turn_neck 0) (catch 0) (move " + std::to_string(moves) +
+         ") (change_view 0) (tackle (expires " + std::to_string(frozen) +
+         ") (count 0)) (foul (charged 0) (card " + card + ")))";
 }
 
 // One team player on side `side` with uniform number `unum`, driven message by message.
@@ -1256,8 +1257,9 @@ TEST(Tactics, ABallAtAnOpponentsFeetInOurHalfIsTackledUpfield) {
 // of the time as a foul, 38% as a tackle.
 TEST(Tactics, AFoulTackleOnlyOutsideOurThirdWithoutACard) {
   // at (-10, -5) in the middle third, facing their goal
-  const std::string mid = "((f c) 11.18 27) ((f c t) 30.68 -71) ((f c b) 40.26 76) ((f p r c) 46.27 6) "
-                          "((f p r t) 48.43 -18) ((f p r b) 52.43 29) ";
+  const std::string mid =
+      "((f c) 11.18 27) ((f c t) 30.68 -71) ((f c b) 40.26 76) ((f p r c) 46.27 6) "
+      "((f p r t) 48.43 -18) ((f p r b) 52.43 29) ";
   const auto tackle = [](const std::string& seen, const std::string& card, const std::string& flags) {
     Player p('l', 7);
     p.card = card;
@@ -1274,8 +1276,9 @@ TEST(Tactics, AFoulTackleOnlyOutsideOurThirdWithoutACard) {
   EXPECT_EQ(tackle("((b) 1.7 0) ((p \"HELIOS\" 9) 2.4 0)", "none", mid), "(tackle 0 on)");
   EXPECT_NE(tackle("((b) 1.7 0) ((p \"HELIOS\" 9) 2.4 0)", "yellow", mid).rfind("(tackle", 0), 0u);
   // at (-45, -5) in our penalty area
-  const std::string ours = "((f c) 45.28 6) ((f c t) 53.54 -33) ((f c b) 59.55 41) ((f p l c) 10.30 29) "
-                           "((f p l t) 17.63 -59) ((f p l b) 26.72 70) ";
+  const std::string ours =
+      "((f c) 45.28 6) ((f c t) 53.54 -33) ((f c b) 59.55 41) ((f p l c) 10.30 29) "
+      "((f p l t) 17.63 -59) ((f p l b) 26.72 70) ";
   EXPECT_EQ(tackle(at_feet, "none", ours), "(tackle 0)");
 }
 
