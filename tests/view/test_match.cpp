@@ -64,7 +64,8 @@ TEST(Match, KicksShotsHalvesAndSetPlays) {
   EXPECT_NE(text.find("3 (2 taken, 1 dropped by the referee)"), std::string::npos) << text;
 }
 
-// A possession is a run of one side's kicks: left, right, left again makes two for the left.
+// A possession is a run of one side's kicks: left, right, left again makes two for the left, of a
+// kick each.
 TEST(Match, PossessionsChangeWithTheKickingSide) {
   const std::string log = "ULG6\n(playmode 0 play_on)\n(team 0 A B 0 0)\n" + at(1, 0, 0, -0.5, 20) +
                           at(2, 1, 1, -0.5, 20) + at(10, 19.5, 0, 5, 20) + at(11, 18.5, -1, 5, 20) +
@@ -74,6 +75,9 @@ TEST(Match, PossessionsChangeWithTheKickingSide) {
   EXPECT_EQ(m.side[0].possessions, 2);
   EXPECT_EQ(m.side[1].kicks, 1);
   EXPECT_EQ(m.side[1].possessions, 1);
+  EXPECT_EQ(view::figures(m, 'l').kicks_a_possession, 1);
+  EXPECT_EQ(view::figures(m, 'r').kicks_a_possession, 1);
+  EXPECT_EQ(view::figures(view::summarise(view::parse_rcg(kLog, "m.rcg")), 'l').kicks_a_possession, 2);
 }
 
 // After each set play: who touched the ball after the set play's own kick, and whether a goal

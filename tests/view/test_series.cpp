@@ -96,6 +96,7 @@ TEST(Series, MatchFoldersAreReadInTheirNumbersOrderAndComparedFromOneSide) {
   EXPECT_NE(table.find("| passes said (librcsc's pass part) | 0.0 ± 0.0 (0.0-0.0) | 0.5 ± 0.5 (0.0-1.0) |"),
             std::string::npos)
       << table;
+  EXPECT_NE(table.find("| kicks a possession |"), std::string::npos) << table;
   EXPECT_NE(table.find("| of them, the receiver's touch next (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by a teammate's (%) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kicks in play met by an opponent's (%) |"), std::string::npos) << table;

@@ -72,6 +72,7 @@ MatchFigures figures(const MatchSummary& m, char side) {
   f.pass_completion = share(a.passes_completed, a.passes);
   f.territory = share(side == 'l' ? m.ball_right_half : m.ball_left_half, play_on);
   f.possession = share(a.held, play_on);
+  f.kicks_a_possession = a.possessions > 0 ? static_cast<double>(a.kicks) / a.possessions : 0;
   f.play_on = play_on;
   const PassAudit& said = m.passes[us];
   f.passes_said = said.said;
@@ -175,6 +176,7 @@ std::string series_table(const std::vector<std::vector<MatchSummary>>& series,
       {"passes completed (%)", &MatchFigures::pass_completion, 1},
       {"ball in their half (% of play on)", &MatchFigures::territory, 1},
       {"possession (% of play on)", &MatchFigures::possession, 1},
+      {"kicks a possession", &MatchFigures::kicks_a_possession, 2},
       {"play-on cycles", &MatchFigures::play_on, 0},
       {"passes said (librcsc's pass part)", &MatchFigures::passes_said, 1},
       {"of them, the receiver's touch next (%)", &MatchFigures::said_received, 1},
