@@ -17,7 +17,7 @@ struct MatchFigures {
   double passes = 0, pass_completion = 0;  // passes in play a match, and the share completed (%)
   double territory = 0;                    // play-on cycles with the ball in the other half (%)
   double possession = 0;                   // play-on cycles after this side's kick (%)
-  double kicks_a_possession = 0;           // this side's kicks over its possessions: how long it keeps the ball
+  double kicks_a_possession = 0;           // this side's kicks over its possessions
   double play_on = 0;                      // play-on cycles
   double passes_said = 0, said_received = 0, said_taken = 0;  // said passes, and who played next (%)
   double mate_kicks = 0, opponent_kicks = 0;  // kicks in play met by a teammate's or opponent's (%)
