@@ -170,6 +170,13 @@ const PlayerPhysics& WorldModel::fastest_type() const {
   });
 }
 
+double WorldModel::widest_kick_reach() const {
+  double widest = 0;
+  for (auto t = types_.begin(); t != types_.begin() + types_sent_; ++t)
+    widest = std::max(widest, t->size + t->kickable_margin);
+  return widest + ball_size_;
+}
+
 void WorldModel::sent_move(double x, double y) {
   pending_move_ = true;
   const double s = side_ == Side::Right ? -1 : 1;  // the server mirrors a right player's move
@@ -289,6 +296,10 @@ void WorldModel::see_player(const SeenObject& o, Mate& m) const {
   m.seen_step = step_;
   m.at = {pose_.x + o.distance * std::cos(a), pose_.y + o.distance * std::sin(a)};
   if (o.tackling) m.tackling_step = step_;
+  if (o.has_body) {  // the see gives it relative to this player's head
+    m.body = normalize_deg(pose_.head() + o.body_direction);
+    m.body_step = step_;
+  }
 }
 
 // The cone just seen shows whether an unnamed opponent kept from before is still where it was

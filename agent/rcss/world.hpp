@@ -89,6 +89,8 @@ struct Mate {
   int seen_step = -1;  // never seen
   Spot at;
   int tackling_step = -1;  // the last see that showed it frozen by its tackle
+  int body_step = -1;      // the last see that showed where its body faces (near enough to tell)
+  double body = 0;         // global body direction then, degrees
 };
 
 class WorldModel {
@@ -149,6 +151,9 @@ class WorldModel {
   // opponent of unknown type may be.
   const PlayerPhysics& default_type() const { return types_[0]; }
   const PlayerPhysics& fastest_type() const;
+  // The widest kicking reach (player_size + kickable_margin + ball_size) of the types the server
+  // sent: what an opponent of unknown type may reach.
+  double widest_kick_reach() const;
   double goal_x() const { return side_ == Side::Right ? -kPitchHalfLength : kPitchHalfLength; }
   // Steps since the ball was last seen, or -1 if never.
   int ball_age() const { return ball_.known ? step_ - ball_.seen_step : -1; }

@@ -32,8 +32,8 @@ constexpr double kDribbleWide = 90;                // degrees off upfield: the w
 constexpr double kDribbleBack = 1;                 // metres: a dribble may lose this much ground
 constexpr std::array<double, 2> kLeads = {5, 10};  // metres beyond the receiver a through pass goes
 constexpr double kThroughSlack = 3;                // metres from there it must be met
-constexpr double kHoldRoom = 3;    // metres: an opponent a dash nearer next cycle is still beyond a tackle
-constexpr double kHoldWay = 30;    // degrees between the spots around the body a hold tries
+constexpr double kHoldTackle = 0.1;  // a held ball an opponent's tackle takes more often than this is not held
+constexpr double kHoldWay = 15;      // degrees between the spots around the body a hold tries
 constexpr double kHoldNear = 0.6;  // metres from the body: clear of it (player_size + ball_size 0.385)
 constexpr double kHoldFar = 10;    // metres: opponents further than this from a held ball count alike
 constexpr double kClearWide = 80;  // degrees off upfield: the widest way a clearance goes
@@ -184,20 +184,24 @@ void dribbles(const Situation& s, std::vector<BallMove>& out) {
 // Holding the ball: with an opponent closing in, one kick moves the ball to the spot within this
 // player's reach next cycle that is furthest from every opponent, and so keeps it until a pass
 // or dribble opens, as base teams do (helios-base keeps the ball 10-13 kicks a possession). A
-// spot counts only beyond kHoldRoom of each, the kick must get it there, and the ball stays in.
+// spot counts only where no opponent could kick or tackle it next cycle (this player's body
+// shields it; a tackle reaches only ahead of the tackler), the kick must get it there, and the
+// ball stays in.
 void holds(const Situation& s, std::vector<BallMove>& out) {
   const std::vector<Threat> them = s.threats(false);
   const Spot next = next_place(s);
   const double reach = s.w.kickable_area() - kSureKick;
   std::optional<BallMove> best;
   double most = -1e9;
-  for (const double r : {kHoldNear, std::max(kHoldNear, reach - 0.1)})
+  for (const double r : {kHoldNear, (kHoldNear + reach - 0.1) / 2, std::max(kHoldNear, reach - 0.1)})
     for (double a = -180; a < 180; a += kHoldWay) {
       const Spot p{next.x + r * std::cos(a * kDeg), next.y + r * std::sin(a * kDeg)};
       if (std::abs(p.x) > kL - 0.5 || std::abs(p.y) > rcss::kPitchHalfWidth - 0.5) continue;
       double nearest = kHoldFar;
       for (const Threat& t : them) nearest = std::min(nearest, distance(t.at, p) - t.slack);
-      if (nearest <= kHoldRoom) continue;
+      if (std::any_of(them.begin(), them.end(),
+                      [&](const Threat& t) { return s.could_play_next(t, p, next, kHoldTackle); }))
+        continue;
       const double dir = s.bearing(s.ball, p), speed = distance(s.ball, p);
       if (!plan_kick(s, dir, speed).exact) continue;
       // upfield of the body on a tie: where the next dribble or pass goes

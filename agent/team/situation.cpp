@@ -258,13 +258,15 @@ std::vector<Threat> Situation::threats(bool pass) const {
   std::vector<Threat> t;
   const auto add = [&](const rcss::Mate& seen) {
     const int age = w.step() - seen.seen_step;
-    if (seen.seen_step >= 0 && age <= (pass ? kPassMemory : kOpponentMemory))
-      t.push_back({ours(seen.at), kUnseenPace * age});
+    if (seen.seen_step < 0 || age > (pass ? kPassMemory : kOpponentMemory)) return;
+    std::optional<double> faces;
+    if (seen.body_step == seen.seen_step && age <= 2) faces = s > 0 ? seen.body : rcss::normalize_deg(seen.body + 180);
+    t.push_back({ours(seen.at), kUnseenPace * age, faces});
   };
   for (int o = 1; o <= kTeamSize; ++o) add(w.opponent(o));
   for (const rcss::Mate& seen : w.unnamed_opponents()) add(seen);
   if (w.step() - w.close_step() <= 1)
-    for (const Spot& c : w.close_players()) t.push_back({ours(c), 0});
+    for (const Spot& c : w.close_players()) t.push_back({ours(c), 0, std::nullopt});
   return t;
 }
 
@@ -274,6 +276,40 @@ bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycle
   for (const Threat& t : threats) {
     const double dx = t.at.x - at.x, dy = t.at.y - at.y, r = reach + t.slack;
     if (dx * dx + dy * dy <= r * r) return true;
+  }
+  return false;
+}
+
+// The places a cycle's run can take it are sampled on a fan of ways at two lengths, those whose
+// straight way crosses this player's body left out: players collide.
+bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double chance) const {
+  const double run = opponent_speed_ + t.slack, body_gap = 2 * w.default_type().size;
+  const double reach = w.widest_kick_reach();
+  if (distance(t.at, p) > run + std::max(reach, w.tackle().dist)) return false;  // too far to matter
+  const auto blocked = [&](Spot to) {
+    const double dx = to.x - t.at.x, dy = to.y - t.at.y, len2 = dx * dx + dy * dy;
+    const double k = std::clamp(((shield.x - t.at.x) * dx + (shield.y - t.at.y) * dy) / len2, 0.0, 1.0);
+    return distance({t.at.x + k * dx, t.at.y + k * dy}, shield) < body_gap;
+  };
+  const auto tackles = [&](Spot from, double facing) {
+    const double a = facing * kDeg, dx = p.x - from.x, dy = p.y - from.y;
+    return w.tackle().chance(dx * std::cos(a) + dy * std::sin(a), -dx * std::sin(a) + dy * std::cos(a)) > chance;
+  };
+  const auto way_to = [](Spot from, double deg, double len) {
+    return Spot{from.x + len * std::cos(deg * kDeg), from.y + len * std::sin(deg * kDeg)};
+  };
+  const double to_p = std::atan2(p.y - t.at.y, p.x - t.at.x) / kDeg;
+  if (distance(t.at, p) <= reach || tackles(t.at, to_p)) return true;  // it stays, or turns to it
+  const double facing = t.body.value_or(to_p);
+  for (const double len : {run / 2, run}) {
+    // a run straight ahead, then a tackle the way it faces
+    if (const Spot to = way_to(t.at, facing, len); !blocked(to) && (distance(to, p) <= reach || tackles(to, facing)))
+      return true;
+    for (int way = 0; way < 24; ++way) {  // a run any way (aside slower, if its facing is known), then a kick
+      const double rate = t.body ? dash_rate(rcss::normalize_deg(way * 15.0 - facing)) : 1;
+      if (const Spot to = way_to(t.at, way * 15.0, len * rate); !blocked(to) && distance(to, p) <= reach)
+        return true;
+    }
   }
   return false;
 }

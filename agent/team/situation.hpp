@@ -42,6 +42,7 @@ double next_speed(double speed, const rcss::PlayerPhysics& p);
 struct Threat {
   Spot at;       // ours
   double slack;  // metres
+  std::optional<double> body;  // where its body faced, ours (degrees), when seen in the last two cycles
 };
 
 struct Situation {
@@ -135,6 +136,11 @@ struct Situation {
   // Whether one of `threats` could come within a tackle of `at` within `cycles` (of a `pass`,
   // within kicking reach, from rest a cycle late).
   bool beaten_to(const std::vector<Threat>& threats, Spot at, int cycles, bool pass) const;
+  // Whether `t` could play a ball at `p` next cycle, this player's body at `shield`: a cycle's run
+  // (which cannot go through that body) brings it within kicking reach, or a tackle from where
+  // it then stands takes the ball more than `chance` of the time. A tackle reaches only ahead
+  // of the body, so one seen facing elsewhere must turn first; one unseen is taken to face `p`.
+  bool could_play_next(const Threat& t, Spot p, Spot shield, double chance) const;
 
  private:
   int rank(bool goal_side) const;

@@ -1037,15 +1037,31 @@ TEST(Tactics, InOurThirdTheBallIsDribbledOutRatherThanCleared) {
 }
 
 // A clearance goes the way where no opponent gets to the ball first: number 3 at (-35, -7),
-// facing their goal, pressed by an opponent 2.5 m off to its right, with another 8 m off in the
-// way toward the nearer wing that clearances used to take unchecked (35 degrees left).
+// facing their goal, pressed by an opponent 1.5 m off to its right (too near to hold the ball
+// from), with another 8 m off in the way toward the nearer wing that clearances used to take
+// unchecked (35 degrees left).
 TEST(Tactics, AClearanceGoesWhereNoOpponentMeetsItFirst) {
   Player three('l', 3);
-  const std::string k = in_play_at(three, "", " ((p \"HELIOS\" 9) 2.5 60) ((p \"HELIOS\" 8) 8 -35)");
+  const std::string k = in_play_at(three, "", " ((p \"HELIOS\" 9) 1.5 60) ((p \"HELIOS\" 8) 8 -35)");
   EXPECT_EQ(three.tactics.stats().clears, 1) << k;
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(k.c_str(), "(kick %lf %lf)", &power, &dir), 2) << k;
   EXPECT_GT(std::abs(dir + 35), 20) << k;
+}
+
+// A pressed player holds the ball where no opponent can kick or tackle it next cycle, and a
+// tackle reaches only ahead of the tackler: number 7 at (-23, -7), an opponent 1.8 m off 40
+// degrees to its left and nobody else seen. Facing away (the see's body direction), it must
+// turn before it can tackle, and the ball is held on the far side; facing this player, one
+// dash brings every spot within its tackle, and nothing is held. (A hold that kept 3 m from
+// every opponent held neither.)
+TEST(Tactics, APressedPlayerHoldsTheBallOnlyWhereTheOpponentCannotTackleItNextCycle) {
+  Player away('l', 7);
+  const std::string k = in_play_at(away, "", " ((p \"HELIOS\" 9) 1.8 40 0 0 40 40)");
+  EXPECT_EQ(away.tactics.stats().holds, 1) << k;
+  Player facing('l', 7);
+  const std::string f = in_play_at(facing, "", " ((p \"HELIOS\" 9) 1.8 40 0 0 -140 -140)");
+  EXPECT_EQ(facing.tactics.stats().holds, 0) << f;
 }
 
 // Short of their final third a pressed player with nothing safe (no pass, dribble or hold)
