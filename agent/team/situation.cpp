@@ -280,8 +280,8 @@ bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycle
   return false;
 }
 
-// The places a cycle's run can take it are sampled on a fan of ways at two lengths, those whose
-// straight way crosses this player's body left out: players collide.
+// The places a cycle's run can take it are sampled on a fan of ways about the ball's at two
+// lengths, those whose straight way crosses this player's body left out: players collide.
 bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double chance) const {
   const double run = opponent_speed_ + t.slack, body_gap = 2 * w.default_type().size;
   const double reach = w.widest_kick_reach();
@@ -305,10 +305,11 @@ bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double cha
     // a run straight ahead, then a tackle the way it faces
     if (const Spot to = way_to(t.at, facing, len); !blocked(to) && (distance(to, p) <= reach || tackles(to, facing)))
       return true;
-    for (int way = 0; way < 24; ++way) {  // a run any way (aside slower, if its facing is known), then a kick
-      const double rate = t.body ? dash_rate(rcss::normalize_deg(way * 15.0 - facing)) : 1;
-      if (const Spot to = way_to(t.at, way * 15.0, len * rate); !blocked(to) && distance(to, p) <= reach)
-        return true;
+    // a run toward the ball, or around this player's body, then a kick (aside slower, if its
+    // facing is known)
+    for (const double off : {0, -20, 20, -40, 40, -60, 60, -90, 90}) {
+      const double way = to_p + off, rate = t.body ? dash_rate(rcss::normalize_deg(way - facing)) : 1;
+      if (const Spot to = way_to(t.at, way, len * rate); !blocked(to) && distance(to, p) <= reach) return true;
     }
   }
   return false;
