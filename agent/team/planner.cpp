@@ -199,14 +199,14 @@ void holds(const Situation& s, std::vector<BallMove>& out) {
       if (std::abs(p.x) > kL - 0.5 || std::abs(p.y) > rcss::kPitchHalfWidth - 0.5) continue;
       double nearest = kHoldFar;
       for (const Threat& t : them) nearest = std::min(nearest, distance(t.at, p) - t.slack);
+      // upfield of the body on a tie: where the next dribble or pass goes
+      const double room = nearest + 0.01 * std::cos(a * kDeg);
+      if (room <= most) continue;  // checked only if it would be the best
       if (std::any_of(them.begin(), them.end(),
                       [&](const Threat& t) { return s.could_play_next(t, p, next, kHoldTackle); }))
         continue;
       const double dir = s.bearing(s.ball, p), speed = distance(s.ball, p);
       if (!plan_kick(s, dir, speed).exact) continue;
-      // upfield of the body on a tie: where the next dribble or pass goes
-      const double room = nearest + 0.01 * std::cos(a * kDeg);
-      if (room <= most) continue;
       most = room;
       BallMove hold;
       hold.kind = Move::Hold;
