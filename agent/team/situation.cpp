@@ -260,7 +260,8 @@ std::vector<Threat> Situation::threats(bool pass) const {
     const int age = w.step() - seen.seen_step;
     if (seen.seen_step < 0 || age > (pass ? kPassMemory : kOpponentMemory)) return;
     std::optional<double> faces;
-    if (seen.body_step == seen.seen_step && age <= 2) faces = s > 0 ? seen.body : rcss::normalize_deg(seen.body + 180);
+    if (seen.body_step == seen.seen_step && age <= 2)
+      faces = s > 0 ? seen.body : rcss::normalize_deg(seen.body + 180);
     t.push_back({ours(seen.at), kUnseenPace * age, faces});
   };
   for (int o = 1; o <= kTeamSize; ++o) add(w.opponent(o));
@@ -293,7 +294,8 @@ bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double cha
   };
   const auto tackles = [&](Spot from, double facing) {
     const double a = facing * kDeg, dx = p.x - from.x, dy = p.y - from.y;
-    return w.tackle().chance(dx * std::cos(a) + dy * std::sin(a), -dx * std::sin(a) + dy * std::cos(a)) > chance;
+    return w.tackle().chance(dx * std::cos(a) + dy * std::sin(a), -dx * std::sin(a) + dy * std::cos(a)) >
+           chance;
   };
   const auto way_to = [](Spot from, double deg, double len) {
     return Spot{from.x + len * std::cos(deg * kDeg), from.y + len * std::sin(deg * kDeg)};
@@ -303,13 +305,15 @@ bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double cha
   const double facing = t.body.value_or(to_p);
   for (const double len : {run / 2, run}) {
     // a run straight ahead, then a tackle the way it faces
-    if (const Spot to = way_to(t.at, facing, len); !blocked(to) && (distance(to, p) <= reach || tackles(to, facing)))
+    if (const Spot to = way_to(t.at, facing, len);
+        !blocked(to) && (distance(to, p) <= reach || tackles(to, facing)))
       return true;
     // a run toward the ball, or around this player's body, then a kick (aside slower, if its
     // facing is known)
     for (const double off : {0, -20, 20, -40, 40, -60, 60, -90, 90}) {
       const double way = to_p + off, rate = t.body ? dash_rate(rcss::normalize_deg(way - facing)) : 1;
-      if (const Spot to = way_to(t.at, way, len * rate); !blocked(to) && distance(to, p) <= reach) return true;
+      if (const Spot to = way_to(t.at, way, len * rate); !blocked(to) && distance(to, p) <= reach)
+        return true;
     }
   }
   return false;

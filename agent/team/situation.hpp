@@ -40,8 +40,8 @@ double next_speed(double speed, const rcss::PlayerPhysics& p);
 
 // An opponent as a threat to the ball: where it was seen, and how far it may have gone since.
 struct Threat {
-  Spot at;       // ours
-  double slack;  // metres
+  Spot at;                     // ours
+  double slack;                // metres
   std::optional<double> body;  // where its body faced, ours (degrees), when seen in the last two cycles
 };
 

@@ -286,6 +286,29 @@ TEST(WorldModel, SensesTheNearestOpponentSeenLately) {
   EXPECT_FALSE(world.senses().percept.opponent_visible);
 }
 
+// How an opponent seen near faces (the see's body direction, relative to this player's head) is
+// kept with where it was seen; a later see too far to tell leaves it to that older sighting. An
+// opponent of unknown type may reach as far as the widest-reaching type the server sent.
+TEST(WorldModel, AnOpponentSeenNearIsKnownByHowItFaces) {
+  rcss::Decoder d;
+  rcss::WorldModel world;
+  world.set_team("Ours");
+  world.apply(d.decode("(init l 2 play_on)"));
+  world.apply(d.decode(sense_body(0, 0, 0)));
+  world.sent_move(-10, 0);
+  world.apply(d.decode(sense_body(0, 0, 1)));
+  world.apply(d.decode("(see 0 ((b) 5 0 0 0) ((p \"Them\" 2) 6 30 0 0 -150 -150))"));
+  const rcss::Mate& seen = world.opponent(2);
+  EXPECT_EQ(seen.body_step, seen.seen_step);
+  EXPECT_NEAR(world.pose().head() - 150, seen.body, 1e-6);  // facing back toward this player
+  next_step(d, world, 1);
+  world.apply(d.decode("(see 1 ((b) 5 0 0 0) ((p \"Them\" 2) 25 30))"));
+  EXPECT_NE(world.opponent(2).body_step, world.opponent(2).seen_step);
+  EXPECT_NEAR(world.widest_kick_reach(), 0.3 + 0.7 + 0.085, 1e-9);  // the default type alone
+  world.apply(d.decode("(player_type (id 1)(kickable_margin 0.9))"));
+  EXPECT_NEAR(world.widest_kick_reach(), 0.3 + 0.9 + 0.085, 1e-9);
+}
+
 // The tackle's reach and odds are the server's as it sent them, not rcssserver 19's defaults.
 TEST(WorldModel, TheTacklesOddsAreTheServers) {
   rcss::Decoder d;
