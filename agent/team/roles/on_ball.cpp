@@ -44,9 +44,8 @@ bool on_ball(const Situation& s, Memory& m, rcss::Commands& out, bool rules_shoo
       return true;
     }
     if (s.ball.x < kPressLine) {  // a dribble or a hold keeps the ball a clearance mostly loses
-      if (const std::optional<BallMove> move = plan(
-              s,
-              {.passes = true, .dribbles = true, .holds = pressed && !in_our_area(s.ball), .clears = true}))
+      if (const std::optional<BallMove> move =
+              plan(s, {.passes = true, .dribbles = true, .holds = !in_our_area(s.ball), .clears = true}))
         play(s, m, *move, out);
       return true;
     }
