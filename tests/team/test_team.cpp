@@ -1064,6 +1064,18 @@ TEST(Tactics, APressedPlayerHoldsTheBallOnlyWhereTheOpponentCannotTackleItNextCy
   EXPECT_EQ(facing.tactics.stats().holds, 0) << f;
 }
 
+// In our third, an unpressed player with no pass or dribble on holds the ball rather than clear
+// it to where helios-base meets it (two in three of our first touches after winning the ball
+// were clearances, and helios-base played the ball next after two in three of those): number 3
+// at (-35, -7), facing their goal, opponents 7 m off ahead and 40 degrees either side.
+TEST(Tactics, InOurThirdAnUnpressedPlayerHoldsTheBallRatherThanClearItToThem) {
+  Player three('l', 3);
+  const std::string k =
+      in_play_at(three, "", " ((p \"HELIOS\" 9) 7 0) ((p \"HELIOS\" 8) 7 40) ((p \"HELIOS\" 7) 7 -40)");
+  EXPECT_EQ(three.tactics.stats().holds, 1) << k;
+  EXPECT_EQ(three.tactics.stats().clears, 0) << k;
+}
+
 // Short of their final third a pressed player with nothing safe (no pass, dribble or hold)
 // clears the ball where no opponent meets it first, rather than leave it to the rule set, whose
 // kicks there went to the other side 24 times in 25: number 7 at (-23, -7), an opponent 1 m
