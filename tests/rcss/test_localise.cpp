@@ -230,8 +230,9 @@ std::string sense_body(int time, int kicks, int moves) {
 }
 
 // A player moved to (-10, 0), facing their goal, that sees the ball as the server words it (`see`).
-rcss::WorldModel placed_with_ball(rcss::Decoder& d, const std::string& see) {
+rcss::WorldModel placed_with_ball(rcss::Decoder& d, const std::string& see, const std::string& team = "") {
   rcss::WorldModel world;
+  world.set_team(team);
   world.apply(d.decode("(init l 2 play_on)"));
   world.apply(d.decode(sense_body(0, 0, 0)));
   world.sent_move(-10, 0);
@@ -291,13 +292,8 @@ TEST(WorldModel, SensesTheNearestOpponentSeenLately) {
 // opponent of unknown type may reach as far as the widest-reaching type the server sent.
 TEST(WorldModel, AnOpponentSeenNearIsKnownByHowItFaces) {
   rcss::Decoder d;
-  rcss::WorldModel world;
-  world.set_team("Ours");
-  world.apply(d.decode("(init l 2 play_on)"));
-  world.apply(d.decode(sense_body(0, 0, 0)));
-  world.sent_move(-10, 0);
-  world.apply(d.decode(sense_body(0, 0, 1)));
-  world.apply(d.decode("(see 0 ((b) 5 0 0 0) ((p \"Them\" 2) 6 30 0 0 -150 -150))"));
+  rcss::WorldModel world =
+      placed_with_ball(d, "(see 0 ((b) 5 0 0 0) ((p \"Them\" 2) 6 30 0 0 -150 -150))", "Ours");
   const rcss::Mate& seen = world.opponent(2);
   EXPECT_EQ(seen.body_step, seen.seen_step);
   EXPECT_NEAR(world.pose().head() - 150, seen.body, 1e-6);  // facing back toward this player
