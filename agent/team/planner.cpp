@@ -32,9 +32,8 @@ constexpr double kDribbleWide = 90;                // degrees off upfield: the w
 constexpr double kDribbleBack = 1;                 // metres: a dribble may lose this much ground
 constexpr std::array<double, 2> kLeads = {5, 10};  // metres beyond the receiver a through pass goes
 constexpr double kThroughSlack = 3;                // metres from there it must be met
-constexpr double kHoldTackle =
-    0.1;                           // a held ball an opponent's tackle takes more often than this is not held
-constexpr double kHoldWay = 15;    // degrees between the spots around the body a hold tries
+constexpr double kHoldTackle = 0.1;                // a tackle's chance above which a held ball is not safe
+constexpr double kHoldWay = 15;                    // degrees between the spots around the body a hold tries
 constexpr double kHoldNear = 0.6;  // metres from the body: clear of it (player_size + ball_size 0.385)
 constexpr double kHoldFar = 10;    // metres: opponents further than this from a held ball count alike
 constexpr double kClearWide = 80;  // degrees off upfield: the widest way a clearance goes

@@ -57,6 +57,7 @@ Situation::Situation(const rcss::WorldModel& world, const Formation& formation)
   for (std::size_t k = 1; k < run_.size(); ++k)
     run_[k] = run_[k - 1] + (speed = next_speed(speed, w.default_type()));
   opponent_speed_ = w.fastest_type().top_speed();
+  opponent_reach_ = w.widest_kick_reach();
   ball_rank = rank(false);
   goal_side_rank = rank(true);
   our_reach = reach_cycles(me);
@@ -285,8 +286,8 @@ bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycle
 // lengths, those whose straight way crosses this player's body left out: players collide.
 bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double chance) const {
   const double run = opponent_speed_ + t.slack, body_gap = 2 * w.default_type().size;
-  const double reach = w.widest_kick_reach();
-  if (distance(t.at, p) > run + std::max(reach, w.tackle().dist)) return false;  // too far to matter
+  const double reach = opponent_reach_, d = distance(t.at, p);
+  if (d > run + std::max(reach, w.tackle().dist)) return false;  // too far to matter
   const auto blocked = [&](Spot to) {
     const double dx = to.x - t.at.x, dy = to.y - t.at.y, len2 = dx * dx + dy * dy;
     const double k = std::clamp(((shield.x - t.at.x) * dx + (shield.y - t.at.y) * dy) / len2, 0.0, 1.0);
@@ -301,7 +302,7 @@ bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double cha
     return Spot{from.x + len * std::cos(deg * kDeg), from.y + len * std::sin(deg * kDeg)};
   };
   const double to_p = std::atan2(p.y - t.at.y, p.x - t.at.x) / kDeg;
-  if (distance(t.at, p) <= reach || tackles(t.at, to_p)) return true;  // it stays, or turns to it
+  if (d <= reach || tackles(t.at, to_p)) return true;  // it stays, or turns to it
   const double facing = t.body.value_or(to_p);
   for (const double len : {run / 2, run}) {
     // a run straight ahead, then a tackle the way it faces

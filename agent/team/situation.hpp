@@ -150,6 +150,7 @@ struct Situation {
   double line_of_seen();
   std::array<double, 64> run_{};  // metres covered in k full-power dashes from rest
   double opponent_speed_;         // the fastest type's top speed
+  double opponent_reach_;         // the widest kicking reach of the types
 };
 
 }  // namespace team
