@@ -42,7 +42,7 @@ target_link_libraries(rcss_server PUBLIC Boost::headers)
 
 # team: the formation and the roles of a team player beside its rule set.
 add_library(team team/formation.cpp team/situation.cpp team/actions.cpp team/planner.cpp team/set_plays.cpp
-  team/roles/keeper.cpp team/roles/on_ball.cpp team/roles/back.cpp team/roles/forward.cpp team/tactics.cpp)
+  team/roles/keeper.cpp team/roles/on_ball.cpp team/roles/back.cpp team/roles/forward.cpp team/support.cpp team/tactics.cpp)
 target_link_libraries(team PUBLIC rcss)
 fs_embed_text(team formation_442 ${PROJECT_SOURCE_DIR}/server-configs/formation-442.yaml)
 

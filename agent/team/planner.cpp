@@ -25,11 +25,10 @@ constexpr double kShotSpeed = 2.5;   // metres a cycle: a full-power kick's usua
 constexpr double kCatchReach = 1.3;  // metres: a keeper's catch (catchable_area_l 1.2, and the ball)
 constexpr double kArrival = 0.8;     // metres a cycle: a set play's pass as it reaches the receiver
 constexpr double kShortPass = 20;    // metres: the longest pass of a field player's restart in our half
-constexpr double kPassMin = 3, kPassMax = 35;      // metres from the ball to a teammate passed to
-constexpr double kBackPass = 5;                    // metres a pass may lose (none in our third)
-constexpr int kDribbleCycles = 6;                  // cycles of roll: a dribble meets its ball within these
-constexpr double kDribbleWide = 90;                // degrees off upfield: the widest way a dribble goes
-constexpr double kDribbleBack = 1;                 // metres: a dribble may lose this much ground
+constexpr double kBackPass = 5;      // metres a pass may lose (none in our third)
+constexpr int kDribbleCycles = 6;    // cycles of roll: a dribble meets its ball within these
+constexpr double kDribbleWide = 90;  // degrees off upfield: the widest way a dribble goes
+constexpr double kDribbleBack = 1;   // metres: a dribble may lose this much ground
 constexpr std::array<double, 2> kLeads = {5, 10};  // metres beyond the receiver a through pass goes
 constexpr double kThroughSlack = 3;                // metres from there it must be met
 constexpr double kHoldTackle = 0.1;                // a tackle's chance above which a held ball is not safe

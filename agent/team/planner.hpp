@@ -13,6 +13,8 @@
 
 namespace team {
 
+inline constexpr double kPassMin = 3, kPassMax = 35;  // metres from the ball to a teammate passed to
+
 enum class Move : std::uint8_t { Shot, Pass, ThroughPass, Dribble, Hold, Clear };
 
 struct BallMove {

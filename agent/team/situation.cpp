@@ -282,6 +282,13 @@ bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycle
   return false;
 }
 
+double Situation::pass_margin(const std::vector<Threat>& threats, Spot at, int cycles) const {
+  const double reach = kPassReach + opponent_speed_ * dashed(cycles - 1);
+  double least = 1e9;
+  for (const Threat& t : threats) least = std::min(least, distance(t.at, at) - t.slack - reach);
+  return least;
+}
+
 // The places a cycle's run can take it are sampled on a fan of ways about the ball's at two
 // lengths, those whose straight way crosses this player's body left out: players collide.
 bool Situation::could_play_next(const Threat& t, Spot p, Spot shield, double chance) const {

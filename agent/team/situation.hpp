@@ -136,6 +136,9 @@ struct Situation {
   // Whether one of `threats` could come within a tackle of `at` within `cycles` (of a `pass`,
   // within kicking reach, from rest a cycle late).
   bool beaten_to(const std::vector<Threat>& threats, Spot at, int cycles, bool pass) const;
+  // How many metres the nearest of `threats` is short of reaching a pass's ball at `at` within
+  // `cycles` (negative: it gets there), by beaten_to's reach.
+  double pass_margin(const std::vector<Threat>& threats, Spot at, int cycles) const;
   // Whether `t` could play a ball at `p` next cycle, this player's body at `shield`: a cycle's run
   // (which cannot go through that body) brings it within kicking reach, or a tackle from where
   // it then stands takes the ball more than `chance` of the time. A tackle reaches only ahead

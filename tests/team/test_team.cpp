@@ -638,8 +638,9 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   back.time = 1;
   // the opponent 3 m ahead at (-32, -7): the marking spot is 1.5 m from it toward (-28.75, -3.5),
   // halfway from our goal to the ball: (-31, -5.9), in the way of a pass to it, 15 degrees to
-  // the left (goal side, (-33.4, -6.5), would be 17)
-  const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0))"});
+  // the left (goal side, (-33.4, -6.5), would be 17); another of theirs at the ball has it
+  const std::string c = back.cycle(
+      {"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0) ((p \"HELIOS\" 10) 29 0))"});
   EXPECT_EQ(back.tactics.duty(), team::Duty::Mark);
   ASSERT_EQ(c.rfind("(dash ", 0), 0u) << c;
   EXPECT_NEAR(std::stod(c.substr(c.rfind(' '))), 15.3, 0.7) << c;
@@ -1358,7 +1359,9 @@ TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
   Player back('l', 3);  // at (-35, -7), facing their goal
   back.cycle();
   back.time = 1;
-  back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 19 0))"});
+  // another of theirs at the ball has it: number 3 marks (a dash, its body as it was)
+  back.cycle(
+      {"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 19 0) ((p \"HELIOS\" 10) 29 0))"});
   const rcss::Mate& nine = back.session.world().opponent(9);
   ASSERT_EQ(nine.seen_step, back.session.world().step());
   EXPECT_NEAR(nine.at.x, -16, 0.2);
@@ -1368,7 +1371,7 @@ TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
   EXPECT_NEAR(nine.at.x, -14, 0.2);
   EXPECT_NEAR(nine.at.y, -7, 0.2);
   for (int o = 1; o <= 11; ++o) {
-    if (o != 9) {
+    if (o != 9 && o != 10) {
       EXPECT_LT(back.session.world().opponent(o).seen_step, 0) << o;
     }
   }

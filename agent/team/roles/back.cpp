@@ -6,6 +6,7 @@
 
 #include "team/planner.hpp"
 #include "team/roles/roles.hpp"
+#include "team/support.hpp"
 
 namespace team {
 namespace {
@@ -91,13 +92,16 @@ bool mark(const Situation& s, Memory& m, rcss::Commands& out) {
 }
 
 // In our half the nearest of those between the ball and our goal closes it down from there
-// (the next of them blocks the way to the post nearer the ball, a little further back).
+// (the next of them blocks the way to the post nearer the ball, a little further back). With
+// the ball ours the others get open near their places; else they mark or hold their places.
 bool back(const Situation& s, Memory& m, rcss::Commands& out, bool barred) {
   if (!barred && s.ball.x < 0 && s.me.x < s.ball.x - 1 && s.goal_side_rank <= 1)
     return cover(s, m, out, s.goal_side_rank);
-  if (mark(s, m, out)) return true;
+  const bool ours = s.ours();
+  if (!ours && mark(s, m, out)) return true;
   m.count(Duty::Support);
-  hold(s, s.f.place(s.unum, s.ball, s.ours()), out, 1.5);
+  const Spot place = s.f.place(s.unum, s.ball, ours);
+  hold(s, ours ? support_spot(s, place) : place, out, 1.5);
   return true;
 }
 

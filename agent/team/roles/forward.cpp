@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "team/roles/roles.hpp"
+#include "team/support.hpp"
 
 namespace team {
 namespace {
@@ -35,16 +36,18 @@ double gap_nearest(const Situation& s, double y) {
 
 // When we have the ball (our quickest gets to it first) or it is in their half, a forward goes
 // ahead of it, where a pass can find it, but stays onside just behind their last defender, in
-// the gap of their back line nearest its spot (as far as it has seen or heard them); else it
-// plays as the backs do.
+// the gap of their back line nearest its spot (as far as it has seen or heard them), getting open
+// near there; else it plays as the backs do.
 bool forward(const Situation& s, Memory& m, rcss::Commands& out, bool barred) {
   const bool ours = s.ours();
   if (s.ball.x <= 0 && !ours) return back(s, m, out, barred);
   m.count(Duty::Support);
   Spot spot = s.f.place(s.unum, s.ball, ours);
   spot.x = std::max(spot.x, std::min(s.ball.x + kForwardLead, rcss::kPitchHalfLength - 12));
-  if (s.line_known) spot.x = std::min(spot.x, s.offside_line - kOnside);
-  if (ours) spot.y = gap_nearest(s, spot.y);
+  std::optional<double> onside;
+  if (s.line_known) onside = s.offside_line - kOnside;
+  if (onside) spot.x = std::min(spot.x, *onside);
+  if (ours) spot = support_spot(s, {spot.x, gap_nearest(s, spot.y)}, onside);
   hold(s, spot, out, 1.5);
   return true;
 }
