@@ -101,14 +101,6 @@ void rolls(const Situation& s, const std::vector<Threat>& them, BallMove move,
   }
 }
 
-// Whether a teammate at `at` meets a kicked ball at `p` after `cycles` of roll: it hears of the
-// kick the cycle after it and may have to turn, so it has a cycle less of running than the ball
-// rolls, and one more in hand (of our passes helios-base took, it took half after the ball had
-// reached the receive point: docs/results/passes.md).
-bool meets_in_time(const Situation& s, Spot at, Spot p, int cycles) {
-  return distance(at, p) - (s.w.kickable_area() - kSureKick) <= s.dashed(cycles - 2);
-}
-
 // Passes to each field teammate 3-35 m away (where it is believed to be): to its feet or
 // 5-10 degrees aside, and through passes 5 or 10 m beyond it toward their goal, that it meets,
 // turning once and running, before any opponent could get to the ball.
@@ -344,6 +336,13 @@ Shot shot_target(const Situation& s) {
 bool shot_on(const Situation& s) {
   const double d = distance(s.ball, {kL, 0});
   return d < kShotRange || (d < kLongShot && shot_target(s).margin > -kKeeperLag);
+}
+
+// It hears of the kick the cycle after it and may have to turn, so it has a cycle less of running
+// than the ball rolls, and one more in hand (of our passes helios-base took, it took half after
+// the ball had reached the receive point: docs/results/passes.md).
+bool meets_in_time(const Situation& s, Spot at, Spot p, int cycles) {
+  return distance(at, p) - (s.w.kickable_area() - kSureKick) <= s.dashed(cycles - 2);
 }
 
 }  // namespace team

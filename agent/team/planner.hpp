@@ -48,6 +48,8 @@ struct Shot {
 Shot shot_target(const Situation& s);
 // Whether to shoot: near their goal always, from further out when the keeper cannot get there.
 bool shot_on(const Situation& s);
+// Whether a teammate at `at` meets a kicked ball at `p` after `cycles` of roll.
+bool meets_in_time(const Situation& s, Spot at, Spot p, int cycles);
 // Shoot when a shot is on, else pass, else clear: the ball at the feet at a set play, in our
 // third, or when the rule set sends nothing.
 void take_kick(const Situation& s, Memory& m, rcss::Commands& out);

@@ -26,8 +26,8 @@ Spot meeting(const Situation& s) {
 }  // namespace
 
 double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot from, Spot to, int delay) {
-  const double d = distance(from, to), arrive = s.w.kickable_area();
-  if (d <= arrive) return s.pass_margin(them, to, delay + 1);
+  const double d = distance(from, to);
+  if (meets_in_time(s, to, from, 2)) return s.pass_margin(them, from, delay + 1);
   const double ux = (to.x - from.x) / d, uy = (to.y - from.y) / d;
   double best = -1e9;
   for (const double speed : kSpeeds) {
@@ -35,8 +35,9 @@ double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot fro
     for (int c = 1; c <= Situation::kHorizon && least > best; ++c) {
       roll = std::min(d, roll + step);
       step *= s.decay;
-      least = std::min(least, s.pass_margin(them, {from.x + roll * ux, from.y + roll * uy}, c + delay));
-      if (roll >= d - arrive) break;
+      const Spot p{from.x + roll * ux, from.y + roll * uy};
+      least = std::min(least, s.pass_margin(them, p, c + delay));
+      if (meets_in_time(s, to, p, c)) break;
       if (step < kStops) least = -1e9;
     }
     best = std::max(best, least);

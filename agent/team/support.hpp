@@ -16,8 +16,9 @@ namespace team {
 // is out of a pass's range.
 Spot support_spot(const Situation& s, Spot place, std::optional<double> most_x = std::nullopt);
 
-// How clear of every opponent in `them` a pass from `from` to `to` rolls, in metres (negative:
-// one gets to it first), at the best of the planner's pass speeds, kicked `delay` cycles from now.
+// How clear of every opponent in `them` a pass from `from` to a teammate at `to` rolls until
+// the teammate meets it, in metres (negative: one gets to it first), at the best of the
+// planner's pass speeds, kicked `delay` cycles from now.
 double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot from, Spot to, int delay);
 
 }  // namespace team

@@ -20,6 +20,7 @@
 #include "team/formation.hpp"
 #include "team/planner.hpp"
 #include "team/situation.hpp"
+#include "team/support.hpp"
 #include "team/tactics.hpp"
 
 namespace {
@@ -690,6 +691,44 @@ TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
   EXPECT_NEAR(dir, -10.6, 1.5) << c;
+}
+
+// With the ball ours, a player off it gets open: number 7 at (-23, -7), facing their goal, the
+// ball at the feet of number 10 at (0, -7); an opponent at (-8, -9.5), 1.5 m off the way of a
+// pass to 7's place in the shape, (-23, -9.8), would get to it. 7 goes to a spot within 6 m of
+// its place to which a pass rolls clear, rather than to its place (main's player marked).
+TEST(Tactics, WithTheBallOursAPlayerOffItGetsOpenWhereAPassReachesIt) {
+  const auto seen = [](const std::string& them) {
+    Player seven('l', 7);
+    seven.cycle();
+    seven.time = 1;
+    const std::string c = seven.cycle(
+        {"(hear 1 referee play_on)", "(see 1 ((b) 23 0) ((p \"FuzzySoccer\" 10) 23.3 1)" + them + ")"});
+    return std::make_pair(std::move(seven), c);
+  };
+  auto [seven, c] = seen(" ((p \"HELIOS\" 6) 15.2 -9.5)");
+  const team::Situation s(seven.session.world(), team::default_formation());
+  ASSERT_TRUE(s.ours());
+  const rcss::Spot place = s.f.place(7, s.ball, true);
+  EXPECT_NEAR(place.y, -9.8, 0.3);
+  const std::vector<team::Threat> them = s.threats(true);
+  EXPECT_LT(team::lane_margin(s, them, s.ball, place, 0), 0);
+  const rcss::Spot open = team::support_spot(s, place);
+  EXPECT_GE(team::distance(open, place), 2.9);
+  EXPECT_LE(team::distance(open, place), 6.01);
+  EXPECT_GT(team::lane_margin(s, them, s.ball, open, s.our_reach), 0);
+  EXPECT_EQ(seven.tactics.duty(), team::Duty::Support);
+  double a = 0, b = 0;
+  const double dir = std::atan2(open.y - s.me.y, open.x - s.me.x) * 180 / std::acos(-1.0);
+  if (std::sscanf(c.c_str(), "(dash %lf %lf)", &a, &b) == 2)
+    EXPECT_NEAR(b, dir, 3) << c;
+  else
+    ASSERT_EQ(std::sscanf(c.c_str(), "(turn %lf)", &b), 1) << c;
+  EXPECT_NEAR(b, dir, 3) << c;
+  // with nobody in the way its place is open: it goes there
+  auto [alone, d] = seen("");
+  const team::Situation t(alone.session.world(), team::default_formation());
+  EXPECT_NEAR(team::distance(team::support_spot(t, place), place), 0, 1e-9) << d;
 }
 
 // `p` in play on where `flags` place it, with the ball at its feet and `more` in the same see:
