@@ -10,7 +10,7 @@ namespace team {
 namespace {
 constexpr std::array<double, 2> kRings = {3, 6};                 // metres from its place a player tries
 constexpr double kRingWay = 45;                                  // degrees between the spots on a ring
-constexpr std::array<double, 4> kSpeeds = {1.6, 2.0, 2.4, 2.8};  // the planner's pass speeds
+constexpr std::array<double, 4> kSpeeds = {2.8, 2.4, 2.0, 1.6};  // the planner's pass speeds, fastest first
 constexpr double kClearEnough = 1;  // metres of margin: a lane this clear is open
 constexpr double kStops = 0.2;      // metres a cycle: a ball this slow has stopped short
 
@@ -25,11 +25,12 @@ Spot meeting(const Situation& s) {
 }
 }  // namespace
 
-double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot from, Spot to, int delay) {
+double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot from, Spot to, int delay,
+                   double floor) {
   const double d = distance(from, to);
-  if (meets_in_time(s, to, from, 2)) return s.pass_margin(them, from, delay + 1);
+  if (meets_in_time(s, to, from, 2)) return std::max(floor, s.pass_margin(them, from, delay + 1));
   const double ux = (to.x - from.x) / d, uy = (to.y - from.y) / d;
-  double best = -1e9;
+  double best = floor;
   for (const double speed : kSpeeds) {
     double roll = 0, step = speed, least = 1e9;
     for (int c = 1; c <= Situation::kHorizon && least > best; ++c) {
@@ -38,7 +39,7 @@ double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot fro
       const Spot p{from.x + roll * ux, from.y + roll * uy};
       least = std::min(least, s.pass_margin(them, p, c + delay));
       if (meets_in_time(s, to, p, c)) break;
-      if (step < kStops) least = -1e9;
+      if (step < kStops) least = floor;
     }
     best = std::max(best, least);
   }
@@ -46,28 +47,27 @@ double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot fro
 }
 
 // A spot counts as clear once its margin reaches kClearEnough, so that of the clear spots the
-// one nearest its place wins and the shape holds where it can.
+// one nearest its place wins and the shape holds where it can: the rings are tried from the
+// inside out, and the search stops at the first that has a clear spot.
 Spot support_spot(const Situation& s, Spot place, std::optional<double> most_x) {
   const Spot from = meeting(s);
   if (distance(from, place) > kPassMax + kRings.back()) return place;
   const std::vector<Threat> them = s.threats(true);
   Spot best = place;
-  double best_margin = -1e9, best_stray = 1e9;
+  double best_margin = -1e9;
   const auto consider = [&](Spot p) {
     if (std::abs(p.x) > rcss::kPitchHalfLength - 2 || std::abs(p.y) > rcss::kPitchHalfWidth - 2) return;
     if (in_our_area(p) || (most_x && p.x > *most_x)) return;
     if (const double r = distance(from, p); r < kPassMin || r > kPassMax) return;
-    const double margin = std::min(kClearEnough, lane_margin(s, them, from, p, s.our_reach));
-    const double stray = distance(p, place);
-    if (margin > best_margin + 1e-9 || (margin > best_margin - 1e-9 && stray < best_stray)) {
+    if (const double margin = std::min(kClearEnough, lane_margin(s, them, from, p, s.our_reach, best_margin));
+        margin > best_margin) {
       best = p;
       best_margin = margin;
-      best_stray = stray;
     }
   };
   consider(place);
   for (const double r : kRings)
-    for (double a = 0; a < 360; a += kRingWay)
+    for (double a = 0; a < 360 && best_margin < kClearEnough; a += kRingWay)
       consider({place.x + r * std::cos(a * kDeg), place.y + r * std::sin(a * kDeg)});
   return best;
 }

@@ -53,8 +53,9 @@ BENCHMARK(BM_Cycle)->Unit(benchmark::kMicrosecond);
 // The same cycle for a whole team in one process (agent --players 11): eleven sessions with
 // their roles, on a see that also shows ten players, as a match's sees do. Target: <= 200 us.
 // `at_ball`: the uniform number whose see puts the ball at its feet with an opponent 3 m off,
-// so that it searches its shot, passes and dribbles (0: none).
-void team_cycle(benchmark::State& state, int at_ball) {
+// so that it searches its shot, passes and dribbles (0: none). `ours`: the others see a
+// teammate at the ball, so that each gets open.
+void team_cycle(benchmark::State& state, int at_ball, bool ours = false) {
   std::vector<std::string> msgs = cycle_messages();
   std::string players;
   for (int u = 2; u <= 11; ++u)
@@ -79,10 +80,17 @@ void team_cycle(benchmark::State& state, int at_ball) {
     team.back()->handle("(init l " + std::to_string(u) + " before_kick_off)", out);
     team.back()->handle("(hear 0 referee play_on)", out);
   }
+  std::vector<std::vector<std::string>> seen(team.size() + 1, msgs);
+  seen[static_cast<std::size_t>(at_ball)] = pressed;
+  for (int u = 1; ours && u <= team::kTeamSize; ++u)
+    if (u != at_ball) {  // a number none of the see's players wears
+      const std::string mate = "((p \"FuzzySoccer\" " + std::to_string(u == 4 ? 6 : 4) + ") 9.2 -36 0 0 0 0)";
+      std::string& see = seen[static_cast<std::size_t>(u)][1];
+      see.replace(see.find(ball), ball.size(), ball + " " + mate);
+    }
   for (auto _ : state) {
     for (std::size_t u = 1; u <= team.size(); ++u)
-      for (const std::string& m : static_cast<int>(u) == at_ball ? pressed : msgs)
-        team[u - 1]->handle(m, out);
+      for (const std::string& m : seen[u]) team[u - 1]->handle(m, out);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(state.iterations());
@@ -93,6 +101,10 @@ BENCHMARK(BM_TeamCycle)->Unit(benchmark::kMicrosecond);
 // The same with one field player pressed at the ball: its heaviest decision. Target: <= 200 us.
 void BM_TeamCycleAtTheBall(benchmark::State& state) { team_cycle(state, 7); }
 BENCHMARK(BM_TeamCycleAtTheBall)->Unit(benchmark::kMicrosecond);
+
+// The same with the ball ours: the players off it get open. Target: <= 200 us.
+void BM_TeamCycleOurBall(benchmark::State& state) { team_cycle(state, 7, true); }
+BENCHMARK(BM_TeamCycleOurBall)->Unit(benchmark::kMicrosecond);
 
 void BM_DecodeSee(benchmark::State& state) {
   const auto msgs = cycle_messages();
