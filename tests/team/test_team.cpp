@@ -677,8 +677,10 @@ TEST(Tactics, AForwardGoesAheadOfTheBallInTheirHalf) {
 
 // With the ball ours, a forward waits onside, 1 m behind our offside line (their second-last
 // player: their keeper at (50, 0), defenders at (0, -5) and (0, 15), so the line is the ball's
-// x, 5), in the gap of their back line nearest its spot (-2 m across: the gap at 5): number 11
-// at (-12, 8) goes to (4, 5), 10.6 degrees to the left; without either rule it went to (15, -2).
+// x, 5), in the gap of their back line nearest its spot (-2 m across: the gap at 5), getting
+// open from there: number 11 at (-12, 8) goes to (4, 5) or, the pass to there passing 4 m from
+// the defender at (0, -5), to the spot within 6 m that is clearest, onside; without either rule
+// it went to (15, -2).
 TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
   Player forward('l', 11);
   forward.cycle();
@@ -688,9 +690,15 @@ TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
                      "(see 1 ((b) 37.12 -62.7) ((p \"HELIOS\" 2) 17.69 -47.29) ((p \"HELIOS\" 3) "
                      "13.89 30.26) ((p \"HELIOS\" 1 goalie) 62.51 -7.35))"});
   EXPECT_EQ(forward.tactics.duty(), team::Duty::Support);
+  const team::Situation s(forward.session.world(), team::default_formation());
+  ASSERT_TRUE(s.line_known);
+  EXPECT_NEAR(s.offside_line, 5, 0.3);
+  const rcss::Spot to = team::support_spot(s, {4, 5}, s.offside_line - 1);
+  EXPECT_LE(to.x, s.offside_line - 1 + 1e-9);
+  EXPECT_LE(team::distance(to, {4, 5}), 6.01);
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
-  EXPECT_NEAR(dir, -10.6, 1.5) << c;
+  EXPECT_NEAR(dir, std::atan2(to.y - s.me.y, to.x - s.me.x) * 180 / std::acos(-1.0), 1.5) << c;
 }
 
 // With the ball ours, a player off it gets open: number 7 at (-23, -7), facing their goal, the
