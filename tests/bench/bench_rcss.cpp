@@ -54,7 +54,7 @@ BENCHMARK(BM_Cycle)->Unit(benchmark::kMicrosecond);
 // their roles, on a see that also shows ten players, as a match's sees do. Target: <= 200 us.
 // `at_ball`: the uniform number whose see puts the ball at its feet with an opponent 3 m off,
 // so that it searches its shot, passes and dribbles (0: none). `ours`: the others see a
-// teammate at the ball, so that each gets open.
+// teammate at the ball, so that the midfielders and forwards get open.
 void team_cycle(benchmark::State& state, int at_ball, bool ours = false) {
   std::vector<std::string> msgs = cycle_messages();
   std::string players;

@@ -639,9 +639,10 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   back.time = 1;
   // the opponent 3 m ahead at (-32, -7): the marking spot is 1.5 m from it toward (-28.75, -3.5),
   // halfway from our goal to the ball: (-31, -5.9), in the way of a pass to it, 15 degrees to
-  // the left (goal side, (-33.4, -6.5), would be 17); another of theirs at the ball has it
-  const std::string c = back.cycle(
-      {"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0) ((p \"HELIOS\" 10) 29 0))"});
+  // the left (goal side, (-33.4, -6.5), would be 17); the ball is ours to play (our number 10's
+  // spot is nearest it), and a defender marks all the same
+  const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0))"});
+  EXPECT_TRUE(team::Situation(back.session.world(), team::default_formation()).ours());
   EXPECT_EQ(back.tactics.duty(), team::Duty::Mark);
   ASSERT_EQ(c.rfind("(dash ", 0), 0u) << c;
   EXPECT_NEAR(std::stod(c.substr(c.rfind(' '))), 15.3, 0.7) << c;
@@ -704,7 +705,7 @@ TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
 // With the ball ours, a player off it gets open: number 7 at (-23, -7), facing their goal, the
 // ball at the feet of number 10 at (0, -7); an opponent at (-8, -9.5), 1.5 m off the way of a
 // pass to 7's place in the shape, (-23, -9.8), would get to it. 7 goes to a spot within 6 m of
-// its place to which a pass rolls clear, rather than to its place (main's player marked).
+// its place to which a pass rolls clear, rather than to its place (where main's player went).
 TEST(Tactics, WithTheBallOursAPlayerOffItGetsOpenWhereAPassReachesIt) {
   const auto seen = [](const std::string& them) {
     Player seven('l', 7);
@@ -1406,9 +1407,7 @@ TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
   Player back('l', 3);  // at (-35, -7), facing their goal
   back.cycle();
   back.time = 1;
-  // another of theirs at the ball has it: number 3 marks (a dash, its body as it was)
-  back.cycle(
-      {"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 19 0) ((p \"HELIOS\" 10) 29 0))"});
+  back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 19 0))"});
   const rcss::Mate& nine = back.session.world().opponent(9);
   ASSERT_EQ(nine.seen_step, back.session.world().step());
   EXPECT_NEAR(nine.at.x, -16, 0.2);
@@ -1418,7 +1417,7 @@ TEST(Tactics, AnOpponentFollowedBeyondTheDistanceTheServerNamesIt) {
   EXPECT_NEAR(nine.at.x, -14, 0.2);
   EXPECT_NEAR(nine.at.y, -7, 0.2);
   for (int o = 1; o <= 11; ++o) {
-    if (o != 9 && o != 10) {
+    if (o != 9) {
       EXPECT_LT(back.session.world().opponent(o).seen_step, 0) << o;
     }
   }

@@ -93,15 +93,16 @@ bool mark(const Situation& s, Memory& m, rcss::Commands& out) {
 
 // In our half the nearest of those between the ball and our goal closes it down from there
 // (the next of them blocks the way to the post nearer the ball, a little further back). With
-// the ball ours the others get open near their places; else they mark or hold their places.
+// the ball ours the midfielders get open near their places; the defenders, and everyone while
+// it is theirs, mark or hold their places.
 bool back(const Situation& s, Memory& m, rcss::Commands& out, bool barred) {
   if (!barred && s.ball.x < 0 && s.me.x < s.ball.x - 1 && s.goal_side_rank <= 1)
     return cover(s, m, out, s.goal_side_rank);
-  const bool ours = s.ours();
-  if (!ours && mark(s, m, out)) return true;
+  const bool ours = s.ours(), open = ours && s.f.role(s.unum) != Role::Defender;
+  if (!open && mark(s, m, out)) return true;
   m.count(Duty::Support);
   const Spot place = s.f.place(s.unum, s.ball, ours);
-  hold(s, ours ? support_spot(s, place) : place, out, 1.5);
+  hold(s, open ? support_spot(s, place) : place, out, 1.5);
   return true;
 }
 
