@@ -25,11 +25,10 @@ constexpr double kShotSpeed = 2.5;   // metres a cycle: a full-power kick's usua
 constexpr double kCatchReach = 1.3;  // metres: a keeper's catch (catchable_area_l 1.2, and the ball)
 constexpr double kArrival = 0.8;     // metres a cycle: a set play's pass as it reaches the receiver
 constexpr double kShortPass = 20;    // metres: the longest pass of a field player's restart in our half
-constexpr double kPassMin = 3, kPassMax = 35;      // metres from the ball to a teammate passed to
-constexpr double kBackPass = 5;                    // metres a pass may lose (none in our third)
-constexpr int kDribbleCycles = 6;                  // cycles of roll: a dribble meets its ball within these
-constexpr double kDribbleWide = 90;                // degrees off upfield: the widest way a dribble goes
-constexpr double kDribbleBack = 1;                 // metres: a dribble may lose this much ground
+constexpr double kBackPass = 5;      // metres a pass may lose (none in our third)
+constexpr int kDribbleCycles = 6;    // cycles of roll: a dribble meets its ball within these
+constexpr double kDribbleWide = 90;  // degrees off upfield: the widest way a dribble goes
+constexpr double kDribbleBack = 1;   // metres: a dribble may lose this much ground
 constexpr std::array<double, 2> kLeads = {5, 10};  // metres beyond the receiver a through pass goes
 constexpr double kThroughSlack = 3;                // metres from there it must be met
 constexpr double kHoldTackle = 0.1;                // a tackle's chance above which a held ball is not safe
@@ -100,14 +99,6 @@ void rolls(const Situation& s, const std::vector<Threat>& them, BallMove move,
       }
     }
   }
-}
-
-// Whether a teammate at `at` meets a kicked ball at `p` after `cycles` of roll: it hears of the
-// kick the cycle after it and may have to turn, so it has a cycle less of running than the ball
-// rolls, and one more in hand (of our passes helios-base took, it took half after the ball had
-// reached the receive point: docs/results/passes.md).
-bool meets_in_time(const Situation& s, Spot at, Spot p, int cycles) {
-  return distance(at, p) - (s.w.kickable_area() - kSureKick) <= s.dashed(cycles - 2);
 }
 
 // Passes to each field teammate 3-35 m away (where it is believed to be): to its feet or
@@ -345,6 +336,13 @@ Shot shot_target(const Situation& s) {
 bool shot_on(const Situation& s) {
   const double d = distance(s.ball, {kL, 0});
   return d < kShotRange || (d < kLongShot && shot_target(s).margin > -kKeeperLag);
+}
+
+// It hears of the kick the cycle after it and may have to turn, so it has a cycle less of running
+// than the ball rolls, and one more in hand (of our passes helios-base took, it took half after
+// the ball had reached the receive point: docs/results/passes.md).
+bool meets_in_time(const Situation& s, Spot at, Spot p, int cycles) {
+  return distance(at, p) - (s.w.kickable_area() - kSureKick) <= s.dashed(cycles - 2);
 }
 
 }  // namespace team

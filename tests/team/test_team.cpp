@@ -20,6 +20,7 @@
 #include "team/formation.hpp"
 #include "team/planner.hpp"
 #include "team/situation.hpp"
+#include "team/support.hpp"
 #include "team/tactics.hpp"
 
 namespace {
@@ -638,8 +639,10 @@ TEST(Tactics, AFieldPlayerMarksTheOpponentInItsZone) {
   back.time = 1;
   // the opponent 3 m ahead at (-32, -7): the marking spot is 1.5 m from it toward (-28.75, -3.5),
   // halfway from our goal to the ball: (-31, -5.9), in the way of a pass to it, 15 degrees to
-  // the left (goal side, (-33.4, -6.5), would be 17)
+  // the left (goal side, (-33.4, -6.5), would be 17); the ball is ours to play (our number 10's
+  // spot is nearest it), and a defender marks all the same
   const std::string c = back.cycle({"(hear 1 referee play_on)", "(see 1 ((b) 30 0) ((p \"HELIOS\" 9) 3 0))"});
+  EXPECT_TRUE(team::Situation(back.session.world(), team::default_formation()).ours());
   EXPECT_EQ(back.tactics.duty(), team::Duty::Mark);
   ASSERT_EQ(c.rfind("(dash ", 0), 0u) << c;
   EXPECT_NEAR(std::stod(c.substr(c.rfind(' '))), 15.3, 0.7) << c;
@@ -675,8 +678,10 @@ TEST(Tactics, AForwardGoesAheadOfTheBallInTheirHalf) {
 
 // With the ball ours, a forward waits onside, 1 m behind our offside line (their second-last
 // player: their keeper at (50, 0), defenders at (0, -5) and (0, 15), so the line is the ball's
-// x, 5), in the gap of their back line nearest its spot (-2 m across: the gap at 5): number 11
-// at (-12, 8) goes to (4, 5), 10.6 degrees to the left; without either rule it went to (15, -2).
+// x, 5), in the gap of their back line nearest its spot (-2 m across: the gap at 5), getting
+// open from there: number 11 at (-12, 8) goes to (4, 5) or, the pass to there passing 4 m from
+// the defender at (0, -5), to the spot within 6 m that is clearest, onside; without either rule
+// it went to (15, -2).
 TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
   Player forward('l', 11);
   forward.cycle();
@@ -686,9 +691,53 @@ TEST(Tactics, AForwardWaitsOnsideInTheGapOfTheirBackLine) {
                      "(see 1 ((b) 37.12 -62.7) ((p \"HELIOS\" 2) 17.69 -47.29) ((p \"HELIOS\" 3) "
                      "13.89 30.26) ((p \"HELIOS\" 1 goalie) 62.51 -7.35))"});
   EXPECT_EQ(forward.tactics.duty(), team::Duty::Support);
+  const team::Situation s(forward.session.world(), team::default_formation());
+  ASSERT_TRUE(s.line_known);
+  EXPECT_NEAR(s.offside_line, 5, 0.3);
+  const rcss::Spot to = team::support_spot(s, {4, 5}, s.offside_line - 1);
+  EXPECT_LE(to.x, s.offside_line - 1 + 1e-9);
+  EXPECT_LE(team::distance(to, {4, 5}), 6.01);
   double power = 0, dir = 0;
   ASSERT_EQ(std::sscanf(c.c_str(), "(dash %lf %lf)", &power, &dir), 2) << c;
-  EXPECT_NEAR(dir, -10.6, 1.5) << c;
+  EXPECT_NEAR(dir, std::atan2(to.y - s.me.y, to.x - s.me.x) * 180 / std::acos(-1.0), 1.5) << c;
+}
+
+// With the ball ours, a player off it gets open: number 7 at (-23, -7), facing their goal, the
+// ball at the feet of number 10 at (0, -7); an opponent at (-8, -9.5), 1.5 m off the way of a
+// pass to 7's place in the shape, (-23, -9.8), would get to it. 7 goes to a spot within 6 m of
+// its place to which a pass rolls clear, rather than to its place (where main's player went).
+TEST(Tactics, WithTheBallOursAPlayerOffItGetsOpenWhereAPassReachesIt) {
+  const auto seen = [](const std::string& them) {
+    Player seven('l', 7);
+    seven.cycle();
+    seven.time = 1;
+    const std::string c = seven.cycle(
+        {"(hear 1 referee play_on)", "(see 1 ((b) 23 0) ((p \"FuzzySoccer\" 10) 23.3 1)" + them + ")"});
+    return std::make_pair(std::move(seven), c);
+  };
+  auto [seven, c] = seen(" ((p \"HELIOS\" 6) 15.2 -9.5)");
+  const team::Situation s(seven.session.world(), team::default_formation());
+  ASSERT_TRUE(s.ours());
+  const rcss::Spot place = s.f.place(7, s.ball, true);
+  EXPECT_NEAR(place.y, -9.8, 0.3);
+  const std::vector<team::Threat> them = s.threats(true);
+  EXPECT_LT(team::lane_margin(s, them, s.ball, place, 0), 0);
+  const rcss::Spot open = team::support_spot(s, place);
+  EXPECT_GE(team::distance(open, place), 2.9);
+  EXPECT_LE(team::distance(open, place), 6.01);
+  EXPECT_GT(team::lane_margin(s, them, s.ball, open, s.our_reach), 0);
+  EXPECT_EQ(seven.tactics.duty(), team::Duty::Support);
+  double a = 0, b = 0;
+  const double dir = std::atan2(open.y - s.me.y, open.x - s.me.x) * 180 / std::acos(-1.0);
+  if (std::sscanf(c.c_str(), "(dash %lf %lf)", &a, &b) == 2)
+    EXPECT_NEAR(b, dir, 3) << c;
+  else
+    ASSERT_EQ(std::sscanf(c.c_str(), "(turn %lf)", &b), 1) << c;
+  EXPECT_NEAR(b, dir, 3) << c;
+  // with nobody in the way its place is open: it goes there
+  auto [alone, d] = seen("");
+  const team::Situation t(alone.session.world(), team::default_formation());
+  EXPECT_NEAR(team::distance(team::support_spot(t, place), place), 0, 1e-9) << d;
 }
 
 // `p` in play on where `flags` place it, with the ball at its feet and `more` in the same see:
