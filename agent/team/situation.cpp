@@ -272,9 +272,12 @@ std::vector<Threat> Situation::threats(bool pass) const {
   return t;
 }
 
+double Situation::taking_reach(int cycles, bool pass) const {
+  return (pass ? kPassReach : w.tackle().dist) + opponent_speed_ * (pass ? dashed(cycles - 1) : cycles);
+}
+
 bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycles, bool pass) const {
-  const double reach =
-      (pass ? kPassReach : w.tackle().dist) + opponent_speed_ * (pass ? dashed(cycles - 1) : cycles);
+  const double reach = taking_reach(cycles, pass);
   for (const Threat& t : threats) {
     const double dx = t.at.x - at.x, dy = t.at.y - at.y, r = reach + t.slack;
     if (dx * dx + dy * dy <= r * r) return true;
@@ -283,7 +286,7 @@ bool Situation::beaten_to(const std::vector<Threat>& threats, Spot at, int cycle
 }
 
 double Situation::pass_margin(const std::vector<Threat>& threats, Spot at, int cycles) const {
-  const double reach = kPassReach + opponent_speed_ * dashed(cycles - 1);
+  const double reach = taking_reach(cycles, true);
   double least = 1e9;
   for (const Threat& t : threats) least = std::min(least, distance(t.at, at) - t.slack - reach);
   return least;

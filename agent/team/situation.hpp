@@ -151,6 +151,9 @@ struct Situation {
   // within `radius` of the ball.
   bool lower_mate_at_ball(double radius, int memory) const;
   double line_of_seen();
+  // How near a ball an opponent must be to get to it within `cycles`: within a tackle, or for
+  // a `pass` within kicking reach from rest a cycle late, at the fastest type's pace.
+  double taking_reach(int cycles, bool pass) const;
   std::array<double, 64> run_{};  // metres covered in k full-power dashes from rest
   double opponent_speed_;         // the fastest type's top speed
   double opponent_reach_;         // the widest kicking reach of the types

@@ -8,19 +8,16 @@
 
 namespace team {
 namespace {
-constexpr std::array<double, 2> kRings = {3, 6};                 // metres from its place a player tries
-constexpr double kRingWay = 45;                                  // degrees between the spots on a ring
-constexpr std::array<double, 4> kSpeeds = {2.8, 2.4, 2.0, 1.6};  // the planner's pass speeds, fastest first
-constexpr double kClearEnough = 1;  // metres of margin: a lane this clear is open
-constexpr double kStops = 0.2;      // metres a cycle: a ball this slow has stopped short
+constexpr std::array<double, 2> kRings = {3, 6};  // metres from its place a player tries
+constexpr double kRingWay = 45;                   // degrees between the spots on a ring
+constexpr std::array<double, 4> kSpeeds = {2.8, 2.4, 2.0,
+                                           1.6};  // the planner's through-pass speeds, fastest first
+constexpr double kClearEnough = 1;                // metres of margin: a lane this clear is open
+constexpr double kStops = 0.2;                    // metres a cycle: a ball this slow has stopped short
 
 // Where our quickest player meets the ball: where it rolls in our_reach cycles.
 Spot meeting(const Situation& s) {
-  double roll = 0, step = 1;
-  for (int c = 0; c < s.our_reach; ++c) {
-    roll += step;
-    step *= s.decay;
-  }
+  const double roll = (1 - std::pow(s.decay, s.our_reach)) / (1 - s.decay);
   return {s.ball.x + s.ball_v.x * roll, s.ball.y + s.ball_v.y * roll};
 }
 }  // namespace

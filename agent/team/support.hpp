@@ -18,7 +18,7 @@ Spot support_spot(const Situation& s, Spot place, std::optional<double> most_x =
 
 // How clear of every opponent in `them` a pass from `from` to a teammate at `to` rolls until
 // the teammate meets it, in metres (negative: one gets to it first), at the best of the
-// planner's pass speeds, kicked `delay` cycles from now; a margin at or below `floor` is
+// planner's through-pass speeds, kicked `delay` cycles from now; a margin at or below `floor` is
 // returned as `floor` (the search stops there).
 double lane_margin(const Situation& s, const std::vector<Threat>& them, Spot from, Spot to, int delay,
                    double floor = -1e9);
